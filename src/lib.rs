@@ -1,0 +1,17 @@
+//! whitted: a compiler, interpreter and ray tracer for the POV-Ray scene description language.
+//!
+//! The pipeline, one module per stage:
+//! `.pov` text → [`syntax`] (pest grammar → spanned AST) → [`eval`] (interpreter → [`desc`], the
+//! checked scene description) → [`lower`] (flat [`render::Scene`]) → [`render`] (the tracer) → image.
+//! [`diagnostics`] is shared by all stages; [`compare`] measures images against each other (FLIP) and
+//! [`cli`] is the command line.
+
+pub mod cli;
+pub mod color;
+pub mod compare;
+pub mod desc;
+pub mod diagnostics;
+pub mod eval;
+pub mod lower;
+pub mod render;
+pub mod syntax;

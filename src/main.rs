@@ -1,0 +1,5 @@
+//! The `whitted` command.
+
+fn main() -> std::process::ExitCode {
+    whitted::cli::main()
+}

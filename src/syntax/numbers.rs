@@ -1,0 +1,1 @@
+//! Fast scanning of raw number lists (mesh2 vectors and indices).
