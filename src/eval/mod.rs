@@ -65,6 +65,14 @@ pub struct EvalOutput {
 pub fn evaluate(sources: &mut SourceMap, main: FileId, options: &EvalOptions) -> EvalOutput {
     let _ = options;
     let (_file, mut diagnostics) = crate::syntax::parse(sources, main);
-    diagnostics.push(Diagnostic::error(Span::new(main, 0, 0), "the interpreter is not written yet"));
-    EvalOutput { scene: None, debug_output: String::new(), diagnostics }
+    diagnostics.push(Diagnostic::error(
+        Span::new(main, 0, 0),
+        "the interpreter is not written yet",
+    ));
+    EvalOutput {
+        scene: None,
+        debug_output: String::new(),
+        diagnostics,
+    }
 }
+pub mod scene;
