@@ -3,10 +3,25 @@
 //!
 //! Entry point: [`evaluate`].
 
+pub mod array;
+pub mod builtins;
+pub mod expr;
+pub mod format;
+pub mod function;
+pub mod interp;
+pub mod scene;
+pub mod spline;
+pub mod value;
+
 use std::path::PathBuf;
 
+use typed_arena::Arena;
+
+pub use self::interp::{Cursor, Diag, Interp};
+pub use self::value::Value;
 use crate::desc::SceneDesc;
-use crate::diagnostics::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
+use crate::diagnostics::{Diagnostic, Diagnostics, FileId, SourceMap, Span, has_errors};
+use crate::syntax::ast;
 
 /// What the command line tells the interpreter.
 #[derive(Debug, Clone)]
@@ -62,9 +77,63 @@ pub struct EvalOutput {
 }
 
 /// Evaluates the scene file `main` (already in `sources`); included files are read and added to `sources`.
+///
+/// Runs on a thread of its own with a large stack, so that deep (but bounded) macro recursion and
+/// nesting never overflow the caller's stack; a panic there becomes an error diagnostic.
 pub fn evaluate(sources: &mut SourceMap, main: FileId, options: &EvalOptions) -> EvalOutput {
-    let _ = options;
-    let (_file, mut diagnostics) = crate::syntax::parse(sources, main);
-    diagnostics.push(Diagnostic::error(Span::new(main, 0, 0), "the interpreter is not written yet"));
-    EvalOutput { scene: None, debug_output: String::new(), diagnostics }
+    let result = std::thread::scope(|s| {
+        std::thread::Builder::new()
+            .name("whitted-eval".into())
+            .stack_size(EVAL_STACK_BYTES)
+            .spawn_scoped(s, || evaluate_here(sources, main, options))
+            .map(|h| h.join())
+    });
+    match result {
+        Ok(Ok(out)) => out,
+        Ok(Err(_)) | Err(_) => EvalOutput {
+            scene: None,
+            debug_output: String::new(),
+            diagnostics: vec![Diagnostic::error(
+                Span::new(main, 0, 0),
+                "internal error: the interpreter crashed (please report this scene)",
+            )],
+        },
+    }
+}
+
+/// Stack of the evaluation thread.
+const EVAL_STACK_BYTES: usize = 512 * 1024 * 1024;
+
+fn evaluate_here(sources: &mut SourceMap, main: FileId, options: &EvalOptions) -> EvalOutput {
+    let (file, mut diagnostics) = crate::syntax::parse(sources, main);
+    if has_errors(&diagnostics) {
+        return EvalOutput {
+            scene: None,
+            debug_output: String::new(),
+            diagnostics,
+        };
+    }
+    let arena = Arena::new();
+    let file: &ast::File = arena.alloc(file);
+    let mut interp = Interp::new(sources, &arena, options, main);
+    let result = interp
+        .run_top_level(&file.items)
+        .and_then(|()| scene::finish(&mut interp));
+    diagnostics.append(&mut interp.diagnostics);
+    let scene = match result {
+        Ok(mut desc) => {
+            desc.language_version = interp.effective_version();
+            desc.version_given = interp.version_given;
+            Some(desc)
+        }
+        Err(d) => {
+            diagnostics.push(interp.with_call_notes(*d.0));
+            None
+        }
+    };
+    EvalOutput {
+        scene,
+        debug_output: std::mem::take(&mut interp.debug_output),
+        diagnostics,
+    }
 }

@@ -13,5 +13,11 @@ use crate::diagnostics::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
 pub fn parse(sources: &SourceMap, file: FileId) -> (ast::File, Diagnostics) {
     let _ = sources;
     let diag = Diagnostic::error(Span::new(file, 0, 0), "the parser is not written yet");
-    (ast::File { id: file, items: Vec::new() }, vec![diag])
+    (
+        ast::File {
+            id: file,
+            items: Vec::new(),
+        },
+        vec![diag],
+    )
 }

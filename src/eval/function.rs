@@ -1,0 +1,292 @@
+//! User functions: `function (x, y) { ... }` compiled to [`FnExpr`] trees and evaluated as floats.
+//!
+//! Sub-expressions that do not mention a parameter are evaluated once, at declaration, with the
+//! ordinary SDL evaluator (so declared floats, array elements and macros work inside functions).
+
+use std::sync::Arc;
+
+use super::builtins::{FLOAT_FUNCTIONS, apply_float};
+use super::interp::{Diag, EPSILON, Interp};
+use super::value::{FunctionValue, Value};
+use crate::desc::{FnExpr, FunctionRef};
+use crate::diagnostics::Span;
+use crate::syntax::ast::{BinOp, Block, Body, Expr, ExprKind, ItemKind, Name, UnOp};
+
+/// The marker body of functions whose body is not a float expression (`function { pigment {...} }`).
+const UNSUPPORTED: &str = "unsupported";
+/// The marker of functions.inc's `internal(n)` functions.
+const INTERNAL: &str = "internal";
+
+impl<'a> Interp<'a> {
+    /// `function [(params)] { body }` as a value.
+    pub fn function_block(&mut self, block: &'a Block, span: Span) -> Result<Value<'a>, Diag> {
+        let params: Vec<Name> = if block.params.is_empty() {
+            vec!["x".into(), "y".into(), "z".into()]
+        } else {
+            block.params.iter().map(|(n, _)| n.clone()).collect()
+        };
+        let items = match &block.body {
+            Some(Body::Items(items)) => items.as_slice(),
+            _ => &[],
+        };
+        let body = match items {
+            [item] => match &item.kind {
+                ItemKind::Expr(e) => self.compile_fn(e, &params)?,
+                _ => FnExpr::Builtin(UNSUPPORTED, vec![]),
+            },
+            [] => return Err(Diag::error(span, "empty function body")),
+            _ => FnExpr::Builtin(UNSUPPORTED, vec![]),
+        };
+        let func = Arc::new(FunctionRef { body });
+        Ok(Value::Function(Arc::new(FunctionValue {
+            params,
+            func,
+            span,
+        })))
+    }
+
+    fn compile_fn(&mut self, e: &'a Expr, params: &[Name]) -> Result<FnExpr, Diag> {
+        if !mentions(e, params) && !has_internal(e) {
+            let v = self.eval_expr(e)?;
+            return match v {
+                Value::Float(f) => Ok(FnExpr::Const(f)),
+                other => Err(Diag::error(
+                    e.span,
+                    format!(
+                        "float expected in a function but {} found",
+                        other.type_name()
+                    ),
+                )),
+            };
+        }
+        Ok(match &e.kind {
+            ExprKind::Ident(name) => match params.iter().position(|p| p == name) {
+                Some(i) => FnExpr::Param(i),
+                None => unreachable_const(e)?,
+            },
+            ExprKind::Unary(op, inner) => {
+                FnExpr::Unary(*op, Box::new(self.compile_fn(inner, params)?))
+            }
+            ExprKind::Binary(op, l, r) => FnExpr::Binary(
+                *op,
+                Box::new(self.compile_fn(l, params)?),
+                Box::new(self.compile_fn(r, params)?),
+            ),
+            ExprKind::Ternary(c, a, b) => FnExpr::Ternary(
+                Box::new(self.compile_fn(c, params)?),
+                Box::new(self.compile_fn(a, params)?),
+                Box::new(self.compile_fn(b, params)?),
+            ),
+            ExprKind::Call {
+                callee,
+                callee_span,
+                args,
+            } => {
+                let args = if args.len() == 1 && args[0].items.is_empty() {
+                    &args[..0]
+                } else {
+                    &args[..]
+                };
+                let mut compiled = Vec::with_capacity(args.len());
+                for a in args {
+                    match a.items.as_slice() {
+                        [item] => match &item.kind {
+                            ItemKind::Expr(ae) => compiled.push(self.compile_fn(ae, params)?),
+                            _ => {
+                                return Err(Diag::error(
+                                    a.span,
+                                    "function arguments must be float expressions",
+                                ));
+                            }
+                        },
+                        _ => {
+                            return Err(Diag::error(
+                                a.span,
+                                "function arguments must be float expressions",
+                            ));
+                        }
+                    }
+                }
+                if &**callee == INTERNAL {
+                    FnExpr::Builtin(INTERNAL, compiled)
+                } else if let Some((name, arity)) =
+                    FLOAT_FUNCTIONS.iter().find(|(n, _)| *n == &**callee)
+                {
+                    if let Some(n) = arity
+                        && *n != compiled.len()
+                    {
+                        return Err(Diag::error(
+                            e.span,
+                            format!(
+                                "{name}() takes {n} argument{}",
+                                if *n == 1 { "" } else { "s" }
+                            ),
+                        ));
+                    }
+                    FnExpr::Builtin(name, compiled)
+                } else {
+                    match self.lookup(callee) {
+                        Some(Value::Function(f)) => {
+                            if f.params.len() != compiled.len() {
+                                return Err(Diag::error(
+                                    e.span,
+                                    format!(
+                                        "function `{callee}` takes {} argument{}, but {} {} given",
+                                        f.params.len(),
+                                        if f.params.len() == 1 { "" } else { "s" },
+                                        compiled.len(),
+                                        if compiled.len() == 1 { "was" } else { "were" }
+                                    ),
+                                )
+                                .with_note(f.span, "function defined here"));
+                            }
+                            FnExpr::Call(f.func.clone(), compiled)
+                        }
+                        Some(other) => {
+                            return Err(Diag::error(
+                                *callee_span,
+                                format!(
+                                    "a {} cannot be called inside a function",
+                                    other.type_name()
+                                ),
+                            ));
+                        }
+                        None => return Err(self.undeclared(callee, *callee_span)),
+                    }
+                }
+            }
+            _ => {
+                return Err(Diag::error(
+                    e.span,
+                    "this expression is not allowed inside a function",
+                )
+                .with_help("function bodies are float expressions over their parameters"));
+            }
+        })
+    }
+}
+
+fn unreachable_const(e: &Expr) -> Result<FnExpr, Diag> {
+    Err(Diag::error(
+        e.span,
+        "internal error: constant identifier not folded",
+    ))
+}
+
+/// Whether an expression mentions one of the parameters.
+fn mentions(e: &Expr, params: &[Name]) -> bool {
+    match &e.kind {
+        ExprKind::Ident(n) => params.contains(n),
+        ExprKind::Number(_) | ExprKind::String(_) | ExprKind::Block(_) => false,
+        ExprKind::Vector(v) => v.iter().any(|c| mentions(c, params)),
+        ExprKind::Unary(_, a) | ExprKind::Color(_, a) | ExprKind::Member(a, _) => {
+            mentions(a, params)
+        }
+        ExprKind::Binary(_, a, b) | ExprKind::Index(a, b) => {
+            mentions(a, params) || mentions(b, params)
+        }
+        ExprKind::Ternary(a, b, c) => {
+            mentions(a, params) || mentions(b, params) || mentions(c, params)
+        }
+        ExprKind::Call { args, .. } => args.iter().any(|a| {
+            a.items
+                .iter()
+                .any(|i| matches!(&i.kind, ItemKind::Expr(x) if mentions(x, params)))
+        }),
+    }
+}
+
+/// Whether an expression calls `internal(...)` (which only exists inside functions).
+fn has_internal(e: &Expr) -> bool {
+    match &e.kind {
+        ExprKind::Call { callee, args, .. } => {
+            &**callee == INTERNAL
+                || args.iter().any(|a| {
+                    a.items
+                        .iter()
+                        .any(|i| matches!(&i.kind, ItemKind::Expr(x) if has_internal(x)))
+                })
+        }
+        ExprKind::Unary(_, a) => has_internal(a),
+        ExprKind::Binary(_, a, b) => has_internal(a) || has_internal(b),
+        ExprKind::Ternary(a, b, c) => has_internal(a) || has_internal(b) || has_internal(c),
+        _ => false,
+    }
+}
+
+/// Evaluates a compiled function body for the given arguments.
+pub fn call(body: &FnExpr, args: &[f64]) -> Result<f64, String> {
+    Ok(match body {
+        FnExpr::Const(c) => *c,
+        FnExpr::Param(i) => args.get(*i).copied().unwrap_or(0.0),
+        FnExpr::Unary(op, a) => {
+            let a = call(a, args)?;
+            match op {
+                UnOp::Neg => -a,
+                UnOp::Plus => a,
+                UnOp::Not => f(a.abs() <= EPSILON),
+            }
+        }
+        FnExpr::Binary(op, a, b) => {
+            let (x, y) = (call(a, args)?, call(b, args)?);
+            match op {
+                BinOp::Add => x + y,
+                BinOp::Sub => x - y,
+                BinOp::Mul => x * y,
+                BinOp::Div => x / y,
+                BinOp::Lt => f(x < y),
+                BinOp::Le => f(x <= y),
+                BinOp::Eq => f(x == y),
+                BinOp::Ne => f(x != y),
+                BinOp::Ge => f(x >= y),
+                BinOp::Gt => f(x > y),
+                BinOp::And => f(x != 0.0 && y != 0.0),
+                BinOp::Or => f(x != 0.0 || y != 0.0),
+            }
+        }
+        FnExpr::Ternary(c, a, b) => {
+            if call(c, args)? != 0.0 {
+                call(a, args)?
+            } else {
+                call(b, args)?
+            }
+        }
+        FnExpr::Builtin(name, a) => {
+            if *name == INTERNAL {
+                let n = a.first().and_then(|e| {
+                    if let FnExpr::Const(c) = e {
+                        Some(*c)
+                    } else {
+                        None
+                    }
+                });
+                return Err(format!(
+                    "unsupported: functions.inc internal function {}",
+                    n.map(|n| n.to_string()).unwrap_or_default()
+                ));
+            }
+            if *name == UNSUPPORTED {
+                return Err(
+                    "unsupported: this kind of function (only float expressions can be evaluated)"
+                        .into(),
+                );
+            }
+            let vals = a
+                .iter()
+                .map(|e| call(e, args))
+                .collect::<Result<Vec<_>, _>>()?;
+            apply_float(name, &vals)?
+        }
+        FnExpr::Call(fr, a) => {
+            let vals = a
+                .iter()
+                .map(|e| call(e, args))
+                .collect::<Result<Vec<_>, _>>()?;
+            call(&fr.body, &vals)?
+        }
+    })
+}
+
+fn f(b: bool) -> f64 {
+    if b { 1.0 } else { 0.0 }
+}
