@@ -135,6 +135,9 @@ pub enum Value<'a> {
     Function(Arc<FunctionValue>),
     Spline(Rc<SplineValue>),
     Object(Box<desc::Object>),
+    /// An object that contains light sources (`union { light_source {...} sphere {...} }`): the lights
+    /// are global but move with the object when it is placed with `object { Id transforms }`.
+    ObjectWithLights(Box<desc::Object>, Vec<desc::Light>),
     Texture(desc::Texture),
     Pigment(desc::Pigment),
     Normal(desc::Normal),
@@ -167,7 +170,7 @@ impl<'a> Value<'a> {
             Value::Macro(_) => "macro",
             Value::Function(_) => "function",
             Value::Spline(_) => "spline",
-            Value::Object(_) => "object",
+            Value::Object(_) | Value::ObjectWithLights(..) => "object",
             Value::Texture(_) => "texture",
             Value::Pigment(_) => "pigment",
             Value::Normal(_) => "normal",
