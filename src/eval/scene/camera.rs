@@ -349,3 +349,148 @@ mod tests {
         assert!(d.iter().any(|d| d.is_error()));
     }
 }
+
+/// Reading `camera {}` blocks.
+pub mod parse {
+    use super::{CameraSettings, resolve, transform_resolved};
+    use crate::desc::{Camera, Transform};
+    use crate::diagnostics::Span;
+    use crate::eval::interp::{Diag, Interp};
+    use crate::eval::scene::CameraValue;
+    use crate::eval::scene::args::{Body, check_ident, unexpected};
+    use crate::eval::scene::xform::transform_item;
+    use crate::eval::value::Value;
+    use crate::syntax::ast::{self, ItemKind};
+
+    const CAMERA_KEYWORDS: &[&str] = &[
+        "perspective", "orthographic", "fisheye", "ultra_wide_angle", "omnimax", "panoramic", "spherical",
+        "cylinder", "mesh_camera", "user_defined", "location", "direction", "right", "up", "sky", "look_at",
+        "angle", "focal_point", "aperture", "blur_samples", "confidence", "variance", "normal", "bokeh",
+        "translate", "rotate", "scale", "matrix", "transform",
+    ];
+
+    /// `camera { ... }` to its final vectors.
+    pub fn camera_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Camera, Diag> {
+        let mut b = Body::of(blk, span);
+        // `camera { CameraId transforms }`: only transforms may follow (language >= 3.5).
+        if let Some(item) = b.peek(ip)?
+            && let ItemKind::Expr(e) = &item.kind
+        {
+            check_ident(ip, item, "camera", CAMERA_KEYWORDS)?;
+            b.next(ip)?;
+            let cam = match ip.eval_expr(e)? {
+                Value::Camera(c) => c.camera,
+                other => return Err(crate::eval::scene::args::wrong_type(e.span, "a camera identifier", &other)),
+            };
+            let mut t = Transform::IDENTITY;
+            while let Some(item) = b.next(ip)? {
+                match transform_item(ip, &mut b, item)? {
+                    Some(x) => t = t.then(&x),
+                    None => {
+                        return Err(unexpected(ip, item, "camera", &["translate", "rotate", "scale", "matrix", "transform"])
+                            .with_help("after a camera identifier only transforms are allowed"));
+                    }
+                }
+            }
+            let mut c = transform_resolved(&cam, &t);
+            c.span = span;
+            return Ok(c);
+        }
+        let mut s = CameraSettings::new(span);
+        let mut diags = Vec::new();
+        while let Some(item) = b.next(ip)? {
+            if let Some(t) = transform_item(ip, &mut b, item)? {
+                s.transform = s.transform.then(&t);
+                continue;
+            }
+            match &item.kind {
+                ItemKind::Keyword(k) => match *k {
+                    "perspective" | "orthographic" | "fisheye" | "ultra_wide_angle" | "omnimax" | "panoramic"
+                    | "spherical" | "mesh_camera" | "user_defined" => s.set_kind(k, item.span),
+                    "cylinder" => {
+                        let n = b.float(ip, "a cylinder camera type (1 to 4)")?;
+                        s.set_kind(&format!("cylinder {}", n as i64), item.span);
+                    }
+                    "location" => s.location = b.vec3(ip, "a location")?,
+                    "direction" => s.direction = b.vec3(ip, "a direction")?,
+                    "right" => s.right = Some(b.vec3(ip, "a right vector")?),
+                    "up" => s.up = Some(b.vec3(ip, "an up vector")?),
+                    "sky" => s.sky = b.vec3(ip, "a sky vector")?,
+                    "look_at" => {
+                        let (v, vs) = b.vec3_span(ip, "a look_at point")?;
+                        s.look_at = Some(v);
+                        s.look_at_span = vs;
+                    }
+                    "angle" => {
+                        let (a, sp) = b.float_span(ip, "a viewing angle")?;
+                        if a < 0.0 {
+                            return Err(Diag::error(sp, "negative viewing angle").with_label("must be positive"));
+                        }
+                        // A second number (spherical camera's vertical angle) is accepted and ignored.
+                        if matches!(s.kind, crate::desc::CameraKind::Unsupported(_)) {
+                            b.opt_float(ip)?;
+                        }
+                        s.angle = Some((a, sp));
+                    }
+                    "focal_point" => s.focal_point = Some(b.vec3(ip, "a focal point")?),
+                    "aperture" => s.aperture = b.float(ip, "an aperture")?,
+                    "blur_samples" => {
+                        let (n, sp) = b.float_span(ip, "a number of blur samples")?;
+                        if n <= 0.0 {
+                            return Err(Diag::error(sp, "illegal number of focal blur samples").with_label("must be positive"));
+                        }
+                        match b.opt_float(ip)? {
+                            Some(max) if max != 0.0 => {
+                                if n > max {
+                                    return Err(Diag::error(sp, "focal blur samples minimum must not be larger than maximum")
+                                        .with_label("minimum"));
+                                }
+                                s.blur_samples = (n as u32, max as u32);
+                            }
+                            _ => s.blur_samples = (0, n as u32),
+                        }
+                    }
+                    "confidence" => {
+                        let (v, sp) = b.float_span(ip, "a confidence")?;
+                        if v > 0.0 && v < 1.0 {
+                            s.confidence = v;
+                        } else {
+                            ip.warn(sp, "illegal confidence value; the default is used");
+                        }
+                    }
+                    "variance" => {
+                        let (v, sp) = b.float_span(ip, "a variance")?;
+                        if (0.0..=1.0).contains(&v) {
+                            s.variance = v;
+                        } else {
+                            ip.warn(sp, "illegal variance value; the default is used");
+                        }
+                    }
+                    _ => return Err(unexpected(ip, item, "camera", CAMERA_KEYWORDS)),
+                },
+                ItemKind::Block(inner) if inner.keyword == "normal" || inner.keyword == "bokeh" => {
+                    crate::eval::scene::pigment::skip_block(ip, inner)?;
+                    ip.warn(item.span, format!("camera {} is not supported; ignored", inner.keyword));
+                }
+                _ => {
+                    check_ident(ip, item, "camera", CAMERA_KEYWORDS)?;
+                    return Err(unexpected(ip, item, "camera", CAMERA_KEYWORDS));
+                }
+            }
+        }
+        let cam = resolve(&s, &mut diags);
+        for d in diags {
+            if d.is_error() {
+                return Err(Diag::from(d));
+            }
+            ip.warn(d.span, d.message);
+        }
+        Ok(cam)
+    }
+
+    /// `#declare C = camera {...}`.
+    pub fn camera_value<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Value<'a>, Diag> {
+        let camera = camera_block(ip, blk, span)?;
+        Ok(Value::Camera(Box::new(CameraValue { camera })))
+    }
+}

@@ -1,0 +1,1 @@
+//! Scene-description tests: small scenes evaluated end to end.

@@ -1,0 +1,320 @@
+//! `texture {}` (plain and patterned), `normal {}` and their map entries (reference §4.1, §4.5).
+
+use std::sync::Arc;
+
+use super::args::{Body, check_ident, unexpected, wrong_type};
+use super::finish::{FinishExtras, finish_block};
+use super::pattern::{
+    PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern, normal_map_block, pattern_kind,
+    pattern_modifier, slope_map_block, texture_map_block,
+};
+use super::pigment::{default_pigment, pigment_block, skip_block, takes_list};
+use super::transform::transform_texture;
+use crate::desc::{Normal, NormalKind, PlainTexture, Texture, TextureLayer, Transform, Unsupported};
+use crate::diagnostics::Span;
+use crate::eval::interp::{Diag, Interp};
+use crate::eval::value::Value;
+use crate::syntax::ast::{self, Item, ItemKind};
+
+/// A texture made of the `#default` texture alone.
+pub fn default_texture(ip: &Interp<'_>, span: Span) -> Texture {
+    Texture { layers: vec![TextureLayer::Plain(ip.scene.default_texture.clone())], span }
+}
+
+fn texture_keywords() -> Vec<&'static str> {
+    let mut v = vec!["pigment", "normal", "finish", "texture_map", "material_map", "texture"];
+    v.extend_from_slice(PATTERN_KEYWORDS);
+    v.extend_from_slice(PATTERN_MODIFIERS);
+    v
+}
+
+/// The top layer if it is plain (where `pigment`/`normal`/`finish` written directly go).
+pub fn top_plain(tex: &mut Texture) -> Option<&mut PlainTexture> {
+    match tex.layers.last_mut() {
+        Some(TextureLayer::Plain(p)) => Some(p),
+        _ => None,
+    }
+}
+
+/// `texture { ... }`: plain (starting from the `#default` texture) or patterned.
+pub fn texture_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<(Texture, FinishExtras), Diag> {
+    let mut b = Body::of(blk, span);
+    let mut tex = default_texture(ip, span);
+    let mut extras = FinishExtras::default();
+    let mut pb = PatternBuild::new(span);
+    let mut map: Option<Vec<(f64, Texture)>> = None;
+    let mut list: Vec<Texture> = Vec::new();
+    let mut unsupported: Option<Unsupported> = None;
+    let mut first = true;
+    while let Some(item) = b.next(ip)? {
+        let was_first = std::mem::replace(&mut first, false);
+        let patterned = pb.kind.is_some();
+        if patterned && pattern_modifier(ip, &mut b, &mut pb, item)? {
+            continue;
+        }
+        if !patterned && let Some(t) = super::xform::transform_item(ip, &mut b, item)? {
+            transform_texture(&mut tex, &t);
+            continue;
+        }
+        match &item.kind {
+            ItemKind::Expr(e) if was_first => {
+                check_ident(ip, item, "texture", &texture_keywords())?;
+                match ip.eval_expr(e)? {
+                    Value::Texture(t) => tex = t,
+                    other => return Err(wrong_type(e.span, "a texture identifier", &other)),
+                }
+            }
+            ItemKind::Block(inner) => match inner.keyword {
+                "pigment" | "normal" | "finish" => {
+                    let Some(plain) = top_plain(&mut tex) else {
+                        return Err(Diag::error(item.span, format!("{} cannot be used with a patterned texture", inner.keyword))
+                            .with_label("this texture is a texture_map"));
+                    };
+                    edit_plain(ip, plain, inner, item.span, &mut extras)?;
+                }
+                "texture_map" => map = Some(texture_map_block(ip, inner, item.span)?),
+                "texture" if patterned => list.push(texture_block(ip, inner, item.span)?.0),
+                "material_map" => {
+                    skip_block(ip, inner)?;
+                    unsupported = Some(Unsupported { what: "material_map".into(), span: item.span });
+                }
+                "image_map" => {
+                    skip_block(ip, inner)?;
+                    unsupported = Some(Unsupported { what: "image_map texture".into(), span: item.span });
+                }
+                _ => match block_pattern(ip, inner, item.span)? {
+                    Some(kind) => pb.set_kind(kind, item.span),
+                    None => return Err(unexpected(ip, item, "texture", &texture_keywords())),
+                },
+            },
+            ItemKind::Keyword(k) => match pattern_kind(ip, &mut b, k, item.span)? {
+                Some(kind) => {
+                    pb.set_kind(kind, item.span);
+                    list.clear();
+                }
+                None if *k == "uv_mapping" => {
+                    unsupported = Some(Unsupported { what: "uv_mapping in a texture".into(), span: item.span });
+                }
+                None => return Err(unexpected(ip, item, "texture", &texture_keywords())),
+            },
+            _ => {
+                check_ident(ip, item, "texture", &texture_keywords())?;
+                return Err(unexpected(ip, item, "texture", &texture_keywords()));
+            }
+        }
+    }
+    if let Some(u) = unsupported {
+        return Ok((Texture { layers: vec![TextureLayer::Unsupported(u)], span }, extras));
+    }
+    let (pattern, transform) = pb.finish();
+    if let Some(pattern) = pattern {
+        let map = match map {
+            Some(m) => m,
+            None if takes_list(&pattern.kind) || !list.is_empty() => {
+                list.into_iter().enumerate().map(|(i, t)| (i as f64, t)).collect()
+            }
+            None => {
+                return Err(Diag::error(span, "a patterned texture needs a texture_map or a list of textures")
+                    .with_label("no texture_map in this texture"));
+            }
+        };
+        tex = Texture { layers: vec![TextureLayer::Mapped { pattern, map, transform }], span };
+    }
+    tex.span = span;
+    Ok((tex, extras))
+}
+
+/// `pigment {}`, `normal {}` or `finish {}` written on a plain texture (in a texture block or
+/// directly in an object): edits that layer, starting from its current value.
+pub fn edit_plain<'a>(
+    ip: &mut Interp<'a>,
+    plain: &mut PlainTexture,
+    blk: &'a ast::Block,
+    span: Span,
+    extras: &mut FinishExtras,
+) -> Result<(), Diag> {
+    match blk.keyword {
+        "pigment" => plain.pigment = pigment_block(ip, blk, span, plain.pigment.clone())?,
+        "normal" => plain.normal = normal_block(ip, blk, span, plain.normal.clone())?,
+        _ => {
+            let (f, e) = finish_block(ip, blk, span, (*plain.finish).clone())?;
+            if !e.is_empty() {
+                *extras = e;
+            }
+            plain.finish = Arc::new(f);
+        }
+    }
+    Ok(())
+}
+
+fn normal_keywords() -> Vec<&'static str> {
+    let mut v = vec!["bump_size", "accuracy", "slope_map", "normal_map", "bump_map", "normal"];
+    v.extend_from_slice(PATTERN_KEYWORDS);
+    v.extend_from_slice(PATTERN_MODIFIERS);
+    v
+}
+
+/// `normal { ... }` starting from `start`; `None` when no pattern was given (no perturbation).
+pub fn normal_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+    start: Option<Normal>,
+) -> Result<Option<Normal>, Diag> {
+    let mut b = Body::of(blk, span);
+    let mut amount = 0.5;
+    let mut accuracy = 0.02;
+    let mut slope_map = None;
+    let mut normal_map: Option<Vec<(f64, Normal)>> = None;
+    let mut list: Vec<Normal> = Vec::new();
+    let mut unsupported: Option<Unsupported> = None;
+    let mut pb = PatternBuild::new(span);
+    let apply_start = |s: Normal, pb: &mut PatternBuild, amount: &mut f64, accuracy: &mut f64,
+                           slope_map: &mut Option<Vec<(f64, glam::DVec2)>>,
+                           normal_map: &mut Option<Vec<(f64, Normal)>>,
+                           unsupported: &mut Option<Unsupported>| {
+        match s.kind {
+            NormalKind::Pattern { pattern, amount: a, accuracy: acc, slope_map: sm } => {
+                *pb = PatternBuild::from_pattern(Some(&pattern), s.transform, span);
+                *amount = a;
+                *accuracy = acc;
+                *slope_map = sm;
+            }
+            NormalKind::Mapped { pattern, map } => {
+                *pb = PatternBuild::from_pattern(Some(&pattern), s.transform, span);
+                *normal_map = Some(map);
+            }
+            NormalKind::BumpMap { .. } => {
+                *unsupported = Some(Unsupported { what: "bump_map".into(), span: s.span });
+            }
+            NormalKind::Unsupported(u) => *unsupported = Some(u),
+        }
+    };
+    if let Some(s) = start {
+        apply_start(s, &mut pb, &mut amount, &mut accuracy, &mut slope_map, &mut normal_map, &mut unsupported);
+    }
+    let mut first = true;
+    let mut after_pattern = false;
+    while let Some(item) = b.next(ip)? {
+        let was_first = std::mem::replace(&mut first, false);
+        if was_first
+            && let ItemKind::Expr(e) = &item.kind
+            && let ast::ExprKind::Ident(n) = &e.kind
+            && let Some(Value::Normal(_)) = ip.lookup(n)
+        {
+            let Value::Normal(s) = ip.eval_expr(e)? else { unreachable!() };
+            apply_start(s, &mut pb, &mut amount, &mut accuracy, &mut slope_map, &mut normal_map, &mut unsupported);
+            after_pattern = true;
+            continue;
+        }
+        if pattern_modifier(ip, &mut b, &mut pb, item)? {
+            after_pattern = false;
+            continue;
+        }
+        match &item.kind {
+            // The bump size right after the pattern: `normal { bumps 0.5 }`.
+            ItemKind::Expr(e) if after_pattern => {
+                amount = ip.expect_float(e)?;
+                after_pattern = false;
+            }
+            ItemKind::Keyword("bump_size") => amount = b.float(ip, "a bump size")?,
+            ItemKind::Keyword("accuracy") => accuracy = b.float(ip, "an accuracy")?,
+            ItemKind::Keyword("uv_mapping") => {
+                unsupported = Some(Unsupported { what: "uv_mapping in a normal".into(), span: item.span });
+            }
+            ItemKind::Keyword(k) => match pattern_kind(ip, &mut b, k, item.span)? {
+                Some(kind) => {
+                    pb.set_kind(kind, item.span);
+                    list.clear();
+                    after_pattern = true;
+                }
+                None => return Err(unexpected(ip, item, "normal", &normal_keywords())),
+            },
+            ItemKind::Block(inner) => match inner.keyword {
+                "slope_map" => slope_map = Some(slope_map_block(ip, inner, item.span)?),
+                "normal_map" => normal_map = Some(normal_map_block(ip, inner, item.span)?),
+                "normal" if pb.kind.is_some() => {
+                    if let Some(n) = normal_block(ip, inner, item.span, None)? {
+                        list.push(n);
+                    }
+                }
+                "bump_map" => {
+                    skip_block(ip, inner)?;
+                    unsupported = Some(Unsupported { what: "bump_map".into(), span: item.span });
+                    after_pattern = true;
+                }
+                _ => match block_pattern(ip, inner, item.span)? {
+                    Some(kind) => {
+                        pb.set_kind(kind, item.span);
+                        after_pattern = true;
+                    }
+                    None => return Err(unexpected(ip, item, "normal", &normal_keywords())),
+                },
+            },
+            _ => {
+                check_ident(ip, item, "normal", &normal_keywords())?;
+                return Err(unexpected(ip, item, "normal", &normal_keywords()));
+            }
+        }
+    }
+    let (pattern, transform) = pb.finish();
+    if let Some(u) = unsupported {
+        return Ok(Some(Normal { kind: NormalKind::Unsupported(u), transform, span }));
+    }
+    let Some(pattern) = pattern else { return Ok(None) };
+    let kind = if let Some(map) = normal_map {
+        NormalKind::Mapped { pattern, map }
+    } else if !list.is_empty() {
+        NormalKind::Mapped { pattern, map: list.into_iter().enumerate().map(|(i, n)| (i as f64, n)).collect() }
+    } else {
+        NormalKind::Pattern { pattern, amount, accuracy, slope_map }
+    };
+    Ok(Some(Normal { kind, transform, span }))
+}
+
+/// One entry of a normal_map.
+pub fn normal_entry<'a>(ip: &mut Interp<'a>, first: &'a Item) -> Result<Normal, Diag> {
+    match &first.kind {
+        ItemKind::Block(blk) if blk.keyword == "normal" => {
+            let start = ip.scene.default_texture.normal.clone();
+            Ok(normal_block(ip, blk, first.span, start)?.unwrap_or_else(|| flat_normal(first.span)))
+        }
+        ItemKind::Expr(e) => match ip.eval_expr(e)? {
+            Value::Normal(n) => Ok(n),
+            other => Err(wrong_type(e.span, "a normal", &other)),
+        },
+        _ => Err(unexpected(ip, first, "normal_map entry", &["normal"])),
+    }
+}
+
+/// A normal that does not perturb (an empty `normal {}` in a map).
+pub fn flat_normal(span: Span) -> Normal {
+    Normal {
+        kind: NormalKind::Pattern {
+            pattern: crate::desc::Pattern::new(crate::desc::PatternKind::Planar),
+            amount: 0.0,
+            accuracy: 0.02,
+            slope_map: None,
+        },
+        transform: Transform::IDENTITY,
+        span,
+    }
+}
+
+/// One entry of a texture_map.
+pub fn texture_entry<'a>(ip: &mut Interp<'a>, first: &'a Item) -> Result<Texture, Diag> {
+    match &first.kind {
+        ItemKind::Block(blk) if blk.keyword == "texture" => Ok(texture_block(ip, blk, first.span)?.0),
+        ItemKind::Expr(e) => match ip.eval_expr(e)? {
+            Value::Texture(t) => Ok(t),
+            other => Err(wrong_type(e.span, "a texture", &other)),
+        },
+        _ => Err(unexpected(ip, first, "texture_map entry", &["texture"])),
+    }
+}
+
+/// A pigment block read where a texture's default pigment is the start (declarations).
+pub fn declared_pigment<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<crate::desc::Pigment, Diag> {
+    let start = default_pigment(ip);
+    pigment_block(ip, blk, span, start)
+}
