@@ -384,8 +384,9 @@ pub fn csg_body<'a>(ip: &mut Interp<'a>, kw: &'static str, mut b: Body<'a>, span
                     .with_note(m, "the modifiers start here"));
             }
             apply_pending_extras(&mut c);
+            let container = c.is_light_container();
             lights.append(&mut c.lights);
-            if !c.is_light_container() {
+            if !container {
                 children.push(c.obj);
             }
             continue;
