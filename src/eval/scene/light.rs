@@ -178,7 +178,14 @@ pub fn light_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> 
         && a.circular
         && (a.size1 < 2 || a.size2 < 2)
     {
-        ip.warn(span, "circular area lights need at least 2 lights along each axis");
+        return Err(Diag::error(span, "circular area light must have more than 1 point per axis")
+            .with_label("this light"));
+    }
+    // POV-Ray 3.7 ignores fade_power without a fade_distance.
+    if light.fade_power != 0.0 && light.fade_distance.abs() < 1e-10 && ip.effective_version() < 3.8 {
+        ip.warn(span, "fade_power with fade_distance 0 is ignored");
+        light.fade_power = 0.0;
+        light.fade_distance = 0.0;
     }
     Ok(light)
 }

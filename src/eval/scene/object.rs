@@ -242,20 +242,15 @@ pub fn object_modifier<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, ov: &mut Objec
                 }
             }
             "pigment" | "normal" | "finish" => {
-                let tex = ov.obj.texture.get_or_insert_with(|| default_texture(ip, item.span));
-                let Some(plain) = top_plain(tex) else {
-                    return Err(Diag::error(item.span, format!("{} cannot be added to a patterned texture", inner.keyword))
-                        .with_label("the object's texture is a texture_map"));
-                };
-                let mut e = FinishExtras::default();
-                // Borrow juggling: edit a copy of the layer, then put it back.
-                let mut copy = plain.clone();
-                edit_plain(ip, &mut copy, inner, item.span, &mut e)?;
-                if let Some(tex) = &mut ov.obj.texture
-                    && let Some(plain) = top_plain(tex)
-                {
-                    *plain = copy;
+                let default = default_texture(ip, item.span);
+                let tex = ov.obj.texture.get_or_insert_with(|| default.clone());
+                // On a patterned top layer POV-Ray adds a copy of the default texture on top first.
+                if top_plain(tex).is_none() {
+                    tex.layers.extend(default.layers);
                 }
+                let Some(plain) = top_plain(tex) else { unreachable!("a plain layer was just added") };
+                let mut e = FinishExtras::default();
+                edit_plain(ip, plain, inner, item.span, &mut e)?;
                 merge_extras(&mut ov.extras, e);
             }
             "interior_texture" => {
