@@ -81,6 +81,16 @@ impl<'a> Interp<'a> {
                     ));
                 }
                 let v = self.item_value(item)?.deep_clone();
+                if let Some(existing) = array.type_mismatch(&v) {
+                    return Err(Diag::error(
+                        item.span,
+                        format!(
+                            "cannot store a {} in an array of {existing}s",
+                            v.type_name()
+                        ),
+                    )
+                    .with_label("POV-Ray arrays hold one type"));
+                }
                 array.elems[*flat] = Some(v);
                 *flat += 1;
             } else {

@@ -75,7 +75,6 @@ pub const FLOAT_FUNCTIONS: &[(&str, Option<usize>)] = &[
     ("select", None),
     ("sin", Some(1)),
     ("sinh", Some(1)),
-    ("sqr", Some(1)),
     ("sqrt", Some(1)),
     ("tan", Some(1)),
     ("tanh", Some(1)),
@@ -156,7 +155,6 @@ pub fn apply_float(name: &str, a: &[f64]) -> Result<f64, String> {
         }
         "sin" => x.sin(),
         "sinh" => x.sinh(),
-        "sqr" => x * x,
         "sqrt" => {
             if x < 0.0 {
                 return Err(format!("sqrt of a negative number {x}"));

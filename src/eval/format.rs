@@ -10,8 +10,13 @@ pub fn printf_f(v: f64, width: i32, precision: i32) -> String {
         precision.min(1000) as usize
     };
     if !v.is_finite() {
+        // glibc prints the sign of a NaN too (`pow(-8, 1/3)` gives "-nan" in POV-Ray).
         let s = if v.is_nan() {
-            "nan".to_string()
+            if v.is_sign_negative() {
+                "-nan".to_string()
+            } else {
+                "nan".to_string()
+            }
         } else if v > 0.0 {
             "inf".to_string()
         } else {

@@ -72,11 +72,12 @@ impl<'a> Interp<'a> {
                 Box::new(self.compile_fn(l, params)?),
                 Box::new(self.compile_fn(r, params)?),
             ),
-            ExprKind::Ternary(c, a, b) => FnExpr::Ternary(
-                Box::new(self.compile_fn(c, params)?),
-                Box::new(self.compile_fn(a, params)?),
-                Box::new(self.compile_fn(b, params)?),
-            ),
+            ExprKind::Ternary(..) => {
+                return Err(
+                    Diag::error(e.span, "`? :` is not available inside functions")
+                        .with_help("use select(condition, a, b) instead"),
+                );
+            }
             ExprKind::Call {
                 callee,
                 callee_span,

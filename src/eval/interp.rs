@@ -704,6 +704,16 @@ impl<'a> Interp<'a> {
         };
         let mut a = arr.borrow_mut();
         let flat = array_index(&a, &idx, target.span)?;
+        if let Some(existing) = a.type_mismatch(&value) {
+            return Err(Diag::error(
+                target.span,
+                format!(
+                    "cannot store a {} in an array of {existing}s",
+                    value.type_name()
+                ),
+            )
+            .with_label("POV-Ray arrays hold one type"));
+        }
         a.elems[flat] = Some(value);
         Ok(())
     }

@@ -56,11 +56,12 @@ impl Default for EvalOptions {
             clock: 0.0,
             clock_delta: 0.0,
             clock_on: false,
+            // POV-Ray's values when no animation is asked for (checked with `#debug`).
             frame_number: 0,
-            initial_frame: 1,
-            final_frame: 1,
+            initial_frame: 0,
+            final_frame: 0,
             initial_clock: 0.0,
-            final_clock: 1.0,
+            final_clock: 0.0,
             version: None,
             debug_to_stderr: true,
         }

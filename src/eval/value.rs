@@ -96,6 +96,25 @@ impl<'a> Array<'a> {
     }
 }
 
+/// The element kind POV-Ray's typed arrays keep: all elements of an array have the same one.
+fn element_kind(v: &Value<'_>) -> (&'static str, u8) {
+    match v {
+        Value::Vector(v) if v.len == 5 => ("color", 0),
+        Value::Vector(v) => ("vector", v.len),
+        other => (other.type_name(), 0),
+    }
+}
+
+impl<'a> Array<'a> {
+    /// The type an element must have to be stored here, if an element is already assigned: `None`
+    /// when `v` fits, else the type name of the existing elements.
+    pub fn type_mismatch(&self, v: &Value<'a>) -> Option<&'static str> {
+        let existing = self.elems.iter().flatten().next()?;
+        let (a, b) = (element_kind(existing), element_kind(v));
+        if a == b { None } else { Some(a.0) }
+    }
+}
+
 /// A user function (`function (x, y) { ... }`), compiled to an expression tree.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FunctionValue {
