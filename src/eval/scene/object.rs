@@ -128,6 +128,11 @@ fn apply_pending_extras(ov: &mut ObjectValue) {
     }
 }
 
+/// Finishes a block-built object (CSG and meshes share this with [`object_block`]).
+pub fn close_object(ov: &mut ObjectValue) {
+    apply_pending_extras(ov);
+}
+
 /// Reads any object block (shape, CSG, `object {}`, unsupported shape).
 pub fn object_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<ObjectValue, Diag> {
     let kw = blk.keyword;
@@ -159,6 +164,7 @@ pub fn object_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) ->
     };
     ov.obj.span = span;
     modifiers(ip, &mut b, &mut ov, kw)?;
+    apply_pending_extras(&mut ov);
     Ok(ov)
 }
 
@@ -412,5 +418,6 @@ pub fn csg_body<'a>(ip: &mut Interp<'a>, kw: &'static str, mut b: Body<'a>, span
     {
         ip.warn(span, format!("{kw} with no objects"));
     }
+    apply_pending_extras(&mut ov);
     Ok(ov)
 }

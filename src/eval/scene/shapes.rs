@@ -146,6 +146,7 @@ pub fn mesh_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> R
     };
     ov.obj.span = span;
     mesh_modifiers(ip, &mut b, &mut ov)?;
+    super::object::close_object(&mut ov);
     Ok(ov)
 }
 
@@ -314,6 +315,7 @@ pub fn mesh2_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> 
     };
     ov.obj.span = span;
     mesh_modifiers(ip, &mut b, &mut ov)?;
+    super::object::close_object(&mut ov);
     Ok(ov)
 }
 
