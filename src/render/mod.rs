@@ -1,5 +1,157 @@
 //! Stage 4: the tracer. Renders a flat [`Scene`]; it cannot fail.
+//!
+//! Entry point: [`render`]. Pixels are independent (one sample function per pixel position), so
+//! the image is bit-identical for any thread count and tile order.
 
-/// The flat render scene: primitives, materials, lights, camera. No names, no spans.
-#[derive(Debug, Default)]
-pub struct Scene {}
+pub mod bvh;
+pub mod camera;
+pub mod csg;
+pub mod image;
+pub mod integrator;
+pub mod light;
+pub mod output;
+pub mod pattern;
+pub mod ray;
+pub mod scene;
+pub mod shade;
+pub mod shapes;
+pub mod texture;
+
+#[cfg(test)]
+mod tests;
+
+use rayon::prelude::*;
+
+use self::camera::Projection;
+pub use self::image::Image;
+use self::integrator::trace::Tracer;
+pub use self::scene::Scene;
+use crate::color::Color;
+
+/// Anti-aliasing options (sampling beyond one ray per pixel is a later feature).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct AntialiasOptions {
+    /// `+A` threshold; `None` = off.
+    pub threshold: Option<f64>,
+    pub depth: u32,
+    pub jitter: f64,
+}
+
+/// How to render.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RenderOptions {
+    pub width: u32,
+    pub height: u32,
+    /// Worker threads (`None`: all cores).
+    pub threads: Option<usize>,
+    /// `(x0, y0, x1, y1)` in pixels, end exclusive; `None`: the whole frame.
+    pub region: Option<(u32, u32, u32, u32)>,
+    pub antialias: AntialiasOptions,
+}
+
+impl RenderOptions {
+    /// The whole frame at `width × height`, all cores, no AA.
+    pub fn new(width: u32, height: u32) -> RenderOptions {
+        RenderOptions {
+            width,
+            height,
+            threads: None,
+            region: None,
+            antialias: AntialiasOptions::default(),
+        }
+    }
+}
+
+const TILE: u32 = 32;
+
+/// Samples one image position (pixel centre = integer + 0.5) of the full frame.
+pub struct PixelSampler<'a> {
+    tracer: Tracer<'a>,
+    width: u32,
+    height: u32,
+    /// Container of camera rays when they all start at the same point (perspective).
+    camera_container: Option<Vec<u32>>,
+}
+
+impl<'a> PixelSampler<'a> {
+    /// A sampler for a `width × height` frame.
+    pub fn new(scene: &'a Scene, width: u32, height: u32) -> PixelSampler<'a> {
+        let tracer = Tracer::new(scene);
+        let camera_container = (scene.camera.projection == Projection::Perspective)
+            .then(|| tracer.camera_container(scene.camera.location));
+        PixelSampler {
+            tracer,
+            width,
+            height,
+            camera_container,
+        }
+    }
+
+    /// The colour (rgb + transmit) at image position `(x, y)`.
+    pub fn sample(&self, x: f64, y: f64) -> Color {
+        let ray = self.tracer.scene.camera.ray(x, y, self.width, self.height);
+        let c = match &self.camera_container {
+            Some(c) => self.tracer.trace_primary(&ray, c),
+            None => self
+                .tracer
+                .trace_primary(&ray, &self.tracer.camera_container(ray.origin)),
+        };
+        let clean = |v: f64| if v.is_finite() { v } else { 0.0 };
+        Color::rgbft(clean(c.r), clean(c.g), clean(c.b), 0.0, clean(c.t))
+    }
+
+    /// One pixel without anti-aliasing.
+    pub fn pixel(&self, px: u32, py: u32) -> [f32; 4] {
+        let c = self.sample(px as f64 + 0.5, py as f64 + 0.5);
+        [c.r as f32, c.g as f32, c.b as f32, (1.0 - c.t) as f32]
+    }
+}
+
+/// Renders the scene (or a region of it).
+pub fn render(scene: &Scene, options: &RenderOptions) -> Image {
+    let (w, h) = (options.width.max(1), options.height.max(1));
+    let (x0, y0, x1, y1) = options.region.unwrap_or((0, 0, w, h));
+    let (x1, y1) = (x1.min(w), y1.min(h));
+    let (x0, y0) = (x0.min(x1), y0.min(y1));
+    let (rw, rh) = (x1 - x0, y1 - y0);
+    let mut image = Image::new(rw, rh, scene.gamma);
+    image.offset = (x0, y0);
+    let sampler = PixelSampler::new(scene, w, h);
+    let tiles: Vec<(u32, u32)> = (0..rh.div_ceil(TILE))
+        .flat_map(|ty| (0..rw.div_ceil(TILE)).map(move |tx| (tx * TILE, ty * TILE)))
+        .collect();
+    let work = || -> Vec<Vec<[f32; 4]>> {
+        tiles
+            .par_iter()
+            .map(|&(tx, ty)| {
+                let mut out = Vec::with_capacity((TILE * TILE) as usize);
+                for y in ty..(ty + TILE).min(rh) {
+                    for x in tx..(tx + TILE).min(rw) {
+                        out.push(sampler.pixel(x0 + x, y0 + y));
+                    }
+                }
+                out
+            })
+            .collect()
+    };
+    let results = match options.threads {
+        Some(n) => match rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build()
+        {
+            Ok(pool) => pool.install(work),
+            Err(_) => work(),
+        },
+        None => work(),
+    };
+    for (&(tx, ty), tile) in tiles.iter().zip(results) {
+        let mut k = 0;
+        for y in ty..(ty + TILE).min(rh) {
+            for x in tx..(tx + TILE).min(rw) {
+                image.pixels[(y * rw + x) as usize] = tile[k];
+                k += 1;
+            }
+        }
+    }
+    image
+}

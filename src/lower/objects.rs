@@ -1,0 +1,678 @@
+//! Objects → primitives: shapes with baked placements, CSG as inside conditions on leaves
+//! (De Morgan pushes `inverse` down to the leaves), clip and bound objects, the BVH.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use glam::{DAffine3, DVec3};
+
+use super::LowerOptions;
+use super::Report;
+use super::materials::Materials;
+use crate::desc::{self, CsgOp, SceneDesc, Transform};
+use crate::render::bvh::Bvh;
+use crate::render::ray::Aabb;
+use crate::render::scene::{Condition, Features, Geometry, PrimFlags, Primitive, Solid};
+use crate::render::shapes::{
+    BoxShape, Cone, Disc, MeshAccel, MeshTriangle, PlacedShape, Placement, Polygon, Shape,
+    SmoothTriangle, Sphere, Torus, Triangle,
+};
+
+/// What CSG children inherit from their parents.
+#[derive(Clone)]
+struct Inherited<'d> {
+    texture: Option<&'d desc::Texture>,
+    interior_texture: Option<&'d desc::Texture>,
+    /// Interior index and the desc it came from.
+    interior: Option<u32>,
+    flags: desc::ObjectFlags,
+    /// A kept `bounded_by` solid.
+    bound: Option<u32>,
+}
+
+/// Solid indices of an object and its children (for sibling conditions).
+struct Built {
+    solid: u32,
+    children: Vec<Built>,
+}
+
+/// The normalized CSG operation after pushing inversion down.
+#[derive(Clone, Copy, PartialEq)]
+enum Op {
+    Union,
+    Merge,
+    Intersection,
+}
+
+struct Lowerer<'r> {
+    report: &'r mut Report,
+    mats: &'r mut Materials,
+    geo: Geometry,
+    meshes: HashMap<*const desc::Mesh, Arc<MeshAccel>>,
+    default_texture: Option<u32>,
+    csg: bool,
+}
+
+pub(crate) fn lower_objects(
+    d: &SceneDesc,
+    options: &LowerOptions,
+    report: &mut Report,
+    mats: &mut Materials,
+    features: &mut Features,
+) -> Geometry {
+    let mut l = Lowerer {
+        report,
+        mats,
+        geo: Geometry::default(),
+        meshes: HashMap::new(),
+        default_texture: None,
+        csg: false,
+    };
+    for obj in &d.objects {
+        l.top_level(obj, options, false);
+    }
+    for light in &d.lights {
+        if let Some(obj) = &light.looks_like {
+            l.top_level(obj, options, true);
+        }
+    }
+    features.csg = l.csg;
+    l.finish()
+}
+
+/// Whether `m` is a similarity (rotation/reflection times a uniform scale); returns the scale.
+fn similarity_scale(m: &DAffine3) -> Option<f64> {
+    let a = m.matrix3;
+    let s2 = a.x_axis.length_squared();
+    let tol = 1e-12 * s2;
+    let ok = (a.y_axis.length_squared() - s2).abs() <= tol
+        && (a.z_axis.length_squared() - s2).abs() <= tol
+        && a.x_axis.dot(a.y_axis).abs() <= tol
+        && a.y_axis.dot(a.z_axis).abs() <= tol
+        && a.z_axis.dot(a.x_axis).abs() <= tol;
+    (ok && s2 > 0.0).then(|| s2.sqrt())
+}
+
+fn is_axis_scale(m: &DAffine3) -> bool {
+    let a = m.matrix3;
+    a.x_axis.y == 0.0
+        && a.x_axis.z == 0.0
+        && a.y_axis.x == 0.0
+        && a.y_axis.z == 0.0
+        && a.z_axis.x == 0.0
+        && a.z_axis.y == 0.0
+}
+
+fn placed(shape: Shape, t: &Transform) -> PlacedShape {
+    if t.is_identity() {
+        PlacedShape {
+            shape,
+            placement: None,
+        }
+    } else {
+        PlacedShape {
+            shape,
+            placement: Some(Box::new(Placement {
+                render_from_object: t.forward,
+                object_from_render: t.inverse,
+            })),
+        }
+    }
+}
+
+impl Lowerer<'_> {
+    fn finish(mut self) -> Geometry {
+        let mut boxes = Vec::new();
+        for i in 0..self.geo.prims.len() {
+            match self.prim_bounds(i) {
+                Some(b) if b.is_empty() => {}
+                Some(b) if b.is_finite() => {
+                    self.geo.bounded.push(i as u32);
+                    boxes.push(b);
+                }
+                _ => self.geo.unbounded.push(i as u32),
+            }
+        }
+        self.geo.bvh = Bvh::build(&boxes);
+        self.geo
+    }
+
+    /// World bounds of a primitive, tightened by the solids its hits must lie inside.
+    fn prim_bounds(&self, i: usize) -> Option<Aabb> {
+        let p = &self.geo.prims[i];
+        let mut b = p.shape.bounds();
+        if let Some(c) = p.constraint {
+            for &(s, want) in &self.geo.constraints[c as usize] {
+                if want {
+                    if let Some(sb) = self.solid_bounds(s) {
+                        b = Some(b.map_or(sb, |b| b.intersection(sb)));
+                    }
+                }
+            }
+        }
+        b
+    }
+
+    fn solid_bounds(&self, s: u32) -> Option<Aabb> {
+        match &self.geo.solids[s as usize] {
+            Solid::Shape { shape, inverted } => {
+                if *inverted {
+                    None
+                } else {
+                    shape.bounds()
+                }
+            }
+            Solid::All(v) => v
+                .iter()
+                .filter_map(|&c| self.solid_bounds(c))
+                .reduce(Aabb::intersection),
+            Solid::Any(v) => {
+                let mut acc = Aabb::EMPTY;
+                for &c in v {
+                    acc = acc.union(self.solid_bounds(c)?);
+                }
+                Some(acc)
+            }
+        }
+    }
+
+    fn top_level(&mut self, obj: &desc::Object, options: &LowerOptions, looks_like: bool) {
+        let mut flags = desc::ObjectFlags::default();
+        if looks_like {
+            flags.no_shadow = true;
+        }
+        let inherited = Inherited {
+            texture: None,
+            interior_texture: None,
+            interior: None,
+            flags,
+            bound: None,
+        };
+        let simple = !matches!(obj.shape, desc::Shape::Csg { .. });
+        let drop_bounds = simple && options.remove_bounds;
+        if drop_bounds && !obj.bounded_by.is_empty() {
+            self.report.warn(
+                obj.span,
+                "bounded_by on a simple object is removed (Remove_Bounds)",
+            );
+        }
+        let Some(built) = self.build(obj, false) else {
+            return;
+        };
+        let interior = self.interior_of(obj, &inherited);
+        self.geo.containers.push((built.solid, interior));
+        self.emit(
+            obj,
+            &built,
+            &[],
+            false,
+            &inherited,
+            drop_bounds,
+            Some(interior),
+        );
+    }
+
+    fn interior_of(&mut self, obj: &desc::Object, inh: &Inherited) -> u32 {
+        let hollow = obj.flags.hollow.or(inh.flags.hollow).unwrap_or(false);
+        match (&obj.interior, inh.interior) {
+            (Some(i), _) => self.mats.interior(i, hollow, obj.span, self.report),
+            (None, Some(k)) => {
+                if obj
+                    .flags
+                    .hollow
+                    .is_some_and(|h| h != self.mats.interiors[k as usize].hollow)
+                {
+                    let mut copy = self.mats.interiors[k as usize].clone();
+                    copy.hollow = hollow;
+                    self.mats.interiors.push(copy);
+                    (self.mats.interiors.len() - 1) as u32
+                } else {
+                    k
+                }
+            }
+            (None, None) => {
+                self.mats
+                    .interior(&desc::Interior::default(), hollow, obj.span, self.report)
+            }
+        }
+    }
+
+    fn push_solid(&mut self, s: Solid) -> u32 {
+        self.geo.solids.push(s);
+        (self.geo.solids.len() - 1) as u32
+    }
+
+    /// The normalized operation and per-child extra inversion of a CSG node under inversion `inv`.
+    fn normalized(op: CsgOp, inv: bool, n: usize) -> (Op, Vec<bool>) {
+        let (op, pushes): (Op, Vec<bool>) = match op {
+            CsgOp::Union => (Op::Union, vec![false; n]),
+            CsgOp::Merge => (Op::Merge, vec![false; n]),
+            CsgOp::Intersection => (Op::Intersection, vec![false; n]),
+            CsgOp::Difference => (Op::Intersection, (0..n).map(|k| k > 0).collect()),
+        };
+        if !inv {
+            return (op, pushes);
+        }
+        let dual = match op {
+            Op::Union | Op::Merge => Op::Intersection,
+            Op::Intersection => Op::Merge,
+        };
+        (dual, pushes.into_iter().map(|p| !p).collect())
+    }
+
+    /// Builds the solids of an object (for inside tests); `None` if it has no renderable shape.
+    fn build(&mut self, obj: &desc::Object, push: bool) -> Option<Built> {
+        let inv = push != obj.flags.inverse;
+        let (own, children) = match &obj.shape {
+            desc::Shape::Csg { op, children } => {
+                let (op, pushes) = Self::normalized(*op, inv, children.len());
+                let mut built = Vec::new();
+                let mut ids = Vec::new();
+                for (c, p) in children.iter().zip(pushes) {
+                    match self.build(c, p) {
+                        Some(b) => {
+                            ids.push(b.solid);
+                            built.push(b);
+                        }
+                        // An unrenderable child still takes part in the set operation as empty.
+                        None => {
+                            // Empty (never inside), or everything when inverted.
+                            let s = if p != c.flags.inverse {
+                                Solid::All(Vec::new())
+                            } else {
+                                Solid::Any(Vec::new())
+                            };
+                            let s = self.push_solid(s);
+                            ids.push(s);
+                            built.push(Built {
+                                solid: s,
+                                children: Vec::new(),
+                            });
+                        }
+                    }
+                }
+                let s = match op {
+                    Op::Union | Op::Merge => Solid::Any(ids),
+                    Op::Intersection => Solid::All(ids),
+                };
+                (self.push_solid(s), built)
+            }
+            _ => {
+                let shape = self.shape(obj)?;
+                (
+                    self.push_solid(Solid::Shape {
+                        shape,
+                        inverted: inv,
+                    }),
+                    Vec::new(),
+                )
+            }
+        };
+        let solid = if obj.clipped_by.is_empty() {
+            own
+        } else {
+            let mut all = vec![own];
+            for c in &obj.clipped_by {
+                if let Some(b) = self.build(c, false) {
+                    all.push(b.solid);
+                }
+            }
+            self.push_solid(Solid::All(all))
+        };
+        Some(Built { solid, children })
+    }
+
+    /// Emits primitives for an object whose solids are `built`.
+    #[allow(clippy::too_many_arguments)]
+    fn emit(
+        &mut self,
+        obj: &desc::Object,
+        built: &Built,
+        conds: &[Condition],
+        push: bool,
+        inh: &Inherited,
+        drop_bounds: bool,
+        own_interior: Option<u32>,
+    ) {
+        let inv = push != obj.flags.inverse;
+        let mut conds = conds.to_vec();
+        // The clip solids were built in `build`: the parts after the object's own solid.
+        if !obj.clipped_by.is_empty() {
+            if let Solid::All(parts) = &self.geo.solids[built.solid as usize] {
+                for &s in &parts[1..] {
+                    conds.push((s, true));
+                }
+            }
+        }
+        let f = obj.flags;
+        let flags = desc::ObjectFlags {
+            no_shadow: f.no_shadow || inh.flags.no_shadow,
+            no_image: f.no_image || inh.flags.no_image,
+            no_reflection: f.no_reflection || inh.flags.no_reflection,
+            double_illuminate: f.double_illuminate || inh.flags.double_illuminate,
+            hollow: f.hollow.or(inh.flags.hollow),
+            inverse: inv,
+            sturm: f.sturm,
+        };
+        let mut bound = inh.bound;
+        if !drop_bounds && !obj.bounded_by.is_empty() {
+            let mut parts: Vec<u32> = obj
+                .bounded_by
+                .iter()
+                .filter_map(|b| self.build(b, false))
+                .map(|b| b.solid)
+                .collect();
+            if let Some(outer) = bound {
+                parts.push(outer);
+            }
+            bound = Some(self.push_solid(Solid::All(parts)));
+        }
+        let interior = match own_interior {
+            Some(k) => k,
+            None => self.interior_of(obj, inh),
+        };
+        let inh = Inherited {
+            texture: obj.texture.as_ref().or(inh.texture),
+            interior_texture: obj.interior_texture.as_ref().or(inh.interior_texture),
+            interior: Some(interior),
+            flags,
+            bound,
+        };
+        match &obj.shape {
+            desc::Shape::Csg { op, children } => {
+                self.csg = true;
+                let (op, pushes) = Self::normalized(*op, inv, children.len());
+                for (k, (child, p)) in children.iter().zip(pushes).enumerate() {
+                    let mut cc = conds.clone();
+                    match op {
+                        Op::Union => {}
+                        Op::Merge => cc.extend(
+                            built
+                                .children
+                                .iter()
+                                .enumerate()
+                                .filter(|(j, _)| *j != k)
+                                .map(|(_, b)| (b.solid, false)),
+                        ),
+                        Op::Intersection => cc.extend(
+                            built
+                                .children
+                                .iter()
+                                .enumerate()
+                                .filter(|(j, _)| *j != k)
+                                .map(|(_, b)| (b.solid, true)),
+                        ),
+                    }
+                    self.emit(child, &built.children[k], &cc, p, &inh, false, None);
+                }
+            }
+            desc::Shape::Unsupported(_) => {}
+            _ => {
+                let Some(Solid::Shape { shape, .. }) = self.leaf_solid(built).cloned() else {
+                    return;
+                };
+                let texture = match inh.texture {
+                    Some(t) => self.mats.texture(t, None, self.report),
+                    None => *self
+                        .default_texture
+                        .get_or_insert_with(|| self.mats.default_texture(self.report)),
+                };
+                let interior_texture = inh
+                    .interior_texture
+                    .map(|t| self.mats.texture(t, None, self.report));
+                let constraint = if conds.is_empty() {
+                    None
+                } else {
+                    self.csg = true;
+                    self.geo.constraints.push(conds);
+                    Some((self.geo.constraints.len() - 1) as u32)
+                };
+                let shape = match shape.shape {
+                    Shape::Mesh { mesh, .. } => {
+                        let textures = self.mesh_textures(obj);
+                        PlacedShape {
+                            shape: Shape::Mesh { mesh, textures },
+                            placement: shape.placement,
+                        }
+                    }
+                    _ => shape,
+                };
+                self.geo.prims.push(Primitive {
+                    shape,
+                    texture,
+                    interior_texture,
+                    interior,
+                    flags: PrimFlags {
+                        no_shadow: flags.no_shadow,
+                        no_image: flags.no_image,
+                        no_reflection: flags.no_reflection,
+                        double_illuminate: flags.double_illuminate,
+                        inverted: inv,
+                    },
+                    constraint,
+                    bound,
+                });
+            }
+        }
+    }
+
+    /// The shape solid of a leaf (under its clip wrapper, if any).
+    fn leaf_solid(&self, built: &Built) -> Option<&Solid> {
+        match &self.geo.solids[built.solid as usize] {
+            s @ Solid::Shape { .. } => Some(s),
+            Solid::All(parts) => parts.first().map(|&p| &self.geo.solids[p as usize]),
+            _ => None,
+        }
+    }
+
+    fn mesh_textures(&mut self, obj: &desc::Object) -> Arc<[u32]> {
+        let desc::Shape::Mesh(m) = &obj.shape else {
+            return Arc::from(Vec::new());
+        };
+        let post = (!obj.transform.is_identity()).then_some(obj.transform);
+        m.textures
+            .iter()
+            .map(|t| self.mats.texture(t, post.as_ref(), self.report))
+            .collect::<Vec<_>>()
+            .into()
+    }
+
+    /// The render shape of a leaf object, with its placement baked where the shape allows it.
+    fn shape(&mut self, obj: &desc::Object) -> Option<PlacedShape> {
+        let t = &obj.transform;
+        let m = &t.forward;
+        let sim = similarity_scale(m);
+        let bake = |s: Shape| {
+            Some(PlacedShape {
+                shape: s,
+                placement: None,
+            })
+        };
+        match &obj.shape {
+            desc::Shape::Sphere { center, radius } => {
+                let s = Sphere {
+                    center: *center,
+                    radius: radius.abs(),
+                };
+                match sim {
+                    Some(k) => bake(Shape::Sphere(Sphere {
+                        center: t.point(s.center),
+                        radius: s.radius * k,
+                    })),
+                    None => Some(placed(Shape::Sphere(s), t)),
+                }
+            }
+            desc::Shape::Plane { normal, distance } => {
+                let n = normal.try_normalize()?;
+                let p0 = t.point(n * *distance);
+                let nw = t.normal(n).try_normalize()?;
+                bake(Shape::Plane {
+                    normal: nw,
+                    distance: nw.dot(p0),
+                })
+            }
+            desc::Shape::Box { min, max } => {
+                if is_axis_scale(m) {
+                    let (a, b) = (t.point(*min), t.point(*max));
+                    bake(Shape::Box(BoxShape {
+                        min: a.min(b),
+                        max: a.max(b),
+                    }))
+                } else {
+                    Some(placed(
+                        Shape::Box(BoxShape {
+                            min: min.min(*max),
+                            max: min.max(*max),
+                        }),
+                        t,
+                    ))
+                }
+            }
+            desc::Shape::Cylinder {
+                base,
+                cap,
+                radius,
+                open,
+            } => self.cone(obj, *base, *radius, *cap, *radius, *open, sim),
+            desc::Shape::Cone {
+                base,
+                base_radius,
+                cap,
+                cap_radius,
+                open,
+            } => self.cone(obj, *base, *base_radius, *cap, *cap_radius, *open, sim),
+            desc::Shape::Torus { major, minor } => Some(placed(
+                Shape::Torus(Torus {
+                    major: *major,
+                    minor: minor.abs(),
+                }),
+                t,
+            )),
+            desc::Shape::Disc {
+                center,
+                normal,
+                radius,
+                hole_radius,
+            } => {
+                let n = normal.try_normalize()?;
+                match sim {
+                    Some(k) => bake(Shape::Disc(Disc {
+                        center: t.point(*center),
+                        normal: t.normal(n).try_normalize()?,
+                        radius: radius * k,
+                        hole_radius: hole_radius * k,
+                    })),
+                    None => Some(placed(
+                        Shape::Disc(Disc {
+                            center: *center,
+                            normal: n,
+                            radius: *radius,
+                            hole_radius: *hole_radius,
+                        }),
+                        t,
+                    )),
+                }
+            }
+            desc::Shape::Triangle { points } => bake(Shape::Triangle(Triangle {
+                points: points.map(|p| t.point(p)),
+            })),
+            desc::Shape::SmoothTriangle { points, normals } => {
+                bake(Shape::SmoothTriangle(SmoothTriangle {
+                    tri: Triangle {
+                        points: points.map(|p| t.point(p)),
+                    },
+                    normals: normals.map(|n| t.normal(n)),
+                }))
+            }
+            desc::Shape::Polygon { points } => {
+                let pts: Vec<DVec3> = points.iter().map(|p| t.point(*p)).collect();
+                match Polygon::new(&pts) {
+                    Some(p) => bake(Shape::Polygon(p)),
+                    None => None,
+                }
+            }
+            desc::Shape::Mesh(mesh) => {
+                let key = Arc::as_ptr(mesh);
+                let accel = match self.meshes.get(&key) {
+                    Some(a) => a.clone(),
+                    None => {
+                        let a = Arc::new(mesh_accel(mesh));
+                        self.meshes.insert(key, a.clone());
+                        a
+                    }
+                };
+                Some(placed(
+                    Shape::Mesh {
+                        mesh: accel,
+                        textures: Arc::from(Vec::new()),
+                    },
+                    t,
+                ))
+            }
+            desc::Shape::Unsupported(u) => {
+                self.report.node(u);
+                None
+            }
+            desc::Shape::Csg { .. } => None,
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn cone(
+        &mut self,
+        obj: &desc::Object,
+        base: DVec3,
+        r0: f64,
+        cap: DVec3,
+        r1: f64,
+        open: bool,
+        sim: Option<f64>,
+    ) -> Option<PlacedShape> {
+        let t = &obj.transform;
+        match sim {
+            Some(k) => Some(PlacedShape {
+                shape: Shape::Cone(Cone::new(
+                    t.point(base),
+                    r0 * k,
+                    t.point(cap),
+                    r1 * k,
+                    open,
+                )?),
+                placement: None,
+            }),
+            None => Some(placed(Shape::Cone(Cone::new(base, r0, cap, r1, open)?), t)),
+        }
+    }
+}
+
+fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
+    let v = |i: u32| m.vertices.get(i as usize).copied();
+    let tris = m
+        .faces
+        .iter()
+        .filter_map(|f| {
+            let points = [v(f.vertices[0])?, v(f.vertices[1])?, v(f.vertices[2])?];
+            let normals = f.normals.and_then(|n| {
+                Some([
+                    *m.normals.get(n[0] as usize)?,
+                    *m.normals.get(n[1] as usize)?,
+                    *m.normals.get(n[2] as usize)?,
+                ])
+            });
+            let uvs = f.uvs.and_then(|n| {
+                Some([
+                    *m.uvs.get(n[0] as usize)?,
+                    *m.uvs.get(n[1] as usize)?,
+                    *m.uvs.get(n[2] as usize)?,
+                ])
+            });
+            Some(MeshTriangle {
+                points,
+                normals,
+                uvs,
+                texture: f.textures.map(|t| t[0]),
+            })
+        })
+        .collect();
+    MeshAccel::new(tris, m.inside_vector)
+}

@@ -1,0 +1,145 @@
+//! Geometry queries: nearest accepted hit (CSG and clip conditions), inside tests, ray containers.
+
+use glam::DVec3;
+
+use super::ray::Ray;
+use super::scene::{Geometry, Primitive, Solid};
+use super::shapes::ShapeHit;
+
+/// Which surfaces a ray can see.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RayKind {
+    Primary,
+    Reflection,
+    Refraction,
+    Shadow,
+}
+
+/// A hit on a primitive, normals in render space (already flipped for `inverse`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hit {
+    pub prim: u32,
+    pub shape: ShapeHit,
+}
+
+/// How many rejected hits a constrained leaf may skip before giving up (guards endless loops on
+/// degenerate geometry).
+const MAX_SKIPS: usize = 64;
+
+impl Geometry {
+    fn visible(p: &Primitive, kind: RayKind) -> bool {
+        match kind {
+            RayKind::Primary => !p.flags.no_image,
+            RayKind::Reflection => !p.flags.no_reflection,
+            RayKind::Refraction => true,
+            RayKind::Shadow => !p.flags.no_shadow,
+        }
+    }
+
+    /// The nearest hit of primitive `i` with `tmin < t < tmax` that passes its conditions.
+    pub fn prim_hit(&self, i: u32, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
+        let p = &self.prims[i as usize];
+        if let Some(b) = p.bound {
+            if !self.ray_meets(b, ray) {
+                return None;
+            }
+        }
+        let mut t0 = tmin;
+        for _ in 0..MAX_SKIPS {
+            let mut h = p.shape.intersect(ray, t0, tmax)?;
+            if p.constraint.is_none_or(|c| self.satisfies(c, ray.at(h.t))) {
+                if p.flags.inverted {
+                    h.normal = -h.normal;
+                    h.shading = h.shading.map(|n| -n);
+                }
+                return Some(h);
+            }
+            if !(h.t > t0) {
+                return None;
+            }
+            t0 = h.t;
+        }
+        None
+    }
+
+    /// The nearest hit of any primitive visible to `kind` in `(tmin, tmax)`.
+    pub fn closest(&self, ray: &Ray, tmin: f64, tmax: f64, kind: RayKind) -> Option<Hit> {
+        let mut best: Option<Hit> = None;
+        let mut limit = tmax;
+        for &i in &self.unbounded {
+            if Self::visible(&self.prims[i as usize], kind) {
+                if let Some(h) = self.prim_hit(i, ray, tmin, limit) {
+                    limit = h.t;
+                    best = Some(Hit { prim: i, shape: h });
+                }
+            }
+        }
+        self.bvh.traverse(ray, &mut limit, |item, limit| {
+            let i = self.bounded[item as usize];
+            if Self::visible(&self.prims[i as usize], kind) {
+                if let Some(h) = self.prim_hit(i, ray, tmin, *limit) {
+                    *limit = h.t;
+                    best = Some(Hit { prim: i, shape: h });
+                }
+            }
+            false
+        });
+        best
+    }
+
+    /// Whether any shadow-casting primitive is hit in `(tmin, tmax)`.
+    pub fn any_shadow_hit(&self, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+        for &i in &self.unbounded {
+            if !self.prims[i as usize].flags.no_shadow
+                && self.prim_hit(i, ray, tmin, tmax).is_some()
+            {
+                return true;
+            }
+        }
+        let mut limit = tmax;
+        self.bvh.traverse(ray, &mut limit, |item, limit| {
+            let i = self.bounded[item as usize];
+            !self.prims[i as usize].flags.no_shadow && self.prim_hit(i, ray, tmin, *limit).is_some()
+        })
+    }
+
+    /// Whether all conditions of constraint `c` hold at `p`.
+    pub fn satisfies(&self, c: u32, p: DVec3) -> bool {
+        self.constraints[c as usize]
+            .iter()
+            .all(|&(s, want)| self.inside(s, p) == want)
+    }
+
+    /// Whether `p` is inside solid `s`.
+    pub fn inside(&self, s: u32, p: DVec3) -> bool {
+        match &self.solids[s as usize] {
+            Solid::Shape { shape, inverted } => shape.inside(p) != *inverted,
+            Solid::All(v) => v.iter().all(|&c| self.inside(c, p)),
+            Solid::Any(v) => v.iter().any(|&c| self.inside(c, p)),
+        }
+    }
+
+    /// Whether the ray meets the surface of solid `s` ahead of its origin, or starts inside it
+    /// (POV-Ray's `bounded_by` test).
+    pub fn ray_meets(&self, s: u32, ray: &Ray) -> bool {
+        self.inside(s, ray.origin) || self.surface_ahead(s, ray)
+    }
+
+    fn surface_ahead(&self, s: u32, ray: &Ray) -> bool {
+        match &self.solids[s as usize] {
+            Solid::Shape { shape, .. } => shape.intersect(ray, 0.0, f64::INFINITY).is_some(),
+            Solid::All(v) | Solid::Any(v) => v.iter().any(|&c| self.surface_ahead(c, ray)),
+        }
+    }
+
+    /// The interiors that contain `p` (the container of a ray starting there), in scene order.
+    pub fn containing_interiors(&self, p: DVec3) -> Vec<u32> {
+        let mut v = Vec::new();
+        for &(s, interior) in &self.containers {
+            if self.inside(s, p) && !v.contains(&interior) {
+                v.push(interior);
+            }
+        }
+        v
+    }
+}

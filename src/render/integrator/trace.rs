@@ -1,0 +1,567 @@
+//! POV-Ray 3.7's whole-ray algorithm (semantics reference §3.13): nearest hit, layered shading with
+//! lights and filtered shadows, transmission/refraction with interior fade, reflection, sky and fog.
+
+use glam::DVec3;
+
+use crate::color::{Color, gray};
+use crate::render::csg::{Hit, RayKind};
+use crate::render::light::LightSample;
+use crate::render::ray::Ray;
+use crate::render::scene::Scene;
+use crate::render::shade::{self, EPSILON};
+use crate::render::shapes::Shape;
+use crate::render::texture::{Layer, PlainLayer, blend_entries};
+
+/// Hits closer than this along any ray are ignored (POV-Ray's `MIN_ISECT_DEPTH`).
+pub const MIN_ISECT_DEPTH: f64 = 1e-4;
+/// Shadow rays ignore hits this close to either end.
+pub const SHADOW_TOLERANCE: f64 = 1e-3;
+/// POV-Ray's "infinite" distance.
+pub const BOUND_HUGE: f64 = 2e10;
+/// Guard against endless walks along shadow rays through many transparent surfaces.
+const MAX_SHADOW_SURFACES: usize = 256;
+
+/// Traces rays through one scene. Holds no mutable state, so one tracer serves all threads.
+#[derive(Debug, Clone, Copy)]
+pub struct Tracer<'a> {
+    pub scene: &'a Scene,
+}
+
+/// Where a ray is and what it carries.
+#[derive(Debug, Clone)]
+struct RayState<'s> {
+    /// Trace level of the ray being shaded (the primary ray is level 1).
+    level: u32,
+    weight: f64,
+    kind: RayKind,
+    /// Interiors the ray is inside, innermost last.
+    interiors: &'s [u32],
+}
+
+/// The outcome of crossing a surface with an interior.
+struct Crossing {
+    /// Refraction ratio `n_from / n_to`.
+    eta: f64,
+    /// The container after crossing.
+    interiors: Vec<u32>,
+    /// Whether the ray leaves the innermost interior it was in (interior fade applies).
+    leaving: bool,
+}
+
+/// What one light contributes at the current hit (computed lazily).
+#[derive(Debug, Clone, Copy)]
+enum LightState {
+    Unknown,
+    /// No light arrives (outside a spot cone, zero colour).
+    Dark,
+    /// Attenuated, shadow not yet traced.
+    Lit(LightSample),
+    /// Attenuated and filtered by shadows.
+    Shadowed(LightSample),
+}
+
+fn sample_color(s: &LightState) -> DVec3 {
+    match s {
+        LightState::Shadowed(s) => s.color,
+        _ => DVec3::ZERO,
+    }
+}
+
+/// One surface point being shaded.
+struct Surface<'h> {
+    p: DVec3,
+    /// Unit ray direction.
+    i: DVec3,
+    /// Geometric normal facing the ray.
+    nraw: DVec3,
+    /// Shading normal facing the ray.
+    n: DVec3,
+    hit: &'h Hit,
+}
+
+impl<'a> Tracer<'a> {
+    /// A tracer for `scene`.
+    pub fn new(scene: &'a Scene) -> Tracer<'a> {
+        Tracer { scene }
+    }
+
+    /// The colour seen along a camera ray: rgb and transmit (`t`) of the result.
+    pub fn trace_primary(&self, ray: &Ray, interiors: &[u32]) -> Color {
+        let st = RayState {
+            level: 0,
+            weight: 1.0,
+            kind: RayKind::Primary,
+            interiors,
+        };
+        self.trace(ray, &st, false)
+    }
+
+    /// The interiors a camera ray starting at `p` is inside.
+    pub fn camera_container(&self, p: DVec3) -> Vec<u32> {
+        self.scene.geometry.containing_interiors(p)
+    }
+
+    /// `TraceRay`: `st.level` is the parent's level; `continued` rays (ior-matched transmission)
+    /// keep it.
+    fn trace(&self, ray: &Ray, st: &RayState, continued: bool) -> Color {
+        let s = &self.scene.settings;
+        let level = if continued { st.level } else { st.level + 1 };
+        if level > s.max_trace_level || st.weight < s.adc_bailout {
+            return Color::BLACK;
+        }
+        let st = RayState {
+            level,
+            ..st.clone()
+        };
+        let hit = self
+            .scene
+            .geometry
+            .closest(ray, MIN_ISECT_DEPTH, BOUND_HUGE, st.kind);
+        let (col, dist) = match hit {
+            Some(h) => (self.shade(ray, &h, &st), h.shape.t),
+            None => (self.sky(ray.dir), BOUND_HUGE),
+        };
+        if self.scene.features.fog && self.is_hollow(st.interiors) {
+            return self.fog(col, ray, dist);
+        }
+        col
+    }
+
+    fn is_hollow(&self, interiors: &[u32]) -> bool {
+        interiors
+            .iter()
+            .all(|&i| self.scene.interiors[i as usize].hollow)
+    }
+
+    /// The texture that applies to a hit.
+    fn texture_of(&self, hit: &Hit, back: bool) -> u32 {
+        let prim = &self.scene.geometry.prims[hit.prim as usize];
+        if back {
+            if let Some(t) = prim.interior_texture {
+                return t;
+            }
+        }
+        if let (Some(slot), Shape::Mesh { textures, .. }) =
+            (hit.shape.face_texture, &prim.shape.shape)
+        {
+            if let Some(&t) = textures.get(slot as usize) {
+                return t;
+            }
+        }
+        prim.texture
+    }
+
+    /// Plain layers of a texture at `p`, top first (texture maps choose their nearest entry).
+    fn collect_layers(&self, tex: u32, p: DVec3, out: &mut Vec<&'a PlainLayer>) {
+        for layer in &self.scene.textures[tex as usize].layers {
+            match layer {
+                Layer::Plain(pl) => out.push(pl),
+                Layer::Mapped { pattern, map } => {
+                    if map.is_empty() {
+                        continue;
+                    }
+                    let (a, b, s) = blend_entries(map.iter().map(|e| e.0), pattern.value(p));
+                    self.collect_layers(map[if s < 0.5 { a } else { b }].1, p, out);
+                }
+            }
+        }
+    }
+
+    fn shade(&self, ray: &Ray, hit: &Hit, st: &RayState) -> Color {
+        let i = ray.dir;
+        let p = ray.at(hit.shape.t);
+        let n_out = hit
+            .shape
+            .normal
+            .try_normalize()
+            .filter(|n| n.is_finite())
+            .unwrap_or(-i);
+        let back = n_out.dot(i) > 0.0;
+        let nraw = if back { -n_out } else { n_out };
+        let n = match hit.shape.shading.and_then(|s| s.try_normalize()) {
+            Some(s) if back => -s,
+            Some(s) => s,
+            None => nraw,
+        };
+        let sf = Surface { p, i, nraw, n, hit };
+        let tex = self.texture_of(hit, back);
+        // A texture made of one texture map blends the shaded results of its entries.
+        self.shade_texture(tex, &sf, st)
+    }
+
+    fn shade_texture(&self, tex: u32, sf: &Surface, st: &RayState) -> Color {
+        let layers = &self.scene.textures[tex as usize].layers;
+        if let [Layer::Mapped { pattern, map }] = layers.as_slice() {
+            if !map.is_empty() {
+                let (a, b, s) = blend_entries(map.iter().map(|e| e.0), pattern.value(sf.p));
+                let ca = self.shade_texture(map[a].1, sf, st);
+                if a == b || s == 0.0 {
+                    return ca;
+                }
+                let cb = self.shade_texture(map[b].1, sf, st);
+                return ca.lerp(cb, s);
+            }
+        }
+        let mut plain = Vec::with_capacity(layers.len());
+        self.collect_layers(tex, sf.p, &mut plain);
+        self.shade_layers(&plain, sf, st)
+    }
+
+    /// How the ray's container changes when it crosses the surface of `interior`.
+    fn crossing(&self, interiors: &[u32], interior: u32) -> Crossing {
+        let ior = |k: u32| self.scene.interiors[k as usize].ior;
+        let atmosphere = 1.0;
+        match interiors.iter().position(|&k| k == interior) {
+            None => {
+                let outside = interiors.last().map_or(atmosphere, |&k| ior(k));
+                let mut v = interiors.to_vec();
+                v.push(interior);
+                Crossing {
+                    eta: outside / ior(interior),
+                    interiors: v,
+                    leaving: false,
+                }
+            }
+            Some(pos) => {
+                let mut v = interiors.to_vec();
+                v.remove(pos);
+                if pos + 1 == interiors.len() {
+                    let next = v.last().map_or(atmosphere, |&k| ior(k));
+                    Crossing {
+                        eta: ior(interior) / next,
+                        interiors: v,
+                        leaving: true,
+                    }
+                } else {
+                    Crossing {
+                        eta: 1.0,
+                        interiors: v,
+                        leaving: false,
+                    }
+                }
+            }
+        }
+    }
+
+    fn shade_layers(&self, layers: &[&PlainLayer], sf: &Surface, st: &RayState) -> Color {
+        let scene = self.scene;
+        let settings = &scene.settings;
+        let features = &scene.features;
+        let prim = &scene.geometry.prims[sf.hit.prim as usize];
+        let interior = prim.interior;
+        let (p, i, n) = (sf.p, sf.i, sf.n);
+        let cos_view = -i.dot(n);
+
+        let mut crossing: Option<Crossing> = None;
+        let mut lights: Vec<LightState> = vec![LightState::Unknown; scene.lights.len()];
+
+        let mut fil = DVec3::ONE;
+        let mut trans = 1.0f64;
+        let mut result = DVec3::ZERO;
+        // (reflectivity, ray weight, normal, 1/exponent) per reflecting layer.
+        let mut reflections: Vec<(DVec3, f64, DVec3, f64)> = Vec::new();
+
+        for layer in layers {
+            if trans <= settings.adc_bailout {
+                break;
+            }
+            let c = layer.pigment.eval(p);
+            let fin = &scene.finishes[layer.finish as usize];
+            let rgb = c.rgb_vec();
+
+            let mut r_l = DVec3::ZERO;
+            if features.reflection && fin.reflection.is_active() {
+                let eta = if fin.reflection.fresnel {
+                    let cr = crossing.get_or_insert_with(|| self.crossing(st.interiors, interior));
+                    1.0 / cr.eta
+                } else {
+                    1.0
+                };
+                r_l = shade::reflectivity(&fin.reflection, cos_view, eta, rgb);
+                if r_l != DVec3::ZERO {
+                    reflections.push((r_l, st.weight * trans, n, fin.reflection.inv_exponent));
+                }
+            }
+
+            let att = shade::opacity(rgb, c.f, c.t, settings.legacy);
+            let mut local =
+                rgb * fin.ambient * settings.ambient_light * att + rgb * fin.emission * att;
+            for (j, light) in scene.lights.iter().enumerate() {
+                if let LightState::Unknown = lights[j] {
+                    lights[j] = light.sample(p).map_or(LightState::Dark, LightState::Lit);
+                }
+                let sample = match lights[j] {
+                    LightState::Lit(s) | LightState::Shadowed(s) => s,
+                    LightState::Unknown | LightState::Dark => continue,
+                };
+                let cos = n.dot(sample.dir);
+                let mut backside = false;
+                if !prim.flags.double_illuminate && cos < EPSILON {
+                    if fin.diffuse_back != 0.0 {
+                        backside = true;
+                    } else {
+                        continue;
+                    }
+                }
+                // Shadow rays are traced once per hit and light, and only when some layer needs them.
+                if let LightState::Lit(s) = lights[j] {
+                    let color = if light.shadowless {
+                        s.color
+                    } else {
+                        s.color * self.shadow_filter(p, &s)
+                    };
+                    lights[j] = LightState::Shadowed(LightSample { color, ..s });
+                }
+                let lc = sample_color(&lights[j]);
+                if lc == DVec3::ZERO {
+                    continue;
+                }
+                let dk = if backside {
+                    fin.diffuse_back
+                } else {
+                    fin.diffuse
+                };
+                if dk != 0.0 {
+                    local += lc * rgb * (dk * att * shade::diffuse_intensity(cos, fin.brilliance));
+                }
+                if !backside
+                    && !light.shadowless
+                    && cos > 0.0
+                    && (fin.phong > 0.0 || fin.specular > 0.0)
+                {
+                    let tint = shade::metallic_tint(rgb, fin.metallic, cos);
+                    let mut h = 0.0;
+                    if fin.phong > 0.0 {
+                        h += shade::phong(i, n, sample.dir, fin.phong, fin.phong_size);
+                    }
+                    if fin.specular > 0.0 {
+                        h += shade::specular(i, n, sample.dir, fin.specular, fin.specular_exponent);
+                    }
+                    local += lc * tint * h;
+                }
+            }
+            result += fil * local;
+            fil *= rgb * c.f + DVec3::splat(c.t);
+            if fin.conserve_energy {
+                fil *= (DVec3::ONE - r_l).min(DVec3::ONE);
+            }
+            trans = gray(fil).abs().min(1.0);
+        }
+
+        let mut out_t = 0.0;
+        let mut tir = false;
+        if features.transparency && trans > settings.adc_bailout {
+            let cr = crossing
+                .take()
+                .unwrap_or_else(|| self.crossing(st.interiors, interior));
+            let inter = &scene.interiors[interior as usize];
+            let fade = if cr.leaving && features.interior_fade {
+                shade::interior_fade(
+                    sf.hit.shape.t,
+                    inter.fade_distance,
+                    inter.fade_power,
+                    inter.fade_color,
+                )
+            } else {
+                DVec3::ONE
+            };
+            let w = st.weight * fil.abs().max_element();
+            let tst = RayState {
+                weight: w,
+                kind: RayKind::Refraction,
+                interiors: &cr.interiors,
+                ..st.clone()
+            };
+            if (cr.eta - 1.0).abs() < EPSILON {
+                let tc = self.trace(&Ray::new(p, i), &tst, true);
+                result += fade * tc.rgb_vec() * fil;
+                out_t = gray(fade) * tc.t * trans;
+            } else {
+                let c = -i.dot(n);
+                let eta = cr.eta;
+                let k = 1.0 + eta * eta * (c * c - 1.0);
+                if k < 0.0 {
+                    tir = true;
+                    let dir = mirror(i, n, sf.nraw);
+                    let rst = RayState {
+                        interiors: st.interiors,
+                        kind: RayKind::Refraction,
+                        ..tst
+                    };
+                    let tc = self.trace(&Ray::new(p, dir), &rst, false);
+                    result += fade * tc.rgb_vec();
+                } else {
+                    let dir = (i * eta + n * (eta * c - k.sqrt()))
+                        .try_normalize()
+                        .unwrap_or(i);
+                    let tc = self.trace(&Ray::new(p, dir), &tst, false);
+                    result += fade * tc.rgb_vec() * fil;
+                    out_t = gray(fade) * tc.t * trans;
+                }
+            }
+        }
+
+        for (r, w, nl, inv_exp) in reflections {
+            if tir && nl == n {
+                continue;
+            }
+            let dir = mirror(i, nl, sf.nraw);
+            let rst = RayState {
+                weight: w * r.abs().max_element(),
+                kind: RayKind::Reflection,
+                ..st.clone()
+            };
+            let rc = self.trace(&Ray::new(p, dir), &rst, false).rgb_vec();
+            let rc = if inv_exp == 1.0 {
+                rc
+            } else {
+                rc.max(DVec3::ZERO).powf(inv_exp)
+            };
+            result += r * rc;
+        }
+
+        let result = if result.is_finite() {
+            result
+        } else {
+            DVec3::ZERO
+        };
+        Color::rgbft(result.x, result.y, result.z, 0.0, out_t)
+    }
+
+    /// The filter a light's shadow ray accumulates on its way from `p` (§3.9).
+    fn shadow_filter(&self, p: DVec3, s: &LightSample) -> DVec3 {
+        let ray = Ray::new(p, s.dir);
+        let tmin = SHADOW_TOLERANCE;
+        let tmax = s.distance - SHADOW_TOLERANCE;
+        if !(tmax > tmin) {
+            return DVec3::ONE;
+        }
+        let geo = &self.scene.geometry;
+        if !self.scene.features.transparency {
+            return if geo.any_shadow_hit(&ray, tmin, tmax) {
+                DVec3::ZERO
+            } else {
+                DVec3::ONE
+            };
+        }
+        let mut filter = DVec3::ONE;
+        let mut t0 = tmin;
+        let mut entered: Vec<(u32, f64)> = Vec::new();
+        let mut layers = Vec::new();
+        for _ in 0..MAX_SHADOW_SURFACES {
+            let Some(hit) = geo.closest(&ray, t0, tmax, RayKind::Shadow) else {
+                break;
+            };
+            let q = ray.at(hit.shape.t);
+            let back = hit.shape.normal.dot(s.dir) > 0.0;
+            layers.clear();
+            self.collect_layers(self.texture_of(&hit, back), q, &mut layers);
+            for layer in &layers {
+                let c = layer.pigment.eval(q);
+                filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+            }
+            if filter == DVec3::ZERO {
+                return DVec3::ZERO;
+            }
+            if self.scene.features.interior_fade {
+                let k = geo.prims[hit.prim as usize].interior;
+                if back {
+                    let start = entered
+                        .iter()
+                        .rposition(|e| e.0 == k)
+                        .map_or(0.0, |pos| entered.remove(pos).1);
+                    let inter = &self.scene.interiors[k as usize];
+                    filter *= shade::interior_fade(
+                        hit.shape.t - start,
+                        inter.fade_distance,
+                        inter.fade_power,
+                        inter.fade_color,
+                    );
+                } else {
+                    entered.push((k, hit.shape.t));
+                }
+            }
+            if filter.abs().max_element() < 1e-12 {
+                return DVec3::ZERO;
+            }
+            t0 = hit.shape.t;
+        }
+        filter
+    }
+
+    /// What a ray that hits nothing sees (§3.10).
+    pub fn sky(&self, dir: DVec3) -> Color {
+        let sky = &self.scene.sky;
+        let mut col = DVec3::ZERO;
+        let mut fil = DVec3::ONE;
+        for layer in &sky.spheres {
+            let d = match &layer.sky_from_render {
+                Some(m) => m.transform_vector3(dir).try_normalize().unwrap_or(dir),
+                None => dir,
+            };
+            for pig in &layer.pigments {
+                let c = pig.eval(d);
+                col += c.rgb_vec() * (1.0 - c.f - c.t) * fil * layer.emission;
+                fil *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+            }
+        }
+        let bg = sky.background;
+        col += bg.rgb_vec() * (1.0 - bg.f - bg.t) * fil;
+        Color::rgbft(
+            col.x,
+            col.y,
+            col.z,
+            0.0,
+            gray(fil).clamp(0.0, 1.0) * (bg.f + bg.t),
+        )
+    }
+
+    /// Fog over a ray segment of length `dist` (§3.12).
+    fn fog(&self, col: Color, ray: &Ray, dist: f64) -> Color {
+        let mut rgb = col.rgb_vec();
+        for fog in &self.scene.fogs {
+            let depth = if fog.ground {
+                dist * ground_density(fog, ray, dist)
+            } else {
+                dist
+            };
+            let att = (-depth / fog.distance).exp().max(fog.color.t);
+            let c = fog.color.rgb_vec();
+            rgb = (1.0 - att) * c + att * (DVec3::splat(1.0 - fog.color.f) + c * fog.color.f) * rgb;
+        }
+        Color::rgbft(rgb.x, rgb.y, rgb.z, 0.0, col.t)
+    }
+}
+
+/// Mean ground-fog density along the segment: 1 below height 0, `1/(1+h²)` above.
+fn ground_density(fog: &crate::render::scene::Fog, ray: &Ray, dist: f64) -> f64 {
+    let alt = if fog.alt != 0.0 { fog.alt } else { 1.0 };
+    let h0 = (ray.origin.dot(fog.up) - fog.offset) / alt;
+    let h1 = (ray.at(dist).dot(fog.up) - fog.offset) / alt;
+    let integral = |a: f64, b: f64| {
+        // ∫ρ dh from a to b (a ≤ b).
+        let below = (b.min(0.0) - a.min(0.0)).max(0.0);
+        let above = if b > 0.0 {
+            b.atan() - a.max(0.0).atan()
+        } else {
+            0.0
+        };
+        below + above
+    };
+    if (h1 - h0).abs() < 1e-12 {
+        return if h0 < 0.0 { 1.0 } else { 1.0 / (1.0 + h0 * h0) };
+    }
+    let (a, b) = if h0 < h1 { (h0, h1) } else { (h1, h0) };
+    integral(a, b) / (b - a)
+}
+
+/// The mirror direction of `i` about `n`; if it points into the surface (perturbed normals),
+/// mirror about the raw normal instead.
+fn mirror(i: DVec3, n: DVec3, nraw: DVec3) -> DVec3 {
+    let r = i - n * (2.0 * i.dot(n));
+    if r.dot(nraw) < 0.0 {
+        i - nraw * (2.0 * i.dot(nraw))
+    } else {
+        r
+    }
+}

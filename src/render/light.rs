@@ -1,0 +1,158 @@
+//! Light sources and their attenuation (semantics reference §3.8).
+
+use glam::DVec3;
+
+use super::shade::{light_fade, smooth_step};
+
+/// Light shapes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LightKind {
+    Point,
+    /// `axis` = unit vector from the light to `point_at`; cosines of the half-angles.
+    Spot {
+        axis: DVec3,
+        cos_radius: f64,
+        cos_falloff: f64,
+        tightness: f64,
+    },
+    /// Distances from the axis in world units.
+    Cylinder {
+        axis: DVec3,
+        radius: f64,
+        falloff: f64,
+        tightness: f64,
+    },
+}
+
+/// A lowered light.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Light {
+    pub kind: LightKind,
+    pub location: DVec3,
+    pub color: DVec3,
+    /// `parallel`: the unit direction from the light toward `point_at`.
+    pub parallel: Option<DVec3>,
+    pub fade_distance: f64,
+    pub fade_power: f64,
+    pub shadowless: bool,
+}
+
+/// The light as seen from one point: unit direction to the light, shadow-ray length, colour.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LightSample {
+    pub dir: DVec3,
+    pub distance: f64,
+    pub color: DVec3,
+}
+
+impl Light {
+    /// Direction, distance and attenuated colour at `p` (before shadows); `None` when no light arrives.
+    pub fn sample(&self, p: DVec3) -> Option<LightSample> {
+        let to_light = self.location - p;
+        let (dir, distance) = match (self.parallel, self.kind) {
+            (Some(d), _) | (None, LightKind::Cylinder { axis: d, .. }) => {
+                // Parallel (and cylinder) lights come from one direction; the shadow ray ends at the
+                // plane through the light perpendicular to it.
+                (-d, to_light.dot(-d))
+            }
+            _ => {
+                let d = to_light.length();
+                if !(d > 0.0) {
+                    return None;
+                }
+                (to_light / d, d)
+            }
+        };
+        let mut att = 1.0;
+        match self.kind {
+            LightKind::Point => {}
+            LightKind::Spot {
+                axis,
+                cos_radius,
+                cos_falloff,
+                tightness,
+            } => {
+                let cos_phi = -dir.dot(axis);
+                if cos_phi <= 0.0 {
+                    return None;
+                }
+                att = if tightness == 0.0 {
+                    1.0
+                } else {
+                    cos_phi.powf(tightness)
+                };
+                if cos_phi < cos_radius {
+                    att *= smooth_step(cos_falloff, cos_radius, cos_phi);
+                }
+            }
+            LightKind::Cylinder {
+                axis,
+                radius,
+                falloff,
+                tightness,
+            } => {
+                let along = (p - self.location).dot(axis);
+                if along < 0.0 {
+                    return None;
+                }
+                let len = ((p - self.location) - axis * along).length();
+                if len >= falloff {
+                    return None;
+                }
+                let k = 1.0 - len / falloff;
+                att = if tightness == 0.0 {
+                    1.0
+                } else {
+                    k.powf(tightness)
+                };
+                if len > radius {
+                    att *= smooth_step(0.0, 1.0 - radius / falloff, k);
+                }
+            }
+        }
+        att *= light_fade(distance, self.fade_distance, self.fade_power);
+        let color = self.color * att;
+        if color.abs().max_element() < 1e-10 {
+            return None;
+        }
+        Some(LightSample {
+            dir,
+            distance,
+            color,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spotlight_profile() {
+        // radius 20, falloff 40, tightness 0: full inside 20°, smooth to 0 at 40°.
+        let l = Light {
+            kind: LightKind::Spot {
+                axis: -DVec3::Y,
+                cos_radius: 20f64.to_radians().cos(),
+                cos_falloff: 40f64.to_radians().cos(),
+                tightness: 0.0,
+            },
+            location: DVec3::new(0.0, 10.0, 0.0),
+            color: DVec3::ONE,
+            parallel: None,
+            fade_distance: 0.0,
+            fade_power: 0.0,
+            shadowless: false,
+        };
+        let at = |deg: f64| {
+            let p = DVec3::new(10.0 * deg.to_radians().tan(), 0.0, 0.0);
+            l.sample(p).map_or(0.0, |s| s.color.x)
+        };
+        assert_eq!(at(10.0), 1.0);
+        assert_eq!(at(45.0), 0.0);
+        let c30 = 30f64.to_radians().cos();
+        let (lo, hi) = (40f64.to_radians().cos(), 20f64.to_radians().cos());
+        let s = (c30 - lo) / (hi - lo);
+        assert!((at(30.0) - s * s * (3.0 - 2.0 * s)).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,178 @@
+//! Writing images: POV-Ray's gamma rules and quantisation (semantics reference §2.2), PNG and EXR,
+//! written atomically (temporary file in the same folder, then rename).
+
+use std::io;
+use std::path::{Path, PathBuf};
+
+use super::image::Image;
+use super::scene::GammaMode;
+
+/// The transfer curve of the output file (`File_Gamma`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FileGamma {
+    /// The sRGB curve (POV-Ray's default).
+    Srgb,
+    /// A pure power law `c^(1/g)`; `Power(1.0)` is linear.
+    Power(f64),
+}
+
+/// PNG output options.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OutputOptions {
+    /// 8 or 16.
+    pub bit_depth: u8,
+    pub alpha: bool,
+    pub gamma: FileGamma,
+}
+
+impl Default for OutputOptions {
+    fn default() -> Self {
+        OutputOptions {
+            bit_depth: 8,
+            alpha: false,
+            gamma: FileGamma::Srgb,
+        }
+    }
+}
+
+/// sRGB encoding of a linear value.
+pub fn srgb_encode(c: f64) -> f64 {
+    if c <= 0.0031308 {
+        12.92 * c
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// sRGB decoding to linear.
+pub fn srgb_decode(c: f64) -> f64 {
+    if c < 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// The file value in [0, 1] for a computed colour component.
+pub fn encode(c: f64, mode: GammaMode, file: FileGamma) -> f64 {
+    let c = if c.is_finite() {
+        c.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    match mode {
+        GammaMode::Off => c,
+        GammaMode::Assumed(g) => {
+            let lin = if g == 1.0 { c } else { c.powf(g) };
+            match file {
+                FileGamma::Srgb => srgb_encode(lin),
+                FileGamma::Power(fg) if fg == 1.0 => lin,
+                FileGamma::Power(fg) => lin.powf(1.0 / fg),
+            }
+        }
+    }
+}
+
+/// `floor(x·(2^bits − 1) + 0.5)`.
+pub fn quantize(x: f64, bits: u8) -> u32 {
+    let max = ((1u32 << bits) - 1) as f64;
+    (x.clamp(0.0, 1.0) * max + 0.5).floor() as u32
+}
+
+fn temp_path(path: &Path) -> PathBuf {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
+}
+
+fn write_atomic(path: &Path, write: impl FnOnce(&Path) -> io::Result<()>) -> io::Result<()> {
+    let tmp = temp_path(path);
+    if let Err(e) = write(&tmp) {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(e);
+    }
+    std::fs::rename(&tmp, path).inspect_err(|_| {
+        let _ = std::fs::remove_file(&tmp);
+    })
+}
+
+fn to_io(e: image::ImageError) -> io::Error {
+    io::Error::other(e)
+}
+
+/// Writes a PNG with POV-Ray's encoding rules.
+pub fn write_png(path: &Path, img: &Image, opts: &OutputOptions) -> io::Result<()> {
+    let bits = if opts.bit_depth == 16 { 16 } else { 8 };
+    let channels = if opts.alpha { 4 } else { 3 };
+    let mut values: Vec<u32> = Vec::with_capacity(img.pixels.len() * channels);
+    for px in &img.pixels {
+        for c in &px[..3] {
+            values.push(quantize(encode(*c as f64, img.gamma, opts.gamma), bits));
+        }
+        if opts.alpha {
+            values.push(quantize(px[3] as f64, bits));
+        }
+    }
+    let (w, h) = (img.width, img.height);
+    write_atomic(path, |tmp| {
+        let color = match (bits, opts.alpha) {
+            (8, false) => image::ExtendedColorType::Rgb8,
+            (8, true) => image::ExtendedColorType::Rgba8,
+            (_, false) => image::ExtendedColorType::Rgb16,
+            (_, true) => image::ExtendedColorType::Rgba16,
+        };
+        let bytes: Vec<u8> = if bits == 8 {
+            values.iter().map(|&v| v as u8).collect()
+        } else {
+            values
+                .iter()
+                .flat_map(|&v| (v as u16).to_ne_bytes())
+                .collect()
+        };
+        image::save_buffer_with_format(tmp, &bytes, w, h, color, image::ImageFormat::Png)
+            .map_err(to_io)
+    })
+}
+
+/// Writes linear float RGBA (unclipped) as OpenEXR.
+pub fn write_exr(path: &Path, img: &Image) -> io::Result<()> {
+    let data: Vec<f32> = img.pixels.iter().flatten().copied().collect();
+    let buf = image::Rgba32FImage::from_raw(img.width, img.height, data)
+        .ok_or_else(|| io::Error::other("image buffer size mismatch"))?;
+    write_atomic(path, |tmp| {
+        buf.save_with_format(tmp, image::ImageFormat::OpenExr)
+            .map_err(to_io)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gamma_table() {
+        // §2.2 ✔: linear 0.01/0.05/0.1/0.2/0.3/0.5/0.7/0.8/0.9 → 25/63/89/124/149/188/218/231/243 (sRGB).
+        let on = GammaMode::Assumed(1.0);
+        let got: Vec<u32> = [0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.8, 0.9]
+            .iter()
+            .map(|&c| quantize(encode(c, on, FileGamma::Srgb), 8))
+            .collect();
+        assert_eq!(got, vec![25, 63, 89, 124, 149, 188, 218, 231, 243]);
+        // background rgb <0.5,0.2,0.01>: legacy → (128, 51, 3); assumed_gamma 2.2 → (128, 48, 0);
+        // File_Gamma=2.2 with assumed_gamma 1 → 186 for 0.5.
+        let q = |c, m, f| quantize(encode(c, m, f), 8);
+        assert_eq!(
+            [0.5, 0.2, 0.01].map(|c| q(c, GammaMode::Off, FileGamma::Srgb)),
+            [128, 51, 3]
+        );
+        assert_eq!(
+            [0.5, 0.2, 0.01].map(|c| q(c, GammaMode::Assumed(2.2), FileGamma::Srgb)),
+            [128, 48, 0]
+        );
+        assert_eq!(q(0.5, on, FileGamma::Power(2.2)), 186);
+        assert_eq!(quantize(encode(2.0, on, FileGamma::Srgb), 16), 65535);
+        assert_eq!(quantize(encode(f64::NAN, on, FileGamma::Srgb), 8), 0);
+    }
+}

@@ -1,0 +1,160 @@
+//! The flat render scene: primitives, solids for inside tests, materials, lights, camera, sky.
+//! No names, no spans; everything the tracer needs is resolved.
+
+use glam::DVec3;
+
+use super::bvh::Bvh;
+use super::camera::Camera;
+use super::light::Light;
+use super::shade::Finish;
+use super::shapes::PlacedShape;
+use super::texture::{Pigment, Texture};
+use crate::color::Color;
+
+/// Boolean properties of a primitive.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct PrimFlags {
+    pub no_shadow: bool,
+    pub no_image: bool,
+    pub no_reflection: bool,
+    pub double_illuminate: bool,
+    /// `inverse` (after pushing CSG inversions down to the leaves): normal and inside swapped.
+    pub inverted: bool,
+}
+
+/// A traceable surface: a shape leaf with its material.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Primitive {
+    pub shape: PlacedShape,
+    pub texture: u32,
+    pub interior_texture: Option<u32>,
+    pub interior: u32,
+    pub flags: PrimFlags,
+    /// CSG/clip condition a hit point must satisfy (index into [`Geometry::constraints`]).
+    pub constraint: Option<u32>,
+    /// A kept `bounded_by`: the ray must meet this solid (or start inside it).
+    pub bound: Option<u32>,
+}
+
+/// A solid for inside tests (CSG siblings, clip objects, bounds, ray containers).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Solid {
+    Shape {
+        shape: PlacedShape,
+        inverted: bool,
+    },
+    /// Inside all of them (intersection).
+    All(Vec<u32>),
+    /// Inside any of them (union, merge).
+    Any(Vec<u32>),
+}
+
+/// One condition: the point must be inside (`true`) or outside (`false`) the solid.
+pub type Condition = (u32, bool);
+
+/// All geometry.
+#[derive(Debug, Clone, Default)]
+pub struct Geometry {
+    pub prims: Vec<Primitive>,
+    /// BVH over `bounded` (item `i` is primitive `bounded[i]`).
+    pub bvh: Bvh,
+    pub bounded: Vec<u32>,
+    /// Infinite primitives (planes, unbounded CSG leaves), tested for every ray.
+    pub unbounded: Vec<u32>,
+    pub solids: Vec<Solid>,
+    pub constraints: Vec<Vec<Condition>>,
+    /// Top-level objects for the initial ray container: `(solid, interior)`.
+    pub containers: Vec<(u32, u32)>,
+}
+
+/// An interior.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Interior {
+    pub ior: f64,
+    pub fade_distance: f64,
+    pub fade_power: f64,
+    pub fade_color: DVec3,
+    /// Fog and media exist inside (`hollow`).
+    pub hollow: bool,
+}
+
+/// One `sky_sphere` layer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SkyLayer {
+    /// Pigments top first, evaluated at the sky-space ray direction.
+    pub pigments: Vec<Pigment>,
+    pub emission: DVec3,
+    pub sky_from_render: Option<glam::DAffine3>,
+}
+
+/// What rays that hit nothing see.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sky {
+    /// Last declared first.
+    pub spheres: Vec<SkyLayer>,
+    /// Background colour, filter/transmit as POV-Ray keeps them for this language version.
+    pub background: Color,
+}
+
+/// `fog {}`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fog {
+    pub ground: bool,
+    pub distance: f64,
+    pub color: Color,
+    pub offset: f64,
+    pub alt: f64,
+    pub up: DVec3,
+}
+
+/// Global settings the tracer uses.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    pub ambient_light: DVec3,
+    pub max_trace_level: u32,
+    pub adc_bailout: f64,
+    /// Language version below 3.7: legacy opacity formula and background.
+    pub legacy: bool,
+}
+
+/// How output values are encoded (semantics reference §2.2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum GammaMode {
+    /// No gamma handling: the computed numbers are written as they are.
+    Off,
+    /// Gamma handling on: values are decoded with `assumed_gamma` and encoded with the file gamma.
+    Assumed(f64),
+}
+
+/// Which features the scene uses, so that the tracer skips what is absent.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Features {
+    /// Some pigment has filter or transmit (transmitted rays, filtered shadows).
+    pub transparency: bool,
+    pub reflection: bool,
+    /// Some interior has ior ≠ 1.
+    pub refraction: bool,
+    pub interior_fade: bool,
+    pub fog: bool,
+    pub csg: bool,
+    pub area_lights: bool,
+    /// Some pigment is not a single colour.
+    pub varying_textures: bool,
+    pub highlights: bool,
+}
+
+/// The flat render scene.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    pub camera: Camera,
+    pub geometry: Geometry,
+    pub textures: Vec<Texture>,
+    pub finishes: Vec<Finish>,
+    pub interiors: Vec<Interior>,
+    pub lights: Vec<Light>,
+    pub sky: Sky,
+    pub fogs: Vec<Fog>,
+    pub settings: Settings,
+    pub gamma: GammaMode,
+    pub features: Features,
+}

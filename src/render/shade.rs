@@ -1,0 +1,274 @@
+//! POV-Ray 3.7's finish model as pure functions (semantics reference §3.3–3.7, 3.9).
+
+use glam::DVec3;
+
+/// `EPSILON` of POV-Ray's shading code.
+pub const EPSILON: f64 = 1e-10;
+
+/// A lowered finish.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Finish {
+    pub ambient: DVec3,
+    pub emission: DVec3,
+    pub diffuse: f64,
+    pub diffuse_back: f64,
+    pub brilliance: f64,
+    pub phong: f64,
+    pub phong_size: f64,
+    pub specular: f64,
+    /// Blinn exponent `1/roughness` (0 when roughness was 0).
+    pub specular_exponent: f64,
+    pub metallic: f64,
+    pub reflection: Reflection,
+    pub conserve_energy: bool,
+}
+
+/// Reflection parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reflection {
+    pub min: DVec3,
+    pub max: DVec3,
+    pub fresnel: bool,
+    pub falloff: f64,
+    /// `1/exponent` applied to the reflected colour.
+    pub inv_exponent: f64,
+    pub metallic: f64,
+}
+
+impl Reflection {
+    /// Whether this finish reflects at all.
+    pub fn is_active(&self) -> bool {
+        self.min.max_element() > 0.0
+            || self.max.max_element() > 0.0
+            || self.min.min_element() < 0.0
+            || self.max.min_element() < 0.0
+    }
+}
+
+/// The layer opacity that weights ambient, emission and diffuse: 3.7 `1 − f − t`, legacy
+/// `1 − (f·max(r,g,b) + t)`.
+pub fn opacity(rgb: DVec3, f: f64, t: f64, legacy: bool) -> f64 {
+    if legacy {
+        1.0 - (f * rgb.max_element() + t)
+    } else {
+        1.0 - f - t
+    }
+}
+
+/// Diffuse intensity `|cos|^brilliance`.
+pub fn diffuse_intensity(cos: f64, brilliance: f64) -> f64 {
+    let c = cos.abs();
+    if brilliance == 1.0 {
+        c
+    } else {
+        c.powf(brilliance)
+    }
+}
+
+/// Phong highlight factor for incident direction `i`, normal `n`, light direction `l`.
+pub fn phong(i: DVec3, n: DVec3, l: DVec3, phong: f64, size: f64) -> f64 {
+    let rv = i - n * (2.0 * i.dot(n));
+    let c = rv.dot(l);
+    if c <= 0.0 || (size >= 60.0 && c <= 0.0008) {
+        return 0.0;
+    }
+    phong * c.powf(size)
+}
+
+/// Blinn specular highlight factor.
+pub fn specular(i: DVec3, n: DVec3, l: DVec3, specular: f64, exponent: f64) -> f64 {
+    let h = (l - i) * 0.5;
+    let len = h.length();
+    if len == 0.0 {
+        return 0.0;
+    }
+    let c = h.dot(n) / len;
+    if c <= 0.0 {
+        return 0.0;
+    }
+    specular * c.powf(exponent)
+}
+
+/// The metallic Fresnel-like curve `F(x)` with `x = acos(cos)/(π/2)`.
+pub fn metallic_fresnel(cos: f64) -> f64 {
+    let x = cos.clamp(-1.0, 1.0).acos() / std::f64::consts::FRAC_PI_2;
+    (0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903).clamp(0.0, 1.0)
+}
+
+/// Colour factor of a metallic highlight: `1 + m·(1 − F)·(C − 1)`.
+pub fn metallic_tint(pigment: DVec3, metallic: f64, cos: f64) -> DVec3 {
+    if metallic <= 0.0 {
+        return DVec3::ONE;
+    }
+    DVec3::ONE + (pigment - DVec3::ONE) * (metallic * (1.0 - metallic_fresnel(cos)))
+}
+
+/// Fresnel reflectance for relative ior `eta` (destination over source) and `cos = −I·N`.
+/// `None` for total internal reflection.
+pub fn fresnel(eta: f64, cos: f64) -> Option<f64> {
+    let c = cos;
+    let g2 = eta * eta + c * c - 1.0;
+    if g2 <= 0.0 {
+        return None;
+    }
+    let g = g2.sqrt();
+    let a = (g - c) / (g + c);
+    let b = (c * (g + c) - 1.0) / (c * (g - c) + 1.0);
+    Some((0.5 * a * a * (1.0 + b * b)).clamp(0.0, 1.0))
+}
+
+/// Reflectivity of a surface (§3.6): `cos = −I·N`, `eta` relative ior for fresnel, `pigment` for
+/// reflection metallic.
+pub fn reflectivity(r: &Reflection, cos: f64, eta: f64, pigment: DVec3) -> DVec3 {
+    let mut out = if r.fresnel {
+        match fresnel(eta, cos) {
+            Some(f) => r.max * f + r.min * (1.0 - f),
+            None => r.max,
+        }
+    } else {
+        let frac = if r.falloff == 1.0 {
+            1.0 - cos
+        } else {
+            (1.0 - cos).max(0.0).powf(r.falloff)
+        };
+        r.max * frac + r.min * (1.0 - frac)
+    };
+    if r.metallic != 0.0 {
+        out *= DVec3::ONE + (pigment - DVec3::ONE) * (r.metallic * (1.0 - metallic_fresnel(cos)));
+    }
+    out
+}
+
+/// Distance fade of a light: `2/(1 + (d/fd)^fp)` when both are set.
+pub fn light_fade(d: f64, fade_distance: f64, fade_power: f64) -> f64 {
+    if fade_power > 0.0 && fade_distance != 0.0 {
+        2.0 / (1.0 + (d / fade_distance).powf(fade_power))
+    } else {
+        1.0
+    }
+}
+
+/// Interior fade over `d` units inside (§3.9).
+pub fn interior_fade(d: f64, fade_distance: f64, fade_power: f64, fade_color: DVec3) -> DVec3 {
+    if fade_distance <= 0.0 || fade_power <= 0.0 {
+        return DVec3::ONE;
+    }
+    if fade_power >= 1000.0 {
+        let k = -d / fade_distance;
+        let e = (DVec3::ONE - fade_color) * k;
+        DVec3::new(e.x.exp(), e.y.exp(), e.z.exp())
+    } else {
+        fade_color + (DVec3::ONE - fade_color) / (1.0 + (d / fade_distance).powf(fade_power))
+    }
+}
+
+/// `smooth(lo, hi, p)` of POV-Ray's spotlight code.
+pub fn smooth_step(lo: f64, hi: f64, p: f64) -> f64 {
+    if p < lo {
+        0.0
+    } else if p >= hi {
+        1.0
+    } else {
+        let s = (p - lo) / (hi - lo);
+        s * s * (3.0 - 2.0 * s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, eps: f64) -> bool {
+        (a - b).abs() < eps
+    }
+
+    #[test]
+    fn light_fade_values() {
+        // §3.8 ✔: (5,1) → 0.667; (5,2) → 0.4; (20,2) → 1.6 at distance 10.
+        assert!(close(light_fade(10.0, 5.0, 1.0), 2.0 / 3.0, 1e-12));
+        assert!(close(light_fade(10.0, 5.0, 2.0), 0.4, 1e-12));
+        assert!(close(light_fade(10.0, 20.0, 2.0), 1.6, 1e-12));
+        assert_eq!(light_fade(10.0, 0.0, 2.0), 1.0);
+    }
+
+    #[test]
+    fn brilliance_and_diffuse() {
+        // §3.4 ✔: parallel light at 60° → 0.1 + 0.6·0.5 = 0.4; brilliance 2 → 0.1 + 0.6·0.25.
+        let cos = 60f64.to_radians().cos();
+        assert!(close(0.1 + 0.6 * diffuse_intensity(cos, 1.0), 0.4, 1e-12));
+        assert!(close(0.1 + 0.6 * diffuse_intensity(cos, 2.0), 0.25, 1e-12));
+    }
+
+    #[test]
+    fn highlights() {
+        // Viewer straight down the normal, light at 60°: the mirror ray makes 60° with the light.
+        let n = DVec3::Y;
+        let i = -DVec3::Y;
+        let a = 60f64.to_radians();
+        let l = DVec3::new(a.sin(), a.cos(), 0.0);
+        assert!(close(phong(i, n, l, 1.0, 2.0), 0.25, 1e-12));
+        // Specular roughness 0.5: half vector at 30° → cos²30° = 0.75.
+        assert!(close(specular(i, n, l, 1.0, 1.0 / 0.5), 0.75, 1e-12));
+    }
+
+    #[test]
+    fn metallic_highlight() {
+        // §3.5 ✔: metallic phong 0.25 on pigment (1, .5, 0) at 60° → (0.25, 0.1324, 0.0148).
+        let cos = 60f64.to_radians().cos();
+        let c = metallic_tint(DVec3::new(1.0, 0.5, 0.0), 1.0, cos) * 0.25;
+        assert!(
+            close(c.x, 0.25, 1e-4) && close(c.y, 0.1324, 1e-4) && close(c.z, 0.0148, 1e-4),
+            "{c}"
+        );
+    }
+
+    #[test]
+    fn reflection_values() {
+        let r = |min: f64, max: f64, falloff: f64| Reflection {
+            min: DVec3::splat(min),
+            max: DVec3::splat(max),
+            fresnel: false,
+            falloff,
+            inv_exponent: 1.0,
+            metallic: 0.0,
+        };
+        let cos = 60f64.to_radians().cos();
+        // §3.6 ✔: {.2,.8 falloff 2} at 60° → 0.35; without falloff → 0.5.
+        assert!(close(
+            reflectivity(&r(0.2, 0.8, 2.0), cos, 1.0, DVec3::ONE).x,
+            0.35,
+            1e-12
+        ));
+        assert!(close(
+            reflectivity(&r(0.2, 0.8, 1.0), cos, 1.0, DVec3::ONE).x,
+            0.5,
+            1e-12
+        ));
+        // {0,1 fresnel} with ior 1.5 at normal incidence → 0.04.
+        let mut f = r(0.0, 1.0, 1.0);
+        f.fresnel = true;
+        assert!(close(reflectivity(&f, 1.0, 1.5, DVec3::ONE).x, 0.04, 1e-12));
+        // {0.5 metallic} with pigment (1,.5,0) at normal incidence → (0.5, 0.25, 0).
+        let mut m = r(0.5, 0.5, 1.0);
+        m.metallic = 1.0;
+        let c = reflectivity(&m, 1.0, 1.0, DVec3::new(1.0, 0.5, 0.0));
+        assert!(
+            close(c.x, 0.5, 1e-9) && close(c.y, 0.25, 1e-3) && close(c.z, 0.0, 1e-2),
+            "{c}"
+        );
+    }
+
+    #[test]
+    fn interior_fade_values() {
+        // §3.7 ✔: 2 units, fade_distance 1, fade_power 2, colour <0,.5,1> → (0.2, 0.6, 1.0);
+        // fade_power 1001 → exp(−(1−fc)·2) = (0.1353, 0.3679, 1).
+        let fc = DVec3::new(0.0, 0.5, 1.0);
+        let a = interior_fade(2.0, 1.0, 2.0, fc);
+        assert!((a - DVec3::new(0.2, 0.6, 1.0)).length() < 1e-12);
+        let b = interior_fade(2.0, 1.0, 1001.0, fc);
+        assert!((b - DVec3::new(0.1353, 0.3679, 1.0)).length() < 1e-4);
+        // §3.9 ✔: fade_distance .5, fade_power 2, colour <1,0,0> over 1 unit → (1, 0.2, 0.2).
+        let c = interior_fade(1.0, 0.5, 2.0, DVec3::X);
+        assert!((c - DVec3::new(1.0, 0.2, 0.2)).length() < 1e-12);
+    }
+}

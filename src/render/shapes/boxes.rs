@@ -1,0 +1,67 @@
+//! Axis-aligned boxes (in object space).
+
+use glam::DVec3;
+
+use super::ShapeHit;
+use crate::render::ray::Ray;
+
+/// A box with sorted corners.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoxShape {
+    pub min: DVec3,
+    pub max: DVec3,
+}
+
+impl BoxShape {
+    /// Nearest hit in `(tmin, tmax)`: the entry face, or the exit face when the entry is out of range.
+    pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
+        let mut t0 = f64::NEG_INFINITY;
+        let mut t1 = f64::INFINITY;
+        let (mut a0, mut a1) = (0usize, 0usize);
+        let (mut s0, mut s1) = (0.0, 0.0);
+        for a in 0..3 {
+            let d = ray.dir[a];
+            let o = ray.origin[a];
+            if d == 0.0 {
+                if o < self.min[a] || o > self.max[a] {
+                    return None;
+                }
+                continue;
+            }
+            let inv = 1.0 / d;
+            let (near, far, sn) = if d > 0.0 {
+                ((self.min[a] - o) * inv, (self.max[a] - o) * inv, -1.0)
+            } else {
+                ((self.max[a] - o) * inv, (self.min[a] - o) * inv, 1.0)
+            };
+            if near > t0 {
+                t0 = near;
+                a0 = a;
+                s0 = sn;
+            }
+            if far < t1 {
+                t1 = far;
+                a1 = a;
+                s1 = -sn;
+            }
+        }
+        if t0 > t1 {
+            return None;
+        }
+        let mut n = DVec3::ZERO;
+        if t0 > tmin && t0 < tmax {
+            n[a0] = s0;
+            return Some(ShapeHit::new(t0, n));
+        }
+        if t1 > tmin && t1 < tmax {
+            n[a1] = s1;
+            return Some(ShapeHit::new(t1, n));
+        }
+        None
+    }
+
+    /// Strictly inside.
+    pub fn inside(&self, p: DVec3) -> bool {
+        p.cmpgt(self.min).all() && p.cmplt(self.max).all()
+    }
+}

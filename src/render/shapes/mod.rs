@@ -1,0 +1,204 @@
+//! Shapes in their own space: intersection (the nearest hit in an open interval, so that callers can
+//! walk along all hits), inside tests and bounds. One module per shape family.
+
+mod boxes;
+mod disc;
+mod mesh;
+pub mod poly;
+mod polygon;
+mod quadrics;
+mod sphere;
+mod torus;
+mod triangle;
+
+use std::sync::Arc;
+
+use glam::{DAffine3, DVec2, DVec3};
+
+pub use self::boxes::BoxShape;
+pub use self::disc::Disc;
+pub use self::mesh::{MeshAccel, MeshTriangle};
+pub use self::polygon::Polygon;
+pub use self::quadrics::{Cone, Cylinder};
+
+pub use self::sphere::Sphere;
+pub use self::torus::Torus;
+pub use self::triangle::{SmoothTriangle, Triangle};
+use super::ray::{Aabb, Ray};
+
+/// A hit on a shape, in the shape's space.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShapeHit {
+    pub t: f64,
+    /// Geometric normal pointing out of the solid (for non-solid shapes: a fixed side); not normalized.
+    pub normal: DVec3,
+    /// Interpolated shading normal (smooth triangles), same side as `normal`; not normalized.
+    pub shading: Option<DVec3>,
+    /// Surface parameters where the shape defines them.
+    pub uv: DVec2,
+    /// Per-face texture slot (meshes).
+    pub face_texture: Option<u32>,
+}
+
+impl ShapeHit {
+    fn new(t: f64, normal: DVec3) -> ShapeHit {
+        ShapeHit {
+            t,
+            normal,
+            shading: None,
+            uv: DVec2::ZERO,
+            face_texture: None,
+        }
+    }
+}
+
+/// The closed set of shapes.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    Sphere(Sphere),
+    /// `p·normal = distance`, inside where `p·normal < distance`; `normal` is a unit vector.
+    Plane {
+        normal: DVec3,
+        distance: f64,
+    },
+    Box(BoxShape),
+    /// Cones and cylinders.
+    Cone(Cone),
+    Torus(Torus),
+    Disc(Disc),
+    Triangle(Triangle),
+    SmoothTriangle(SmoothTriangle),
+    /// A mesh with its own BVH; `textures` maps the mesh's texture slots to scene textures for this instance.
+    Mesh {
+        mesh: Arc<MeshAccel>,
+        textures: Arc<[u32]>,
+    },
+    Polygon(Polygon),
+}
+
+/// POV-Ray discards plane hits farther than this.
+const PLANE_MAX_DISTANCE: f64 = 1e7;
+
+impl Shape {
+    /// The nearest hit with `tmin < t < tmax`.
+    pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
+        match self {
+            Shape::Sphere(s) => s.intersect(ray, tmin, tmax),
+            Shape::Plane { normal, distance } => {
+                let nd = normal.dot(ray.dir);
+                if nd.abs() < 1e-10 {
+                    return None;
+                }
+                let t = (distance - normal.dot(ray.origin)) / nd;
+                (t > tmin && t < tmax && t <= PLANE_MAX_DISTANCE).then(|| ShapeHit::new(t, *normal))
+            }
+            Shape::Box(b) => b.intersect(ray, tmin, tmax),
+            Shape::Cone(c) => c.intersect(ray, tmin, tmax),
+            Shape::Torus(t) => t.intersect(ray, tmin, tmax),
+            Shape::Disc(d) => d.intersect(ray, tmin, tmax),
+            Shape::Triangle(t) => t.intersect(ray, tmin, tmax),
+            Shape::SmoothTriangle(t) => t.intersect(ray, tmin, tmax),
+            Shape::Mesh { mesh, .. } => mesh.intersect(ray, tmin, tmax),
+            Shape::Polygon(p) => p.intersect(ray, tmin, tmax),
+        }
+    }
+
+    /// Whether `p` is inside the solid (before any `inverse`).
+    pub fn inside(&self, p: DVec3) -> bool {
+        match self {
+            Shape::Sphere(s) => (p - s.center).length_squared() < s.radius * s.radius,
+            Shape::Plane { normal, distance } => normal.dot(p) < *distance,
+            Shape::Box(b) => b.inside(p),
+            Shape::Cone(c) => c.inside(p),
+            Shape::Torus(t) => t.inside(p),
+            Shape::Disc(d) => d.inside(p),
+            Shape::Triangle(_) | Shape::SmoothTriangle(_) | Shape::Polygon(_) => false,
+            Shape::Mesh { mesh, .. } => mesh.inside(p),
+        }
+    }
+
+    /// Bounds in the shape's space; `None` for infinite shapes.
+    pub fn bounds(&self) -> Option<Aabb> {
+        match self {
+            Shape::Sphere(s) => Some(Aabb::new(
+                s.center - DVec3::splat(s.radius),
+                s.center + DVec3::splat(s.radius),
+            )),
+            Shape::Plane { .. } => None,
+            Shape::Box(b) => Some(Aabb::new(b.min, b.max)),
+            Shape::Cone(c) => Some(c.bounds()),
+            Shape::Torus(t) => Some(t.bounds()),
+            Shape::Disc(d) => Some(d.bounds()),
+            Shape::Triangle(t) => Some(Aabb::from_points(t.points)),
+            Shape::SmoothTriangle(t) => Some(Aabb::from_points(t.tri.points)),
+            Shape::Mesh { mesh, .. } => Some(mesh.bounds()),
+            Shape::Polygon(p) => Some(p.bounds()),
+        }
+    }
+
+    /// Whether the shape is bounded.
+    pub fn is_finite(&self) -> bool {
+        !matches!(self, Shape::Plane { .. })
+    }
+}
+
+/// A render-space placement of a shape.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Placement {
+    pub render_from_object: DAffine3,
+    pub object_from_render: DAffine3,
+}
+
+impl Placement {
+    /// The ray in object space (same `t` parameter).
+    pub fn ray_to_object(&self, ray: &Ray) -> Ray {
+        Ray::new(
+            self.object_from_render.transform_point3(ray.origin),
+            self.object_from_render.transform_vector3(ray.dir),
+        )
+    }
+
+    /// An object-space normal mapped to render space (transposed inverse).
+    pub fn normal_to_render(&self, n: DVec3) -> DVec3 {
+        self.object_from_render.matrix3.transpose() * n
+    }
+}
+
+/// A shape with an optional placement (identity placements are baked into the shape at lowering).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlacedShape {
+    pub shape: Shape,
+    pub placement: Option<Box<Placement>>,
+}
+
+impl PlacedShape {
+    /// The nearest hit with `tmin < t < tmax`, normals in render space.
+    pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
+        match &self.placement {
+            None => self.shape.intersect(ray, tmin, tmax),
+            Some(pl) => {
+                let mut h = self.shape.intersect(&pl.ray_to_object(ray), tmin, tmax)?;
+                h.normal = pl.normal_to_render(h.normal);
+                h.shading = h.shading.map(|n| pl.normal_to_render(n));
+                Some(h)
+            }
+        }
+    }
+
+    /// Whether the render-space point `p` is inside.
+    pub fn inside(&self, p: DVec3) -> bool {
+        match &self.placement {
+            None => self.shape.inside(p),
+            Some(pl) => self.shape.inside(pl.object_from_render.transform_point3(p)),
+        }
+    }
+
+    /// Render-space bounds.
+    pub fn bounds(&self) -> Option<Aabb> {
+        let b = self.shape.bounds()?;
+        Some(match &self.placement {
+            None => b,
+            Some(pl) => b.transformed(&pl.render_from_object),
+        })
+    }
+}

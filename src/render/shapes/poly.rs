@@ -1,0 +1,148 @@
+//! Polynomial roots for ray–surface equations: a cancellation-free quadratic and a real-root
+//! isolator for higher degrees (roots of the derivative split the interval into monotone pieces).
+
+/// Real roots of `a t² + b t + c = 0` in ascending order (a linear equation when `a` is ~0).
+pub fn quadratic(a: f64, b: f64, c: f64) -> Option<(f64, f64)> {
+    if a == 0.0 || (a.abs() < 1e-14 * (b.abs() + c.abs())) {
+        if b == 0.0 {
+            return None;
+        }
+        let t = -c / b;
+        return Some((t, t));
+    }
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        return None;
+    }
+    let q = -0.5 * (b + b.signum() * disc.sqrt());
+    let (r0, r1) = if q == 0.0 { (0.0, 0.0) } else { (q / a, c / q) };
+    Some(if r0 <= r1 { (r0, r1) } else { (r1, r0) })
+}
+
+/// Evaluates a polynomial with coefficients highest degree first.
+pub fn eval(coeffs: &[f64], x: f64) -> f64 {
+    coeffs.iter().fold(0.0, |acc, &c| acc * x + c)
+}
+
+fn derivative(coeffs: &[f64]) -> Vec<f64> {
+    let n = coeffs.len() - 1;
+    coeffs[..n]
+        .iter()
+        .enumerate()
+        .map(|(i, &c)| c * (n - i) as f64)
+        .collect()
+}
+
+/// All real roots in `[lo, hi]`, ascending (coefficients highest degree first). Simple roots are found
+/// to full precision; a double root that only touches zero may be missed (a grazing hit).
+pub fn roots_in(coeffs: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+    let mut c = coeffs;
+    while c.len() > 1 && c[0] == 0.0 {
+        c = &c[1..];
+    }
+    match c.len() {
+        0 | 1 => Vec::new(),
+        2 => {
+            let t = -c[1] / c[0];
+            if t >= lo && t <= hi {
+                vec![t]
+            } else {
+                Vec::new()
+            }
+        }
+        3 => match quadratic(c[0], c[1], c[2]) {
+            None => Vec::new(),
+            Some((a, b)) => {
+                let mut v = Vec::new();
+                if a >= lo && a <= hi {
+                    v.push(a);
+                }
+                if b >= lo && b <= hi && b != a {
+                    v.push(b);
+                }
+                v
+            }
+        },
+        _ => {
+            let mut points = vec![lo];
+            points.extend(roots_in(&derivative(c), lo, hi));
+            points.push(hi);
+            let mut roots = Vec::new();
+            for w in points.windows(2) {
+                if let Some(r) = bracketed_root(c, w[0], w[1]) {
+                    if roots.last().is_none_or(|&l| r > l) {
+                        roots.push(r);
+                    }
+                }
+            }
+            roots
+        }
+    }
+}
+
+/// The root in a monotone interval, if the ends have different signs (safeguarded Newton/bisection).
+fn bracketed_root(c: &[f64], mut a: f64, mut b: f64) -> Option<f64> {
+    let mut fa = eval(c, a);
+    let fb = eval(c, b);
+    if fa == 0.0 {
+        return Some(a);
+    }
+    if fb == 0.0 {
+        return Some(b);
+    }
+    if (fa > 0.0) == (fb > 0.0) {
+        return None;
+    }
+    let d = derivative(c);
+    let mut x = 0.5 * (a + b);
+    for _ in 0..100 {
+        let fx = eval(c, x);
+        if fx == 0.0 {
+            return Some(x);
+        }
+        if (fx > 0.0) == (fa > 0.0) {
+            a = x;
+            fa = fx;
+        } else {
+            b = x;
+        }
+        let dx = eval(&d, x);
+        let newton = x - fx / dx;
+        let next = if dx != 0.0 && newton > a && newton < b {
+            newton
+        } else {
+            0.5 * (a + b)
+        };
+        if (next - x).abs() <= 1e-15 * x.abs().max(1.0) || b - a <= 1e-15 * a.abs().max(1.0) {
+            return Some(next);
+        }
+        x = next;
+    }
+    Some(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quadratic_is_stable() {
+        // (t − 1e-8)(t − 1e8): the small root must not be lost to cancellation.
+        let (a, b) = quadratic(1.0, -(1e8 + 1e-8), 1.0).unwrap();
+        assert!((a - 1e-8).abs() < 1e-20 && (b - 1e8).abs() < 1e-6);
+    }
+
+    #[test]
+    fn quartic_roots() {
+        // (t−1)(t−2)(t−3)(t−4) = t⁴ − 10t³ + 35t² − 50t + 24
+        let r = roots_in(&[1.0, -10.0, 35.0, -50.0, 24.0], 0.0, 10.0);
+        assert_eq!(r.len(), 4);
+        for (x, e) in r.iter().zip([1.0, 2.0, 3.0, 4.0]) {
+            assert!((x - e).abs() < 1e-12, "{x}");
+        }
+        assert_eq!(
+            roots_in(&[1.0, 0.0, 0.0, 0.0, 1.0], -10.0, 10.0),
+            Vec::<f64>::new()
+        );
+    }
+}

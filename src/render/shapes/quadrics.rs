@@ -1,0 +1,127 @@
+//! Cylinders and cones (capped unless `open`), as one truncated-cone solver in f64.
+
+use glam::DVec3;
+
+use super::{ShapeHit, poly};
+use crate::render::ray::{Aabb, Ray};
+
+/// A truncated cone from `base` (radius `base_radius`) along the unit `axis` for `height`
+/// (radius `cap_radius`). A cylinder is a cone with equal radii.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cone {
+    pub base: DVec3,
+    pub axis: DVec3,
+    pub height: f64,
+    pub base_radius: f64,
+    pub cap_radius: f64,
+    pub open: bool,
+}
+
+/// Cylinders are cones with equal radii.
+pub type Cylinder = Cone;
+
+impl Cone {
+    /// From the two end points; `None` when they coincide.
+    pub fn new(
+        base: DVec3,
+        base_radius: f64,
+        cap: DVec3,
+        cap_radius: f64,
+        open: bool,
+    ) -> Option<Cone> {
+        let d = cap - base;
+        let height = d.length();
+        if !(height > 0.0) || !height.is_finite() {
+            return None;
+        }
+        Some(Cone {
+            base,
+            axis: d / height,
+            height,
+            base_radius,
+            cap_radius,
+            open,
+        })
+    }
+
+    fn slope(&self) -> f64 {
+        (self.cap_radius - self.base_radius) / self.height
+    }
+
+    /// Nearest hit in `(tmin, tmax)` on the side or the caps.
+    pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
+        let k = self.slope();
+        let w0 = ray.origin - self.base;
+        let s0 = w0.dot(self.axis);
+        let sd = ray.dir.dot(self.axis);
+        let r0v = w0 - self.axis * s0;
+        let rdv = ray.dir - self.axis * sd;
+        let rad0 = self.base_radius + k * s0;
+        let a = rdv.length_squared() - k * k * sd * sd;
+        let b = 2.0 * (rdv.dot(r0v) - k * sd * rad0);
+        let c = r0v.length_squared() - rad0 * rad0;
+        let mut best: Option<ShapeHit> = None;
+        let consider = |t: f64, n: DVec3, best: &mut Option<ShapeHit>| {
+            if t > tmin && t < tmax && best.is_none_or(|h| t < h.t) {
+                *best = Some(ShapeHit::new(t, n));
+            }
+        };
+        if let Some((ta, tb)) = poly::quadratic(a, b, c) {
+            for t in [ta, tb] {
+                let s = s0 + t * sd;
+                // The radius must be the sheet we meant (a double cone has two).
+                if s >= 0.0 && s <= self.height && self.base_radius + k * s >= 0.0 {
+                    let radial = r0v + rdv * t;
+                    let len = radial.length();
+                    if len > 0.0 {
+                        let n = radial / len - self.axis * k;
+                        consider(t, n, &mut best);
+                    }
+                }
+            }
+        }
+        if !self.open && sd != 0.0 {
+            for (s_cap, r, sign) in [
+                (0.0, self.base_radius, -1.0),
+                (self.height, self.cap_radius, 1.0),
+            ] {
+                if r <= 0.0 {
+                    continue;
+                }
+                let t = (s_cap - s0) / sd;
+                let radial = r0v + rdv * t;
+                if radial.length_squared() <= r * r {
+                    consider(t, self.axis * sign, &mut best);
+                }
+            }
+        }
+        best
+    }
+
+    /// Inside the (closed) solid.
+    pub fn inside(&self, p: DVec3) -> bool {
+        let w = p - self.base;
+        let s = w.dot(self.axis);
+        if !(s > 0.0 && s < self.height) {
+            return false;
+        }
+        let r = self.base_radius + self.slope() * s;
+        (w - self.axis * s).length_squared() < r * r
+    }
+
+    /// Bounds: the box around both end discs.
+    pub fn bounds(&self) -> Aabb {
+        let cap = self.base + self.axis * self.height;
+        let disc_extent = |r: f64| {
+            let a = self.axis;
+            DVec3::new(
+                (1.0 - a.x * a.x).max(0.0).sqrt(),
+                (1.0 - a.y * a.y).max(0.0).sqrt(),
+                (1.0 - a.z * a.z).max(0.0).sqrt(),
+            ) * r
+        };
+        let e0 = disc_extent(self.base_radius.abs());
+        let e1 = disc_extent(self.cap_radius.abs());
+        Aabb::new(self.base - e0, self.base + e0).union(Aabb::new(cap - e1, cap + e1))
+    }
+}

@@ -1,0 +1,547 @@
+//! Render tests on scenes built as desc by hand: exact values from the semantics reference and
+//! from POV-Ray 3.7 renders of the equivalent `.pov` scenes.
+
+use std::sync::Arc;
+
+use glam::DVec3;
+
+use crate::color::Color;
+use crate::desc::{self, SceneDesc, Transform};
+use crate::diagnostics::Span;
+use crate::lower::{LowerOptions, lower};
+use crate::render::csg::RayKind;
+use crate::render::ray::Ray;
+use crate::render::{RenderOptions, Scene, render};
+
+pub(crate) fn finish(f: impl FnOnce(&mut desc::Finish)) -> Arc<desc::Finish> {
+    let mut fin = desc::Finish::default();
+    f(&mut fin);
+    Arc::new(fin)
+}
+
+pub(crate) fn texture(c: Color, fin: Arc<desc::Finish>) -> desc::Texture {
+    desc::Texture {
+        layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+            pigment: desc::Pigment::solid(c),
+            normal: None,
+            finish: fin,
+        })],
+        span: Span::detached(),
+    }
+}
+
+pub(crate) fn object(shape: desc::Shape, tex: Option<desc::Texture>) -> desc::Object {
+    desc::Object {
+        shape,
+        transform: Transform::IDENTITY,
+        texture: tex,
+        interior_texture: None,
+        interior: None,
+        flags: desc::ObjectFlags::default(),
+        clipped_by: Vec::new(),
+        bounded_by: Vec::new(),
+        uv_mapping: false,
+        span: Span::detached(),
+    }
+}
+
+pub(crate) fn light(location: DVec3, color: DVec3) -> desc::Light {
+    desc::Light {
+        kind: desc::LightKind::Point,
+        location,
+        color,
+        point_at: DVec3::Z,
+        radius: 30.0,
+        falloff: 45.0,
+        tightness: 0.0,
+        parallel: false,
+        fade_distance: 0.0,
+        fade_power: 0.0,
+        shadowless: false,
+        area: None,
+        looks_like: None,
+        projected_through: None,
+        media_interaction: true,
+        media_attenuation: false,
+        span: Span::detached(),
+    }
+}
+
+/// A 3.7 scene with `assumed_gamma 1`.
+pub(crate) fn scene37() -> SceneDesc {
+    let mut d = SceneDesc {
+        language_version: 3.7,
+        version_given: true,
+        ..SceneDesc::default()
+    };
+    d.global.assumed_gamma = Some(1.0);
+    d
+}
+
+pub(crate) fn lowered(d: &SceneDesc) -> Scene {
+    let (s, diags) = lower(d, &LowerOptions::default());
+    assert!(diags.iter().all(|d| !d.is_error()), "{diags:?}");
+    s.expect("scene")
+}
+
+fn ortho_down(d: &mut SceneDesc, height: f64, size: f64) {
+    d.camera = desc::Camera {
+        kind: desc::CameraKind::Orthographic,
+        location: DVec3::new(0.0, height, 0.0),
+        direction: -DVec3::Y,
+        right: DVec3::X * size,
+        up: DVec3::Z * size,
+        ..desc::Camera::default()
+    };
+}
+
+fn pixel(s: &Scene, w: u32, h: u32, x: u32, y: u32) -> [f32; 4] {
+    let mut o = RenderOptions::new(w, h);
+    o.region = Some((x, y, x + 1, y + 1));
+    o.threads = Some(1);
+    render(s, &o).pixels[0]
+}
+
+fn close3(p: [f32; 4], e: [f64; 3], tol: f64) -> bool {
+    (0..3).all(|i| (p[i] as f64 - e[i]).abs() <= tol)
+}
+
+#[test]
+fn plane_normal_is_normalized_first() {
+    // §5.1 ✔: plane{<0,2,0>,1} is y = 1.
+    let mut d = scene37();
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::new(0.0, 2.0, 0.0).normalize(),
+            distance: 1.0,
+        },
+        None,
+    ));
+    let s = lowered(&d);
+    let h = s
+        .geometry
+        .closest(
+            &Ray::new(DVec3::new(0.0, 5.0, 0.0), -DVec3::Y),
+            1e-4,
+            1e9,
+            RayKind::Primary,
+        )
+        .unwrap();
+    assert!((h.shape.t - 4.0).abs() < 1e-12);
+}
+
+/// A white plane at y = 0 (ambient 0, diffuse 1) lit straight from above by a parallel light,
+/// seen by an orthographic camera from above; `extra` objects are added with `no_image`.
+fn shadow_scene(extra: Vec<desc::Object>) -> SceneDesc {
+    let mut d = scene37();
+    let fin = finish(|f| {
+        f.ambient = DVec3::ZERO;
+        f.diffuse = 1.0;
+    });
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: 0.0,
+        },
+        Some(texture(Color::WHITE, fin)),
+    ));
+    for mut o in extra {
+        o.flags.no_image = true;
+        d.objects.push(o);
+    }
+    let mut l = light(DVec3::new(0.0, 20.0, 0.0), DVec3::ONE);
+    l.parallel = true;
+    l.point_at = DVec3::ZERO;
+    d.lights.push(l);
+    ortho_down(&mut d, 10.0, 4.0);
+    d
+}
+
+fn slab(y0: f64, y1: f64, c: Color) -> desc::Object {
+    object(
+        desc::Shape::Box {
+            min: DVec3::new(-5.0, y0, -5.0),
+            max: DVec3::new(5.0, y1, 5.0),
+        },
+        Some(texture(c, finish(|_| {}))),
+    )
+}
+
+#[test]
+fn filtered_shadows() {
+    // §3.9 ✔: slab rgbf <1,.5,0,.6> → light ⊙ (0.36, 0.09, 0) (two surfaces); rgbt → 0.36 grey;
+    // two layers... ; with ior 1.5 unchanged.
+    let s = lowered(&shadow_scene(vec![slab(
+        1.0,
+        2.0,
+        Color::rgbft(1.0, 0.5, 0.0, 0.6, 0.0),
+    )]));
+    assert!(
+        close3(pixel(&s, 8, 8, 4, 4), [0.36, 0.09, 0.0], 1e-6),
+        "{:?}",
+        pixel(&s, 8, 8, 4, 4)
+    );
+    let s = lowered(&shadow_scene(vec![slab(
+        1.0,
+        2.0,
+        Color::rgbft(1.0, 0.5, 0.0, 0.0, 0.6),
+    )]));
+    assert!(close3(pixel(&s, 8, 8, 4, 4), [0.36, 0.36, 0.36], 1e-6));
+    let mut glass = slab(1.0, 2.0, Color::rgbft(1.0, 0.5, 0.0, 0.6, 0.0));
+    glass.interior = Some(desc::Interior {
+        ior: 1.5,
+        ..desc::Interior::default()
+    });
+    let s = lowered(&shadow_scene(vec![glass]));
+    assert!(close3(pixel(&s, 8, 8, 4, 4), [0.36, 0.09, 0.0], 1e-6));
+    // Opaque: black.
+    let s = lowered(&shadow_scene(vec![slab(
+        1.0,
+        2.0,
+        Color::rgb(1.0, 1.0, 1.0),
+    )]));
+    assert!(close3(pixel(&s, 8, 8, 4, 4), [0.0, 0.0, 0.0], 0.0));
+    // Fade: fade_distance .5, fade_power 2, fade_color <1,0,0> on a 1-unit slab → (1, 0.2, 0.2).
+    let mut faded = slab(1.0, 2.0, Color::rgbft(1.0, 1.0, 1.0, 0.0, 1.0));
+    faded.interior = Some(desc::Interior {
+        fade_distance: 0.5,
+        fade_power: 2.0,
+        fade_color: DVec3::X,
+        ..desc::Interior::default()
+    });
+    let s = lowered(&shadow_scene(vec![faded]));
+    assert!(
+        close3(pixel(&s, 8, 8, 4, 4), [1.0, 0.2, 0.2], 1e-6),
+        "{:?}",
+        pixel(&s, 8, 8, 4, 4)
+    );
+}
+
+/// N slabs of `rgbf 1` with `ior` in front of a white background, seen head-on.
+fn slabs_scene(n: usize, ior: f64) -> SceneDesc {
+    let mut d = scene37();
+    d.background = Some(Color::WHITE);
+    for k in 0..n {
+        let z = k as f64 * 2.0;
+        let mut o = object(
+            desc::Shape::Box {
+                min: DVec3::new(-5.0, -5.0, z),
+                max: DVec3::new(5.0, 5.0, z + 1.0),
+            },
+            Some(texture(
+                Color::rgbft(1.0, 1.0, 1.0, 1.0, 0.0),
+                finish(|f| {
+                    f.ambient = DVec3::ZERO;
+                    f.diffuse = 0.0;
+                }),
+            )),
+        );
+        o.interior = Some(desc::Interior {
+            ior,
+            ..desc::Interior::default()
+        });
+        d.objects.push(o);
+    }
+    d.camera = desc::Camera {
+        kind: desc::CameraKind::Orthographic,
+        location: DVec3::new(0.0, 0.0, -10.0),
+        direction: DVec3::Z,
+        right: DVec3::X,
+        up: DVec3::Y,
+        ..desc::Camera::default()
+    };
+    d
+}
+
+#[test]
+fn trace_level_counting() {
+    // §3.7 ✔: max_trace_level 5: 1–2 slabs show white, 3 slabs black; with ior 1 even 10 slabs white.
+    for (n, ior, expect) in [(1, 1.5, 1.0), (2, 1.5, 1.0), (3, 1.5, 0.0), (10, 1.0, 1.0)] {
+        let s = lowered(&slabs_scene(n, ior));
+        let p = pixel(&s, 4, 4, 2, 2);
+        assert!(close3(p, [expect; 3], 1e-9), "{n} slabs ior {ior}: {p:?}");
+    }
+}
+
+#[test]
+fn total_internal_reflection_and_interior_fade() {
+    // §3.7 ✔: a 2-unit slab with fade_distance 1, fade_power 2, fade_color <0,.5,1> in front of
+    // white → (0.2, 0.6, 1.0).
+    let mut d = slabs_scene(0, 1.0);
+    let mut o = object(
+        desc::Shape::Box {
+            min: DVec3::new(-5.0, -5.0, 0.0),
+            max: DVec3::new(5.0, 5.0, 2.0),
+        },
+        Some(texture(
+            Color::rgbft(1.0, 1.0, 1.0, 1.0, 0.0),
+            finish(|f| {
+                f.ambient = DVec3::ZERO;
+                f.diffuse = 0.0;
+            }),
+        )),
+    );
+    o.interior = Some(desc::Interior {
+        fade_distance: 1.0,
+        fade_power: 2.0,
+        fade_color: DVec3::new(0.0, 0.5, 1.0),
+        ..desc::Interior::default()
+    });
+    d.objects.push(o);
+    let s = lowered(&d);
+    assert!(
+        close3(pixel(&s, 4, 4, 2, 2), [0.2, 0.6, 1.0], 1e-6),
+        "{:?}",
+        pixel(&s, 4, 4, 2, 2)
+    );
+}
+
+#[test]
+fn csg_hits_and_inside() {
+    // §5.2 ✔: two unit spheres at 0 and x; ray from +x toward −x: union hits at x = 2,
+    // intersection at x = 1, difference (first minus second) at x = 0 (the inner surface).
+    let sph = |c: DVec3| {
+        object(
+            desc::Shape::Sphere {
+                center: c,
+                radius: 1.0,
+            },
+            None,
+        )
+    };
+    for (op, hit_x) in [
+        (desc::CsgOp::Union, 2.0),
+        (desc::CsgOp::Intersection, 1.0),
+        (desc::CsgOp::Difference, 0.0),
+    ] {
+        let mut d = scene37();
+        d.objects.push(object(
+            desc::Shape::Csg {
+                op,
+                children: vec![sph(DVec3::ZERO), sph(DVec3::X)],
+            },
+            None,
+        ));
+        let s = lowered(&d);
+        let h = s.geometry.closest(
+            &Ray::new(DVec3::new(5.0, 0.0, 0.0), -DVec3::X),
+            1e-4,
+            1e9,
+            RayKind::Primary,
+        );
+        let x = 5.0 - h.expect("hit").shape.t;
+        assert!((x - hit_x).abs() < 1e-9, "{op:?}: {x}");
+        if op == desc::CsgOp::Difference {
+            // inside(difference, <-.5,0,0>) = 1, <.5,0,0> = 0.
+            let top = s.geometry.containers[0].0;
+            assert!(s.geometry.inside(top, DVec3::new(-0.5, 0.0, 0.0)));
+            assert!(!s.geometry.inside(top, DVec3::new(0.5, 0.0, 0.0)));
+        }
+    }
+    // Inverse sphere: inside(0) = 0, inside(5) = 1.
+    let mut d = scene37();
+    let mut o = sph(DVec3::ZERO);
+    o.flags.inverse = true;
+    d.objects.push(o);
+    let s = lowered(&d);
+    let top = s.geometry.containers[0].0;
+    assert!(!s.geometry.inside(top, DVec3::ZERO) && s.geometry.inside(top, DVec3::splat(5.0)));
+    // Clipped by plane{x,0}: only x < 0 remains, so a ray from +x hits the far side at x = −1.
+    let mut d = scene37();
+    let mut o = sph(DVec3::ZERO);
+    o.clipped_by.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::X,
+            distance: 0.0,
+        },
+        None,
+    ));
+    d.objects.push(o);
+    let s = lowered(&d);
+    let h = s
+        .geometry
+        .closest(
+            &Ray::new(DVec3::new(5.0, 0.0, 0.0), -DVec3::X),
+            1e-4,
+            1e9,
+            RayKind::Primary,
+        )
+        .unwrap();
+    assert!((5.0 - h.shape.t + 1.0).abs() < 1e-9);
+}
+
+/// The first end-to-end scene: checkered plane, reflective sphere, point light with shadows.
+pub(crate) fn demo_scene() -> SceneDesc {
+    let mut d = scene37();
+    let checker = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Checker),
+            map: desc::ColorMap {
+                entries: vec![
+                    (0.0, Color::rgb(1.0, 1.0, 1.0)),
+                    (1.0, Color::rgb(0.2, 0.2, 0.2)),
+                ],
+            },
+        },
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    let plane_tex = desc::Texture {
+        layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+            pigment: checker,
+            normal: None,
+            finish: finish(|_| {}),
+        })],
+        span: Span::detached(),
+    };
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: -1.0,
+        },
+        Some(plane_tex),
+    ));
+    let mirror = finish(|f| {
+        f.reflection.min = DVec3::splat(0.5);
+        f.reflection.max = DVec3::splat(0.5);
+        f.phong = 1.0;
+    });
+    d.objects.push(object(
+        desc::Shape::Sphere {
+            center: DVec3::new(0.0, 0.0, 3.0),
+            radius: 1.0,
+        },
+        Some(texture(Color::rgb(1.0, 0.3, 0.2), mirror)),
+    ));
+    d.lights
+        .push(light(DVec3::new(-5.0, 8.0, -4.0), DVec3::ONE));
+    d.background = Some(Color::rgb(0.2, 0.3, 0.6));
+    d.camera.location = DVec3::new(0.0, 1.0, -3.0);
+    d.camera.right = DVec3::X;
+    d
+}
+
+#[test]
+fn deterministic_for_any_thread_count() {
+    let s = lowered(&demo_scene());
+    let run = |threads| {
+        let mut o = RenderOptions::new(48, 40);
+        o.threads = Some(threads);
+        render(&s, &o)
+    };
+    let one = run(1);
+    for n in [2, 4] {
+        assert!(one.pixels == run(n).pixels, "{n} threads differ");
+    }
+    // A region is exactly the same pixels as that part of the full frame.
+    let mut o = RenderOptions::new(48, 40);
+    o.region = Some((5, 7, 40, 33));
+    let part = render(&s, &o);
+    for y in 0..part.height {
+        for x in 0..part.width {
+            assert_eq!(part.get(x, y), one.get(x + 5, y + 7));
+        }
+    }
+}
+
+#[test]
+fn render_benchmark() {
+    // Not a timing assertion: prints primary rays per second for a small scene.
+    let s = lowered(&demo_scene());
+    let (w, h) = (160, 120);
+    let start = std::time::Instant::now();
+    let img = render(&s, &RenderOptions::new(w, h));
+    let secs = start.elapsed().as_secs_f64();
+    assert!(img.pixels.iter().all(|p| p.iter().all(|c| c.is_finite())));
+    println!(
+        "render benchmark: {w}x{h} in {secs:.3} s = {:.0} primary rays/s",
+        (w * h) as f64 / secs
+    );
+}
+
+/// Renders `pov` with the installed POV-Ray as linear 16-bit PNG; `None` (with a message) when
+/// POV-Ray is not installed.
+pub(crate) fn povray_linear(name: &str, pov: &str, w: u32, h: u32) -> Option<Vec<[f64; 3]>> {
+    if !std::path::Path::new("/usr/bin/povray").exists() {
+        eprintln!("SKIPPED: /usr/bin/povray not installed, cannot cross-check {name}");
+        return None;
+    }
+    let dir = std::env::temp_dir().join(format!("whitted-tracer-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).ok()?;
+    let src = dir.join("scene.pov");
+    let out = dir.join("out.png");
+    std::fs::write(&src, pov).ok()?;
+    let status = std::process::Command::new("/usr/bin/povray")
+        .arg(format!("+I{}", src.display()))
+        .arg(format!("+O{}", out.display()))
+        .args([
+            format!("+W{w}"),
+            format!("+H{h}"),
+            "-D".into(),
+            "-GA".into(),
+            "+FN16".into(),
+            "File_Gamma=1.0".into(),
+        ])
+        .current_dir(&dir)
+        .output()
+        .ok()?;
+    assert!(
+        status.status.success(),
+        "povray failed: {}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    let img = image::open(&out).expect("povray output").to_rgb16();
+    let _ = std::fs::remove_dir_all(&dir);
+    Some(
+        img.pixels()
+            .map(|p| [0, 1, 2].map(|i| p.0[i] as f64 / 65535.0))
+            .collect(),
+    )
+}
+
+/// Compares our render with POV-Ray's: returns (fraction of pixels off by more than `tol`, max diff).
+pub(crate) fn compare_with_povray(
+    s: &Scene,
+    reference: &[[f64; 3]],
+    w: u32,
+    h: u32,
+    tol: f64,
+) -> (f64, f64) {
+    let img = render(s, &RenderOptions::new(w, h));
+    let mut bad = 0usize;
+    let mut worst = 0.0f64;
+    for (p, r) in img.pixels.iter().zip(reference) {
+        let d = (0..3)
+            .map(|i| ((p[i] as f64).clamp(0.0, 1.0) - r[i]).abs())
+            .fold(0.0, f64::max);
+        worst = worst.max(d);
+        if d > tol {
+            bad += 1;
+        }
+    }
+    (bad as f64 / img.pixels.len() as f64, worst)
+}
+
+const DEMO_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0,1,-3> direction z right x up y }
+background { rgb <0.2,0.3,0.6> }
+light_source { <-5,8,-4> rgb 1 }
+plane { y, -1 pigment { checker rgb 1, rgb 0.2 } }
+sphere { <0,0,3>, 1 pigment { rgb <1,0.3,0.2> } finish { reflection 0.5 phong 1 } }
+";
+
+#[test]
+fn demo_matches_povray() {
+    let (w, h) = (64, 48);
+    let Some(reference) = povray_linear("demo", DEMO_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) = compare_with_povray(&lowered(&demo_scene()), &reference, w, h, 2.0 / 255.0);
+    // Edge pixels of the checker and the silhouette may fall either side; everything else matches.
+    assert!(
+        bad < 0.01,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
