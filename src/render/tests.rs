@@ -519,6 +519,10 @@ pub(crate) fn compare_with_povray(
             bad += 1;
         }
     }
+    eprintln!(
+        "cross-check: {bad} of {} pixels off by more than {tol:.4}, max difference {worst:.4}",
+        img.pixels.len()
+    );
     (bad as f64 / img.pixels.len() as f64, worst)
 }
 
@@ -541,6 +545,292 @@ fn demo_matches_povray() {
     // Edge pixels of the checker and the silhouette may fall either side; everything else matches.
     assert!(
         bad < 0.01,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
+
+fn with_transform(mut o: desc::Object, t: Transform) -> desc::Object {
+    o.transform = t;
+    o
+}
+
+fn lit(c: Color) -> Option<desc::Texture> {
+    Some(texture(c, finish(|f| f.phong = 0.5)))
+}
+
+const SHAPES_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0,3,-8> look_at <0,0.5,0> right x*4/3 }
+background { rgb <0.1,0.1,0.2> }
+light_source { <-6,10,-8> rgb 1 }
+light_source { <6,4,-3> rgb <0.3,0.3,0.4> }
+plane { y, -1 pigment { checker rgb 0.9, rgb 0.4 } }
+box { <-0.7,-0.7,-0.7>, <0.7,0.7,0.7> rotate <20,35,0> translate <-2.6,0,0> pigment { rgb <1,0.2,0.2> } finish { phong 0.5 } }
+cylinder { <-0.9,-1,1.5>, <-0.9,1.2,1.8>, 0.5 pigment { rgb <0.2,1,0.2> } finish { phong 0.5 } }
+cone { <0.9,-1,1.5>, 0.7, <0.9,1.2,1.5>, 0.1 pigment { rgb <0.2,0.4,1> } finish { phong 0.5 } }
+torus { 0.8, 0.25 rotate x*60 translate <2.6,0.2,0> pigment { rgb <1,1,0.2> } finish { phong 0.5 } }
+disc { <0,-0.5,-1.5>, <0,1,-0.5>, 0.8, 0.3 pigment { rgb <1,0.5,0> } finish { phong 0.5 } }
+triangle { <-1,1.6,0.5>, <1,1.6,0.5>, <0,2.6,1> pigment { rgb <0.8,0.2,1> } finish { phong 0.5 } }
+cylinder { <2.4,-1,2>, <2.4,0.5,2>, 0.4 open scale <1,1,1.5> pigment { rgb 1 } finish { phong 0.5 } }
+";
+
+fn shapes_scene() -> SceneDesc {
+    let mut d = scene37();
+    d.background = Some(Color::rgb(0.1, 0.1, 0.2));
+    d.lights
+        .push(light(DVec3::new(-6.0, 10.0, -8.0), DVec3::ONE));
+    d.lights
+        .push(light(DVec3::new(6.0, 4.0, -3.0), DVec3::new(0.3, 0.3, 0.4)));
+    let checker = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Checker),
+            map: desc::ColorMap {
+                entries: vec![
+                    (0.0, Color::rgb(0.9, 0.9, 0.9)),
+                    (1.0, Color::rgb(0.4, 0.4, 0.4)),
+                ],
+            },
+        },
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    let plane_tex = desc::Texture {
+        layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+            pigment: checker,
+            normal: None,
+            finish: finish(|_| {}),
+        })],
+        span: Span::detached(),
+    };
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: -1.0,
+        },
+        Some(plane_tex),
+    ));
+    d.objects.push(with_transform(
+        object(
+            desc::Shape::Box {
+                min: DVec3::splat(-0.7),
+                max: DVec3::splat(0.7),
+            },
+            lit(Color::rgb(1.0, 0.2, 0.2)),
+        ),
+        Transform::rotate(DVec3::new(20.0, 35.0, 0.0))
+            .then(&Transform::translate(DVec3::new(-2.6, 0.0, 0.0))),
+    ));
+    d.objects.push(object(
+        desc::Shape::Cylinder {
+            base: DVec3::new(-0.9, -1.0, 1.5),
+            cap: DVec3::new(-0.9, 1.2, 1.8),
+            radius: 0.5,
+            open: false,
+        },
+        lit(Color::rgb(0.2, 1.0, 0.2)),
+    ));
+    d.objects.push(object(
+        desc::Shape::Cone {
+            base: DVec3::new(0.9, -1.0, 1.5),
+            base_radius: 0.7,
+            cap: DVec3::new(0.9, 1.2, 1.5),
+            cap_radius: 0.1,
+            open: false,
+        },
+        lit(Color::rgb(0.2, 0.4, 1.0)),
+    ));
+    d.objects.push(with_transform(
+        object(
+            desc::Shape::Torus {
+                major: 0.8,
+                minor: 0.25,
+            },
+            lit(Color::rgb(1.0, 1.0, 0.2)),
+        ),
+        Transform::rotate(DVec3::X * 60.0).then(&Transform::translate(DVec3::new(2.6, 0.2, 0.0))),
+    ));
+    d.objects.push(object(
+        desc::Shape::Disc {
+            center: DVec3::new(0.0, -0.5, -1.5),
+            normal: DVec3::new(0.0, 1.0, -0.5).normalize(),
+            radius: 0.8,
+            hole_radius: 0.3,
+        },
+        lit(Color::rgb(1.0, 0.5, 0.0)),
+    ));
+    d.objects.push(object(
+        desc::Shape::Triangle {
+            points: [
+                DVec3::new(-1.0, 1.6, 0.5),
+                DVec3::new(1.0, 1.6, 0.5),
+                DVec3::new(0.0, 2.6, 1.0),
+            ],
+        },
+        lit(Color::rgb(0.8, 0.2, 1.0)),
+    ));
+    d.objects.push(with_transform(
+        object(
+            desc::Shape::Cylinder {
+                base: DVec3::new(2.4, -1.0, 2.0),
+                cap: DVec3::new(2.4, 0.5, 2.0),
+                radius: 0.4,
+                open: true,
+            },
+            lit(Color::WHITE),
+        ),
+        Transform::scale(DVec3::new(1.0, 1.0, 1.5)),
+    ));
+    d.camera = look_at_camera(
+        DVec3::new(0.0, 3.0, -8.0),
+        DVec3::new(0.0, 0.5, 0.0),
+        4.0 / 3.0,
+    );
+    d
+}
+
+/// POV-Ray's `location L look_at T right x*aspect` camera (§1.3), computed here as the interpreter will.
+fn look_at_camera(location: DVec3, target: DVec3, aspect: f64) -> desc::Camera {
+    let d = (target - location).normalize();
+    let r = DVec3::Y.cross(d).normalize();
+    let u = d.cross(r);
+    desc::Camera {
+        location,
+        direction: d,
+        right: r * aspect,
+        up: u,
+        ..desc::Camera::default()
+    }
+}
+
+#[test]
+fn shapes_match_povray() {
+    let (w, h) = (80, 60);
+    let Some(reference) = povray_linear("shapes", SHAPES_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) =
+        compare_with_povray(&lowered(&shapes_scene()), &reference, w, h, 2.0 / 255.0);
+    assert!(
+        bad < 0.02,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
+
+const GLASS_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0,2,-5> look_at <0,0,0> right x }
+background { rgb <0.3,0.5,0.8> }
+light_source { <-4,8,-6> rgb 1 }
+plane { y, -1 pigment { checker rgb <1,0.9,0.8>, rgb <0.1,0.2,0.3> } }
+sphere { <0,0,0>, 1 pigment { rgbf <0.95,1,0.95,0.9> } finish { phong 0.8 reflection { 0, 1 fresnel } conserve_energy }
+  interior { ior 1.5 fade_distance 2 fade_power 2 fade_color <0.5,0.8,1> } }
+difference { box { <-0.6,-1,-0.6>, <0.6,0.2,0.6> } sphere { <0,0.2,0>, 0.5 } translate <2,0,1.5>
+  pigment { rgbt <1,0.4,0.4,0.5> } }
+";
+
+fn glass_scene() -> SceneDesc {
+    let mut d = scene37();
+    d.background = Some(Color::rgb(0.3, 0.5, 0.8));
+    d.lights
+        .push(light(DVec3::new(-4.0, 8.0, -6.0), DVec3::ONE));
+    let checker = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Checker),
+            map: desc::ColorMap {
+                entries: vec![
+                    (0.0, Color::rgb(1.0, 0.9, 0.8)),
+                    (1.0, Color::rgb(0.1, 0.2, 0.3)),
+                ],
+            },
+        },
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    let plane_tex = desc::Texture {
+        layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+            pigment: checker,
+            normal: None,
+            finish: finish(|_| {}),
+        })],
+        span: Span::detached(),
+    };
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: -1.0,
+        },
+        Some(plane_tex),
+    ));
+    let glass_fin = finish(|f| {
+        f.phong = 0.8;
+        f.reflection.max = DVec3::ONE;
+        f.reflection.fresnel = true;
+        f.conserve_energy = true;
+    });
+    let mut s = object(
+        desc::Shape::Sphere {
+            center: DVec3::ZERO,
+            radius: 1.0,
+        },
+        Some(texture(Color::rgbft(0.95, 1.0, 0.95, 0.9, 0.0), glass_fin)),
+    );
+    s.interior = Some(desc::Interior {
+        ior: 1.5,
+        fade_distance: 2.0,
+        fade_power: 2.0,
+        fade_color: DVec3::new(0.5, 0.8, 1.0),
+        ..desc::Interior::default()
+    });
+    d.objects.push(s);
+    let t = Transform::translate(DVec3::new(2.0, 0.0, 1.5));
+    let a = with_transform(
+        object(
+            desc::Shape::Box {
+                min: DVec3::new(-0.6, -1.0, -0.6),
+                max: DVec3::new(0.6, 0.2, 0.6),
+            },
+            None,
+        ),
+        t,
+    );
+    let b = with_transform(
+        object(
+            desc::Shape::Sphere {
+                center: DVec3::new(0.0, 0.2, 0.0),
+                radius: 0.5,
+            },
+            None,
+        ),
+        t,
+    );
+    d.objects.push(with_transform(
+        object(
+            desc::Shape::Csg {
+                op: desc::CsgOp::Difference,
+                children: vec![a, b],
+            },
+            Some(texture(
+                Color::rgbft(1.0, 0.4, 0.4, 0.0, 0.5),
+                finish(|_| {}),
+            )),
+        ),
+        t,
+    ));
+    d.camera = look_at_camera(DVec3::new(0.0, 2.0, -5.0), DVec3::ZERO, 1.0);
+    d
+}
+
+#[test]
+fn glass_and_csg_match_povray() {
+    let (w, h) = (64, 64);
+    let Some(reference) = povray_linear("glass", GLASS_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) = compare_with_povray(&lowered(&glass_scene()), &reference, w, h, 3.0 / 255.0);
+    assert!(
+        bad < 0.03,
         "{:.2}% pixels differ (max {worst})",
         bad * 100.0
     );
