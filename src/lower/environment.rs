@@ -84,13 +84,15 @@ pub(crate) fn lower_environment(
     let fogs = d
         .fogs
         .iter()
+        // POV-Ray ignores fogs with zero distance.
+        .filter(|f| f.distance.abs() > 1e-10)
         .map(|f| {
             if f.turbulence.is_some() {
                 r.unsupported("fog turbulence", f.span);
             }
             Fog {
                 ground: f.fog_type == 2,
-                distance: if f.distance != 0.0 { f.distance } else { 1.0 },
+                distance: f.distance,
                 color: f.color,
                 offset: f.offset,
                 alt: f.alt,

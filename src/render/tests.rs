@@ -835,3 +835,263 @@ fn glass_and_csg_match_povray() {
         bad * 100.0
     );
 }
+
+fn spot(
+    location: DVec3,
+    point_at: DVec3,
+    radius: f64,
+    falloff: f64,
+    tightness: f64,
+) -> desc::Light {
+    desc::Light {
+        kind: desc::LightKind::Spot,
+        point_at,
+        radius,
+        falloff,
+        tightness,
+        ..light(location, DVec3::ONE)
+    }
+}
+
+const LIGHTS_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 ambient_light 0.5 }
+camera { location <0,6,-6> look_at <0,0,0> right x }
+plane { y, 0 pigment { rgb 1 } finish { diffuse 0.8 } }
+sphere { <-1.5,0.7,0>, 0.7 pigment { rgb <1,0.6,0.2> } finish { specular 0.6 roughness 0.02 metallic } }
+sphere { <1.5,0.7,0>, 0.7 pigment { rgb <0.3,0.6,1> } finish { phong 0.9 phong_size 80 brilliance 2 } no_shadow }
+light_source { <0,5,0> rgb <1,0.9,0.8> spotlight point_at <0,0,0> radius 25 falloff 40 tightness 5 }
+light_source { <-6,3,-2> rgb <0.3,0.3,0.5> fade_distance 3 fade_power 2 }
+light_source { <4,6,-4> rgb <0.4,0.2,0.2> parallel point_at <0,0,0> }
+light_source { <3,2,-6> rgb 0.3 shadowless }
+light_source { <0,4,3> rgb <0.2,0.5,0.2> cylinder point_at <0,0,-1> radius 1 falloff 2 tightness 2 }
+";
+
+fn lights_scene() -> SceneDesc {
+    let mut d = scene37();
+    d.global.ambient_light = DVec3::splat(0.5);
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: 0.0,
+        },
+        Some(texture(Color::WHITE, finish(|f| f.diffuse = 0.8))),
+    ));
+    d.objects.push(object(
+        desc::Shape::Sphere {
+            center: DVec3::new(-1.5, 0.7, 0.0),
+            radius: 0.7,
+        },
+        Some(texture(
+            Color::rgb(1.0, 0.6, 0.2),
+            finish(|f| {
+                f.specular = 0.6;
+                f.roughness = 0.02;
+                f.metallic = 1.0;
+            }),
+        )),
+    ));
+    let mut s2 = object(
+        desc::Shape::Sphere {
+            center: DVec3::new(1.5, 0.7, 0.0),
+            radius: 0.7,
+        },
+        Some(texture(
+            Color::rgb(0.3, 0.6, 1.0),
+            finish(|f| {
+                f.phong = 0.9;
+                f.phong_size = 80.0;
+                f.brilliance = 2.0;
+            }),
+        )),
+    );
+    s2.flags.no_shadow = true;
+    d.objects.push(s2);
+    let mut l = spot(DVec3::new(0.0, 5.0, 0.0), DVec3::ZERO, 25.0, 40.0, 5.0);
+    l.color = DVec3::new(1.0, 0.9, 0.8);
+    d.lights.push(l);
+    let mut l = light(DVec3::new(-6.0, 3.0, -2.0), DVec3::new(0.3, 0.3, 0.5));
+    l.fade_distance = 3.0;
+    l.fade_power = 2.0;
+    d.lights.push(l);
+    let mut l = light(DVec3::new(4.0, 6.0, -4.0), DVec3::new(0.4, 0.2, 0.2));
+    l.parallel = true;
+    l.point_at = DVec3::ZERO;
+    d.lights.push(l);
+    let mut l = light(DVec3::new(3.0, 2.0, -6.0), DVec3::splat(0.3));
+    l.shadowless = true;
+    d.lights.push(l);
+    let mut l = light(DVec3::new(0.0, 4.0, 3.0), DVec3::new(0.2, 0.5, 0.2));
+    l.kind = desc::LightKind::Cylinder;
+    l.point_at = DVec3::new(0.0, 0.0, -1.0);
+    l.radius = 1.0;
+    l.falloff = 2.0;
+    l.tightness = 2.0;
+    d.lights.push(l);
+    d.camera = look_at_camera(DVec3::new(0.0, 6.0, -6.0), DVec3::ZERO, 1.0);
+    d
+}
+
+#[test]
+fn lights_match_povray() {
+    let (w, h) = (64, 64);
+    let Some(reference) = povray_linear("lights", LIGHTS_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) =
+        compare_with_povray(&lowered(&lights_scene()), &reference, w, h, 2.0 / 255.0);
+    assert!(
+        bad < 0.005,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
+
+const LEGACY_FOG_POV: &str = "global_settings { max_trace_level 3 }
+camera { location <0,1,-6> look_at <0,1,0> right x }
+background { rgbt <0.4,0.6,0.9,0.5> }
+fog { distance 12 color rgbt <0.8,0.8,0.9,0.1> }
+fog { fog_type 2 distance 3 color rgb <1,0.9,0.8> fog_offset 0.2 fog_alt 0.4 }
+light_source { <3,6,-5> rgb 1 }
+plane { y, 0 hollow pigment { checker rgb 1, rgb <0.3,0.1,0.1> } finish { reflection 0.3 } }
+sphere { <0,1,2>, 1 pigment { rgbf <1,0.6,0.6,0.5> } finish { ambient 0.3 } }
+sphere { <0,1,2>, 1.5 hollow pigment { rgbt 1 } }
+";
+
+fn legacy_fog_scene() -> SceneDesc {
+    // No #version and no assumed_gamma: legacy opacity, background without filter/transmit, no gamma.
+    let mut d = SceneDesc {
+        language_version: 3.62,
+        version_given: false,
+        ..SceneDesc::default()
+    };
+    d.global.max_trace_level = 3;
+    d.background = Some(Color::rgbft(0.4, 0.6, 0.9, 0.0, 0.5));
+    let fog = |fog_type, distance, color| desc::Fog {
+        fog_type,
+        distance,
+        color,
+        turbulence: None,
+        turb_depth: 0.5,
+        octaves: 6,
+        omega: 0.5,
+        lambda: 2.0,
+        offset: 0.0,
+        alt: 0.0,
+        up: DVec3::Y,
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    d.fogs
+        .push(fog(1, 12.0, Color::rgbft(0.8, 0.8, 0.9, 0.0, 0.1)));
+    let mut g = fog(2, 3.0, Color::rgb(1.0, 0.9, 0.8));
+    g.offset = 0.2;
+    g.alt = 0.4;
+    d.fogs.push(g);
+    d.lights.push(light(DVec3::new(3.0, 6.0, -5.0), DVec3::ONE));
+    let checker = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Checker),
+            map: desc::ColorMap {
+                entries: vec![(0.0, Color::WHITE), (1.0, Color::rgb(0.3, 0.1, 0.1))],
+            },
+        },
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    let plane_fin = finish(|f| {
+        f.reflection.min = DVec3::splat(0.3);
+        f.reflection.max = DVec3::splat(0.3);
+    });
+    let mut plane = object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: 0.0,
+        },
+        Some(desc::Texture {
+            layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+                pigment: checker,
+                normal: None,
+                finish: plane_fin,
+            })],
+            span: Span::detached(),
+        }),
+    );
+    plane.flags.hollow = Some(true);
+    d.objects.push(plane);
+    d.objects.push(object(
+        desc::Shape::Sphere {
+            center: DVec3::new(0.0, 1.0, 2.0),
+            radius: 1.0,
+        },
+        Some(texture(
+            Color::rgbft(1.0, 0.6, 0.6, 0.5, 0.0),
+            finish(|f| f.ambient = DVec3::splat(0.3)),
+        )),
+    ));
+    let mut shell = object(
+        desc::Shape::Sphere {
+            center: DVec3::new(0.0, 1.0, 2.0),
+            radius: 1.5,
+        },
+        Some(texture(
+            Color::rgbft(1.0, 1.0, 1.0, 0.0, 1.0),
+            finish(|_| {}),
+        )),
+    );
+    shell.flags.hollow = Some(true);
+    d.objects.push(shell);
+    d.camera = look_at_camera(DVec3::new(0.0, 1.0, -6.0), DVec3::new(0.0, 1.0, 0.0), 1.0);
+    d
+}
+
+#[test]
+fn legacy_and_fog_match_povray() {
+    // POV-Ray writes legacy scenes linearly: the 16-bit file holds the computed values even without File_Gamma.
+    let (w, h) = (64, 64);
+    let Some(reference) = povray_linear("legacyfog", LEGACY_FOG_POV, w, h) else {
+        return;
+    };
+    let s = lowered(&legacy_fog_scene());
+    assert_eq!(s.gamma, crate::render::scene::GammaMode::Off);
+    let (bad, worst) = compare_with_povray(&s, &reference, w, h, 2.0 / 255.0);
+    assert!(
+        bad < 0.005,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
+
+#[test]
+fn scratch_debug() {
+    let variant = std::env::var("DBG").unwrap_or_default();
+    if variant.is_empty() {
+        return;
+    }
+    let mut pov = LEGACY_FOG_POV.to_string();
+    let mut d = legacy_fog_scene();
+    if variant == "nofog" {
+        pov = pov
+            .lines()
+            .filter(|l| !l.starts_with("fog"))
+            .collect::<Vec<_>>()
+            .join("\n");
+        d.fogs.clear();
+    }
+    if variant.contains("onlyconst") {
+        pov = pov.replace("fog { fog_type", "//");
+        d.fogs.truncate(1);
+    }
+    let (w, h) = (16, 16);
+    let reference = povray_linear("scratch", &pov, w, h).unwrap();
+    let img = render(&lowered(&d), &RenderOptions::new(w, h));
+    for y in (0..h).step_by(3) {
+        for x in (0..w).step_by(5) {
+            let p = img.get(x, y);
+            let r = reference[(y * w + x) as usize];
+            eprintln!(
+                "({x},{y}) ours {:.4} {:.4} {:.4}  pov {:.4} {:.4} {:.4}",
+                p[0], p[1], p[2], r[0], r[1], r[2]
+            );
+        }
+    }
+}

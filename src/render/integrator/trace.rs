@@ -105,10 +105,11 @@ impl<'a> Tracer<'a> {
     /// keep it.
     fn trace(&self, ray: &Ray, st: &RayState, continued: bool) -> Color {
         let s = &self.scene.settings;
-        let level = if continued { st.level } else { st.level + 1 };
-        if level > s.max_trace_level || st.weight < s.adc_bailout {
+        // POV-Ray checks the level before counting this ray, so a continued ray at the last level is refused too.
+        if st.level >= s.max_trace_level || st.weight < s.adc_bailout {
             return Color::BLACK;
         }
+        let level = if continued { st.level } else { st.level + 1 };
         let st = RayState {
             level,
             ..st.clone()
@@ -516,20 +517,24 @@ impl<'a> Tracer<'a> {
         )
     }
 
-    /// Fog over a ray segment of length `dist` (§3.12).
+    /// Fog over a ray segment of length `dist` (§3.12). All fogs see the same segment: their
+    /// colours add up, their attenuations multiply.
     fn fog(&self, col: Color, ray: &Ray, dist: f64) -> Color {
-        let mut rgb = col.rgb_vec();
+        let mut sum_att = DVec3::ONE;
+        let mut sum_col = DVec3::ZERO;
         for fog in &self.scene.fogs {
-            let depth = if fog.ground {
-                dist * ground_density(fog, ray, dist)
+            let density = if fog.ground {
+                ground_density(fog, ray, dist)
             } else {
-                dist
+                1.0
             };
-            let att = (-depth / fog.distance).exp().max(fog.color.t);
+            let att = (-dist * density / fog.distance).exp().max(fog.color.t);
             let c = fog.color.rgb_vec();
-            rgb = (1.0 - att) * c + att * (DVec3::splat(1.0 - fog.color.f) + c * fog.color.f) * rgb;
+            sum_att *= att * (DVec3::splat(1.0 - fog.color.f) + c * fog.color.f);
+            sum_col += (1.0 - att) * c;
         }
-        Color::rgbft(rgb.x, rgb.y, rgb.z, 0.0, col.t)
+        let rgb = sum_col + sum_att * col.rgb_vec();
+        Color::rgbft(rgb.x, rgb.y, rgb.z, 0.0, col.t * gray(sum_att))
     }
 }
 
