@@ -726,7 +726,7 @@ light_source { <-4,8,-6> rgb 1 }
 plane { y, -1 pigment { checker rgb <1,0.9,0.8>, rgb <0.1,0.2,0.3> } }
 sphere { <0,0,0>, 1 pigment { rgbf <0.95,1,0.95,0.9> } finish { phong 0.8 reflection { 0, 1 fresnel } conserve_energy }
   interior { ior 1.5 fade_distance 2 fade_power 2 fade_color <0.5,0.8,1> } }
-difference { box { <-0.6,-1,-0.6>, <0.6,0.2,0.6> } sphere { <0,0.2,0>, 0.5 } translate <2,0,1.5>
+difference { box { <-0.6,-0.9,-0.6>, <0.6,0.2,0.6> } sphere { <0,0.2,0>, 0.5 } translate <2,0,1.5>
   pigment { rgbt <1,0.4,0.4,0.5> } }
 ";
 
@@ -788,7 +788,7 @@ fn glass_scene() -> SceneDesc {
     let a = with_transform(
         object(
             desc::Shape::Box {
-                min: DVec3::new(-0.6, -1.0, -0.6),
+                min: DVec3::new(-0.6, -0.9, -0.6),
                 max: DVec3::new(0.6, 0.2, 0.6),
             },
             None,
@@ -828,7 +828,7 @@ fn glass_and_csg_match_povray() {
     let Some(reference) = povray_linear("glass", GLASS_POV, w, h) else {
         return;
     };
-    let (bad, worst) = compare_with_povray(&lowered(&glass_scene()), &reference, w, h, 3.0 / 255.0);
+    let (bad, worst) = compare_with_povray(&lowered(&glass_scene()), &reference, w, h, 2.0 / 255.0);
     assert!(
         bad < 0.03,
         "{:.2}% pixels differ (max {worst})",
@@ -1059,39 +1059,4 @@ fn legacy_and_fog_match_povray() {
         "{:.2}% pixels differ (max {worst})",
         bad * 100.0
     );
-}
-
-#[test]
-fn scratch_debug() {
-    let variant = std::env::var("DBG").unwrap_or_default();
-    if variant.is_empty() {
-        return;
-    }
-    let mut pov = LEGACY_FOG_POV.to_string();
-    let mut d = legacy_fog_scene();
-    if variant == "nofog" {
-        pov = pov
-            .lines()
-            .filter(|l| !l.starts_with("fog"))
-            .collect::<Vec<_>>()
-            .join("\n");
-        d.fogs.clear();
-    }
-    if variant.contains("onlyconst") {
-        pov = pov.replace("fog { fog_type", "//");
-        d.fogs.truncate(1);
-    }
-    let (w, h) = (16, 16);
-    let reference = povray_linear("scratch", &pov, w, h).unwrap();
-    let img = render(&lowered(&d), &RenderOptions::new(w, h));
-    for y in (0..h).step_by(3) {
-        for x in (0..w).step_by(5) {
-            let p = img.get(x, y);
-            let r = reference[(y * w + x) as usize];
-            eprintln!(
-                "({x},{y}) ours {:.4} {:.4} {:.4}  pov {:.4} {:.4} {:.4}",
-                p[0], p[1], p[2], r[0], r[1], r[2]
-            );
-        }
-    }
 }

@@ -60,8 +60,8 @@ impl BoxShape {
         None
     }
 
-    /// Strictly inside.
+    /// Inside or on the surface (POV-Ray's box is closed).
     pub fn inside(&self, p: DVec3) -> bool {
-        p.cmpgt(self.min).all() && p.cmplt(self.max).all()
+        p.cmpge(self.min).all() && p.cmple(self.max).all()
     }
 }

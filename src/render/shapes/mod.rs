@@ -107,7 +107,8 @@ impl Shape {
     pub fn inside(&self, p: DVec3) -> bool {
         match self {
             Shape::Sphere(s) => (p - s.center).length_squared() < s.radius * s.radius,
-            Shape::Plane { normal, distance } => normal.dot(p) < *distance,
+            // POV-Ray counts the plane itself (within 1e-10) as inside.
+            Shape::Plane { normal, distance } => normal.dot(p) - *distance < 1e-10,
             Shape::Box(b) => b.inside(p),
             Shape::Cone(c) => c.inside(p),
             Shape::Torus(t) => t.inside(p),

@@ -98,15 +98,20 @@ impl Cone {
         best
     }
 
-    /// Inside the (closed) solid.
+    /// Inside the solid, with POV-Ray's tolerance in normalized units: a capped shape shrinks by
+    /// 1e-10, an open one grows by it.
     pub fn inside(&self, p: DVec3) -> bool {
+        let eps = if self.open { 1e-10 } else { -1e-10 };
         let w = p - self.base;
-        let s = w.dot(self.axis);
-        if !(s > 0.0 && s < self.height) {
+        let z = w.dot(self.axis) / self.height;
+        if z < -eps || z > 1.0 + eps {
             return false;
         }
-        let r = self.base_radius + self.slope() * s;
-        (w - self.axis * s).length_squared() < r * r
+        let r = self.base_radius + (self.cap_radius - self.base_radius) * z;
+        if r <= 0.0 {
+            return false;
+        }
+        (w - self.axis * (z * self.height)).length_squared() / (r * r) <= 1.0 + eps
     }
 
     /// Bounds: the box around both end discs.

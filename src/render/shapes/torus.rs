@@ -62,6 +62,6 @@ impl Torus {
     /// Inside the tube.
     pub fn inside(&self, p: DVec3) -> bool {
         let q = (p.x * p.x + p.z * p.z).sqrt() - self.major;
-        q * q + p.y * p.y < self.minor * self.minor
+        q * q + p.y * p.y <= self.minor * self.minor
     }
 }
