@@ -1,0 +1,1062 @@
+//! Render tests on scenes built as desc by hand: exact values from the semantics reference and
+//! from POV-Ray 3.7 renders of the equivalent `.pov` scenes.
+
+use std::sync::Arc;
+
+use glam::DVec3;
+
+use crate::color::Color;
+use crate::desc::{self, SceneDesc, Transform};
+use crate::diagnostics::Span;
+use crate::lower::{LowerOptions, lower};
+use crate::render::csg::RayKind;
+use crate::render::ray::Ray;
+use crate::render::{RenderOptions, Scene, render};
+
+pub(crate) fn finish(f: impl FnOnce(&mut desc::Finish)) -> Arc<desc::Finish> {
+    let mut fin = desc::Finish::default();
+    f(&mut fin);
+    Arc::new(fin)
+}
+
+pub(crate) fn texture(c: Color, fin: Arc<desc::Finish>) -> desc::Texture {
+    desc::Texture {
+        layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+            pigment: desc::Pigment::solid(c),
+            normal: None,
+            finish: fin,
+        })],
+        span: Span::detached(),
+    }
+}
+
+pub(crate) fn object(shape: desc::Shape, tex: Option<desc::Texture>) -> desc::Object {
+    desc::Object {
+        shape,
+        transform: Transform::IDENTITY,
+        texture: tex,
+        interior_texture: None,
+        interior: None,
+        flags: desc::ObjectFlags::default(),
+        clipped_by: Vec::new(),
+        bounded_by: Vec::new(),
+        uv_mapping: false,
+        span: Span::detached(),
+    }
+}
+
+pub(crate) fn light(location: DVec3, color: DVec3) -> desc::Light {
+    desc::Light {
+        kind: desc::LightKind::Point,
+        location,
+        color,
+        point_at: DVec3::Z,
+        radius: 30.0,
+        falloff: 45.0,
+        tightness: 0.0,
+        parallel: false,
+        fade_distance: 0.0,
+        fade_power: 0.0,
+        shadowless: false,
+        area: None,
+        looks_like: None,
+        projected_through: None,
+        media_interaction: true,
+        media_attenuation: false,
+        span: Span::detached(),
+    }
+}
+
+/// A 3.7 scene with `assumed_gamma 1`.
+pub(crate) fn scene37() -> SceneDesc {
+    let mut d = SceneDesc {
+        language_version: 3.7,
+        version_given: true,
+        ..SceneDesc::default()
+    };
+    d.global.assumed_gamma = Some(1.0);
+    d
+}
+
+pub(crate) fn lowered(d: &SceneDesc) -> Scene {
+    let (s, diags) = lower(d, &LowerOptions::default());
+    assert!(diags.iter().all(|d| !d.is_error()), "{diags:?}");
+    s.expect("scene")
+}
+
+fn ortho_down(d: &mut SceneDesc, height: f64, size: f64) {
+    d.camera = desc::Camera {
+        kind: desc::CameraKind::Orthographic,
+        location: DVec3::new(0.0, height, 0.0),
+        direction: -DVec3::Y,
+        right: DVec3::X * size,
+        up: DVec3::Z * size,
+        ..desc::Camera::default()
+    };
+}
+
+fn pixel(s: &Scene, w: u32, h: u32, x: u32, y: u32) -> [f32; 4] {
+    let mut o = RenderOptions::new(w, h);
+    o.region = Some((x, y, x + 1, y + 1));
+    o.threads = Some(1);
+    render(s, &o).pixels[0]
+}
+
+fn close3(p: [f32; 4], e: [f64; 3], tol: f64) -> bool {
+    (0..3).all(|i| (p[i] as f64 - e[i]).abs() <= tol)
+}
+
+#[test]
+fn plane_normal_is_normalized_first() {
+    // §5.1 ✔: plane{<0,2,0>,1} is y = 1.
+    let mut d = scene37();
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::new(0.0, 2.0, 0.0).normalize(),
+            distance: 1.0,
+        },
+        None,
+    ));
+    let s = lowered(&d);
+    let h = s
+        .geometry
+        .closest(
+            &Ray::new(DVec3::new(0.0, 5.0, 0.0), -DVec3::Y),
+            1e-4,
+            1e9,
+            RayKind::Primary,
+        )
+        .unwrap();
+    assert!((h.shape.t - 4.0).abs() < 1e-12);
+}
+
+/// A white plane at y = 0 (ambient 0, diffuse 1) lit straight from above by a parallel light,
+/// seen by an orthographic camera from above; `extra` objects are added with `no_image`.
+fn shadow_scene(extra: Vec<desc::Object>) -> SceneDesc {
+    let mut d = scene37();
+    let fin = finish(|f| {
+        f.ambient = DVec3::ZERO;
+        f.diffuse = 1.0;
+    });
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: 0.0,
+        },
+        Some(texture(Color::WHITE, fin)),
+    ));
+    for mut o in extra {
+        o.flags.no_image = true;
+        d.objects.push(o);
+    }
+    let mut l = light(DVec3::new(0.0, 20.0, 0.0), DVec3::ONE);
+    l.parallel = true;
+    l.point_at = DVec3::ZERO;
+    d.lights.push(l);
+    ortho_down(&mut d, 10.0, 4.0);
+    d
+}
+
+fn slab(y0: f64, y1: f64, c: Color) -> desc::Object {
+    object(
+        desc::Shape::Box {
+            min: DVec3::new(-5.0, y0, -5.0),
+            max: DVec3::new(5.0, y1, 5.0),
+        },
+        Some(texture(c, finish(|_| {}))),
+    )
+}
+
+#[test]
+fn filtered_shadows() {
+    // §3.9 ✔: slab rgbf <1,.5,0,.6> → light ⊙ (0.36, 0.09, 0) (two surfaces); rgbt → 0.36 grey;
+    // two layers... ; with ior 1.5 unchanged.
+    let s = lowered(&shadow_scene(vec![slab(
+        1.0,
+        2.0,
+        Color::rgbft(1.0, 0.5, 0.0, 0.6, 0.0),
+    )]));
+    assert!(
+        close3(pixel(&s, 8, 8, 4, 4), [0.36, 0.09, 0.0], 1e-6),
+        "{:?}",
+        pixel(&s, 8, 8, 4, 4)
+    );
+    let s = lowered(&shadow_scene(vec![slab(
+        1.0,
+        2.0,
+        Color::rgbft(1.0, 0.5, 0.0, 0.0, 0.6),
+    )]));
+    assert!(close3(pixel(&s, 8, 8, 4, 4), [0.36, 0.36, 0.36], 1e-6));
+    let mut glass = slab(1.0, 2.0, Color::rgbft(1.0, 0.5, 0.0, 0.6, 0.0));
+    glass.interior = Some(desc::Interior {
+        ior: 1.5,
+        ..desc::Interior::default()
+    });
+    let s = lowered(&shadow_scene(vec![glass]));
+    assert!(close3(pixel(&s, 8, 8, 4, 4), [0.36, 0.09, 0.0], 1e-6));
+    // Opaque: black.
+    let s = lowered(&shadow_scene(vec![slab(
+        1.0,
+        2.0,
+        Color::rgb(1.0, 1.0, 1.0),
+    )]));
+    assert!(close3(pixel(&s, 8, 8, 4, 4), [0.0, 0.0, 0.0], 0.0));
+    // Fade: fade_distance .5, fade_power 2, fade_color <1,0,0> on a 1-unit slab → (1, 0.2, 0.2).
+    let mut faded = slab(1.0, 2.0, Color::rgbft(1.0, 1.0, 1.0, 0.0, 1.0));
+    faded.interior = Some(desc::Interior {
+        fade_distance: 0.5,
+        fade_power: 2.0,
+        fade_color: DVec3::X,
+        ..desc::Interior::default()
+    });
+    let s = lowered(&shadow_scene(vec![faded]));
+    assert!(
+        close3(pixel(&s, 8, 8, 4, 4), [1.0, 0.2, 0.2], 1e-6),
+        "{:?}",
+        pixel(&s, 8, 8, 4, 4)
+    );
+}
+
+/// N slabs of `rgbf 1` with `ior` in front of a white background, seen head-on.
+fn slabs_scene(n: usize, ior: f64) -> SceneDesc {
+    let mut d = scene37();
+    d.background = Some(Color::WHITE);
+    for k in 0..n {
+        let z = k as f64 * 2.0;
+        let mut o = object(
+            desc::Shape::Box {
+                min: DVec3::new(-5.0, -5.0, z),
+                max: DVec3::new(5.0, 5.0, z + 1.0),
+            },
+            Some(texture(
+                Color::rgbft(1.0, 1.0, 1.0, 1.0, 0.0),
+                finish(|f| {
+                    f.ambient = DVec3::ZERO;
+                    f.diffuse = 0.0;
+                }),
+            )),
+        );
+        o.interior = Some(desc::Interior {
+            ior,
+            ..desc::Interior::default()
+        });
+        d.objects.push(o);
+    }
+    d.camera = desc::Camera {
+        kind: desc::CameraKind::Orthographic,
+        location: DVec3::new(0.0, 0.0, -10.0),
+        direction: DVec3::Z,
+        right: DVec3::X,
+        up: DVec3::Y,
+        ..desc::Camera::default()
+    };
+    d
+}
+
+#[test]
+fn trace_level_counting() {
+    // §3.7 ✔: max_trace_level 5: 1–2 slabs show white, 3 slabs black; with ior 1 even 10 slabs white.
+    for (n, ior, expect) in [(1, 1.5, 1.0), (2, 1.5, 1.0), (3, 1.5, 0.0), (10, 1.0, 1.0)] {
+        let s = lowered(&slabs_scene(n, ior));
+        let p = pixel(&s, 4, 4, 2, 2);
+        assert!(close3(p, [expect; 3], 1e-9), "{n} slabs ior {ior}: {p:?}");
+    }
+}
+
+#[test]
+fn total_internal_reflection_and_interior_fade() {
+    // §3.7 ✔: a 2-unit slab with fade_distance 1, fade_power 2, fade_color <0,.5,1> in front of
+    // white → (0.2, 0.6, 1.0).
+    let mut d = slabs_scene(0, 1.0);
+    let mut o = object(
+        desc::Shape::Box {
+            min: DVec3::new(-5.0, -5.0, 0.0),
+            max: DVec3::new(5.0, 5.0, 2.0),
+        },
+        Some(texture(
+            Color::rgbft(1.0, 1.0, 1.0, 1.0, 0.0),
+            finish(|f| {
+                f.ambient = DVec3::ZERO;
+                f.diffuse = 0.0;
+            }),
+        )),
+    );
+    o.interior = Some(desc::Interior {
+        fade_distance: 1.0,
+        fade_power: 2.0,
+        fade_color: DVec3::new(0.0, 0.5, 1.0),
+        ..desc::Interior::default()
+    });
+    d.objects.push(o);
+    let s = lowered(&d);
+    assert!(
+        close3(pixel(&s, 4, 4, 2, 2), [0.2, 0.6, 1.0], 1e-6),
+        "{:?}",
+        pixel(&s, 4, 4, 2, 2)
+    );
+}
+
+#[test]
+fn csg_hits_and_inside() {
+    // §5.2 ✔: two unit spheres at 0 and x; ray from +x toward −x: union hits at x = 2,
+    // intersection at x = 1, difference (first minus second) at x = 0 (the inner surface).
+    let sph = |c: DVec3| {
+        object(
+            desc::Shape::Sphere {
+                center: c,
+                radius: 1.0,
+            },
+            None,
+        )
+    };
+    for (op, hit_x) in [
+        (desc::CsgOp::Union, 2.0),
+        (desc::CsgOp::Intersection, 1.0),
+        (desc::CsgOp::Difference, 0.0),
+    ] {
+        let mut d = scene37();
+        d.objects.push(object(
+            desc::Shape::Csg {
+                op,
+                children: vec![sph(DVec3::ZERO), sph(DVec3::X)],
+            },
+            None,
+        ));
+        let s = lowered(&d);
+        let h = s.geometry.closest(
+            &Ray::new(DVec3::new(5.0, 0.0, 0.0), -DVec3::X),
+            1e-4,
+            1e9,
+            RayKind::Primary,
+        );
+        let x = 5.0 - h.expect("hit").shape.t;
+        assert!((x - hit_x).abs() < 1e-9, "{op:?}: {x}");
+        if op == desc::CsgOp::Difference {
+            // inside(difference, <-.5,0,0>) = 1, <.5,0,0> = 0.
+            let top = s.geometry.containers[0].0;
+            assert!(s.geometry.inside(top, DVec3::new(-0.5, 0.0, 0.0)));
+            assert!(!s.geometry.inside(top, DVec3::new(0.5, 0.0, 0.0)));
+        }
+    }
+    // Inverse sphere: inside(0) = 0, inside(5) = 1.
+    let mut d = scene37();
+    let mut o = sph(DVec3::ZERO);
+    o.flags.inverse = true;
+    d.objects.push(o);
+    let s = lowered(&d);
+    let top = s.geometry.containers[0].0;
+    assert!(!s.geometry.inside(top, DVec3::ZERO) && s.geometry.inside(top, DVec3::splat(5.0)));
+    // Clipped by plane{x,0}: only x < 0 remains, so a ray from +x hits the far side at x = −1.
+    let mut d = scene37();
+    let mut o = sph(DVec3::ZERO);
+    o.clipped_by.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::X,
+            distance: 0.0,
+        },
+        None,
+    ));
+    d.objects.push(o);
+    let s = lowered(&d);
+    let h = s
+        .geometry
+        .closest(
+            &Ray::new(DVec3::new(5.0, 0.0, 0.0), -DVec3::X),
+            1e-4,
+            1e9,
+            RayKind::Primary,
+        )
+        .unwrap();
+    assert!((5.0 - h.shape.t + 1.0).abs() < 1e-9);
+}
+
+/// The first end-to-end scene: checkered plane, reflective sphere, point light with shadows.
+pub(crate) fn demo_scene() -> SceneDesc {
+    let mut d = scene37();
+    let checker = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Checker),
+            map: desc::ColorMap {
+                entries: vec![
+                    (0.0, Color::rgb(1.0, 1.0, 1.0)),
+                    (1.0, Color::rgb(0.2, 0.2, 0.2)),
+                ],
+            },
+        },
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    let plane_tex = desc::Texture {
+        layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+            pigment: checker,
+            normal: None,
+            finish: finish(|_| {}),
+        })],
+        span: Span::detached(),
+    };
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: -1.0,
+        },
+        Some(plane_tex),
+    ));
+    let mirror = finish(|f| {
+        f.reflection.min = DVec3::splat(0.5);
+        f.reflection.max = DVec3::splat(0.5);
+        f.phong = 1.0;
+    });
+    d.objects.push(object(
+        desc::Shape::Sphere {
+            center: DVec3::new(0.0, 0.0, 3.0),
+            radius: 1.0,
+        },
+        Some(texture(Color::rgb(1.0, 0.3, 0.2), mirror)),
+    ));
+    d.lights
+        .push(light(DVec3::new(-5.0, 8.0, -4.0), DVec3::ONE));
+    d.background = Some(Color::rgb(0.2, 0.3, 0.6));
+    d.camera.location = DVec3::new(0.0, 1.0, -3.0);
+    d.camera.right = DVec3::X;
+    d
+}
+
+#[test]
+fn deterministic_for_any_thread_count() {
+    let s = lowered(&demo_scene());
+    let run = |threads| {
+        let mut o = RenderOptions::new(48, 40);
+        o.threads = Some(threads);
+        render(&s, &o)
+    };
+    let one = run(1);
+    for n in [2, 4] {
+        assert!(one.pixels == run(n).pixels, "{n} threads differ");
+    }
+    // A region is exactly the same pixels as that part of the full frame.
+    let mut o = RenderOptions::new(48, 40);
+    o.region = Some((5, 7, 40, 33));
+    let part = render(&s, &o);
+    for y in 0..part.height {
+        for x in 0..part.width {
+            assert_eq!(part.get(x, y), one.get(x + 5, y + 7));
+        }
+    }
+}
+
+#[test]
+fn render_benchmark() {
+    // Not a timing assertion: prints primary rays per second for a small scene.
+    let s = lowered(&demo_scene());
+    let (w, h) = (160, 120);
+    let start = std::time::Instant::now();
+    let img = render(&s, &RenderOptions::new(w, h));
+    let secs = start.elapsed().as_secs_f64();
+    assert!(img.pixels.iter().all(|p| p.iter().all(|c| c.is_finite())));
+    println!(
+        "render benchmark: {w}x{h} in {secs:.3} s = {:.0} primary rays/s",
+        (w * h) as f64 / secs
+    );
+}
+
+/// Renders `pov` with the installed POV-Ray as linear 16-bit PNG; `None` (with a message) when
+/// POV-Ray is not installed.
+pub(crate) fn povray_linear(name: &str, pov: &str, w: u32, h: u32) -> Option<Vec<[f64; 3]>> {
+    if !std::path::Path::new("/usr/bin/povray").exists() {
+        eprintln!("SKIPPED: /usr/bin/povray not installed, cannot cross-check {name}");
+        return None;
+    }
+    let dir = std::env::temp_dir().join(format!("whitted-tracer-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).ok()?;
+    let src = dir.join("scene.pov");
+    let out = dir.join("out.png");
+    std::fs::write(&src, pov).ok()?;
+    let status = std::process::Command::new("/usr/bin/povray")
+        .arg(format!("+I{}", src.display()))
+        .arg(format!("+O{}", out.display()))
+        .args([
+            format!("+W{w}"),
+            format!("+H{h}"),
+            "-D".into(),
+            "-GA".into(),
+            "+FN16".into(),
+            "File_Gamma=1.0".into(),
+        ])
+        .current_dir(&dir)
+        .output()
+        .ok()?;
+    assert!(
+        status.status.success(),
+        "povray failed: {}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    let img = image::open(&out).expect("povray output").to_rgb16();
+    let _ = std::fs::remove_dir_all(&dir);
+    Some(
+        img.pixels()
+            .map(|p| [0, 1, 2].map(|i| p.0[i] as f64 / 65535.0))
+            .collect(),
+    )
+}
+
+/// Compares our render with POV-Ray's: returns (fraction of pixels off by more than `tol`, max diff).
+pub(crate) fn compare_with_povray(
+    s: &Scene,
+    reference: &[[f64; 3]],
+    w: u32,
+    h: u32,
+    tol: f64,
+) -> (f64, f64) {
+    let img = render(s, &RenderOptions::new(w, h));
+    let mut bad = 0usize;
+    let mut worst = 0.0f64;
+    for (p, r) in img.pixels.iter().zip(reference) {
+        let d = (0..3)
+            .map(|i| ((p[i] as f64).clamp(0.0, 1.0) - r[i]).abs())
+            .fold(0.0, f64::max);
+        worst = worst.max(d);
+        if d > tol {
+            bad += 1;
+        }
+    }
+    eprintln!(
+        "cross-check: {bad} of {} pixels off by more than {tol:.4}, max difference {worst:.4}",
+        img.pixels.len()
+    );
+    (bad as f64 / img.pixels.len() as f64, worst)
+}
+
+const DEMO_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0,1,-3> direction z right x up y }
+background { rgb <0.2,0.3,0.6> }
+light_source { <-5,8,-4> rgb 1 }
+plane { y, -1 pigment { checker rgb 1, rgb 0.2 } }
+sphere { <0,0,3>, 1 pigment { rgb <1,0.3,0.2> } finish { reflection 0.5 phong 1 } }
+";
+
+#[test]
+fn demo_matches_povray() {
+    let (w, h) = (64, 48);
+    let Some(reference) = povray_linear("demo", DEMO_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) = compare_with_povray(&lowered(&demo_scene()), &reference, w, h, 2.0 / 255.0);
+    // Edge pixels of the checker and the silhouette may fall either side; everything else matches.
+    assert!(
+        bad < 0.01,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
+
+fn with_transform(mut o: desc::Object, t: Transform) -> desc::Object {
+    o.transform = t;
+    o
+}
+
+fn lit(c: Color) -> Option<desc::Texture> {
+    Some(texture(c, finish(|f| f.phong = 0.5)))
+}
+
+const SHAPES_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0,3,-8> look_at <0,0.5,0> right x*4/3 }
+background { rgb <0.1,0.1,0.2> }
+light_source { <-6,10,-8> rgb 1 }
+light_source { <6,4,-3> rgb <0.3,0.3,0.4> }
+plane { y, -1 pigment { checker rgb 0.9, rgb 0.4 } }
+box { <-0.7,-0.7,-0.7>, <0.7,0.7,0.7> rotate <20,35,0> translate <-2.6,0,0> pigment { rgb <1,0.2,0.2> } finish { phong 0.5 } }
+cylinder { <-0.9,-1,1.5>, <-0.9,1.2,1.8>, 0.5 pigment { rgb <0.2,1,0.2> } finish { phong 0.5 } }
+cone { <0.9,-1,1.5>, 0.7, <0.9,1.2,1.5>, 0.1 pigment { rgb <0.2,0.4,1> } finish { phong 0.5 } }
+torus { 0.8, 0.25 rotate x*60 translate <2.6,0.2,0> pigment { rgb <1,1,0.2> } finish { phong 0.5 } }
+disc { <0,-0.5,-1.5>, <0,1,-0.5>, 0.8, 0.3 pigment { rgb <1,0.5,0> } finish { phong 0.5 } }
+triangle { <-1,1.6,0.5>, <1,1.6,0.5>, <0,2.6,1> pigment { rgb <0.8,0.2,1> } finish { phong 0.5 } }
+cylinder { <2.4,-1,2>, <2.4,0.5,2>, 0.4 open scale <1,1,1.5> pigment { rgb 1 } finish { phong 0.5 } }
+";
+
+fn shapes_scene() -> SceneDesc {
+    let mut d = scene37();
+    d.background = Some(Color::rgb(0.1, 0.1, 0.2));
+    d.lights
+        .push(light(DVec3::new(-6.0, 10.0, -8.0), DVec3::ONE));
+    d.lights
+        .push(light(DVec3::new(6.0, 4.0, -3.0), DVec3::new(0.3, 0.3, 0.4)));
+    let checker = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Checker),
+            map: desc::ColorMap {
+                entries: vec![
+                    (0.0, Color::rgb(0.9, 0.9, 0.9)),
+                    (1.0, Color::rgb(0.4, 0.4, 0.4)),
+                ],
+            },
+        },
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    let plane_tex = desc::Texture {
+        layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+            pigment: checker,
+            normal: None,
+            finish: finish(|_| {}),
+        })],
+        span: Span::detached(),
+    };
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: -1.0,
+        },
+        Some(plane_tex),
+    ));
+    d.objects.push(with_transform(
+        object(
+            desc::Shape::Box {
+                min: DVec3::splat(-0.7),
+                max: DVec3::splat(0.7),
+            },
+            lit(Color::rgb(1.0, 0.2, 0.2)),
+        ),
+        Transform::rotate(DVec3::new(20.0, 35.0, 0.0))
+            .then(&Transform::translate(DVec3::new(-2.6, 0.0, 0.0))),
+    ));
+    d.objects.push(object(
+        desc::Shape::Cylinder {
+            base: DVec3::new(-0.9, -1.0, 1.5),
+            cap: DVec3::new(-0.9, 1.2, 1.8),
+            radius: 0.5,
+            open: false,
+        },
+        lit(Color::rgb(0.2, 1.0, 0.2)),
+    ));
+    d.objects.push(object(
+        desc::Shape::Cone {
+            base: DVec3::new(0.9, -1.0, 1.5),
+            base_radius: 0.7,
+            cap: DVec3::new(0.9, 1.2, 1.5),
+            cap_radius: 0.1,
+            open: false,
+        },
+        lit(Color::rgb(0.2, 0.4, 1.0)),
+    ));
+    d.objects.push(with_transform(
+        object(
+            desc::Shape::Torus {
+                major: 0.8,
+                minor: 0.25,
+            },
+            lit(Color::rgb(1.0, 1.0, 0.2)),
+        ),
+        Transform::rotate(DVec3::X * 60.0).then(&Transform::translate(DVec3::new(2.6, 0.2, 0.0))),
+    ));
+    d.objects.push(object(
+        desc::Shape::Disc {
+            center: DVec3::new(0.0, -0.5, -1.5),
+            normal: DVec3::new(0.0, 1.0, -0.5).normalize(),
+            radius: 0.8,
+            hole_radius: 0.3,
+        },
+        lit(Color::rgb(1.0, 0.5, 0.0)),
+    ));
+    d.objects.push(object(
+        desc::Shape::Triangle {
+            points: [
+                DVec3::new(-1.0, 1.6, 0.5),
+                DVec3::new(1.0, 1.6, 0.5),
+                DVec3::new(0.0, 2.6, 1.0),
+            ],
+        },
+        lit(Color::rgb(0.8, 0.2, 1.0)),
+    ));
+    d.objects.push(with_transform(
+        object(
+            desc::Shape::Cylinder {
+                base: DVec3::new(2.4, -1.0, 2.0),
+                cap: DVec3::new(2.4, 0.5, 2.0),
+                radius: 0.4,
+                open: true,
+            },
+            lit(Color::WHITE),
+        ),
+        Transform::scale(DVec3::new(1.0, 1.0, 1.5)),
+    ));
+    d.camera = look_at_camera(
+        DVec3::new(0.0, 3.0, -8.0),
+        DVec3::new(0.0, 0.5, 0.0),
+        4.0 / 3.0,
+    );
+    d
+}
+
+/// POV-Ray's `location L look_at T right x*aspect` camera (§1.3), computed here as the interpreter will.
+fn look_at_camera(location: DVec3, target: DVec3, aspect: f64) -> desc::Camera {
+    let d = (target - location).normalize();
+    let r = DVec3::Y.cross(d).normalize();
+    let u = d.cross(r);
+    desc::Camera {
+        location,
+        direction: d,
+        right: r * aspect,
+        up: u,
+        ..desc::Camera::default()
+    }
+}
+
+#[test]
+fn shapes_match_povray() {
+    let (w, h) = (80, 60);
+    let Some(reference) = povray_linear("shapes", SHAPES_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) =
+        compare_with_povray(&lowered(&shapes_scene()), &reference, w, h, 2.0 / 255.0);
+    assert!(
+        bad < 0.02,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
+
+const GLASS_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0,2,-5> look_at <0,0,0> right x }
+background { rgb <0.3,0.5,0.8> }
+light_source { <-4,8,-6> rgb 1 }
+plane { y, -1 pigment { checker rgb <1,0.9,0.8>, rgb <0.1,0.2,0.3> } }
+sphere { <0,0,0>, 1 pigment { rgbf <0.95,1,0.95,0.9> } finish { phong 0.8 reflection { 0, 1 fresnel } conserve_energy }
+  interior { ior 1.5 fade_distance 2 fade_power 2 fade_color <0.5,0.8,1> } }
+difference { box { <-0.6,-0.9,-0.6>, <0.6,0.2,0.6> } sphere { <0,0.2,0>, 0.5 } translate <2,0,1.5>
+  pigment { rgbt <1,0.4,0.4,0.5> } }
+";
+
+fn glass_scene() -> SceneDesc {
+    let mut d = scene37();
+    d.background = Some(Color::rgb(0.3, 0.5, 0.8));
+    d.lights
+        .push(light(DVec3::new(-4.0, 8.0, -6.0), DVec3::ONE));
+    let checker = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Checker),
+            map: desc::ColorMap {
+                entries: vec![
+                    (0.0, Color::rgb(1.0, 0.9, 0.8)),
+                    (1.0, Color::rgb(0.1, 0.2, 0.3)),
+                ],
+            },
+        },
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    let plane_tex = desc::Texture {
+        layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+            pigment: checker,
+            normal: None,
+            finish: finish(|_| {}),
+        })],
+        span: Span::detached(),
+    };
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: -1.0,
+        },
+        Some(plane_tex),
+    ));
+    let glass_fin = finish(|f| {
+        f.phong = 0.8;
+        f.reflection.max = DVec3::ONE;
+        f.reflection.fresnel = true;
+        f.conserve_energy = true;
+    });
+    let mut s = object(
+        desc::Shape::Sphere {
+            center: DVec3::ZERO,
+            radius: 1.0,
+        },
+        Some(texture(Color::rgbft(0.95, 1.0, 0.95, 0.9, 0.0), glass_fin)),
+    );
+    s.interior = Some(desc::Interior {
+        ior: 1.5,
+        fade_distance: 2.0,
+        fade_power: 2.0,
+        fade_color: DVec3::new(0.5, 0.8, 1.0),
+        ..desc::Interior::default()
+    });
+    d.objects.push(s);
+    let t = Transform::translate(DVec3::new(2.0, 0.0, 1.5));
+    let a = with_transform(
+        object(
+            desc::Shape::Box {
+                min: DVec3::new(-0.6, -0.9, -0.6),
+                max: DVec3::new(0.6, 0.2, 0.6),
+            },
+            None,
+        ),
+        t,
+    );
+    let b = with_transform(
+        object(
+            desc::Shape::Sphere {
+                center: DVec3::new(0.0, 0.2, 0.0),
+                radius: 0.5,
+            },
+            None,
+        ),
+        t,
+    );
+    d.objects.push(with_transform(
+        object(
+            desc::Shape::Csg {
+                op: desc::CsgOp::Difference,
+                children: vec![a, b],
+            },
+            Some(texture(
+                Color::rgbft(1.0, 0.4, 0.4, 0.0, 0.5),
+                finish(|_| {}),
+            )),
+        ),
+        t,
+    ));
+    d.camera = look_at_camera(DVec3::new(0.0, 2.0, -5.0), DVec3::ZERO, 1.0);
+    d
+}
+
+#[test]
+fn glass_and_csg_match_povray() {
+    let (w, h) = (64, 64);
+    let Some(reference) = povray_linear("glass", GLASS_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) = compare_with_povray(&lowered(&glass_scene()), &reference, w, h, 2.0 / 255.0);
+    assert!(
+        bad < 0.03,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
+
+fn spot(
+    location: DVec3,
+    point_at: DVec3,
+    radius: f64,
+    falloff: f64,
+    tightness: f64,
+) -> desc::Light {
+    desc::Light {
+        kind: desc::LightKind::Spot,
+        point_at,
+        radius,
+        falloff,
+        tightness,
+        ..light(location, DVec3::ONE)
+    }
+}
+
+const LIGHTS_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 ambient_light 0.5 }
+camera { location <0,6,-6> look_at <0,0,0> right x }
+plane { y, 0 pigment { rgb 1 } finish { diffuse 0.8 } }
+sphere { <-1.5,0.7,0>, 0.7 pigment { rgb <1,0.6,0.2> } finish { specular 0.6 roughness 0.02 metallic } }
+sphere { <1.5,0.7,0>, 0.7 pigment { rgb <0.3,0.6,1> } finish { phong 0.9 phong_size 80 brilliance 2 } no_shadow }
+light_source { <0,5,0> rgb <1,0.9,0.8> spotlight point_at <0,0,0> radius 25 falloff 40 tightness 5 }
+light_source { <-6,3,-2> rgb <0.3,0.3,0.5> fade_distance 3 fade_power 2 }
+light_source { <4,6,-4> rgb <0.4,0.2,0.2> parallel point_at <0,0,0> }
+light_source { <3,2,-6> rgb 0.3 shadowless }
+light_source { <0,4,3> rgb <0.2,0.5,0.2> cylinder point_at <0,0,-1> radius 1 falloff 2 tightness 2 }
+";
+
+fn lights_scene() -> SceneDesc {
+    let mut d = scene37();
+    d.global.ambient_light = DVec3::splat(0.5);
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: 0.0,
+        },
+        Some(texture(Color::WHITE, finish(|f| f.diffuse = 0.8))),
+    ));
+    d.objects.push(object(
+        desc::Shape::Sphere {
+            center: DVec3::new(-1.5, 0.7, 0.0),
+            radius: 0.7,
+        },
+        Some(texture(
+            Color::rgb(1.0, 0.6, 0.2),
+            finish(|f| {
+                f.specular = 0.6;
+                f.roughness = 0.02;
+                f.metallic = 1.0;
+            }),
+        )),
+    ));
+    let mut s2 = object(
+        desc::Shape::Sphere {
+            center: DVec3::new(1.5, 0.7, 0.0),
+            radius: 0.7,
+        },
+        Some(texture(
+            Color::rgb(0.3, 0.6, 1.0),
+            finish(|f| {
+                f.phong = 0.9;
+                f.phong_size = 80.0;
+                f.brilliance = 2.0;
+            }),
+        )),
+    );
+    s2.flags.no_shadow = true;
+    d.objects.push(s2);
+    let mut l = spot(DVec3::new(0.0, 5.0, 0.0), DVec3::ZERO, 25.0, 40.0, 5.0);
+    l.color = DVec3::new(1.0, 0.9, 0.8);
+    d.lights.push(l);
+    let mut l = light(DVec3::new(-6.0, 3.0, -2.0), DVec3::new(0.3, 0.3, 0.5));
+    l.fade_distance = 3.0;
+    l.fade_power = 2.0;
+    d.lights.push(l);
+    let mut l = light(DVec3::new(4.0, 6.0, -4.0), DVec3::new(0.4, 0.2, 0.2));
+    l.parallel = true;
+    l.point_at = DVec3::ZERO;
+    d.lights.push(l);
+    let mut l = light(DVec3::new(3.0, 2.0, -6.0), DVec3::splat(0.3));
+    l.shadowless = true;
+    d.lights.push(l);
+    let mut l = light(DVec3::new(0.0, 4.0, 3.0), DVec3::new(0.2, 0.5, 0.2));
+    l.kind = desc::LightKind::Cylinder;
+    l.point_at = DVec3::new(0.0, 0.0, -1.0);
+    l.radius = 1.0;
+    l.falloff = 2.0;
+    l.tightness = 2.0;
+    d.lights.push(l);
+    d.camera = look_at_camera(DVec3::new(0.0, 6.0, -6.0), DVec3::ZERO, 1.0);
+    d
+}
+
+#[test]
+fn lights_match_povray() {
+    let (w, h) = (64, 64);
+    let Some(reference) = povray_linear("lights", LIGHTS_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) =
+        compare_with_povray(&lowered(&lights_scene()), &reference, w, h, 2.0 / 255.0);
+    assert!(
+        bad < 0.005,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
+
+const LEGACY_FOG_POV: &str = "global_settings { max_trace_level 3 }
+camera { location <0,1,-6> look_at <0,1,0> right x }
+background { rgbt <0.4,0.6,0.9,0.5> }
+fog { distance 12 color rgbt <0.8,0.8,0.9,0.1> }
+fog { fog_type 2 distance 3 color rgb <1,0.9,0.8> fog_offset 0.2 fog_alt 0.4 }
+light_source { <3,6,-5> rgb 1 }
+plane { y, 0 hollow pigment { checker rgb 1, rgb <0.3,0.1,0.1> } finish { reflection 0.3 } }
+sphere { <0,1,2>, 1 pigment { rgbf <1,0.6,0.6,0.5> } finish { ambient 0.3 } }
+sphere { <0,1,2>, 1.5 hollow pigment { rgbt 1 } }
+";
+
+fn legacy_fog_scene() -> SceneDesc {
+    // No #version and no assumed_gamma: legacy opacity, background without filter/transmit, no gamma.
+    let mut d = SceneDesc {
+        language_version: 3.62,
+        version_given: false,
+        ..SceneDesc::default()
+    };
+    d.global.max_trace_level = 3;
+    d.background = Some(Color::rgbft(0.4, 0.6, 0.9, 0.0, 0.5));
+    let fog = |fog_type, distance, color| desc::Fog {
+        fog_type,
+        distance,
+        color,
+        turbulence: None,
+        turb_depth: 0.5,
+        octaves: 6,
+        omega: 0.5,
+        lambda: 2.0,
+        offset: 0.0,
+        alt: 0.0,
+        up: DVec3::Y,
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    d.fogs
+        .push(fog(1, 12.0, Color::rgbft(0.8, 0.8, 0.9, 0.0, 0.1)));
+    let mut g = fog(2, 3.0, Color::rgb(1.0, 0.9, 0.8));
+    g.offset = 0.2;
+    g.alt = 0.4;
+    d.fogs.push(g);
+    d.lights.push(light(DVec3::new(3.0, 6.0, -5.0), DVec3::ONE));
+    let checker = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Checker),
+            map: desc::ColorMap {
+                entries: vec![(0.0, Color::WHITE), (1.0, Color::rgb(0.3, 0.1, 0.1))],
+            },
+        },
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    let plane_fin = finish(|f| {
+        f.reflection.min = DVec3::splat(0.3);
+        f.reflection.max = DVec3::splat(0.3);
+    });
+    let mut plane = object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: 0.0,
+        },
+        Some(desc::Texture {
+            layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+                pigment: checker,
+                normal: None,
+                finish: plane_fin,
+            })],
+            span: Span::detached(),
+        }),
+    );
+    plane.flags.hollow = Some(true);
+    d.objects.push(plane);
+    d.objects.push(object(
+        desc::Shape::Sphere {
+            center: DVec3::new(0.0, 1.0, 2.0),
+            radius: 1.0,
+        },
+        Some(texture(
+            Color::rgbft(1.0, 0.6, 0.6, 0.5, 0.0),
+            finish(|f| f.ambient = DVec3::splat(0.3)),
+        )),
+    ));
+    let mut shell = object(
+        desc::Shape::Sphere {
+            center: DVec3::new(0.0, 1.0, 2.0),
+            radius: 1.5,
+        },
+        Some(texture(
+            Color::rgbft(1.0, 1.0, 1.0, 0.0, 1.0),
+            finish(|_| {}),
+        )),
+    );
+    shell.flags.hollow = Some(true);
+    d.objects.push(shell);
+    d.camera = look_at_camera(DVec3::new(0.0, 1.0, -6.0), DVec3::new(0.0, 1.0, 0.0), 1.0);
+    d
+}
+
+#[test]
+fn legacy_and_fog_match_povray() {
+    // POV-Ray writes legacy scenes linearly: the 16-bit file holds the computed values even without File_Gamma.
+    let (w, h) = (64, 64);
+    let Some(reference) = povray_linear("legacyfog", LEGACY_FOG_POV, w, h) else {
+        return;
+    };
+    let s = lowered(&legacy_fog_scene());
+    assert_eq!(s.gamma, crate::render::scene::GammaMode::Off);
+    let (bad, worst) = compare_with_povray(&s, &reference, w, h, 2.0 / 255.0);
+    assert!(
+        bad < 0.005,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
