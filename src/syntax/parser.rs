@@ -126,6 +126,13 @@ impl<'t> Builder<'t> {
             }
             Rule::entry => ItemKind::Entry(self.items_of(p)),
             Rule::cond_block => self.cond_block(p),
+            Rule::stray_hash => {
+                self.error(
+                    Diagnostic::warning(span, "a `#` without a directive name is ignored")
+                        .with_label("stray `#`"),
+                );
+                return None;
+            }
             Rule::directive => ItemKind::Directive(self.directive(p)?),
             Rule::EOI | Rule::rbrace | Rule::lbrace | Rule::rbracket | Rule::rparen => return None,
             _ => return None,
@@ -216,14 +223,14 @@ impl<'t> Builder<'t> {
             Rule::vector => ExprKind::Vector(
                 p.into_inner().filter(|q| q.as_rule() == Rule::expr).map(|q| self.expr(q)).collect(),
             ),
-            Rule::call => {
+            Rule::call | Rule::full_call => {
                 let mut inner = p.into_inner();
                 let (callee, callee_span) = match inner.next() {
                     Some(q) => (Arc::from(q.as_str()), self.span(&q)),
                     None => (Arc::from(""), span),
                 };
                 let args = inner
-                    .filter(|q| q.as_rule() == Rule::arg)
+                    .filter(|q| matches!(q.as_rule(), Rule::arg | Rule::full_arg))
                     .map(|q| {
                         let aspan = self.span(&q);
                         let mut items = Vec::new();
@@ -270,6 +277,7 @@ impl<'t> Builder<'t> {
                 let mut body = Vec::new();
                 for q in parts {
                     match q.as_rule() {
+                        Rule::expr => block.dims.push(self.expr(q)),
                         Rule::fn_params => {
                             block.params = q
                                 .into_inner()
@@ -371,6 +379,10 @@ impl<'t> Builder<'t> {
         let d = match rule {
             Rule::declare => {
                 let local = inner.next().map(|k| k.as_rule() == Rule::d_local).unwrap_or(false);
+                if inner.peek().map(|q| q.as_rule()) == Some(Rule::deprecation) {
+                    // The deprecation message is only shown by POV-Ray when the name is used.
+                    let _ = inner.next();
+                }
                 let target = match inner.next() {
                     Some(l) => self.lvalue(l),
                     None => LValue { name: Arc::from(""), indices: vec![], span },
