@@ -6,10 +6,15 @@ use whitted::diagnostics::SourceMap;
 use whitted::syntax;
 
 const INCLUDE_DIR: &str = "/usr/share/povray-3.7/include";
-const SCENE_DIRS: &[&str] = &["/usr/share/doc/povray/examples", "/usr/share/doc/povray-examples"];
+const SCENE_DIRS: &[&str] = &[
+    "/usr/share/doc/povray/examples",
+    "/usr/share/doc/povray-examples",
+];
 
 fn files_with_ext(dir: &Path, ext: &str, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
     for e in entries.flatten() {
         let p = e.path();
         if p.is_dir() {
@@ -24,7 +29,9 @@ fn files_with_ext(dir: &Path, ext: &str, out: &mut Vec<PathBuf>) {
 fn parse_all(files: &[PathBuf]) -> Vec<String> {
     let mut failures = Vec::new();
     for path in files {
-        let Ok(bytes) = std::fs::read(path) else { continue };
+        let Ok(bytes) = std::fs::read(path) else {
+            continue;
+        };
         let text = String::from_utf8_lossy(&bytes).into_owned();
         let mut sources = SourceMap::new();
         let id = sources.add(path.clone(), text);
@@ -50,8 +57,16 @@ fn every_standard_include_file_parses() {
     for f in &failures {
         println!("FAIL {f}");
     }
-    println!("{} of {} include files parse", files.len() - failures.len(), files.len());
-    assert!(failures.is_empty(), "{} include files fail to parse", failures.len());
+    println!(
+        "{} of {} include files parse",
+        files.len() - failures.len(),
+        files.len()
+    );
+    assert!(
+        failures.is_empty(),
+        "{} include files fail to parse",
+        failures.len()
+    );
 }
 
 #[test]
@@ -61,7 +76,9 @@ fn nearly_all_sample_scenes_parse() {
         files_with_ext(Path::new(dir), "pov", &mut files);
     }
     if files.is_empty() {
-        println!("SKIPPED: no sample scenes under {SCENE_DIRS:?} (povray-examples is not installed)");
+        println!(
+            "SKIPPED: no sample scenes under {SCENE_DIRS:?} (povray-examples is not installed)"
+        );
         return;
     }
     files.sort();

@@ -91,7 +91,9 @@ pub(super) fn check(text: &str, limit: usize) -> Option<(usize, &'static str)> {
                     j += 1;
                 }
                 match &text[start..j] {
-                    "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro" => directives += 1,
+                    "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro" => {
+                        directives += 1
+                    }
                     "end" => directives = directives.saturating_sub(1),
                     _ => {}
                 }
@@ -117,7 +119,10 @@ mod tests {
 
     #[test]
     fn ordinary_text_passes() {
-        assert_eq!(check("sphere { <0,1,2>, 1 } #if (a < b) #end // ((((", 8), None);
+        assert_eq!(
+            check("sphere { <0,1,2>, 1 } #if (a < b) #end // ((((", 8),
+            None
+        );
     }
 
     #[test]

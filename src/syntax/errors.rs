@@ -16,26 +16,27 @@ fn describe(rule: Rule) -> Option<&'static str> {
         rbracket => "`]`",
         rangle => "`>` or `,`",
         colon => "`:`",
-        expr | full_expr | number | string | ident | call | paren | vector | neg | pos | not | color_prefix
-        | fn_expr | arg => "an expression",
+        expr | full_expr | number | string | ident | call | paren | vector | neg | pos | not
+        | color_prefix | fn_expr | arg => "an expression",
         add | sub | mul | div | lt | le | gt | ge | eq | ne | and | or | ternary => "an operator",
         member | index => "an operator",
-        keyword | keyword_item | block | generic_block | numbers_block | array_block | function_block => {
-            "a keyword"
-        }
+        keyword | keyword_item | block | generic_block | numbers_block | array_block
+        | function_block => "a keyword",
         bad_block => "a keyword",
         entry => "`[`",
-        directive | declare | undef | if_dir | ifdef_dir | while_dir | for_dir | switch_dir | break_dir
-        | macro_dir | include_dir | version_dir | default_dir | message_dir | fopen_dir | fclose_dir
-        | rw_dir | render_dir | bad_directive | cond_block => "a directive",
+        directive | declare | undef | if_dir | ifdef_dir | while_dir | for_dir | switch_dir
+        | break_dir | macro_dir | include_dir | version_dir | default_dir | message_dir
+        | fopen_dir | fclose_dir | rw_dir | render_dir | bad_directive | cond_block => {
+            "a directive"
+        }
         d_end => "`#end`",
         d_else => "`#else`",
         d_elseif => "`#elseif`",
         d_case => "`#case`",
         d_range => "`#range`",
-        d_declare | d_local | d_undef | d_if | d_ifdef | d_ifndef | d_while | d_for | d_switch | d_break
-        | d_macro | d_include | d_version | d_default | d_debug | d_warning | d_error | d_fopen | d_fclose
-        | d_read | d_write | d_render | d_statistics => "a directive",
+        d_declare | d_local | d_undef | d_if | d_ifdef | d_ifndef | d_while | d_for | d_switch
+        | d_break | d_macro | d_include | d_version | d_default | d_debug | d_warning | d_error
+        | d_fopen | d_fclose | d_read | d_write | d_render | d_statistics => "a directive",
         lvalue => "an identifier",
         param | optional => "a parameter name",
         fn_params | fn_param => "a parameter name",
@@ -54,8 +55,13 @@ fn describe(rule: Rule) -> Option<&'static str> {
 fn found_at(text: &str, pos: usize) -> String {
     let rest = text.get(pos..).unwrap_or("");
     let mut chars = rest.char_indices();
-    let Some((_, c)) = chars.next() else { return "the end of the file".to_string() };
-    let word_len = |s: &str| s.find(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_')).unwrap_or(s.len());
+    let Some((_, c)) = chars.next() else {
+        return "end of file".to_string();
+    };
+    let word_len = |s: &str| {
+        s.find(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_'))
+            .unwrap_or(s.len())
+    };
     if c.is_ascii_alphabetic() || c == '_' {
         return format!("`{}`", &rest[..word_len(rest)]);
     }
@@ -66,7 +72,9 @@ fn found_at(text: &str, pos: usize) -> String {
         return format!("`{}`", &rest[..skipped + n]);
     }
     if c.is_ascii_digit() {
-        let n = rest.find(|ch: char| !(ch.is_ascii_digit() || ch == '.')).unwrap_or(rest.len());
+        let n = rest
+            .find(|ch: char| !(ch.is_ascii_digit() || ch == '.'))
+            .unwrap_or(rest.len());
         return format!("`{}`", &rest[..n]);
     }
     format!("`{c}`")
@@ -80,7 +88,9 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
     };
     let found = found_at(text, pos);
     let rest = text.get(pos..).unwrap_or("");
-    let word_end = rest.find(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_')).unwrap_or(rest.len());
+    let word_end = rest
+        .find(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_'))
+        .unwrap_or(rest.len());
     let end = if rest.starts_with('#') {
         pos + found.len().saturating_sub(2)
     } else {
@@ -97,30 +107,46 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
             }
         }
     }
-    // Punctuation first: "expected `}`" is the most useful thing to read.
-    expected.sort_by_key(|d| (!d.starts_with('`'), *d));
+    // Closing punctuation first: "expected `}`" is the most useful thing to read.
+    let rank = |d: &str| match d {
+        "`}`" | "`)`" | "`]`" | "`>` or `,`" => 0,
+        _ if d.starts_with('`') => 1,
+        _ => 2,
+    };
+    expected.sort_by_key(|d| (rank(d), *d));
     let list = match expected.len() {
         0 => String::new(),
         1 => expected[0].to_string(),
         n => format!("{} or {}", expected[..n - 1].join(", "), expected[n - 1]),
     };
     let trimmed = rest.trim_start_matches('#').trim_start_matches([' ', '\t']);
-    let mut d = if rest.starts_with('#') && ["end", "else", "elseif", "case", "range"].iter().any(|w| {
-        trimmed.starts_with(w) && !trimmed[w.len()..].starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_')
-    }) && !expected.contains(&"`#end`")
+    let mut d = if rest.starts_with('#')
+        && ["end", "else", "elseif", "case", "range"].iter().any(|w| {
+            trimmed.starts_with(w)
+                && !trimmed[w.len()..].starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_')
+        })
+        && !expected.contains(&"`#end`")
     {
-        Diagnostic::error(span, format!("unexpected {found}: there is no open directive it could belong to"))
-            .with_label(format!("unexpected {found}"))
+        Diagnostic::error(
+            span,
+            format!("unexpected {found}: there is no open directive it could belong to"),
+        )
+        .with_label(format!("unexpected {found}"))
     } else if list.is_empty() {
-        Diagnostic::error(span, format!("syntax error: unexpected {found}")).with_label("unexpected here")
+        Diagnostic::error(span, format!("syntax error: unexpected {found}"))
+            .with_label("unexpected here")
     } else {
-        Diagnostic::error(span, format!("unexpected {found}, expected {list}")).with_label(format!("expected {list}"))
+        Diagnostic::error(span, format!("unexpected {found}, expected {list}"))
+            .with_label(format!("expected {list}"))
     };
     if rest.starts_with('#') && expected.contains(&"`#end`") {
         d = d.with_help("a directive is still open here; each `#if`, `#while`, `#for`, `#switch` and `#macro` needs an `#end`");
     }
     let word = &rest[..word_end];
-    if !word.is_empty() && word.starts_with(|c: char| c.is_ascii_alphabetic()) && !keywords::is_keyword(word) {
+    if !word.is_empty()
+        && word.starts_with(|c: char| c.is_ascii_alphabetic())
+        && !keywords::is_keyword(word)
+    {
         if let Some(s) = did_you_mean(word, keywords::KEYWORDS.iter().copied()) {
             d = d.with_help(format!("did you mean `{s}`?"));
         }

@@ -24,13 +24,28 @@ const PARSE_STACK: usize = 256 << 20;
 pub fn parse(sources: &SourceMap, file: FileId) -> (ast::File, Diagnostics) {
     let Some(src) = sources.get(file) else {
         let d = Diagnostic::error(Span::new(file, 0, 0), "internal error: no such source file");
-        return (ast::File { id: file, items: Vec::new() }, vec![d]);
+        return (
+            ast::File {
+                id: file,
+                items: Vec::new(),
+            },
+            vec![d],
+        );
     };
     let text: &str = &src.text;
     if let Some((pos, what)) = depth::check(text, MAX_NESTING) {
-        let d = Diagnostic::error(Span::new(file, pos, pos + 1), format!("{what} nest too deeply"))
-            .with_label(format!("more than {MAX_NESTING} levels deep here"));
-        return (ast::File { id: file, items: Vec::new() }, vec![d]);
+        let d = Diagnostic::error(
+            Span::new(file, pos, pos + 1),
+            format!("{what} nest too deeply"),
+        )
+        .with_label(format!("more than {MAX_NESTING} levels deep here"));
+        return (
+            ast::File {
+                id: file,
+                items: Vec::new(),
+            },
+            vec![d],
+        );
     }
     // Run pest on a thread with a big stack; memory is only committed as it is used.
     let result = std::thread::scope(|s| {
@@ -45,7 +60,10 @@ pub fn parse(sources: &SourceMap, file: FileId) -> (ast::File, Diagnostics) {
         // Thread creation failed (resource limits): parse here instead.
         Err(_) => parser::parse_text(text, file),
         Ok(Err(_)) => {
-            let d = Diagnostic::error(Span::new(file, 0, 0), "internal error: the parser crashed on this file");
+            let d = Diagnostic::error(
+                Span::new(file, 0, 0),
+                "internal error: the parser crashed on this file",
+            );
             (Vec::new(), vec![d])
         }
     };

@@ -26,7 +26,10 @@ impl NumberListEntry {
 /// components must be. Returns the entries with the byte offset (in `text`) where each starts, or the
 /// offset and message of the first error.
 pub fn scan_number_list(text: &str) -> Result<Vec<(NumberListEntry, usize)>, (usize, String)> {
-    let mut s = Scanner { b: text.as_bytes(), i: 0 };
+    let mut s = Scanner {
+        b: text.as_bytes(),
+        i: 0,
+    };
     let mut out = Vec::with_capacity(text.len() / 24);
     loop {
         s.skip()?;
@@ -58,7 +61,13 @@ pub fn scan_number_list(text: &str) -> Result<Vec<(NumberListEntry, usize)>, (us
             if len < 2 {
                 return Err((start, "a vector needs at least 2 components".into()));
             }
-            out.push((NumberListEntry::Vector { comps, len: len as u8 }, start));
+            out.push((
+                NumberListEntry::Vector {
+                    comps,
+                    len: len as u8,
+                },
+                start,
+            ));
         } else {
             let v = s.signed_number()?;
             out.push((NumberListEntry::Float(v), start));
@@ -158,9 +167,12 @@ impl Scanner<'_> {
         self.i = j;
         // Integers (face indices, counts) are the common case: read them without the float parser.
         let v = if int_end == j && j - start < 16 {
-            b[start..j].iter().fold(0u64, |acc, d| acc * 10 + u64::from(d - b'0')) as f64
+            b[start..j]
+                .iter()
+                .fold(0u64, |acc, d| acc * 10 + u64::from(d - b'0')) as f64
         } else {
-            let s = std::str::from_utf8(&b[start..j]).map_err(|_| (start, "expected a number".to_string()))?;
+            let s = std::str::from_utf8(&b[start..j])
+                .map_err(|_| (start, "expected a number".to_string()))?;
             super::parser::parse_number(s)
         };
         Ok(if negative { -v } else { v })
@@ -173,9 +185,19 @@ mod tests {
 
     #[test]
     fn floats_and_vectors() {
-        let r = scan_number_list(" 3, <1,2,3>, <-1.5, .5, 1e2> /* c /* n */ */ <0, - 1,+2>\n// x\n").unwrap();
+        let r =
+            scan_number_list(" 3, <1,2,3>, <-1.5, .5, 1e2> /* c /* n */ */ <0, - 1,+2>\n// x\n")
+                .unwrap();
         let vals: Vec<Vec<f64>> = r.iter().map(|(e, _)| e.components().to_vec()).collect();
-        assert_eq!(vals, vec![vec![3.0], vec![1.0, 2.0, 3.0], vec![-1.5, 0.5, 100.0], vec![0.0, -1.0, 2.0]]);
+        assert_eq!(
+            vals,
+            vec![
+                vec![3.0],
+                vec![1.0, 2.0, 3.0],
+                vec![-1.5, 0.5, 100.0],
+                vec![0.0, -1.0, 2.0]
+            ]
+        );
         assert_eq!(r[1].1, 4);
     }
 

@@ -64,12 +64,19 @@ struct Builder<'t> {
 impl<'t> Builder<'t> {
     fn new(text: &'t str, file: FileId, base: usize) -> Builder<'t> {
         let _ = text;
-        Builder { _text: std::marker::PhantomData, file, base, diags: RefCell::new(Vec::new()) }
+        Builder {
+            _text: std::marker::PhantomData,
+            file,
+            base,
+            diags: RefCell::new(Vec::new()),
+        }
     }
 
     fn span(&self, p: &Pair<Rule>) -> Span {
         let s = p.as_span();
-        Span::new(self.file, self.base + s.start(), self.base + s.end())
+        // pest lets a rule that ends in a repetition swallow the blanks after it; spans should not.
+        let end = s.start() + s.as_str().trim_end().len();
+        Span::new(self.file, self.base + s.start(), self.base + end)
     }
 
     fn error(&self, d: Diagnostic) {
@@ -84,8 +91,11 @@ impl<'t> Builder<'t> {
             None => {
                 // Only possible if the grammar's list and KEYWORDS disagree (a test guards this).
                 self.error(
-                    Diagnostic::error(self.span(p), format!("internal error: `{text}` is not in the keyword table"))
-                        .with_label("unknown keyword"),
+                    Diagnostic::error(
+                        self.span(p),
+                        format!("internal error: `{text}` is not in the keyword table"),
+                    )
+                    .with_label("unknown keyword"),
                 );
                 "object"
             }
@@ -165,7 +175,10 @@ impl<'t> Builder<'t> {
                     _ => {
                         let index = match op.into_inner().next() {
                             Some(q) => self.expr(q),
-                            None => Expr { kind: ExprKind::Number(0.0), span },
+                            None => Expr {
+                                kind: ExprKind::Number(0.0),
+                                span,
+                            },
                         };
                         ExprKind::Index(Box::new(lhs), Box::new(index))
                     }
@@ -193,9 +206,13 @@ impl<'t> Builder<'t> {
                     Some(o) => ExprKind::Binary(o, Box::new(lhs), Box::new(rhs)),
                     None => {
                         // The ternary operator carries its middle operand.
-                        let middle = match op.into_inner().find(|q| q.as_rule() == Rule::full_expr) {
+                        let middle = match op.into_inner().find(|q| q.as_rule() == Rule::full_expr)
+                        {
                             Some(q) => self.expr(q),
-                            None => Expr { kind: ExprKind::Number(0.0), span },
+                            None => Expr {
+                                kind: ExprKind::Number(0.0),
+                                span,
+                            },
                         };
                         ExprKind::Ternary(Box::new(lhs), Box::new(middle), Box::new(rhs))
                     }
@@ -216,12 +233,21 @@ impl<'t> Builder<'t> {
             Rule::ident => ExprKind::Ident(Arc::from(p.as_str())),
             Rule::paren => {
                 return match p.into_inner().find(|q| q.as_rule() == Rule::full_expr) {
-                    Some(q) => Expr { span, ..self.expr(q) },
-                    None => Expr { kind: ExprKind::Number(0.0), span },
+                    Some(q) => Expr {
+                        span,
+                        ..self.expr(q)
+                    },
+                    None => Expr {
+                        kind: ExprKind::Number(0.0),
+                        span,
+                    },
                 };
             }
             Rule::vector => ExprKind::Vector(
-                p.into_inner().filter(|q| q.as_rule() == Rule::expr).map(|q| self.expr(q)).collect(),
+                p.into_inner()
+                    .filter(|q| q.as_rule() == Rule::expr)
+                    .map(|q| self.expr(q))
+                    .collect(),
             ),
             Rule::call | Rule::full_call => {
                 let mut inner = p.into_inner();
@@ -238,7 +264,11 @@ impl<'t> Builder<'t> {
                         Arg { items, span: aspan }
                     })
                     .collect();
-                ExprKind::Call { callee, callee_span, args }
+                ExprKind::Call {
+                    callee,
+                    callee_span,
+                    args,
+                }
             }
             _ => ExprKind::Number(0.0),
         };
@@ -250,7 +280,13 @@ impl<'t> Builder<'t> {
     fn block(&self, p: Pair<Rule>) -> Block {
         let span = self.span(&p);
         let Some(inner) = p.into_inner().next() else {
-            return Block { keyword: "object", keyword_span: span, dims: vec![], params: vec![], body: None };
+            return Block {
+                keyword: "object",
+                keyword_span: span,
+                dims: vec![],
+                params: vec![],
+                body: None,
+            };
         };
         let rule = inner.as_rule();
         let mut parts = inner.into_inner();
@@ -258,13 +294,20 @@ impl<'t> Builder<'t> {
             Some(k) => (self.keyword(&k), self.span(&k)),
             None => ("object", span),
         };
-        let mut block = Block { keyword, keyword_span, dims: vec![], params: vec![], body: None };
+        let mut block = Block {
+            keyword,
+            keyword_span,
+            dims: vec![],
+            params: vec![],
+            body: None,
+        };
         match rule {
             Rule::array_block => {
                 for q in parts {
                     match q.as_rule() {
                         Rule::dim => {
-                            if let Some(e) = q.into_inner().find(|r| r.as_rule() == Rule::full_expr) {
+                            if let Some(e) = q.into_inner().find(|r| r.as_rule() == Rule::full_expr)
+                            {
                                 block.dims.push(self.expr(e));
                             }
                         }
@@ -288,7 +331,10 @@ impl<'t> Builder<'t> {
                         Rule::fn_expr => {
                             let ispan = self.span(&q);
                             if let Some(e) = q.into_inner().next() {
-                                body.push(Item { kind: ItemKind::Expr(self.expr(e)), span: ispan });
+                                body.push(Item {
+                                    kind: ItemKind::Expr(self.expr(e)),
+                                    span: ispan,
+                                });
                             }
                         }
                         Rule::items => self.push_items(q.into_inner(), &mut body),
@@ -327,16 +373,26 @@ impl<'t> Builder<'t> {
                 self.push_items(q.into_inner(), &mut body);
             }
         }
-        Block { keyword: "array", keyword_span, dims: vec![], params: vec![], body: Some(Body::Items(body)) }
+        Block {
+            keyword: "array",
+            keyword_span,
+            dims: vec![],
+            params: vec![],
+            body: Some(Body::Items(body)),
+        }
     }
 
     fn bad_block(&self, p: Pair<Rule>) {
         let mut inner = p.into_inner();
         let Some(word) = inner.next() else { return };
         let name = word.as_str();
-        let mut d = Diagnostic::error(self.span(&word), format!("`{name}` is not a keyword that takes a `{{ }}` block"))
-            .with_label("unknown block keyword");
-        if let Some(s) = crate::diagnostics::did_you_mean(name, keywords::KEYWORDS.iter().copied()) {
+        let mut d = Diagnostic::error(
+            self.span(&word),
+            format!("`{name}` is not a keyword that takes a `{{ }}` block"),
+        )
+        .with_label("unknown block keyword");
+        if let Some(s) = crate::diagnostics::did_you_mean(name, keywords::KEYWORDS.iter().copied())
+        {
             d = d.with_help(format!("did you mean `{s}`?"));
         }
         self.error(d);
@@ -361,11 +417,25 @@ impl<'t> Builder<'t> {
                 _ => {}
             }
         }
-        let cond = cond.unwrap_or(Expr { kind: ExprKind::Number(0.0), span });
+        let cond = cond.unwrap_or(Expr {
+            kind: ExprKind::Number(0.0),
+            span,
+        });
         let (then_keyword, keyword_span) = kws.first().copied().unwrap_or(("union", span));
         let else_keyword = kws.get(1).map(|k| k.0).unwrap_or(then_keyword);
-        let block = Block { keyword: then_keyword, keyword_span, dims: vec![], params: vec![], body: Some(Body::Items(body)) };
-        ItemKind::CondBlock { cond, then_keyword, else_keyword, block }
+        let block = Block {
+            keyword: then_keyword,
+            keyword_span,
+            dims: vec![],
+            params: vec![],
+            body: Some(Body::Items(body)),
+        };
+        ItemKind::CondBlock {
+            cond,
+            then_keyword,
+            else_keyword,
+            block,
+        }
     }
 
     // ------------------------------------------------------------------ directives
@@ -378,20 +448,31 @@ impl<'t> Builder<'t> {
         let mut inner = p.into_inner();
         let d = match rule {
             Rule::declare => {
-                let local = inner.next().map(|k| k.as_rule() == Rule::d_local).unwrap_or(false);
+                let local = inner
+                    .next()
+                    .map(|k| k.as_rule() == Rule::d_local)
+                    .unwrap_or(false);
                 if inner.peek().map(|q| q.as_rule()) == Some(Rule::deprecation) {
                     // The deprecation message is only shown by POV-Ray when the name is used.
                     let _ = inner.next();
                 }
                 let target = match inner.next() {
                     Some(l) => self.lvalue(l),
-                    None => LValue { name: Arc::from(""), indices: vec![], span },
+                    None => LValue {
+                        name: Arc::from(""),
+                        indices: vec![],
+                        span,
+                    },
                 };
                 let mut value = Vec::new();
                 if let Some(v) = inner.next() {
                     self.decl_value(v, &mut value);
                 }
-                Directive::Declare { local, target, value }
+                Directive::Declare {
+                    local,
+                    target,
+                    value,
+                }
             }
             Rule::undef => {
                 let _ = inner.next();
@@ -407,7 +488,10 @@ impl<'t> Builder<'t> {
                     match q.as_rule() {
                         Rule::full_expr | Rule::expr => cond = Some(self.expr(q)),
                         Rule::items => {
-                            let c = cond.take().unwrap_or(Expr { kind: ExprKind::Number(0.0), span });
+                            let c = cond.take().unwrap_or(Expr {
+                                kind: ExprKind::Number(0.0),
+                                span,
+                            });
                             branches.push((c, self.items_of(q)));
                         }
                         Rule::elseif_clause => {
@@ -420,18 +504,31 @@ impl<'t> Builder<'t> {
                                     _ => {}
                                 }
                             }
-                            let c = c.unwrap_or(Expr { kind: ExprKind::Number(0.0), span });
+                            let c = c.unwrap_or(Expr {
+                                kind: ExprKind::Number(0.0),
+                                span,
+                            });
                             branches.push((c, body));
                         }
                         Rule::else_clause => otherwise = Some(self.clause_items(q)),
                         _ => {}
                     }
                 }
-                Directive::If { branches, otherwise }
+                Directive::If {
+                    branches,
+                    otherwise,
+                }
             }
             Rule::ifdef_dir => {
-                let negate = inner.next().map(|k| k.as_rule() == Rule::d_ifndef).unwrap_or(false);
-                let mut target = LValue { name: Arc::from(""), indices: vec![], span };
+                let negate = inner
+                    .next()
+                    .map(|k| k.as_rule() == Rule::d_ifndef)
+                    .unwrap_or(false);
+                let mut target = LValue {
+                    name: Arc::from(""),
+                    indices: vec![],
+                    span,
+                };
                 let mut then = Vec::new();
                 let mut otherwise = None;
                 for q in inner {
@@ -442,10 +539,18 @@ impl<'t> Builder<'t> {
                         _ => {}
                     }
                 }
-                Directive::IfDef { negate, target, then, otherwise }
+                Directive::IfDef {
+                    negate,
+                    target,
+                    then,
+                    otherwise,
+                }
             }
             Rule::while_dir => {
-                let mut cond = Expr { kind: ExprKind::Number(0.0), span };
+                let mut cond = Expr {
+                    kind: ExprKind::Number(0.0),
+                    span,
+                };
                 let mut body = Vec::new();
                 for q in inner {
                     match q.as_rule() {
@@ -469,14 +574,27 @@ impl<'t> Builder<'t> {
                     }
                 }
                 let mut exprs = exprs.into_iter();
-                let zero = Expr { kind: ExprKind::Number(0.0), span };
+                let zero = Expr {
+                    kind: ExprKind::Number(0.0),
+                    span,
+                };
                 let start = exprs.next().unwrap_or_else(|| zero.clone());
                 let end = exprs.next().unwrap_or(zero);
                 let step = exprs.next();
-                Directive::For { var: var.0, var_span: var.1, start, end, step, body }
+                Directive::For {
+                    var: var.0,
+                    var_span: var.1,
+                    start,
+                    end,
+                    step,
+                    body,
+                }
             }
             Rule::switch_dir => {
-                let mut value = Expr { kind: ExprKind::Number(0.0), span };
+                let mut value = Expr {
+                    kind: ExprKind::Number(0.0),
+                    span,
+                };
                 let mut clauses = Vec::new();
                 for q in inner {
                     let label_span = self.span(&q);
@@ -496,26 +614,41 @@ impl<'t> Builder<'t> {
                                 }
                             }
                             let mut es = es.into_iter();
-                            let zero = Expr { kind: ExprKind::Number(0.0), span: label_span };
+                            let zero = Expr {
+                                kind: ExprKind::Number(0.0),
+                                span: label_span,
+                            };
                             let a = es.next().unwrap_or_else(|| zero.clone());
                             let label = if is_case {
                                 SwitchLabel::Case(a)
                             } else {
                                 SwitchLabel::Range(a, es.next().unwrap_or(zero))
                             };
-                            let label_span = Span { end: label_end, ..label_span };
-                            clauses.push(SwitchClause { label, label_span, body });
+                            let label_span = Span {
+                                end: label_end,
+                                ..label_span
+                            };
+                            clauses.push(SwitchClause {
+                                label,
+                                label_span,
+                                body,
+                            });
                         }
                         Rule::else_clause => {
                             let mut inner = q.into_inner();
-                            let label_span = inner.next().map(|k| self.span(&k)).unwrap_or(label_span);
+                            let label_span =
+                                inner.next().map(|k| self.span(&k)).unwrap_or(label_span);
                             let mut body = Vec::new();
                             for r in inner {
                                 if r.as_rule() == Rule::items {
                                     body = self.items_of(r);
                                 }
                             }
-                            clauses.push(SwitchClause { label: SwitchLabel::Else, label_span, body });
+                            clauses.push(SwitchClause {
+                                label: SwitchLabel::Else,
+                                label_span,
+                                body,
+                            });
                         }
                         _ => {}
                     }
@@ -523,7 +656,9 @@ impl<'t> Builder<'t> {
                 Directive::Switch { value, clauses }
             }
             Rule::break_dir => Directive::Break,
-            Rule::macro_dir => return Some(Directive::Macro(Arc::new(self.macro_def(inner, span)))),
+            Rule::macro_dir => {
+                return Some(Directive::Macro(Arc::new(self.macro_def(inner, span))));
+            }
             Rule::include_dir => Directive::Include(self.first_expr(inner, span)),
             Rule::version_dir => Directive::Version(self.first_expr(inner, span)),
             Rule::default_dir => {
@@ -541,7 +676,10 @@ impl<'t> Builder<'t> {
                     Some(Rule::d_error) => MessageKind::Error,
                     _ => MessageKind::Debug,
                 };
-                Directive::Message { kind, text: self.first_expr(inner, span) }
+                Directive::Message {
+                    kind,
+                    text: self.first_expr(inner, span),
+                }
             }
             Rule::fopen_dir | Rule::fclose_dir | Rule::rw_dir | Rule::render_dir => {
                 let name = match inner.next().map(|k| k.as_rule()) {
@@ -557,11 +695,20 @@ impl<'t> Builder<'t> {
                     let qspan = self.span(&q);
                     match q.as_rule() {
                         Rule::ident => args.push(Item {
-                            kind: ItemKind::Expr(Expr { kind: ExprKind::Ident(Arc::from(q.as_str())), span: qspan }),
+                            kind: ItemKind::Expr(Expr {
+                                kind: ExprKind::Ident(Arc::from(q.as_str())),
+                                span: qspan,
+                            }),
                             span: qspan,
                         }),
-                        Rule::keyword => args.push(Item { kind: ItemKind::Keyword(self.keyword(&q)), span: qspan }),
-                        Rule::expr => args.push(Item { kind: ItemKind::Expr(self.expr(q)), span: qspan }),
+                        Rule::keyword => args.push(Item {
+                            kind: ItemKind::Keyword(self.keyword(&q)),
+                            span: qspan,
+                        }),
+                        Rule::expr => args.push(Item {
+                            kind: ItemKind::Expr(self.expr(q)),
+                            span: qspan,
+                        }),
                         Rule::items => self.push_items(q.into_inner(), &mut args),
                         _ => {}
                     }
@@ -569,9 +716,20 @@ impl<'t> Builder<'t> {
                 Directive::Other { name, args }
             }
             Rule::bad_directive => {
-                let word = head.trim_start_matches('#').trim();
-                let mut d = Diagnostic::error(span, format!("unknown directive `#{word}`")).with_label("unknown directive");
-                if let Some(s) = crate::diagnostics::did_you_mean(word, keywords::DIRECTIVES.iter().copied()) {
+                let word = head.trim_start_matches('#').trim_start();
+                let word = &word[..word
+                    .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+                    .unwrap_or(word.len())];
+                let span = Span::new(
+                    self.file,
+                    span.start as usize,
+                    span.start as usize + head.find(word).unwrap_or(0) + word.len(),
+                );
+                let mut d = Diagnostic::error(span, format!("unknown directive `#{word}`"))
+                    .with_label("unknown directive (the rest of the line is skipped)");
+                if let Some(s) =
+                    crate::diagnostics::did_you_mean(word, keywords::DIRECTIVES.iter().copied())
+                {
                     d = d.with_help(format!("did you mean `#{s}`?"));
                 }
                 self.error(d);
@@ -583,7 +741,10 @@ impl<'t> Builder<'t> {
     }
 
     fn clause_items(&self, p: Pair<Rule>) -> Vec<Item> {
-        p.into_inner().find(|q| q.as_rule() == Rule::items).map(|q| self.items_of(q)).unwrap_or_default()
+        p.into_inner()
+            .find(|q| q.as_rule() == Rule::items)
+            .map(|q| self.items_of(q))
+            .unwrap_or_default()
     }
 
     fn first_expr(&self, pairs: Pairs<Rule>, span: Span) -> Expr {
@@ -592,7 +753,10 @@ impl<'t> Builder<'t> {
                 return self.expr(q);
             }
         }
-        Expr { kind: ExprKind::Number(0.0), span }
+        Expr {
+            kind: ExprKind::Number(0.0),
+            span,
+        }
     }
 
     fn lvalue(&self, p: Pair<Rule>) -> LValue {
@@ -606,7 +770,11 @@ impl<'t> Builder<'t> {
                 _ => {}
             }
         }
-        LValue { name, indices, span }
+        LValue {
+            name,
+            indices,
+            span,
+        }
     }
 
     fn decl_value(&self, p: Pair<Rule>, out: &mut Vec<Item>) {
@@ -617,7 +785,10 @@ impl<'t> Builder<'t> {
                 Rule::color_kw | Rule::color_component => {
                     let word = q.as_str();
                     let kw = keywords::lookup(word).unwrap_or("color");
-                    out.push(Item { kind: ItemKind::Keyword(kw), span });
+                    out.push(Item {
+                        kind: ItemKind::Keyword(kw),
+                        span,
+                    });
                 }
                 _ => {
                     if let Some(item) = self.item(q) {
@@ -650,14 +821,24 @@ impl<'t> Builder<'t> {
                             _ => {}
                         }
                     }
-                    params.push(Param { name: pname, optional, span: pspan });
+                    params.push(Param {
+                        name: pname,
+                        optional,
+                        span: pspan,
+                    });
                 }
                 Rule::items => body = self.items_of(q),
                 Rule::raw_macro_body => body = vec![self.raw_macro_error(&q, &name)],
                 _ => {}
             }
         }
-        MacroDef { name, name_span, params, body, span }
+        MacroDef {
+            name,
+            name_span,
+            params,
+            body,
+            span,
+        }
     }
 
     /// A macro body that does not parse on its own becomes an `#error` that fires when the macro is
@@ -678,8 +859,17 @@ impl<'t> Builder<'t> {
             "macro `{name}` cannot be run: its body is not a complete piece of syntax ({detail}); \
              whitted does not support macros that open or close braces or parentheses for their caller"
         );
-        let msg = Expr { kind: ExprKind::String(Arc::from(text)), span: err_span };
-        Item { kind: ItemKind::Directive(Directive::Message { kind: MessageKind::Error, text: msg }), span: err_span }
+        let msg = Expr {
+            kind: ExprKind::String(Arc::from(text)),
+            span: err_span,
+        };
+        Item {
+            kind: ItemKind::Directive(Directive::Message {
+                kind: MessageKind::Error,
+                text: msg,
+            }),
+            span: err_span,
+        }
     }
 }
 
@@ -729,7 +919,11 @@ pub(crate) fn unescape(raw: &str) -> String {
             Some('\'') => out.push('\''),
             Some('u') => {
                 let hex: String = chars.clone().take(4).collect();
-                match (hex.len() == 4).then(|| u32::from_str_radix(&hex, 16).ok()).flatten().and_then(char::from_u32) {
+                match (hex.len() == 4)
+                    .then(|| u32::from_str_radix(&hex, 16).ok())
+                    .flatten()
+                    .and_then(char::from_u32)
+                {
                     Some(ch) => {
                         out.push(ch);
                         for _ in 0..4 {
@@ -751,13 +945,17 @@ pub(crate) fn unescape(raw: &str) -> String {
 
 /// Parses `text` as one full expression.
 pub(crate) fn parse_expr_text(text: &str, file: FileId) -> Result<Expr, Diagnostic> {
-    let mut pairs = PovParser::parse(Rule::expr_only, text).map_err(|e| errors::from_pest(&e, text, file, 0))?;
+    let mut pairs = PovParser::parse(Rule::expr_only, text)
+        .map_err(|e| errors::from_pest(&e, text, file, 0))?;
     let b = Builder::new(text, file, 0);
     let e = pairs
         .next()
         .and_then(|p| p.into_inner().find(|q| q.as_rule() == Rule::full_expr))
         .map(|q| b.expr(q))
-        .unwrap_or(Expr { kind: ExprKind::Number(0.0), span: Span::new(file, 0, 0) });
+        .unwrap_or(Expr {
+            kind: ExprKind::Number(0.0),
+            span: Span::new(file, 0, 0),
+        });
     match b.diags.into_inner().into_iter().next() {
         Some(d) => Err(d),
         None => Ok(e),
