@@ -168,11 +168,17 @@ fn arithmetic_precedence() {
 }
 
 #[test]
-fn colour_prefixes_bind_like_unary_operators() {
-    assert_eq!(decl("rgb 1 + 0.5"), "(+ (rgb 1) 0.5)");
-    assert_eq!(decl("rgb <1, 0, 0> * 0.5"), "(* (rgb <1 0 0>) 0.5)");
+fn colour_prefixes_take_the_whole_arithmetic_expression() {
+    // POV-Ray's Parse_Colour reads a full expression after `rgb`: `rgb 1 + 0.5` is `rgb 1.5`.
+    assert_eq!(decl("rgb 1 + 0.5"), "(rgb (+ 1 0.5))");
+    assert_eq!(
+        decl("rgb <1, 0, 0> * 0.5 + x"),
+        "(rgb (+ (* <1 0 0> 0.5) x))"
+    );
     assert_eq!(decl("srgbft <1, 1, 1, 0, 0>"), "(srgbft <1 1 1 0 0>)");
     assert_eq!(decl("rgbt -x"), "(rgbt (- x))");
+    assert_eq!(decl("rgb <1, 0, 0> filter 0.5"), "(rgb <1 0 0>) filter 0.5");
+    assert_eq!(expr("rgb 1 + 1 = 2"), "(= (rgb (+ 1 1)) 2)");
 }
 
 #[test]

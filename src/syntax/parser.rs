@@ -17,7 +17,9 @@ use crate::diagnostics::{Diagnostic, Diagnostics, FileId};
 #[grammar = "../grammar/povray.pest"]
 pub(crate) struct PovParser;
 
-/// POV-Ray's operator precedence, lowest first (semantics reference 7.2).
+/// POV-Ray's operator precedence, lowest first (semantics reference 7.2). A colour prefix takes the
+/// whole arithmetic expression after it, as POV-Ray's `Parse_Colour` does (`rgb 1 + 0.5` is
+/// `rgb (1 + 0.5)`, and the filter/transmit channels stay 0).
 static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
     PrattParser::new()
         .op(Op::infix(Rule::ternary, Assoc::Right))
@@ -28,12 +30,10 @@ static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
             | Op::infix(Rule::ne, Assoc::Left)
             | Op::infix(Rule::ge, Assoc::Left)
             | Op::infix(Rule::gt, Assoc::Left))
+        .op(Op::prefix(Rule::color_prefix))
         .op(Op::infix(Rule::add, Assoc::Left) | Op::infix(Rule::sub, Assoc::Left))
         .op(Op::infix(Rule::mul, Assoc::Left) | Op::infix(Rule::div, Assoc::Left))
-        .op(Op::prefix(Rule::neg)
-            | Op::prefix(Rule::pos)
-            | Op::prefix(Rule::not)
-            | Op::prefix(Rule::color_prefix))
+        .op(Op::prefix(Rule::neg) | Op::prefix(Rule::pos) | Op::prefix(Rule::not))
         .op(Op::postfix(Rule::member) | Op::postfix(Rule::index))
 });
 
