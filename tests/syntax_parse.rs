@@ -589,12 +589,13 @@ fn macro_closing_its_callers_braces_is_a_clean_error() {
 
 #[test]
 fn error_positions_and_messages() {
-    let (msg, d) = parse_err("sphere {\n  <0, 0, 0>, 1\n");
-    assert!(
-        msg.starts_with("3:1: unexpected end of file, expected `}`"),
-        "{msg}"
-    );
+    let (msg, d) = parse_err("union {\n sphere {\n  <0, 0, 0>, 1\n }\n");
+    assert!(msg.starts_with("5:1: unexpected end of file, expected `}`"), "{msg}");
     assert!(!d.label.is_empty());
+    // The note points at the brace that is still open.
+    assert_eq!((d.notes[0].span.start, d.notes[0].message.as_str()), (6, "this `{` is not closed"));
+    let (_, d) = parse_err("#while (1)\n #if (2)\n #end\n");
+    assert_eq!((d.notes[0].span.start, d.notes[0].message.as_str()), (0, "this `#while` has no `#end`"));
     let (msg, _) = parse_err("#declare A = <1, 2;\n");
     assert_eq!(
         msg,

@@ -139,6 +139,26 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
         Diagnostic::error(span, format!("unexpected {found}, expected {list}"))
             .with_label(format!("expected {list}"))
     };
+    // Point at the bracket or directive that is still open, which is usually where the mistake is.
+    let opens = open_at(text, pos);
+    let closer_wanted = |c: &str| expected.contains(&c);
+    if let Some(&(at, c)) = opens.brackets.last() {
+        let want = match c {
+            b'{' => "`}`",
+            b'(' => "`)`",
+            _ => "`]`",
+        };
+        if closer_wanted(want) {
+            let ch = c as char;
+            d = d.with_note(Span::new(file, base + at, base + at + 1), format!("this `{ch}` is not closed"));
+        }
+    }
+    if let Some(&(at, len)) = opens.directives.last() {
+        if closer_wanted("`#end`") {
+            let what = text.get(at..at + len).unwrap_or("#if");
+            d = d.with_note(Span::new(file, base + at, base + at + len), format!("this `{what}` has no `#end`"));
+        }
+    }
     if rest.starts_with('#') && expected.contains(&"`#end`") {
         d = d.with_help("a directive is still open here; each `#if`, `#while`, `#for`, `#switch` and `#macro` needs an `#end`");
     }
@@ -152,4 +172,81 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
         }
     }
     d
+}
+
+/// Brackets and block directives still open at a position.
+struct Open {
+    /// Offset and byte of each open `{`, `(` or `[`.
+    brackets: Vec<(usize, u8)>,
+    /// Offset and length of each open `#if`, `#while`, ... (up to the end of its name).
+    directives: Vec<(usize, usize)>,
+}
+
+/// Scans `text` up to `pos` (skipping strings and comments) for what is still open there.
+fn open_at(text: &str, pos: usize) -> Open {
+    let b = text.as_bytes();
+    let end = pos.min(b.len());
+    let mut open = Open { brackets: Vec::new(), directives: Vec::new() };
+    let mut i = 0;
+    while i < end {
+        match b[i] {
+            b'/' if b.get(i + 1) == Some(&b'/') => {
+                while i < end && b[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if b.get(i + 1) == Some(&b'*') => {
+                let mut level = 0usize;
+                while i < end {
+                    if b[i] == b'/' && b.get(i + 1) == Some(&b'*') {
+                        level += 1;
+                        i += 2;
+                    } else if b[i] == b'*' && b.get(i + 1) == Some(&b'/') {
+                        level = level.saturating_sub(1);
+                        i += 2;
+                        if level == 0 {
+                            break;
+                        }
+                    } else {
+                        i += 1;
+                    }
+                }
+            }
+            b'"' => {
+                i += 1;
+                while i < end && b[i] != b'"' {
+                    i += if b[i] == b'\\' { 2 } else { 1 };
+                }
+                i += 1;
+            }
+            c @ (b'{' | b'(' | b'[') => {
+                open.brackets.push((i, c));
+                i += 1;
+            }
+            b'}' | b')' | b']' => {
+                open.brackets.pop();
+                i += 1;
+            }
+            b'#' => {
+                let mut j = i + 1;
+                while j < b.len() && (b[j] == b' ' || b[j] == b'\t') {
+                    j += 1;
+                }
+                let start = j;
+                while j < b.len() && (b[j].is_ascii_alphanumeric() || b[j] == b'_') {
+                    j += 1;
+                }
+                match text.get(start..j).unwrap_or("") {
+                    "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro" => open.directives.push((i, j - i)),
+                    "end" => {
+                        open.directives.pop();
+                    }
+                    _ => {}
+                }
+                i = j.max(i + 1);
+            }
+            _ => i += 1,
+        }
+    }
+    open
 }
