@@ -554,6 +554,24 @@ fn conditional_block_opener() {
 }
 
 #[test]
+fn optional_wrapper_block() {
+    let text = "intersection { A #if (abs(S) >= 180) merge { #end box { 0, 1 } B #if (abs(S)>=180) } #end }";
+    let items = parse_ok(text);
+    let ItemKind::Block(b) = &items[0].kind else { panic!() };
+    let Some(Body::Items(inner)) = &b.body else { panic!() };
+    match &inner[1].kind {
+        ItemKind::Directive(Directive::If { branches, otherwise: Some(other) }) => {
+            assert_eq!(sx(&branches[0].0), "(>= abs(S) 180)");
+            assert_eq!(sitems(&branches[0].1), "merge{box{0 1} B}");
+            assert_eq!(sitems(other), "box{0 1} B");
+        }
+        k => panic!("{k:?}"),
+    }
+    let (msg, _) = parse_err("#if (A) merge { #end B #if (C) } #end");
+    assert!(msg.contains("closes a block that another condition opened"), "{msg}");
+}
+
+#[test]
 fn macro_closing_its_callers_braces_is_a_clean_error() {
     // The macro body cannot stand alone: it becomes an error raised when it is called.
     let items = parse_ok("#macro Close() } } #end mesh2 { vertex_vectors { 1, <0,0,0> } }");

@@ -1,6 +1,29 @@
 //! Stage 1: scene text to a spanned AST, with the pest grammar in `grammar/povray.pest`.
 //!
 //! Entry point: [`parse`].
+//!
+//! Conventions of the tree that the interpreter relies on (beyond the shapes in [`ast`]):
+//! - Commas and stray `;` between items are dropped; `#declare`'s own `;` is consumed.
+//! - A colour prefix takes the whole arithmetic expression after it: `rgb 1 + 0.5` is
+//!   `Color(Rgb, 1 + 0.5)`, as in POV-Ray's `Parse_Colour`. Trailing `filter 0.5` etc. are items.
+//! - Parenthesised expressions keep no node of their own; the inner expression gets the span of
+//!   the parentheses.
+//! - A nested initialiser `{1, 2}` inside `array[2][2] { ... }` is a `Block` with keyword `array`,
+//!   no dims and a body.
+//! - `function W, H { ... }` (the image-map form) stores `W` and `H` in `Block::dims`. A function body
+//!   that is one expression is `Body::Items` with a single `Expr` item (which may contain
+//!   comparisons, `& |` and `?:`); otherwise it holds the items (`function { pigment { ... } }`).
+//! - The right-hand side of `#declare` may be a directive (`#declare A = #if (B) 1 #else 2 #end`),
+//!   several `texture` blocks (a layered texture), or `color`/`colour` followed by expressions and
+//!   `red`/`green`/`blue`/`filter`/`transmit`/`gray` keywords.
+//! - `#declare deprecated once "message" Name = ...` parses; the deprecation is dropped.
+//! - `#fopen F "name" write` gives `Other { name: "fopen", args: [Ident F, String, Keyword write] }`;
+//!   `#read (F, A)` and `#write (F, ...)` give the items inside the parentheses, with `F` first.
+//! - A macro whose body does not parse on its own (it opens or closes braces or parentheses for its
+//!   caller, like `HFCreate_` in shapes.inc) gets a body of one `#error` directive (a
+//!   `Directive::Message` of kind `Error` whose span is where the structural parse failed), so the
+//!   file still parses and calling the macro reports why it cannot run.
+//! - A `#` with no directive name is ignored with a warning, as POV-Ray does.
 
 pub mod ast;
 mod depth;

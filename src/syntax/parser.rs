@@ -136,6 +136,7 @@ impl<'t> Builder<'t> {
             }
             Rule::entry => ItemKind::Entry(self.items_of(p)),
             Rule::cond_block => self.cond_block(p),
+            Rule::cond_wrapper => self.cond_wrapper(p)?,
             Rule::stray_hash => {
                 self.error(
                     Diagnostic::warning(span, "a `#` without a directive name is ignored")
@@ -436,6 +437,42 @@ impl<'t> Builder<'t> {
             else_keyword,
             block,
         }
+    }
+
+    /// `#if (C) kw { #end items #if (C) } #end` becomes `#if (C) kw { items } #else items #end`.
+    fn cond_wrapper(&self, p: Pair<Rule>) -> Option<ItemKind> {
+        let span = self.span(&p);
+        let mut conds = Vec::new();
+        let mut kw = None;
+        let mut items = Vec::new();
+        for q in p.into_inner() {
+            match q.as_rule() {
+                Rule::full_expr => {
+                    let text: String = q.as_str().split_whitespace().collect();
+                    conds.push((text, self.expr(q)));
+                }
+                Rule::keyword => kw = Some((self.keyword(&q), self.span(&q))),
+                Rule::items => self.push_items(q.into_inner(), &mut items),
+                _ => {}
+            }
+        }
+        let (keyword, keyword_span) = kw?;
+        let mut conds = conds.into_iter();
+        let (first_text, cond) = conds.next()?;
+        if let Some((second_text, second)) = conds.next()
+            && second_text != first_text
+        {
+            self.error(
+                Diagnostic::error(second.span, "this `#if` closes a block that another condition opened")
+                    .with_label("not the same condition as the opening `#if`")
+                    .with_note(cond.span, "the block was opened under this condition")
+                    .with_help("write the block out in both branches of one `#if`"),
+            );
+            return None;
+        }
+        let block = Block { keyword, keyword_span, dims: vec![], params: vec![], body: Some(Body::Items(items.clone())) };
+        let wrapped = Item { kind: ItemKind::Block(block), span };
+        Some(ItemKind::Directive(Directive::If { branches: vec![(cond, vec![wrapped])], otherwise: Some(items) }))
     }
 
     // ------------------------------------------------------------------ directives
