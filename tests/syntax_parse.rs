@@ -567,6 +567,14 @@ fn optional_wrapper_block() {
         }
         k => panic!("{k:?}"),
     }
+    let items = parse_ok("#if (F = 0) difference { #end A #if (F = 0) cylinder { 0, x, 1 } } #end");
+    match &items[0].kind {
+        ItemKind::Directive(Directive::If { branches, otherwise: Some(other) }) => {
+            assert_eq!(sitems(&branches[0].1), "difference{A cylinder{0 x 1}}");
+            assert_eq!(sitems(other), "A");
+        }
+        k => panic!("{k:?}"),
+    }
     let (msg, _) = parse_err("#if (A) merge { #end B #if (C) } #end");
     assert!(msg.contains("closes a block that another condition opened"), "{msg}");
 }

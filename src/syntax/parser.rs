@@ -439,12 +439,13 @@ impl<'t> Builder<'t> {
         }
     }
 
-    /// `#if (C) kw { #end items #if (C) } #end` becomes `#if (C) kw { items } #else items #end`.
+    /// `#if (C) kw { #end items #if (C) tail } #end` becomes `#if (C) kw { items tail } #else items #end`.
     fn cond_wrapper(&self, p: Pair<Rule>) -> Option<ItemKind> {
         let span = self.span(&p);
         let mut conds = Vec::new();
         let mut kw = None;
         let mut items = Vec::new();
+        let mut tail = Vec::new();
         for q in p.into_inner() {
             match q.as_rule() {
                 Rule::full_expr => {
@@ -453,6 +454,7 @@ impl<'t> Builder<'t> {
                 }
                 Rule::keyword => kw = Some((self.keyword(&q), self.span(&q))),
                 Rule::items => self.push_items(q.into_inner(), &mut items),
+                Rule::wrapper_tail => self.push_items(q.into_inner(), &mut tail),
                 _ => {}
             }
         }
@@ -470,7 +472,9 @@ impl<'t> Builder<'t> {
             );
             return None;
         }
-        let block = Block { keyword, keyword_span, dims: vec![], params: vec![], body: Some(Body::Items(items.clone())) };
+        let mut wrapped_items = items.clone();
+        wrapped_items.extend(tail);
+        let block = Block { keyword, keyword_span, dims: vec![], params: vec![], body: Some(Body::Items(wrapped_items)) };
         let wrapped = Item { kind: ItemKind::Block(block), span };
         Some(ItemKind::Directive(Directive::If { branches: vec![(cond, vec![wrapped])], otherwise: Some(items) }))
     }
