@@ -24,15 +24,21 @@ fn million_triangle_mesh2() {
     const N: usize = 1_000_000;
     let mut text = String::with_capacity(64 << 20);
     text.push_str("mesh2 {\n  vertex_vectors {\n    ");
-    let _ = write!(text, "{N},\n");
+    let _ = writeln!(text, "{N},");
     for i in 0..N {
         let f = i as f64;
-        let _ = write!(text, "    <{:.6}, {:.6}, {:.6}>,\n", (f * 0.37).sin(), (f * 0.11).cos(), f * 1e-6);
+        let _ = writeln!(
+            text,
+            "    <{:.6}, {:.6}, {:.6}>,",
+            (f * 0.37).sin(),
+            (f * 0.11).cos(),
+            f * 1e-6
+        );
     }
     text.push_str("  }\n  face_indices {\n");
-    let _ = write!(text, "    {N},\n");
+    let _ = writeln!(text, "    {N},");
     for i in 0..N {
-        let _ = write!(text, "    <{}, {}, {}>,\n", i, (i + 1) % N, (i + 2) % N);
+        let _ = writeln!(text, "    <{}, {}, {}>,", i, (i + 1) % N, (i + 2) % N);
     }
     text.push_str("  }\n  pigment { rgb 1 }\n}\n");
     let mib = text.len() as f64 / (1 << 20) as f64;
@@ -42,15 +48,29 @@ fn million_triangle_mesh2() {
     let t = Instant::now();
     let (file, diags) = syntax::parse(&sources, id);
     let parse_time = t.elapsed();
-    assert!(diags.is_empty(), "{:?}", diags.first().map(|d| d.short(&sources)));
+    assert!(
+        diags.is_empty(),
+        "{:?}",
+        diags.first().map(|d| d.short(&sources))
+    );
 
-    let ItemKind::Block(mesh) = &file.items[0].kind else { panic!("not a block") };
-    let Some(Body::Items(lists)) = &mesh.body else { panic!("no body") };
+    let ItemKind::Block(mesh) = &file.items[0].kind else {
+        panic!("not a block")
+    };
+    let Some(Body::Items(lists)) = &mesh.body else {
+        panic!("no body")
+    };
     let t = Instant::now();
     let mut entries = 0;
     for list in lists {
-        if let ItemKind::Block(Block { body: Some(Body::Numbers(span)), .. }) = &list.kind {
-            entries += numbers::scan_number_list(sources.snippet(*span)).expect("scan").len();
+        if let ItemKind::Block(Block {
+            body: Some(Body::Numbers(span)),
+            ..
+        }) = &list.kind
+        {
+            entries += numbers::scan_number_list(sources.snippet(*span))
+                .expect("scan")
+                .len();
         }
     }
     let scan_time = t.elapsed();

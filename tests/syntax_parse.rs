@@ -557,10 +557,17 @@ fn conditional_block_opener() {
 fn optional_wrapper_block() {
     let text = "intersection { A #if (abs(S) >= 180) merge { #end box { 0, 1 } B #if (abs(S)>=180) } #end }";
     let items = parse_ok(text);
-    let ItemKind::Block(b) = &items[0].kind else { panic!() };
-    let Some(Body::Items(inner)) = &b.body else { panic!() };
+    let ItemKind::Block(b) = &items[0].kind else {
+        panic!()
+    };
+    let Some(Body::Items(inner)) = &b.body else {
+        panic!()
+    };
     match &inner[1].kind {
-        ItemKind::Directive(Directive::If { branches, otherwise: Some(other) }) => {
+        ItemKind::Directive(Directive::If {
+            branches,
+            otherwise: Some(other),
+        }) => {
             assert_eq!(sx(&branches[0].0), "(>= abs(S) 180)");
             assert_eq!(sitems(&branches[0].1), "merge{box{0 1} B}");
             assert_eq!(sitems(other), "box{0 1} B");
@@ -569,14 +576,20 @@ fn optional_wrapper_block() {
     }
     let items = parse_ok("#if (F = 0) difference { #end A #if (F = 0) cylinder { 0, x, 1 } } #end");
     match &items[0].kind {
-        ItemKind::Directive(Directive::If { branches, otherwise: Some(other) }) => {
+        ItemKind::Directive(Directive::If {
+            branches,
+            otherwise: Some(other),
+        }) => {
             assert_eq!(sitems(&branches[0].1), "difference{A cylinder{0 x 1}}");
             assert_eq!(sitems(other), "A");
         }
         k => panic!("{k:?}"),
     }
     let (msg, _) = parse_err("#if (A) merge { #end B #if (C) } #end");
-    assert!(msg.contains("closes a block that another condition opened"), "{msg}");
+    assert!(
+        msg.contains("closes a block that another condition opened"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -616,12 +629,21 @@ fn macro_closing_its_callers_braces_is_a_clean_error() {
 #[test]
 fn error_positions_and_messages() {
     let (msg, d) = parse_err("union {\n sphere {\n  <0, 0, 0>, 1\n }\n");
-    assert!(msg.starts_with("5:1: unexpected end of file, expected `}`"), "{msg}");
+    assert!(
+        msg.starts_with("5:1: unexpected end of file, expected `}`"),
+        "{msg}"
+    );
     assert!(!d.label.is_empty());
     // The note points at the brace that is still open.
-    assert_eq!((d.notes[0].span.start, d.notes[0].message.as_str()), (6, "this `{` is not closed"));
+    assert_eq!(
+        (d.notes[0].span.start, d.notes[0].message.as_str()),
+        (6, "this `{` is not closed")
+    );
     let (_, d) = parse_err("#while (1)\n #if (2)\n #end\n");
-    assert_eq!((d.notes[0].span.start, d.notes[0].message.as_str()), (0, "this `#while` has no `#end`"));
+    assert_eq!(
+        (d.notes[0].span.start, d.notes[0].message.as_str()),
+        (0, "this `#while` has no `#end`")
+    );
     let (msg, _) = parse_err("#declare A = <1, 2;\n");
     assert_eq!(
         msg,
@@ -645,7 +667,7 @@ fn error_positions_and_messages() {
     for (text, _) in [("sphere { 0, 1 ) }", ")"), ("box { 0 1 ] ", "]")] {
         let (msg, d) = parse_err(text);
         assert!(!msg.contains("rule") && !msg.contains("_"), "{msg}");
-        assert!(d.span.len() >= 1);
+        assert!(!d.span.is_empty());
     }
 }
 

@@ -100,10 +100,10 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
     let mut expected: Vec<&'static str> = Vec::new();
     if let ErrorVariant::ParsingError { positives, .. } = &e.variant {
         for r in positives {
-            if let Some(d) = describe(*r) {
-                if !expected.contains(&d) {
-                    expected.push(d);
-                }
+            if let Some(d) = describe(*r)
+                && !expected.contains(&d)
+            {
+                expected.push(d);
             }
         }
     }
@@ -150,14 +150,20 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
         };
         if closer_wanted(want) {
             let ch = c as char;
-            d = d.with_note(Span::new(file, base + at, base + at + 1), format!("this `{ch}` is not closed"));
+            d = d.with_note(
+                Span::new(file, base + at, base + at + 1),
+                format!("this `{ch}` is not closed"),
+            );
         }
     }
-    if let Some(&(at, len)) = opens.directives.last() {
-        if closer_wanted("`#end`") {
-            let what = text.get(at..at + len).unwrap_or("#if");
-            d = d.with_note(Span::new(file, base + at, base + at + len), format!("this `{what}` has no `#end`"));
-        }
+    if let Some(&(at, len)) = opens.directives.last()
+        && closer_wanted("`#end`")
+    {
+        let what = text.get(at..at + len).unwrap_or("#if");
+        d = d.with_note(
+            Span::new(file, base + at, base + at + len),
+            format!("this `{what}` has no `#end`"),
+        );
     }
     if rest.starts_with('#') && expected.contains(&"`#end`") {
         d = d.with_help("a directive is still open here; each `#if`, `#while`, `#for`, `#switch` and `#macro` needs an `#end`");
@@ -166,10 +172,9 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
     if !word.is_empty()
         && word.starts_with(|c: char| c.is_ascii_alphabetic())
         && !keywords::is_keyword(word)
+        && let Some(s) = did_you_mean(word, keywords::KEYWORDS.iter().copied())
     {
-        if let Some(s) = did_you_mean(word, keywords::KEYWORDS.iter().copied()) {
-            d = d.with_help(format!("did you mean `{s}`?"));
-        }
+        d = d.with_help(format!("did you mean `{s}`?"));
     }
     d
 }
@@ -186,7 +191,10 @@ struct Open {
 fn open_at(text: &str, pos: usize) -> Open {
     let b = text.as_bytes();
     let end = pos.min(b.len());
-    let mut open = Open { brackets: Vec::new(), directives: Vec::new() };
+    let mut open = Open {
+        brackets: Vec::new(),
+        directives: Vec::new(),
+    };
     let mut i = 0;
     while i < end {
         match b[i] {
@@ -237,7 +245,9 @@ fn open_at(text: &str, pos: usize) -> Open {
                     j += 1;
                 }
                 match text.get(start..j).unwrap_or("") {
-                    "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro" => open.directives.push((i, j - i)),
+                    "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro" => {
+                        open.directives.push((i, j - i))
+                    }
                     "end" => {
                         open.directives.pop();
                     }

@@ -465,18 +465,33 @@ impl<'t> Builder<'t> {
             && second_text != first_text
         {
             self.error(
-                Diagnostic::error(second.span, "this `#if` closes a block that another condition opened")
-                    .with_label("not the same condition as the opening `#if`")
-                    .with_note(cond.span, "the block was opened under this condition")
-                    .with_help("write the block out in both branches of one `#if`"),
+                Diagnostic::error(
+                    second.span,
+                    "this `#if` closes a block that another condition opened",
+                )
+                .with_label("not the same condition as the opening `#if`")
+                .with_note(cond.span, "the block was opened under this condition")
+                .with_help("write the block out in both branches of one `#if`"),
             );
             return None;
         }
         let mut wrapped_items = items.clone();
         wrapped_items.extend(tail);
-        let block = Block { keyword, keyword_span, dims: vec![], params: vec![], body: Some(Body::Items(wrapped_items)) };
-        let wrapped = Item { kind: ItemKind::Block(block), span };
-        Some(ItemKind::Directive(Directive::If { branches: vec![(cond, vec![wrapped])], otherwise: Some(items) }))
+        let block = Block {
+            keyword,
+            keyword_span,
+            dims: vec![],
+            params: vec![],
+            body: Some(Body::Items(wrapped_items)),
+        };
+        let wrapped = Item {
+            kind: ItemKind::Block(block),
+            span,
+        };
+        Some(ItemKind::Directive(Directive::If {
+            branches: vec![(cond, vec![wrapped])],
+            otherwise: Some(items),
+        }))
     }
 
     // ------------------------------------------------------------------ directives
