@@ -660,10 +660,7 @@ fn error_positions_and_messages() {
         "2:1: unexpected `#end`: there is no open directive it could belong to"
     );
     let (msg, _) = parse_err("#declare A = ;");
-    assert!(
-        msg.starts_with("1:14: ") && msg.contains("unexpected `;`"),
-        "{msg}"
-    );
+    assert!(msg == "1:14: unexpected `;`, expected a value", "{msg}");
     for (text, _) in [("sphere { 0, 1 ) }", ")"), ("box { 0 1 ] ", "]")] {
         let (msg, d) = parse_err(text);
         assert!(!msg.contains("rule") && !msg.contains("_"), "{msg}");

@@ -133,8 +133,18 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
         )
         .with_label(format!("unexpected {found}"))
     } else if list.is_empty() {
-        Diagnostic::error(span, format!("syntax error: unexpected {found}"))
-            .with_label("unexpected here")
+        // pest names no rule when every attempt failed inside atomic rules: guess from what precedes.
+        let before = text.get(..pos).unwrap_or("").trim_end();
+        let want = match before.chars().last() {
+            Some('=') => "a value",
+            Some(',' | '(' | '<' | '+' | '-' | '*' | '/') => "an expression",
+            _ => "",
+        };
+        if want.is_empty() {
+            Diagnostic::error(span, format!("syntax error: unexpected {found}")).with_label("unexpected here")
+        } else {
+            Diagnostic::error(span, format!("unexpected {found}, expected {want}")).with_label(format!("expected {want}"))
+        }
     } else {
         Diagnostic::error(span, format!("unexpected {found}, expected {list}"))
             .with_label(format!("expected {list}"))
