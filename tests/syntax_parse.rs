@@ -397,6 +397,34 @@ fn conditionals_and_loops() {
 }
 
 #[test]
+fn ifdef_with_elseif() {
+    match directive("#ifdef (A) 1 #elseif (B) 2 #else 3 #end") {
+        Directive::IfDef {
+            otherwise: Some(other),
+            ..
+        } => match &other[..] {
+            [
+                Item {
+                    kind:
+                        ItemKind::Directive(Directive::If {
+                            branches,
+                            otherwise: Some(o),
+                        }),
+                    ..
+                },
+            ] => {
+                assert_eq!(
+                    (sx(&branches[0].0), sitems(&branches[0].1), sitems(o)),
+                    ("B".into(), "2".into(), "3".into())
+                );
+            }
+            o => panic!("{o:?}"),
+        },
+        d => panic!("{d:?}"),
+    }
+}
+
+#[test]
 fn switch_clauses_and_break() {
     let text = "#switch (N) #case (1) A #case (2) B #break #range (3, 5) #if (X) #break #end C #else D #end";
     match directive(text) {

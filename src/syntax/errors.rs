@@ -141,9 +141,11 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
             _ => "",
         };
         if want.is_empty() {
-            Diagnostic::error(span, format!("syntax error: unexpected {found}")).with_label("unexpected here")
+            Diagnostic::error(span, format!("syntax error: unexpected {found}"))
+                .with_label("unexpected here")
         } else {
-            Diagnostic::error(span, format!("unexpected {found}, expected {want}")).with_label(format!("expected {want}"))
+            Diagnostic::error(span, format!("unexpected {found}, expected {want}"))
+                .with_label(format!("expected {want}"))
         }
     } else {
         Diagnostic::error(span, format!("unexpected {found}, expected {list}"))

@@ -587,13 +587,44 @@ impl<'t> Builder<'t> {
                 };
                 let mut then = Vec::new();
                 let mut otherwise = None;
+                let mut elseifs = Vec::new();
                 for q in inner {
                     match q.as_rule() {
                         Rule::lvalue => target = self.lvalue(q),
                         Rule::items => then = self.items_of(q),
+                        Rule::elseif_clause => {
+                            let qspan = self.span(&q);
+                            let mut c = Expr {
+                                kind: ExprKind::Number(0.0),
+                                span: qspan,
+                            };
+                            let mut body = Vec::new();
+                            for r in q.into_inner() {
+                                match r.as_rule() {
+                                    Rule::full_expr | Rule::expr => c = self.expr(r),
+                                    Rule::items => body = self.items_of(r),
+                                    _ => {}
+                                }
+                            }
+                            elseifs.push((c, body, qspan));
+                        }
                         Rule::else_clause => otherwise = Some(self.clause_items(q)),
                         _ => {}
                     }
+                }
+                // `#ifdef (A) ... #elseif (c) ... #else ... #end`: the `#elseif`s become an `#if` in
+                // the `#else` branch.
+                if let Some(first) = elseifs.first() {
+                    let span = elseifs.iter().fold(first.2, |s, e| s.join(e.2));
+                    let branches = elseifs.into_iter().map(|(c, b, _)| (c, b)).collect();
+                    let nested = Directive::If {
+                        branches,
+                        otherwise,
+                    };
+                    otherwise = Some(vec![Item {
+                        kind: ItemKind::Directive(nested),
+                        span,
+                    }]);
                 }
                 Directive::IfDef {
                     negate,
