@@ -650,7 +650,7 @@ fn macro_closing_its_callers_braces_is_a_clean_error() {
         parse_err("#macro Close() } #end\nmesh2 { vertex_vectors { 1, <0,0,0> } Close()\n");
     assert_eq!(
         msg,
-        "3:1: unexpected end of file, expected `}`, `[`, a directive, a keyword, an expression or an operator"
+        "2:45: unexpected end of file, expected `}`, `[`, a directive, a keyword, an expression or an operator"
     );
 }
 
@@ -658,7 +658,7 @@ fn macro_closing_its_callers_braces_is_a_clean_error() {
 fn error_positions_and_messages() {
     let (msg, d) = parse_err("union {\n sphere {\n  <0, 0, 0>, 1\n }\n");
     assert!(
-        msg.starts_with("5:1: unexpected end of file, expected `}`"),
+        msg.starts_with("4:2: unexpected end of file, expected `}`"),
         "{msg}"
     );
     assert!(!d.label.is_empty());
@@ -679,7 +679,7 @@ fn error_positions_and_messages() {
     );
     let (msg, _) = parse_err("#if (1)\nsphere { 0, 1 }\n");
     assert!(
-        msg.starts_with("3:1: unexpected end of file, expected `#else`, `#elseif`, `#end`"),
+        msg.starts_with("2:15: unexpected end of file, expected `#else`, `#elseif`, `#end`"),
         "{msg}"
     );
     let (msg, _) = parse_err("sphere { 0, 1 }\n#end\n");

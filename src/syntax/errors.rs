@@ -96,7 +96,14 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
     } else {
         pos + word_end.max(rest.chars().next().map(char::len_utf8).unwrap_or(0))
     };
-    let span = Span::new(file, base + pos, base + end.min(text.len()));
+    let mut span = Span::new(file, base + pos, base + end.min(text.len()));
+    if rest.trim().is_empty() {
+        // At the end of the file an empty span would show no label: mark the last character instead.
+        let last = text.trim_end();
+        if let Some(c) = last.chars().last() {
+            span = Span::new(file, base + last.len() - c.len_utf8(), base + last.len());
+        }
+    }
     let mut expected: Vec<&'static str> = Vec::new();
     if let ErrorVariant::ParsingError { positives, .. } = &e.variant {
         for r in positives {
