@@ -23,7 +23,7 @@ impl NumberListEntry {
 }
 
 /// Scans a number list. Entries may be separated by commas (optional, as in POV-Ray); vector
-/// components must be. Returns the entries with the byte offset (in `text`) where each starts, or the
+/// components must be. A sign after a number continues it (`1 -2` is `-1`, as POV-Ray reads it). Returns the entries with the byte offset (in `text`) where each starts, or the
 /// offset and message of the first error.
 pub fn scan_number_list(text: &str) -> Result<Vec<(NumberListEntry, usize)>, (usize, String)> {
     let mut s = Scanner {
@@ -42,7 +42,7 @@ pub fn scan_number_list(text: &str) -> Result<Vec<(NumberListEntry, usize)>, (us
             let mut comps = [0.0; 5];
             let mut len = 0usize;
             loop {
-                let v = s.signed_number()?;
+                let v = s.sum()?;
                 if len == 5 {
                     return Err((start, "a vector has at most 5 components".into()));
                 }
@@ -68,8 +68,15 @@ pub fn scan_number_list(text: &str) -> Result<Vec<(NumberListEntry, usize)>, (us
                 },
                 start,
             ));
+            s.skip()?;
+            if matches!(s.b.get(s.i), Some(b'+' | b'-')) {
+                return Err((
+                    s.i,
+                    "arithmetic on vectors is not supported in a number list".into(),
+                ));
+            }
         } else {
-            let v = s.signed_number()?;
+            let v = s.sum()?;
             out.push((NumberListEntry::Float(v), start));
         }
         s.skip()?;
@@ -121,6 +128,25 @@ impl Scanner<'_> {
             }
         }
         Ok(())
+    }
+
+    /// `n (+|- n)*`: POV-Ray reads `1 -2` as one subtraction, so a sign after a number continues it.
+    fn sum(&mut self) -> Result<f64, (usize, String)> {
+        let mut v = self.signed_number()?;
+        loop {
+            self.skip()?;
+            match self.b.get(self.i) {
+                Some(b'+') => {
+                    self.i += 1;
+                    v += self.signed_number()?;
+                }
+                Some(b'-') => {
+                    self.i += 1;
+                    v -= self.signed_number()?;
+                }
+                _ => return Ok(v),
+            }
+        }
     }
 
     /// `[+|-]* number`, with whitespace allowed after a sign.
@@ -206,6 +232,14 @@ mod tests {
         let r = scan_number_list("2, <0,1,2>, 0, 1, 2 <1,2,3> 4").unwrap();
         assert_eq!(r.len(), 7);
         assert_eq!(r[4].0, NumberListEntry::Float(2.0));
+    }
+
+    #[test]
+    fn signs_after_numbers_continue_them() {
+        let r = scan_number_list("2 -1, <1 - 0.5, -2 + -1, 3>").unwrap();
+        let vals: Vec<Vec<f64>> = r.iter().map(|(e, _)| e.components().to_vec()).collect();
+        assert_eq!(vals, vec![vec![1.0], vec![0.5, -3.0, 3.0]]);
+        assert_eq!(scan_number_list("<1,2,3> - 1").unwrap_err().0, 8);
     }
 
     #[test]
