@@ -175,6 +175,8 @@ pub struct Interp<'a> {
     macro_depth: usize,
     include_depth: usize,
     loop_iterations: u64,
+    /// The iteration limit (tests lower it).
+    pub(crate) loop_limit: u64,
     pub(crate) rand_streams: Vec<u32>,
     main_file: FileId,
 }
@@ -203,6 +205,7 @@ impl<'a> Interp<'a> {
             macro_depth: 0,
             include_depth: 0,
             loop_iterations: 0,
+            loop_limit: MAX_LOOP_ITERATIONS,
             rand_streams: Vec::new(),
             main_file: main,
         };
@@ -352,6 +355,9 @@ impl<'a> Interp<'a> {
 
     /// The item [`Interp::next_item`] would return, without consuming it (directives before it are
     /// run, since they cannot be skipped anyway).
+    ///
+    /// Evaluate an item taken with `next_item` *before* peeking past it: if it was the last item of a
+    /// macro body, peeking leaves the macro and drops its local variables.
     pub fn peek_item(&mut self, cur: &mut Cursor<'a>) -> Result<Option<&'a Item>, Diag> {
         self.advance(cur)
     }
@@ -487,10 +493,10 @@ impl<'a> Interp<'a> {
 
     fn count_iteration(&mut self, span: Span) -> Result<(), Diag> {
         self.loop_iterations += 1;
-        if self.loop_iterations > MAX_LOOP_ITERATIONS {
+        if self.loop_iterations > self.loop_limit {
             return Err(Diag::error(
                 span,
-                format!("more than {MAX_LOOP_ITERATIONS} loop iterations: is this loop endless?"),
+                format!("more than {} loop iterations: is this loop endless?", self.loop_limit),
             ));
         }
         Ok(())

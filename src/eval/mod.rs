@@ -13,6 +13,9 @@ pub mod scene;
 pub mod spline;
 pub mod value;
 
+#[cfg(test)]
+mod tests;
+
 use std::path::PathBuf;
 
 use typed_arena::Arena;

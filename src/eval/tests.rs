@@ -1,0 +1,108 @@
+//! Unit tests of the interpreter core that need more than a `#debug` comparison (the case suite in
+//! `tests/eval_cases/` covers the language itself).
+
+use typed_arena::Arena;
+
+use super::interp::Interp;
+use super::{EvalOptions, EvalOutput, evaluate};
+use crate::diagnostics::SourceMap;
+
+fn run_with(src: &str, options: &EvalOptions) -> (EvalOutput, SourceMap) {
+    let mut sources = SourceMap::new();
+    let id = sources.add("test.pov", src);
+    let out = evaluate(&mut sources, id, options);
+    (out, sources)
+}
+
+fn run(src: &str) -> (EvalOutput, SourceMap) {
+    run_with(src, &EvalOptions { debug_to_stderr: false, ..EvalOptions::default() })
+}
+
+fn first_error(out: &EvalOutput) -> &crate::diagnostics::Diagnostic {
+    out.diagnostics.iter().find(|d| d.is_error()).expect("an error")
+}
+
+#[test]
+fn endless_loop_stops_with_an_error() {
+    let mut sources = SourceMap::new();
+    let id = sources.add("loop.pov", "#while (1) #end\n");
+    let (file, diags) = crate::syntax::parse(&sources, id);
+    assert!(diags.is_empty(), "{diags:?}");
+    let arena = Arena::new();
+    let file = arena.alloc(file);
+    let options = EvalOptions { debug_to_stderr: false, ..EvalOptions::default() };
+    let mut interp = Interp::new(&mut sources, &arena, &options, id);
+    interp.loop_limit = 1000;
+    let err = interp.run_top_level(&file.items).expect_err("the loop must be stopped");
+    assert!(err.diagnostic().message.contains("more than 1000 loop iterations"), "{}", err.diagnostic().message);
+}
+
+#[test]
+fn errors_in_macros_name_the_call_chain() {
+    let (out, sources) = run("#macro Inner(A) #declare B = A + Nope; #end\n#macro Outer() Inner(1) #end\nOuter()\n");
+    let d = first_error(&out);
+    assert!(d.message.contains("undeclared identifier `Nope`"));
+    let notes: Vec<String> = d.notes.iter().map(|n| format!("{} {}", sources.location(n.span), n.message)).collect();
+    assert_eq!(notes.len(), 2, "{notes:?}");
+    assert!(notes[0].contains("test.pov:2:") && notes[0].contains("macro `Inner`"), "{notes:?}");
+    assert!(notes[1].contains("test.pov:3:") && notes[1].contains("macro `Outer`"), "{notes:?}");
+}
+
+#[test]
+fn errors_in_expression_macros_name_the_call() {
+    let (out, _) = run("#macro Half(A) (A / Missing) #end\n#declare X = Half(4);\n");
+    let d = first_error(&out);
+    assert_eq!(d.notes.len(), 1);
+    assert!(d.notes[0].message.contains("macro `Half`"));
+}
+
+#[test]
+fn command_line_declares_are_visible() {
+    let options = EvalOptions { declares: vec![("Quality".into(), 3.0)], debug_to_stderr: false, ..EvalOptions::default() };
+    let (out, _) = run_with("#debug str(Quality, 0, 0)\n", &options);
+    assert_eq!(out.debug_output, "3");
+}
+
+#[test]
+fn animation_options_reach_the_scene() {
+    let options = EvalOptions {
+        clock: 0.25,
+        clock_on: true,
+        frame_number: 7,
+        image_width: 64,
+        debug_to_stderr: false,
+        ..EvalOptions::default()
+    };
+    let (out, _) = run_with("#debug concat(str(clock,0,2), \" \", str(clock_on,0,0), \" \", str(frame_number,0,0), \" \", str(image_width,0,0))\n", &options);
+    assert_eq!(out.debug_output, "0.25 1 7 64");
+}
+
+#[test]
+fn version_is_recorded_for_the_scene() {
+    let (out, _) = run("#version 3.7;\n");
+    let scene = out.scene.expect("a scene");
+    assert_eq!(scene.language_version, 3.7);
+    assert!(scene.version_given);
+    let (out, _) = run("#declare A = 1;\n");
+    let scene = out.scene.expect("a scene");
+    assert_eq!(scene.language_version, 3.62);
+    assert!(!scene.version_given);
+}
+
+#[test]
+fn deep_recursion_is_an_error_not_a_crash() {
+    let (out, _) = run("#macro R(N) R(N+1) #end\n#declare X = R(0);\n");
+    assert!(first_error(&out).message.contains("nested more than 256"));
+}
+
+#[test]
+fn huge_arrays_are_refused() {
+    let (out, _) = run("#declare A = array[100000][100000];\n");
+    assert!(first_error(&out).message.contains("array larger than"));
+}
+
+#[test]
+fn debug_output_is_collected_in_order() {
+    let (out, _) = run("#debug \"a\"\n#for (I, 1, 3) #debug str(I, 0, 0) #end\n#debug \"b\\n\"\n");
+    assert_eq!(out.debug_output, "a123b\n");
+}
