@@ -129,7 +129,16 @@ impl<'a> Interp<'a> {
                 }
                 Ok(n.into_value())
             }
-            ExprKind::Binary(op, l, r) => self.binary(*op, l, r, e.span),
+            ExprKind::Binary(op, l, r) => {
+                if is_arith(*op)
+                    && let Some(kind) = leftmost_color(l)
+                {
+                    // POV-Ray reads `rgb` followed by a whole expression: `rgb 1 + 0.5` is `rgb (1 + 0.5)`.
+                    let v = self.eval_without_color(e)?;
+                    return self.color_from_value(kind, v, e.span);
+                }
+                self.binary(*op, l, r, e.span)
+            }
             ExprKind::Ternary(c, a, b) => {
                 let cv = self.eval_expr(c)?;
                 let Value::Float(f) = cv else {
@@ -165,6 +174,20 @@ impl<'a> Interp<'a> {
         })
     }
 
+    /// Evaluates an arithmetic chain whose leftmost operand is a colour literal, with that literal
+    /// replaced by its operand.
+    fn eval_without_color(&mut self, e: &'a Expr) -> Result<Value<'a>, Diag> {
+        match &e.kind {
+            ExprKind::Binary(op, l, r) if is_arith(*op) => {
+                let lv = self.eval_without_color(l)?;
+                let rv = self.eval_expr(r)?;
+                self.binary_values(*op, lv, l.span, rv, r.span, e.span)
+            }
+            ExprKind::Color(_, inner) => self.eval_expr(inner),
+            _ => self.eval_expr(e),
+        }
+    }
+
     fn binary(
         &mut self,
         op: BinOp,
@@ -174,6 +197,19 @@ impl<'a> Interp<'a> {
     ) -> Result<Value<'a>, Diag> {
         let lv = self.eval_expr(l)?;
         let rv = self.eval_expr(r)?;
+        self.binary_values(op, lv, l.span, rv, r.span, span)
+    }
+
+    fn binary_values(
+        &mut self,
+        op: BinOp,
+        lv: Value<'a>,
+        lspan: Span,
+        rv: Value<'a>,
+        rspan: Span,
+        span: Span,
+    ) -> Result<Value<'a>, Diag> {
+        let (l, r) = (Spanned { span: lspan }, Spanned { span: rspan });
         if let (Value::String(a), Value::String(b)) = (&lv, &rv) {
             let ord = a.as_bytes().cmp(b.as_bytes());
             use std::cmp::Ordering::*;
@@ -254,6 +290,17 @@ impl<'a> Interp<'a> {
 
     fn color_literal(&mut self, kind: ColorKind, inner: &'a Expr) -> Result<Value<'a>, Diag> {
         let v = self.eval_expr(inner)?;
+        self.color_from_value(kind, v, inner.span)
+    }
+
+    /// `rgb V` (and the other colour keywords) applied to a value.
+    fn color_from_value(
+        &mut self,
+        kind: ColorKind,
+        v: Value<'a>,
+        span: Span,
+    ) -> Result<Value<'a>, Diag> {
+        let inner = Spanned { span };
         let n = self.num(&v, inner.span, "a float or vector")?;
         let want = match kind {
             ColorKind::Rgb | ColorKind::Srgb => 3,
@@ -283,16 +330,12 @@ impl<'a> Interp<'a> {
             kind,
             ColorKind::Srgb | ColorKind::Srgbf | ColorKind::Srgbt | ColorKind::Srgbft
         ) {
-            let gamma = match self.assumed_gamma {
-                Some(g) => g,
-                None if self.effective_version() >= 3.7 => 1.0,
-                None => {
-                    return Err(Diag::error(
-                        inner.span,
-                        "srgb colours need assumed_gamma (or #version 3.7)",
-                    )
-                    .with_help("add `global_settings { assumed_gamma 1.0 }` before this colour"));
-                }
+            let Some(gamma) = self.assumed_gamma else {
+                return Err(Diag::error(
+                    inner.span,
+                    "cannot use srgb colours before assumed_gamma has been set",
+                )
+                .with_help("add `global_settings { assumed_gamma 1.0 }` before this colour"));
             };
             let conv = |v: f64| {
                 let lin = if v < 0.04045 {
@@ -525,6 +568,24 @@ impl<'a> Interp<'a> {
             ));
         }
         Ok(Value::String(Arc::from(s)))
+    }
+}
+
+/// Just a span, so that messages can point at operands that were evaluated already.
+struct Spanned {
+    span: Span,
+}
+
+fn is_arith(op: BinOp) -> bool {
+    matches!(op, BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div)
+}
+
+/// The colour keyword of the leftmost operand of an arithmetic chain, if it is a colour literal.
+fn leftmost_color(e: &Expr) -> Option<ColorKind> {
+    match &e.kind {
+        ExprKind::Color(k, _) => Some(*k),
+        ExprKind::Binary(op, l, _) if is_arith(*op) => leftmost_color(l),
+        _ => None,
     }
 }
 

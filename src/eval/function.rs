@@ -64,6 +64,10 @@ impl<'a> Interp<'a> {
                 Some(i) => FnExpr::Param(i),
                 None => unreachable_const(e)?,
             },
+            ExprKind::Unary(UnOp::Not, _) => {
+                return Err(Diag::error(e.span, "`!` is not available inside functions")
+                    .with_help("POV-Ray's function syntax has no `!`; compare with 0 instead"));
+            }
             ExprKind::Unary(op, inner) => {
                 FnExpr::Unary(*op, Box::new(self.compile_fn(inner, params)?))
             }

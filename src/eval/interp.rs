@@ -496,7 +496,10 @@ impl<'a> Interp<'a> {
         if self.loop_iterations > self.loop_limit {
             return Err(Diag::error(
                 span,
-                format!("more than {} loop iterations: is this loop endless?", self.loop_limit),
+                format!(
+                    "more than {} loop iterations: is this loop endless?",
+                    self.loop_limit
+                ),
             ));
         }
         Ok(())
@@ -918,9 +921,10 @@ impl<'a> Interp<'a> {
                             None => {
                                 return Err(Diag::error(
                                     arg.span,
-                                    format!("undeclared identifier `{name}`"),
+                                    format!("cannot pass the undeclared identifier `{name}` as a macro argument"),
                                 )
-                                .with_label("passed to a macro parameter"));
+                                .with_label("not declared")
+                                .with_help("declare it before the call"));
                             }
                         }
                     } else {
@@ -956,43 +960,39 @@ impl<'a> Interp<'a> {
     ) -> Result<Value<'a>, Diag> {
         let (scope_depth, call_depth) = self.bind_macro(def, args, call_span)?;
         let mut cur = Cursor::new(&def.body);
-        let Some(first) = self.next_item(&mut cur)? else {
-            return Err(Diag::error(call_span, format!("macro `{}` gives no value", def.name))
-                .with_label("used as a value here")
-                .with_help("a macro used in an expression must leave one expression or block in its body"));
-        };
-        // Collect everything the body leaves, evaluating while its table is still open.
-        let mut rest: Vec<&'a Item> = Vec::new();
-        let value = if self.peek_item(&mut cur)?.is_some() {
-            rest.push(first);
-            while let Some(item) = self.next_item(&mut cur)? {
-                rest.push(item);
+        // Each item is evaluated as soon as it is taken: an item spliced from a nested macro call must
+        // be evaluated before the cursor moves on and leaves that call (dropping its locals).
+        let mut items: Vec<&'a Item> = Vec::new();
+        let mut first_value = None;
+        while let Some(item) = self.next_item(&mut cur)? {
+            if items.is_empty() {
+                first_value = Some(self.item_value(item));
             }
-            if rest.iter().all(|i| i.span.file == rest[0].span.file) && rest.len() > 1 {
-                // Several items (e.g. `color red 1 green 0`): they must be consecutive items of one body.
-                let span = rest[0].span.join(rest[rest.len() - 1].span);
-                if let Some(slice) = contiguous(&def.body, &rest) {
-                    self.items_value(slice, span)?
-                } else {
-                    return Err(Diag::error(
-                        call_span,
-                        format!("macro `{}` gives several values", def.name),
-                    )
-                    .with_label("used as one value here"));
+            items.push(item);
+        }
+        let value = match (items.len(), first_value) {
+            (0, _) | (_, None) => {
+                return Err(Diag::error(call_span, format!("macro `{}` gives no value", def.name))
+                    .with_label("used as a value here")
+                    .with_help("a macro used in an expression must leave one expression or block in its body"));
+            }
+            (1, Some(v)) => v?,
+            (_, Some(_)) => {
+                // Several items (e.g. `color red 1 green 0`): they must be consecutive items of the body.
+                let span = items[0].span.join(items[items.len() - 1].span);
+                match contiguous(&def.body, &items) {
+                    Some(slice) => self.items_value(slice, span)?,
+                    None => {
+                        return Err(Diag::error(
+                            call_span,
+                            format!("macro `{}` gives several values", def.name),
+                        )
+                        .with_label("used as one value here"));
+                    }
                 }
-            } else {
-                return Err(Diag::error(
-                    call_span,
-                    format!("macro `{}` gives several values", def.name),
-                )
-                .with_label("used as one value here"));
             }
-        } else {
-            let v = self.item_value(first)?;
-            while self.next_item(&mut cur)?.is_some() {}
-            v
         };
-        // The cursor has ended the call frame? No: the body frame was a plain frame; close the call.
+        // The body was the cursor's root frame, so the call itself is closed here.
         self.leave_call(scope_depth, call_depth);
         Ok(value)
     }

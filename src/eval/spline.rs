@@ -117,8 +117,12 @@ fn quadratic(p: &[(f64, Vector)], i: usize, k: usize, t: f64) -> f64 {
     let (v1, v2, v3) = (p[i - 1].1.c[k], p[i].1.c[k], p[i + 1].1.c[k]);
     let n = (p2 - p1) * (p3 - p1) * (p3 - p2);
     let a = (-p2 * v1 + p3 * v1 + p1 * v2 - p3 * v2 - p1 * v3 + p2 * v3) / n;
-    let b = (p2 * p2 * v1 - p3 * p3 * v1 - p1 * p1 * v2 + p3 * p3 * v2 + p1 * p1 * v3 - p2 * p2 * v3) / n;
-    let c = (-p2 * p2 * p3 * v1 + p2 * p3 * p3 * v1 + p1 * p1 * p3 * v2 - p1 * p3 * p3 * v2 - p1 * p1 * p2 * v3
+    let b = (p2 * p2 * v1 - p3 * p3 * v1 - p1 * p1 * v2 + p3 * p3 * v2 + p1 * p1 * v3
+        - p2 * p2 * v3)
+        / n;
+    let c = (-p2 * p2 * p3 * v1 + p2 * p3 * p3 * v1 + p1 * p1 * p3 * v2
+        - p1 * p3 * p3 * v2
+        - p1 * p1 * p2 * v3
         + p1 * p2 * p2 * v3)
         / n;
     (a * t + b) * t + c
@@ -129,8 +133,14 @@ fn catmull_rom(p: &[(f64, Vector)], i: usize, k: usize, t: f64) -> f64 {
     let u = (t - p[i].0) / dt;
     let v = |j: usize| p[j].1.c[k];
     let par = |j: usize| p[j].0;
-    let dp0 = ((v(i) - v(i - 1)) / (par(i) - par(i - 1)) + (v(i + 1) - v(i)) / (par(i + 1) - par(i))) / 2.0 * dt;
-    let dp1 = ((v(i + 2) - v(i + 1)) / (par(i + 2) - par(i + 1)) + (v(i + 1) - v(i)) / (par(i + 1) - par(i))) / 2.0 * dt;
+    let dp0 = ((v(i) - v(i - 1)) / (par(i) - par(i - 1))
+        + (v(i + 1) - v(i)) / (par(i + 1) - par(i)))
+        / 2.0
+        * dt;
+    let dp1 = ((v(i + 2) - v(i + 1)) / (par(i + 2) - par(i + 1))
+        + (v(i + 1) - v(i)) / (par(i + 1) - par(i)))
+        / 2.0
+        * dt;
     v(i) * (2.0 * u * u * u - 3.0 * u * u + 1.0)
         + v(i + 1) * (3.0 * u * u - 2.0 * u * u * u)
         + dp0 * (u * u * u - 2.0 * u * u + u)
@@ -172,7 +182,9 @@ fn natural(p: &[(f64, Vector)], coeff: &[[f64; 5]], i: usize, k: usize, t: f64) 
     let h = p[i + 1].0 - p[i].0;
     let d = t - p[i].0;
     let mut tmp = coeff[i][k] / 2.0 + (d * (coeff[i + 1][k] - coeff[i][k])) / (6.0 * h);
-    tmp = -(h / 6.0) * (coeff[i + 1][k] + 2.0 * coeff[i][k]) + (p[i + 1].1.c[k] - p[i].1.c[k]) / h + d * tmp;
+    tmp = -(h / 6.0) * (coeff[i + 1][k] + 2.0 * coeff[i][k])
+        + (p[i + 1].1.c[k] - p[i].1.c[k]) / h
+        + d * tmp;
     p[i].1.c[k] + d * tmp
 }
 
@@ -185,12 +197,20 @@ pub fn eval(s: &SplineValue, t: f64) -> Vector {
         return p[0].1.resized(len);
     }
     let i = findt(p, t);
-    let coeff = if s.kind == SplineKind::Natural { natural_coeffs(p) } else { Vec::new() };
+    let coeff = if s.kind == SplineKind::Natural {
+        natural_coeffs(p)
+    } else {
+        Vec::new()
+    };
     let mut c = [0.0; 5];
     for (k, out) in c.iter_mut().enumerate() {
         *out = match s.kind {
-            SplineKind::Linear | SplineKind::Quadratic | SplineKind::Natural if i == 0 => p[0].1.c[k],
-            SplineKind::Linear | SplineKind::Quadratic | SplineKind::Natural if i > last => p[last].1.c[k],
+            SplineKind::Linear | SplineKind::Quadratic | SplineKind::Natural if i == 0 => {
+                p[0].1.c[k]
+            }
+            SplineKind::Linear | SplineKind::Quadratic | SplineKind::Natural if i > last => {
+                p[last].1.c[k]
+            }
             SplineKind::Linear => linear(p, i - 1, k, t),
             SplineKind::Quadratic if last == 1 => linear(p, i - 1, k, t),
             SplineKind::Quadratic if i > 1 => quadratic(p, i - 1, k, t),

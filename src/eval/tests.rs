@@ -15,11 +15,20 @@ fn run_with(src: &str, options: &EvalOptions) -> (EvalOutput, SourceMap) {
 }
 
 fn run(src: &str) -> (EvalOutput, SourceMap) {
-    run_with(src, &EvalOptions { debug_to_stderr: false, ..EvalOptions::default() })
+    run_with(
+        src,
+        &EvalOptions {
+            debug_to_stderr: false,
+            ..EvalOptions::default()
+        },
+    )
 }
 
 fn first_error(out: &EvalOutput) -> &crate::diagnostics::Diagnostic {
-    out.diagnostics.iter().find(|d| d.is_error()).expect("an error")
+    out.diagnostics
+        .iter()
+        .find(|d| d.is_error())
+        .expect("an error")
 }
 
 #[test]
@@ -30,22 +39,44 @@ fn endless_loop_stops_with_an_error() {
     assert!(diags.is_empty(), "{diags:?}");
     let arena = Arena::new();
     let file = arena.alloc(file);
-    let options = EvalOptions { debug_to_stderr: false, ..EvalOptions::default() };
+    let options = EvalOptions {
+        debug_to_stderr: false,
+        ..EvalOptions::default()
+    };
     let mut interp = Interp::new(&mut sources, &arena, &options, id);
     interp.loop_limit = 1000;
-    let err = interp.run_top_level(&file.items).expect_err("the loop must be stopped");
-    assert!(err.diagnostic().message.contains("more than 1000 loop iterations"), "{}", err.diagnostic().message);
+    let err = interp
+        .run_top_level(&file.items)
+        .expect_err("the loop must be stopped");
+    assert!(
+        err.diagnostic()
+            .message
+            .contains("more than 1000 loop iterations"),
+        "{}",
+        err.diagnostic().message
+    );
 }
 
 #[test]
 fn errors_in_macros_name_the_call_chain() {
-    let (out, sources) = run("#macro Inner(A) #declare B = A + Nope; #end\n#macro Outer() Inner(1) #end\nOuter()\n");
+    let (out, sources) =
+        run("#macro Inner(A) #declare B = A + Nope; #end\n#macro Outer() Inner(1) #end\nOuter()\n");
     let d = first_error(&out);
     assert!(d.message.contains("undeclared identifier `Nope`"));
-    let notes: Vec<String> = d.notes.iter().map(|n| format!("{} {}", sources.location(n.span), n.message)).collect();
+    let notes: Vec<String> = d
+        .notes
+        .iter()
+        .map(|n| format!("{} {}", sources.location(n.span), n.message))
+        .collect();
     assert_eq!(notes.len(), 2, "{notes:?}");
-    assert!(notes[0].contains("test.pov:2:") && notes[0].contains("macro `Inner`"), "{notes:?}");
-    assert!(notes[1].contains("test.pov:3:") && notes[1].contains("macro `Outer`"), "{notes:?}");
+    assert!(
+        notes[0].contains("test.pov:2:") && notes[0].contains("macro `Inner`"),
+        "{notes:?}"
+    );
+    assert!(
+        notes[1].contains("test.pov:3:") && notes[1].contains("macro `Outer`"),
+        "{notes:?}"
+    );
 }
 
 #[test]
@@ -58,7 +89,11 @@ fn errors_in_expression_macros_name_the_call() {
 
 #[test]
 fn command_line_declares_are_visible() {
-    let options = EvalOptions { declares: vec![("Quality".into(), 3.0)], debug_to_stderr: false, ..EvalOptions::default() };
+    let options = EvalOptions {
+        declares: vec![("Quality".into(), 3.0)],
+        debug_to_stderr: false,
+        ..EvalOptions::default()
+    };
     let (out, _) = run_with("#debug str(Quality, 0, 0)\n", &options);
     assert_eq!(out.debug_output, "3");
 }
@@ -73,7 +108,10 @@ fn animation_options_reach_the_scene() {
         debug_to_stderr: false,
         ..EvalOptions::default()
     };
-    let (out, _) = run_with("#debug concat(str(clock,0,2), \" \", str(clock_on,0,0), \" \", str(frame_number,0,0), \" \", str(image_width,0,0))\n", &options);
+    let (out, _) = run_with(
+        "#debug concat(str(clock,0,2), \" \", str(clock_on,0,0), \" \", str(frame_number,0,0), \" \", str(image_width,0,0))\n",
+        &options,
+    );
     assert_eq!(out.debug_output, "0.25 1 7 64");
 }
 
@@ -105,4 +143,14 @@ fn huge_arrays_are_refused() {
 fn debug_output_is_collected_in_order() {
     let (out, _) = run("#debug \"a\"\n#for (I, 1, 3) #debug str(I, 0, 0) #end\n#debug \"b\\n\"\n");
     assert_eq!(out.debug_output, "a123b\n");
+}
+
+#[test]
+fn srgb_needs_assumed_gamma() {
+    let (out, _) = run("#version 3.7;\n#declare C = srgb 0.5;\n");
+    assert!(
+        first_error(&out).message.contains("assumed_gamma"),
+        "{:?}",
+        out.diagnostics
+    );
 }

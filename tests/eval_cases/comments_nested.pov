@@ -1,0 +1,4 @@
+// oracle: povray
+#version 3.7;
+/* outer /* inner */ still comment */
+#debug "after comment\n" // line comment

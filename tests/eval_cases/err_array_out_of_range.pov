@@ -1,0 +1,3 @@
+#version 3.7;
+#declare A = array[3];
+#declare A[3] = 1;

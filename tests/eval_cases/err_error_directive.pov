@@ -1,0 +1,4 @@
+#version 3.7;
+#debug "before\n"
+#error "boom: stop here"
+#debug "after\n"

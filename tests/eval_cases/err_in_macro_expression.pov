@@ -1,0 +1,3 @@
+#version 3.7;
+#macro Half(A) (A / Missing) #end
+#declare X = Half(4) + 1;

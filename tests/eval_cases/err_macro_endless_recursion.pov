@@ -1,0 +1,3 @@
+#version 3.7;
+#macro R(N) R(N+1) #end
+R(0)

@@ -1,0 +1,3 @@
+#version 3.7;
+#declare S = seed(1);
+#declare R = rand(S + 1);

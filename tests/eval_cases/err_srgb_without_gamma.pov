@@ -1,0 +1,2 @@
+#version 3.7;
+#declare C = srgb 0.5;

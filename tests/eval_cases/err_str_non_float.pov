@@ -1,0 +1,2 @@
+#version 3.7;
+#declare S = str("a", 0, 0);

@@ -1,0 +1,3 @@
+#version 3.7;
+#warning "careful now"
+#debug "after\n"

@@ -1,0 +1,3 @@
+// oracle: povray
+#version 3.7;
+#debug concat(str((5).x,0,0), "\n")

@@ -1,0 +1,4 @@
+// oracle: povray
+#version 3.7;
+#declare R = seed(-1);
+#debug concat(str(rand(R),0,10), " ", str(rand(R),0,10), "\n")

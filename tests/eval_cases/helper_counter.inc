@@ -1,0 +1,2 @@
+// Helper for the include cases: counts how often it was included.
+#declare Count = Count + 1;

@@ -1,0 +1,6 @@
+// oracle: povray
+#version 3.7;
+#macro Inc(P) #declare P = P + 1; #end
+#declare N = 1;
+Inc(N+0)
+#debug concat(str(N,0,0), "\n")

@@ -1,0 +1,3 @@
+// oracle: povray
+#version 3.7;
+#debug "tab[\t] quote[\"] backslash[\\]\n"

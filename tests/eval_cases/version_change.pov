@@ -1,0 +1,6 @@
+// oracle: povray
+#version 3.7;
+#version 3.6;
+#debug concat(str(version,0,2), "\n")
+#version 3.7;
+#debug concat(str(version,0,2), "\n")

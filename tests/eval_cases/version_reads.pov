@@ -1,0 +1,3 @@
+// oracle: povray
+#version 3.7;
+#debug concat(str(version,0,2), "\n")
