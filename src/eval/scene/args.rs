@@ -23,12 +23,22 @@ pub struct Body<'a> {
 impl<'a> Body<'a> {
     /// A reader over a block's body.
     pub fn of(block: &'a ast::Block, span: Span) -> Body<'a> {
-        Body { cur: Cursor::of_block(block), keyword: block.keyword, span, last: block.keyword_span }
+        Body {
+            cur: Cursor::of_block(block),
+            keyword: block.keyword,
+            span,
+            last: block.keyword_span,
+        }
     }
 
     /// A reader over a list of items (map entries, declaration right-hand sides).
     pub fn of_items(items: &'a [Item], keyword: &'static str, span: Span) -> Body<'a> {
-        Body { cur: Cursor::new(items), keyword, span, last: span }
+        Body {
+            cur: Cursor::new(items),
+            keyword,
+            span,
+            last: span,
+        }
     }
 
     /// The next item (directives are run on the way).
@@ -47,7 +57,10 @@ impl<'a> Body<'a> {
 
     /// Whether the next item is the keyword `kw` (consumed if so).
     pub fn eat_keyword(&mut self, ip: &mut Interp<'a>, kw: &str) -> Result<bool, Diag> {
-        if let Some(Item { kind: ItemKind::Keyword(k), .. }) = self.peek(ip)?
+        if let Some(Item {
+            kind: ItemKind::Keyword(k),
+            ..
+        }) = self.peek(ip)?
             && *k == kw
         {
             self.next(ip)?;
@@ -59,20 +72,31 @@ impl<'a> Body<'a> {
     /// The next item, which must be an expression (the argument of `what`).
     pub fn expr(&mut self, ip: &mut Interp<'a>, what: &str) -> Result<&'a Expr, Diag> {
         match self.peek(ip)? {
-            Some(Item { kind: ItemKind::Expr(e), .. }) => {
+            Some(Item {
+                kind: ItemKind::Expr(e),
+                ..
+            }) => {
                 self.next(ip)?;
                 Ok(e)
             }
             Some(other) => Err(Diag::error(other.span, format!("{what} expected"))
                 .with_label(format!("expected {what} here, found {}", describe(other)))),
-            None => Err(Diag::error(self.end_span(), format!("{what} expected"))
-                .with_label(format!("{what} is missing at the end of this {}", self.keyword))),
+            None => Err(
+                Diag::error(self.end_span(), format!("{what} expected")).with_label(format!(
+                    "{what} is missing at the end of this {}",
+                    self.keyword
+                )),
+            ),
         }
     }
 
     /// Where a missing argument would have been.
     pub fn end_span(&self) -> Span {
-        Span { start: self.last.end, end: self.last.end, ..self.last }
+        Span {
+            start: self.last.end,
+            end: self.last.end,
+            ..self.last
+        }
     }
 
     /// A float argument.
@@ -101,7 +125,11 @@ impl<'a> Body<'a> {
 
     /// An optional float: taken if the next item is an expression.
     pub fn opt_float(&mut self, ip: &mut Interp<'a>) -> Result<Option<f64>, Diag> {
-        if let Some(Item { kind: ItemKind::Expr(e), .. }) = self.peek(ip)? {
+        if let Some(Item {
+            kind: ItemKind::Expr(e),
+            ..
+        }) = self.peek(ip)?
+        {
             self.next(ip)?;
             return Ok(Some(ip.expect_float(e)?));
         }
@@ -110,7 +138,9 @@ impl<'a> Body<'a> {
 
     /// An optional boolean after a flag keyword (`hollow`, `hollow on`, `hollow false`).
     pub fn opt_bool(&mut self, ip: &mut Interp<'a>) -> Result<bool, Diag> {
-        Ok(self.opt_float(ip)?.is_none_or(|v| v.abs() > crate::eval::interp::EPSILON))
+        Ok(self
+            .opt_float(ip)?
+            .is_none_or(|v| v.abs() > crate::eval::interp::EPSILON))
     }
 
     /// A colour: `[color|colour] expr [red r] [green g] ...` or component keywords alone.
@@ -118,14 +148,26 @@ impl<'a> Body<'a> {
     pub fn color_from(&mut self, ip: &mut Interp<'a>, first: &'a Item) -> Result<Color, Diag> {
         let mut c = Color::BLACK;
         let mut first = Some(first);
-        if let Some(Item { kind: ItemKind::Keyword("color" | "colour"), .. }) = first {
+        if let Some(Item {
+            kind: ItemKind::Keyword("color" | "colour"),
+            ..
+        }) = first
+        {
             first = None;
             // `color` followed by an expression or by component keywords.
-            if let Some(Item { kind: ItemKind::Expr(e), .. }) = self.peek(ip)? {
+            if let Some(Item {
+                kind: ItemKind::Expr(e),
+                ..
+            }) = self.peek(ip)?
+            {
                 self.next(ip)?;
                 c = color_value(ip, e)?;
             }
-        } else if let Some(Item { kind: ItemKind::Expr(e), .. }) = first {
+        } else if let Some(Item {
+            kind: ItemKind::Expr(e),
+            ..
+        }) = first
+        {
             first = None;
             c = color_value(ip, e)?;
         }
@@ -133,7 +175,12 @@ impl<'a> Body<'a> {
             let item = match first.take() {
                 Some(i) => i,
                 None => match self.peek(ip)? {
-                    Some(i @ Item { kind: ItemKind::Keyword(k), .. }) if is_component(k) => {
+                    Some(
+                        i @ Item {
+                            kind: ItemKind::Keyword(k),
+                            ..
+                        },
+                    ) if is_component(k) => {
                         self.next(ip)?;
                         i
                     }
@@ -141,10 +188,13 @@ impl<'a> Body<'a> {
                 },
             };
             let ItemKind::Keyword(k) = item.kind else {
-                return Err(Diag::error(item.span, "color expected").with_label(format!("found {}", describe(item))));
+                return Err(Diag::error(item.span, "color expected")
+                    .with_label(format!("found {}", describe(item))));
             };
             if !is_component(k) {
-                return Err(Diag::error(item.span, "color expected").with_label(format!("found `{k}`")));
+                return Err(
+                    Diag::error(item.span, "color expected").with_label(format!("found `{k}`"))
+                );
             }
             let v = self.float(ip, &format!("a float after `{k}`"))?;
             match k {
@@ -162,7 +212,8 @@ impl<'a> Body<'a> {
     pub fn color(&mut self, ip: &mut Interp<'a>, what: &str) -> Result<Color, Diag> {
         match self.next(ip)? {
             Some(item) => self.color_from(ip, item),
-            None => Err(Diag::error(self.end_span(), format!("{what} expected")).with_label("missing colour")),
+            None => Err(Diag::error(self.end_span(), format!("{what} expected"))
+                .with_label("missing colour")),
         }
     }
 
@@ -170,7 +221,8 @@ impl<'a> Body<'a> {
     /// a float is replicated to three components; filter/transmit are ignored with a warning.
     pub fn rgb(&mut self, ip: &mut Interp<'a>, what: &str) -> Result<DVec3, Diag> {
         let Some(item) = self.next(ip)? else {
-            return Err(Diag::error(self.end_span(), format!("{what} expected")).with_label("missing colour"));
+            return Err(Diag::error(self.end_span(), format!("{what} expected"))
+                .with_label("missing colour"));
         };
         rgb_from(self, ip, item)
     }
@@ -199,7 +251,10 @@ pub fn rgb_from<'a>(b: &mut Body<'a>, ip: &mut Interp<'a>, item: &'a Item) -> Re
 
 fn warn_ft(ip: &mut Interp<'_>, c: Color, span: Span) {
     if c.f != 0.0 || c.t != 0.0 {
-        ip.warn(span, "filter and transmit are ignored here (only red, green and blue are used)");
+        ip.warn(
+            span,
+            "filter and transmit are ignored here (only red, green and blue are used)",
+        );
     }
 }
 
@@ -237,16 +292,24 @@ pub fn unexpected<'a>(ip: &Interp<'a>, item: &'a Item, block: &str, allowed: &[&
     let word: Option<&str> = match &item.kind {
         ItemKind::Keyword(k) => Some(k),
         ItemKind::Block(b) => Some(b.keyword),
-        ItemKind::Expr(Expr { kind: ExprKind::Ident(n), .. }) if ip.lookup(n).is_none() => Some(n),
+        ItemKind::Expr(Expr {
+            kind: ExprKind::Ident(n),
+            ..
+        }) if ip.lookup(n).is_none() => Some(n),
         _ => None,
     };
     let mut d = match (&item.kind, word) {
-        (ItemKind::Expr(_), Some(w)) => Diag::error(item.span, format!("unknown keyword `{w}` in {block}"))
-            .with_label("not a keyword of this block nor a declared identifier"),
+        (ItemKind::Expr(_), Some(w)) => {
+            Diag::error(item.span, format!("unknown keyword `{w}` in {block}"))
+                .with_label("not a keyword of this block nor a declared identifier")
+        }
         (_, Some(w)) => Diag::error(item.span, format!("`{w}` is not allowed in {block}"))
             .with_label(format!("unexpected in {block}")),
-        _ => Diag::error(item.span, format!("unexpected {} in {block}", describe(item)))
-            .with_label(format!("unexpected in {block}")),
+        _ => Diag::error(
+            item.span,
+            format!("unexpected {} in {block}", describe(item)),
+        )
+        .with_label(format!("unexpected in {block}")),
     };
     if let Some(w) = word
         && let Some(s) = did_you_mean(w, allowed.iter().copied())
@@ -263,19 +326,34 @@ pub fn unexpected<'a>(ip: &Interp<'a>, item: &'a Item, block: &str, allowed: &[&
 
 /// The error for a value of the wrong type.
 pub fn wrong_type(span: Span, expected: &str, found: &Value<'_>) -> Diag {
-    Diag::error(span, format!("expected {expected}, found {}", article(found.type_name())))
-        .with_label(format!("this is {}", article(found.type_name())))
+    Diag::error(
+        span,
+        format!("expected {expected}, found {}", article(found.type_name())),
+    )
+    .with_label(format!("this is {}", article(found.type_name())))
 }
 
 /// "a float", "an object".
 pub fn article(name: &str) -> String {
-    if name.starts_with(['a', 'e', 'i', 'o', 'u']) { format!("an {name}") } else { format!("a {name}") }
+    if name.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        format!("an {name}")
+    } else {
+        format!("a {name}")
+    }
 }
 
 /// If `item` is an identifier nobody declared, the "unknown keyword" error (a misspelt keyword is
 /// parsed as an identifier).
-pub fn check_ident<'a>(ip: &Interp<'a>, item: &'a Item, block: &str, allowed: &[&str]) -> Result<(), Diag> {
-    if let ItemKind::Expr(Expr { kind: ExprKind::Ident(n), .. }) = &item.kind
+pub fn check_ident<'a>(
+    ip: &Interp<'a>,
+    item: &'a Item,
+    block: &str,
+    allowed: &[&str],
+) -> Result<(), Diag> {
+    if let ItemKind::Expr(Expr {
+        kind: ExprKind::Ident(n),
+        ..
+    }) = &item.kind
         && ip.lookup(n).is_none()
         && !is_builtin_ident(n)
     {
@@ -288,9 +366,31 @@ pub fn check_ident<'a>(ip: &Interp<'a>, item: &'a Item, block: &str, allowed: &[
 fn is_builtin_ident(n: &str) -> bool {
     matches!(
         n,
-        "x" | "y" | "z" | "t" | "u" | "v" | "pi" | "tau" | "clock" | "clock_delta" | "clock_on" | "final_clock"
-            | "final_frame" | "frame_number" | "initial_clock" | "initial_frame" | "image_width"
-            | "image_height" | "version" | "true" | "false" | "yes" | "no" | "on" | "off" | "now"
+        "x" | "y"
+            | "z"
+            | "t"
+            | "u"
+            | "v"
+            | "pi"
+            | "tau"
+            | "clock"
+            | "clock_delta"
+            | "clock_on"
+            | "final_clock"
+            | "final_frame"
+            | "frame_number"
+            | "initial_clock"
+            | "initial_frame"
+            | "image_width"
+            | "image_height"
+            | "version"
+            | "true"
+            | "false"
+            | "yes"
+            | "no"
+            | "on"
+            | "off"
+            | "now"
             | "input_file_name"
     )
 }

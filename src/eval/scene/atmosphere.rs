@@ -30,10 +30,27 @@ pub fn background<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> R
 }
 
 /// `sky_sphere { [Id] pigment {...}... [emission C] transforms }`.
-pub fn sky_sphere<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<SkySphere, Diag> {
+pub fn sky_sphere<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<SkySphere, Diag> {
     let mut b = Body::of(blk, span);
-    let mut s = SkySphere { pigments: Vec::new(), emission: DVec3::ONE, transform: Transform::IDENTITY, span };
-    let allowed = ["pigment", "emission", "translate", "rotate", "scale", "matrix", "transform"];
+    let mut s = SkySphere {
+        pigments: Vec::new(),
+        emission: DVec3::ONE,
+        transform: Transform::IDENTITY,
+        span,
+    };
+    let allowed = [
+        "pigment",
+        "emission",
+        "translate",
+        "rotate",
+        "scale",
+        "matrix",
+        "transform",
+    ];
     let mut first = true;
     while let Some(item) = b.next(ip)? {
         let was_first = std::mem::replace(&mut first, false);
@@ -65,8 +82,23 @@ pub fn sky_sphere<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> R
 }
 
 const FOG_KEYWORDS: &[&str] = &[
-    "fog_type", "distance", "color", "colour", "turbulence", "turb_depth", "octaves", "omega", "lambda",
-    "fog_offset", "fog_alt", "up", "translate", "rotate", "scale", "matrix", "transform",
+    "fog_type",
+    "distance",
+    "color",
+    "colour",
+    "turbulence",
+    "turb_depth",
+    "octaves",
+    "omega",
+    "lambda",
+    "fog_offset",
+    "fog_alt",
+    "up",
+    "translate",
+    "rotate",
+    "scale",
+    "matrix",
+    "transform",
 ];
 
 /// `fog { ... }` with POV-Ray's defaults.
@@ -95,12 +127,18 @@ pub fn fog<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<F
             continue;
         }
         match &item.kind {
-            ItemKind::Expr(e) if was_first && matches!(&e.kind, ast::ExprKind::Ident(n) if matches!(ip.lookup(n), Some(Value::Fog(_)))) => {
+            ItemKind::Expr(e)
+                if was_first
+                    && matches!(&e.kind, ast::ExprKind::Ident(n) if matches!(ip.lookup(n), Some(Value::Fog(_)))) =>
+            {
                 if let Value::Fog(x) = ip.eval_expr(e)? {
                     f = *x;
                 }
             }
-            ItemKind::Expr(_) | ItemKind::Keyword("color" | "colour" | "red" | "green" | "blue" | "filter" | "transmit") => {
+            ItemKind::Expr(_)
+            | ItemKind::Keyword(
+                "color" | "colour" | "red" | "green" | "blue" | "filter" | "transmit",
+            ) => {
                 check_ident(ip, item, "fog", FOG_KEYWORDS)?;
                 f.color = b.color_from(ip, item)?;
             }
@@ -108,14 +146,17 @@ pub fn fog<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<F
                 "fog_type" => {
                     let (t, ts) = b.float_span(ip, "a fog type (1 or 2)")?;
                     if t != 1.0 && t != 2.0 {
-                        return Err(Diag::error(ts, "fog_type must be 1 or 2").with_label("unknown fog type"));
+                        return Err(Diag::error(ts, "fog_type must be 1 or 2")
+                            .with_label("unknown fog type"));
                     }
                     f.fog_type = t as u32;
                 }
                 "distance" => f.distance = b.float(ip, "a fog distance")?,
                 "turbulence" => f.turbulence = Some(b.vec3(ip, "a turbulence amount")?),
                 "turb_depth" => f.turb_depth = b.float(ip, "a turbulence depth")?,
-                "octaves" => f.octaves = b.float(ip, "a number of octaves")?.clamp(1.0, 10.0) as u32,
+                "octaves" => {
+                    f.octaves = b.float(ip, "a number of octaves")?.clamp(1.0, 10.0) as u32
+                }
                 "omega" => f.omega = b.float(ip, "omega")?,
                 "lambda" => f.lambda = b.float(ip, "lambda")?,
                 "fog_offset" => f.offset = b.float(ip, "a fog offset")?,
@@ -134,7 +175,15 @@ pub fn fog<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<F
 }
 
 const RAINBOW_KEYWORDS: &[&str] = &[
-    "direction", "angle", "width", "distance", "jitter", "up", "arc_angle", "falloff_angle", "color_map",
+    "direction",
+    "angle",
+    "width",
+    "distance",
+    "jitter",
+    "up",
+    "arc_angle",
+    "falloff_angle",
+    "color_map",
     "colour_map",
 ];
 

@@ -363,14 +363,43 @@ pub mod parse {
     use crate::syntax::ast::{self, ItemKind};
 
     const CAMERA_KEYWORDS: &[&str] = &[
-        "perspective", "orthographic", "fisheye", "ultra_wide_angle", "omnimax", "panoramic", "spherical",
-        "cylinder", "mesh_camera", "user_defined", "location", "direction", "right", "up", "sky", "look_at",
-        "angle", "focal_point", "aperture", "blur_samples", "confidence", "variance", "normal", "bokeh",
-        "translate", "rotate", "scale", "matrix", "transform",
+        "perspective",
+        "orthographic",
+        "fisheye",
+        "ultra_wide_angle",
+        "omnimax",
+        "panoramic",
+        "spherical",
+        "cylinder",
+        "mesh_camera",
+        "user_defined",
+        "location",
+        "direction",
+        "right",
+        "up",
+        "sky",
+        "look_at",
+        "angle",
+        "focal_point",
+        "aperture",
+        "blur_samples",
+        "confidence",
+        "variance",
+        "normal",
+        "bokeh",
+        "translate",
+        "rotate",
+        "scale",
+        "matrix",
+        "transform",
     ];
 
     /// `camera { ... }` to its final vectors.
-    pub fn camera_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Camera, Diag> {
+    pub fn camera_block<'a>(
+        ip: &mut Interp<'a>,
+        blk: &'a ast::Block,
+        span: Span,
+    ) -> Result<Camera, Diag> {
         let mut b = Body::of(blk, span);
         // `camera { CameraId transforms }`: only transforms may follow (language >= 3.5).
         if let Some(item) = b.peek(ip)?
@@ -380,15 +409,26 @@ pub mod parse {
             b.next(ip)?;
             let cam = match ip.eval_expr(e)? {
                 Value::Camera(c) => c.camera,
-                other => return Err(crate::eval::scene::args::wrong_type(e.span, "a camera identifier", &other)),
+                other => {
+                    return Err(crate::eval::scene::args::wrong_type(
+                        e.span,
+                        "a camera identifier",
+                        &other,
+                    ));
+                }
             };
             let mut t = Transform::IDENTITY;
             while let Some(item) = b.next(ip)? {
                 match transform_item(ip, &mut b, item)? {
                     Some(x) => t = t.then(&x),
                     None => {
-                        return Err(unexpected(ip, item, "camera", &["translate", "rotate", "scale", "matrix", "transform"])
-                            .with_help("after a camera identifier only transforms are allowed"));
+                        return Err(unexpected(
+                            ip,
+                            item,
+                            "camera",
+                            &["translate", "rotate", "scale", "matrix", "transform"],
+                        )
+                        .with_help("after a camera identifier only transforms are allowed"));
                     }
                 }
             }
@@ -405,8 +445,10 @@ pub mod parse {
             }
             match &item.kind {
                 ItemKind::Keyword(k) => match *k {
-                    "perspective" | "orthographic" | "fisheye" | "ultra_wide_angle" | "omnimax" | "panoramic"
-                    | "spherical" | "mesh_camera" | "user_defined" => s.set_kind(k, item.span),
+                    "perspective" | "orthographic" | "fisheye" | "ultra_wide_angle" | "omnimax"
+                    | "panoramic" | "spherical" | "mesh_camera" | "user_defined" => {
+                        s.set_kind(k, item.span)
+                    }
                     "cylinder" => {
                         let n = b.float(ip, "a cylinder camera type (1 to 4)")?;
                         s.set_kind(&format!("cylinder {}", n as i64), item.span);
@@ -424,7 +466,8 @@ pub mod parse {
                     "angle" => {
                         let (a, sp) = b.float_span(ip, "a viewing angle")?;
                         if a < 0.0 {
-                            return Err(Diag::error(sp, "negative viewing angle").with_label("must be positive"));
+                            return Err(Diag::error(sp, "negative viewing angle")
+                                .with_label("must be positive"));
                         }
                         // A second number (spherical camera's vertical angle) is accepted and ignored.
                         if matches!(s.kind, crate::desc::CameraKind::Unsupported(_)) {
@@ -437,7 +480,8 @@ pub mod parse {
                     "blur_samples" => {
                         let (n, sp) = b.float_span(ip, "a number of blur samples")?;
                         if n <= 0.0 {
-                            return Err(Diag::error(sp, "illegal number of focal blur samples").with_label("must be positive"));
+                            return Err(Diag::error(sp, "illegal number of focal blur samples")
+                                .with_label("must be positive"));
                         }
                         match b.opt_float(ip)? {
                             Some(max) if max != 0.0 => {
@@ -470,7 +514,10 @@ pub mod parse {
                 },
                 ItemKind::Block(inner) if inner.keyword == "normal" || inner.keyword == "bokeh" => {
                     crate::eval::scene::pigment::skip_block(ip, inner)?;
-                    ip.warn(item.span, format!("camera {} is not supported; ignored", inner.keyword));
+                    ip.warn(
+                        item.span,
+                        format!("camera {} is not supported; ignored", inner.keyword),
+                    );
                 }
                 _ => {
                     check_ident(ip, item, "camera", CAMERA_KEYWORDS)?;
@@ -489,7 +536,11 @@ pub mod parse {
     }
 
     /// `#declare C = camera {...}`.
-    pub fn camera_value<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Value<'a>, Diag> {
+    pub fn camera_value<'a>(
+        ip: &mut Interp<'a>,
+        blk: &'a ast::Block,
+        span: Span,
+    ) -> Result<Value<'a>, Diag> {
         let camera = camera_block(ip, blk, span)?;
         Ok(Value::Camera(Box::new(CameraValue { camera })))
     }

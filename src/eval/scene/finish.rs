@@ -26,9 +26,26 @@ impl FinishExtras {
 }
 
 const FINISH_KEYWORDS: &[&str] = &[
-    "ambient", "emission", "diffuse", "brilliance", "phong", "phong_size", "specular", "roughness",
-    "metallic", "reflection", "reflection_exponent", "conserve_energy", "crand", "irid", "ior", "caustics",
-    "refraction", "subsurface", "albedo", "use_alpha",
+    "ambient",
+    "emission",
+    "diffuse",
+    "brilliance",
+    "phong",
+    "phong_size",
+    "specular",
+    "roughness",
+    "metallic",
+    "reflection",
+    "reflection_exponent",
+    "conserve_energy",
+    "crand",
+    "irid",
+    "ior",
+    "caustics",
+    "refraction",
+    "subsurface",
+    "albedo",
+    "use_alpha",
 ];
 
 /// `finish { ... }` starting from `start`; returns the finish and any deprecated interior settings.
@@ -88,12 +105,17 @@ pub fn finish_block<'a>(
                 }
                 "metallic" => f.metallic = b.opt_float(ip)?.unwrap_or(1.0),
                 "reflection" => reflection(ip, &mut b, &mut f.reflection)?,
-                "reflection_exponent" => f.reflection.exponent = b.float(ip, "a reflection exponent")?,
+                "reflection_exponent" => {
+                    f.reflection.exponent = b.float(ip, "a reflection exponent")?
+                }
                 "conserve_energy" => f.conserve_energy = b.opt_bool(ip)?,
                 "crand" => f.crand = b.float(ip, "a crand amount")?,
                 "irid" => {
-                    return Err(Diag::error(item.span, "irid needs a block: irid { amount thickness t turbulence t }")
-                        .with_label("expected `irid {`"));
+                    return Err(Diag::error(
+                        item.span,
+                        "irid needs a block: irid { amount thickness t turbulence t }",
+                    )
+                    .with_label("expected `irid {`"));
                 }
                 "ior" => extras.ior = Some(b.float(ip, "an ior")?),
                 "caustics" => extras.caustics = Some(b.float(ip, "a caustics amount")?),
@@ -106,7 +128,10 @@ pub fn finish_block<'a>(
                 "irid" => f.irid = Some(irid_block(ip, inner, item.span)?),
                 "subsurface" => {
                     super::pigment::skip_block(ip, inner)?;
-                    ip.warn(item.span, "subsurface light transport is not supported; ignored");
+                    ip.warn(
+                        item.span,
+                        "subsurface light transport is not supported; ignored",
+                    );
                 }
                 _ => return Err(unexpected(ip, item, "finish", FINISH_KEYWORDS)),
             },
@@ -144,10 +169,17 @@ fn reflection<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, r: &mut Reflection) -> 
 }
 
 /// `reflection { Cmin [, Cmax] [fresnel [b]] [falloff F] [exponent E] [metallic [M]] }`.
-fn reflection_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, r: &mut Reflection) -> Result<(), Diag> {
+fn reflection_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+    r: &mut Reflection,
+) -> Result<(), Diag> {
     let mut b = Body::of(blk, span);
     let mut colors: Vec<DVec3> = Vec::new();
-    let allowed = ["fresnel", "falloff", "exponent", "metallic", "color", "colour", "rgb"];
+    let allowed = [
+        "fresnel", "falloff", "exponent", "metallic", "color", "colour", "rgb",
+    ];
     while let Some(item) = b.next(ip)? {
         match &item.kind {
             ItemKind::Keyword("fresnel") => r.fresnel = b.opt_bool(ip)?,
@@ -156,7 +188,10 @@ fn reflection_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, r:
             ItemKind::Keyword("metallic") => r.metallic = b.opt_float(ip)?.unwrap_or(1.0),
             ItemKind::Expr(_) | ItemKind::Keyword(_) if colors.len() < 2 => {
                 if let ItemKind::Keyword(k) = item.kind
-                    && !matches!(k, "color" | "colour" | "red" | "green" | "blue" | "filter" | "transmit")
+                    && !matches!(
+                        k,
+                        "color" | "colour" | "red" | "green" | "blue" | "filter" | "transmit"
+                    )
                 {
                     return Err(unexpected(ip, item, "reflection", &allowed));
                 }
@@ -167,7 +202,10 @@ fn reflection_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, r:
         }
     }
     match colors.as_slice() {
-        [] => return Err(Diag::error(span, "reflection needs a colour").with_label("no colour in this block")),
+        [] => {
+            return Err(Diag::error(span, "reflection needs a colour")
+                .with_label("no colour in this block"));
+        }
         [c] if r.fresnel => {
             r.min = DVec3::ZERO;
             r.max = *c;
@@ -186,7 +224,11 @@ fn reflection_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, r:
 
 fn irid_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Irid, Diag> {
     let mut b = Body::of(blk, span);
-    let mut irid = Irid { amount: 0.0, thickness: 0.0, turbulence: 0.0 };
+    let mut irid = Irid {
+        amount: 0.0,
+        thickness: 0.0,
+        turbulence: 0.0,
+    };
     let mut first = true;
     while let Some(item) = b.next(ip)? {
         let was_first = std::mem::replace(&mut first, false);

@@ -9,12 +9,24 @@ use crate::eval::value::Value;
 use crate::syntax::ast::{self, ItemKind};
 
 const INTERIOR_KEYWORDS: &[&str] = &[
-    "ior", "caustics", "dispersion", "dispersion_samples", "fade_distance", "fade_power", "fade_color",
-    "fade_colour", "media",
+    "ior",
+    "caustics",
+    "dispersion",
+    "dispersion_samples",
+    "fade_distance",
+    "fade_power",
+    "fade_color",
+    "fade_colour",
+    "media",
 ];
 
 /// `interior { [Id] ... }` starting from `start`.
-pub fn interior_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, start: Interior) -> Result<Interior, Diag> {
+pub fn interior_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+    start: Interior,
+) -> Result<Interior, Diag> {
     let mut b = Body::of(blk, span);
     let mut i = start;
     let mut first = true;
@@ -35,7 +47,8 @@ pub fn interior_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, 
                 "dispersion_samples" => {
                     let (n, s) = b.float_span(ip, "a number of samples")?;
                     if n < 2.0 {
-                        return Err(Diag::error(s, "dispersion_samples must be at least 2").with_label("too small"));
+                        return Err(Diag::error(s, "dispersion_samples must be at least 2")
+                            .with_label("too small"));
                     }
                     i.dispersion_samples = n as u32;
                 }
@@ -43,7 +56,8 @@ pub fn interior_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, 
                 "fade_power" => i.fade_power = b.float(ip, "a fade power")?,
                 "fade_color" | "fade_colour" => {
                     let Some(first) = b.next(ip)? else {
-                        return Err(Diag::error(b.end_span(), "a fade colour expected").with_label("missing"));
+                        return Err(Diag::error(b.end_span(), "a fade colour expected")
+                            .with_label("missing"));
                     };
                     i.fade_color = rgb_from(&mut b, ip, first)?;
                 }
@@ -51,7 +65,10 @@ pub fn interior_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, 
             },
             ItemKind::Block(inner) if inner.keyword == "media" => {
                 super::pigment::skip_block(ip, inner)?;
-                i.media.push(Unsupported { what: "media".into(), span: item.span });
+                i.media.push(Unsupported {
+                    what: "media".into(),
+                    span: item.span,
+                });
             }
             _ => {
                 check_ident(ip, item, "interior", INTERIOR_KEYWORDS)?;
@@ -81,7 +98,16 @@ pub fn material_block<'a>(
     let mut b = Body::of(blk, span);
     let (mut tex, mut int): (Option<Texture>, Option<Interior>) = (None, None);
     let mut first = true;
-    let allowed = ["texture", "interior", "interior_texture", "translate", "rotate", "scale", "matrix", "transform"];
+    let allowed = [
+        "texture",
+        "interior",
+        "interior_texture",
+        "translate",
+        "rotate",
+        "scale",
+        "matrix",
+        "transform",
+    ];
     while let Some(item) = b.next(ip)? {
         let was_first = std::mem::replace(&mut first, false);
         if let Some(t) = super::xform::transform_item(ip, &mut b, item)? {

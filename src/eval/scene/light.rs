@@ -14,10 +14,34 @@ use crate::eval::value::Value;
 use crate::syntax::ast::{self, Item, ItemKind};
 
 const LIGHT_KEYWORDS: &[&str] = &[
-    "color", "colour", "spotlight", "cylinder", "parallel", "point_at", "radius", "falloff", "tightness",
-    "area_light", "adaptive", "jitter", "circular", "orient", "area_illumination", "fade_distance",
-    "fade_power", "shadowless", "looks_like", "projected_through", "media_interaction", "media_attenuation",
-    "photons", "translate", "rotate", "scale", "matrix", "transform",
+    "color",
+    "colour",
+    "spotlight",
+    "cylinder",
+    "parallel",
+    "point_at",
+    "radius",
+    "falloff",
+    "tightness",
+    "area_light",
+    "adaptive",
+    "jitter",
+    "circular",
+    "orient",
+    "area_illumination",
+    "fade_distance",
+    "fade_power",
+    "shadowless",
+    "looks_like",
+    "projected_through",
+    "media_interaction",
+    "media_attenuation",
+    "photons",
+    "translate",
+    "rotate",
+    "scale",
+    "matrix",
+    "transform",
 ];
 
 /// A point light at `location` with POV-Ray's defaults and a black colour (the colour is required).
@@ -44,7 +68,11 @@ pub fn new_light(location: DVec3, span: Span) -> Light {
 }
 
 /// `light_source { <location>, COLOUR modifiers }` or `light_source { LightId modifiers }`.
-pub fn light_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Light, Diag> {
+pub fn light_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<Light, Diag> {
     let mut b = Body::of(blk, span);
     let first = b.expr(ip, "the location of the light source")?;
     let mut light = match ip.eval_expr(first)? {
@@ -54,7 +82,17 @@ pub fn light_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> 
             let mut l = new_light(loc, span);
             // The colour is part of the syntax; a missing one leaves the light black (POV-Ray).
             match b.peek(ip)? {
-                Some(item @ Item { kind: ItemKind::Expr(_) | ItemKind::Keyword("color" | "colour" | "red" | "green" | "blue" | "filter" | "transmit"), .. }) => {
+                Some(
+                    item @ Item {
+                        kind:
+                            ItemKind::Expr(_)
+                            | ItemKind::Keyword(
+                                "color" | "colour" | "red" | "green" | "blue" | "filter"
+                                | "transmit",
+                            ),
+                        ..
+                    },
+                ) => {
                     check_ident(ip, item, "light_source", LIGHT_KEYWORDS)?;
                     b.next(ip)?;
                     l.color = rgb_from(&mut b, ip, item)?;
@@ -96,10 +134,12 @@ pub fn light_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> 
                     let axis1 = b.vec3(ip, "the first axis of the area light")?;
                     let axis2 = b.vec3(ip, "the second axis of the area light")?;
                     let (n1, s1) = b.float_span(ip, "the number of lights along the first axis")?;
-                    let (n2, s2) = b.float_span(ip, "the number of lights along the second axis")?;
+                    let (n2, s2) =
+                        b.float_span(ip, "the number of lights along the second axis")?;
                     for (n, s) in [(n1, s1), (n2, s2)] {
                         if n < 1.0 {
-                            return Err(Diag::error(s, "area light size must be at least 1").with_label("too small"));
+                            return Err(Diag::error(s, "area light size must be at least 1")
+                                .with_label("too small"));
                         }
                     }
                     let a = light.area.get_or_insert(AreaLight {
@@ -134,7 +174,10 @@ pub fn light_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> 
                             "orient" => a.orient = true,
                             _ => a.area_illumination = v.unwrap_or(1.0) != 0.0,
                         },
-                        None => ip.warn(item.span, format!("`{kw}` has no effect without area_light")),
+                        None => ip.warn(
+                            item.span,
+                            format!("`{kw}` has no effect without area_light"),
+                        ),
                     }
                 }
                 "fade_distance" => light.fade_distance = b.float(ip, "a fade distance")?,
@@ -178,11 +221,15 @@ pub fn light_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> 
         && a.circular
         && (a.size1 < 2 || a.size2 < 2)
     {
-        return Err(Diag::error(span, "circular area light must have more than 1 point per axis")
-            .with_label("this light"));
+        return Err(Diag::error(
+            span,
+            "circular area light must have more than 1 point per axis",
+        )
+        .with_label("this light"));
     }
     // POV-Ray 3.7 ignores fade_power without a fade_distance.
-    if light.fade_power != 0.0 && light.fade_distance.abs() < 1e-10 && ip.effective_version() < 3.8 {
+    if light.fade_power != 0.0 && light.fade_distance.abs() < 1e-10 && ip.effective_version() < 3.8
+    {
         ip.warn(span, "fade_power with fade_distance 0 is ignored");
         light.fade_power = 0.0;
         light.fade_distance = 0.0;
@@ -191,13 +238,21 @@ pub fn light_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> 
 }
 
 /// The single object of `looks_like {}` / `projected_through {}`, completed with the default texture.
-fn one_object<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<crate::desc::Object, Diag> {
+fn one_object<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<crate::desc::Object, Diag> {
     let mut b = Body::of(blk, span);
     let Some(item) = b.next(ip)? else {
-        return Err(Diag::error(span, format!("{} needs an object", blk.keyword)).with_label("empty"));
+        return Err(
+            Diag::error(span, format!("{} needs an object", blk.keyword)).with_label("empty"),
+        );
     };
     let mut ov = match &item.kind {
-        ItemKind::Block(inner) if is_object_keyword(inner.keyword) => object_block(ip, inner, item.span)?,
+        ItemKind::Block(inner) if is_object_keyword(inner.keyword) => {
+            object_block(ip, inner, item.span)?
+        }
         ItemKind::Expr(e) => {
             let v = ip.eval_expr(e)?;
             super::object::ObjectValue::from_value(v, e.span)?
@@ -205,7 +260,10 @@ fn one_object<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Resul
         _ => return Err(unexpected(ip, item, blk.keyword, &["object"])),
     };
     if let Some(extra) = b.next(ip)? {
-        return Err(Diag::error(extra.span, format!("{} takes one object", blk.keyword)).with_label("second object"));
+        return Err(
+            Diag::error(extra.span, format!("{} takes one object", blk.keyword))
+                .with_label("second object"),
+        );
     }
     super::object::complete_top_level(ip, &mut ov);
     match ov.into_value() {

@@ -350,7 +350,8 @@ pub fn scan_numbers(text: &str, span: Span) -> Result<Vec<NumItem>, Diagnostic> 
     let bytes = text.as_bytes();
     let mut out = Vec::new();
     let mut i = 0;
-    let at = |a: usize, b: usize| Span::new(span.file, span.start as usize + a, span.start as usize + b);
+    let at =
+        |a: usize, b: usize| Span::new(span.file, span.start as usize + a, span.start as usize + b);
     let mut vec: Option<(usize, [f64; 5], u8)> = None;
     while i < bytes.len() {
         let c = bytes[i];
@@ -362,22 +363,37 @@ pub fn scan_numbers(text: &str, span: Span) -> Result<Vec<NumItem>, Diagnostic> 
                 }
             }
             b'/' if bytes.get(i + 1) == Some(&b'*') => {
-                let end = text[i + 2..].find("*/").map(|p| i + 2 + p + 2).unwrap_or(bytes.len());
+                let end = text[i + 2..]
+                    .find("*/")
+                    .map(|p| i + 2 + p + 2)
+                    .unwrap_or(bytes.len());
                 i = end;
             }
             b'<' => {
                 if vec.is_some() {
-                    return Err(err(at(i, i + 1), "nested vector in a number list", "unexpected `<`"));
+                    return Err(err(
+                        at(i, i + 1),
+                        "nested vector in a number list",
+                        "unexpected `<`",
+                    ));
                 }
                 vec = Some((i, [0.0; 5], 0));
                 i += 1;
             }
             b'>' => {
                 let Some((start, c5, n)) = vec.take() else {
-                    return Err(err(at(i, i + 1), "`>` without `<` in a number list", "unexpected `>`"));
+                    return Err(err(
+                        at(i, i + 1),
+                        "`>` without `<` in a number list",
+                        "unexpected `>`",
+                    ));
                 };
                 if n < 2 {
-                    return Err(err(at(start, i + 1), "a vector needs at least 2 components", "this vector"));
+                    return Err(err(
+                        at(start, i + 1),
+                        "a vector needs at least 2 components",
+                        "this vector",
+                    ));
                 }
                 out.push(NumItem::Vector(c5, n, at(start, i + 1)));
                 i += 1;
@@ -407,7 +423,11 @@ pub fn scan_numbers(text: &str, span: Span) -> Result<Vec<NumItem>, Diagnostic> 
                     }
                 }
                 let Ok(mut v) = text[num_start..i].parse::<f64>() else {
-                    return Err(err(at(start, i.max(start + 1)), "malformed number", "not a number"));
+                    return Err(err(
+                        at(start, i.max(start + 1)),
+                        "malformed number",
+                        "not a number",
+                    ));
                 };
                 if c == b'-' {
                     v = -v;
@@ -415,7 +435,11 @@ pub fn scan_numbers(text: &str, span: Span) -> Result<Vec<NumItem>, Diagnostic> 
                 match &mut vec {
                     Some((vs, c5, n)) => {
                         if *n >= 5 {
-                            return Err(err(at(*vs, i), "a vector has at most 5 components", "too many components"));
+                            return Err(err(
+                                at(*vs, i),
+                                "a vector has at most 5 components",
+                                "too many components",
+                            ));
                         }
                         c5[*n as usize] = v;
                         *n += 1;
@@ -425,12 +449,20 @@ pub fn scan_numbers(text: &str, span: Span) -> Result<Vec<NumItem>, Diagnostic> 
             }
             _ => {
                 let ch = text[i..].chars().next().unwrap_or('?');
-                return Err(err(at(i, i + ch.len_utf8()), format!("unexpected `{ch}` in a number list"), "only numbers and vectors may appear here"));
+                return Err(err(
+                    at(i, i + ch.len_utf8()),
+                    format!("unexpected `{ch}` in a number list"),
+                    "only numbers and vectors may appear here",
+                ));
             }
         }
     }
     if let Some((start, _, _)) = vec {
-        return Err(err(at(start, bytes.len()), "unclosed vector in a number list", "missing `>`"));
+        return Err(err(
+            at(start, bytes.len()),
+            "unclosed vector in a number list",
+            "missing `>`",
+        ));
     }
     Ok(out)
 }
@@ -439,7 +471,11 @@ pub fn scan_numbers(text: &str, span: Span) -> Result<Vec<NumItem>, Diagnostic> 
 mod tests {
     #[test]
     fn scans_numbers_and_vectors() {
-        let items = scan_numbers("3, <0,1, -2.5e1>, // c\n 4 /* x */ ,<1,2>", Span::detached()).unwrap();
+        let items = scan_numbers(
+            "3, <0,1, -2.5e1>, // c\n 4 /* x */ ,<1,2>",
+            Span::detached(),
+        )
+        .unwrap();
         assert_eq!(items.len(), 4);
         assert_eq!(items[0], NumItem::Scalar(3.0, items[0].span()));
         assert_eq!(items[1].vec3(), DVec3::new(0.0, 1.0, -25.0));

@@ -75,9 +75,32 @@ pub struct CameraValue {
 }
 
 const TOP_LEVEL_KEYWORDS: &[&str] = &[
-    "sphere", "plane", "box", "cylinder", "cone", "torus", "disc", "triangle", "smooth_triangle", "mesh",
-    "mesh2", "polygon", "union", "merge", "intersection", "difference", "object", "light_source", "camera",
-    "global_settings", "background", "sky_sphere", "fog", "rainbow", "atmosphere", "media",
+    "sphere",
+    "plane",
+    "box",
+    "cylinder",
+    "cone",
+    "torus",
+    "disc",
+    "triangle",
+    "smooth_triangle",
+    "mesh",
+    "mesh2",
+    "polygon",
+    "union",
+    "merge",
+    "intersection",
+    "difference",
+    "object",
+    "light_source",
+    "camera",
+    "global_settings",
+    "background",
+    "sky_sphere",
+    "fog",
+    "rainbow",
+    "atmosphere",
+    "media",
 ];
 
 /// A top-level item that is not a directive (`sphere {...}`, `camera {...}`, `light_source {...}`, ...).
@@ -100,7 +123,10 @@ pub fn statement<'a>(interp: &mut Interp<'a>, item: &'a ast::Item) -> Result<(),
                 "camera" => {
                     let cam = camera::parse::camera_block(interp, blk, span)?;
                     if interp.scene.camera_seen.is_some() {
-                        interp.warn(span, "more than one camera in the scene; ignoring the previous camera(s)");
+                        interp.warn(
+                            span,
+                            "more than one camera in the scene; ignoring the previous camera(s)",
+                        );
                     }
                     interp.scene.camera_seen = Some(span);
                     interp.scene.desc.camera = cam;
@@ -129,38 +155,61 @@ pub fn statement<'a>(interp: &mut Interp<'a>, item: &'a ast::Item) -> Result<(),
                 }
                 "atmosphere" | "media" => {
                     pigment::skip_block(interp, blk)?;
-                    interp.scene.desc.unsupported.push(desc::Unsupported { what: blk.keyword.to_string(), span });
+                    interp.scene.desc.unsupported.push(desc::Unsupported {
+                        what: blk.keyword.to_string(),
+                        span,
+                    });
                 }
                 _ => {
                     return Err(unexpected(interp, item, "the scene", TOP_LEVEL_KEYWORDS)
-                        .with_label(format!("`{}` cannot stand alone at the top level", blk.keyword)));
+                        .with_label(format!(
+                            "`{}` cannot stand alone at the top level",
+                            blk.keyword
+                        )));
                 }
             }
             Ok(())
         }
-        ItemKind::CondBlock { cond, then_keyword, else_keyword, block } => {
-            let k = if interp.condition(cond)? { *then_keyword } else { *else_keyword };
+        ItemKind::CondBlock {
+            cond,
+            then_keyword,
+            else_keyword,
+            block,
+        } => {
+            let k = if interp.condition(cond)? {
+                *then_keyword
+            } else {
+                *else_keyword
+            };
             let ov = if object::CSG_KEYWORDS.contains(&k) {
                 csg_body(interp, k, Body::of(block, item.span), item.span)?
             } else {
-                return Err(Diag::error(item.span, format!("`#if` choosing `{k}` is only supported for CSG keywords"))
-                    .with_label("conditional block keyword"));
+                return Err(Diag::error(
+                    item.span,
+                    format!("`#if` choosing `{k}` is only supported for CSG keywords"),
+                )
+                .with_label("conditional block keyword"));
             };
             add_object(interp, ov);
             Ok(())
         }
         _ => {
             args::check_ident(interp, item, "the scene", TOP_LEVEL_KEYWORDS)?;
-            Err(Diag::error(item.span, "expected an object, a light, a camera or a directive")
-                .with_label(format!("found {}", describe(item)))
-                .with_help("a declared object is placed with `object { Name }`"))
+            Err(Diag::error(
+                item.span,
+                "expected an object, a light, a camera or a directive",
+            )
+            .with_label(format!("found {}", describe(item)))
+            .with_help("a declared object is placed with `object { Name }`"))
         }
     }
 }
 
 fn has_keyword(blk: &ast::Block, kw: &str) -> bool {
     match &blk.body {
-        Some(ast::Body::Items(items)) => items.iter().any(|i| matches!(i.kind, ItemKind::Keyword(k) if k == kw)),
+        Some(ast::Body::Items(items)) => items
+            .iter()
+            .any(|i| matches!(i.kind, ItemKind::Keyword(k) if k == kw)),
         _ => false,
     }
 }
@@ -176,7 +225,11 @@ fn add_object(interp: &mut Interp<'_>, mut ov: object::ObjectValue) {
 }
 
 /// The value of a scene block in expression position (`#declare T = texture {...}`).
-pub fn block_value<'a>(interp: &mut Interp<'a>, block: &'a ast::Block, span: ast::Span) -> Result<Value<'a>, Diag> {
+pub fn block_value<'a>(
+    interp: &mut Interp<'a>,
+    block: &'a ast::Block,
+    span: ast::Span,
+) -> Result<Value<'a>, Diag> {
     Ok(match block.keyword {
         k if is_object_keyword(k) => object_block(interp, block, span)?.into_value(),
         "light_source" => Value::Light(Box::new(light::light_block(interp, block, span)?)),
@@ -195,13 +248,20 @@ pub fn block_value<'a>(interp: &mut Interp<'a>, block: &'a ast::Block, span: ast
             }
             Value::Finish(Arc::new(f))
         }
-        "interior" => Value::Interior(interior::interior_block(interp, block, span, desc::Interior::default())?),
+        "interior" => Value::Interior(interior::interior_block(
+            interp,
+            block,
+            span,
+            desc::Interior::default(),
+        )?),
         "material" => {
             let (t, i) = interior::material_block(interp, block, span)?;
             Value::Material(t, i)
         }
         "transform" => Value::Transform(xform::transform_block(interp, block, span)?),
-        "color_map" | "colour_map" => Value::ColorMap(pattern::color_map_block(interp, block, span)?),
+        "color_map" | "colour_map" => {
+            Value::ColorMap(pattern::color_map_block(interp, block, span)?)
+        }
         "pigment_map" => Value::PigmentMap(pattern::pigment_map_block(interp, block, span)?),
         "normal_map" => Value::NormalMap(pattern::normal_map_block(interp, block, span)?),
         "texture_map" => Value::TextureMap(pattern::texture_map_block(interp, block, span)?),
@@ -211,21 +271,28 @@ pub fn block_value<'a>(interp: &mut Interp<'a>, block: &'a ast::Block, span: ast
         "sky_sphere" => Value::SkySphere(Box::new(atmosphere::sky_sphere(interp, block, span)?)),
         "rainbow" => Value::Rainbow(Box::new(atmosphere::rainbow(interp, block, span)?)),
         other => {
-            return Err(Diag::error(span, format!("`{other} {{...}}` cannot be used as a value"))
-                .with_label("not a value"));
+            return Err(
+                Diag::error(span, format!("`{other} {{...}}` cannot be used as a value"))
+                    .with_label("not a value"),
+            );
         }
     })
 }
 
 /// The value of a declaration right-hand side made of several items (`#declare C = color red 1 green 0.5;`).
-pub fn items_value<'a>(interp: &mut Interp<'a>, items: &'a [ast::Item], span: ast::Span) -> Result<Value<'a>, Diag> {
+pub fn items_value<'a>(
+    interp: &mut Interp<'a>,
+    items: &'a [ast::Item],
+    span: ast::Span,
+) -> Result<Value<'a>, Diag> {
     let mut b = Body::of_items(items, "declaration", span);
     let Some(first) = b.next(interp)? else {
         return Err(Diag::error(span, "a value is missing here"));
     };
     let c = b.color_from(interp, first)?;
     if let Some(extra) = b.next(interp)? {
-        return Err(Diag::error(extra.span, "unexpected item in a colour value").with_label(format!("found {}", describe(extra))));
+        return Err(Diag::error(extra.span, "unexpected item in a colour value")
+            .with_label(format!("found {}", describe(extra))));
     }
     Ok(Value::Color(c))
 }
@@ -235,7 +302,10 @@ pub fn finish<'a>(interp: &mut Interp<'a>) -> Result<SceneDesc, Diag> {
     let version = interp.effective_version();
     if version >= 3.7 && interp.scene.desc.global.assumed_gamma.is_none() {
         let span = interp.scene.first_statement.unwrap_or(Span::detached());
-        interp.warn(span, "assumed_gamma not specified, so gamma correction is on with assumed_gamma 1.0");
+        interp.warn(
+            span,
+            "assumed_gamma not specified, so gamma correction is on with assumed_gamma 1.0",
+        );
     }
     if version < 3.5 && !interp.scene.noise_generator_set {
         interp.scene.desc.global.noise_generator = 1;
@@ -244,11 +314,20 @@ pub fn finish<'a>(interp: &mut Interp<'a>) -> Result<SceneDesc, Diag> {
 }
 
 /// `#default { texture {...} | pigment {...} | finish {...} | normal {...} }`.
-pub fn default_directive<'a>(interp: &mut Interp<'a>, items: &'a [ast::Item], span: ast::Span) -> Result<(), Diag> {
+pub fn default_directive<'a>(
+    interp: &mut Interp<'a>,
+    items: &'a [ast::Item],
+    span: ast::Span,
+) -> Result<(), Diag> {
     let mut b = Body::of_items(items, "#default", span);
     while let Some(item) = b.next(interp)? {
         let ItemKind::Block(blk) = &item.kind else {
-            return Err(unexpected(interp, item, "#default", &["texture", "pigment", "finish", "normal"]));
+            return Err(unexpected(
+                interp,
+                item,
+                "#default",
+                &["texture", "pigment", "finish", "normal"],
+            ));
         };
         match blk.keyword {
             "texture" => {
@@ -256,8 +335,11 @@ pub fn default_directive<'a>(interp: &mut Interp<'a>, items: &'a [ast::Item], sp
                 match t.layers.into_iter().last() {
                     Some(desc::TextureLayer::Plain(p)) => interp.scene.default_texture = p,
                     _ => {
-                        return Err(Diag::error(item.span, "the default texture must be a plain texture")
-                            .with_label("patterned or unsupported texture"));
+                        return Err(Diag::error(
+                            item.span,
+                            "the default texture must be a plain texture",
+                        )
+                        .with_label("patterned or unsupported texture"));
                     }
                 }
             }
@@ -271,7 +353,14 @@ pub fn default_directive<'a>(interp: &mut Interp<'a>, items: &'a [ast::Item], sp
                 pigment::skip_block(interp, blk)?;
                 interp.warn(item.span, "#default camera is not supported; ignored");
             }
-            _ => return Err(unexpected(interp, item, "#default", &["texture", "pigment", "finish", "normal"])),
+            _ => {
+                return Err(unexpected(
+                    interp,
+                    item,
+                    "#default",
+                    &["texture", "pigment", "finish", "normal"],
+                ));
+            }
         }
     }
     Ok(())

@@ -16,8 +16,18 @@ use crate::syntax::ast::{self, Item, ItemKind};
 
 /// Shapes we describe.
 pub const SHAPE_KEYWORDS: &[&str] = &[
-    "sphere", "plane", "box", "cylinder", "cone", "torus", "disc", "triangle", "smooth_triangle", "mesh",
-    "mesh2", "polygon",
+    "sphere",
+    "plane",
+    "box",
+    "cylinder",
+    "cone",
+    "torus",
+    "disc",
+    "triangle",
+    "smooth_triangle",
+    "mesh",
+    "mesh2",
+    "polygon",
 ];
 
 /// CSG keywords.
@@ -25,22 +35,65 @@ pub const CSG_KEYWORDS: &[&str] = &["union", "merge", "intersection", "differenc
 
 /// Shapes POV-Ray has that we keep as `Shape::Unsupported`.
 pub const UNSUPPORTED_SHAPES: &[&str] = &[
-    "blob", "lathe", "sor", "prism", "superellipsoid", "height_field", "text", "isosurface", "julia_fractal",
-    "sphere_sweep", "bicubic_patch", "quadric", "poly", "cubic", "quartic", "ovus", "lemon", "parametric",
-    "polynomial", "light_group",
+    "blob",
+    "lathe",
+    "sor",
+    "prism",
+    "superellipsoid",
+    "height_field",
+    "text",
+    "isosurface",
+    "julia_fractal",
+    "sphere_sweep",
+    "bicubic_patch",
+    "quadric",
+    "poly",
+    "cubic",
+    "quartic",
+    "ovus",
+    "lemon",
+    "parametric",
+    "polynomial",
+    "light_group",
 ];
 
 /// Whether a block keyword makes an object.
 pub fn is_object_keyword(k: &str) -> bool {
-    k == "object" || SHAPE_KEYWORDS.contains(&k) || CSG_KEYWORDS.contains(&k) || UNSUPPORTED_SHAPES.contains(&k)
+    k == "object"
+        || SHAPE_KEYWORDS.contains(&k)
+        || CSG_KEYWORDS.contains(&k)
+        || UNSUPPORTED_SHAPES.contains(&k)
 }
 
 /// Modifier keywords (for did-you-mean lists).
 pub const MODIFIER_KEYWORDS: &[&str] = &[
-    "translate", "rotate", "scale", "matrix", "transform", "texture", "pigment", "normal", "finish",
-    "interior", "interior_texture", "material", "no_shadow", "no_image", "no_reflection", "no_radiosity",
-    "double_illuminate", "hollow", "inverse", "clipped_by", "bounded_by", "uv_mapping", "sturm", "photons",
-    "radiosity", "split_union", "cutaway_textures",
+    "translate",
+    "rotate",
+    "scale",
+    "matrix",
+    "transform",
+    "texture",
+    "pigment",
+    "normal",
+    "finish",
+    "interior",
+    "interior_texture",
+    "material",
+    "no_shadow",
+    "no_image",
+    "no_reflection",
+    "no_radiosity",
+    "double_illuminate",
+    "hollow",
+    "inverse",
+    "clipped_by",
+    "bounded_by",
+    "uv_mapping",
+    "sturm",
+    "photons",
+    "radiosity",
+    "split_union",
+    "cutaway_textures",
 ];
 
 /// An object under construction, with the lights written inside it (CSG) and the deprecated interior
@@ -76,10 +129,24 @@ impl ObjectValue {
     /// From a declared value.
     pub fn from_value(v: Value<'_>, span: Span) -> Result<ObjectValue, Diag> {
         match v {
-            Value::Object(o) => Ok(ObjectValue { obj: *o, lights: Vec::new(), extras: FinishExtras::default() }),
-            Value::ObjectWithLights(o, lights) => Ok(ObjectValue { obj: *o, lights, extras: FinishExtras::default() }),
+            Value::Object(o) => Ok(ObjectValue {
+                obj: *o,
+                lights: Vec::new(),
+                extras: FinishExtras::default(),
+            }),
+            Value::ObjectWithLights(o, lights) => Ok(ObjectValue {
+                obj: *o,
+                lights,
+                extras: FinishExtras::default(),
+            }),
             Value::Light(l) => {
-                let mut ov = ObjectValue::new(Shape::Csg { op: CsgOp::Union, children: Vec::new() }, span);
+                let mut ov = ObjectValue::new(
+                    Shape::Csg {
+                        op: CsgOp::Union,
+                        children: Vec::new(),
+                    },
+                    span,
+                );
                 ov.lights.push(*l);
                 Ok(ov)
             }
@@ -106,7 +173,8 @@ impl ObjectValue {
 
     /// Whether this is only a container of lights (a union of light sources).
     pub fn is_light_container(&self) -> bool {
-        matches!(&self.obj.shape, Shape::Csg { children, .. } if children.is_empty()) && !self.lights.is_empty()
+        matches!(&self.obj.shape, Shape::Csg { children, .. } if children.is_empty())
+            && !self.lights.is_empty()
     }
 }
 
@@ -134,7 +202,11 @@ pub fn close_object(ov: &mut ObjectValue) {
 }
 
 /// Reads any object block (shape, CSG, `object {}`, unsupported shape).
-pub fn object_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<ObjectValue, Diag> {
+pub fn object_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<ObjectValue, Diag> {
     let kw = blk.keyword;
     let mut b = Body::of(blk, span);
     let mut ov = if kw == "object" {
@@ -143,14 +215,23 @@ pub fn object_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) ->
         return csg_block(ip, blk, span);
     } else if UNSUPPORTED_SHAPES.contains(&kw) {
         skip_block(ip, blk)?;
-        return Ok(ObjectValue::new(Shape::Unsupported(Unsupported { what: kw.to_string(), span }), span));
+        return Ok(ObjectValue::new(
+            Shape::Unsupported(Unsupported {
+                what: kw.to_string(),
+                span,
+            }),
+            span,
+        ));
     } else if kw == "mesh" {
         return super::shapes::mesh_block(ip, blk, span);
     } else if kw == "mesh2" {
         return super::shapes::mesh2_block(ip, blk, span);
     } else {
         // `sphere { Id ... }` continues from a declared object, like `object { Id ... }`.
-        if let Some(Item { kind: ItemKind::Expr(e), .. }) = b.peek(ip)?
+        if let Some(Item {
+            kind: ItemKind::Expr(e),
+            ..
+        }) = b.peek(ip)?
             && let ast::ExprKind::Ident(n) = &e.kind
             && matches!(ip.lookup(n), Some(Value::Object(_)))
         {
@@ -169,9 +250,14 @@ pub fn object_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) ->
 }
 
 /// The start of `object { ... }`: an identifier or an object block.
-fn object_start<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, span: Span) -> Result<ObjectValue, Diag> {
+fn object_start<'a>(
+    ip: &mut Interp<'a>,
+    b: &mut Body<'a>,
+    span: Span,
+) -> Result<ObjectValue, Diag> {
     let Some(first) = b.next(ip)? else {
-        return Err(Diag::error(span, "empty object").with_label("expected an object identifier or an object block"));
+        return Err(Diag::error(span, "empty object")
+            .with_label("expected an object identifier or an object block"));
     };
     match &first.kind {
         ItemKind::Expr(e) => {
@@ -179,18 +265,28 @@ fn object_start<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, span: Span) -> Result
             let v = ip.eval_expr(e)?;
             ObjectValue::from_value(v, e.span)
         }
-        ItemKind::Block(inner) if is_object_keyword(inner.keyword) => object_block(ip, inner, first.span),
+        ItemKind::Block(inner) if is_object_keyword(inner.keyword) => {
+            object_block(ip, inner, first.span)
+        }
         ItemKind::Block(inner) if inner.keyword == "light_source" => {
             let l = super::light::light_block(ip, inner, first.span)?;
             ObjectValue::from_value(Value::Light(Box::new(l)), first.span)
         }
-        _ => Err(Diag::error(first.span, "expected an object identifier or an object block")
-            .with_label(format!("found {}", super::args::describe(first)))),
+        _ => Err(Diag::error(
+            first.span,
+            "expected an object identifier or an object block",
+        )
+        .with_label(format!("found {}", super::args::describe(first)))),
     }
 }
 
 /// The modifiers after a shape's arguments, to the end of the block.
-pub fn modifiers<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, ov: &mut ObjectValue, kw: &str) -> Result<(), Diag> {
+pub fn modifiers<'a>(
+    ip: &mut Interp<'a>,
+    b: &mut Body<'a>,
+    ov: &mut ObjectValue,
+    kw: &str,
+) -> Result<(), Diag> {
     while let Some(item) = b.next(ip)? {
         if shape_keyword(ip, b, ov, item)? || object_modifier(ip, b, ov, item)? {
             continue;
@@ -212,8 +308,15 @@ fn modifier_list(kw: &str) -> Vec<&'static str> {
 }
 
 /// Shape-specific keywords that may follow the arguments (`open`).
-fn shape_keyword<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, ov: &mut ObjectValue, item: &'a Item) -> Result<bool, Diag> {
-    let ItemKind::Keyword(k) = item.kind else { return Ok(false) };
+fn shape_keyword<'a>(
+    ip: &mut Interp<'a>,
+    b: &mut Body<'a>,
+    ov: &mut ObjectValue,
+    item: &'a Item,
+) -> Result<bool, Diag> {
+    let ItemKind::Keyword(k) = item.kind else {
+        return Ok(false);
+    };
     match (&mut ov.obj.shape, k) {
         (Shape::Cylinder { open, .. } | Shape::Cone { open, .. }, "open") => {
             *open = b.opt_bool(ip)?;
@@ -228,7 +331,12 @@ fn shape_keyword<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, ov: &mut ObjectValue
 }
 
 /// One object modifier; `false` if `item` is not one.
-pub fn object_modifier<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, ov: &mut ObjectValue, item: &'a Item) -> Result<bool, Diag> {
+pub fn object_modifier<'a>(
+    ip: &mut Interp<'a>,
+    b: &mut Body<'a>,
+    ov: &mut ObjectValue,
+    item: &'a Item,
+) -> Result<bool, Diag> {
     if let Some(t) = transform_item(ip, b, item)? {
         ov.transform(&t);
         return Ok(true);
@@ -254,7 +362,9 @@ pub fn object_modifier<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, ov: &mut Objec
                 if top_plain(tex).is_none() {
                     tex.layers.extend(default.layers);
                 }
-                let Some(plain) = top_plain(tex) else { unreachable!("a plain layer was just added") };
+                let Some(plain) = top_plain(tex) else {
+                    unreachable!("a plain layer was just added")
+                };
                 let mut e = FinishExtras::default();
                 edit_plain(ip, plain, inner, item.span, &mut e)?;
                 merge_extras(&mut ov.extras, e);
@@ -329,14 +439,25 @@ fn merge_extras(into: &mut FinishExtras, e: FinishExtras) {
 }
 
 /// The objects of `clipped_by {}` / `bounded_by {}` (or the other list, with `bounded_by`/`clipped_by`).
-fn clip_list<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, ov: &ObjectValue) -> Result<Vec<Object>, Diag> {
+fn clip_list<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+    ov: &ObjectValue,
+) -> Result<Vec<Object>, Diag> {
     let mut b = Body::of(blk, span);
     let mut out = Vec::new();
     while let Some(item) = b.next(ip)? {
         match &item.kind {
-            ItemKind::Keyword("bounded_by") if blk.keyword == "clipped_by" => out.extend(ov.obj.bounded_by.iter().cloned()),
-            ItemKind::Keyword("clipped_by") if blk.keyword == "bounded_by" => out.extend(ov.obj.clipped_by.iter().cloned()),
-            ItemKind::Block(inner) if is_object_keyword(inner.keyword) => out.push(object_block(ip, inner, item.span)?.obj),
+            ItemKind::Keyword("bounded_by") if blk.keyword == "clipped_by" => {
+                out.extend(ov.obj.bounded_by.iter().cloned())
+            }
+            ItemKind::Keyword("clipped_by") if blk.keyword == "bounded_by" => {
+                out.extend(ov.obj.clipped_by.iter().cloned())
+            }
+            ItemKind::Block(inner) if is_object_keyword(inner.keyword) => {
+                out.push(object_block(ip, inner, item.span)?.obj)
+            }
             ItemKind::Expr(e) => {
                 check_ident(ip, item, blk.keyword, SHAPE_KEYWORDS)?;
                 let v = ip.eval_expr(e)?;
@@ -349,40 +470,72 @@ fn clip_list<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, ov: &Obje
 }
 
 /// `union`, `merge`, `intersection`, `difference`: children first, then modifiers.
-pub fn csg_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<ObjectValue, Diag> {
+pub fn csg_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<ObjectValue, Diag> {
     csg_body(ip, blk.keyword, Body::of(blk, span), span)
 }
 
 /// The body of a CSG block whose keyword is `kw` (also used for `#if ... merge { #else union { #end`).
-pub fn csg_body<'a>(ip: &mut Interp<'a>, kw: &'static str, mut b: Body<'a>, span: Span) -> Result<ObjectValue, Diag> {
+pub fn csg_body<'a>(
+    ip: &mut Interp<'a>,
+    kw: &'static str,
+    mut b: Body<'a>,
+    span: Span,
+) -> Result<ObjectValue, Diag> {
     let op = match kw {
         "union" => CsgOp::Union,
         "merge" => CsgOp::Merge,
         "intersection" => CsgOp::Intersection,
         _ => CsgOp::Difference,
     };
-    let mut ov = ObjectValue::new(Shape::Csg { op, children: Vec::new() }, span);
+    let mut ov = ObjectValue::new(
+        Shape::Csg {
+            op,
+            children: Vec::new(),
+        },
+        span,
+    );
     let mut children: Vec<Object> = Vec::new();
     let mut lights: Vec<Light> = Vec::new();
     let mut modifiers_started: Option<Span> = None;
     while let Some(item) = b.next(ip)? {
         let child = match &item.kind {
-            ItemKind::Block(inner) if is_object_keyword(inner.keyword) => Some(object_block(ip, inner, item.span)?),
+            ItemKind::Block(inner) if is_object_keyword(inner.keyword) => {
+                Some(object_block(ip, inner, item.span)?)
+            }
             ItemKind::Block(inner) if inner.keyword == "light_source" => {
                 let l = super::light::light_block(ip, inner, item.span)?;
-                Some(ObjectValue::from_value(Value::Light(Box::new(l)), item.span)?)
+                Some(ObjectValue::from_value(
+                    Value::Light(Box::new(l)),
+                    item.span,
+                )?)
             }
-            ItemKind::CondBlock { cond, then_keyword, else_keyword, block } => {
-                let k = if ip.condition(cond)? { *then_keyword } else { *else_keyword };
+            ItemKind::CondBlock {
+                cond,
+                then_keyword,
+                else_keyword,
+                block,
+            } => {
+                let k = if ip.condition(cond)? {
+                    *then_keyword
+                } else {
+                    *else_keyword
+                };
                 Some(csg_body(ip, k, Body::of(block, item.span), item.span)?)
             }
             _ => None,
         };
         if let Some(mut c) = child {
             if let Some(m) = modifiers_started {
-                return Err(Diag::error(item.span, format!("objects in a {kw} must come before its modifiers"))
-                    .with_label("object after a modifier")
-                    .with_note(m, "the modifiers start here"));
+                return Err(Diag::error(
+                    item.span,
+                    format!("objects in a {kw} must come before its modifiers"),
+                )
+                .with_label("object after a modifier")
+                .with_note(m, "the modifiers start here"));
             }
             apply_pending_extras(&mut c);
             let container = c.is_light_container();

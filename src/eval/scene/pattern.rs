@@ -19,24 +19,88 @@ use crate::syntax::ast::{self, Item, ItemKind};
 
 /// Pattern keywords we can describe.
 pub const PATTERN_KEYWORDS: &[&str] = &[
-    "agate", "average", "boxed", "brick", "bozo", "bumps", "cells", "checker", "crackle", "cylindrical",
-    "dents", "gradient", "granite", "hexagon", "leopard", "mandel", "marble", "onion", "planar", "quilted",
-    "radial", "ripples", "spherical", "spiral1", "spiral2", "spotted", "square", "triangular", "waves",
-    "wood", "wrinkles",
+    "agate",
+    "average",
+    "boxed",
+    "brick",
+    "bozo",
+    "bumps",
+    "cells",
+    "checker",
+    "crackle",
+    "cylindrical",
+    "dents",
+    "gradient",
+    "granite",
+    "hexagon",
+    "leopard",
+    "mandel",
+    "marble",
+    "onion",
+    "planar",
+    "quilted",
+    "radial",
+    "ripples",
+    "spherical",
+    "spiral1",
+    "spiral2",
+    "spotted",
+    "square",
+    "triangular",
+    "waves",
+    "wood",
+    "wrinkles",
 ];
 
 /// Pattern keywords POV-Ray has that we keep as `Unsupported`.
 pub const UNSUPPORTED_PATTERNS: &[&str] = &[
-    "aoi", "cubic", "density_file", "facets", "fractal", "julia", "magnet", "pavement", "pigment_pattern",
-    "slope", "tiling", "image_pattern", "potential", "projection",
+    "aoi",
+    "cubic",
+    "density_file",
+    "facets",
+    "fractal",
+    "julia",
+    "magnet",
+    "pavement",
+    "pigment_pattern",
+    "slope",
+    "tiling",
+    "image_pattern",
+    "potential",
+    "projection",
 ];
 
 /// Pattern modifiers (for did-you-mean lists).
 pub const PATTERN_MODIFIERS: &[&str] = &[
-    "translate", "rotate", "scale", "matrix", "transform", "warp", "turbulence", "octaves", "omega",
-    "lambda", "frequency", "phase", "ramp_wave", "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave",
-    "poly_wave", "noise_generator", "agate_turb", "brick_size", "mortar", "form", "metric", "offset",
-    "solid", "control0", "control1", "exponent",
+    "translate",
+    "rotate",
+    "scale",
+    "matrix",
+    "transform",
+    "warp",
+    "turbulence",
+    "octaves",
+    "omega",
+    "lambda",
+    "frequency",
+    "phase",
+    "ramp_wave",
+    "triangle_wave",
+    "sine_wave",
+    "scallop_wave",
+    "cubic_wave",
+    "poly_wave",
+    "noise_generator",
+    "agate_turb",
+    "brick_size",
+    "mortar",
+    "form",
+    "metric",
+    "offset",
+    "solid",
+    "control0",
+    "control1",
+    "exponent",
 ];
 
 /// A pattern under construction inside a pigment, normal, texture or density block.
@@ -94,11 +158,14 @@ impl PatternBuild {
 
     /// The finished pattern (if any) and the block's transform.
     pub fn finish(self) -> (Option<Pattern>, Transform) {
-        let Some(kind) = self.kind else { return (None, self.trailing) };
+        let Some(kind) = self.kind else {
+            return (None, self.trailing);
+        };
         let default_wave = match kind {
-            PatternKind::Marble | PatternKind::Wood | PatternKind::Spiral1 { .. } | PatternKind::Spiral2 { .. } => {
-                Wave::Triangle
-            }
+            PatternKind::Marble
+            | PatternKind::Wood
+            | PatternKind::Spiral1 { .. }
+            | PatternKind::Spiral2 { .. } => Wave::Triangle,
             _ => Wave::Ramp,
         };
         let p = Pattern {
@@ -122,7 +189,8 @@ impl PatternBuild {
     }
 
     fn turb(&mut self) -> &mut Turbulence {
-        self.turbulence.get_or_insert_with(|| Turbulence::new(DVec3::ZERO))
+        self.turbulence
+            .get_or_insert_with(|| Turbulence::new(DVec3::ZERO))
     }
 }
 
@@ -145,7 +213,10 @@ pub fn pattern_kind<'a>(
         "agate" => PatternKind::Agate { turbulence: 1.0 },
         "average" => PatternKind::Average,
         "boxed" => PatternKind::Boxed,
-        "brick" => PatternKind::Brick { size: DVec3::new(8.0, 3.0, 4.5), mortar: 0.5 },
+        "brick" => PatternKind::Brick {
+            size: DVec3::new(8.0, 3.0, 4.5),
+            mortar: 0.5,
+        },
         "bozo" => PatternKind::Bozo,
         "bumps" => PatternKind::Bumps,
         "cells" => PatternKind::Cells,
@@ -167,17 +238,27 @@ pub fn pattern_kind<'a>(
         "leopard" => PatternKind::Leopard,
         "mandel" => {
             let n = b.float(ip, "a number of iterations after `mandel`")?;
-            PatternKind::Mandel { iterations: n.max(0.0) as u32, exponent: 2 }
+            PatternKind::Mandel {
+                iterations: n.max(0.0) as u32,
+                exponent: 2,
+            }
         }
         "marble" => PatternKind::Marble,
         "onion" => PatternKind::Onion,
         "planar" => PatternKind::Planar,
-        "quilted" => PatternKind::Quilted { control0: 1.0, control1: 1.0 },
+        "quilted" => PatternKind::Quilted {
+            control0: 1.0,
+            control1: 1.0,
+        },
         "radial" => PatternKind::Radial,
         "ripples" => PatternKind::Ripples,
         "spherical" => PatternKind::Spherical,
-        "spiral1" => PatternKind::Spiral1 { arms: b.float(ip, "a number of arms after `spiral1`")? },
-        "spiral2" => PatternKind::Spiral2 { arms: b.float(ip, "a number of arms after `spiral2`")? },
+        "spiral1" => PatternKind::Spiral1 {
+            arms: b.float(ip, "a number of arms after `spiral1`")?,
+        },
+        "spiral2" => PatternKind::Spiral2 {
+            arms: b.float(ip, "a number of arms after `spiral2`")?,
+        },
         "spotted" => PatternKind::Spotted,
         "square" => PatternKind::Square,
         "triangular" => PatternKind::Triangular,
@@ -188,14 +269,22 @@ pub fn pattern_kind<'a>(
             // Consume the arguments the common ones take so the block still reads.
             match k {
                 "slope" | "aoi" => {
-                    if let Some(Item { kind: ItemKind::Expr(_), .. }) = b.peek(ip)? {
+                    if let Some(Item {
+                        kind: ItemKind::Expr(_),
+                        ..
+                    }) = b.peek(ip)?
+                    {
                         b.next(ip)?;
                     }
                 }
                 "density_file" => {
                     // density_file df3 "name"
                     b.eat_keyword(ip, "df3")?;
-                    if let Some(Item { kind: ItemKind::Expr(_), .. }) = b.peek(ip)? {
+                    if let Some(Item {
+                        kind: ItemKind::Expr(_),
+                        ..
+                    }) = b.peek(ip)?
+                    {
                         b.next(ip)?;
                     }
                 }
@@ -215,7 +304,10 @@ pub fn pattern_kind<'a>(
                 "fractal" => {}
                 _ => {}
             }
-            PatternKind::Unsupported(Unsupported { what: format!("pattern {k}"), span })
+            PatternKind::Unsupported(Unsupported {
+                what: format!("pattern {k}"),
+                span,
+            })
         }
         _ => return Ok(None),
     };
@@ -241,9 +333,10 @@ pub fn block_pattern<'a>(
             Value::Function(f) => PatternKind::Function(f.func.clone()),
             other => return Err(wrong_type(span, "a function", &other)),
         },
-        "pigment_pattern" | "image_pattern" => {
-            PatternKind::Unsupported(Unsupported { what: format!("pattern {}", blk.keyword), span })
-        }
+        "pigment_pattern" | "image_pattern" => PatternKind::Unsupported(Unsupported {
+            what: format!("pattern {}", blk.keyword),
+            span,
+        }),
         _ => return Ok(None),
     }))
 }
@@ -268,7 +361,9 @@ pub fn pattern_modifier<'a>(
         ItemKind::Keyword(k) => {
             match *k {
                 "turbulence" => pb.turb().amount = b.vec3(ip, "a turbulence amount")?,
-                "octaves" => pb.turb().octaves = b.float(ip, "a number of octaves")?.clamp(1.0, 10.0) as u32,
+                "octaves" => {
+                    pb.turb().octaves = b.float(ip, "a number of octaves")?.clamp(1.0, 10.0) as u32
+                }
                 "omega" => pb.turb().omega = b.float(ip, "an omega value")?,
                 "lambda" => pb.turb().lambda = b.float(ip, "a lambda value")?,
                 "frequency" => pb.frequency = b.float(ip, "a frequency")?,
@@ -282,7 +377,8 @@ pub fn pattern_modifier<'a>(
                 "noise_generator" => {
                     let (n, span) = b.float_span(ip, "a noise generator (1, 2 or 3)")?;
                     if !(1.0..=3.0).contains(&n) {
-                        return Err(Diag::error(span, "noise_generator must be 1, 2 or 3").with_label("out of range"));
+                        return Err(Diag::error(span, "noise_generator must be 1, 2 or 3")
+                            .with_label("out of range"));
                     }
                     pb.noise_generator = Some(n as u32);
                 }
@@ -290,21 +386,30 @@ pub fn pattern_modifier<'a>(
                     let v = b.float(ip, "a float after `agate_turb`")?;
                     match &mut pb.kind {
                         Some(PatternKind::Agate { turbulence }) => *turbulence = v,
-                        _ => ip.warn(item.span, "agate_turb is only used with the agate pattern; ignored"),
+                        _ => ip.warn(
+                            item.span,
+                            "agate_turb is only used with the agate pattern; ignored",
+                        ),
                     }
                 }
                 "brick_size" => {
                     let v = b.vec3(ip, "a vector after `brick_size`")?;
                     match &mut pb.kind {
                         Some(PatternKind::Brick { size, .. }) => *size = v,
-                        _ => ip.warn(item.span, "brick_size is only used with the brick pattern; ignored"),
+                        _ => ip.warn(
+                            item.span,
+                            "brick_size is only used with the brick pattern; ignored",
+                        ),
                     }
                 }
                 "mortar" => {
                     let v = b.float(ip, "a float after `mortar`")?;
                     match &mut pb.kind {
                         Some(PatternKind::Brick { mortar, .. }) => *mortar = v,
-                        _ => ip.warn(item.span, "mortar is only used with the brick pattern; ignored"),
+                        _ => ip.warn(
+                            item.span,
+                            "mortar is only used with the brick pattern; ignored",
+                        ),
                     }
                 }
                 "form" | "metric" | "offset" | "solid" => {
@@ -321,7 +426,10 @@ pub fn pattern_modifier<'a>(
                             "offset" => c.offset = arg.unwrap_or_default().x,
                             _ => c.solid = true,
                         },
-                        _ => ip.warn(item.span, format!("{kw} is only used with the crackle pattern; ignored")),
+                        _ => ip.warn(
+                            item.span,
+                            format!("{kw} is only used with the crackle pattern; ignored"),
+                        ),
                     }
                 }
                 "control0" | "control1" => {
@@ -335,14 +443,20 @@ pub fn pattern_modifier<'a>(
                                 *control1 = v
                             }
                         }
-                        _ => ip.warn(item.span, format!("{kw} is only used with the quilted pattern; ignored")),
+                        _ => ip.warn(
+                            item.span,
+                            format!("{kw} is only used with the quilted pattern; ignored"),
+                        ),
                     }
                 }
                 "exponent" => {
                     let v = b.float(ip, "a float after `exponent`")?;
                     match &mut pb.kind {
                         Some(PatternKind::Mandel { exponent, .. }) => *exponent = v.max(2.0) as u32,
-                        _ => ip.warn(item.span, "exponent is only used with the mandel pattern; ignored"),
+                        _ => ip.warn(
+                            item.span,
+                            "exponent is only used with the mandel pattern; ignored",
+                        ),
                     }
                 }
                 _ => return Ok(false),
@@ -372,7 +486,11 @@ pub fn warp_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> R
         "repeat" => {
             let v = b.vec3(ip, "a repeat direction")?;
             allowed.extend(["offset", "flip"]);
-            Warp::Repeat { direction: v, offset: DVec3::ZERO, flip: DVec3::ZERO }
+            Warp::Repeat {
+                direction: v,
+                offset: DVec3::ZERO,
+                flip: DVec3::ZERO,
+            }
         }
         "black_hole" => {
             let c = b.vec3(ip, "a centre")?;
@@ -391,26 +509,46 @@ pub fn warp_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> R
         "cylindrical" | "spherical" | "toroidal" => {
             allowed.extend(["orientation", "dist_exp"]);
             match kind {
-                "cylindrical" => Warp::Cylindrical { orientation: DVec3::Z, dist_exp: 0.0 },
-                "spherical" => Warp::Spherical { orientation: DVec3::Z, dist_exp: 0.0 },
+                "cylindrical" => Warp::Cylindrical {
+                    orientation: DVec3::Z,
+                    dist_exp: 0.0,
+                },
+                "spherical" => Warp::Spherical {
+                    orientation: DVec3::Z,
+                    dist_exp: 0.0,
+                },
                 _ => {
                     allowed.push("major_radius");
-                    Warp::Toroidal { orientation: DVec3::Z, dist_exp: 0.0, major_radius: 1.0 }
+                    Warp::Toroidal {
+                        orientation: DVec3::Z,
+                        dist_exp: 0.0,
+                        major_radius: 1.0,
+                    }
                 }
             }
         }
         "planar" => {
             let mut orientation = DVec3::Z;
             let mut offset = 0.0;
-            if let Some(Item { kind: ItemKind::Expr(_), .. }) = b.peek(ip)? {
+            if let Some(Item {
+                kind: ItemKind::Expr(_),
+                ..
+            }) = b.peek(ip)?
+            {
                 orientation = b.vec3(ip, "an orientation")?;
                 offset = b.float(ip, "an offset")?;
             }
-            Warp::Planar { orientation, offset }
+            Warp::Planar {
+                orientation,
+                offset,
+            }
         }
         "cubic" => {
             while b.next(ip)?.is_some() {}
-            return Ok(Warp::Unsupported(Unsupported { what: "cubic warp".into(), span }));
+            return Ok(Warp::Unsupported(Unsupported {
+                what: "cubic warp".into(),
+                span,
+            }));
         }
         _ => return Err(unexpected(ip, first, "warp", WARP_TYPES)),
     };
@@ -422,16 +560,24 @@ pub fn warp_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> R
             return Err(unexpected(ip, item, "warp", &allowed));
         }
         match (&mut w, k) {
-            (Warp::Turbulence(t), "octaves") => t.octaves = b.float(ip, "octaves")?.clamp(1.0, 10.0) as u32,
+            (Warp::Turbulence(t), "octaves") => {
+                t.octaves = b.float(ip, "octaves")?.clamp(1.0, 10.0) as u32
+            }
             (Warp::Turbulence(t), "omega") => t.omega = b.float(ip, "omega")?,
             (Warp::Turbulence(t), "lambda") => t.lambda = b.float(ip, "lambda")?,
             (Warp::Repeat { offset, .. }, "offset") => *offset = b.vec3(ip, "an offset vector")?,
             (Warp::Repeat { flip, .. }, "flip") => *flip = b.vec3(ip, "a flip vector")?,
-            (Warp::BlackHole { strength, .. }, "strength") => *strength = b.float(ip, "a strength")?,
+            (Warp::BlackHole { strength, .. }, "strength") => {
+                *strength = b.float(ip, "a strength")?
+            }
             (Warp::BlackHole { falloff, .. }, "falloff") => *falloff = b.float(ip, "a falloff")?,
             (Warp::BlackHole { inverse, .. }, "inverse") => *inverse = true,
-            (Warp::BlackHole { repeat, .. }, "repeat") => *repeat = Some(b.vec3(ip, "a repeat vector")?),
-            (Warp::BlackHole { turbulence, .. }, "turbulence") => *turbulence = Some(b.vec3(ip, "a turbulence vector")?),
+            (Warp::BlackHole { repeat, .. }, "repeat") => {
+                *repeat = Some(b.vec3(ip, "a repeat vector")?)
+            }
+            (Warp::BlackHole { turbulence, .. }, "turbulence") => {
+                *turbulence = Some(b.vec3(ip, "a turbulence vector")?)
+            }
             (
                 Warp::Cylindrical { orientation, .. }
                 | Warp::Spherical { orientation, .. }
@@ -439,18 +585,30 @@ pub fn warp_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> R
                 "orientation",
             ) => *orientation = b.vec3(ip, "an orientation vector")?,
             (
-                Warp::Cylindrical { dist_exp, .. } | Warp::Spherical { dist_exp, .. } | Warp::Toroidal { dist_exp, .. },
+                Warp::Cylindrical { dist_exp, .. }
+                | Warp::Spherical { dist_exp, .. }
+                | Warp::Toroidal { dist_exp, .. },
                 "dist_exp",
             ) => *dist_exp = b.float(ip, "a distance exponent")?,
-            (Warp::Toroidal { major_radius, .. }, "major_radius") => *major_radius = b.float(ip, "a major radius")?,
+            (Warp::Toroidal { major_radius, .. }, "major_radius") => {
+                *major_radius = b.float(ip, "a major radius")?
+            }
             _ => return Err(unexpected(ip, item, "warp", &allowed)),
         }
     }
     Ok(w)
 }
 
-const WARP_TYPES: &[&str] =
-    &["turbulence", "repeat", "black_hole", "cylindrical", "spherical", "toroidal", "planar", "cubic"];
+const WARP_TYPES: &[&str] = &[
+    "turbulence",
+    "repeat",
+    "black_hole",
+    "cylindrical",
+    "spherical",
+    "toroidal",
+    "planar",
+    "cubic",
+];
 
 /// An entry's value and the items after it.
 fn entry_value<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>) -> Result<f64, Diag> {
@@ -458,7 +616,11 @@ fn entry_value<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>) -> Result<f64, Diag> {
 }
 
 /// `color_map { [v colour] ... }` (also the old `[v1 v2 colour1 colour2]` form and `color_map { Id }`).
-pub fn color_map_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<ColorMap, Diag> {
+pub fn color_map_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<ColorMap, Diag> {
     let mut b = Body::of(blk, span);
     let mut map = ColorMap::default();
     while let Some(item) = b.next(ip)? {
@@ -480,13 +642,21 @@ pub fn color_map_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span)
                     map.entries.push((v, c));
                 }
                 if let Some(extra) = eb.next(ip)? {
-                    return Err(Diag::error(extra.span, "unexpected item in color_map entry")
-                        .with_label(format!("found {}", describe(extra))));
+                    return Err(
+                        Diag::error(extra.span, "unexpected item in color_map entry")
+                            .with_label(format!("found {}", describe(extra))),
+                    );
                 }
             }
             ItemKind::Expr(e) => match ip.eval_expr(e)? {
                 Value::ColorMap(m) => map = m,
-                other => return Err(wrong_type(e.span, "a color_map identifier or an entry `[value colour]`", &other)),
+                other => {
+                    return Err(wrong_type(
+                        e.span,
+                        "a color_map identifier or an entry `[value colour]`",
+                        &other,
+                    ));
+                }
             },
             _ => return Err(unexpected(ip, item, "color_map", &[])),
         }
@@ -533,12 +703,18 @@ fn block_map<'a, T>(
                 let mut eb = Body::of_items(items, "map entry", item.span);
                 let v = entry_value(ip, &mut eb)?;
                 let Some(first) = eb.next(ip)? else {
-                    return Err(Diag::error(item.span, format!("{what} entry without a value")).with_label("incomplete entry"));
+                    return Err(
+                        Diag::error(item.span, format!("{what} entry without a value"))
+                            .with_label("incomplete entry"),
+                    );
                 };
                 map.push((v, entry(ip, &mut eb, first)?));
                 if let Some(extra) = eb.next(ip)? {
-                    return Err(Diag::error(extra.span, format!("unexpected item in {what} entry"))
-                        .with_label(format!("found {}", describe(extra))));
+                    return Err(Diag::error(
+                        extra.span,
+                        format!("unexpected item in {what} entry"),
+                    )
+                    .with_label(format!("found {}", describe(extra))));
                 }
             }
             ItemKind::Expr(e) => {
@@ -547,8 +723,11 @@ fn block_map<'a, T>(
                 match from_id(v) {
                     Some(m) => map = m,
                     None => {
-                        return Err(Diag::error(e.span, format!("expected a {what} identifier, found a {tn}"))
-                            .with_label(format!("this is a {tn}")));
+                        return Err(Diag::error(
+                            e.span,
+                            format!("expected a {what} identifier, found a {tn}"),
+                        )
+                        .with_label(format!("this is a {tn}")));
                     }
                 }
             }
@@ -570,51 +749,94 @@ pub fn pigment_map_block<'a>(
         blk,
         span,
         "pigment_map",
-        |v| if let Value::PigmentMap(m) = v { Some(m) } else { None },
+        |v| {
+            if let Value::PigmentMap(m) = v {
+                Some(m)
+            } else {
+                None
+            }
+        },
         |ip, eb, first| super::pigment::pigment_entry(ip, eb, first),
     )
 }
 
 /// `normal_map { [v normal{...} | v Id] ... }`.
-pub fn normal_map_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Vec<(f64, Normal)>, Diag> {
+pub fn normal_map_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<Vec<(f64, Normal)>, Diag> {
     block_map(
         ip,
         blk,
         span,
         "normal_map",
-        |v| if let Value::NormalMap(m) = v { Some(m) } else { None },
+        |v| {
+            if let Value::NormalMap(m) = v {
+                Some(m)
+            } else {
+                None
+            }
+        },
         |ip, _eb, first| super::texture::normal_entry(ip, first),
     )
 }
 
 /// `texture_map { [v texture{...} | v Id] ... }`.
-pub fn texture_map_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Vec<(f64, Texture)>, Diag> {
+pub fn texture_map_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<Vec<(f64, Texture)>, Diag> {
     block_map(
         ip,
         blk,
         span,
         "texture_map",
-        |v| if let Value::TextureMap(m) = v { Some(m) } else { None },
+        |v| {
+            if let Value::TextureMap(m) = v {
+                Some(m)
+            } else {
+                None
+            }
+        },
         |ip, _eb, first| super::texture::texture_entry(ip, first),
     )
 }
 
 /// `slope_map { [v <height, slope>] ... }`.
-pub fn slope_map_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Vec<(f64, DVec2)>, Diag> {
+pub fn slope_map_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<Vec<(f64, DVec2)>, Diag> {
     block_map(
         ip,
         blk,
         span,
         "slope_map",
-        |v| if let Value::SlopeMap(m) = v { Some(m) } else { None },
+        |v| {
+            if let Value::SlopeMap(m) = v {
+                Some(m)
+            } else {
+                None
+            }
+        },
         |ip, _eb, first| match &first.kind {
             ItemKind::Expr(e) => ip.expect_vector2(e),
-            _ => Err(Diag::error(first.span, "expected <height, slope>").with_label(format!("found {}", describe(first)))),
+            _ => Err(Diag::error(first.span, "expected <height, slope>")
+                .with_label(format!("found {}", describe(first)))),
         },
     )
 }
 
 /// Blend-list colours for discrete patterns turned into a map with entries at 0, 1, 2, ...
 pub fn list_map(colors: &[Color]) -> ColorMap {
-    ColorMap { entries: colors.iter().enumerate().map(|(i, c)| (i as f64, *c)).collect() }
+    ColorMap {
+        entries: colors
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (i as f64, *c))
+            .collect(),
+    }
 }

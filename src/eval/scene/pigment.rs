@@ -2,8 +2,8 @@
 
 use super::args::{Body, check_ident, is_component, unexpected, wrong_type};
 use super::pattern::{
-    PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern, color_map_block, list_map, pattern_kind,
-    pattern_modifier, pigment_map_block,
+    PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern, color_map_block, list_map,
+    pattern_kind, pattern_modifier, pigment_map_block,
 };
 use crate::color::Color;
 use crate::desc::{ColorMap, PatternKind, Pigment, PigmentKind, Unsupported};
@@ -15,7 +15,7 @@ use crate::syntax::ast::{self, Item, ItemKind};
 /// One element of a blend list (`checker Red, White`, `checker pigment{A} pigment{B}`).
 enum ListEntry {
     Color(Color),
-    Pigment(Pigment),
+    Pigment(Box<Pigment>),
 }
 
 /// Whether a pattern takes a blend list of colours/pigments/normals/textures after its keyword.
@@ -37,7 +37,12 @@ pub fn default_pigment(ip: &Interp<'_>) -> Pigment {
 }
 
 /// `pigment { ... }` starting from `start` (the default pigment, or the object's current one).
-pub fn pigment_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, start: Pigment) -> Result<Pigment, Diag> {
+pub fn pigment_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+    start: Pigment,
+) -> Result<Pigment, Diag> {
     let mut b = Body::of(blk, span);
     let mut st = PigmentState::from(start, span);
     let mut first = true;
@@ -49,7 +54,9 @@ pub fn pigment_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, s
             && let ast::ExprKind::Ident(n) = &e.kind
             && let Some(Value::Pigment(_)) = ip.lookup(n)
         {
-            let Value::Pigment(p) = ip.eval_expr(e)? else { unreachable!() };
+            let Value::Pigment(p) = ip.eval_expr(e)? else {
+                unreachable!()
+            };
             st = PigmentState::from(p, span);
             continue;
         }
@@ -70,22 +77,30 @@ pub fn pigment_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, s
                 b.color(ip, "a colour after quick_color")?;
             }
             ItemKind::Keyword("uv_mapping") => {
-                st.unsupported = Some(Unsupported { what: "uv_mapping in a pigment".into(), span: item.span });
+                st.unsupported = Some(Unsupported {
+                    what: "uv_mapping in a pigment".into(),
+                    span: item.span,
+                });
             }
             ItemKind::Keyword(k) => match pattern_kind(ip, &mut b, k, item.span)? {
                 Some(kind) => st.set_pattern(kind, item.span),
                 None => return Err(unexpected(ip, item, "pigment", &pigment_keywords())),
             },
             ItemKind::Block(inner) => match inner.keyword {
-                "color_map" | "colour_map" => st.color_map = Some(color_map_block(ip, inner, item.span)?),
+                "color_map" | "colour_map" => {
+                    st.color_map = Some(color_map_block(ip, inner, item.span)?)
+                }
                 "pigment_map" => st.pigment_map = Some(pigment_map_block(ip, inner, item.span)?),
                 "pigment" if st.pattern.kind.is_some() => {
                     let p = pigment_block(ip, inner, item.span, default_pigment(ip))?;
-                    st.list.push(ListEntry::Pigment(p));
+                    st.list.push(ListEntry::Pigment(Box::new(p)));
                 }
                 "image_map" => {
                     skip_block(ip, inner)?;
-                    st.unsupported = Some(Unsupported { what: "image_map".into(), span: item.span });
+                    st.unsupported = Some(Unsupported {
+                        what: "image_map".into(),
+                        span: item.span,
+                    });
                 }
                 _ => match block_pattern(ip, inner, item.span)? {
                     Some(kind) => st.set_pattern(kind, item.span),
@@ -100,8 +115,20 @@ pub fn pigment_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, s
 
 fn pigment_keywords() -> Vec<&'static str> {
     let mut v = vec![
-        "color", "colour", "red", "green", "blue", "filter", "transmit", "color_map", "colour_map",
-        "pigment_map", "image_map", "quick_color", "object", "function",
+        "color",
+        "colour",
+        "red",
+        "green",
+        "blue",
+        "filter",
+        "transmit",
+        "color_map",
+        "colour_map",
+        "pigment_map",
+        "image_map",
+        "quick_color",
+        "object",
+        "function",
     ];
     v.extend_from_slice(PATTERN_KEYWORDS);
     v.extend_from_slice(PATTERN_MODIFIERS);
@@ -145,7 +172,10 @@ impl PigmentState {
                 st.pigment_map = Some(map);
             }
             PigmentKind::Image(_) => {
-                st.unsupported = Some(Unsupported { what: "image_map".into(), span: p.span });
+                st.unsupported = Some(Unsupported {
+                    what: "image_map".into(),
+                    span: p.span,
+                });
             }
             PigmentKind::Unsupported(u) => st.unsupported = Some(u),
         }
@@ -177,7 +207,11 @@ impl PigmentState {
     fn finish(self, span: Span) -> Pigment {
         let (pattern, transform) = self.pattern.finish();
         if let Some(u) = self.unsupported {
-            return Pigment { kind: PigmentKind::Unsupported(u), transform, span };
+            return Pigment {
+                kind: PigmentKind::Unsupported(u),
+                transform,
+                span,
+            };
         }
         let kind = match pattern {
             None => PigmentKind::Solid(self.solid),
@@ -191,7 +225,7 @@ impl PigmentState {
                         .enumerate()
                         .map(|(i, e)| {
                             let p = match e {
-                                ListEntry::Pigment(p) => p,
+                                ListEntry::Pigment(p) => *p,
                                 ListEntry::Color(c) => Pigment::solid(c),
                             };
                             (i as f64, p)
@@ -207,21 +241,37 @@ impl PigmentState {
                             ListEntry::Pigment(_) => Color::BLACK,
                         })
                         .collect();
-                    PigmentKind::ColorMapped { pattern, map: list_map(&colors) }
+                    PigmentKind::ColorMapped {
+                        pattern,
+                        map: list_map(&colors),
+                    }
                 } else {
                     // An empty map stands for the pattern's default map (the renderer's job).
-                    PigmentKind::ColorMapped { pattern, map: self.color_map.unwrap_or_default() }
+                    PigmentKind::ColorMapped {
+                        pattern,
+                        map: self.color_map.unwrap_or_default(),
+                    }
                 }
             }
         };
-        Pigment { kind, transform, span }
+        Pigment {
+            kind,
+            transform,
+            span,
+        }
     }
 }
 
 /// One entry of a pigment_map: `pigment {...}`, a pigment identifier, or a colour.
-pub fn pigment_entry<'a>(ip: &mut Interp<'a>, eb: &mut Body<'a>, first: &'a Item) -> Result<Pigment, Diag> {
+pub fn pigment_entry<'a>(
+    ip: &mut Interp<'a>,
+    eb: &mut Body<'a>,
+    first: &'a Item,
+) -> Result<Pigment, Diag> {
     match &first.kind {
-        ItemKind::Block(blk) if blk.keyword == "pigment" => pigment_block(ip, blk, first.span, default_pigment(ip)),
+        ItemKind::Block(blk) if blk.keyword == "pigment" => {
+            pigment_block(ip, blk, first.span, default_pigment(ip))
+        }
         ItemKind::Expr(e) => {
             if let ast::ExprKind::Ident(n) = &e.kind
                 && let Some(Value::Pigment(_)) = ip.lookup(n)
@@ -232,11 +282,17 @@ pub fn pigment_entry<'a>(ip: &mut Interp<'a>, eb: &mut Body<'a>, first: &'a Item
                 };
             }
             let c = eb.color_from(ip, first)?;
-            Ok(Pigment { span: first.span, ..Pigment::solid(c) })
+            Ok(Pigment {
+                span: first.span,
+                ..Pigment::solid(c)
+            })
         }
         ItemKind::Keyword(_) => {
             let c = eb.color_from(ip, first)?;
-            Ok(Pigment { span: first.span, ..Pigment::solid(c) })
+            Ok(Pigment {
+                span: first.span,
+                ..Pigment::solid(c)
+            })
         }
         _ => Err(unexpected(ip, first, "pigment_map entry", &["pigment"])),
     }

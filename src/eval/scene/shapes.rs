@@ -14,7 +14,12 @@ use crate::eval::value::Value;
 use crate::syntax::ast::{self, Item, ItemKind};
 
 /// Reads the positional arguments of a simple shape.
-pub fn shape_args<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, kw: &str, span: Span) -> Result<Shape, Diag> {
+pub fn shape_args<'a>(
+    ip: &mut Interp<'a>,
+    b: &mut Body<'a>,
+    kw: &str,
+    span: Span,
+) -> Result<Shape, Diag> {
     Ok(match kw {
         "sphere" => {
             let center = b.vec3(ip, "the centre of the sphere")?;
@@ -25,24 +30,40 @@ pub fn shape_args<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, kw: &str, span: Spa
             let (n, ns) = b.vec3_span(ip, "the normal of the plane")?;
             let distance = b.float(ip, "the distance of the plane")?;
             if n.length_squared() == 0.0 {
-                return Err(Diag::error(ns, "degenerate plane normal").with_label("this normal is <0,0,0>"));
+                return Err(
+                    Diag::error(ns, "degenerate plane normal").with_label("this normal is <0,0,0>")
+                );
             }
-            Shape::Plane { normal: n.normalize(), distance }
+            Shape::Plane {
+                normal: n.normalize(),
+                distance,
+            }
         }
         "box" => {
             let a = b.vec3(ip, "the first corner of the box")?;
             let c = b.vec3(ip, "the second corner of the box")?;
-            Shape::Box { min: a.min(c), max: a.max(c) }
+            Shape::Box {
+                min: a.min(c),
+                max: a.max(c),
+            }
         }
         "cylinder" => {
             let base = b.vec3(ip, "the base point of the cylinder")?;
             let cap = b.vec3(ip, "the cap point of the cylinder")?;
             let radius = b.float(ip, "the radius of the cylinder")?;
             if base == cap {
-                return Err(Diag::error(span, "degenerate cylinder: base and cap are the same point")
-                    .with_label("this cylinder has zero length"));
+                return Err(Diag::error(
+                    span,
+                    "degenerate cylinder: base and cap are the same point",
+                )
+                .with_label("this cylinder has zero length"));
             }
-            Shape::Cylinder { base, cap, radius, open: false }
+            Shape::Cylinder {
+                base,
+                cap,
+                radius,
+                open: false,
+            }
         }
         "cone" => {
             let base = b.vec3(ip, "the base point of the cone")?;
@@ -50,10 +71,18 @@ pub fn shape_args<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, kw: &str, span: Spa
             let cap = b.vec3(ip, "the cap point of the cone")?;
             let cap_radius = b.float(ip, "the cap radius of the cone")?;
             if base == cap {
-                return Err(Diag::error(span, "degenerate cone: base and cap are the same point")
-                    .with_label("this cone has zero length"));
+                return Err(
+                    Diag::error(span, "degenerate cone: base and cap are the same point")
+                        .with_label("this cone has zero length"),
+                );
             }
-            Shape::Cone { base, base_radius, cap, cap_radius, open: false }
+            Shape::Cone {
+                base,
+                base_radius,
+                cap,
+                cap_radius,
+                open: false,
+            }
         }
         "torus" => {
             let major = b.float(ip, "the major radius of the torus")?;
@@ -66,9 +95,16 @@ pub fn shape_args<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, kw: &str, span: Spa
             let radius = b.float(ip, "the radius of the disc")?;
             let hole_radius = b.opt_float(ip)?.unwrap_or(0.0);
             if n.length_squared() == 0.0 {
-                return Err(Diag::error(ns, "degenerate disc normal").with_label("this normal is <0,0,0>"));
+                return Err(
+                    Diag::error(ns, "degenerate disc normal").with_label("this normal is <0,0,0>")
+                );
             }
-            Shape::Disc { center, normal: n.normalize(), radius, hole_radius }
+            Shape::Disc {
+                center,
+                normal: n.normalize(),
+                radius,
+                hole_radius,
+            }
         }
         "triangle" => {
             let p = [
@@ -90,7 +126,8 @@ pub fn shape_args<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, kw: &str, span: Spa
         "polygon" => {
             let (n, ns) = b.float_span(ip, "the number of points of the polygon")?;
             if n < 3.0 {
-                return Err(Diag::error(ns, "polygon must have at least 3 points").with_label("too few points"));
+                return Err(Diag::error(ns, "polygon must have at least 3 points")
+                    .with_label("too few points"));
             }
             let mut pts = Vec::with_capacity(n as usize);
             for _ in 0..n as usize {
@@ -105,12 +142,19 @@ pub fn shape_args<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, kw: &str, span: Spa
             }
             Shape::Polygon { points }
         }
-        _ => return Err(Diag::error(span, format!("`{kw}` is not a shape")).with_label("expected an object")),
+        _ => {
+            return Err(Diag::error(span, format!("`{kw}` is not a shape"))
+                .with_label("expected an object"));
+        }
     })
 }
 
 /// `mesh { triangle {...} smooth_triangle {...} ... [inside_vector V] modifiers }`.
-pub fn mesh_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<ObjectValue, Diag> {
+pub fn mesh_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<ObjectValue, Diag> {
     let mut b = Body::of(blk, span);
     let mut mesh = Mesh::default();
     let mut ov: Option<ObjectValue> = None;
@@ -139,7 +183,8 @@ pub fn mesh_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> R
         Some(ov) => ov,
         None => {
             if mesh.faces.is_empty() {
-                return Err(Diag::error(span, "no triangles in triangle mesh").with_label("this mesh is empty"));
+                return Err(Diag::error(span, "no triangles in triangle mesh")
+                    .with_label("this mesh is empty"));
             }
             ObjectValue::new(Shape::Mesh(Arc::new(mesh)), span)
         }
@@ -150,7 +195,11 @@ pub fn mesh_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> R
     Ok(ov)
 }
 
-fn mesh_modifiers<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, ov: &mut ObjectValue) -> Result<(), Diag> {
+fn mesh_modifiers<'a>(
+    ip: &mut Interp<'a>,
+    b: &mut Body<'a>,
+    ov: &mut ObjectValue,
+) -> Result<(), Diag> {
     while let Some(item) = b.next(ip)? {
         match &item.kind {
             ItemKind::Keyword("inside_vector") => {
@@ -183,7 +232,12 @@ fn mesh_modifiers<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, ov: &mut ObjectValu
 }
 
 /// A `triangle {}` or `smooth_triangle {}` inside a mesh, with optional `uv_vectors` and `texture { T }`.
-fn mesh_triangle<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, mesh: &mut Mesh) -> Result<(), Diag> {
+fn mesh_triangle<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+    mesh: &mut Mesh,
+) -> Result<(), Diag> {
     let mut b = Body::of(blk, span);
     let smooth = blk.keyword == "smooth_triangle";
     let mut pts = [DVec3::ZERO; 3];
@@ -210,7 +264,14 @@ fn mesh_triangle<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, mesh:
                 let (tex, _) = super::texture::texture_block(ip, t, item.span)?;
                 texture = Some(tex);
             }
-            _ => return Err(unexpected(ip, item, blk.keyword, &["uv_vectors", "texture"])),
+            _ => {
+                return Err(unexpected(
+                    ip,
+                    item,
+                    blk.keyword,
+                    &["uv_vectors", "texture"],
+                ));
+            }
         }
     }
     let base = mesh.vertices.len() as u32;
@@ -240,12 +301,21 @@ fn mesh_triangle<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span, mesh:
         } as u32;
         [idx; 3]
     });
-    mesh.faces.push(MeshFace { vertices: [base, base + 1, base + 2], normals, uvs: uv_idx, textures: tex_idx });
+    mesh.faces.push(MeshFace {
+        vertices: [base, base + 1, base + 2],
+        normals,
+        uvs: uv_idx,
+        textures: tex_idx,
+    });
     Ok(())
 }
 
 /// `mesh2 { vertex_vectors {...} ... face_indices {...} ... modifiers }`.
-pub fn mesh2_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<ObjectValue, Diag> {
+pub fn mesh2_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<ObjectValue, Diag> {
     let mut b = Body::of(blk, span);
     // The number lists, kept until face_indices is known.
     let mut lists: Vec<(&'static str, Vec<NumItem>, Span)> = Vec::new();
@@ -263,13 +333,16 @@ pub fn mesh2_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> 
                 break;
             }
             ItemKind::Block(sec) => match sec.keyword {
-                k @ ("vertex_vectors" | "normal_vectors" | "uv_vectors" | "face_indices" | "normal_indices"
-                | "uv_indices") => {
+                k @ ("vertex_vectors" | "normal_vectors" | "uv_vectors" | "face_indices"
+                | "normal_indices" | "uv_indices") => {
                     b.next(ip)?;
                     let items = number_list(ip, sec, item.span)?;
                     lists.retain(|(name, _, s)| {
                         if *name == k {
-                            ip.warn(*s, format!("duplicate {k} block; ignoring the previous one"));
+                            ip.warn(
+                                *s,
+                                format!("duplicate {k} block; ignoring the previous one"),
+                            );
                             false
                         } else {
                             true
@@ -294,7 +367,14 @@ pub fn mesh2_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> 
         Some(ov) => ov,
         None => {
             let get = |name: &str| {
-                lists.iter().find(|(n, _, _)| *n == name).map(|(n, items, s)| Section { items, span: *s, name: n })
+                lists
+                    .iter()
+                    .find(|(n, _, _)| *n == name)
+                    .map(|(n, items, s)| Section {
+                        items,
+                        span: *s,
+                        name: n,
+                    })
             };
             let secs = Mesh2Sections {
                 vertex_vectors: get("vertex_vectors"),
@@ -320,13 +400,19 @@ pub fn mesh2_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> 
 }
 
 /// `texture_list { n, texture {...} ... }`.
-fn texture_list<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Vec<Texture>, Diag> {
+fn texture_list<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<Vec<Texture>, Diag> {
     let mut b = Body::of(blk, span);
     let (n, ns) = b.float_span(ip, "the number of textures")?;
     let mut out = Vec::with_capacity(n.max(0.0) as usize);
     while let Some(item) = b.next(ip)? {
         match &item.kind {
-            ItemKind::Block(t) if t.keyword == "texture" => out.push(super::texture::texture_block(ip, t, item.span)?.0),
+            ItemKind::Block(t) if t.keyword == "texture" => {
+                out.push(super::texture::texture_block(ip, t, item.span)?.0)
+            }
             ItemKind::Expr(e) => match ip.eval_expr(e)? {
                 Value::Texture(t) => out.push(t),
                 other => return Err(wrong_type(e.span, "a texture", &other)),
@@ -335,14 +421,25 @@ fn texture_list<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Res
         }
     }
     if out.len() != n as usize {
-        return Err(Diag::error(ns, format!("texture_list declares {} textures but has {}", n as usize, out.len()))
-            .with_label("wrong count"));
+        return Err(Diag::error(
+            ns,
+            format!(
+                "texture_list declares {} textures but has {}",
+                n as usize,
+                out.len()
+            ),
+        )
+        .with_label("wrong count"));
     }
     Ok(out)
 }
 
 /// The elements of a mesh2 number list: raw text scanned directly, or generic items evaluated.
-fn number_list<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Vec<NumItem>, Diag> {
+fn number_list<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<Vec<NumItem>, Diag> {
     match &blk.body {
         Some(ast::Body::Numbers(text_span)) => {
             let text = ip.sources.snippet(*text_span);
@@ -352,7 +449,11 @@ fn number_list<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Resu
             let mut b = Body::of(blk, span);
             let mut out = Vec::new();
             while let Some(item) = b.next(ip)? {
-                let Item { kind: ItemKind::Expr(e), .. } = item else {
+                let Item {
+                    kind: ItemKind::Expr(e),
+                    ..
+                } = item
+                else {
                     return Err(unexpected(ip, item, blk.keyword, &[]));
                 };
                 let v = ip.eval_expr(e)?;

@@ -6,13 +6,19 @@ use std::sync::Arc;
 use glam::DVec3;
 
 use crate::color::Color;
-use crate::desc::{LightKind, NormalKind, PatternKind, PigmentKind, SceneDesc, Shape, TextureLayer};
+use crate::desc::{
+    LightKind, NormalKind, PatternKind, PigmentKind, SceneDesc, Shape, TextureLayer,
+};
 use crate::diagnostics::{Diagnostic, FileId, SourceMap, Span};
 use crate::eval::EvalOptions;
 use crate::eval::interp::Interp;
 use crate::syntax::ast::{self, Block, Body, ColorKind, Expr, ExprKind, Item, ItemKind};
 
-const S: Span = Span { file: FileId(0), start: 0, end: 0 };
+const S: Span = Span {
+    file: FileId(0),
+    start: 0,
+    end: 0,
+};
 
 fn ex(kind: ExprKind) -> Expr {
     Expr { kind, span: S }
@@ -24,7 +30,10 @@ fn num(v: f64) -> Expr {
     ex(ExprKind::Number(v))
 }
 fn e(x: Expr) -> Item {
-    Item { kind: ItemKind::Expr(x), span: S }
+    Item {
+        kind: ItemKind::Expr(x),
+        span: S,
+    }
 }
 fn v3(a: f64, b: f64, c: f64) -> Item {
     e(ex(ExprKind::Vector(vec![num(a), num(b), num(c)])))
@@ -33,7 +42,10 @@ fn id(name: &str) -> Item {
     e(ex(ExprKind::Ident(Arc::from(name))))
 }
 fn rgb(a: f64, b: f64, c: f64) -> Item {
-    e(ex(ExprKind::Color(ColorKind::Rgb, Box::new(ex(ExprKind::Vector(vec![num(a), num(b), num(c)]))))))
+    e(ex(ExprKind::Color(
+        ColorKind::Rgb,
+        Box::new(ex(ExprKind::Vector(vec![num(a), num(b), num(c)]))),
+    )))
 }
 fn rgbt(a: f64, b: f64, c: f64, t: f64) -> Item {
     e(ex(ExprKind::Color(
@@ -42,29 +54,48 @@ fn rgbt(a: f64, b: f64, c: f64, t: f64) -> Item {
     )))
 }
 fn kw(k: &'static str) -> Item {
-    Item { kind: ItemKind::Keyword(k), span: S }
+    Item {
+        kind: ItemKind::Keyword(k),
+        span: S,
+    }
 }
 fn blk(k: &'static str, items: Vec<Item>) -> Item {
     Item {
-        kind: ItemKind::Block(Block { keyword: k, keyword_span: S, dims: vec![], params: vec![], body: Some(Body::Items(items)) }),
+        kind: ItemKind::Block(Block {
+            keyword: k,
+            keyword_span: S,
+            dims: vec![],
+            params: vec![],
+            body: Some(Body::Items(items)),
+        }),
         span: S,
     }
 }
 fn entry(items: Vec<Item>) -> Item {
-    Item { kind: ItemKind::Entry(items), span: S }
+    Item {
+        kind: ItemKind::Entry(items),
+        span: S,
+    }
 }
 fn declare(name: &str, value: Item) -> Item {
     Item {
         kind: ItemKind::Directive(ast::Directive::Declare {
             local: false,
-            target: ast::LValue { name: Arc::from(name), indices: vec![], span: S },
+            target: ast::LValue {
+                name: Arc::from(name),
+                indices: vec![],
+                span: S,
+            },
             value: vec![value],
         }),
         span: S,
     }
 }
 fn default(items: Vec<Item>) -> Item {
-    Item { kind: ItemKind::Directive(ast::Directive::Default(items)), span: S }
+    Item {
+        kind: ItemKind::Directive(ast::Directive::Default(items)),
+        span: S,
+    }
 }
 fn sphere(extra: Vec<Item>) -> Item {
     let mut items = vec![v3(0.0, 0.0, 0.0), n(1.0)];
@@ -84,7 +115,9 @@ fn try_eval(items: Vec<Item>) -> Result<(SceneDesc, Vec<Diagnostic>), Diagnostic
     let options = EvalOptions::default();
     let file: &ast::File = arena.alloc(ast::File { id: main, items });
     let mut ip = Interp::new(&mut sources, &arena, &options, main);
-    let r = ip.run_top_level(&file.items).and_then(|()| super::finish(&mut ip));
+    let r = ip
+        .run_top_level(&file.items)
+        .and_then(|()| super::finish(&mut ip));
     match r {
         Ok(d) => Ok((d, std::mem::take(&mut ip.diagnostics))),
         Err(d) => Err(*d.0),
@@ -96,8 +129,12 @@ fn close(a: DVec3, b: DVec3) -> bool {
 }
 
 fn solid(o: &crate::desc::Object) -> Color {
-    let TextureLayer::Plain(p) = &o.texture.as_ref().unwrap().layers.last().unwrap() else { panic!() };
-    let PigmentKind::Solid(c) = p.pigment.kind else { panic!("{:?}", p.pigment.kind) };
+    let TextureLayer::Plain(p) = &o.texture.as_ref().unwrap().layers.last().unwrap() else {
+        panic!()
+    };
+    let PigmentKind::Solid(c) = p.pigment.kind else {
+        panic!("{:?}", p.pigment.kind)
+    };
     c
 }
 
@@ -106,7 +143,16 @@ fn camera_look_at_angle_and_transforms() {
     // camera { location <0,0,-5> look_at 0 angle 60 rotate y*90 }: angle applies before look_at.
     let (d, _) = eval(vec![blk(
         "camera",
-        vec![kw("location"), v3(0.0, 0.0, -5.0), kw("look_at"), v3(0.0, 0.0, 0.0), kw("angle"), n(60.0), kw("rotate"), v3(0.0, 90.0, 0.0)],
+        vec![
+            kw("location"),
+            v3(0.0, 0.0, -5.0),
+            kw("look_at"),
+            v3(0.0, 0.0, 0.0),
+            kw("angle"),
+            n(60.0),
+            kw("rotate"),
+            v3(0.0, 90.0, 0.0),
+        ],
     )]);
     let len = 1.33 / (2.0 * 30f64.to_radians().tan());
     assert!(close(d.camera.location, DVec3::new(-5.0, 0.0, 0.0)));
@@ -122,21 +168,38 @@ fn only_the_last_camera_counts() {
         blk("camera", vec![kw("location"), v3(0.0, 1.0, 0.0)]),
     ]);
     assert_eq!(d.camera.location, DVec3::Y);
-    assert!(diags.iter().any(|d| d.message.contains("more than one camera")));
+    assert!(
+        diags
+            .iter()
+            .any(|d| d.message.contains("more than one camera"))
+    );
 }
 
 #[test]
 fn declared_camera_takes_only_transforms() {
     let (d, _) = eval(vec![
-        declare("C", blk("camera", vec![kw("location"), v3(0.0, 0.0, -5.0), kw("look_at"), v3(0.0, 0.0, 0.0)])),
+        declare(
+            "C",
+            blk(
+                "camera",
+                vec![
+                    kw("location"),
+                    v3(0.0, 0.0, -5.0),
+                    kw("look_at"),
+                    v3(0.0, 0.0, 0.0),
+                ],
+            ),
+        ),
         blk("camera", vec![id("C"), kw("translate"), v3(1.0, 0.0, 0.0)]),
     ]);
     assert!(close(d.camera.location, DVec3::new(1.0, 0.0, -5.0)));
-    assert!(try_eval(vec![
-        declare("C", blk("camera", vec![])),
-        blk("camera", vec![id("C"), kw("location"), v3(0.0, 0.0, 0.0)]),
-    ])
-    .is_err());
+    assert!(
+        try_eval(vec![
+            declare("C", blk("camera", vec![])),
+            blk("camera", vec![id("C"), kw("location"), v3(0.0, 0.0, 0.0)]),
+        ])
+        .is_err()
+    );
 }
 
 #[test]
@@ -144,7 +207,17 @@ fn spotlight_defaults_fade_and_colour() {
     let (d, diags) = eval(vec![
         blk(
             "light_source",
-            vec![v3(0.0, 10.0, 0.0), n(1.0), kw("radius"), n(5.0), kw("spotlight"), kw("fade_distance"), n(5.0), kw("fade_power"), n(2.0)],
+            vec![
+                v3(0.0, 10.0, 0.0),
+                n(1.0),
+                kw("radius"),
+                n(5.0),
+                kw("spotlight"),
+                kw("fade_distance"),
+                n(5.0),
+                kw("fade_power"),
+                n(2.0),
+            ],
         ),
         blk("light_source", vec![v3(1.0, 2.0, 3.0)]),
     ]);
@@ -183,7 +256,10 @@ fn area_light_defaults_and_looks_like() {
     assert_eq!((a.size1, a.size2, a.adaptive, a.jitter), (3, 3, 100, true));
     assert_eq!(l.location, DVec3::new(1.0, 5.0, 0.0));
     let o = l.looks_like.as_ref().unwrap();
-    assert!(close(o.transform.point(DVec3::ZERO), DVec3::new(1.0, 5.0, 0.0)));
+    assert!(close(
+        o.transform.point(DVec3::ZERO),
+        DVec3::new(1.0, 5.0, 0.0)
+    ));
 }
 
 #[test]
@@ -192,14 +268,25 @@ fn texture_layers_are_bottom_first_and_transforms_move_earlier_textures() {
         blk("texture", vec![blk("pigment", vec![rgb(1.0, 0.0, 0.0)])]),
         kw("translate"),
         v3(1.0, 0.0, 0.0),
-        blk("texture", vec![blk("pigment", vec![rgbt(0.0, 0.0, 1.0, 0.5)])]),
+        blk(
+            "texture",
+            vec![blk("pigment", vec![rgbt(0.0, 0.0, 1.0, 0.5)])],
+        ),
     ])]);
     let o = &d.objects[0];
     let layers = &o.texture.as_ref().unwrap().layers;
     assert_eq!(layers.len(), 2);
-    let (TextureLayer::Plain(bottom), TextureLayer::Plain(top)) = (&layers[0], &layers[1]) else { panic!() };
-    assert_eq!(bottom.pigment.kind, PigmentKind::Solid(Color::rgb(1.0, 0.0, 0.0)));
-    assert_eq!(top.pigment.kind, PigmentKind::Solid(Color::rgbft(0.0, 0.0, 1.0, 0.0, 0.5)));
+    let (TextureLayer::Plain(bottom), TextureLayer::Plain(top)) = (&layers[0], &layers[1]) else {
+        panic!()
+    };
+    assert_eq!(
+        bottom.pigment.kind,
+        PigmentKind::Solid(Color::rgb(1.0, 0.0, 0.0))
+    );
+    assert_eq!(
+        top.pigment.kind,
+        PigmentKind::Solid(Color::rgbft(0.0, 0.0, 1.0, 0.0, 0.5))
+    );
     // The translate moved the first texture, not the second.
     assert_eq!(bottom.pigment.transform.point(DVec3::ZERO), DVec3::X);
     assert_eq!(top.pigment.transform.point(DVec3::ZERO), DVec3::ZERO);
@@ -214,7 +301,9 @@ fn pigment_in_object_edits_a_copy_of_the_default_texture() {
         sphere(vec![]),
     ]);
     let o = &d.objects[0];
-    let TextureLayer::Plain(p) = &o.texture.as_ref().unwrap().layers[0] else { panic!() };
+    let TextureLayer::Plain(p) = &o.texture.as_ref().unwrap().layers[0] else {
+        panic!()
+    };
     // `color 0.5` is promoted to all five components.
     assert_eq!(p.pigment.kind, PigmentKind::Solid(Color::splat5(0.5)));
     assert_eq!(p.finish.ambient, DVec3::ONE);
@@ -246,12 +335,17 @@ fn csg_children_without_texture_inherit() {
         ],
     )]);
     let o = &d.objects[0];
-    let Shape::Csg { children, .. } = &o.shape else { panic!() };
+    let Shape::Csg { children, .. } = &o.shape else {
+        panic!()
+    };
     assert_eq!(children.len(), 2);
     assert!(children[0].texture.is_none());
     assert!(children[1].texture.is_some());
     assert_eq!(solid(o), Color::rgb(1.0, 0.0, 0.0));
-    assert_eq!(children[0].transform.point(DVec3::ZERO), DVec3::new(0.0, 3.0, 0.0));
+    assert_eq!(
+        children[0].transform.point(DVec3::ZERO),
+        DVec3::new(0.0, 3.0, 0.0)
+    );
     // The light inside the union is a global light, moved with the union.
     assert_eq!(d.lights.len(), 1);
     assert_eq!(d.lights[0].location, DVec3::new(0.0, 3.0, 0.0));
@@ -260,7 +354,16 @@ fn csg_children_without_texture_inherit() {
 #[test]
 fn declared_union_with_light_keeps_it() {
     let (d, _) = eval(vec![
-        declare("U", blk("union", vec![sphere(vec![]), blk("light_source", vec![v3(0.0, 0.0, 0.0), n(1.0)])])),
+        declare(
+            "U",
+            blk(
+                "union",
+                vec![
+                    sphere(vec![]),
+                    blk("light_source", vec![v3(0.0, 0.0, 0.0), n(1.0)]),
+                ],
+            ),
+        ),
         blk("object", vec![id("U"), kw("translate"), v3(2.0, 0.0, 0.0)]),
         blk("object", vec![id("U")]),
     ]);
@@ -274,7 +377,15 @@ fn mesh2_declared_once_is_shared() {
     let mesh = blk(
         "mesh2",
         vec![
-            blk("vertex_vectors", vec![n(3.0), v3(0.0, 0.0, 0.0), v3(1.0, 0.0, 0.0), v3(0.0, 1.0, 0.0)]),
+            blk(
+                "vertex_vectors",
+                vec![
+                    n(3.0),
+                    v3(0.0, 0.0, 0.0),
+                    v3(1.0, 0.0, 0.0),
+                    v3(0.0, 1.0, 0.0),
+                ],
+            ),
             blk("face_indices", vec![n(1.0), v3(0.0, 1.0, 2.0)]),
         ],
     );
@@ -283,7 +394,9 @@ fn mesh2_declared_once_is_shared() {
         blk("object", vec![id("M")]),
         blk("object", vec![id("M"), kw("translate"), v3(1.0, 0.0, 0.0)]),
     ]);
-    let (Shape::Mesh(a), Shape::Mesh(b)) = (&d.objects[0].shape, &d.objects[1].shape) else { panic!() };
+    let (Shape::Mesh(a), Shape::Mesh(b)) = (&d.objects[0].shape, &d.objects[1].shape) else {
+        panic!()
+    };
     assert!(Arc::ptr_eq(a, b));
     assert_eq!(a.faces.len(), 1);
 }
@@ -293,18 +406,42 @@ fn shapes_are_normalized() {
     let (d, _) = eval(vec![
         blk("plane", vec![v3(0.0, 2.0, 0.0), n(1.0)]),
         blk("box", vec![v3(1.0, -1.0, 1.0), v3(-1.0, 1.0, -1.0)]),
-        blk("cylinder", vec![v3(0.0, 0.0, 0.0), v3(0.0, 1.0, 0.0), n(0.5), kw("open")]),
+        blk(
+            "cylinder",
+            vec![v3(0.0, 0.0, 0.0), v3(0.0, 1.0, 0.0), n(0.5), kw("open")],
+        ),
     ]);
-    assert_eq!(d.objects[0].shape, Shape::Plane { normal: DVec3::Y, distance: 1.0 });
-    assert_eq!(d.objects[1].shape, Shape::Box { min: DVec3::splat(-1.0), max: DVec3::ONE });
-    assert!(matches!(d.objects[2].shape, Shape::Cylinder { open: true, .. }));
+    assert_eq!(
+        d.objects[0].shape,
+        Shape::Plane {
+            normal: DVec3::Y,
+            distance: 1.0
+        }
+    );
+    assert_eq!(
+        d.objects[1].shape,
+        Shape::Box {
+            min: DVec3::splat(-1.0),
+            max: DVec3::ONE
+        }
+    );
+    assert!(matches!(
+        d.objects[2].shape,
+        Shape::Cylinder { open: true, .. }
+    ));
 }
 
 #[test]
 fn scale_float_promotion_and_zero_scale() {
-    let (d, diags) = eval(vec![sphere(vec![kw("scale"), n(2.0)]), sphere(vec![kw("scale"), v3(0.0, 2.0, 2.0)])]);
+    let (d, diags) = eval(vec![
+        sphere(vec![kw("scale"), n(2.0)]),
+        sphere(vec![kw("scale"), v3(0.0, 2.0, 2.0)]),
+    ]);
     assert_eq!(d.objects[0].transform.point(DVec3::ONE), DVec3::splat(2.0));
-    assert_eq!(d.objects[1].transform.point(DVec3::ONE), DVec3::new(1.0, 2.0, 2.0));
+    assert_eq!(
+        d.objects[1].transform.point(DVec3::ONE),
+        DVec3::new(1.0, 2.0, 2.0)
+    );
     assert!(diags.iter().any(|d| d.message.contains("zero scale")));
 }
 
@@ -324,24 +461,38 @@ fn finish_albedo_and_reflection_forms() {
             blk("reflection", vec![n(0.5), kw("fresnel")]),
         ],
     )])]);
-    let TextureLayer::Plain(p) = &d.objects[0].texture.as_ref().unwrap().layers[0] else { panic!() };
+    let TextureLayer::Plain(p) = &d.objects[0].texture.as_ref().unwrap().layers[0] else {
+        panic!()
+    };
     let f = &p.finish;
     assert!((f.diffuse - 0.9).abs() < 1e-12);
     assert_eq!(f.ambient, DVec3::splat(0.2));
     assert_eq!(f.metallic, 1.0);
-    assert_eq!((f.reflection.min, f.reflection.max, f.reflection.fresnel), (DVec3::ZERO, DVec3::splat(0.5), true));
+    assert_eq!(
+        (f.reflection.min, f.reflection.max, f.reflection.fresnel),
+        (DVec3::ZERO, DVec3::splat(0.5), true)
+    );
 }
 
 #[test]
 fn checker_blend_list_and_color_map_entries() {
     let (d, _) = eval(vec![
-        sphere(vec![blk("pigment", vec![kw("checker"), rgb(1.0, 0.0, 0.0), rgb(0.0, 0.0, 1.0)])]),
+        sphere(vec![blk(
+            "pigment",
+            vec![kw("checker"), rgb(1.0, 0.0, 0.0), rgb(0.0, 0.0, 1.0)],
+        )]),
         sphere(vec![blk(
             "pigment",
             vec![
                 kw("gradient"),
                 v3(0.0, 1.0, 0.0),
-                blk("color_map", vec![entry(vec![n(0.0), kw("color"), rgb(1.0, 1.0, 1.0)]), entry(vec![n(1.0), rgb(0.0, 0.0, 0.0)])]),
+                blk(
+                    "color_map",
+                    vec![
+                        entry(vec![n(0.0), kw("color"), rgb(1.0, 1.0, 1.0)]),
+                        entry(vec![n(1.0), rgb(0.0, 0.0, 0.0)]),
+                    ],
+                ),
                 kw("turbulence"),
                 n(0.5),
                 kw("scale"),
@@ -349,12 +500,26 @@ fn checker_blend_list_and_color_map_entries() {
             ],
         )]),
     ]);
-    let TextureLayer::Plain(p) = &d.objects[0].texture.as_ref().unwrap().layers[0] else { panic!() };
-    let PigmentKind::ColorMapped { pattern, map } = &p.pigment.kind else { panic!() };
+    let TextureLayer::Plain(p) = &d.objects[0].texture.as_ref().unwrap().layers[0] else {
+        panic!()
+    };
+    let PigmentKind::ColorMapped { pattern, map } = &p.pigment.kind else {
+        panic!()
+    };
     assert_eq!(pattern.kind, PatternKind::Checker);
-    assert_eq!(map.entries, vec![(0.0, Color::rgb(1.0, 0.0, 0.0)), (1.0, Color::rgb(0.0, 0.0, 1.0))]);
-    let TextureLayer::Plain(p) = &d.objects[1].texture.as_ref().unwrap().layers[0] else { panic!() };
-    let PigmentKind::ColorMapped { pattern, map } = &p.pigment.kind else { panic!() };
+    assert_eq!(
+        map.entries,
+        vec![
+            (0.0, Color::rgb(1.0, 0.0, 0.0)),
+            (1.0, Color::rgb(0.0, 0.0, 1.0))
+        ]
+    );
+    let TextureLayer::Plain(p) = &d.objects[1].texture.as_ref().unwrap().layers[0] else {
+        panic!()
+    };
+    let PigmentKind::ColorMapped { pattern, map } = &p.pigment.kind else {
+        panic!()
+    };
     assert_eq!(pattern.kind, PatternKind::Gradient(DVec3::Y));
     assert_eq!(pattern.turbulence.unwrap().amount, DVec3::splat(0.5));
     assert_eq!(map.entries.len(), 2);
@@ -363,10 +528,20 @@ fn checker_blend_list_and_color_map_entries() {
 
 #[test]
 fn normal_amount_after_pattern() {
-    let (d, _) = eval(vec![sphere(vec![blk("normal", vec![kw("bumps"), n(0.3), kw("scale"), n(0.1)])])]);
-    let TextureLayer::Plain(p) = &d.objects[0].texture.as_ref().unwrap().layers[0] else { panic!() };
+    let (d, _) = eval(vec![sphere(vec![blk(
+        "normal",
+        vec![kw("bumps"), n(0.3), kw("scale"), n(0.1)],
+    )])]);
+    let TextureLayer::Plain(p) = &d.objects[0].texture.as_ref().unwrap().layers[0] else {
+        panic!()
+    };
     let n = p.normal.as_ref().unwrap();
-    let NormalKind::Pattern { pattern, amount, .. } = &n.kind else { panic!() };
+    let NormalKind::Pattern {
+        pattern, amount, ..
+    } = &n.kind
+    else {
+        panic!()
+    };
     assert_eq!(pattern.kind, PatternKind::Bumps);
     assert_eq!(*amount, 0.3);
 }
@@ -387,7 +562,11 @@ fn misspelt_keyword_gets_a_suggestion() {
 
 #[test]
 fn wrong_argument_type_is_reported() {
-    let err = try_eval(vec![blk("sphere", vec![v3(0.0, 0.0, 0.0), v3(1.0, 1.0, 1.0)])]).unwrap_err();
+    let err = try_eval(vec![blk(
+        "sphere",
+        vec![v3(0.0, 0.0, 0.0), v3(1.0, 1.0, 1.0)],
+    )])
+    .unwrap_err();
     assert!(err.message.contains("float expected"), "{}", err.message);
 }
 
@@ -401,9 +580,16 @@ fn unsupported_shapes_still_evaluate() {
 fn polygon_is_closed_with_a_warning() {
     let (d, diags) = eval(vec![blk(
         "polygon",
-        vec![n(3.0), v3(0.0, 0.0, 0.0), v3(1.0, 0.0, 0.0), v3(0.0, 1.0, 0.0)],
+        vec![
+            n(3.0),
+            v3(0.0, 0.0, 0.0),
+            v3(1.0, 0.0, 0.0),
+            v3(0.0, 1.0, 0.0),
+        ],
     )]);
-    let Shape::Polygon { points } = &d.objects[0].shape else { panic!() };
+    let Shape::Polygon { points } = &d.objects[0].shape else {
+        panic!()
+    };
     assert_eq!(points.len(), 4);
     assert!(diags.iter().any(|d| d.message.contains("not closed")));
 }
@@ -411,7 +597,15 @@ fn polygon_is_closed_with_a_warning() {
 #[test]
 fn assumed_gamma_first_one_counts() {
     let (d, diags) = eval(vec![
-        blk("global_settings", vec![kw("assumed_gamma"), n(1.0), kw("max_trace_level"), n(1000.0)]),
+        blk(
+            "global_settings",
+            vec![
+                kw("assumed_gamma"),
+                n(1.0),
+                kw("max_trace_level"),
+                n(1000.0),
+            ],
+        ),
         blk("global_settings", vec![kw("assumed_gamma"), n(2.2)]),
     ]);
     assert_eq!(d.global.assumed_gamma, Some(1.0));

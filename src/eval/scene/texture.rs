@@ -5,12 +5,14 @@ use std::sync::Arc;
 use super::args::{Body, check_ident, unexpected, wrong_type};
 use super::finish::{FinishExtras, finish_block};
 use super::pattern::{
-    PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern, normal_map_block, pattern_kind,
-    pattern_modifier, slope_map_block, texture_map_block,
+    PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern, normal_map_block,
+    pattern_kind, pattern_modifier, slope_map_block, texture_map_block,
 };
 use super::pigment::{default_pigment, pigment_block, skip_block, takes_list};
 use super::transform::transform_texture;
-use crate::desc::{Normal, NormalKind, PlainTexture, Texture, TextureLayer, Transform, Unsupported};
+use crate::desc::{
+    Normal, NormalKind, PlainTexture, Texture, TextureLayer, Transform, Unsupported,
+};
 use crate::diagnostics::Span;
 use crate::eval::interp::{Diag, Interp};
 use crate::eval::value::Value;
@@ -18,11 +20,21 @@ use crate::syntax::ast::{self, Item, ItemKind};
 
 /// A texture made of the `#default` texture alone.
 pub fn default_texture(ip: &Interp<'_>, span: Span) -> Texture {
-    Texture { layers: vec![TextureLayer::Plain(ip.scene.default_texture.clone())], span }
+    Texture {
+        layers: vec![TextureLayer::Plain(ip.scene.default_texture.clone())],
+        span,
+    }
 }
 
 fn texture_keywords() -> Vec<&'static str> {
-    let mut v = vec!["pigment", "normal", "finish", "texture_map", "material_map", "texture"];
+    let mut v = vec![
+        "pigment",
+        "normal",
+        "finish",
+        "texture_map",
+        "material_map",
+        "texture",
+    ];
     v.extend_from_slice(PATTERN_KEYWORDS);
     v.extend_from_slice(PATTERN_MODIFIERS);
     v
@@ -37,7 +49,11 @@ pub fn top_plain(tex: &mut Texture) -> Option<&mut PlainTexture> {
 }
 
 /// `texture { ... }`: plain (starting from the `#default` texture) or patterned.
-pub fn texture_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<(Texture, FinishExtras), Diag> {
+pub fn texture_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<(Texture, FinishExtras), Diag> {
     let mut b = Body::of(blk, span);
     let mut tex = default_texture(ip, span);
     let mut extras = FinishExtras::default();
@@ -67,8 +83,11 @@ pub fn texture_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -
             ItemKind::Block(inner) => match inner.keyword {
                 "pigment" | "normal" | "finish" => {
                     let Some(plain) = top_plain(&mut tex) else {
-                        return Err(Diag::error(item.span, format!("{} cannot be used with a patterned texture", inner.keyword))
-                            .with_label("this texture is a texture_map"));
+                        return Err(Diag::error(
+                            item.span,
+                            format!("{} cannot be used with a patterned texture", inner.keyword),
+                        )
+                        .with_label("this texture is a texture_map"));
                     };
                     edit_plain(ip, plain, inner, item.span, &mut extras)?;
                 }
@@ -76,11 +95,17 @@ pub fn texture_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -
                 "texture" if patterned => list.push(texture_block(ip, inner, item.span)?.0),
                 "material_map" => {
                     skip_block(ip, inner)?;
-                    unsupported = Some(Unsupported { what: "material_map".into(), span: item.span });
+                    unsupported = Some(Unsupported {
+                        what: "material_map".into(),
+                        span: item.span,
+                    });
                 }
                 "image_map" => {
                     skip_block(ip, inner)?;
-                    unsupported = Some(Unsupported { what: "image_map texture".into(), span: item.span });
+                    unsupported = Some(Unsupported {
+                        what: "image_map texture".into(),
+                        span: item.span,
+                    });
                 }
                 _ => match block_pattern(ip, inner, item.span)? {
                     Some(kind) => pb.set_kind(kind, item.span),
@@ -93,7 +118,10 @@ pub fn texture_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -
                     list.clear();
                 }
                 None if *k == "uv_mapping" => {
-                    unsupported = Some(Unsupported { what: "uv_mapping in a texture".into(), span: item.span });
+                    unsupported = Some(Unsupported {
+                        what: "uv_mapping in a texture".into(),
+                        span: item.span,
+                    });
                 }
                 None => return Err(unexpected(ip, item, "texture", &texture_keywords())),
             },
@@ -104,21 +132,39 @@ pub fn texture_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -
         }
     }
     if let Some(u) = unsupported {
-        return Ok((Texture { layers: vec![TextureLayer::Unsupported(u)], span }, extras));
+        return Ok((
+            Texture {
+                layers: vec![TextureLayer::Unsupported(u)],
+                span,
+            },
+            extras,
+        ));
     }
     let (pattern, transform) = pb.finish();
     if let Some(pattern) = pattern {
         let map = match map {
             Some(m) => m,
-            None if takes_list(&pattern.kind) || !list.is_empty() => {
-                list.into_iter().enumerate().map(|(i, t)| (i as f64, t)).collect()
-            }
+            None if takes_list(&pattern.kind) || !list.is_empty() => list
+                .into_iter()
+                .enumerate()
+                .map(|(i, t)| (i as f64, t))
+                .collect(),
             None => {
-                return Err(Diag::error(span, "a patterned texture needs a texture_map or a list of textures")
-                    .with_label("no texture_map in this texture"));
+                return Err(Diag::error(
+                    span,
+                    "a patterned texture needs a texture_map or a list of textures",
+                )
+                .with_label("no texture_map in this texture"));
             }
         };
-        tex = Texture { layers: vec![TextureLayer::Mapped { pattern, map, transform }], span };
+        tex = Texture {
+            layers: vec![TextureLayer::Mapped {
+                pattern,
+                map,
+                transform,
+            }],
+            span,
+        };
     }
     tex.span = span;
     Ok((tex, extras))
@@ -148,7 +194,14 @@ pub fn edit_plain<'a>(
 }
 
 fn normal_keywords() -> Vec<&'static str> {
-    let mut v = vec!["bump_size", "accuracy", "slope_map", "normal_map", "bump_map", "normal"];
+    let mut v = vec![
+        "bump_size",
+        "accuracy",
+        "slope_map",
+        "normal_map",
+        "bump_map",
+        "normal",
+    ];
     v.extend_from_slice(PATTERN_KEYWORDS);
     v.extend_from_slice(PATTERN_MODIFIERS);
     v
@@ -169,12 +222,20 @@ pub fn normal_block<'a>(
     let mut list: Vec<Normal> = Vec::new();
     let mut unsupported: Option<Unsupported> = None;
     let mut pb = PatternBuild::new(span);
-    let apply_start = |s: Normal, pb: &mut PatternBuild, amount: &mut f64, accuracy: &mut f64,
-                           slope_map: &mut Option<Vec<(f64, glam::DVec2)>>,
-                           normal_map: &mut Option<Vec<(f64, Normal)>>,
-                           unsupported: &mut Option<Unsupported>| {
+    let apply_start = |s: Normal,
+                       pb: &mut PatternBuild,
+                       amount: &mut f64,
+                       accuracy: &mut f64,
+                       slope_map: &mut Option<Vec<(f64, glam::DVec2)>>,
+                       normal_map: &mut Option<Vec<(f64, Normal)>>,
+                       unsupported: &mut Option<Unsupported>| {
         match s.kind {
-            NormalKind::Pattern { pattern, amount: a, accuracy: acc, slope_map: sm } => {
+            NormalKind::Pattern {
+                pattern,
+                amount: a,
+                accuracy: acc,
+                slope_map: sm,
+            } => {
                 *pb = PatternBuild::from_pattern(Some(&pattern), s.transform, span);
                 *amount = a;
                 *accuracy = acc;
@@ -185,13 +246,24 @@ pub fn normal_block<'a>(
                 *normal_map = Some(map);
             }
             NormalKind::BumpMap { .. } => {
-                *unsupported = Some(Unsupported { what: "bump_map".into(), span: s.span });
+                *unsupported = Some(Unsupported {
+                    what: "bump_map".into(),
+                    span: s.span,
+                });
             }
             NormalKind::Unsupported(u) => *unsupported = Some(u),
         }
     };
     if let Some(s) = start {
-        apply_start(s, &mut pb, &mut amount, &mut accuracy, &mut slope_map, &mut normal_map, &mut unsupported);
+        apply_start(
+            s,
+            &mut pb,
+            &mut amount,
+            &mut accuracy,
+            &mut slope_map,
+            &mut normal_map,
+            &mut unsupported,
+        );
     }
     let mut first = true;
     let mut after_pattern = false;
@@ -202,8 +274,18 @@ pub fn normal_block<'a>(
             && let ast::ExprKind::Ident(n) = &e.kind
             && let Some(Value::Normal(_)) = ip.lookup(n)
         {
-            let Value::Normal(s) = ip.eval_expr(e)? else { unreachable!() };
-            apply_start(s, &mut pb, &mut amount, &mut accuracy, &mut slope_map, &mut normal_map, &mut unsupported);
+            let Value::Normal(s) = ip.eval_expr(e)? else {
+                unreachable!()
+            };
+            apply_start(
+                s,
+                &mut pb,
+                &mut amount,
+                &mut accuracy,
+                &mut slope_map,
+                &mut normal_map,
+                &mut unsupported,
+            );
             after_pattern = true;
             continue;
         }
@@ -220,7 +302,10 @@ pub fn normal_block<'a>(
             ItemKind::Keyword("bump_size") => amount = b.float(ip, "a bump size")?,
             ItemKind::Keyword("accuracy") => accuracy = b.float(ip, "an accuracy")?,
             ItemKind::Keyword("uv_mapping") => {
-                unsupported = Some(Unsupported { what: "uv_mapping in a normal".into(), span: item.span });
+                unsupported = Some(Unsupported {
+                    what: "uv_mapping in a normal".into(),
+                    span: item.span,
+                });
             }
             ItemKind::Keyword(k) => match pattern_kind(ip, &mut b, k, item.span)? {
                 Some(kind) => {
@@ -240,7 +325,10 @@ pub fn normal_block<'a>(
                 }
                 "bump_map" => {
                     skip_block(ip, inner)?;
-                    unsupported = Some(Unsupported { what: "bump_map".into(), span: item.span });
+                    unsupported = Some(Unsupported {
+                        what: "bump_map".into(),
+                        span: item.span,
+                    });
                     after_pattern = true;
                 }
                 _ => match block_pattern(ip, inner, item.span)? {
@@ -259,17 +347,39 @@ pub fn normal_block<'a>(
     }
     let (pattern, transform) = pb.finish();
     if let Some(u) = unsupported {
-        return Ok(Some(Normal { kind: NormalKind::Unsupported(u), transform, span }));
+        return Ok(Some(Normal {
+            kind: NormalKind::Unsupported(u),
+            transform,
+            span,
+        }));
     }
-    let Some(pattern) = pattern else { return Ok(None) };
+    let Some(pattern) = pattern else {
+        return Ok(None);
+    };
     let kind = if let Some(map) = normal_map {
         NormalKind::Mapped { pattern, map }
     } else if !list.is_empty() {
-        NormalKind::Mapped { pattern, map: list.into_iter().enumerate().map(|(i, n)| (i as f64, n)).collect() }
+        NormalKind::Mapped {
+            pattern,
+            map: list
+                .into_iter()
+                .enumerate()
+                .map(|(i, n)| (i as f64, n))
+                .collect(),
+        }
     } else {
-        NormalKind::Pattern { pattern, amount, accuracy, slope_map }
+        NormalKind::Pattern {
+            pattern,
+            amount,
+            accuracy,
+            slope_map,
+        }
     };
-    Ok(Some(Normal { kind, transform, span }))
+    Ok(Some(Normal {
+        kind,
+        transform,
+        span,
+    }))
 }
 
 /// One entry of a normal_map.
@@ -277,7 +387,10 @@ pub fn normal_entry<'a>(ip: &mut Interp<'a>, first: &'a Item) -> Result<Normal, 
     match &first.kind {
         ItemKind::Block(blk) if blk.keyword == "normal" => {
             let start = ip.scene.default_texture.normal.clone();
-            Ok(normal_block(ip, blk, first.span, start)?.unwrap_or_else(|| flat_normal(first.span)))
+            Ok(
+                normal_block(ip, blk, first.span, start)?
+                    .unwrap_or_else(|| flat_normal(first.span)),
+            )
         }
         ItemKind::Expr(e) => match ip.eval_expr(e)? {
             Value::Normal(n) => Ok(n),
@@ -304,7 +417,9 @@ pub fn flat_normal(span: Span) -> Normal {
 /// One entry of a texture_map.
 pub fn texture_entry<'a>(ip: &mut Interp<'a>, first: &'a Item) -> Result<Texture, Diag> {
     match &first.kind {
-        ItemKind::Block(blk) if blk.keyword == "texture" => Ok(texture_block(ip, blk, first.span)?.0),
+        ItemKind::Block(blk) if blk.keyword == "texture" => {
+            Ok(texture_block(ip, blk, first.span)?.0)
+        }
         ItemKind::Expr(e) => match ip.eval_expr(e)? {
             Value::Texture(t) => Ok(t),
             other => Err(wrong_type(e.span, "a texture", &other)),
@@ -314,7 +429,11 @@ pub fn texture_entry<'a>(ip: &mut Interp<'a>, first: &'a Item) -> Result<Texture
 }
 
 /// A pigment block read where a texture's default pigment is the start (declarations).
-pub fn declared_pigment<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<crate::desc::Pigment, Diag> {
+pub fn declared_pigment<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<crate::desc::Pigment, Diag> {
     let start = default_pigment(ip);
     pigment_block(ip, blk, span, start)
 }

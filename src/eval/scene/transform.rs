@@ -22,15 +22,12 @@ pub fn transform_object(obj: &mut Object, t: &Transform) {
     for o in obj.clipped_by.iter_mut().chain(obj.bounded_by.iter_mut()) {
         transform_object(o, t);
     }
-    match &mut obj.shape {
-        Shape::Csg { children, .. } => {
-            for c in children {
-                transform_object(c, t);
-            }
+    // Per-triangle textures of a mesh live in the mesh's object space and follow the object's
+    // transform when rendered, so the shared mesh itself is never copied.
+    if let Shape::Csg { children, .. } = &mut obj.shape {
+        for c in children {
+            transform_object(c, t);
         }
-        // Per-triangle textures of a mesh live in the mesh's object space and follow the object's
-        // transform when rendered, so the shared mesh itself is never copied.
-        _ => {}
     }
 }
 

@@ -12,7 +12,11 @@ use crate::syntax::ast::{self, ExprKind, Item, ItemKind};
 pub const TRANSFORM_KEYWORDS: &[&str] = &["translate", "rotate", "scale", "matrix", "transform"];
 
 /// If `item` is a transform modifier, reads its argument and returns the transform.
-pub fn transform_item<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, item: &'a Item) -> Result<Option<Transform>, Diag> {
+pub fn transform_item<'a>(
+    ip: &mut Interp<'a>,
+    b: &mut Body<'a>,
+    item: &'a Item,
+) -> Result<Option<Transform>, Diag> {
     match &item.kind {
         ItemKind::Keyword(k) => {
             let t = match *k {
@@ -44,7 +48,9 @@ pub fn transform_item<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, item: &'a Item)
             };
             Ok(Some(t))
         }
-        ItemKind::Block(blk) if blk.keyword == "transform" => Ok(Some(transform_block(ip, blk, item.span)?)),
+        ItemKind::Block(blk) if blk.keyword == "transform" => {
+            Ok(Some(transform_block(ip, blk, item.span)?))
+        }
         _ => Ok(None),
     }
 }
@@ -52,11 +58,17 @@ pub fn transform_item<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>, item: &'a Item)
 /// `matrix <m00, ..., m32>`: a 12-component vector literal (or an identifier of one).
 fn matrix<'a>(ip: &mut Interp<'a>, e: &'a ast::Expr) -> Result<Transform, Diag> {
     let ExprKind::Vector(elems) = &e.kind else {
-        return Err(Diag::error(e.span, "matrix expects 12 numbers in angle brackets").with_label("expected <m00, m01, ..., m32>"));
+        return Err(
+            Diag::error(e.span, "matrix expects 12 numbers in angle brackets")
+                .with_label("expected <m00, m01, ..., m32>"),
+        );
     };
     if elems.len() != 12 {
-        return Err(Diag::error(e.span, format!("matrix expects 12 numbers, found {}", elems.len()))
-            .with_label("wrong number of components"));
+        return Err(Diag::error(
+            e.span,
+            format!("matrix expects 12 numbers, found {}", elems.len()),
+        )
+        .with_label("wrong number of components"));
     }
     let mut m = [0.0; 12];
     for (slot, el) in m.iter_mut().zip(elems) {
@@ -74,7 +86,11 @@ fn matrix<'a>(ip: &mut Interp<'a>, e: &'a ast::Expr) -> Result<Transform, Diag> 
 }
 
 /// `transform { [Id] modifiers... [inverse] }`.
-pub fn transform_block<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<Transform, Diag> {
+pub fn transform_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<Transform, Diag> {
     let mut b = Body::of(blk, span);
     let mut t = Transform::IDENTITY;
     while let Some(item) = b.next(ip)? {
