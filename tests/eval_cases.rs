@@ -230,10 +230,9 @@ fn standard_include_files_evaluate() {
     let mut problems = Vec::new();
     for inc in files {
         let mut sources = SourceMap::new();
-        let id = sources.add(
-            format!("include_{inc}.pov"),
-            format!("#version 3.7;\n#include \"{inc}\"\n"),
-        );
+        // Scenes include colors.inc first; stones.inc and skies.inc need it (in POV-Ray too).
+        let text = format!("#version 3.7;\n#include \"colors.inc\"\n#include \"{inc}\"\n");
+        let id = sources.add(format!("include_{inc}.pov"), text);
         let options = EvalOptions {
             debug_to_stderr: false,
             ..EvalOptions::default()

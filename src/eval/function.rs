@@ -20,10 +20,21 @@ const INTERNAL: &str = "internal";
 impl<'a> Interp<'a> {
     /// `function [(params)] { body }` as a value.
     pub fn function_block(&mut self, block: &'a Block, span: Span) -> Result<Value<'a>, Diag> {
-        let params: Vec<Name> = if block.params.is_empty() {
-            vec!["x".into(), "y".into(), "z".into()]
-        } else {
+        // `function(a, b)` may reach us as bracketed "dims" of plain identifiers rather than params.
+        let dim_names: Option<Vec<Name>> = block
+            .dims
+            .iter()
+            .map(|d| match &d.kind {
+                ExprKind::Ident(n) => Some(n.clone()),
+                _ => None,
+            })
+            .collect();
+        let params: Vec<Name> = if !block.params.is_empty() {
             block.params.iter().map(|(n, _)| n.clone()).collect()
+        } else if let Some(names) = dim_names.filter(|n| !n.is_empty()) {
+            names
+        } else {
+            vec!["x".into(), "y".into(), "z".into()]
         };
         let items = match &block.body {
             Some(Body::Items(items)) => items.as_slice(),

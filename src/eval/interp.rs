@@ -1005,6 +1005,25 @@ impl<'a> Interp<'a> {
         match items {
             [] => Err(Diag::error(span, "a value is missing here")),
             [single] => self.item_value(single),
+            _ if items
+                .iter()
+                .all(|i| matches!(&i.kind, ItemKind::Block(b) if b.keyword == "texture")) =>
+            {
+                // `#declare T = texture {...} texture {...}`: a layered texture, the last on top.
+                let mut layers = Vec::new();
+                for item in items {
+                    match self.item_value(item)? {
+                        Value::Texture(t) => layers.extend(t.layers),
+                        other => {
+                            return Err(Diag::error(
+                                item.span,
+                                format!("texture expected but {} found", other.type_name()),
+                            ));
+                        }
+                    }
+                }
+                Ok(Value::Texture(crate::desc::Texture { layers, span }))
+            }
             _ => super::scene::items_value(self, items, span),
         }
     }
