@@ -254,3 +254,71 @@ fn standard_include_files_evaluate() {
         );
     }
 }
+
+/// Evaluates every sample scene of the povray-examples package and prints how often each kind of
+/// error occurs (a survey, not a pass/fail test: `cargo test --test eval_cases sample -- --ignored --nocapture`).
+#[test]
+#[ignore]
+fn sample_scenes_survey() {
+    let root = Path::new("/usr/share/doc/povray/examples");
+    if !root.is_dir() {
+        eprintln!("skipped: {} not installed", root.display());
+        return;
+    }
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        if let Ok(rd) = std::fs::read_dir(dir) {
+            for e in rd.flatten() {
+                let p = e.path();
+                if p.is_dir() {
+                    walk(&p, out);
+                } else if p.extension().is_some_and(|x| x == "pov") {
+                    out.push(p);
+                }
+            }
+        }
+    }
+    let mut scenes = Vec::new();
+    walk(root, &mut scenes);
+    scenes.sort();
+    let mut counts: std::collections::BTreeMap<String, (usize, String)> = Default::default();
+    let mut ok = 0;
+    for scene in &scenes {
+        let Ok(text) = std::fs::read_to_string(scene) else {
+            continue;
+        };
+        let mut sources = SourceMap::new();
+        let id = sources.add(scene.clone(), text);
+        let options = EvalOptions {
+            debug_to_stderr: false,
+            ..EvalOptions::default()
+        };
+        let out = evaluate(&mut sources, id, &options);
+        match out.diagnostics.iter().find(|d| d.is_error()) {
+            None => ok += 1,
+            Some(d) => {
+                // Group by message with quoted names and numbers removed.
+                let key: String = d
+                    .message
+                    .split('`')
+                    .step_by(2)
+                    .collect::<Vec<_>>()
+                    .join("`_`");
+                let key: String = key
+                    .chars()
+                    .map(|c| if c.is_ascii_digit() { '#' } else { c })
+                    .collect();
+                let e = counts.entry(key).or_insert((0, describe(&sources, d)));
+                e.0 += 1;
+            }
+        }
+    }
+    let mut sorted: Vec<_> = counts.into_iter().collect();
+    sorted.sort_by(|a, b| b.1.0.cmp(&a.1.0));
+    eprintln!(
+        "{ok} of {} sample scenes evaluate without errors",
+        scenes.len()
+    );
+    for (key, (n, example)) in sorted {
+        eprintln!("{n:4}  {key}\n        e.g. {example}");
+    }
+}

@@ -21,7 +21,7 @@ impl<'a> Interp<'a> {
         let mut total: usize = 1;
         for d in &block.dims {
             let n = self.expect_float(d)?;
-            if !(n >= 1.0) || n.is_infinite() {
+            if n.is_nan() || n < 1.0 || n.is_infinite() {
                 return Err(Diag::error(
                     d.span,
                     format!("array size must be at least 1, not {n}"),
@@ -58,7 +58,7 @@ impl<'a> Interp<'a> {
         let last = level + 1 == array.dims.len();
         let mut count = 0;
         let mut cur = Cursor::new(items);
-        while let Some(item) = self.next_item(&mut cur)? {
+        while let Some((item, list, at)) = self.next_item_located(&mut cur)? {
             count += 1;
             if count > want {
                 return Err(Diag::error(
@@ -80,7 +80,29 @@ impl<'a> Interp<'a> {
                         "too many nested `{ }` in the array initialiser",
                     ));
                 }
-                let v = self.item_value(item)?.deep_clone();
+                let v = match &item.kind {
+                    // `color rgb <...>` is one element made of two items.
+                    ItemKind::Keyword("color" | "colour") => {
+                        let Some((next, _, _)) = self.next_item_located(&mut cur)? else {
+                            return Err(Diag::error(
+                                item.span,
+                                "a colour is missing after `color`",
+                            ));
+                        };
+                        let end = list
+                            .iter()
+                            .position(|i| std::ptr::eq(i, next))
+                            .filter(|e| *e > at);
+                        match end {
+                            Some(e) => {
+                                self.items_value(&list[at..=e], item.span.join(next.span))?
+                            }
+                            None => self.item_value(next)?,
+                        }
+                    }
+                    _ => self.item_value(item)?,
+                }
+                .deep_clone();
                 if let Some(existing) = array.type_mismatch(&v) {
                     return Err(Diag::error(
                         item.span,

@@ -250,7 +250,7 @@ impl<'a> Interp<'a> {
             Callee::Macro(m) => self.call_macro_value(m, args, span),
             Callee::Function(f) => {
                 let args = self.args_nonempty(args);
-                if args.len() != f.params.len() {
+                if args.len() != f.params.len() && !super::function::is_internal(&f.func.body) {
                     return Err(Diag::error(
                         span,
                         format!(

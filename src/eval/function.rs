@@ -143,7 +143,7 @@ impl<'a> Interp<'a> {
                 } else {
                     match self.lookup(callee) {
                         Some(Value::Function(f)) => {
-                            if f.params.len() != compiled.len() {
+                            if f.params.len() != compiled.len() && !is_internal(&f.func.body) {
                                 return Err(Diag::error(
                                     e.span,
                                     format!(
@@ -171,6 +171,8 @@ impl<'a> Interp<'a> {
                     }
                 }
             }
+            // `F(x,y,z).gray` of pigment and vector functions: only their float use is missing.
+            ExprKind::Member(..) => FnExpr::Builtin(UNSUPPORTED, vec![]),
             _ => {
                 return Err(Diag::error(
                     e.span,
@@ -305,4 +307,10 @@ pub fn call(body: &FnExpr, args: &[f64]) -> Result<f64, String> {
 
 fn f(b: bool) -> f64 {
     if b { 1.0 } else { 0.0 }
+}
+
+/// Whether a function is one of functions.inc's `internal(n)` functions (their parameter count is
+/// their own, not the `x, y, z` of `function { ... }`).
+pub fn is_internal(body: &FnExpr) -> bool {
+    matches!(body, FnExpr::Builtin(name, _) if *name == INTERNAL)
 }

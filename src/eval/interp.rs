@@ -72,6 +72,7 @@ impl From<Diagnostic> for Diag {
 /// A symbol-table entry: a value, or (for a macro parameter bound to a bare identifier) an alias of
 /// the caller's variable.
 #[derive(Debug, Clone)]
+#[allow(clippy::large_enum_variant)] // values are the common case; boxing them would cost every lookup
 enum Entry<'a> {
     Value(Value<'a>),
     Alias { scope: usize, name: Name },
@@ -351,6 +352,59 @@ impl<'a> Interp<'a> {
             frame.pos += 1;
         }
         Ok(item)
+    }
+
+    /// Like [`Interp::next_item`], also giving the item list the item belongs to and its index there.
+    pub fn next_item_located(
+        &mut self,
+        cur: &mut Cursor<'a>,
+    ) -> Result<Option<(&'a Item, &'a [Item], usize)>, Diag> {
+        let Some(item) = self.advance(cur)? else {
+            return Ok(None);
+        };
+        let Some(frame) = cur.frames.last_mut() else {
+            return Ok(None);
+        };
+        let at = frame.pos;
+        frame.pos += 1;
+        Ok(Some((item, frame.items, at)))
+    }
+
+    /// Runs `items` as a body (directives and macro calls expanded) and evaluates what it leaves as one
+    /// value: a single item, or several consecutive items of one list (`color red 1 green 0`).
+    pub fn expanded_value(
+        &mut self,
+        items: &'a [Item],
+        span: Span,
+        what: &str,
+    ) -> Result<Value<'a>, Diag> {
+        let mut cur = Cursor::new(items);
+        let mut got: Vec<(&'a Item, &'a [Item], usize)> = Vec::new();
+        let mut first_value = None;
+        while let Some(found) = self.next_item_located(&mut cur)? {
+            if got.is_empty() {
+                // Evaluated at once: it may be the last item of a macro whose locals go when we move on.
+                first_value = Some(self.item_value(found.0));
+            }
+            got.push(found);
+        }
+        match (got.len(), first_value) {
+            (0, _) | (_, None) => Err(Diag::error(span, format!("{what} gives no value"))),
+            (1, Some(v)) => v,
+            (n, Some(_)) => {
+                let (_, list, start) = got[0];
+                let consecutive = got
+                    .iter()
+                    .enumerate()
+                    .all(|(k, (_, l, i))| std::ptr::eq(*l, list) && *i == start + k);
+                if !consecutive {
+                    return Err(Diag::error(span, format!("{what} gives several values")));
+                }
+                let slice = &list[start..start + n];
+                let whole = slice[0].span.join(slice[n - 1].span);
+                self.items_value(slice, whole)
+            }
+        }
     }
 
     /// The item [`Interp::next_item`] would return, without consuming it (directives before it are
@@ -959,39 +1013,7 @@ impl<'a> Interp<'a> {
         call_span: Span,
     ) -> Result<Value<'a>, Diag> {
         let (scope_depth, call_depth) = self.bind_macro(def, args, call_span)?;
-        let mut cur = Cursor::new(&def.body);
-        // Each item is evaluated as soon as it is taken: an item spliced from a nested macro call must
-        // be evaluated before the cursor moves on and leaves that call (dropping its locals).
-        let mut items: Vec<&'a Item> = Vec::new();
-        let mut first_value = None;
-        while let Some(item) = self.next_item(&mut cur)? {
-            if items.is_empty() {
-                first_value = Some(self.item_value(item));
-            }
-            items.push(item);
-        }
-        let value = match (items.len(), first_value) {
-            (0, _) | (_, None) => {
-                return Err(Diag::error(call_span, format!("macro `{}` gives no value", def.name))
-                    .with_label("used as a value here")
-                    .with_help("a macro used in an expression must leave one expression or block in its body"));
-            }
-            (1, Some(v)) => v?,
-            (_, Some(_)) => {
-                // Several items (e.g. `color red 1 green 0`): they must be consecutive items of the body.
-                let span = items[0].span.join(items[items.len() - 1].span);
-                match contiguous(&def.body, &items) {
-                    Some(slice) => self.items_value(slice, span)?,
-                    None => {
-                        return Err(Diag::error(
-                            call_span,
-                            format!("macro `{}` gives several values", def.name),
-                        )
-                        .with_label("used as one value here"));
-                    }
-                }
-            }
-        };
+        let value = self.expanded_value(&def.body, call_span, &format!("macro `{}`", def.name))?;
         // The body was the cursor's root frame, so the call itself is closed here.
         self.leave_call(scope_depth, call_depth);
         Ok(value)
@@ -1004,6 +1026,13 @@ impl<'a> Interp<'a> {
     pub fn items_value(&mut self, items: &'a [Item], span: Span) -> Result<Value<'a>, Diag> {
         match items {
             [] => Err(Diag::error(span, "a value is missing here")),
+            _ if items
+                .iter()
+                .any(|i| matches!(i.kind, ItemKind::Directive(_))) =>
+            {
+                // `#declare T = #if (A) texture {...} #else texture {...} #end`
+                self.expanded_value(items, span, "this declaration")
+            }
             [single] => self.item_value(single),
             _ if items
                 .iter()
@@ -1236,15 +1265,4 @@ pub fn array_index(
         flat = flat * d + *i as usize;
     }
     Ok(flat)
-}
-
-/// The items as one slice of `body`, if they are consecutive items of it.
-fn contiguous<'a>(body: &'a [Item], items: &[&'a Item]) -> Option<&'a [Item]> {
-    let start = body.iter().position(|b| std::ptr::eq(b, items[0]))?;
-    let slice = body.get(start..start + items.len())?;
-    slice
-        .iter()
-        .zip(items)
-        .all(|(a, b)| std::ptr::eq(a, *b))
-        .then_some(slice)
 }

@@ -148,6 +148,7 @@ fn catmull_rom(p: &[(f64, Vector)], i: usize, k: usize, t: f64) -> f64 {
 }
 
 /// Second-derivative coefficients of a natural cubic spline, per point and component.
+#[allow(clippy::needless_range_loop)] // the index arithmetic follows the tridiagonal solve
 fn natural_coeffs(p: &[(f64, Vector)]) -> Vec<[f64; 5]> {
     let n = p.len();
     let mut coeff = vec![[0.0; 5]; n];
