@@ -33,6 +33,37 @@ pub fn printf_f(v: f64, width: i32, precision: i32) -> String {
     }
 }
 
+/// C's `printf("%g", v)`: six significant digits, trailing zeros removed, exponent form for very
+/// large and very small magnitudes (what `#write` uses for numbers).
+pub fn printf_g(v: f64) -> String {
+    if !v.is_finite() {
+        return printf_f(v, 0, 0);
+    }
+    if v == 0.0 {
+        return if v.is_sign_negative() {
+            "-0".into()
+        } else {
+            "0".into()
+        };
+    }
+    let sci = format!("{v:.5e}");
+    let (mant, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
+    let exp: i32 = exp.parse().unwrap_or(0);
+    let strip = |s: &str| -> String {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s.to_string()
+        }
+    };
+    if !(-4..6).contains(&exp) {
+        let sign = if exp < 0 { '-' } else { '+' };
+        format!("{}e{sign}{:02}", strip(mant), exp.abs())
+    } else {
+        strip(&format!("{v:.*}", (5 - exp) as usize))
+    }
+}
+
 /// C's `atof`: the longest numeric prefix after leading white space, 0 when there is none.
 pub fn atof(s: &str) -> f64 {
     let t = s.trim_start();
@@ -84,6 +115,18 @@ mod tests {
         assert_eq!(printf_f(2.5, 0, 0), "2");
         assert_eq!(printf_f(-1.5, 0, 0), "-2");
         assert_eq!(printf_f(-1.5, -8, 3), "-001.500");
+    }
+
+    #[test]
+    fn printf_g_matches_c() {
+        assert_eq!(printf_g(0.5), "0.5");
+        assert_eq!(printf_g(1.0), "1");
+        assert_eq!(printf_g(123456.0), "123456");
+        assert_eq!(printf_g(1234567.0), "1.23457e+06");
+        assert_eq!(printf_g(0.0001), "0.0001");
+        assert_eq!(printf_g(0.00001234), "1.234e-05");
+        assert_eq!(printf_g(-2.5), "-2.5");
+        assert_eq!(printf_g(1.0 / 3.0), "0.333333");
     }
 
     #[test]

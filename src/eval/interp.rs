@@ -179,6 +179,8 @@ pub struct Interp<'a> {
     /// The iteration limit (tests lower it).
     pub(crate) loop_limit: u64,
     pub(crate) rand_streams: Vec<u32>,
+    /// Files opened with `#fopen`.
+    pub(crate) files: super::fileio::UserFiles,
     main_file: FileId,
 }
 
@@ -208,6 +210,7 @@ impl<'a> Interp<'a> {
             loop_iterations: 0,
             loop_limit: MAX_LOOP_ITERATIONS,
             rand_streams: Vec::new(),
+            files: Default::default(),
             main_file: main,
         };
         for (name, value) in &options.declares {
@@ -726,7 +729,7 @@ impl<'a> Interp<'a> {
                 }
                 Ok(())
             }
-            Directive::Other { name, .. } => Err(self.unsupported(span, &format!("#{name}"))),
+            Directive::Other { name, args } => self.file_directive(name, args, span),
         }
     }
 
@@ -1175,6 +1178,11 @@ impl<'a> Interp<'a> {
         let file: &'a ast::File = self.arena.alloc(file);
         self.parsed.insert(path.to_path_buf(), file);
         Ok(file)
+    }
+
+    /// Forgets the parsed include files (a scene may rewrite a file with `#write` and include it again).
+    pub(crate) fn clear_parse_cache(&mut self) {
+        self.parsed.clear();
     }
 
     /// The folders searched for include files, in order.

@@ -6,6 +6,7 @@
 pub mod array;
 pub mod builtins;
 pub mod expr;
+pub mod fileio;
 pub mod format;
 pub mod function;
 pub mod interp;

@@ -154,3 +154,26 @@ fn srgb_needs_assumed_gamma() {
         out.diagnostics
     );
 }
+
+#[test]
+fn file_write_and_read_back_like_povray() {
+    // Expected text and output from POV-Ray 3.7 on the same scene (with its own temporary path).
+    let path = std::env::temp_dir().join(format!("whitted_eval_io_{}.txt", std::process::id()));
+    let p = path.display().to_string();
+    let src = format!(
+        "#version 3.7;\n#fopen F \"{p}\" write\n#write (F, 1.5, \",\", <1,2,3>, \",\", \"\\\"str\\\"\", \",\", 1234567, \",\", 0.00001234, \"\\n\")\n#fclose F\n#fopen G \"{p}\" read\n#read (G, A, B, C, D)\n#debug concat(str(A,0,3), \" \", vstr(3,B,\",\",0,1), \" \", C, \" \", str(D,0,0), \"\\n\")\n#ifdef (G) #debug \"G open\\n\" #end\n#read (G, E)\n#debug concat(str(E,0,8), \"\\n\")\n#ifdef (G) #debug \"G still open\\n\" #else #debug \"G closed at end\\n\" #end\n"
+    );
+    let (out, _) = run(&src);
+    let written = std::fs::read_to_string(&path).unwrap_or_default();
+    let _ = std::fs::remove_file(&path);
+    assert!(
+        out.diagnostics.iter().all(|d| !d.is_error()),
+        "{:?}",
+        out.diagnostics
+    );
+    assert_eq!(written, "1.5,<1,2,3> ,\"str\",1.23457e+06,1.234e-05\n");
+    assert_eq!(
+        out.debug_output,
+        "1.500 1.0,2.0,3.0 str 1234570\nG open\n0.00001234\nG closed at end\n"
+    );
+}
