@@ -313,7 +313,7 @@ fn sample_scenes_survey() {
         }
     }
     let mut sorted: Vec<_> = counts.into_iter().collect();
-    sorted.sort_by(|a, b| b.1.0.cmp(&a.1.0));
+    sorted.sort_by_key(|e| std::cmp::Reverse(e.1.0));
     eprintln!(
         "{ok} of {} sample scenes evaluate without errors",
         scenes.len()

@@ -217,7 +217,7 @@ fn next_value<'a>(text: &str, pos: &mut usize) -> Result<Option<Value<'a>>, Stri
         let end = text[p..].find('>').ok_or("unterminated vector")? + p;
         let comps: Vec<f64> = text[p + 1..end]
             .split(',')
-            .map(|c| super::format::atof(c))
+            .map(super::format::atof)
             .collect();
         if comps.len() < 2 || comps.len() > 5 {
             return Err(format!("a vector with {} components", comps.len()));

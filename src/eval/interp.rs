@@ -151,6 +151,9 @@ impl<'a> Cursor<'a> {
     }
 }
 
+/// An item with the item list it belongs to and its index there.
+pub type Located<'a> = (&'a Item, &'a [Item], usize);
+
 /// The interpreter.
 pub struct Interp<'a> {
     /// Every source file read so far (included files are added as they are read).
@@ -358,10 +361,7 @@ impl<'a> Interp<'a> {
     }
 
     /// Like [`Interp::next_item`], also giving the item list the item belongs to and its index there.
-    pub fn next_item_located(
-        &mut self,
-        cur: &mut Cursor<'a>,
-    ) -> Result<Option<(&'a Item, &'a [Item], usize)>, Diag> {
+    pub fn next_item_located(&mut self, cur: &mut Cursor<'a>) -> Result<Option<Located<'a>>, Diag> {
         let Some(item) = self.advance(cur)? else {
             return Ok(None);
         };
@@ -382,7 +382,7 @@ impl<'a> Interp<'a> {
         what: &str,
     ) -> Result<Value<'a>, Diag> {
         let mut cur = Cursor::new(items);
-        let mut got: Vec<(&'a Item, &'a [Item], usize)> = Vec::new();
+        let mut got: Vec<Located<'a>> = Vec::new();
         let mut first_value = None;
         while let Some(found) = self.next_item_located(&mut cur)? {
             if got.is_empty() {

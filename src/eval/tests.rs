@@ -177,3 +177,16 @@ fn file_write_and_read_back_like_povray() {
         "1.500 1.0,2.0,3.0 str 1234570\nG open\n0.00001234\nG closed at end\n"
     );
 }
+
+/// A timing probe: `cargo test --lib perf_million -- --ignored --nocapture` (POV-Ray 3.7 parses the same
+/// loop in about 0.8 s of CPU).
+#[test]
+#[ignore]
+fn perf_million_iterations() {
+    let t = std::time::Instant::now();
+    let (out, _) = run(
+        "#declare S = 0;\n#for (I, 1, 1000000) #declare S = S + sin(I)*2; #end\n#debug concat(str(S,0,3), \"\\n\")\n",
+    );
+    assert!(out.diagnostics.is_empty(), "{:?}", out.diagnostics);
+    eprintln!("{} in {:?}", out.debug_output.trim_end(), t.elapsed());
+}
