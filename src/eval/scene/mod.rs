@@ -285,6 +285,16 @@ pub fn items_value<'a>(
     items: &'a [ast::Item],
     span: ast::Span,
 ) -> Result<Value<'a>, Diag> {
+    // `#declare T = texture {...} texture {...}`: a layered texture (later layers on top).
+    if items.iter().all(|i| matches!(&i.kind, ItemKind::Block(b) if b.keyword == "texture")) {
+        let mut layers = Vec::new();
+        for item in items {
+            if let ItemKind::Block(b) = &item.kind {
+                layers.extend(texture::texture_block(interp, b, item.span)?.0.layers);
+            }
+        }
+        return Ok(Value::Texture(desc::Texture { layers, span }));
+    }
     let mut b = Body::of_items(items, "declaration", span);
     let Some(first) = b.next(interp)? else {
         return Err(Diag::error(span, "a value is missing here"));

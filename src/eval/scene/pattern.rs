@@ -693,7 +693,7 @@ fn block_map<'a, T>(
     span: Span,
     what: &str,
     from_id: impl Fn(Value<'a>) -> Option<Vec<(f64, T)>>,
-    mut entry: impl FnMut(&mut Interp<'a>, &mut Body<'a>, &'a Item) -> Result<T, Diag>,
+    mut entry: impl FnMut(&mut Interp<'a>, Body<'a>, Span) -> Result<T, Diag>,
 ) -> Result<Vec<(f64, T)>, Diag> {
     let mut b = Body::of(blk, span);
     let mut map = Vec::new();
@@ -702,20 +702,13 @@ fn block_map<'a, T>(
             ItemKind::Entry(items) => {
                 let mut eb = Body::of_items(items, "map entry", item.span);
                 let v = entry_value(ip, &mut eb)?;
-                let Some(first) = eb.next(ip)? else {
+                if eb.peek(ip)?.is_none() {
                     return Err(
                         Diag::error(item.span, format!("{what} entry without a value"))
                             .with_label("incomplete entry"),
                     );
-                };
-                map.push((v, entry(ip, &mut eb, first)?));
-                if let Some(extra) = eb.next(ip)? {
-                    return Err(Diag::error(
-                        extra.span,
-                        format!("unexpected item in {what} entry"),
-                    )
-                    .with_label(format!("found {}", describe(extra))));
                 }
+                map.push((v, entry(ip, eb, item.span)?));
             }
             ItemKind::Expr(e) => {
                 let v = ip.eval_expr(e)?;
@@ -756,7 +749,7 @@ pub fn pigment_map_block<'a>(
                 None
             }
         },
-        |ip, eb, first| super::pigment::pigment_entry(ip, eb, first),
+        super::pigment::pigment_entry,
     )
 }
 
@@ -778,7 +771,7 @@ pub fn normal_map_block<'a>(
                 None
             }
         },
-        |ip, _eb, first| super::texture::normal_entry(ip, first),
+        super::texture::normal_entry,
     )
 }
 
@@ -800,7 +793,7 @@ pub fn texture_map_block<'a>(
                 None
             }
         },
-        |ip, _eb, first| super::texture::texture_entry(ip, first),
+        super::texture::texture_entry,
     )
 }
 
@@ -822,10 +815,14 @@ pub fn slope_map_block<'a>(
                 None
             }
         },
-        |ip, _eb, first| match &first.kind {
-            ItemKind::Expr(e) => ip.expect_vector2(e),
-            _ => Err(Diag::error(first.span, "expected <height, slope>")
-                .with_label(format!("found {}", describe(first)))),
+        |ip, mut eb, _span| {
+            let e = eb.expr(ip, "<height, slope>")?;
+            let v = ip.expect_vector2(e)?;
+            if let Some(extra) = eb.next(ip)? {
+                return Err(Diag::error(extra.span, "unexpected item in slope_map entry")
+                    .with_label(format!("found {}", describe(extra))));
+            }
+            Ok(v)
         },
     )
 }

@@ -1,6 +1,6 @@
 //! `pigment {}`: solid colours, patterns with colour maps, pigment maps and blend lists.
 
-use super::args::{Body, check_ident, is_component, unexpected, wrong_type};
+use super::args::{Body, check_ident, is_component, unexpected};
 use super::pattern::{
     PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern, color_map_block, list_map,
     pattern_kind, pattern_modifier, pigment_map_block,
@@ -43,7 +43,11 @@ pub fn pigment_block<'a>(
     span: Span,
     start: Pigment,
 ) -> Result<Pigment, Diag> {
-    let mut b = Body::of(blk, span);
+    pigment_body(ip, Body::of(blk, span), span, start)
+}
+
+/// The items of a pigment body (a `pigment {}` block or a bare pigment_map entry).
+pub fn pigment_body<'a>(ip: &mut Interp<'a>, mut b: Body<'a>, span: Span, start: Pigment) -> Result<Pigment, Diag> {
     let mut st = PigmentState::from(start, span);
     let mut first = true;
     while let Some(item) = b.next(ip)? {
@@ -262,38 +266,20 @@ impl PigmentState {
     }
 }
 
-/// One entry of a pigment_map: `pigment {...}`, a pigment identifier, or a colour.
-pub fn pigment_entry<'a>(
-    ip: &mut Interp<'a>,
-    eb: &mut Body<'a>,
-    first: &'a Item,
-) -> Result<Pigment, Diag> {
-    match &first.kind {
-        ItemKind::Block(blk) if blk.keyword == "pigment" => {
-            pigment_block(ip, blk, first.span, default_pigment(ip))
+/// One entry of a pigment_map after its value: `pigment {...}`, a pigment identifier, a colour, or
+/// the items of a pigment body written bare (`[0.5 bozo color_map {...}]`).
+pub fn pigment_entry<'a>(ip: &mut Interp<'a>, eb: Body<'a>, span: Span) -> Result<Pigment, Diag> {
+    let mut eb = eb;
+    if let Some(Item { kind: ItemKind::Block(blk), span: bs }) = eb.peek(ip)?
+        && blk.keyword == "pigment"
+    {
+        let bs = *bs;
+        eb.next(ip)?;
+        let p = pigment_block(ip, blk, bs, default_pigment(ip))?;
+        if let Some(extra) = eb.next(ip)? {
+            return Err(unexpected(ip, extra, "pigment_map entry", &[]));
         }
-        ItemKind::Expr(e) => {
-            if let ast::ExprKind::Ident(n) = &e.kind
-                && let Some(Value::Pigment(_)) = ip.lookup(n)
-            {
-                return match ip.eval_expr(e)? {
-                    Value::Pigment(p) => Ok(p),
-                    other => Err(wrong_type(e.span, "a pigment", &other)),
-                };
-            }
-            let c = eb.color_from(ip, first)?;
-            Ok(Pigment {
-                span: first.span,
-                ..Pigment::solid(c)
-            })
-        }
-        ItemKind::Keyword(_) => {
-            let c = eb.color_from(ip, first)?;
-            Ok(Pigment {
-                span: first.span,
-                ..Pigment::solid(c)
-            })
-        }
-        _ => Err(unexpected(ip, first, "pigment_map entry", &["pigment"])),
+        return Ok(p);
     }
+    pigment_body(ip, eb, span, default_pigment(ip))
 }

@@ -612,3 +612,72 @@ fn assumed_gamma_first_one_counts() {
     assert_eq!(d.global.max_trace_level, 256);
     assert!(diags.iter().any(|d| d.message.contains("only the first")));
 }
+
+/// Evaluates scene text through the whole front end (grammar and interpreter).
+pub(super) fn eval_text(src: &str) -> (Option<SceneDesc>, Vec<String>, String) {
+    let mut sources = SourceMap::new();
+    let main = sources.add("test.pov", src);
+    let mut options = EvalOptions::default();
+    options.debug_to_stderr = false;
+    options.library_paths.push("/usr/share/povray-3.7/include".into());
+    let out = crate::eval::evaluate(&mut sources, main, &options);
+    let diags = out.diagnostics.iter().map(|d| d.short(&sources)).collect();
+    (out.scene, diags, out.debug_output)
+}
+
+/// Developer aid: `WHITTED_SCENE=file.pov cargo test --lib dump_scene -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn dump_scene() {
+    let Ok(path) = std::env::var("WHITTED_SCENE") else { return };
+    let text = std::fs::read_to_string(&path).unwrap_or_default();
+    let (scene, diags, _) = eval_text(&text);
+    for d in &diags {
+        println!("{d}");
+    }
+    if let Some(s) = scene {
+        println!("objects {} lights {} unsupported {:?}", s.objects.len(), s.lights.len(), s.unsupported);
+        if std::env::var("WHITTED_DUMP").is_ok() {
+            println!("{s:#?}");
+        }
+    }
+}
+
+/// Developer aid: evaluates every installed sample scene and prints the first error of each
+/// (`cargo test --lib corpus_errors -- --ignored --nocapture`). Skips when the samples are absent.
+#[test]
+#[ignore]
+fn corpus_errors() {
+    let root = std::path::Path::new("/usr/share/doc/povray/examples");
+    if !root.exists() {
+        println!("skipped: povray-examples not installed");
+        return;
+    }
+    let mut files = Vec::new();
+    let mut stack = vec![root.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).into_iter().flatten().flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().is_some_and(|x| x == "pov") {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    let (mut ok, mut failed) = (0, 0);
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap_or_default();
+        let _ = std::env::set_current_dir(f.parent().unwrap_or(root));
+        let (scene, diags, _) = eval_text(&text);
+        if scene.is_some() {
+            ok += 1;
+        } else {
+            failed += 1;
+            let first = diags.iter().find(|d| d.contains(": error: ")).cloned().unwrap_or_default();
+            println!("FAIL {} :: {first}", f.display());
+        }
+    }
+    println!("corpus: {ok} evaluated, {failed} failed of {}", files.len());
+}

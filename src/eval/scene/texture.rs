@@ -54,7 +54,11 @@ pub fn texture_block<'a>(
     blk: &'a ast::Block,
     span: Span,
 ) -> Result<(Texture, FinishExtras), Diag> {
-    let mut b = Body::of(blk, span);
+    texture_body(ip, Body::of(blk, span), span)
+}
+
+/// The items of a texture body (a `texture {}` block or a bare texture_map entry).
+pub fn texture_body<'a>(ip: &mut Interp<'a>, mut b: Body<'a>, span: Span) -> Result<(Texture, FinishExtras), Diag> {
     let mut tex = default_texture(ip, span);
     let mut extras = FinishExtras::default();
     let mut pb = PatternBuild::new(span);
@@ -214,7 +218,16 @@ pub fn normal_block<'a>(
     span: Span,
     start: Option<Normal>,
 ) -> Result<Option<Normal>, Diag> {
-    let mut b = Body::of(blk, span);
+    normal_body(ip, Body::of(blk, span), span, start)
+}
+
+/// The items of a normal body (a `normal {}` block or a bare normal_map entry).
+pub fn normal_body<'a>(
+    ip: &mut Interp<'a>,
+    mut b: Body<'a>,
+    span: Span,
+    start: Option<Normal>,
+) -> Result<Option<Normal>, Diag> {
     let mut amount = 0.5;
     let mut accuracy = 0.02;
     let mut slope_map = None;
@@ -382,22 +395,22 @@ pub fn normal_block<'a>(
     }))
 }
 
-/// One entry of a normal_map.
-pub fn normal_entry<'a>(ip: &mut Interp<'a>, first: &'a Item) -> Result<Normal, Diag> {
-    match &first.kind {
-        ItemKind::Block(blk) if blk.keyword == "normal" => {
-            let start = ip.scene.default_texture.normal.clone();
-            Ok(
-                normal_block(ip, blk, first.span, start)?
-                    .unwrap_or_else(|| flat_normal(first.span)),
-            )
+/// One entry of a normal_map after its value: `normal {...}`, an identifier or a bare normal body.
+pub fn normal_entry<'a>(ip: &mut Interp<'a>, mut eb: Body<'a>, span: Span) -> Result<Normal, Diag> {
+    let start = ip.scene.default_texture.normal.clone();
+    let n = match eb.peek(ip)? {
+        Some(Item { kind: ItemKind::Block(blk), span: bs }) if blk.keyword == "normal" => {
+            let bs = *bs;
+            eb.next(ip)?;
+            let n = normal_block(ip, blk, bs, start)?;
+            if let Some(extra) = eb.next(ip)? {
+                return Err(unexpected(ip, extra, "normal_map entry", &[]));
+            }
+            n
         }
-        ItemKind::Expr(e) => match ip.eval_expr(e)? {
-            Value::Normal(n) => Ok(n),
-            other => Err(wrong_type(e.span, "a normal", &other)),
-        },
-        _ => Err(unexpected(ip, first, "normal_map entry", &["normal"])),
-    }
+        _ => normal_body(ip, eb, span, start)?,
+    };
+    Ok(n.unwrap_or_else(|| flat_normal(span)))
 }
 
 /// A normal that does not perturb (an empty `normal {}` in a map).
@@ -414,18 +427,29 @@ pub fn flat_normal(span: Span) -> Normal {
     }
 }
 
-/// One entry of a texture_map.
-pub fn texture_entry<'a>(ip: &mut Interp<'a>, first: &'a Item) -> Result<Texture, Diag> {
-    match &first.kind {
-        ItemKind::Block(blk) if blk.keyword == "texture" => {
-            Ok(texture_block(ip, blk, first.span)?.0)
+/// One entry of a texture_map after its value: `texture {...}` (several layer), an identifier, or a
+/// bare texture body.
+pub fn texture_entry<'a>(ip: &mut Interp<'a>, mut eb: Body<'a>, span: Span) -> Result<Texture, Diag> {
+    let mut out: Option<Texture> = None;
+    while let Some(Item { kind: ItemKind::Block(blk), span: bs }) = eb.peek(ip)? {
+        if blk.keyword != "texture" {
+            break;
         }
-        ItemKind::Expr(e) => match ip.eval_expr(e)? {
-            Value::Texture(t) => Ok(t),
-            other => Err(wrong_type(e.span, "a texture", &other)),
-        },
-        _ => Err(unexpected(ip, first, "texture_map entry", &["texture"])),
+        let bs = *bs;
+        eb.next(ip)?;
+        let t = texture_block(ip, blk, bs)?.0;
+        match &mut out {
+            Some(o) => o.layers.extend(t.layers),
+            None => out = Some(t),
+        }
     }
+    if let Some(t) = out {
+        if let Some(extra) = eb.next(ip)? {
+            return Err(unexpected(ip, extra, "texture_map entry", &[]));
+        }
+        return Ok(t);
+    }
+    Ok(texture_body(ip, eb, span)?.0)
 }
 
 /// A pigment block read where a texture's default pigment is the start (declarations).
