@@ -512,6 +512,10 @@ pub mod parse {
                     }
                     _ => return Err(unexpected(ip, item, "camera", CAMERA_KEYWORDS)),
                 },
+                ItemKind::Block(inner) if matches!(inner.keyword, "mesh_camera" | "user_defined") => {
+                    crate::eval::scene::pigment::skip_block(ip, inner)?;
+                    s.set_kind(inner.keyword, item.span);
+                }
                 ItemKind::Block(inner) if inner.keyword == "normal" || inner.keyword == "bokeh" => {
                     crate::eval::scene::pigment::skip_block(ip, inner)?;
                     ip.warn(

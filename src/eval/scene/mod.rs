@@ -153,6 +153,12 @@ pub fn statement<'a>(interp: &mut Interp<'a>, item: &'a ast::Item) -> Result<(),
                     let r = atmosphere::rainbow(interp, blk, span)?;
                     interp.scene.desc.rainbows.push(r);
                 }
+                // The old `default { ... }` without `#`.
+                "default" => {
+                    if let Some(ast::Body::Items(items)) = &blk.body {
+                        default_directive(interp, items, span)?;
+                    }
+                }
                 "atmosphere" | "media" => {
                     pigment::skip_block(interp, blk)?;
                     interp.scene.desc.unsupported.push(desc::Unsupported {

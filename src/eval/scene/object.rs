@@ -268,6 +268,14 @@ fn object_start<'a>(
         ItemKind::Block(inner) if is_object_keyword(inner.keyword) => {
             object_block(ip, inner, first.span)
         }
+        ItemKind::CondBlock { cond, then_keyword, else_keyword, block } => {
+            let k = if ip.condition(cond)? { *then_keyword } else { *else_keyword };
+            if !CSG_KEYWORDS.contains(&k) {
+                return Err(Diag::error(first.span, format!("`{k}` cannot be chosen by #if here"))
+                    .with_label("only CSG keywords are supported"));
+            }
+            csg_body(ip, k, Body::of(block, first.span), first.span)
+        }
         ItemKind::Block(inner) if inner.keyword == "light_source" => {
             let l = super::light::light_block(ip, inner, first.span)?;
             ObjectValue::from_value(Value::Light(Box::new(l)), first.span)

@@ -449,6 +449,14 @@ pub fn pattern_modifier<'a>(
                         ),
                     }
                 }
+                // Fractal patterns' inside/outside colouring (`interior 2, .5`), facets' options.
+                "interior" | "exterior" => {
+                    b.float(ip, "an interior/exterior type")?;
+                    b.float(ip, "an interior/exterior factor")?;
+                }
+                "coords" | "size" => {
+                    b.float(ip, "a float")?;
+                }
                 "exponent" => {
                     let v = b.float(ip, "a float after `exponent`")?;
                     match &mut pb.kind {
@@ -701,7 +709,11 @@ fn block_map<'a, T>(
         match &item.kind {
             ItemKind::Entry(items) => {
                 let mut eb = Body::of_items(items, "map entry", item.span);
-                let v = entry_value(ip, &mut eb)?;
+                // The value may be left out (average maps weigh such entries 1).
+                let v = match eb.peek(ip)? {
+                    Some(Item { kind: ItemKind::Expr(_), .. }) => entry_value(ip, &mut eb)?,
+                    _ => 1.0,
+                };
                 if eb.peek(ip)?.is_none() {
                     return Err(
                         Diag::error(item.span, format!("{what} entry without a value"))

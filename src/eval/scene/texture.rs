@@ -97,6 +97,13 @@ pub fn texture_body<'a>(ip: &mut Interp<'a>, mut b: Body<'a>, span: Span) -> Res
                 }
                 "texture_map" => map = Some(texture_map_block(ip, inner, item.span)?),
                 "texture" if patterned => list.push(texture_block(ip, inner, item.span)?.0),
+                "tiles" | "tile2" => {
+                    skip_block(ip, inner)?;
+                    unsupported = Some(Unsupported {
+                        what: "tiles texture".into(),
+                        span: item.span,
+                    });
+                }
                 "material_map" => {
                     skip_block(ip, inner)?;
                     unsupported = Some(Unsupported {
