@@ -276,6 +276,25 @@ pub fn block_value<'a>(
         "fog" => Value::Fog(Box::new(atmosphere::fog(interp, block, span)?)),
         "sky_sphere" => Value::SkySphere(Box::new(atmosphere::sky_sphere(interp, block, span)?)),
         "rainbow" => Value::Rainbow(Box::new(atmosphere::rainbow(interp, block, span)?)),
+        // Media and densities are not rendered: declared ones become unsupported stand-ins so that
+        // the scene still evaluates (they are only ever used inside media, which is skipped).
+        "density" => {
+            pigment::skip_block(interp, block)?;
+            Value::Pigment(Pigment {
+                kind: desc::PigmentKind::Unsupported(desc::Unsupported {
+                    what: "density".into(),
+                    span,
+                }),
+                transform: desc::Transform::IDENTITY,
+                span,
+            })
+        }
+        "media" => {
+            pigment::skip_block(interp, block)?;
+            let mut i = desc::Interior::default();
+            i.media.push(desc::Unsupported { what: "media".into(), span });
+            Value::Interior(i)
+        }
         other => {
             return Err(
                 Diag::error(span, format!("`{other} {{...}}` cannot be used as a value"))

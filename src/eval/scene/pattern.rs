@@ -333,7 +333,7 @@ pub fn block_pattern<'a>(
             Value::Function(f) => PatternKind::Function(f.func.clone()),
             other => return Err(wrong_type(span, "a function", &other)),
         },
-        "pigment_pattern" | "image_pattern" => PatternKind::Unsupported(Unsupported {
+        "pigment_pattern" | "image_pattern" | "slope" | "tiles" => PatternKind::Unsupported(Unsupported {
             what: format!("pattern {}", blk.keyword),
             span,
         }),
@@ -454,7 +454,7 @@ pub fn pattern_modifier<'a>(
                     b.float(ip, "an interior/exterior type")?;
                     b.float(ip, "an interior/exterior factor")?;
                 }
-                "coords" | "size" => {
+                "coords" | "size" | "interpolate" => {
                     b.float(ip, "a float")?;
                 }
                 "exponent" => {
