@@ -230,6 +230,14 @@ impl<'a> Body<'a> {
 
 /// See [`Body::rgb`]; `item` starts the colour.
 pub fn rgb_from<'a>(b: &mut Body<'a>, ip: &mut Interp<'a>, item: &'a Item) -> Result<DVec3, Diag> {
+    let mut item = item;
+    // `color 1` here is three ones, not five: skip the optional keyword.
+    if let ItemKind::Keyword("color" | "colour") = item.kind
+        && let Some(next @ Item { kind: ItemKind::Expr(_), .. }) = b.peek(ip)?
+    {
+        b.next(ip)?;
+        item = next;
+    }
     if let ItemKind::Expr(e) = &item.kind {
         let is_component_next =
             matches!(b.peek(ip)?, Some(Item { kind: ItemKind::Keyword(k), .. }) if is_component(k));

@@ -669,7 +669,6 @@ pub fn color_map_block<'a>(
             _ => return Err(unexpected(ip, item, "color_map", &[])),
         }
     }
-    check_order(ip, map.entries.iter().map(|e| e.0), span);
     Ok(map)
 }
 
@@ -683,16 +682,6 @@ fn is_float_expr<'a>(ip: &Interp<'a>, e: &'a ast::Expr) -> bool {
     }
 }
 
-fn check_order(ip: &mut Interp<'_>, values: impl Iterator<Item = f64>, span: Span) {
-    let mut prev = f64::NEG_INFINITY;
-    for v in values {
-        if v < prev {
-            ip.warn(span, "map entries are not in ascending order");
-            return;
-        }
-        prev = v;
-    }
-}
 
 /// Reads a map of blocks or identifiers: `pigment_map`, `normal_map`, `texture_map`.
 fn block_map<'a, T>(
@@ -739,7 +728,6 @@ fn block_map<'a, T>(
             _ => return Err(unexpected(ip, item, what, &[])),
         }
     }
-    check_order(ip, map.iter().map(|e| e.0), span);
     Ok(map)
 }
 

@@ -671,6 +671,11 @@ fn corpus_errors() {
         let text = std::fs::read_to_string(f).unwrap_or_default();
         let _ = std::env::set_current_dir(f.parent().unwrap_or(root));
         let (scene, diags, _) = eval_text(&text);
+        if std::env::var("WHITTED_WARNINGS").is_ok() {
+            for d in diags.iter().filter(|d| d.contains(": warning: ")) {
+                println!("WARN {} {d}", f.display());
+            }
+        }
         if scene.is_some() {
             ok += 1;
         } else {
