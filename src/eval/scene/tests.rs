@@ -686,3 +686,48 @@ fn corpus_errors() {
     }
     println!("corpus: {ok} evaluated, {failed} failed of {}", files.len());
 }
+
+#[test]
+fn mesh2_from_text_with_textures_and_normals() {
+    let (scene, diags, _) = eval_text(
+        "#declare M = mesh2 {\n\
+           vertex_vectors { 4, <0,0,0>, <1,0,0>, <0,1,0>, <1,1,0> }\n\
+           normal_vectors { 4, z, z, z, <0,0,2> }\n\
+           texture_list { 2, texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }\n\
+           face_indices { 2, <0,1,2>, 0, <1,3,2>, 0, 1, 1 }\n\
+           inside_vector y\n\
+         }\n\
+         object { M }\n\
+         object { M translate x }\n",
+    );
+    let scene = scene.unwrap_or_else(|| panic!("{diags:?}"));
+    let (Shape::Mesh(a), Shape::Mesh(b)) = (&scene.objects[0].shape, &scene.objects[1].shape) else {
+        panic!()
+    };
+    assert!(Arc::ptr_eq(a, b));
+    assert_eq!(a.vertices.len(), 4);
+    assert_eq!(a.normals[3], DVec3::Z);
+    assert_eq!(a.faces[0].normals, Some([0, 1, 2]));
+    assert_eq!(a.faces[1].textures, Some([0, 1, 1]));
+    assert_eq!(a.textures.len(), 2);
+    assert_eq!(a.inside_vector, Some(DVec3::Y));
+}
+
+#[test]
+fn text_scene_camera_lights_and_includes() {
+    let (scene, diags, _) = eval_text(
+        "#include \"colors.inc\"\n\
+         camera { orthographic location <0,0,-10> look_at 0 }\n\
+         light_source { <0,10,0> White spotlight point_at 0 radius 10 falloff 20 tightness 5 }\n\
+         plane { y, -1 pigment { checker Red White } }\n",
+    );
+    let scene = scene.unwrap_or_else(|| panic!("{diags:?}"));
+    assert!((scene.camera.right.length() - 13.3).abs() < 1e-9);
+    assert!((scene.camera.up.length() - 10.0).abs() < 1e-9);
+    let l = &scene.lights[0];
+    assert_eq!((l.radius, l.falloff, l.tightness), (10.0, 20.0, 5.0));
+    assert_eq!(l.color, DVec3::ONE);
+    let TextureLayer::Plain(p) = &scene.objects[0].texture.as_ref().unwrap().layers[0] else { panic!() };
+    let PigmentKind::ColorMapped { map, .. } = &p.pigment.kind else { panic!() };
+    assert_eq!(map.entries[0].1, Color::rgb(1.0, 0.0, 0.0));
+}
