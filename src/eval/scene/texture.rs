@@ -373,6 +373,8 @@ pub fn normal_body<'a>(
             span,
         }));
     }
+    // POV-Ray accepts a normal without a pattern (`normal { bump_size 1.5 }` in `#default`); it does
+    // not perturb. (Its bump_size is not kept for a later pattern: a known small difference.)
     let Some(pattern) = pattern else {
         return Ok(None);
     };
