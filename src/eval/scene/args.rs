@@ -233,7 +233,12 @@ pub fn rgb_from<'a>(b: &mut Body<'a>, ip: &mut Interp<'a>, item: &'a Item) -> Re
     let mut item = item;
     // `color 1` here is three ones, not five: skip the optional keyword.
     if let ItemKind::Keyword("color" | "colour") = item.kind
-        && let Some(next @ Item { kind: ItemKind::Expr(_), .. }) = b.peek(ip)?
+        && let Some(
+            next @ Item {
+                kind: ItemKind::Expr(_),
+                ..
+            },
+        ) = b.peek(ip)?
     {
         b.next(ip)?;
         item = next;

@@ -512,7 +512,9 @@ pub mod parse {
                     }
                     _ => return Err(unexpected(ip, item, "camera", CAMERA_KEYWORDS)),
                 },
-                ItemKind::Block(inner) if matches!(inner.keyword, "mesh_camera" | "user_defined") => {
+                ItemKind::Block(inner)
+                    if matches!(inner.keyword, "mesh_camera" | "user_defined") =>
+                {
                     crate::eval::scene::pigment::skip_block(ip, inner)?;
                     s.set_kind(inner.keyword, item.span);
                 }

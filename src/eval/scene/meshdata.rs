@@ -343,128 +343,21 @@ pub fn close_polygon(
     Ok(out)
 }
 
-/// Scans the raw text of a number-only list (`1, <0,1,2>, 3e-2, ...`) without building an AST: numbers
-/// (with sign and exponent), vectors in angle brackets, commas, whitespace and comments. `span` is the
-/// span of `text` in its file (for error positions).
+/// The entries of a raw number list (`Body::Numbers`), scanned by the syntax stage's scanner, with
+/// spans for messages. `span` is the span of `text` in its file.
 pub fn scan_numbers(text: &str, span: Span) -> Result<Vec<NumItem>, Diagnostic> {
-    let bytes = text.as_bytes();
-    let mut out = Vec::new();
-    let mut i = 0;
+    use crate::syntax::numbers::{NumberListEntry, scan_number_list};
     let at =
         |a: usize, b: usize| Span::new(span.file, span.start as usize + a, span.start as usize + b);
-    let mut vec: Option<(usize, [f64; 5], u8)> = None;
-    while i < bytes.len() {
-        let c = bytes[i];
-        match c {
-            b' ' | b'\t' | b'\r' | b'\n' | b',' => i += 1,
-            b'/' if bytes.get(i + 1) == Some(&b'/') => {
-                while i < bytes.len() && bytes[i] != b'\n' {
-                    i += 1;
-                }
-            }
-            b'/' if bytes.get(i + 1) == Some(&b'*') => {
-                let end = text[i + 2..]
-                    .find("*/")
-                    .map(|p| i + 2 + p + 2)
-                    .unwrap_or(bytes.len());
-                i = end;
-            }
-            b'<' => {
-                if vec.is_some() {
-                    return Err(err(
-                        at(i, i + 1),
-                        "nested vector in a number list",
-                        "unexpected `<`",
-                    ));
-                }
-                vec = Some((i, [0.0; 5], 0));
-                i += 1;
-            }
-            b'>' => {
-                let Some((start, c5, n)) = vec.take() else {
-                    return Err(err(
-                        at(i, i + 1),
-                        "`>` without `<` in a number list",
-                        "unexpected `>`",
-                    ));
-                };
-                if n < 2 {
-                    return Err(err(
-                        at(start, i + 1),
-                        "a vector needs at least 2 components",
-                        "this vector",
-                    ));
-                }
-                out.push(NumItem::Vector(c5, n, at(start, i + 1)));
-                i += 1;
-            }
-            b'+' | b'-' | b'.' | b'0'..=b'9' => {
-                let start = i;
-                if c == b'+' || c == b'-' {
-                    i += 1;
-                    while i < bytes.len() && bytes[i].is_ascii_whitespace() {
-                        i += 1;
-                    }
-                }
-                let num_start = i;
-                while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == b'.') {
-                    i += 1;
-                }
-                if i < bytes.len() && (bytes[i] == b'e' || bytes[i] == b'E') {
-                    let mut j = i + 1;
-                    if j < bytes.len() && (bytes[j] == b'+' || bytes[j] == b'-') {
-                        j += 1;
-                    }
-                    if j < bytes.len() && bytes[j].is_ascii_digit() {
-                        i = j;
-                        while i < bytes.len() && bytes[i].is_ascii_digit() {
-                            i += 1;
-                        }
-                    }
-                }
-                let Ok(mut v) = text[num_start..i].parse::<f64>() else {
-                    return Err(err(
-                        at(start, i.max(start + 1)),
-                        "malformed number",
-                        "not a number",
-                    ));
-                };
-                if c == b'-' {
-                    v = -v;
-                }
-                match &mut vec {
-                    Some((vs, c5, n)) => {
-                        if *n >= 5 {
-                            return Err(err(
-                                at(*vs, i),
-                                "a vector has at most 5 components",
-                                "too many components",
-                            ));
-                        }
-                        c5[*n as usize] = v;
-                        *n += 1;
-                    }
-                    None => out.push(NumItem::Scalar(v, at(start, i))),
-                }
-            }
-            _ => {
-                let ch = text[i..].chars().next().unwrap_or('?');
-                return Err(err(
-                    at(i, i + ch.len_utf8()),
-                    format!("unexpected `{ch}` in a number list"),
-                    "only numbers and vectors may appear here",
-                ));
-            }
-        }
-    }
-    if let Some((start, _, _)) = vec {
-        return Err(err(
-            at(start, bytes.len()),
-            "unclosed vector in a number list",
-            "missing `>`",
-        ));
-    }
-    Ok(out)
+    let entries = scan_number_list(text)
+        .map_err(|(off, msg)| err(at(off, off + 1), msg, "in this number list"))?;
+    Ok(entries
+        .into_iter()
+        .map(|(e, off)| match e {
+            NumberListEntry::Float(v) => NumItem::Scalar(v, at(off, off + 1)),
+            NumberListEntry::Vector { comps, len } => NumItem::Vector(comps, len, at(off, off + 1)),
+        })
+        .collect())
 }
 
 #[cfg(test)]

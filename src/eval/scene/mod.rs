@@ -292,7 +292,10 @@ pub fn block_value<'a>(
         "media" => {
             pigment::skip_block(interp, block)?;
             let mut i = desc::Interior::default();
-            i.media.push(desc::Unsupported { what: "media".into(), span });
+            i.media.push(desc::Unsupported {
+                what: "media".into(),
+                span,
+            });
             Value::Interior(i)
         }
         other => {
@@ -311,7 +314,10 @@ pub fn items_value<'a>(
     span: ast::Span,
 ) -> Result<Value<'a>, Diag> {
     // `#declare T = texture {...} texture {...}`: a layered texture (later layers on top).
-    if items.iter().all(|i| matches!(&i.kind, ItemKind::Block(b) if b.keyword == "texture")) {
+    if items
+        .iter()
+        .all(|i| matches!(&i.kind, ItemKind::Block(b) if b.keyword == "texture"))
+    {
         let mut layers = Vec::new();
         for item in items {
             if let ItemKind::Block(b) = &item.kind {

@@ -268,11 +268,22 @@ fn object_start<'a>(
         ItemKind::Block(inner) if is_object_keyword(inner.keyword) => {
             object_block(ip, inner, first.span)
         }
-        ItemKind::CondBlock { cond, then_keyword, else_keyword, block } => {
-            let k = if ip.condition(cond)? { *then_keyword } else { *else_keyword };
+        ItemKind::CondBlock {
+            cond,
+            then_keyword,
+            else_keyword,
+            block,
+        } => {
+            let k = if ip.condition(cond)? {
+                *then_keyword
+            } else {
+                *else_keyword
+            };
             if !CSG_KEYWORDS.contains(&k) {
-                return Err(Diag::error(first.span, format!("`{k}` cannot be chosen by #if here"))
-                    .with_label("only CSG keywords are supported"));
+                return Err(
+                    Diag::error(first.span, format!("`{k}` cannot be chosen by #if here"))
+                        .with_label("only CSG keywords are supported"),
+                );
             }
             csg_body(ip, k, Body::of(block, first.span), first.span)
         }

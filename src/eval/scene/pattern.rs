@@ -333,10 +333,12 @@ pub fn block_pattern<'a>(
             Value::Function(f) => PatternKind::Function(f.func.clone()),
             other => return Err(wrong_type(span, "a function", &other)),
         },
-        "pigment_pattern" | "image_pattern" | "slope" | "tiles" => PatternKind::Unsupported(Unsupported {
-            what: format!("pattern {}", blk.keyword),
-            span,
-        }),
+        "pigment_pattern" | "image_pattern" | "slope" | "tiles" => {
+            PatternKind::Unsupported(Unsupported {
+                what: format!("pattern {}", blk.keyword),
+                span,
+            })
+        }
         _ => return Ok(None),
     }))
 }
@@ -682,7 +684,6 @@ fn is_float_expr<'a>(ip: &Interp<'a>, e: &'a ast::Expr) -> bool {
     }
 }
 
-
 /// Reads a map of blocks or identifiers: `pigment_map`, `normal_map`, `texture_map`.
 fn block_map<'a, T>(
     ip: &mut Interp<'a>,
@@ -700,7 +701,10 @@ fn block_map<'a, T>(
                 let mut eb = Body::of_items(items, "map entry", item.span);
                 // The value may be left out (average maps weigh such entries 1).
                 let v = match eb.peek(ip)? {
-                    Some(Item { kind: ItemKind::Expr(_), .. }) => entry_value(ip, &mut eb)?,
+                    Some(Item {
+                        kind: ItemKind::Expr(_),
+                        ..
+                    }) => entry_value(ip, &mut eb)?,
                     _ => 1.0,
                 };
                 if eb.peek(ip)?.is_none() {
@@ -819,8 +823,10 @@ pub fn slope_map_block<'a>(
             let e = eb.expr(ip, "<height, slope>")?;
             let v = ip.expect_vector2(e)?;
             if let Some(extra) = eb.next(ip)? {
-                return Err(Diag::error(extra.span, "unexpected item in slope_map entry")
-                    .with_label(format!("found {}", describe(extra))));
+                return Err(
+                    Diag::error(extra.span, "unexpected item in slope_map entry")
+                        .with_label(format!("found {}", describe(extra))),
+                );
             }
             Ok(v)
         },

@@ -47,7 +47,12 @@ pub fn pigment_block<'a>(
 }
 
 /// The items of a pigment body (a `pigment {}` block or a bare pigment_map entry).
-pub fn pigment_body<'a>(ip: &mut Interp<'a>, mut b: Body<'a>, span: Span, start: Pigment) -> Result<Pigment, Diag> {
+pub fn pigment_body<'a>(
+    ip: &mut Interp<'a>,
+    mut b: Body<'a>,
+    span: Span,
+    start: Pigment,
+) -> Result<Pigment, Diag> {
     let mut st = PigmentState::from(start, span);
     let mut first = true;
     while let Some(item) = b.next(ip)? {
@@ -270,7 +275,10 @@ impl PigmentState {
 /// the items of a pigment body written bare (`[0.5 bozo color_map {...}]`).
 pub fn pigment_entry<'a>(ip: &mut Interp<'a>, eb: Body<'a>, span: Span) -> Result<Pigment, Diag> {
     let mut eb = eb;
-    if let Some(Item { kind: ItemKind::Block(blk), span: bs }) = eb.peek(ip)?
+    if let Some(Item {
+        kind: ItemKind::Block(blk),
+        span: bs,
+    }) = eb.peek(ip)?
         && blk.keyword == "pigment"
     {
         let bs = *bs;

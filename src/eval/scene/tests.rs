@@ -619,7 +619,9 @@ pub(super) fn eval_text(src: &str) -> (Option<SceneDesc>, Vec<String>, String) {
     let main = sources.add("test.pov", src);
     let mut options = EvalOptions::default();
     options.debug_to_stderr = false;
-    options.library_paths.push("/usr/share/povray-3.7/include".into());
+    options
+        .library_paths
+        .push("/usr/share/povray-3.7/include".into());
     let out = crate::eval::evaluate(&mut sources, main, &options);
     let diags = out.diagnostics.iter().map(|d| d.short(&sources)).collect();
     (out.scene, diags, out.debug_output)
@@ -629,14 +631,21 @@ pub(super) fn eval_text(src: &str) -> (Option<SceneDesc>, Vec<String>, String) {
 #[test]
 #[ignore]
 fn dump_scene() {
-    let Ok(path) = std::env::var("WHITTED_SCENE") else { return };
+    let Ok(path) = std::env::var("WHITTED_SCENE") else {
+        return;
+    };
     let text = std::fs::read_to_string(&path).unwrap_or_default();
     let (scene, diags, _) = eval_text(&text);
     for d in &diags {
         println!("{d}");
     }
     if let Some(s) = scene {
-        println!("objects {} lights {} unsupported {:?}", s.objects.len(), s.lights.len(), s.unsupported);
+        println!(
+            "objects {} lights {} unsupported {:?}",
+            s.objects.len(),
+            s.lights.len(),
+            s.unsupported
+        );
         if std::env::var("WHITTED_DUMP").is_ok() {
             println!("{s:#?}");
         }
@@ -680,7 +689,11 @@ fn corpus_errors() {
             ok += 1;
         } else {
             failed += 1;
-            let first = diags.iter().find(|d| d.contains(": error: ")).cloned().unwrap_or_default();
+            let first = diags
+                .iter()
+                .find(|d| d.contains(": error: "))
+                .cloned()
+                .unwrap_or_default();
             println!("FAIL {} :: {first}", f.display());
         }
     }
@@ -701,7 +714,8 @@ fn mesh2_from_text_with_textures_and_normals() {
          object { M translate x }\n",
     );
     let scene = scene.unwrap_or_else(|| panic!("{diags:?}"));
-    let (Shape::Mesh(a), Shape::Mesh(b)) = (&scene.objects[0].shape, &scene.objects[1].shape) else {
+    let (Shape::Mesh(a), Shape::Mesh(b)) = (&scene.objects[0].shape, &scene.objects[1].shape)
+    else {
         panic!()
     };
     assert!(Arc::ptr_eq(a, b));
@@ -727,7 +741,11 @@ fn text_scene_camera_lights_and_includes() {
     let l = &scene.lights[0];
     assert_eq!((l.radius, l.falloff, l.tightness), (10.0, 20.0, 5.0));
     assert_eq!(l.color, DVec3::ONE);
-    let TextureLayer::Plain(p) = &scene.objects[0].texture.as_ref().unwrap().layers[0] else { panic!() };
-    let PigmentKind::ColorMapped { map, .. } = &p.pigment.kind else { panic!() };
+    let TextureLayer::Plain(p) = &scene.objects[0].texture.as_ref().unwrap().layers[0] else {
+        panic!()
+    };
+    let PigmentKind::ColorMapped { map, .. } = &p.pigment.kind else {
+        panic!()
+    };
     assert_eq!(map.entries[0].1, Color::rgb(1.0, 0.0, 0.0));
 }

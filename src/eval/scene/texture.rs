@@ -58,7 +58,11 @@ pub fn texture_block<'a>(
 }
 
 /// The items of a texture body (a `texture {}` block or a bare texture_map entry).
-pub fn texture_body<'a>(ip: &mut Interp<'a>, mut b: Body<'a>, span: Span) -> Result<(Texture, FinishExtras), Diag> {
+pub fn texture_body<'a>(
+    ip: &mut Interp<'a>,
+    mut b: Body<'a>,
+    span: Span,
+) -> Result<(Texture, FinishExtras), Diag> {
     let mut tex = default_texture(ip, span);
     let mut extras = FinishExtras::default();
     let mut pb = PatternBuild::new(span);
@@ -408,7 +412,10 @@ pub fn normal_body<'a>(
 pub fn normal_entry<'a>(ip: &mut Interp<'a>, mut eb: Body<'a>, span: Span) -> Result<Normal, Diag> {
     let start = ip.scene.default_texture.normal.clone();
     let n = match eb.peek(ip)? {
-        Some(Item { kind: ItemKind::Block(blk), span: bs }) if blk.keyword == "normal" => {
+        Some(Item {
+            kind: ItemKind::Block(blk),
+            span: bs,
+        }) if blk.keyword == "normal" => {
             let bs = *bs;
             eb.next(ip)?;
             let n = normal_block(ip, blk, bs, start)?;
@@ -438,9 +445,17 @@ pub fn flat_normal(span: Span) -> Normal {
 
 /// One entry of a texture_map after its value: `texture {...}` (several layer), an identifier, or a
 /// bare texture body.
-pub fn texture_entry<'a>(ip: &mut Interp<'a>, mut eb: Body<'a>, span: Span) -> Result<Texture, Diag> {
+pub fn texture_entry<'a>(
+    ip: &mut Interp<'a>,
+    mut eb: Body<'a>,
+    span: Span,
+) -> Result<Texture, Diag> {
     let mut out: Option<Texture> = None;
-    while let Some(Item { kind: ItemKind::Block(blk), span: bs }) = eb.peek(ip)? {
+    while let Some(Item {
+        kind: ItemKind::Block(blk),
+        span: bs,
+    }) = eb.peek(ip)?
+    {
         if blk.keyword != "texture" {
             break;
         }
