@@ -749,3 +749,67 @@ fn text_scene_camera_lights_and_includes() {
     };
     assert_eq!(map.entries[0].1, Color::rgb(1.0, 0.0, 0.0));
 }
+
+#[test]
+fn background_and_srgb_in_3_7() {
+    let (scene, diags, _) = eval_text(
+        "#version 3.7;\n\
+         global_settings { assumed_gamma 1 }\n\
+         background { rgbt <1, 0, 0, 0.25> }\n\
+         sphere { 0, 1 pigment { srgb 0.5 } finish { ambient srgb 0.5 } }\n",
+    );
+    let scene = scene.unwrap_or_else(|| panic!("{diags:?}"));
+    // Reference §2.6: rendered as 0.75 red without alpha output.
+    assert_eq!(scene.background, Some(Color::rgb(0.75, 0.0, 0.0)));
+    let c = solid(&scene.objects[0]);
+    // Reference §2.4: srgb 0.5 is linear 0.2140.
+    assert!((c.r - 0.2140).abs() < 1e-4, "{c:?}");
+    assert!(
+        diags
+            .iter()
+            .all(|d| !d.contains("assumed_gamma not specified"))
+    );
+    let (_, diags, _) = eval_text("#version 3.7;\nsphere { 0, 1 }\n");
+    assert!(
+        diags
+            .iter()
+            .any(|d| d.contains("assumed_gamma not specified")),
+        "{diags:?}"
+    );
+}
+
+#[test]
+fn patterned_texture_and_maps_from_text() {
+    let (scene, diags, _) = eval_text(
+        "#declare T1 = texture { pigment { rgb 1 } }\n\
+         #declare T2 = texture { pigment { rgb 0 } finish { phong 1 } }\n\
+         plane { y, 0 texture { checker texture { T1 } texture { T2 } scale 2 } }\n\
+         plane { y, 0 texture { gradient x texture_map { [0 T1] [1 pigment { rgb x }] } } }\n\
+         sphere { 0, 1 pigment { bozo pigment_map { [0 rgb 1] [0.5 bozo color_map { [0 rgb 0] [1 rgb 1] }] } } }\n",
+    );
+    let scene = scene.unwrap_or_else(|| panic!("{diags:?}"));
+    let t = scene.objects[0].texture.as_ref().unwrap();
+    let TextureLayer::Mapped {
+        pattern,
+        map,
+        transform,
+    } = &t.layers[0]
+    else {
+        panic!("{t:?}")
+    };
+    assert_eq!(pattern.kind, PatternKind::Checker);
+    assert_eq!(map.len(), 2);
+    assert_eq!(transform.point(DVec3::ONE), DVec3::splat(2.0));
+    let t = scene.objects[1].texture.as_ref().unwrap();
+    let TextureLayer::Mapped { map, .. } = &t.layers[0] else {
+        panic!()
+    };
+    assert_eq!(map[1].0, 1.0);
+    let TextureLayer::Plain(p) = &scene.objects[2].texture.as_ref().unwrap().layers[0] else {
+        panic!()
+    };
+    let PigmentKind::PigmentMapped { map, .. } = &p.pigment.kind else {
+        panic!()
+    };
+    assert!(matches!(map[1].1.kind, PigmentKind::ColorMapped { .. }));
+}
