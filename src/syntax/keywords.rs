@@ -10,6 +10,7 @@
 
 /// Sorted list of keywords that the grammar treats as [`crate::syntax::ast::ItemKind::Keyword`] or
 /// block keywords (not identifiers).
+#[rustfmt::skip]
 pub static KEYWORDS: &[&str] = &[
     "aa_level", "aa_threshold", "absorption", "accuracy", "adaptive", "adc_bailout", "agate",
     "agate_turb", "albedo", "all", "all_intersections", "alpha", "altitude", "always_sample",
@@ -71,6 +72,7 @@ pub static KEYWORDS: &[&str] = &[
 ];
 
 /// The directive names, for "did you mean" on an unknown `#word`.
+#[rustfmt::skip]
 pub static DIRECTIVES: &[&str] = &[
     "break", "case", "debug", "declare", "default", "else", "elseif", "end", "error", "fclose", "fopen",
     "for", "if", "ifdef", "ifndef", "include", "local", "macro", "range", "read", "render", "statistics",
@@ -117,10 +119,23 @@ mod tests {
 
     #[test]
     fn expression_words_are_not_keywords() {
-        for w in ["x", "y", "z", "t", "u", "v", "pi", "clock", "sin", "vrotate", "concat", "str", "rgb", "true", "version"] {
+        for w in [
+            "x", "y", "z", "t", "u", "v", "pi", "clock", "sin", "vrotate", "concat", "str", "rgb",
+            "true", "version",
+        ] {
             assert!(!is_keyword(w), "{w}");
         }
-        for w in ["sphere", "box", "pigment", "translate", "color", "colour", "red", "array", "function"] {
+        for w in [
+            "sphere",
+            "box",
+            "pigment",
+            "translate",
+            "color",
+            "colour",
+            "red",
+            "array",
+            "function",
+        ] {
             assert!(is_keyword(w), "{w}");
         }
     }
