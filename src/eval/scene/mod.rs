@@ -153,6 +153,12 @@ pub fn statement<'a>(interp: &mut Interp<'a>, item: &'a ast::Item) -> Result<(),
                     let r = atmosphere::rainbow(interp, blk, span)?;
                     interp.scene.desc.rainbows.push(r);
                 }
+                // The old `default { ... }` without `#`.
+                "default" => {
+                    if let Some(ast::Body::Items(items)) = &blk.body {
+                        default_directive(interp, items, span)?;
+                    }
+                }
                 "atmosphere" | "media" => {
                     pigment::skip_block(interp, blk)?;
                     interp.scene.desc.unsupported.push(desc::Unsupported {
@@ -270,6 +276,28 @@ pub fn block_value<'a>(
         "fog" => Value::Fog(Box::new(atmosphere::fog(interp, block, span)?)),
         "sky_sphere" => Value::SkySphere(Box::new(atmosphere::sky_sphere(interp, block, span)?)),
         "rainbow" => Value::Rainbow(Box::new(atmosphere::rainbow(interp, block, span)?)),
+        // Media and densities are not rendered: declared ones become unsupported stand-ins so that
+        // the scene still evaluates (they are only ever used inside media, which is skipped).
+        "density" => {
+            pigment::skip_block(interp, block)?;
+            Value::Pigment(Pigment {
+                kind: desc::PigmentKind::Unsupported(desc::Unsupported {
+                    what: "density".into(),
+                    span,
+                }),
+                transform: desc::Transform::IDENTITY,
+                span,
+            })
+        }
+        "media" => {
+            pigment::skip_block(interp, block)?;
+            let mut i = desc::Interior::default();
+            i.media.push(desc::Unsupported {
+                what: "media".into(),
+                span,
+            });
+            Value::Interior(i)
+        }
         other => {
             return Err(
                 Diag::error(span, format!("`{other} {{...}}` cannot be used as a value"))
@@ -285,6 +313,19 @@ pub fn items_value<'a>(
     items: &'a [ast::Item],
     span: ast::Span,
 ) -> Result<Value<'a>, Diag> {
+    // `#declare T = texture {...} texture {...}`: a layered texture (later layers on top).
+    if items
+        .iter()
+        .all(|i| matches!(&i.kind, ItemKind::Block(b) if b.keyword == "texture"))
+    {
+        let mut layers = Vec::new();
+        for item in items {
+            if let ItemKind::Block(b) = &item.kind {
+                layers.extend(texture::texture_block(interp, b, item.span)?.0.layers);
+            }
+        }
+        return Ok(Value::Texture(desc::Texture { layers, span }));
+    }
     let mut b = Body::of_items(items, "declaration", span);
     let Some(first) = b.next(interp)? else {
         return Err(Diag::error(span, "a value is missing here"));

@@ -333,10 +333,12 @@ pub fn block_pattern<'a>(
             Value::Function(f) => PatternKind::Function(f.func.clone()),
             other => return Err(wrong_type(span, "a function", &other)),
         },
-        "pigment_pattern" | "image_pattern" => PatternKind::Unsupported(Unsupported {
-            what: format!("pattern {}", blk.keyword),
-            span,
-        }),
+        "pigment_pattern" | "image_pattern" | "slope" | "tiles" => {
+            PatternKind::Unsupported(Unsupported {
+                what: format!("pattern {}", blk.keyword),
+                span,
+            })
+        }
         _ => return Ok(None),
     }))
 }
@@ -448,6 +450,14 @@ pub fn pattern_modifier<'a>(
                             format!("{kw} is only used with the quilted pattern; ignored"),
                         ),
                     }
+                }
+                // Fractal patterns' inside/outside colouring (`interior 2, .5`), facets' options.
+                "interior" | "exterior" => {
+                    b.float(ip, "an interior/exterior type")?;
+                    b.float(ip, "an interior/exterior factor")?;
+                }
+                "coords" | "size" | "interpolate" => {
+                    b.float(ip, "a float")?;
                 }
                 "exponent" => {
                     let v = b.float(ip, "a float after `exponent`")?;
@@ -661,7 +671,6 @@ pub fn color_map_block<'a>(
             _ => return Err(unexpected(ip, item, "color_map", &[])),
         }
     }
-    check_order(ip, map.entries.iter().map(|e| e.0), span);
     Ok(map)
 }
 
@@ -675,17 +684,6 @@ fn is_float_expr<'a>(ip: &Interp<'a>, e: &'a ast::Expr) -> bool {
     }
 }
 
-fn check_order(ip: &mut Interp<'_>, values: impl Iterator<Item = f64>, span: Span) {
-    let mut prev = f64::NEG_INFINITY;
-    for v in values {
-        if v < prev {
-            ip.warn(span, "map entries are not in ascending order");
-            return;
-        }
-        prev = v;
-    }
-}
-
 /// Reads a map of blocks or identifiers: `pigment_map`, `normal_map`, `texture_map`.
 fn block_map<'a, T>(
     ip: &mut Interp<'a>,
@@ -693,7 +691,7 @@ fn block_map<'a, T>(
     span: Span,
     what: &str,
     from_id: impl Fn(Value<'a>) -> Option<Vec<(f64, T)>>,
-    mut entry: impl FnMut(&mut Interp<'a>, &mut Body<'a>, &'a Item) -> Result<T, Diag>,
+    mut entry: impl FnMut(&mut Interp<'a>, Body<'a>, Span) -> Result<T, Diag>,
 ) -> Result<Vec<(f64, T)>, Diag> {
     let mut b = Body::of(blk, span);
     let mut map = Vec::new();
@@ -701,21 +699,21 @@ fn block_map<'a, T>(
         match &item.kind {
             ItemKind::Entry(items) => {
                 let mut eb = Body::of_items(items, "map entry", item.span);
-                let v = entry_value(ip, &mut eb)?;
-                let Some(first) = eb.next(ip)? else {
+                // The value may be left out (average maps weigh such entries 1).
+                let v = match eb.peek(ip)? {
+                    Some(Item {
+                        kind: ItemKind::Expr(_),
+                        ..
+                    }) => entry_value(ip, &mut eb)?,
+                    _ => 1.0,
+                };
+                if eb.peek(ip)?.is_none() {
                     return Err(
                         Diag::error(item.span, format!("{what} entry without a value"))
                             .with_label("incomplete entry"),
                     );
-                };
-                map.push((v, entry(ip, &mut eb, first)?));
-                if let Some(extra) = eb.next(ip)? {
-                    return Err(Diag::error(
-                        extra.span,
-                        format!("unexpected item in {what} entry"),
-                    )
-                    .with_label(format!("found {}", describe(extra))));
                 }
+                map.push((v, entry(ip, eb, item.span)?));
             }
             ItemKind::Expr(e) => {
                 let v = ip.eval_expr(e)?;
@@ -734,7 +732,6 @@ fn block_map<'a, T>(
             _ => return Err(unexpected(ip, item, what, &[])),
         }
     }
-    check_order(ip, map.iter().map(|e| e.0), span);
     Ok(map)
 }
 
@@ -756,7 +753,7 @@ pub fn pigment_map_block<'a>(
                 None
             }
         },
-        |ip, eb, first| super::pigment::pigment_entry(ip, eb, first),
+        super::pigment::pigment_entry,
     )
 }
 
@@ -778,7 +775,7 @@ pub fn normal_map_block<'a>(
                 None
             }
         },
-        |ip, _eb, first| super::texture::normal_entry(ip, first),
+        super::texture::normal_entry,
     )
 }
 
@@ -800,7 +797,7 @@ pub fn texture_map_block<'a>(
                 None
             }
         },
-        |ip, _eb, first| super::texture::texture_entry(ip, first),
+        super::texture::texture_entry,
     )
 }
 
@@ -822,10 +819,16 @@ pub fn slope_map_block<'a>(
                 None
             }
         },
-        |ip, _eb, first| match &first.kind {
-            ItemKind::Expr(e) => ip.expect_vector2(e),
-            _ => Err(Diag::error(first.span, "expected <height, slope>")
-                .with_label(format!("found {}", describe(first)))),
+        |ip, mut eb, _span| {
+            let e = eb.expr(ip, "<height, slope>")?;
+            let v = ip.expect_vector2(e)?;
+            if let Some(extra) = eb.next(ip)? {
+                return Err(
+                    Diag::error(extra.span, "unexpected item in slope_map entry")
+                        .with_label(format!("found {}", describe(extra))),
+                );
+            }
+            Ok(v)
         },
     )
 }

@@ -612,3 +612,204 @@ fn assumed_gamma_first_one_counts() {
     assert_eq!(d.global.max_trace_level, 256);
     assert!(diags.iter().any(|d| d.message.contains("only the first")));
 }
+
+/// Evaluates scene text through the whole front end (grammar and interpreter).
+pub(super) fn eval_text(src: &str) -> (Option<SceneDesc>, Vec<String>, String) {
+    let mut sources = SourceMap::new();
+    let main = sources.add("test.pov", src);
+    let mut options = EvalOptions::default();
+    options.debug_to_stderr = false;
+    options
+        .library_paths
+        .push("/usr/share/povray-3.7/include".into());
+    let out = crate::eval::evaluate(&mut sources, main, &options);
+    let diags = out.diagnostics.iter().map(|d| d.short(&sources)).collect();
+    (out.scene, diags, out.debug_output)
+}
+
+/// Developer aid: `WHITTED_SCENE=file.pov cargo test --lib dump_scene -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn dump_scene() {
+    let Ok(path) = std::env::var("WHITTED_SCENE") else {
+        return;
+    };
+    let text = std::fs::read_to_string(&path).unwrap_or_default();
+    let (scene, diags, _) = eval_text(&text);
+    for d in &diags {
+        println!("{d}");
+    }
+    if let Some(s) = scene {
+        println!(
+            "objects {} lights {} unsupported {:?}",
+            s.objects.len(),
+            s.lights.len(),
+            s.unsupported
+        );
+        if std::env::var("WHITTED_DUMP").is_ok() {
+            println!("{s:#?}");
+        }
+    }
+}
+
+/// Developer aid: evaluates every installed sample scene and prints the first error of each
+/// (`cargo test --lib corpus_errors -- --ignored --nocapture`). Skips when the samples are absent.
+#[test]
+#[ignore]
+fn corpus_errors() {
+    let root = std::path::Path::new("/usr/share/doc/povray/examples");
+    if !root.exists() {
+        println!("skipped: povray-examples not installed");
+        return;
+    }
+    let mut files = Vec::new();
+    let mut stack = vec![root.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).into_iter().flatten().flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().is_some_and(|x| x == "pov") {
+                files.push(p);
+            }
+        }
+    }
+    files.sort();
+    let (mut ok, mut failed) = (0, 0);
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap_or_default();
+        let _ = std::env::set_current_dir(f.parent().unwrap_or(root));
+        let (scene, diags, _) = eval_text(&text);
+        if std::env::var("WHITTED_WARNINGS").is_ok() {
+            for d in diags.iter().filter(|d| d.contains(": warning: ")) {
+                println!("WARN {} {d}", f.display());
+            }
+        }
+        if scene.is_some() {
+            ok += 1;
+        } else {
+            failed += 1;
+            let first = diags
+                .iter()
+                .find(|d| d.contains(": error: "))
+                .cloned()
+                .unwrap_or_default();
+            println!("FAIL {} :: {first}", f.display());
+        }
+    }
+    println!("corpus: {ok} evaluated, {failed} failed of {}", files.len());
+}
+
+#[test]
+fn mesh2_from_text_with_textures_and_normals() {
+    let (scene, diags, _) = eval_text(
+        "#declare M = mesh2 {\n\
+           vertex_vectors { 4, <0,0,0>, <1,0,0>, <0,1,0>, <1,1,0> }\n\
+           normal_vectors { 4, z, z, z, <0,0,2> }\n\
+           texture_list { 2, texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }\n\
+           face_indices { 2, <0,1,2>, 0, <1,3,2>, 0, 1, 1 }\n\
+           inside_vector y\n\
+         }\n\
+         object { M }\n\
+         object { M translate x }\n",
+    );
+    let scene = scene.unwrap_or_else(|| panic!("{diags:?}"));
+    let (Shape::Mesh(a), Shape::Mesh(b)) = (&scene.objects[0].shape, &scene.objects[1].shape)
+    else {
+        panic!()
+    };
+    assert!(Arc::ptr_eq(a, b));
+    assert_eq!(a.vertices.len(), 4);
+    assert_eq!(a.normals[3], DVec3::Z);
+    assert_eq!(a.faces[0].normals, Some([0, 1, 2]));
+    assert_eq!(a.faces[1].textures, Some([0, 1, 1]));
+    assert_eq!(a.textures.len(), 2);
+    assert_eq!(a.inside_vector, Some(DVec3::Y));
+}
+
+#[test]
+fn text_scene_camera_lights_and_includes() {
+    let (scene, diags, _) = eval_text(
+        "#include \"colors.inc\"\n\
+         camera { orthographic location <0,0,-10> look_at 0 }\n\
+         light_source { <0,10,0> White spotlight point_at 0 radius 10 falloff 20 tightness 5 }\n\
+         plane { y, -1 pigment { checker Red White } }\n",
+    );
+    let scene = scene.unwrap_or_else(|| panic!("{diags:?}"));
+    assert!((scene.camera.right.length() - 13.3).abs() < 1e-9);
+    assert!((scene.camera.up.length() - 10.0).abs() < 1e-9);
+    let l = &scene.lights[0];
+    assert_eq!((l.radius, l.falloff, l.tightness), (10.0, 20.0, 5.0));
+    assert_eq!(l.color, DVec3::ONE);
+    let TextureLayer::Plain(p) = &scene.objects[0].texture.as_ref().unwrap().layers[0] else {
+        panic!()
+    };
+    let PigmentKind::ColorMapped { map, .. } = &p.pigment.kind else {
+        panic!()
+    };
+    assert_eq!(map.entries[0].1, Color::rgb(1.0, 0.0, 0.0));
+}
+
+#[test]
+fn background_and_srgb_in_3_7() {
+    let (scene, diags, _) = eval_text(
+        "#version 3.7;\n\
+         global_settings { assumed_gamma 1 }\n\
+         background { rgbt <1, 0, 0, 0.25> }\n\
+         sphere { 0, 1 pigment { srgb 0.5 } finish { ambient srgb 0.5 } }\n",
+    );
+    let scene = scene.unwrap_or_else(|| panic!("{diags:?}"));
+    // Reference §2.6: rendered as 0.75 red without alpha output.
+    assert_eq!(scene.background, Some(Color::rgb(0.75, 0.0, 0.0)));
+    let c = solid(&scene.objects[0]);
+    // Reference §2.4: srgb 0.5 is linear 0.2140.
+    assert!((c.r - 0.2140).abs() < 1e-4, "{c:?}");
+    assert!(
+        diags
+            .iter()
+            .all(|d| !d.contains("assumed_gamma not specified"))
+    );
+    let (_, diags, _) = eval_text("#version 3.7;\nsphere { 0, 1 }\n");
+    assert!(
+        diags
+            .iter()
+            .any(|d| d.contains("assumed_gamma not specified")),
+        "{diags:?}"
+    );
+}
+
+#[test]
+fn patterned_texture_and_maps_from_text() {
+    let (scene, diags, _) = eval_text(
+        "#declare T1 = texture { pigment { rgb 1 } }\n\
+         #declare T2 = texture { pigment { rgb 0 } finish { phong 1 } }\n\
+         plane { y, 0 texture { checker texture { T1 } texture { T2 } scale 2 } }\n\
+         plane { y, 0 texture { gradient x texture_map { [0 T1] [1 pigment { rgb x }] } } }\n\
+         sphere { 0, 1 pigment { bozo pigment_map { [0 rgb 1] [0.5 bozo color_map { [0 rgb 0] [1 rgb 1] }] } } }\n",
+    );
+    let scene = scene.unwrap_or_else(|| panic!("{diags:?}"));
+    let t = scene.objects[0].texture.as_ref().unwrap();
+    let TextureLayer::Mapped {
+        pattern,
+        map,
+        transform,
+    } = &t.layers[0]
+    else {
+        panic!("{t:?}")
+    };
+    assert_eq!(pattern.kind, PatternKind::Checker);
+    assert_eq!(map.len(), 2);
+    assert_eq!(transform.point(DVec3::ONE), DVec3::splat(2.0));
+    let t = scene.objects[1].texture.as_ref().unwrap();
+    let TextureLayer::Mapped { map, .. } = &t.layers[0] else {
+        panic!()
+    };
+    assert_eq!(map[1].0, 1.0);
+    let TextureLayer::Plain(p) = &scene.objects[2].texture.as_ref().unwrap().layers[0] else {
+        panic!()
+    };
+    let PigmentKind::PigmentMapped { map, .. } = &p.pigment.kind else {
+        panic!()
+    };
+    assert!(matches!(map[1].1.kind, PigmentKind::ColorMapped { .. }));
+}
