@@ -279,6 +279,11 @@ fn sample_scenes_survey() {
     }
     let mut scenes = Vec::new();
     walk(root, &mut scenes);
+    // Scenes write files with #fopen into the current directory: give them a scratch one.
+    let scratch =
+        std::env::temp_dir().join(format!("whitted_sample_survey_{}", std::process::id()));
+    let _ = std::fs::create_dir_all(&scratch);
+    std::env::set_current_dir(&scratch).expect("scratch directory");
     scenes.sort();
     let mut counts: std::collections::BTreeMap<String, (usize, String)> = Default::default();
     let mut ok = 0;
@@ -314,6 +319,7 @@ fn sample_scenes_survey() {
     }
     let mut sorted: Vec<_> = counts.into_iter().collect();
     sorted.sort_by_key(|e| std::cmp::Reverse(e.1.0));
+    let _ = std::fs::remove_dir_all(&scratch);
     eprintln!(
         "{ok} of {} sample scenes evaluate without errors",
         scenes.len()
