@@ -43,6 +43,10 @@ impl<'a> Interp<'a> {
         let body = match items {
             [item] => match &item.kind {
                 ItemKind::Expr(e) => self.compile_fn(e, &params)?,
+                // `function { spline {...} }`: a spline called like a function, `F(t)` giving a vector.
+                ItemKind::Block(b) if b.keyword == "spline" => {
+                    return self.spline_block(b, item.span);
+                }
                 _ => FnExpr::Builtin(UNSUPPORTED, vec![]),
             },
             [] => return Err(Diag::error(span, "empty function body")),
