@@ -20,10 +20,21 @@ const INTERNAL: &str = "internal";
 impl<'a> Interp<'a> {
     /// `function [(params)] { body }` as a value.
     pub fn function_block(&mut self, block: &'a Block, span: Span) -> Result<Value<'a>, Diag> {
-        let params: Vec<Name> = if block.params.is_empty() {
-            vec!["x".into(), "y".into(), "z".into()]
-        } else {
+        // `function(a, b)` may reach us as bracketed "dims" of plain identifiers rather than params.
+        let dim_names: Option<Vec<Name>> = block
+            .dims
+            .iter()
+            .map(|d| match &d.kind {
+                ExprKind::Ident(n) => Some(n.clone()),
+                _ => None,
+            })
+            .collect();
+        let params: Vec<Name> = if !block.params.is_empty() {
             block.params.iter().map(|(n, _)| n.clone()).collect()
+        } else if let Some(names) = dim_names.filter(|n| !n.is_empty()) {
+            names
+        } else {
+            vec!["x".into(), "y".into(), "z".into()]
         };
         let items = match &block.body {
             Some(Body::Items(items)) => items.as_slice(),
@@ -32,6 +43,10 @@ impl<'a> Interp<'a> {
         let body = match items {
             [item] => match &item.kind {
                 ItemKind::Expr(e) => self.compile_fn(e, &params)?,
+                // `function { spline {...} }`: a spline called like a function, `F(t)` giving a vector.
+                ItemKind::Block(b) if b.keyword == "spline" => {
+                    return self.spline_block(b, item.span);
+                }
                 _ => FnExpr::Builtin(UNSUPPORTED, vec![]),
             },
             [] => return Err(Diag::error(span, "empty function body")),
@@ -64,6 +79,10 @@ impl<'a> Interp<'a> {
                 Some(i) => FnExpr::Param(i),
                 None => unreachable_const(e)?,
             },
+            ExprKind::Unary(UnOp::Not, _) => {
+                return Err(Diag::error(e.span, "`!` is not available inside functions")
+                    .with_help("POV-Ray's function syntax has no `!`; compare with 0 instead"));
+            }
             ExprKind::Unary(op, inner) => {
                 FnExpr::Unary(*op, Box::new(self.compile_fn(inner, params)?))
             }
@@ -128,7 +147,7 @@ impl<'a> Interp<'a> {
                 } else {
                     match self.lookup(callee) {
                         Some(Value::Function(f)) => {
-                            if f.params.len() != compiled.len() {
+                            if f.params.len() != compiled.len() && !is_internal(&f.func.body) {
                                 return Err(Diag::error(
                                     e.span,
                                     format!(
@@ -156,6 +175,8 @@ impl<'a> Interp<'a> {
                     }
                 }
             }
+            // `F(x,y,z).gray` of pigment and vector functions: only their float use is missing.
+            ExprKind::Member(..) => FnExpr::Builtin(UNSUPPORTED, vec![]),
             _ => {
                 return Err(Diag::error(
                     e.span,
@@ -290,4 +311,10 @@ pub fn call(body: &FnExpr, args: &[f64]) -> Result<f64, String> {
 
 fn f(b: bool) -> f64 {
     if b { 1.0 } else { 0.0 }
+}
+
+/// Whether a function is one of functions.inc's `internal(n)` functions (their parameter count is
+/// their own, not the `x, y, z` of `function { ... }`).
+pub fn is_internal(body: &FnExpr) -> bool {
+    matches!(body, FnExpr::Builtin(name, _) if *name == INTERNAL)
 }

@@ -72,6 +72,7 @@ impl From<Diagnostic> for Diag {
 /// A symbol-table entry: a value, or (for a macro parameter bound to a bare identifier) an alias of
 /// the caller's variable.
 #[derive(Debug, Clone)]
+#[allow(clippy::large_enum_variant)] // values are the common case; boxing them would cost every lookup
 enum Entry<'a> {
     Value(Value<'a>),
     Alias { scope: usize, name: Name },
@@ -150,6 +151,9 @@ impl<'a> Cursor<'a> {
     }
 }
 
+/// An item with the item list it belongs to and its index there.
+pub type Located<'a> = (&'a Item, &'a [Item], usize);
+
 /// The interpreter.
 pub struct Interp<'a> {
     /// Every source file read so far (included files are added as they are read).
@@ -175,7 +179,11 @@ pub struct Interp<'a> {
     macro_depth: usize,
     include_depth: usize,
     loop_iterations: u64,
+    /// The iteration limit (tests lower it).
+    pub(crate) loop_limit: u64,
     pub(crate) rand_streams: Vec<u32>,
+    /// Files opened with `#fopen`.
+    pub(crate) files: super::fileio::UserFiles,
     main_file: FileId,
 }
 
@@ -203,7 +211,9 @@ impl<'a> Interp<'a> {
             macro_depth: 0,
             include_depth: 0,
             loop_iterations: 0,
+            loop_limit: MAX_LOOP_ITERATIONS,
             rand_streams: Vec::new(),
+            files: Default::default(),
             main_file: main,
         };
         for (name, value) in &options.declares {
@@ -350,8 +360,61 @@ impl<'a> Interp<'a> {
         Ok(item)
     }
 
+    /// Like [`Interp::next_item`], also giving the item list the item belongs to and its index there.
+    pub fn next_item_located(&mut self, cur: &mut Cursor<'a>) -> Result<Option<Located<'a>>, Diag> {
+        let Some(item) = self.advance(cur)? else {
+            return Ok(None);
+        };
+        let Some(frame) = cur.frames.last_mut() else {
+            return Ok(None);
+        };
+        let at = frame.pos;
+        frame.pos += 1;
+        Ok(Some((item, frame.items, at)))
+    }
+
+    /// Runs `items` as a body (directives and macro calls expanded) and evaluates what it leaves as one
+    /// value: a single item, or several consecutive items of one list (`color red 1 green 0`).
+    pub fn expanded_value(
+        &mut self,
+        items: &'a [Item],
+        span: Span,
+        what: &str,
+    ) -> Result<Value<'a>, Diag> {
+        let mut cur = Cursor::new(items);
+        let mut got: Vec<Located<'a>> = Vec::new();
+        let mut first_value = None;
+        while let Some(found) = self.next_item_located(&mut cur)? {
+            if got.is_empty() {
+                // Evaluated at once: it may be the last item of a macro whose locals go when we move on.
+                first_value = Some(self.item_value(found.0));
+            }
+            got.push(found);
+        }
+        match (got.len(), first_value) {
+            (0, _) | (_, None) => Err(Diag::error(span, format!("{what} gives no value"))),
+            (1, Some(v)) => v,
+            (n, Some(_)) => {
+                let (_, list, start) = got[0];
+                let consecutive = got
+                    .iter()
+                    .enumerate()
+                    .all(|(k, (_, l, i))| std::ptr::eq(*l, list) && *i == start + k);
+                if !consecutive {
+                    return Err(Diag::error(span, format!("{what} gives several values")));
+                }
+                let slice = &list[start..start + n];
+                let whole = slice[0].span.join(slice[n - 1].span);
+                self.items_value(slice, whole)
+            }
+        }
+    }
+
     /// The item [`Interp::next_item`] would return, without consuming it (directives before it are
     /// run, since they cannot be skipped anyway).
+    ///
+    /// Evaluate an item taken with `next_item` *before* peeking past it: if it was the last item of a
+    /// macro body, peeking leaves the macro and drops its local variables.
     pub fn peek_item(&mut self, cur: &mut Cursor<'a>) -> Result<Option<&'a Item>, Diag> {
         self.advance(cur)
     }
@@ -487,10 +550,13 @@ impl<'a> Interp<'a> {
 
     fn count_iteration(&mut self, span: Span) -> Result<(), Diag> {
         self.loop_iterations += 1;
-        if self.loop_iterations > MAX_LOOP_ITERATIONS {
+        if self.loop_iterations > self.loop_limit {
             return Err(Diag::error(
                 span,
-                format!("more than {MAX_LOOP_ITERATIONS} loop iterations: is this loop endless?"),
+                format!(
+                    "more than {} loop iterations: is this loop endless?",
+                    self.loop_limit
+                ),
             ));
         }
         Ok(())
@@ -663,7 +729,7 @@ impl<'a> Interp<'a> {
                 }
                 Ok(())
             }
-            Directive::Other { name, .. } => Err(self.unsupported(span, &format!("#{name}"))),
+            Directive::Other { name, args } => self.file_directive(name, args, span),
         }
     }
 
@@ -912,9 +978,10 @@ impl<'a> Interp<'a> {
                             None => {
                                 return Err(Diag::error(
                                     arg.span,
-                                    format!("undeclared identifier `{name}`"),
+                                    format!("cannot pass the undeclared identifier `{name}` as a macro argument"),
                                 )
-                                .with_label("passed to a macro parameter"));
+                                .with_label("not declared")
+                                .with_help("declare it before the call"));
                             }
                         }
                     } else {
@@ -949,44 +1016,8 @@ impl<'a> Interp<'a> {
         call_span: Span,
     ) -> Result<Value<'a>, Diag> {
         let (scope_depth, call_depth) = self.bind_macro(def, args, call_span)?;
-        let mut cur = Cursor::new(&def.body);
-        let Some(first) = self.next_item(&mut cur)? else {
-            return Err(Diag::error(call_span, format!("macro `{}` gives no value", def.name))
-                .with_label("used as a value here")
-                .with_help("a macro used in an expression must leave one expression or block in its body"));
-        };
-        // Collect everything the body leaves, evaluating while its table is still open.
-        let mut rest: Vec<&'a Item> = Vec::new();
-        let value = if self.peek_item(&mut cur)?.is_some() {
-            rest.push(first);
-            while let Some(item) = self.next_item(&mut cur)? {
-                rest.push(item);
-            }
-            if rest.iter().all(|i| i.span.file == rest[0].span.file) && rest.len() > 1 {
-                // Several items (e.g. `color red 1 green 0`): they must be consecutive items of one body.
-                let span = rest[0].span.join(rest[rest.len() - 1].span);
-                if let Some(slice) = contiguous(&def.body, &rest) {
-                    self.items_value(slice, span)?
-                } else {
-                    return Err(Diag::error(
-                        call_span,
-                        format!("macro `{}` gives several values", def.name),
-                    )
-                    .with_label("used as one value here"));
-                }
-            } else {
-                return Err(Diag::error(
-                    call_span,
-                    format!("macro `{}` gives several values", def.name),
-                )
-                .with_label("used as one value here"));
-            }
-        } else {
-            let v = self.item_value(first)?;
-            while self.next_item(&mut cur)?.is_some() {}
-            v
-        };
-        // The cursor has ended the call frame? No: the body frame was a plain frame; close the call.
+        let value = self.expanded_value(&def.body, call_span, &format!("macro `{}`", def.name))?;
+        // The body was the cursor's root frame, so the call itself is closed here.
         self.leave_call(scope_depth, call_depth);
         Ok(value)
     }
@@ -998,7 +1029,33 @@ impl<'a> Interp<'a> {
     pub fn items_value(&mut self, items: &'a [Item], span: Span) -> Result<Value<'a>, Diag> {
         match items {
             [] => Err(Diag::error(span, "a value is missing here")),
+            _ if items
+                .iter()
+                .any(|i| matches!(i.kind, ItemKind::Directive(_))) =>
+            {
+                // `#declare T = #if (A) texture {...} #else texture {...} #end`
+                self.expanded_value(items, span, "this declaration")
+            }
             [single] => self.item_value(single),
+            _ if items
+                .iter()
+                .all(|i| matches!(&i.kind, ItemKind::Block(b) if b.keyword == "texture")) =>
+            {
+                // `#declare T = texture {...} texture {...}`: a layered texture, the last on top.
+                let mut layers = Vec::new();
+                for item in items {
+                    match self.item_value(item)? {
+                        Value::Texture(t) => layers.extend(t.layers),
+                        other => {
+                            return Err(Diag::error(
+                                item.span,
+                                format!("texture expected but {} found", other.type_name()),
+                            ));
+                        }
+                    }
+                }
+                Ok(Value::Texture(crate::desc::Texture { layers, span }))
+            }
             _ => super::scene::items_value(self, items, span),
         }
     }
@@ -1123,6 +1180,11 @@ impl<'a> Interp<'a> {
         Ok(file)
     }
 
+    /// Forgets the parsed include files (a scene may rewrite a file with `#write` and include it again).
+    pub(crate) fn clear_parse_cache(&mut self) {
+        self.parsed.clear();
+    }
+
     /// The folders searched for include files, in order.
     pub fn search_dirs(&self) -> Vec<PathBuf> {
         let mut dirs = vec![PathBuf::from(".")];
@@ -1211,15 +1273,4 @@ pub fn array_index(
         flat = flat * d + *i as usize;
     }
     Ok(flat)
-}
-
-/// The items as one slice of `body`, if they are consecutive items of it.
-fn contiguous<'a>(body: &'a [Item], items: &[&'a Item]) -> Option<&'a [Item]> {
-    let start = body.iter().position(|b| std::ptr::eq(b, items[0]))?;
-    let slice = body.get(start..start + items.len())?;
-    slice
-        .iter()
-        .zip(items)
-        .all(|(a, b)| std::ptr::eq(a, *b))
-        .then_some(slice)
 }

@@ -6,12 +6,16 @@
 pub mod array;
 pub mod builtins;
 pub mod expr;
+pub mod fileio;
 pub mod format;
 pub mod function;
 pub mod interp;
 pub mod scene;
 pub mod spline;
 pub mod value;
+
+#[cfg(test)]
+mod tests;
 
 use std::path::PathBuf;
 
