@@ -13,5 +13,6 @@ pub mod desc;
 pub mod diagnostics;
 pub mod eval;
 pub mod lower;
+pub mod pattern;
 pub mod render;
 pub mod syntax;
