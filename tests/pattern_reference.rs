@@ -9,6 +9,7 @@
 use std::collections::BTreeMap;
 
 use glam::DVec3;
+use whitted::color::Color;
 use whitted::desc::{self, CrackleForm, PatternKind as K, Transform, Turbulence, Warp, Wave};
 use whitted::pattern::{self, noise};
 
@@ -17,10 +18,11 @@ struct Sample {
     values: Vec<f64>,
 }
 
-fn load() -> BTreeMap<String, Vec<Sample>> {
+/// The reference lines of one kind: `V` pattern values, `C` colour-map colours.
+fn load(prefix: &str) -> BTreeMap<String, Vec<Sample>> {
     let text = include_str!("pattern_data/patterns.txt");
     let mut cases: BTreeMap<String, Vec<Sample>> = BTreeMap::new();
-    for line in text.lines().filter(|l| l.starts_with("V ")) {
+    for line in text.lines().filter(|l| l.starts_with(prefix)) {
         let mut f = line.split_whitespace().skip(1);
         let name = f.next().expect("name").to_string();
         let nums: Vec<f64> = f.map(|s| s.parse().expect("number")).collect();
@@ -289,7 +291,7 @@ const TOLERANCE: f64 = 1e-9;
 
 #[test]
 fn patterns_match_povray() {
-    let cases = load();
+    let cases = load("V ");
     assert!(cases.len() > 70, "reference data missing cases");
     let mut failures = Vec::new();
     let mut report = Vec::new();
@@ -341,6 +343,101 @@ fn patterns_match_povray() {
     assert!(
         failures.is_empty(),
         "{} cases differ from POV-Ray:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+/// The pigment of each colour-map case of patterns.pov: its pattern and the map the renderer
+/// would use (the default map when the pigment gives none).
+fn map_case(name: &str) -> Option<(desc::Pattern, desc::ColorMap)> {
+    let default = |k: K| {
+        let m = pattern::default_color_map(&k);
+        (pat(k), m)
+    };
+    Some(match name {
+        "map_default_gradient" => default(K::Gradient(DVec3::X)),
+        "map_default_bozo" => default(K::Bozo),
+        "map_default_wood" => default(K::Wood),
+        "map_default_marble" => default(K::Marble),
+        "map_default_agate" => default(K::Agate { turbulence: 1.0 }),
+        "map_default_radial" => default(K::Radial),
+        "map_default_mandel" => default(K::Mandel {
+            iterations: 25,
+            exponent: 2,
+        }),
+        "map_default_brick" => default(K::Brick {
+            size: v(8.0, 3.0, 4.5),
+            mortar: 0.5,
+        }),
+        "map_default_checker" => default(K::Checker),
+        "map_default_hexagon" => default(K::Hexagon),
+        "map_default_square" => default(K::Square),
+        "map_default_triangular" => default(K::Triangular),
+        "map_custom" => (
+            pat(K::Gradient(DVec3::X)),
+            desc::ColorMap {
+                entries: vec![
+                    (0.1, Color::rgbft(0.2, 0.4, 0.6, 0.1, 0.3)),
+                    (0.25, Color::rgb(1.0, 1.0, 1.0)),
+                    (0.25, Color::rgbft(1.0, 0.0, 0.0, 0.5, 0.0)),
+                    (0.8, Color::rgbft(0.0, 0.3, 1.0, 0.0, 0.7)),
+                ],
+            },
+        ),
+        "map_single" => (
+            pat(K::Gradient(DVec3::Y)),
+            desc::ColorMap {
+                entries: vec![(0.3, Color::rgb(1.0, 0.5, 0.0))],
+            },
+        ),
+        _ => return None,
+    })
+}
+
+/// POV-Ray keeps colours in single precision: its colours carry f32 rounding of the map entries
+/// and of the interpolation.
+const COLOR_TOLERANCE: f64 = 1e-6;
+
+#[test]
+fn color_maps_match_povray() {
+    let cases = load("C ");
+    assert!(cases.len() >= 14, "reference colour data missing cases");
+    let mut failures = Vec::new();
+    for (name, samples) in &cases {
+        let Some((d, map)) = map_case(name) else {
+            failures.push(format!(
+                "{name}: no scene description for this reference case"
+            ));
+            continue;
+        };
+        let lowered = pattern::lower(&d, 2, 10).unwrap_or_else(|e| panic!("{name}: {e:?}"));
+        let mut max_err: f64 = 0.0;
+        let mut worst = None;
+        for s in samples {
+            let got = pattern::color_map_lookup(&map, lowered.value(s.p)).to_array();
+            for (g, want) in got.iter().zip(&s.values) {
+                let err = (g - want).abs();
+                if !(err <= max_err) {
+                    max_err = err;
+                    worst = Some((s.p, got, s.values.clone()));
+                }
+            }
+        }
+        println!(
+            "{name:28} max error {max_err:.3e} over {} points",
+            samples.len()
+        );
+        if !(max_err <= COLOR_TOLERANCE) {
+            let (p, g, w) = worst.expect("a sample");
+            failures.push(format!(
+                "{name}: max error {max_err:.3e} at {p:?}: got {g:?}, POV-Ray {w:?}"
+            ));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} colour maps differ from POV-Ray:\n{}",
         failures.len(),
         failures.join("\n")
     );

@@ -130,4 +130,28 @@ EmitV("dturb_params", 2.3, 0.6, 4, PW)
 #declare F = function { pattern { gradient <1, 1, 1> warp { spherical orientation <1, 1, 0> dist_exp 0.5 } } } Pat("warp_spherical", PW)
 #declare F = function { pattern { gradient <1, 2, 3> warp { toroidal major_radius 2 dist_exp 0.5 } } } Pat("warp_toroidal", PW)
 #declare F = function { pattern { gradient <1, 2, 3> warp { planar y, 0.3 } } } Pat("warp_planar", PW)
+// Colour maps: pigment functions give the looked-up colour (all five components).
+#macro EmitC(Name, Pts)
+  #for (I, 0, N - 1)
+    #local Q = Pts[I];
+    #local C = F(Q.x, Q.y, Q.z);
+    #write(Out, "C ", Name, " ", P20(Q.x), " ", P20(Q.y), " ", P20(Q.z), " ", P20(C.red), " ", P20(C.green), " ", P20(C.blue), " ", P20(C.filter), " ", P20(C.transmit), "\n")
+  #end
+  #undef F
+#end
+#declare F = function { pigment { gradient x } } EmitC("map_default_gradient", PW)
+#declare F = function { pigment { bozo } } EmitC("map_default_bozo", PW)
+#declare F = function { pigment { wood } } EmitC("map_default_wood", PW)
+#declare F = function { pigment { marble } } EmitC("map_default_marble", PW)
+#declare F = function { pigment { agate } } EmitC("map_default_agate", PW)
+#declare F = function { pigment { radial } } EmitC("map_default_radial", PW)
+#declare F = function { pigment { mandel 25 } } EmitC("map_default_mandel", PU)
+#declare F = function { pigment { brick } } EmitC("map_default_brick", PW)
+#declare F = function { pigment { checker } } EmitC("map_default_checker", PW)
+#declare F = function { pigment { hexagon } } EmitC("map_default_hexagon", PW)
+#declare F = function { pigment { square } } EmitC("map_default_square", PW)
+#declare F = function { pigment { triangular } } EmitC("map_default_triangular", PW)
+#declare F = function { pigment { gradient x color_map { [0.1 rgbft <0.2, 0.4, 0.6, 0.1, 0.3>] [0.25 rgb 1] [0.25 rgbf <1, 0, 0, 0.5>] [0.8 rgbt <0, 0.3, 1, 0.7>] } } } EmitC("map_custom", PW)
+#declare F = function { pigment { gradient y color_map { [0.3 rgb <1, 0.5, 0>] } } } EmitC("map_single", PW)
+
 #fclose Out
