@@ -136,7 +136,7 @@ fn normals_match_povray() {
             }
         }
         println!("normal {case:2} {name:45} max error {max_err:.2e} over {used} pixels");
-        if used < (SIZE * SIZE / 4) as usize || !(max_err <= TOLERANCE) {
+        if used < (SIZE * SIZE / 4) as usize || max_err.is_nan() || max_err > TOLERANCE {
             failures.push(format!(
                 "normal case {case} ({name}): max error {max_err:.2e} over {used} pixels"
             ));

@@ -322,7 +322,7 @@ fn patterns_match_povray() {
             let got = eval(s.p);
             for (g, want) in got.iter().zip(&s.values) {
                 let err = (g - want).abs();
-                if !(err <= max_err) {
+                if err.is_nan() || err > max_err {
                     max_err = err;
                     worst = Some((s.p, *g, *want));
                 }
@@ -332,7 +332,7 @@ fn patterns_match_povray() {
             "{name:28} max error {max_err:.3e} over {} points",
             samples.len()
         ));
-        if !(max_err <= TOLERANCE) {
+        if max_err.is_nan() || max_err > TOLERANCE {
             let (p, g, w) = worst.expect("a sample");
             failures.push(format!(
                 "{name}: max error {max_err:.3e} at {p:?}: got {g}, POV-Ray {w}"
@@ -418,7 +418,7 @@ fn color_maps_match_povray() {
             let got = pattern::color_map_lookup(&map, lowered.value(s.p)).to_array();
             for (g, want) in got.iter().zip(&s.values) {
                 let err = (g - want).abs();
-                if !(err <= max_err) {
+                if err.is_nan() || err > max_err {
                     max_err = err;
                     worst = Some((s.p, got, s.values.clone()));
                 }
@@ -428,7 +428,7 @@ fn color_maps_match_povray() {
             "{name:28} max error {max_err:.3e} over {} points",
             samples.len()
         );
-        if !(max_err <= COLOR_TOLERANCE) {
+        if max_err.is_nan() || max_err > COLOR_TOLERANCE {
             let (p, g, w) = worst.expect("a sample");
             failures.push(format!(
                 "{name}: max error {max_err:.3e} at {p:?}: got {g:?}, POV-Ray {w:?}"

@@ -10,8 +10,9 @@ use super::rands::pattern_rand;
 
 /// POV-Ray's `EPSILON`.
 pub(crate) const EPSILON: f64 = 1.0e-10;
-const M_PI: f64 = 3.1415926535897932384626;
-const M_PI_2: f64 = 1.57079632679489661923;
+// POV-Ray's M_PI and M_PI_2 literals round to exactly these doubles.
+const M_PI: f64 = std::f64::consts::PI;
+const M_PI_2: f64 = std::f64::consts::FRAC_PI_2;
 const SQRT3: f64 = 1.7320508075688772935274463415059;
 const SQRT3_2: f64 = 0.86602540378443864676372317075294;
 
@@ -213,6 +214,8 @@ pub(crate) fn crackle(p: DVec3, c: &Crackle, noise_generator: u32) -> f64 {
             + f.y * min2.powf(1.0 / metric)
             + f.z * min3.powf(1.0 / metric)
     };
+    // min/max rather than clamp: a NaN distance gives 1, never a NaN value.
+    #[allow(clippy::manual_clamp)]
     tf.min(1.0).max(0.0)
 }
 

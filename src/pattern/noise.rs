@@ -14,8 +14,8 @@ const EPSILON: f64 = 1.0e-10;
 /// Lattice offset POV-Ray subtracts before masking to the 4096-periodic grid ("ridiculously large
 /// scaling values").
 const MIN_LATTICE: i32 = -10000;
-/// POV-Ray's `TWO_M_PI` literal.
-pub const TWO_M_PI: f64 = 6.283185307179586476925286766560;
+/// POV-Ray's `TWO_M_PI` (its literal rounds to exactly τ).
+pub const TWO_M_PI: f64 = std::f64::consts::TAU;
 
 /// The 267 gradient/offset values of POV-Ray's `RTable`. These numeric constants are part of the
 /// definition of POV-Ray's noise function: they are POV-Ray's table values, entered as data because
@@ -119,7 +119,7 @@ fn build_tables() -> Tables {
             }
             let v = DVec3::from_array(c);
             let s = v.x * v.x + v.y * v.y + v.z * v.z;
-            if !(s > 1.0 || s < 1.0e-5) {
+            if (1.0e-5..=1.0).contains(&s) {
                 break v * (1.0 / s.sqrt());
             }
         };

@@ -5,7 +5,8 @@ use glam::{DAffine3, DMat3, DVec3};
 use super::kinds::EPSILON;
 use super::noise::{self, Fbm, TWO_M_PI, hash3d};
 
-const M_PI: f64 = 3.1415926535897932384626;
+/// POV-Ray's M_PI literal rounds to exactly this double.
+const M_PI: f64 = std::f64::consts::PI;
 /// POV-Ray clamps warped coordinates to ±1e17.
 const COORDINATE_LIMIT: f64 = 1.0e17;
 
