@@ -28,4 +28,14 @@ for c in 0 1 2 3 4 5 6 7 8 9 10 11; do
     }
     cp "$work/normal_$c.png" "$data/normal_$c.png"
 done
+# Render-time pattern values: one image per case of pigments.pov.
+cp "$data/pigments.pov" "$work/"
+for c in 0 1; do
+    (cd "$work" && povray +Ipigments.pov "Declare=CASE=$c" "+Opigment_$c.png" +W24 +H24 -A +FN16 \
+        File_Gamma=1.0 -D -GA >"$work/log" 2>&1) || {
+        cat "$work/log" >&2
+        exit 1
+    }
+    cp "$work/pigment_$c.png" "$data/pigment_$c.png"
+done
 echo "wrote $(grep -c '^[VC] ' "$data/patterns.txt") reference lines to $data/patterns.txt"
