@@ -164,6 +164,30 @@ fn case(name: &str) -> Option<desc::Pattern> {
             p.turbulence = Some(Turbulence::new(v(0.1, 0.2, 0.0)))
         }),
         "wrinkles" => pat(K::Wrinkles),
+        "agate_ng1" => with(pat(K::Agate { turbulence: 1.0 }), |p| {
+            p.noise_generator = Some(1)
+        }),
+        "agate_ng3" => with(pat(K::Agate { turbulence: 1.0 }), |p| {
+            p.noise_generator = Some(3)
+        }),
+        "marble_turb_ng3" => with(pat(K::Marble), |p| {
+            p.turbulence = Some(Turbulence::new(DVec3::splat(0.6)));
+            p.noise_generator = Some(3);
+        }),
+        "spiral1_turb_ng1" => with(pat(K::Spiral1 { arms: 2.0 }), |p| {
+            p.turbulence = Some(Turbulence::new(DVec3::splat(0.4)));
+            p.noise_generator = Some(1);
+        }),
+        "wrinkles_ng1" => with(pat(K::Wrinkles), |p| p.noise_generator = Some(1)),
+        "wrinkles_ng3" => with(pat(K::Wrinkles), |p| p.noise_generator = Some(3)),
+        "dents_ng1" => with(pat(K::Dents), |p| p.noise_generator = Some(1)),
+        "crackle_solid_ng3" => with(pat(crackle(v(-1.0, 1.0, 0.0), 2.0, 0.0, true)), |p| {
+            p.noise_generator = Some(3)
+        }),
+        "warp_turb_ng3" => with(pat(K::Bozo), |p| {
+            p.warps = vec![Warp::Turbulence(Turbulence::new(DVec3::splat(0.5)))];
+            p.noise_generator = Some(3);
+        }),
         "wave_sine" => with(grad_x(), |p| p.wave = Wave::Sine),
         "wave_triangle" => with(grad_x(), |p| p.wave = Wave::Triangle),
         "wave_scallop" => with(grad_x(), |p| p.wave = Wave::Scallop),

@@ -104,6 +104,17 @@ EmitV("dturb_params", 2.3, 0.6, 4, PW)
 #declare F = function { pattern { wood turbulence <0.1, 0.2, 0> } } Pat("wood_turb", PW)
 #declare F = function { pattern { wrinkles } } Pat("wrinkles", PW)
 
+// Noise generators 1 and 3 through turbulence and the noise-based patterns.
+#declare F = function { pattern { agate noise_generator 1 } } Pat("agate_ng1", PW)
+#declare F = function { pattern { agate noise_generator 3 } } Pat("agate_ng3", PW)
+#declare F = function { pattern { marble turbulence 0.6 noise_generator 3 } } Pat("marble_turb_ng3", PW)
+#declare F = function { pattern { spiral1 2 turbulence 0.4 noise_generator 1 } } Pat("spiral1_turb_ng1", PW)
+#declare F = function { pattern { wrinkles noise_generator 1 } } Pat("wrinkles_ng1", PW)
+#declare F = function { pattern { wrinkles noise_generator 3 } } Pat("wrinkles_ng3", PW)
+#declare F = function { pattern { dents noise_generator 1 } } Pat("dents_ng1", PW)
+#declare F = function { pattern { crackle solid noise_generator 3 } } Pat("crackle_solid_ng3", PW)
+#declare F = function { pattern { bozo warp { turbulence 0.5 } noise_generator 3 } } Pat("warp_turb_ng3", PW)
+
 // Wave forms, frequency and phase.
 #declare F = function { pattern { gradient x sine_wave } } Pat("wave_sine", PW)
 #declare F = function { pattern { gradient x triangle_wave } } Pat("wave_triangle", PW)
