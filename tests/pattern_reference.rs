@@ -188,6 +188,26 @@ fn case(name: &str) -> Option<desc::Pattern> {
             p.warps = vec![Warp::Turbulence(Turbulence::new(DVec3::splat(0.5)))];
             p.noise_generator = Some(3);
         }),
+        "function" => {
+            use std::sync::Arc;
+            use whitted::desc::FnExpr as E;
+            use whitted::syntax::ast::BinOp;
+            let b = |op, l, r| E::Binary(op, Box::new(l), Box::new(r));
+            let body = b(
+                BinOp::Sub,
+                b(
+                    BinOp::Add,
+                    b(BinOp::Mul, E::Param(0), E::Const(0.3)),
+                    b(
+                        BinOp::Mul,
+                        b(BinOp::Mul, E::Param(1), E::Param(1)),
+                        E::Const(0.1),
+                    ),
+                ),
+                b(BinOp::Mul, E::Param(2), E::Const(0.2)),
+            );
+            pat(K::Function(Arc::new(desc::FunctionRef { body })))
+        }
         "wave_sine" => with(grad_x(), |p| p.wave = Wave::Sine),
         "wave_triangle" => with(grad_x(), |p| p.wave = Wave::Triangle),
         "wave_scallop" => with(grad_x(), |p| p.wave = Wave::Scallop),

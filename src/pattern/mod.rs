@@ -86,6 +86,8 @@ pub enum Kind {
     Waves,
     Wood,
     Wrinkles,
+    /// `function { ... }`: a user function of x, y, z; values above 1 wrap with `fmod(v, 1)`.
+    Function(Arc<desc::FunctionRef>),
 }
 
 /// A lowered pattern, ready for evaluation. Cheap to clone (wave sources are shared).
@@ -241,7 +243,16 @@ pub fn lower(
             Kind::Wrinkles
         }
         PatternKind::Object(_) => return Err(unsupported("object pattern")),
-        PatternKind::Function(_) => return Err(unsupported("function pattern")),
+        PatternKind::Function(f) => {
+            // A body the evaluator cannot run (e.g. an unsupported internal function) is reported
+            // now rather than rendering as a silent 0.
+            if let Err(e) = crate::eval::function::call(&f.body, &[0.0, 0.0, 0.0])
+                && e.starts_with("unsupported")
+            {
+                return Err(unsupported(&format!("function pattern: {e}")));
+            }
+            Kind::Function(f.clone())
+        }
         PatternKind::Unsupported(u) => return Err(u.clone()),
     };
 
@@ -528,6 +539,17 @@ impl Pattern {
                 self.classic_turbulence.as_ref().map(|t| (t.amount, &t.fbm)),
             ),
             Kind::Wrinkles => kinds::wrinkles(p, ng),
+            Kind::Function(f) => {
+                let v = crate::eval::function::call(&f.body, &[p.x, p.y, p.z]).unwrap_or(0.0);
+                // POV-Ray's function_pattern; NaN (0/0 in the user's function) becomes 0.
+                if v.is_nan() {
+                    0.0
+                } else if v > 1.0 {
+                    v % 1.0
+                } else {
+                    v
+                }
+            }
         }
     }
 }

@@ -398,6 +398,22 @@ pub fn vturbulence(lambda: f64, omega: f64, octaves: f64, p: DVec3) -> DVec3 {
     )
 }
 
+/// The functions.inc internals built on noise: `internal(76)` is `f_noise3d(x, y, z)` (the global
+/// noise generator) and `internal(78)` is `f_noise_generator(x, y, z, n)` (generator `n & 3`;
+/// 0 behaves like 1). Other numbers give `None`.
+pub fn internal_noise_function(
+    number: u32,
+    args: &[f64],
+    global_noise_generator: u32,
+) -> Option<f64> {
+    let p = DVec3::new(*args.first()?, *args.get(1)?, *args.get(2)?);
+    match number {
+        76 => Some(noise(p, global_noise_generator)),
+        78 => Some(noise(p, (*args.get(3)? as i32 & 3) as u32)),
+        _ => None,
+    }
+}
+
 /// POV-Ray's `cycloidal(v)`: `sin(2π v)` evaluated on the fractional part of `v` (odd in `v`).
 pub fn cycloidal(value: f64) -> f64 {
     if value >= 0.0 {

@@ -115,6 +115,9 @@ EmitV("dturb_params", 2.3, 0.6, 4, PW)
 #declare F = function { pattern { crackle solid noise_generator 3 } } Pat("crackle_solid_ng3", PW)
 #declare F = function { pattern { bozo warp { turbulence 0.5 } noise_generator 3 } } Pat("warp_turb_ng3", PW)
 
+// A function pattern (values above 1 wrap, negative ones wrap in the frequency step).
+#declare F = function { pattern { function { x * 0.3 + y * y * 0.1 - z * 0.2 } } } Pat("function", PW)
+
 // Wave forms, frequency and phase.
 #declare F = function { pattern { gradient x sine_wave } } Pat("wave_sine", PW)
 #declare F = function { pattern { gradient x triangle_wave } } Pat("wave_triangle", PW)
