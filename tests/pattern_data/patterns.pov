@@ -18,6 +18,9 @@ global_settings { assumed_gamma 1 }
 #declare PW[0] = <1234.567, -2345.678, 345.6789>;
 #declare PW[1] = <-0.25, 0.5, -0.75>;
 #declare PW[2] = <3, -2, 1>;
+// On map-entry values and integer cell boundaries.
+#declare PW[3] = <0.25, -1, 2>;
+#declare PW[4] = <0.8, 0, -3>;
 
 #fopen Out "patterns.out" write
 #macro P20(V) str(V, 0, 20) #end
