@@ -1,0 +1,152 @@
+//! Triangle meshes: shared vertices, index triples and their own BVH, with watertight queries.
+
+use super::aabb::Aabb;
+use super::bvh::Bvh;
+use super::triangle::{RayPre, intersect_triangle};
+use glam::DVec3;
+
+/// A mesh that cannot be built: an index triple names a vertex that does not exist.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("triangle {triangle} refers to vertex {index}, but the mesh has {vertices} vertices")]
+pub struct MeshError {
+    /// The offending triangle (in input order).
+    pub triangle: usize,
+    /// The out-of-range vertex index.
+    pub index: u32,
+    /// Number of vertices.
+    pub vertices: usize,
+}
+
+/// A hit on a mesh, in the mesh's (object) space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeshHit {
+    /// Ray parameter.
+    pub t: f64,
+    /// Barycentric weight of the triangle's second vertex.
+    pub u: f64,
+    /// Barycentric weight of the triangle's third vertex.
+    pub v: f64,
+    /// The triangle, as its index in the triples the mesh was built from.
+    pub triangle: u32,
+    /// The geometric normal `(v1 - v0) × (v2 - v0)`, not normalised.
+    pub normal: DVec3,
+}
+
+/// A triangle mesh in object space with its own BVH. Instances share one mesh; see
+/// [`super::Instance`].
+#[derive(Clone, Debug)]
+pub struct TriMesh {
+    vertices: Vec<DVec3>,
+    /// Index triples in BVH leaf order, so leaves index them directly.
+    tris: Vec<[u32; 3]>,
+    /// `ids[slot]`: the input index of the triangle at leaf slot `slot`.
+    ids: Vec<u32>,
+    bvh: Bvh,
+}
+
+impl TriMesh {
+    /// Builds a mesh from vertices and index triples (object space).
+    pub fn new(vertices: Vec<DVec3>, triangles: &[[u32; 3]]) -> Result<TriMesh, MeshError> {
+        let n = vertices.len();
+        for (triangle, t) in triangles.iter().enumerate() {
+            if let Some(&index) = t.iter().find(|&&i| i as usize >= n) {
+                return Err(MeshError {
+                    triangle,
+                    index,
+                    vertices: n,
+                });
+            }
+        }
+        let bounds: Vec<Aabb> = triangles
+            .iter()
+            .map(|t| Aabb::from_points(t.iter().map(|&i| vertices[i as usize])))
+            .collect();
+        let mut bvh = Bvh::build(&bounds);
+        drop(bounds);
+        let ids = bvh.take_order();
+        let tris = ids.iter().map(|&i| triangles[i as usize]).collect();
+        Ok(TriMesh {
+            vertices,
+            tris,
+            ids,
+            bvh,
+        })
+    }
+
+    /// Number of triangles.
+    pub fn len(&self) -> usize {
+        self.tris.len()
+    }
+
+    /// Whether the mesh has no triangle.
+    pub fn is_empty(&self) -> bool {
+        self.tris.is_empty()
+    }
+
+    /// The vertices, as given.
+    pub fn vertices(&self) -> &[DVec3] {
+        &self.vertices
+    }
+
+    /// Object-space box of all triangles (`None` for an empty mesh).
+    pub fn bounds(&self) -> Option<Aabb> {
+        self.bvh.bounds()
+    }
+
+    /// Bytes held by the mesh: vertices, triangles, the triangle order and the BVH.
+    pub fn memory_bytes(&self) -> usize {
+        self.vertices.capacity() * size_of::<DVec3>()
+            + self.tris.capacity() * 12
+            + self.ids.capacity() * 4
+            + self.bvh.memory_bytes()
+    }
+
+    #[inline(always)]
+    fn corners(&self, slot: u32) -> [DVec3; 3] {
+        let [a, b, c] = self.tris[slot as usize];
+        let v = &self.vertices;
+        [v[a as usize], v[b as usize], v[c as usize]]
+    }
+
+    /// The closest hit of the ray of `pre` in `(t_min, t_max)`. `t_min` must not be negative.
+    #[inline]
+    pub fn closest(&self, pre: &RayPre, t_min: f64, t_max: f64) -> Option<MeshHit> {
+        let mut best = None;
+        self.bvh
+            .closest_slots(&pre.boxes, t_min, t_max, |start, count, t_max| {
+                let mut t_max = t_max;
+                let mut found = false;
+                for slot in start..start + count {
+                    let [a, b, c] = self.corners(slot);
+                    if let Some(h) = intersect_triangle(pre, a, b, c, t_min, t_max) {
+                        t_max = h.t;
+                        best = Some((h, slot));
+                        found = true;
+                    }
+                }
+                found.then_some(t_max)
+            });
+        best.map(|(h, slot)| {
+            let [a, b, c] = self.corners(slot);
+            MeshHit {
+                t: h.t,
+                u: h.u,
+                v: h.v,
+                triangle: self.ids[slot as usize],
+                normal: (b - a).cross(c - a),
+            }
+        })
+    }
+
+    /// Whether the ray of `pre` hits any triangle in `(t_min, t_max)` (shadow rays).
+    #[inline]
+    pub fn any(&self, pre: &RayPre, t_min: f64, t_max: f64) -> bool {
+        self.bvh
+            .any_slots(&pre.boxes, t_min, t_max, |start, count| {
+                (start..start + count).any(|slot| {
+                    let [a, b, c] = self.corners(slot);
+                    intersect_triangle(pre, a, b, c, t_min, t_max).is_some()
+                })
+            })
+    }
+}
