@@ -6,6 +6,7 @@
 //! [`diagnostics`] is shared by all stages; [`compare`] measures images against each other (FLIP) and
 //! [`cli`] is the command line.
 
+pub mod accel;
 pub mod cli;
 pub mod color;
 pub mod compare;
