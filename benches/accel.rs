@@ -1,0 +1,228 @@
+//! Micro-benchmarks of src/accel: BVH build, primary and shadow rays on bumpy spheres, triangle test.
+//!
+//! `cargo bench --bench accel` prints rays/s (items/s) per benchmark. With `ACCEL_MEM=1` it instead
+//! builds the 1M-triangle mesh, prints its size and the process's peak RSS, and exits (for
+//! comparing with POV-Ray under `/usr/bin/time -v`).
+
+use divan::{Bencher, black_box, counter::ItemsCount};
+use glam::DVec3;
+use std::sync::LazyLock;
+use whitted::accel::{Aabb, Bvh, Ray, RayPre, TriMesh, intersect_triangle};
+
+const W: usize = 1024;
+const H: usize = 768;
+
+/// A bumpy latitude/longitude sphere of about `2·rings·segs` triangles (radius ≈ 1 at the origin).
+fn bumpy_sphere(rings: u32, segs: u32) -> (Vec<DVec3>, Vec<[u32; 3]>) {
+    let mut v = Vec::with_capacity(((rings + 1) * segs) as usize);
+    for i in 0..=rings {
+        let th = std::f64::consts::PI * i as f64 / rings as f64;
+        for j in 0..segs {
+            let ph = std::f64::consts::TAU * j as f64 / segs as f64;
+            let r = 1.0 + 0.02 * (17.0 * th).sin() * (23.0 * ph).sin();
+            v.push(DVec3::new(
+                r * th.sin() * ph.cos(),
+                r * th.cos(),
+                r * th.sin() * ph.sin(),
+            ));
+        }
+    }
+    let mut f = Vec::with_capacity((2 * rings * segs) as usize);
+    for i in 0..rings {
+        for j in 0..segs {
+            let a = i * segs + j;
+            let b = i * segs + (j + 1) % segs;
+            f.push([a, b, a + segs]);
+            f.push([b, b + segs, a + segs]);
+        }
+    }
+    (v, f)
+}
+
+struct Scene {
+    mesh: TriMesh,
+    bounds: Vec<Aabb>,
+    faces: usize,
+}
+
+fn scene(rings: u32, segs: u32) -> Scene {
+    let (v, f) = bumpy_sphere(rings, segs);
+    let bounds = f
+        .iter()
+        .map(|t| Aabb::from_points(t.map(|k| v[k as usize])))
+        .collect();
+    Scene {
+        mesh: TriMesh::new(v, &f).unwrap(),
+        bounds,
+        faces: f.len(),
+    }
+}
+
+static S100K: LazyLock<Scene> = LazyLock::new(|| scene(158, 316));
+static S1M: LazyLock<Scene> = LazyLock::new(|| scene(500, 1000));
+
+/// Pinhole camera at (0, 0.3, -3) looking at the origin, 1024×768: the sphere fills most of the
+/// middle of the image, the rest of the rays miss (as in a real primary pass).
+fn primary_rays() -> Vec<Ray> {
+    let eye = DVec3::new(0.0, 0.3, -3.0);
+    let fwd = (-eye).normalize();
+    let right = DVec3::Y.cross(fwd).normalize();
+    let up = fwd.cross(right);
+    let (w, h) = (W as f64, H as f64);
+    let half = (0.5f64 * 60f64.to_radians()).tan();
+    let mut rays = Vec::with_capacity(W * H);
+    for y in 0..H {
+        for x in 0..W {
+            let sx = (2.0 * (x as f64 + 0.5) / w - 1.0) * half * w / h;
+            let sy = (1.0 - 2.0 * (y as f64 + 0.5) / h) * half;
+            rays.push(Ray::new(eye, fwd + right * sx + up * sy));
+        }
+    }
+    rays
+}
+
+static PRIMARY: LazyLock<Vec<Ray>> = LazyLock::new(primary_rays);
+
+/// Shadow rays from the primary hits towards a point light, stopping at the light.
+fn shadow_rays(mesh: &TriMesh) -> Vec<(Ray, f64)> {
+    let light = DVec3::new(5.0, 5.0, -5.0);
+    PRIMARY
+        .iter()
+        .filter_map(|r| {
+            let h = mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY)?;
+            let p = r.at(h.t);
+            Some((Ray::new(p, light - p), 1.0))
+        })
+        .collect()
+}
+
+static SHADOW_100K: LazyLock<Vec<(Ray, f64)>> = LazyLock::new(|| shadow_rays(&S100K.mesh));
+static SHADOW_1M: LazyLock<Vec<(Ray, f64)>> = LazyLock::new(|| shadow_rays(&S1M.mesh));
+
+fn main() {
+    if std::env::var_os("ACCEL_MEM").is_some() {
+        let (v, f) = bumpy_sphere(500, 1000);
+        let mesh = TriMesh::new(v, &f).unwrap();
+        drop(f);
+        let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+        let hwm = status
+            .lines()
+            .find(|l| l.starts_with("VmHWM"))
+            .unwrap_or("VmHWM: ?");
+        println!(
+            "1M mesh: {} triangles, {} bytes held ({:.1} B/triangle); peak {hwm}",
+            mesh.len(),
+            mesh.memory_bytes(),
+            mesh.memory_bytes() as f64 / mesh.len() as f64
+        );
+        return;
+    }
+    for (name, s) in [("100k", &*S100K), ("1M", &*S1M)] {
+        let hits = PRIMARY
+            .iter()
+            .filter(|r| {
+                s.mesh
+                    .closest(&RayPre::new(r), 0.0, f64::INFINITY)
+                    .is_some()
+            })
+            .count();
+        println!(
+            "{name}: {} triangles, mesh {:.1} B/triangle, {:.0}% of primary rays hit",
+            s.faces,
+            s.mesh.memory_bytes() as f64 / s.faces as f64,
+            100.0 * hits as f64 / PRIMARY.len() as f64
+        );
+    }
+    divan::main();
+}
+
+fn bench_build(bencher: Bencher, s: &Scene) {
+    bencher
+        .counter(ItemsCount::new(s.faces))
+        .bench(|| Bvh::build(black_box(&s.bounds)));
+}
+
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn build_100k(bencher: Bencher) {
+    bench_build(bencher, &S100K);
+}
+
+#[divan::bench(sample_count = 3, sample_size = 1)]
+fn build_1m(bencher: Bencher) {
+    bench_build(bencher, &S1M);
+}
+
+fn bench_primary(bencher: Bencher, s: &Scene) {
+    let rays = &*PRIMARY;
+    bencher.counter(ItemsCount::new(rays.len())).bench(|| {
+        let mut n = 0u32;
+        for r in rays {
+            if let Some(h) = s.mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY) {
+                n = n.wrapping_add(h.triangle);
+            }
+        }
+        n
+    });
+}
+
+#[divan::bench(sample_count = 7, sample_size = 1)]
+fn primary_100k(bencher: Bencher) {
+    bench_primary(bencher, &S100K);
+}
+
+#[divan::bench(sample_count = 7, sample_size = 1)]
+fn primary_1m(bencher: Bencher) {
+    bench_primary(bencher, &S1M);
+}
+
+fn bench_shadow(bencher: Bencher, s: &Scene, rays: &[(Ray, f64)]) {
+    bencher.counter(ItemsCount::new(rays.len())).bench(|| {
+        rays.iter()
+            .filter(|(r, t_max)| s.mesh.any(&RayPre::new(r), 1e-9, *t_max))
+            .count()
+    });
+}
+
+#[divan::bench(sample_count = 7, sample_size = 1)]
+fn shadow_100k(bencher: Bencher) {
+    bench_shadow(bencher, &S100K, &SHADOW_100K);
+}
+
+#[divan::bench(sample_count = 7, sample_size = 1)]
+fn shadow_1m(bencher: Bencher) {
+    bench_shadow(bencher, &S1M, &SHADOW_1M);
+}
+
+/// The triangle test alone: 1024 rays × 64 triangles, about half of the pairs hit.
+#[divan::bench(sample_count = 20)]
+fn triangle_test(bencher: Bencher) {
+    let tris: Vec<[DVec3; 3]> = (0..64)
+        .map(|i| {
+            let z = 1.0 + i as f64 * 0.01;
+            let s = 0.3 + (i % 7) as f64 * 0.1;
+            [
+                DVec3::new(-s, -s, z),
+                DVec3::new(s, -s, z),
+                DVec3::new(0.0, s, z),
+            ]
+        })
+        .collect();
+    let pres: Vec<RayPre> = (0..1024)
+        .map(|i| {
+            let (x, y) = ((i % 32) as f64 / 16.0 - 1.0, (i / 32) as f64 / 16.0 - 1.0);
+            RayPre::new(&Ray::new(DVec3::ZERO, DVec3::new(x * 0.6, y * 0.6, 1.0)))
+        })
+        .collect();
+    bencher
+        .counter(ItemsCount::new(tris.len() * pres.len()))
+        .bench(|| {
+            let mut n = 0u32;
+            for pre in &pres {
+                for t in &tris {
+                    n += intersect_triangle(pre, t[0], t[1], t[2], 0.0, f64::INFINITY).is_some()
+                        as u32;
+                }
+            }
+            n
+        });
+}
