@@ -117,6 +117,10 @@ fn main() {
         );
         return;
     }
+    if std::env::var_os("ACCEL_CPU").is_some() {
+        cpu_report();
+        return;
+    }
     for (name, s) in [("100k", &*S100K), ("1M", &*S1M)] {
         let hits = PRIMARY
             .iter()
@@ -225,4 +229,136 @@ fn triangle_test(bencher: Bencher) {
             }
             n
         });
+}
+
+/// Variants for choosing the design (same rays and triangles, through the generic [`Bvh`] API
+/// with a triangle callback): the slab test forced scalar vs the run-time dispatched one (AVX2),
+/// and leaf sizes 2 / 4 / 8.
+struct Generic {
+    v: Vec<DVec3>,
+    f: Vec<[u32; 3]>,
+    bvh: [Bvh; 3],
+}
+
+static G100K: LazyLock<Generic> = LazyLock::new(|| {
+    let (v, f) = bumpy_sphere(158, 316);
+    let bounds: Vec<Aabb> = f
+        .iter()
+        .map(|t| Aabb::from_points(t.map(|k| v[k as usize])))
+        .collect();
+    let bvh = [2, 4, 8].map(|leaf| Bvh::build_with_leaf(&bounds, leaf));
+    Generic { v, f, bvh }
+});
+
+fn bench_generic(bencher: Bencher, which: usize, scalar: bool) {
+    let g = &*G100K;
+    let rays = &*PRIMARY;
+    bencher.counter(ItemsCount::new(rays.len())).bench(|| {
+        let mut n = 0u32;
+        for r in rays {
+            let pre = RayPre::new(r);
+            let tri = |i: u32, t_max: f64| {
+                let [a, b, c] = g.f[i as usize].map(|k| g.v[k as usize]);
+                intersect_triangle(&pre, a, b, c, 0.0, t_max).map(|h| h.t)
+            };
+            let bvh = &g.bvh[which];
+            let h = if scalar {
+                bvh.closest_scalar(r, 0.0, f64::INFINITY, tri)
+            } else {
+                bvh.closest(r, 0.0, f64::INFINITY, tri)
+            };
+            n = n.wrapping_add(h.map_or(0, |h| h.0));
+        }
+        n
+    });
+}
+
+#[divan::bench(sample_count = 5, sample_size = 1, args = [2, 4, 8])]
+fn variant_100k_leaf(bencher: Bencher, leaf: usize) {
+    bench_generic(
+        bencher,
+        [2, 4, 8].iter().position(|&l| l == leaf).unwrap(),
+        false,
+    );
+}
+
+#[divan::bench(sample_count = 5, sample_size = 1)]
+fn variant_100k_leaf4_scalar_slab(bencher: Bencher) {
+    bench_generic(bencher, 1, true);
+}
+
+/// Nanoseconds this thread has run on a CPU (Linux schedstat): unlike wall time, not inflated
+/// when other processes share the cores.
+fn thread_cpu_ns() -> u64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse().ok())
+        .unwrap_or(0)
+}
+
+/// The median over 5 runs of CPU time per item of `f` (which handles `items` items).
+fn cpu_median(items: usize, mut f: impl FnMut() -> usize) -> f64 {
+    let mut v: Vec<f64> = (0..5)
+        .map(|_| {
+            let t = thread_cpu_ns();
+            black_box(f());
+            (thread_cpu_ns() - t) as f64 / items as f64
+        })
+        .collect();
+    v.sort_by(f64::total_cmp);
+    v[2]
+}
+
+/// `ACCEL_CPU=1`: per-ray CPU times (medians of 5), for a machine shared with other jobs.
+fn cpu_report() {
+    for (name, s, shadow) in [("100k", &*S100K, &*SHADOW_100K), ("1M", &*S1M, &*SHADOW_1M)] {
+        let rays = &*PRIMARY;
+        let p = cpu_median(rays.len(), || {
+            rays.iter()
+                .filter(|r| {
+                    s.mesh
+                        .closest(&RayPre::new(r), 0.0, f64::INFINITY)
+                        .is_some()
+                })
+                .count()
+        });
+        let hits: Vec<Ray> = rays
+            .iter()
+            .filter(|r| {
+                s.mesh
+                    .closest(&RayPre::new(r), 0.0, f64::INFINITY)
+                    .is_some()
+            })
+            .copied()
+            .collect();
+        let ph = cpu_median(hits.len(), || {
+            hits.iter()
+                .filter(|r| {
+                    s.mesh
+                        .closest(&RayPre::new(r), 0.0, f64::INFINITY)
+                        .is_some()
+                })
+                .count()
+        });
+        let sh = cpu_median(shadow.len(), || {
+            shadow
+                .iter()
+                .filter(|(r, t)| s.mesh.any(&RayPre::new(r), 1e-9, *t))
+                .count()
+        });
+        let t = std::time::Instant::now();
+        let c = thread_cpu_ns();
+        black_box(Bvh::build(&s.bounds));
+        let (bw, bc) = (
+            t.elapsed().as_secs_f64(),
+            (thread_cpu_ns() - c) as f64 * 1e-9,
+        );
+        println!(
+            "{name}: primary {p:.0} ns/ray ({:.2} M rays/s/core), primary hitting {ph:.0} ns/ray \
+             ({:.2} M/s), shadow {sh:.0} ns/ray ({:.2} M/s); build {bw:.2} s wall, {bc:.2} s on this thread",
+            1e3 / p,
+            1e3 / ph,
+            1e3 / sh
+        );
+    }
 }
