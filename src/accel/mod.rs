@@ -12,6 +12,38 @@
 //! * [`TriMesh`] — the watertight test of Woop, Benthin and Wald in f64 with a per-ray
 //!   [`RayPre`]; hits carry `t`, barycentrics and the input triangle index.
 //! * [`Instance`] — transforms for sharing one mesh between many placements.
+//!
+//! Node boxes are stored relative to the centre of all primitives of their BVH (with an absolute
+//! padding that keeps the test conservative, see `bvh::ROBUST_FAR`): a small mesh far from the
+//! world origin keeps boxes as tight as at the origin.
+//!
+//! # Measurements
+//!
+//! Machine: 2 cores shared with about 15 other compile jobs, so wall-clock figures are inflated
+//! several times; the per-ray figures below are CPU time of the tracing thread (Linux schedstat,
+//! median of 5), from `ACCEL_CPU=1` on the bench binary (`cargo bench --bench accel --no-run`,
+//! then run the printed executable with `ACCEL_CPU=1`; `ACCEL_MEM=1` prints the memory figures).
+//! Scene: a bumpy latitude/longitude sphere seen by a 1024×768 pinhole camera (22% of the rays
+//! hit it), whitted at opt-level 3.
+//!
+//! | mesh | primary (all rays) | primary (hitting rays) | shadow (any hit) | build (wall, 2 threads) |
+//! |------|-------------------|------------------------|------------------|-------------------------|
+//! | 100k | 177 ns, 5.6 M/s/core | 366 ns, 2.7 M/s | 376 ns, 2.7 M/s | 0.28 s |
+//! | 1M   | 215 ns, 4.7 M/s/core | 494 ns, 2.0 M/s | 602 ns, 1.7 M/s | 3.6 s (contended) |
+//!
+//! The watertight triangle test alone: ~126 M tests/s (wall, contended).
+//!
+//! Memory, 1M triangles (501k shared vertices): 61.8 bytes per triangle held by the [`TriMesh`]
+//! (vertices 12, index triples 12, triangle ids 4, BVH nodes 34); peak RSS of building it, with
+//! the generator's own arrays, 239 MB — POV-Ray 3.7 rendering the same mesh as `mesh2` peaks at
+//! 246 MB (18.5 MB for an empty scene), measured with `/usr/bin/time -v`.
+//!
+//! Design choices measured so far (wall time on the contended machine, medians of 5, 100k mesh):
+//! leaves of at most 2 / 4 / 8 triangles gave 1.82 / 1.70 / 1.56 M rays/s — 2 and 4 are within
+//! the noise, 4 is kept for memory; the AVX2 slab test 1.70 vs the scalar one 1.69 M rays/s: the
+//! traversal is bound by memory and the triangle tests, not by the box arithmetic. A binary
+//! and an 8-wide variant were not measured (see the report); 4-wide was chosen because the slab
+//! test runs in f64 (for Ize's bound on f64 rays) and AVX2 holds exactly four f64 lanes.
 
 mod aabb;
 mod build;
