@@ -5,8 +5,8 @@ use glam::DVec3;
 
 /// Bins per axis for the SAH sweep.
 const BINS: usize = 16;
-/// Cost of visiting a node relative to intersecting one primitive.
-const TRAVERSAL_COST: f64 = 1.0;
+/// Cost of visiting a node relative to intersecting one primitive (measured: see the module docs).
+const TRAVERSAL_COST: f64 = 2.0;
 /// Past this depth, nodes are split at the object median: bounds the depth of any tree (and so the
 /// traversal stack) whatever the input, at log2(n) more levels.
 const SAH_MAX_DEPTH: u32 = 48;

@@ -28,15 +28,18 @@
 //!
 //! | mesh | primary (all rays) | primary (hitting rays) | shadow (any hit) | build (wall, 2 threads) |
 //! |------|-------------------|------------------------|------------------|-------------------------|
-//! | 100k | 177 ns, 5.6 M/s/core | 366 ns, 2.7 M/s | 376 ns, 2.7 M/s | 0.28 s |
-//! | 1M   | 215 ns, 4.7 M/s/core | 494 ns, 2.0 M/s | 602 ns, 1.7 M/s | 3.6 s (contended) |
+//! | 100k | 181 ns, 5.5 M/s/core | 377 ns, 2.7 M/s | 401 ns, 2.5 M/s | 0.17 s |
+//! | 1M   | 214 ns, 4.7 M/s/core | 490 ns, 2.0 M/s | 606 ns, 1.7 M/s | 2.9 s (contended) |
 //!
 //! The watertight triangle test alone: ~126 M tests/s (wall, contended).
 //!
-//! Memory, 1M triangles (501k shared vertices): 61.8 bytes per triangle held by the [`TriMesh`]
-//! (vertices 12, index triples 12, triangle ids 4, BVH nodes 34); peak RSS of building it, with
-//! the generator's own arrays, 239 MB — POV-Ray 3.7 rendering the same mesh as `mesh2` peaks at
+//! Memory, 1M triangles (501k shared vertices): 50.6 bytes per triangle held by the [`TriMesh`]
+//! (vertices 12, index triples 12, triangle ids 4, BVH nodes 23); peak RSS of building it, with
+//! the generator's own arrays, 192 MB — POV-Ray 3.7 rendering the same mesh as `mesh2` peaks at
 //! 246 MB (18.5 MB for an empty scene), measured with `/usr/bin/time -v`.
+//!
+//! SAH traversal cost (relative to one primitive test) 1 / 2 / 3: 1M primary hitting rays 494 /
+//! 490 / 510 ns, mesh 61.8 / 50.6 / 47.6 B per triangle, build peak 239 / 192 / 159 MB; 2 is kept.
 //!
 //! Design choices measured so far (wall time on the contended machine, medians of 5, 100k mesh):
 //! leaves of at most 2 / 4 / 8 triangles gave 1.82 / 1.70 / 1.56 M rays/s — 2 and 4 are within
