@@ -581,7 +581,8 @@ impl Lowerer<'_> {
                     tri: Triangle {
                         points: points.map(|p| t.point(p)),
                     },
-                    normals: normals.map(|n| t.normal(n)),
+                    // POV-Ray normalizes the vertex normals (when parsed and when transformed).
+                    normals: normals.map(|n| unit_or_x(t.normal(unit_or_x(n)))),
                 }))
             }
             desc::Shape::Polygon { points } => {
@@ -645,6 +646,11 @@ impl Lowerer<'_> {
     }
 }
 
+/// A unit vector; POV-Ray replaces zero normals by `<1,0,0>`.
+fn unit_or_x(n: DVec3) -> DVec3 {
+    n.try_normalize().unwrap_or(DVec3::X)
+}
+
 fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
     let v = |i: u32| m.vertices.get(i as usize).copied();
     let tris = m
@@ -653,11 +659,8 @@ fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
         .filter_map(|f| {
             let points = [v(f.vertices[0])?, v(f.vertices[1])?, v(f.vertices[2])?];
             let normals = f.normals.and_then(|n| {
-                Some([
-                    *m.normals.get(n[0] as usize)?,
-                    *m.normals.get(n[1] as usize)?,
-                    *m.normals.get(n[2] as usize)?,
-                ])
+                let nv = |k: u32| m.normals.get(k as usize).map(|&n| unit_or_x(n));
+                Some([nv(n[0])?, nv(n[1])?, nv(n[2])?])
             });
             let uvs = f.uvs.and_then(|n| {
                 Some([

@@ -1060,3 +1060,224 @@ fn legacy_and_fog_match_povray() {
         bad * 100.0
     );
 }
+
+const MESH_SKY_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0,2.5,-6> look_at <0,0.6,0> right x*4/3 }
+sky_sphere { pigment { gradient y color_map { [0 rgb <0.9,0.9,1>] [0.5 rgb <0.3,0.4,0.9>] [1 rgb <0.1,0.1,0.5>] } } }
+light_source { <-5,9,-7> rgb 1 }
+plane { y, -1 pigment { rgb 0.7 } }
+mesh2 {
+  vertex_vectors { 5, <-1,-1,-1>, <1,-1,-1>, <1,-1,1>, <-1,-1,1>, <0,0.8,0> }
+  normal_vectors { 5, <-1,0.3,-1>, <1,0.3,-1>, <1,0.3,1>, <-1,0.3,1>, <0,1,0> }
+  texture_list { 2, texture { pigment { rgb <1,0.3,0.1> } finish { phong 0.6 } } texture { pigment { rgb <0.2,0.8,0.3> } } }
+  face_indices { 4, <0,1,4>, 0, <1,2,4>, 1, <2,3,4>, 0, <3,0,4>, 1 }
+  normal_indices { 4, <0,1,4>, <1,2,4>, <2,3,4>, <3,0,4> }
+  inside_vector y
+  translate <-2.2,0,0.5>
+}
+polygon { 10, <0,0>, <2,0>, <2,2>, <0,2>, <0,0>, <0.5,0.5>, <1.5,0.5>, <1.5,1.5>, <0.5,1.5>, <0.5,0.5>
+  pigment { rgb <1,0.9,0.2> } translate <-0.6,-0.9,-1> }
+smooth_triangle { <1.2,-1,0>, <-0.5,0,-1>, <3,-1,0>, <0.5,0,-1>, <2.1,1.6,0.5>, <0,1,-0.5> pigment { rgb <0.4,0.6,1> } finish { phong 0.7 } }
+intersection { sphere { <0,0,0>, 1 } box { <-0.7,-0.7,-0.7>, <0.7,0.7,0.7> } inverse clipped_by { plane { -z, 0.2 } }
+  pigment { rgb <0.9,0.5,0.9> } translate <1.9,1.6,2.5> }
+merge { sphere { <-0.4,0,0>, 0.6 } sphere { <0.4,0,0>, 0.6 } pigment { rgbf <0.6,1,0.8,0.7> } interior { ior 1.3 } translate <0,1.9,1.2> }
+";
+
+fn mesh_sky_scene() -> SceneDesc {
+    let mut d = scene37();
+    let sky = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Gradient(DVec3::Y)),
+            map: desc::ColorMap {
+                entries: vec![
+                    (0.0, Color::rgb(0.9, 0.9, 1.0)),
+                    (0.5, Color::rgb(0.3, 0.4, 0.9)),
+                    (1.0, Color::rgb(0.1, 0.1, 0.5)),
+                ],
+            },
+        },
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    d.sky_spheres.push(desc::SkySphere {
+        pigments: vec![sky],
+        emission: DVec3::ONE,
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    });
+    d.lights
+        .push(light(DVec3::new(-5.0, 9.0, -7.0), DVec3::ONE));
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: -1.0,
+        },
+        Some(texture(Color::rgb(0.7, 0.7, 0.7), finish(|_| {}))),
+    ));
+    let v = |x, y, z| DVec3::new(x, y, z);
+    let face = |a, b, c, t| desc::MeshFace {
+        vertices: [a, b, c],
+        normals: Some([a, b, c]),
+        uvs: None,
+        textures: Some([t, t, t]),
+    };
+    let mesh = desc::Mesh {
+        vertices: vec![
+            v(-1.0, -1.0, -1.0),
+            v(1.0, -1.0, -1.0),
+            v(1.0, -1.0, 1.0),
+            v(-1.0, -1.0, 1.0),
+            v(0.0, 0.8, 0.0),
+        ],
+        normals: vec![
+            v(-1.0, 0.3, -1.0),
+            v(1.0, 0.3, -1.0),
+            v(1.0, 0.3, 1.0),
+            v(-1.0, 0.3, 1.0),
+            v(0.0, 1.0, 0.0),
+        ],
+        uvs: Vec::new(),
+        faces: vec![
+            face(0, 1, 4, 0),
+            face(1, 2, 4, 1),
+            face(2, 3, 4, 0),
+            face(3, 0, 4, 1),
+        ],
+        textures: vec![
+            texture(Color::rgb(1.0, 0.3, 0.1), finish(|f| f.phong = 0.6)),
+            texture(Color::rgb(0.2, 0.8, 0.3), finish(|_| {})),
+        ],
+        inside_vector: Some(DVec3::Y),
+    };
+    d.objects.push(with_transform(
+        object(desc::Shape::Mesh(Arc::new(mesh)), None),
+        Transform::translate(v(-2.2, 0.0, 0.5)),
+    ));
+    let poly = [
+        (0.0, 0.0),
+        (2.0, 0.0),
+        (2.0, 2.0),
+        (0.0, 2.0),
+        (0.0, 0.0),
+        (0.5, 0.5),
+        (1.5, 0.5),
+        (1.5, 1.5),
+        (0.5, 1.5),
+        (0.5, 0.5),
+    ];
+    d.objects.push(with_transform(
+        object(
+            desc::Shape::Polygon {
+                points: poly.iter().map(|&(x, y)| v(x, y, 0.0)).collect(),
+            },
+            Some(texture(Color::rgb(1.0, 0.9, 0.2), finish(|_| {}))),
+        ),
+        Transform::translate(v(-0.6, -0.9, -1.0)),
+    ));
+    d.objects.push(object(
+        desc::Shape::SmoothTriangle {
+            points: [v(1.2, -1.0, 0.0), v(3.0, -1.0, 0.0), v(2.1, 1.6, 0.5)],
+            normals: [v(-0.5, 0.0, -1.0), v(0.5, 0.0, -1.0), v(0.0, 1.0, -0.5)],
+        },
+        Some(texture(
+            Color::rgb(0.4, 0.6, 1.0),
+            finish(|f| f.phong = 0.7),
+        )),
+    ));
+    let t = Transform::translate(v(1.9, 1.6, 2.5));
+    let mut inter = object(
+        desc::Shape::Csg {
+            op: desc::CsgOp::Intersection,
+            children: vec![
+                with_transform(
+                    object(
+                        desc::Shape::Sphere {
+                            center: DVec3::ZERO,
+                            radius: 1.0,
+                        },
+                        None,
+                    ),
+                    t,
+                ),
+                with_transform(
+                    object(
+                        desc::Shape::Box {
+                            min: DVec3::splat(-0.7),
+                            max: DVec3::splat(0.7),
+                        },
+                        None,
+                    ),
+                    t,
+                ),
+            ],
+        },
+        Some(texture(Color::rgb(0.9, 0.5, 0.9), finish(|_| {}))),
+    );
+    inter.flags.inverse = true;
+    inter.clipped_by.push(with_transform(
+        object(
+            desc::Shape::Plane {
+                normal: -DVec3::Z,
+                distance: 0.2,
+            },
+            None,
+        ),
+        t,
+    ));
+    d.objects.push(with_transform(inter, t));
+    let t = Transform::translate(v(0.0, 1.9, 1.2));
+    let mut merge = object(
+        desc::Shape::Csg {
+            op: desc::CsgOp::Merge,
+            children: vec![
+                with_transform(
+                    object(
+                        desc::Shape::Sphere {
+                            center: v(-0.4, 0.0, 0.0),
+                            radius: 0.6,
+                        },
+                        None,
+                    ),
+                    t,
+                ),
+                with_transform(
+                    object(
+                        desc::Shape::Sphere {
+                            center: v(0.4, 0.0, 0.0),
+                            radius: 0.6,
+                        },
+                        None,
+                    ),
+                    t,
+                ),
+            ],
+        },
+        Some(texture(
+            Color::rgbft(0.6, 1.0, 0.8, 0.7, 0.0),
+            finish(|_| {}),
+        )),
+    );
+    merge.interior = Some(desc::Interior {
+        ior: 1.3,
+        ..desc::Interior::default()
+    });
+    d.objects.push(with_transform(merge, t));
+    d.camera = look_at_camera(v(0.0, 2.5, -6.0), v(0.0, 0.6, 0.0), 4.0 / 3.0);
+    d
+}
+
+#[test]
+fn meshes_sky_and_csg_match_povray() {
+    let (w, h) = (80, 60);
+    let Some(reference) = povray_linear("meshsky", MESH_SKY_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) =
+        compare_with_povray(&lowered(&mesh_sky_scene()), &reference, w, h, 2.0 / 255.0);
+    assert!(
+        bad < 0.005,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}

@@ -171,19 +171,17 @@ impl<'a> Tracer<'a> {
     fn shade(&self, ray: &Ray, hit: &Hit, st: &RayState) -> Color {
         let i = ray.dir;
         let p = ray.at(hit.shape.t);
+        // Like POV-Ray, smooth shapes have only their interpolated normal: it decides the side too.
         let n_out = hit
             .shape
-            .normal
-            .try_normalize()
+            .shading
+            .and_then(|s| s.try_normalize())
+            .or_else(|| hit.shape.normal.try_normalize())
             .filter(|n| n.is_finite())
             .unwrap_or(-i);
         let back = n_out.dot(i) > 0.0;
         let nraw = if back { -n_out } else { n_out };
-        let n = match hit.shape.shading.and_then(|s| s.try_normalize()) {
-            Some(s) if back => -s,
-            Some(s) => s,
-            None => nraw,
-        };
+        let n = nraw;
         let sf = Surface { p, i, nraw, n, hit };
         let tex = self.texture_of(hit, back);
         // A texture made of one texture map blends the shaded results of its entries.
@@ -454,7 +452,7 @@ impl<'a> Tracer<'a> {
                 break;
             };
             let q = ray.at(hit.shape.t);
-            let back = hit.shape.normal.dot(s.dir) > 0.0;
+            let back = hit.shape.shading.unwrap_or(hit.shape.normal).dot(s.dir) > 0.0;
             layers.clear();
             self.collect_layers(self.texture_of(&hit, back), q, &mut layers);
             for layer in &layers {
