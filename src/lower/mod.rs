@@ -89,3 +89,6 @@ pub fn lower(desc: &SceneDesc, options: &LowerOptions) -> (Option<Scene>, Diagno
     let failed = report.diags.iter().any(|d| d.is_error());
     (if failed { None } else { Some(scene) }, report.diags)
 }
+
+#[cfg(test)]
+mod tests;

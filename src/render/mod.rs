@@ -18,7 +18,7 @@ pub mod shapes;
 pub mod texture;
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;
 
 use rayon::prelude::*;
 

@@ -1281,3 +1281,219 @@ fn meshes_sky_and_csg_match_povray() {
         bad * 100.0
     );
 }
+
+/// One pixel of a flat-lit scene: an orthographic camera looking along +z at objects in front of
+/// a background, ambient 1 and no lights.
+fn flat_pixel(objects: Vec<desc::Object>, background: Color, legacy: bool) -> [f32; 4] {
+    let mut d = if legacy {
+        SceneDesc {
+            language_version: 3.62,
+            ..SceneDesc::default()
+        }
+    } else {
+        scene37()
+    };
+    d.background = Some(background);
+    d.objects = objects;
+    d.camera = desc::Camera {
+        kind: desc::CameraKind::Orthographic,
+        location: DVec3::new(0.0, 0.0, -10.0),
+        direction: DVec3::Z,
+        right: DVec3::X,
+        up: DVec3::Y,
+        ..desc::Camera::default()
+    };
+    pixel(&lowered(&d), 2, 2, 1, 1)
+}
+
+fn flat_plane(layers: Vec<(Color, Arc<desc::Finish>)>) -> desc::Object {
+    let tex = desc::Texture {
+        layers: layers
+            .into_iter()
+            .map(|(c, f)| {
+                desc::TextureLayer::Plain(desc::PlainTexture {
+                    pigment: desc::Pigment::solid(c),
+                    normal: None,
+                    finish: f,
+                })
+            })
+            .collect(),
+        span: Span::detached(),
+    };
+    let mut o = object(
+        desc::Shape::Plane {
+            normal: -DVec3::Z,
+            distance: 0.0,
+        },
+        Some(tex),
+    );
+    o.flags.hollow = Some(true);
+    o
+}
+
+#[test]
+fn layers_filter_transmit_and_reflection_rules() {
+    let amb1 = || finish(|f| f.ambient = DVec3::ONE);
+    let green = Color::rgb(0.0, 1.0, 0.0);
+    // §3.3 ✔: top rgbt <0,0,1,0.5> over opaque red, ambient 1 → (0.5, 0, 0.5) (last layer written is the top).
+    let p = flat_pixel(
+        vec![flat_plane(vec![
+            (Color::rgb(1.0, 0.0, 0.0), amb1()),
+            (Color::rgbft(0.0, 0.0, 1.0, 0.0, 0.5), amb1()),
+        ])],
+        Color::BLACK,
+        false,
+    );
+    assert!(close3(p, [0.5, 0.0, 0.5], 1e-6), "{p:?}");
+    // rgbf <1,0,0,0.5> over green → (0.5,0,0); rgbt → (0.5,0.5,0); rgbft <1,0,0,.3,.3> over <.5,1,0> → (0.7, 0.3, 0).
+    let p = flat_pixel(
+        vec![flat_plane(vec![(
+            Color::rgbft(1.0, 0.0, 0.0, 0.5, 0.0),
+            amb1(),
+        )])],
+        green,
+        false,
+    );
+    assert!(close3(p, [0.5, 0.0, 0.0], 1e-6), "{p:?}");
+    let p = flat_pixel(
+        vec![flat_plane(vec![(
+            Color::rgbft(1.0, 0.0, 0.0, 0.0, 0.5),
+            amb1(),
+        )])],
+        green,
+        false,
+    );
+    assert!(close3(p, [0.5, 0.5, 0.0], 1e-6), "{p:?}");
+    let p = flat_pixel(
+        vec![flat_plane(vec![(
+            Color::rgbft(1.0, 0.0, 0.0, 0.3, 0.3),
+            amb1(),
+        )])],
+        Color::rgb(0.5, 1.0, 0.0),
+        false,
+    );
+    assert!(close3(p, [0.7, 0.3, 0.0], 1e-6), "{p:?}");
+    // §2.5 ✔: rgbf <.5,.5,.5,.5>, ambient 1 over black → 0.25 (3.7) vs 0.375 (legacy).
+    let half = Color::rgbft(0.5, 0.5, 0.5, 0.5, 0.0);
+    assert!(close3(
+        flat_pixel(vec![flat_plane(vec![(half, amb1())])], Color::BLACK, false),
+        [0.25; 3],
+        1e-6
+    ));
+    assert!(close3(
+        flat_pixel(vec![flat_plane(vec![(half, amb1())])], Color::BLACK, true),
+        [0.375; 3],
+        1e-6
+    ));
+    // Reflection is added: ambient 1 red + reflection 0.5 of a green background = (1, 0.5, 0).
+    let refl = finish(|f| {
+        f.ambient = DVec3::ONE;
+        f.reflection.min = DVec3::splat(0.5);
+        f.reflection.max = DVec3::splat(0.5);
+    });
+    let mut mirror = flat_plane(vec![(Color::rgb(1.0, 0.0, 0.0), refl)]);
+    // Tilt it so that the reflected ray misses the plane and sees the background.
+    mirror.transform = Transform::rotate(DVec3::new(0.0, 30.0, 0.0));
+    let p = flat_pixel(vec![mirror], green, false);
+    assert!(close3(p, [1.0, 0.5, 0.0], 1e-6), "{p:?}");
+    // conserve_energy: transparent rgbt 1, reflection 0.5, background green 0.5 → 0.75 without, 0.5 with.
+    for (conserve, expect) in [(false, 0.75), (true, 0.5)] {
+        let fin = finish(|f| {
+            f.ambient = DVec3::ZERO;
+            f.diffuse = 0.0;
+            f.reflection.min = DVec3::splat(0.5);
+            f.reflection.max = DVec3::splat(0.5);
+            f.conserve_energy = conserve;
+        });
+        let mut o = flat_plane(vec![(Color::rgbft(1.0, 1.0, 1.0, 0.0, 1.0), fin)]);
+        o.transform = Transform::rotate(DVec3::new(0.0, 30.0, 0.0));
+        let p = flat_pixel(vec![o], Color::rgb(0.0, 0.5, 0.0), false);
+        assert!(
+            (p[1] as f64 - expect).abs() < 1e-6,
+            "conserve {conserve}: {p:?}"
+        );
+    }
+    // §2.6 ✔: background rgbt <1,0,0,0.25> renders as 0.75 red (3.7); legacy drops transmit → 1.0.
+    assert!(close3(
+        flat_pixel(Vec::new(), Color::rgbft(1.0, 0.0, 0.0, 0.0, 0.25), false),
+        [0.75, 0.0, 0.0],
+        1e-6
+    ));
+    assert!(close3(
+        flat_pixel(Vec::new(), Color::rgbft(1.0, 0.0, 0.0, 0.0, 0.25), true),
+        [1.0, 0.0, 0.0],
+        1e-6
+    ));
+}
+
+#[test]
+fn camera_inside_solid_plane_gets_no_fog() {
+    // §3.12 ✔ pitfall: plane{z,0} contains a camera at z = −10, so camera rays get no fog; hollow restores it.
+    let fog = desc::Fog {
+        fog_type: 1,
+        distance: 10.0,
+        color: Color::rgb(1.0, 0.0, 0.0),
+        turbulence: None,
+        turb_depth: 0.5,
+        octaves: 6,
+        omega: 0.5,
+        lambda: 2.0,
+        offset: 0.0,
+        alt: 0.0,
+        up: DVec3::Y,
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    for hollow in [false, true] {
+        let mut d = scene37();
+        d.fogs.push(fog.clone());
+        let mut wall = object(
+            desc::Shape::Plane {
+                normal: DVec3::Z,
+                distance: 0.0,
+            },
+            Some(texture(Color::WHITE, finish(|f| f.ambient = DVec3::ONE))),
+        );
+        wall.flags.hollow = Some(hollow);
+        d.objects.push(wall);
+        d.camera.location = DVec3::new(0.0, 0.0, -10.0);
+        let p = pixel(&lowered(&d), 1, 1, 0, 0);
+        // With fog, a white surface at distance 10 → (1, e⁻¹, e⁻¹).
+        let e = if hollow { (-1.0f64).exp() } else { 1.0 };
+        assert!(close3(p, [1.0, e, e], 1e-6), "hollow {hollow}: {p:?}");
+    }
+}
+
+#[test]
+fn png_and_exr_output() {
+    use crate::render::output::{OutputOptions, write_exr, write_png};
+    let mut img = crate::render::Image::new(2, 1, crate::render::scene::GammaMode::Assumed(1.0));
+    img.pixels = vec![[0.5, 0.2, 0.01, 1.0], [2.0, -1.0, 0.0, 0.5]];
+    let dir = std::env::temp_dir().join(format!("whitted-output-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p8 = dir.join("a.png");
+    write_png(&p8, &img, &OutputOptions::default()).unwrap();
+    let back = image::open(&p8).unwrap().to_rgb8();
+    assert_eq!(back.get_pixel(0, 0).0, [188, 124, 25]);
+    assert_eq!(back.get_pixel(1, 0).0, [255, 0, 0]);
+    let p16 = dir.join("b.png");
+    write_png(
+        &p16,
+        &img,
+        &OutputOptions {
+            bit_depth: 16,
+            alpha: true,
+            ..OutputOptions::default()
+        },
+    )
+    .unwrap();
+    let back = image::open(&p16).unwrap().to_rgba16();
+    assert_eq!(back.get_pixel(1, 0).0[3], 32768);
+    let exr = dir.join("c.exr");
+    write_exr(&exr, &img).unwrap();
+    let back = image::open(&exr).unwrap().to_rgba32f();
+    assert_eq!(back.get_pixel(1, 0).0, [2.0, -1.0, 0.0, 0.5]);
+    // Only the three files: no temporary file left behind.
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 3);
+    let _ = std::fs::remove_dir_all(&dir);
+}
