@@ -335,6 +335,9 @@ impl Lowerer<'_> {
         own_interior: Option<u32>,
     ) {
         let inv = push != obj.flags.inverse;
+        if obj.uv_mapping {
+            self.report.unsupported("uv_mapping", obj.span);
+        }
         let mut conds = conds.to_vec();
         // The clip solids were built in `build`: the parts after the object's own solid.
         if !obj.clipped_by.is_empty() {

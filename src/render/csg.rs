@@ -9,9 +9,13 @@ use super::shapes::ShapeHit;
 /// Which surfaces a ray can see.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RayKind {
+    /// Camera rays and their transmitted continuations (`no_image` objects are skipped).
     Primary,
+    /// Reflected rays and everything below them (`no_reflection` objects are skipped).
     Reflection,
-    Refraction,
+    /// Rays that see every surface (inside queries, tests).
+    Any,
+    /// Shadow rays (`no_shadow` objects are skipped).
     Shadow,
 }
 
@@ -31,7 +35,7 @@ impl Geometry {
         match kind {
             RayKind::Primary => !p.flags.no_image,
             RayKind::Reflection => !p.flags.no_reflection,
-            RayKind::Refraction => true,
+            RayKind::Any => true,
             RayKind::Shadow => !p.flags.no_shadow,
         }
     }

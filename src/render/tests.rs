@@ -446,16 +446,52 @@ fn deterministic_for_any_thread_count() {
 
 #[test]
 fn render_benchmark() {
-    // Not a timing assertion: prints primary rays per second for a small scene.
-    let s = lowered(&demo_scene());
-    let (w, h) = (160, 120);
+    // Not a timing assertion: prints rays per second for a scene of 400 spheres (reflective and
+    // transparent), a checkered plane and two lights, at 320×240.
+    let mut d = demo_scene();
+    for i in 0..20 {
+        for k in 0..20 {
+            let c = DVec3::new(i as f64 - 9.5, -0.7, k as f64 + 2.0) * DVec3::new(0.6, 1.0, 0.6);
+            let col = if (i + k) % 3 == 0 {
+                Color::rgbft(0.8, 0.9, 1.0, 0.6, 0.0)
+            } else {
+                Color::rgb(0.9, 0.5, 0.3)
+            };
+            let mut o = object(
+                desc::Shape::Sphere {
+                    center: c,
+                    radius: 0.25,
+                },
+                Some(texture(
+                    col,
+                    finish(|f| {
+                        f.reflection.min = DVec3::splat(0.2);
+                        f.reflection.max = DVec3::splat(0.2);
+                        f.phong = 0.5;
+                    }),
+                )),
+            );
+            o.interior = Some(desc::Interior {
+                ior: 1.3,
+                ..desc::Interior::default()
+            });
+            d.objects.push(o);
+        }
+    }
+    d.lights
+        .push(light(DVec3::new(6.0, 5.0, -2.0), DVec3::splat(0.5)));
+    let s = lowered(&d);
+    let (w, h) = (320, 240);
     let start = std::time::Instant::now();
     let img = render(&s, &RenderOptions::new(w, h));
     let secs = start.elapsed().as_secs_f64();
     assert!(img.pixels.iter().all(|p| p.iter().all(|c| c.is_finite())));
     println!(
-        "render benchmark: {w}x{h} in {secs:.3} s = {:.0} primary rays/s",
-        (w * h) as f64 / secs
+        "render benchmark: {w}x{h}, {} primitives, {:.3} s = {:.0} pixels/s on {} threads",
+        s.geometry.prims.len(),
+        secs,
+        (w * h) as f64 / secs,
+        rayon::current_num_threads()
     );
 }
 

@@ -365,9 +365,16 @@ impl<'a> Tracer<'a> {
                 DVec3::ONE
             };
             let w = st.weight * fil.abs().max_element();
+            // Transmitted rays of camera rays are still image rays; below a reflection they stay
+            // reflection rays (POV-Ray's ray flags).
+            let kind = if st.kind == RayKind::Reflection {
+                RayKind::Reflection
+            } else {
+                RayKind::Primary
+            };
             let tst = RayState {
                 weight: w,
-                kind: RayKind::Refraction,
+                kind,
                 interiors: &cr.interiors,
                 ..st.clone()
             };
@@ -384,7 +391,7 @@ impl<'a> Tracer<'a> {
                     let dir = mirror(i, n, sf.nraw);
                     let rst = RayState {
                         interiors: st.interiors,
-                        kind: RayKind::Refraction,
+                        kind: RayKind::Reflection,
                         ..tst
                     };
                     let tc = self.trace(&Ray::new(p, dir), &rst, false);
