@@ -1533,3 +1533,170 @@ fn png_and_exr_output() {
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 3);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+const MISC_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 max_trace_level 6 }
+camera { location <0,3,-7> look_at <0,0.5,0> right x*4/3 }
+background { rgb <0.2,0.2,0.25> }
+light_source { <-4,7,-6> rgb 1 }
+light_source { <2,1,6> rgb <0.5,0.4,0.3> }
+plane { y, -1 pigment { checker rgb 0.8, rgb 0.3 scale 0.7 } }
+plane { z, 4 pigment { rgb 0.1 } finish { reflection 0.7 } }
+sphere { <-2.5,0.3,0>, 1 clipped_by { plane { -z, 0.2 } } pigment { rgb <1,0.4,0.3> } interior_texture { pigment { rgb <0.3,1,0.4> } } }
+disc { <0,0.5,1>, <0,0,1>, 0.9 pigment { rgb <0.9,0.9,0.3> } double_illuminate }
+box { <1.5,-1,-0.5>, <3,1,1> pigment { rgb <0.5,0.7,1> } finish { diffuse 0.6, 0.5 } }
+sphere { <0,2.3,0>, 0.5 pigment { rgb <1,0,1> } no_reflection }
+sphere { <-1,2.3,1>, 0.5 pigment { rgb <0,1,1> } no_image }
+#declare I = 0;
+#while (I < 8)
+  #declare K = 0;
+  #while (K < 8)
+    sphere { <I*0.5-1.75, -0.8, K*0.5-2.5>, 0.2 pigment { rgbf <1,0.8,0.6,0.7> } finish { phong 0.5 } interior { ior 1.4 } }
+    #declare K = K + 1;
+  #end
+  #declare I = I + 1;
+#end
+";
+
+fn misc_scene() -> SceneDesc {
+    let mut d = scene37();
+    d.global.max_trace_level = 6;
+    d.background = Some(Color::rgb(0.2, 0.2, 0.25));
+    d.lights
+        .push(light(DVec3::new(-4.0, 7.0, -6.0), DVec3::ONE));
+    d.lights
+        .push(light(DVec3::new(2.0, 1.0, 6.0), DVec3::new(0.5, 0.4, 0.3)));
+    let checker = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Checker),
+            map: desc::ColorMap {
+                entries: vec![
+                    (0.0, Color::rgb(0.8, 0.8, 0.8)),
+                    (1.0, Color::rgb(0.3, 0.3, 0.3)),
+                ],
+            },
+        },
+        transform: Transform::scale(DVec3::splat(0.7)),
+        span: Span::detached(),
+    };
+    let plane_tex = desc::Texture {
+        layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+            pigment: checker,
+            normal: None,
+            finish: finish(|_| {}),
+        })],
+        span: Span::detached(),
+    };
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: -1.0,
+        },
+        Some(plane_tex),
+    ));
+    let mirror = finish(|f| {
+        f.reflection.min = DVec3::splat(0.7);
+        f.reflection.max = DVec3::splat(0.7);
+    });
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Z,
+            distance: 4.0,
+        },
+        Some(texture(Color::rgb(0.1, 0.1, 0.1), mirror)),
+    ));
+    let mut s = object(
+        desc::Shape::Sphere {
+            center: DVec3::new(-2.5, 0.3, 0.0),
+            radius: 1.0,
+        },
+        Some(texture(Color::rgb(1.0, 0.4, 0.3), finish(|_| {}))),
+    );
+    s.clipped_by.push(object(
+        desc::Shape::Plane {
+            normal: -DVec3::Z,
+            distance: 0.2,
+        },
+        None,
+    ));
+    s.interior_texture = Some(texture(Color::rgb(0.3, 1.0, 0.4), finish(|_| {})));
+    d.objects.push(s);
+    let mut disc = object(
+        desc::Shape::Disc {
+            center: DVec3::new(0.0, 0.5, 1.0),
+            normal: DVec3::Z,
+            radius: 0.9,
+            hole_radius: 0.0,
+        },
+        Some(texture(Color::rgb(0.9, 0.9, 0.3), finish(|_| {}))),
+    );
+    disc.flags.double_illuminate = true;
+    d.objects.push(disc);
+    d.objects.push(object(
+        desc::Shape::Box {
+            min: DVec3::new(1.5, -1.0, -0.5),
+            max: DVec3::new(3.0, 1.0, 1.0),
+        },
+        Some(texture(
+            Color::rgb(0.5, 0.7, 1.0),
+            finish(|f| f.diffuse_back = 0.5),
+        )),
+    ));
+    let mut a = object(
+        desc::Shape::Sphere {
+            center: DVec3::new(0.0, 2.3, 0.0),
+            radius: 0.5,
+        },
+        Some(texture(Color::rgb(1.0, 0.0, 1.0), finish(|_| {}))),
+    );
+    a.flags.no_reflection = true;
+    d.objects.push(a);
+    let mut b = object(
+        desc::Shape::Sphere {
+            center: DVec3::new(-1.0, 2.3, 1.0),
+            radius: 0.5,
+        },
+        Some(texture(Color::rgb(0.0, 1.0, 1.0), finish(|_| {}))),
+    );
+    b.flags.no_image = true;
+    d.objects.push(b);
+    for i in 0..8 {
+        for k in 0..8 {
+            let mut o = object(
+                desc::Shape::Sphere {
+                    center: DVec3::new(i as f64 * 0.5 - 1.75, -0.8, k as f64 * 0.5 - 2.5),
+                    radius: 0.2,
+                },
+                Some(texture(
+                    Color::rgbft(1.0, 0.8, 0.6, 0.7, 0.0),
+                    finish(|f| f.phong = 0.5),
+                )),
+            );
+            o.interior = Some(desc::Interior {
+                ior: 1.4,
+                ..desc::Interior::default()
+            });
+            d.objects.push(o);
+        }
+    }
+    d.camera = look_at_camera(
+        DVec3::new(0.0, 3.0, -7.0),
+        DVec3::new(0.0, 0.5, 0.0),
+        4.0 / 3.0,
+    );
+    d
+}
+
+#[test]
+fn object_flags_and_many_glass_spheres_match_povray() {
+    let (w, h) = (80, 60);
+    let Some(reference) = povray_linear("misc", MISC_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) = compare_with_povray(&lowered(&misc_scene()), &reference, w, h, 2.0 / 255.0);
+    assert!(
+        bad < 0.005,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
