@@ -143,10 +143,8 @@ impl Lowerer<'_> {
         let mut b = p.shape.bounds();
         if let Some(c) = p.constraint {
             for &(s, want) in &self.geo.constraints[c as usize] {
-                if want {
-                    if let Some(sb) = self.solid_bounds(s) {
-                        b = Some(b.map_or(sb, |b| b.intersection(sb)));
-                    }
+                if want && let Some(sb) = self.solid_bounds(s) {
+                    b = Some(b.map_or(sb, |b| b.intersection(sb)));
                 }
             }
         }
@@ -340,11 +338,11 @@ impl Lowerer<'_> {
         }
         let mut conds = conds.to_vec();
         // The clip solids were built in `build`: the parts after the object's own solid.
-        if !obj.clipped_by.is_empty() {
-            if let Solid::All(parts) = &self.geo.solids[built.solid as usize] {
-                for &s in &parts[1..] {
-                    conds.push((s, true));
-                }
+        if !obj.clipped_by.is_empty()
+            && let Solid::All(parts) = &self.geo.solids[built.solid as usize]
+        {
+            for &s in &parts[1..] {
+                conds.push((s, true));
             }
         }
         let f = obj.flags;

@@ -43,10 +43,10 @@ impl Geometry {
     /// The nearest hit of primitive `i` with `tmin < t < tmax` that passes its conditions.
     pub fn prim_hit(&self, i: u32, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let p = &self.prims[i as usize];
-        if let Some(b) = p.bound {
-            if !self.ray_meets(b, ray) {
-                return None;
-            }
+        if let Some(b) = p.bound
+            && !self.ray_meets(b, ray)
+        {
+            return None;
         }
         let mut t0 = tmin;
         for _ in 0..MAX_SKIPS {
@@ -58,7 +58,7 @@ impl Geometry {
                 }
                 return Some(h);
             }
-            if !(h.t > t0) {
+            if h.t.partial_cmp(&t0) != Some(std::cmp::Ordering::Greater) {
                 return None;
             }
             t0 = h.t;
@@ -71,20 +71,20 @@ impl Geometry {
         let mut best: Option<Hit> = None;
         let mut limit = tmax;
         for &i in &self.unbounded {
-            if Self::visible(&self.prims[i as usize], kind) {
-                if let Some(h) = self.prim_hit(i, ray, tmin, limit) {
-                    limit = h.t;
-                    best = Some(Hit { prim: i, shape: h });
-                }
+            if Self::visible(&self.prims[i as usize], kind)
+                && let Some(h) = self.prim_hit(i, ray, tmin, limit)
+            {
+                limit = h.t;
+                best = Some(Hit { prim: i, shape: h });
             }
         }
         self.bvh.traverse(ray, &mut limit, |item, limit| {
             let i = self.bounded[item as usize];
-            if Self::visible(&self.prims[i as usize], kind) {
-                if let Some(h) = self.prim_hit(i, ray, tmin, *limit) {
-                    *limit = h.t;
-                    best = Some(Hit { prim: i, shape: h });
-                }
+            if Self::visible(&self.prims[i as usize], kind)
+                && let Some(h) = self.prim_hit(i, ray, tmin, *limit)
+            {
+                *limit = h.t;
+                best = Some(Hit { prim: i, shape: h });
             }
             false
         });

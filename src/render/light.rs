@@ -57,7 +57,7 @@ impl Light {
             }
             _ => {
                 let d = to_light.length();
-                if !(d > 0.0) {
+                if d.is_nan() || d <= 0.0 {
                     return None;
                 }
                 (to_light / d, d)

@@ -66,7 +66,7 @@ pub fn encode(c: f64, mode: GammaMode, file: FileGamma) -> f64 {
             let lin = if g == 1.0 { c } else { c.powf(g) };
             match file {
                 FileGamma::Srgb => srgb_encode(lin),
-                FileGamma::Power(fg) if fg == 1.0 => lin,
+                FileGamma::Power(1.0) => lin,
                 FileGamma::Power(fg) => lin.powf(1.0 / fg),
             }
         }

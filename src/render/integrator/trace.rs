@@ -137,17 +137,14 @@ impl<'a> Tracer<'a> {
     /// The texture that applies to a hit.
     fn texture_of(&self, hit: &Hit, back: bool) -> u32 {
         let prim = &self.scene.geometry.prims[hit.prim as usize];
-        if back {
-            if let Some(t) = prim.interior_texture {
-                return t;
-            }
+        if back && let Some(t) = prim.interior_texture {
+            return t;
         }
         if let (Some(slot), Shape::Mesh { textures, .. }) =
             (hit.shape.face_texture, &prim.shape.shape)
+            && let Some(&t) = textures.get(slot as usize)
         {
-            if let Some(&t) = textures.get(slot as usize) {
-                return t;
-            }
+            return t;
         }
         prim.texture
     }
@@ -190,16 +187,16 @@ impl<'a> Tracer<'a> {
 
     fn shade_texture(&self, tex: u32, sf: &Surface, st: &RayState) -> Color {
         let layers = &self.scene.textures[tex as usize].layers;
-        if let [Layer::Mapped { pattern, map }] = layers.as_slice() {
-            if !map.is_empty() {
-                let (a, b, s) = blend_entries(map.iter().map(|e| e.0), pattern.value(sf.p));
-                let ca = self.shade_texture(map[a].1, sf, st);
-                if a == b || s == 0.0 {
-                    return ca;
-                }
-                let cb = self.shade_texture(map[b].1, sf, st);
-                return ca.lerp(cb, s);
+        if let [Layer::Mapped { pattern, map }] = layers.as_slice()
+            && !map.is_empty()
+        {
+            let (a, b, s) = blend_entries(map.iter().map(|e| e.0), pattern.value(sf.p));
+            let ca = self.shade_texture(map[a].1, sf, st);
+            if a == b || s == 0.0 {
+                return ca;
             }
+            let cb = self.shade_texture(map[b].1, sf, st);
+            return ca.lerp(cb, s);
         }
         let mut plain = Vec::with_capacity(layers.len());
         self.collect_layers(tex, sf.p, &mut plain);
@@ -439,7 +436,7 @@ impl<'a> Tracer<'a> {
         let ray = Ray::new(p, s.dir);
         let tmin = SHADOW_TOLERANCE;
         let tmax = s.distance - SHADOW_TOLERANCE;
-        if !(tmax > tmin) {
+        if tmax.partial_cmp(&tmin) != Some(std::cmp::Ordering::Greater) {
             return DVec3::ONE;
         }
         let geo = &self.scene.geometry;

@@ -69,10 +69,10 @@ pub fn roots_in(coeffs: &[f64], lo: f64, hi: f64) -> Vec<f64> {
             points.push(hi);
             let mut roots = Vec::new();
             for w in points.windows(2) {
-                if let Some(r) = bracketed_root(c, w[0], w[1]) {
-                    if roots.last().is_none_or(|&l| r > l) {
-                        roots.push(r);
-                    }
+                if let Some(r) = bracketed_root(c, w[0], w[1])
+                    && roots.last().is_none_or(|&l| r > l)
+                {
+                    roots.push(r);
                 }
             }
             roots

@@ -31,7 +31,7 @@ impl Cone {
     ) -> Option<Cone> {
         let d = cap - base;
         let height = d.length();
-        if !(height > 0.0) || !height.is_finite() {
+        if height.is_nan() || height <= 0.0 || !height.is_finite() {
             return None;
         }
         Some(Cone {
