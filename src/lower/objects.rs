@@ -143,10 +143,8 @@ impl Lowerer<'_> {
         let mut b = p.shape.bounds();
         if let Some(c) = p.constraint {
             for &(s, want) in &self.geo.constraints[c as usize] {
-                if want {
-                    if let Some(sb) = self.solid_bounds(s) {
-                        b = Some(b.map_or(sb, |b| b.intersection(sb)));
-                    }
+                if want && let Some(sb) = self.solid_bounds(s) {
+                    b = Some(b.map_or(sb, |b| b.intersection(sb)));
                 }
             }
         }
@@ -335,13 +333,16 @@ impl Lowerer<'_> {
         own_interior: Option<u32>,
     ) {
         let inv = push != obj.flags.inverse;
+        if obj.uv_mapping {
+            self.report.unsupported("uv_mapping", obj.span);
+        }
         let mut conds = conds.to_vec();
         // The clip solids were built in `build`: the parts after the object's own solid.
-        if !obj.clipped_by.is_empty() {
-            if let Solid::All(parts) = &self.geo.solids[built.solid as usize] {
-                for &s in &parts[1..] {
-                    conds.push((s, true));
-                }
+        if !obj.clipped_by.is_empty()
+            && let Solid::All(parts) = &self.geo.solids[built.solid as usize]
+        {
+            for &s in &parts[1..] {
+                conds.push((s, true));
             }
         }
         let f = obj.flags;
@@ -581,7 +582,8 @@ impl Lowerer<'_> {
                     tri: Triangle {
                         points: points.map(|p| t.point(p)),
                     },
-                    normals: normals.map(|n| t.normal(n)),
+                    // POV-Ray normalizes the vertex normals (when parsed and when transformed).
+                    normals: normals.map(|n| unit_or_x(t.normal(unit_or_x(n)))),
                 }))
             }
             desc::Shape::Polygon { points } => {
@@ -645,6 +647,11 @@ impl Lowerer<'_> {
     }
 }
 
+/// A unit vector; POV-Ray replaces zero normals by `<1,0,0>`.
+fn unit_or_x(n: DVec3) -> DVec3 {
+    n.try_normalize().unwrap_or(DVec3::X)
+}
+
 fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
     let v = |i: u32| m.vertices.get(i as usize).copied();
     let tris = m
@@ -653,11 +660,8 @@ fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
         .filter_map(|f| {
             let points = [v(f.vertices[0])?, v(f.vertices[1])?, v(f.vertices[2])?];
             let normals = f.normals.and_then(|n| {
-                Some([
-                    *m.normals.get(n[0] as usize)?,
-                    *m.normals.get(n[1] as usize)?,
-                    *m.normals.get(n[2] as usize)?,
-                ])
+                let nv = |k: u32| m.normals.get(k as usize).map(|&n| unit_or_x(n));
+                Some([nv(n[0])?, nv(n[1])?, nv(n[2])?])
             });
             let uvs = f.uvs.and_then(|n| {
                 Some([

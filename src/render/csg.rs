@@ -9,9 +9,13 @@ use super::shapes::ShapeHit;
 /// Which surfaces a ray can see.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RayKind {
+    /// Camera rays and their transmitted continuations (`no_image` objects are skipped).
     Primary,
+    /// Reflected rays and everything below them (`no_reflection` objects are skipped).
     Reflection,
-    Refraction,
+    /// Rays that see every surface (inside queries, tests).
+    Any,
+    /// Shadow rays (`no_shadow` objects are skipped).
     Shadow,
 }
 
@@ -31,7 +35,7 @@ impl Geometry {
         match kind {
             RayKind::Primary => !p.flags.no_image,
             RayKind::Reflection => !p.flags.no_reflection,
-            RayKind::Refraction => true,
+            RayKind::Any => true,
             RayKind::Shadow => !p.flags.no_shadow,
         }
     }
@@ -39,10 +43,10 @@ impl Geometry {
     /// The nearest hit of primitive `i` with `tmin < t < tmax` that passes its conditions.
     pub fn prim_hit(&self, i: u32, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let p = &self.prims[i as usize];
-        if let Some(b) = p.bound {
-            if !self.ray_meets(b, ray) {
-                return None;
-            }
+        if let Some(b) = p.bound
+            && !self.ray_meets(b, ray)
+        {
+            return None;
         }
         let mut t0 = tmin;
         for _ in 0..MAX_SKIPS {
@@ -54,7 +58,7 @@ impl Geometry {
                 }
                 return Some(h);
             }
-            if !(h.t > t0) {
+            if h.t.partial_cmp(&t0) != Some(std::cmp::Ordering::Greater) {
                 return None;
             }
             t0 = h.t;
@@ -67,20 +71,20 @@ impl Geometry {
         let mut best: Option<Hit> = None;
         let mut limit = tmax;
         for &i in &self.unbounded {
-            if Self::visible(&self.prims[i as usize], kind) {
-                if let Some(h) = self.prim_hit(i, ray, tmin, limit) {
-                    limit = h.t;
-                    best = Some(Hit { prim: i, shape: h });
-                }
+            if Self::visible(&self.prims[i as usize], kind)
+                && let Some(h) = self.prim_hit(i, ray, tmin, limit)
+            {
+                limit = h.t;
+                best = Some(Hit { prim: i, shape: h });
             }
         }
         self.bvh.traverse(ray, &mut limit, |item, limit| {
             let i = self.bounded[item as usize];
-            if Self::visible(&self.prims[i as usize], kind) {
-                if let Some(h) = self.prim_hit(i, ray, tmin, *limit) {
-                    *limit = h.t;
-                    best = Some(Hit { prim: i, shape: h });
-                }
+            if Self::visible(&self.prims[i as usize], kind)
+                && let Some(h) = self.prim_hit(i, ray, tmin, *limit)
+            {
+                *limit = h.t;
+                best = Some(Hit { prim: i, shape: h });
             }
             false
         });

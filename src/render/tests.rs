@@ -446,16 +446,52 @@ fn deterministic_for_any_thread_count() {
 
 #[test]
 fn render_benchmark() {
-    // Not a timing assertion: prints primary rays per second for a small scene.
-    let s = lowered(&demo_scene());
-    let (w, h) = (160, 120);
+    // Not a timing assertion: prints rays per second for a scene of 400 spheres (reflective and
+    // transparent), a checkered plane and two lights, at 320×240.
+    let mut d = demo_scene();
+    for i in 0..20 {
+        for k in 0..20 {
+            let c = DVec3::new(i as f64 - 9.5, -0.7, k as f64 + 2.0) * DVec3::new(0.6, 1.0, 0.6);
+            let col = if (i + k) % 3 == 0 {
+                Color::rgbft(0.8, 0.9, 1.0, 0.6, 0.0)
+            } else {
+                Color::rgb(0.9, 0.5, 0.3)
+            };
+            let mut o = object(
+                desc::Shape::Sphere {
+                    center: c,
+                    radius: 0.25,
+                },
+                Some(texture(
+                    col,
+                    finish(|f| {
+                        f.reflection.min = DVec3::splat(0.2);
+                        f.reflection.max = DVec3::splat(0.2);
+                        f.phong = 0.5;
+                    }),
+                )),
+            );
+            o.interior = Some(desc::Interior {
+                ior: 1.3,
+                ..desc::Interior::default()
+            });
+            d.objects.push(o);
+        }
+    }
+    d.lights
+        .push(light(DVec3::new(6.0, 5.0, -2.0), DVec3::splat(0.5)));
+    let s = lowered(&d);
+    let (w, h) = (320, 240);
     let start = std::time::Instant::now();
     let img = render(&s, &RenderOptions::new(w, h));
     let secs = start.elapsed().as_secs_f64();
     assert!(img.pixels.iter().all(|p| p.iter().all(|c| c.is_finite())));
     println!(
-        "render benchmark: {w}x{h} in {secs:.3} s = {:.0} primary rays/s",
-        (w * h) as f64 / secs
+        "render benchmark: {w}x{h}, {} primitives, {:.3} s = {:.0} pixels/s on {} threads",
+        s.geometry.prims.len(),
+        secs,
+        (w * h) as f64 / secs,
+        rayon::current_num_threads()
     );
 }
 
@@ -1054,6 +1090,610 @@ fn legacy_and_fog_match_povray() {
     let s = lowered(&legacy_fog_scene());
     assert_eq!(s.gamma, crate::render::scene::GammaMode::Off);
     let (bad, worst) = compare_with_povray(&s, &reference, w, h, 2.0 / 255.0);
+    assert!(
+        bad < 0.005,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
+
+const MESH_SKY_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0,2.5,-6> look_at <0,0.6,0> right x*4/3 }
+sky_sphere { pigment { gradient y color_map { [0 rgb <0.9,0.9,1>] [0.5 rgb <0.3,0.4,0.9>] [1 rgb <0.1,0.1,0.5>] } } }
+light_source { <-5,9,-7> rgb 1 }
+plane { y, -1 pigment { rgb 0.7 } }
+mesh2 {
+  vertex_vectors { 5, <-1,-1,-1>, <1,-1,-1>, <1,-1,1>, <-1,-1,1>, <0,0.8,0> }
+  normal_vectors { 5, <-1,0.3,-1>, <1,0.3,-1>, <1,0.3,1>, <-1,0.3,1>, <0,1,0> }
+  texture_list { 2, texture { pigment { rgb <1,0.3,0.1> } finish { phong 0.6 } } texture { pigment { rgb <0.2,0.8,0.3> } } }
+  face_indices { 4, <0,1,4>, 0, <1,2,4>, 1, <2,3,4>, 0, <3,0,4>, 1 }
+  normal_indices { 4, <0,1,4>, <1,2,4>, <2,3,4>, <3,0,4> }
+  inside_vector y
+  translate <-2.2,0,0.5>
+}
+polygon { 10, <0,0>, <2,0>, <2,2>, <0,2>, <0,0>, <0.5,0.5>, <1.5,0.5>, <1.5,1.5>, <0.5,1.5>, <0.5,0.5>
+  pigment { rgb <1,0.9,0.2> } translate <-0.6,-0.9,-1> }
+smooth_triangle { <1.2,-1,0>, <-0.5,0,-1>, <3,-1,0>, <0.5,0,-1>, <2.1,1.6,0.5>, <0,1,-0.5> pigment { rgb <0.4,0.6,1> } finish { phong 0.7 } }
+intersection { sphere { <0,0,0>, 1 } box { <-0.7,-0.7,-0.7>, <0.7,0.7,0.7> } inverse clipped_by { plane { -z, 0.2 } }
+  pigment { rgb <0.9,0.5,0.9> } translate <1.9,1.6,2.5> }
+merge { sphere { <-0.4,0,0>, 0.6 } sphere { <0.4,0,0>, 0.6 } pigment { rgbf <0.6,1,0.8,0.7> } interior { ior 1.3 } translate <0,1.9,1.2> }
+";
+
+fn mesh_sky_scene() -> SceneDesc {
+    let mut d = scene37();
+    let sky = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Gradient(DVec3::Y)),
+            map: desc::ColorMap {
+                entries: vec![
+                    (0.0, Color::rgb(0.9, 0.9, 1.0)),
+                    (0.5, Color::rgb(0.3, 0.4, 0.9)),
+                    (1.0, Color::rgb(0.1, 0.1, 0.5)),
+                ],
+            },
+        },
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    d.sky_spheres.push(desc::SkySphere {
+        pigments: vec![sky],
+        emission: DVec3::ONE,
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    });
+    d.lights
+        .push(light(DVec3::new(-5.0, 9.0, -7.0), DVec3::ONE));
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: -1.0,
+        },
+        Some(texture(Color::rgb(0.7, 0.7, 0.7), finish(|_| {}))),
+    ));
+    let v = |x, y, z| DVec3::new(x, y, z);
+    let face = |a, b, c, t| desc::MeshFace {
+        vertices: [a, b, c],
+        normals: Some([a, b, c]),
+        uvs: None,
+        textures: Some([t, t, t]),
+    };
+    let mesh = desc::Mesh {
+        vertices: vec![
+            v(-1.0, -1.0, -1.0),
+            v(1.0, -1.0, -1.0),
+            v(1.0, -1.0, 1.0),
+            v(-1.0, -1.0, 1.0),
+            v(0.0, 0.8, 0.0),
+        ],
+        normals: vec![
+            v(-1.0, 0.3, -1.0),
+            v(1.0, 0.3, -1.0),
+            v(1.0, 0.3, 1.0),
+            v(-1.0, 0.3, 1.0),
+            v(0.0, 1.0, 0.0),
+        ],
+        uvs: Vec::new(),
+        faces: vec![
+            face(0, 1, 4, 0),
+            face(1, 2, 4, 1),
+            face(2, 3, 4, 0),
+            face(3, 0, 4, 1),
+        ],
+        textures: vec![
+            texture(Color::rgb(1.0, 0.3, 0.1), finish(|f| f.phong = 0.6)),
+            texture(Color::rgb(0.2, 0.8, 0.3), finish(|_| {})),
+        ],
+        inside_vector: Some(DVec3::Y),
+    };
+    d.objects.push(with_transform(
+        object(desc::Shape::Mesh(Arc::new(mesh)), None),
+        Transform::translate(v(-2.2, 0.0, 0.5)),
+    ));
+    let poly = [
+        (0.0, 0.0),
+        (2.0, 0.0),
+        (2.0, 2.0),
+        (0.0, 2.0),
+        (0.0, 0.0),
+        (0.5, 0.5),
+        (1.5, 0.5),
+        (1.5, 1.5),
+        (0.5, 1.5),
+        (0.5, 0.5),
+    ];
+    d.objects.push(with_transform(
+        object(
+            desc::Shape::Polygon {
+                points: poly.iter().map(|&(x, y)| v(x, y, 0.0)).collect(),
+            },
+            Some(texture(Color::rgb(1.0, 0.9, 0.2), finish(|_| {}))),
+        ),
+        Transform::translate(v(-0.6, -0.9, -1.0)),
+    ));
+    d.objects.push(object(
+        desc::Shape::SmoothTriangle {
+            points: [v(1.2, -1.0, 0.0), v(3.0, -1.0, 0.0), v(2.1, 1.6, 0.5)],
+            normals: [v(-0.5, 0.0, -1.0), v(0.5, 0.0, -1.0), v(0.0, 1.0, -0.5)],
+        },
+        Some(texture(
+            Color::rgb(0.4, 0.6, 1.0),
+            finish(|f| f.phong = 0.7),
+        )),
+    ));
+    let t = Transform::translate(v(1.9, 1.6, 2.5));
+    let mut inter = object(
+        desc::Shape::Csg {
+            op: desc::CsgOp::Intersection,
+            children: vec![
+                with_transform(
+                    object(
+                        desc::Shape::Sphere {
+                            center: DVec3::ZERO,
+                            radius: 1.0,
+                        },
+                        None,
+                    ),
+                    t,
+                ),
+                with_transform(
+                    object(
+                        desc::Shape::Box {
+                            min: DVec3::splat(-0.7),
+                            max: DVec3::splat(0.7),
+                        },
+                        None,
+                    ),
+                    t,
+                ),
+            ],
+        },
+        Some(texture(Color::rgb(0.9, 0.5, 0.9), finish(|_| {}))),
+    );
+    inter.flags.inverse = true;
+    inter.clipped_by.push(with_transform(
+        object(
+            desc::Shape::Plane {
+                normal: -DVec3::Z,
+                distance: 0.2,
+            },
+            None,
+        ),
+        t,
+    ));
+    d.objects.push(with_transform(inter, t));
+    let t = Transform::translate(v(0.0, 1.9, 1.2));
+    let mut merge = object(
+        desc::Shape::Csg {
+            op: desc::CsgOp::Merge,
+            children: vec![
+                with_transform(
+                    object(
+                        desc::Shape::Sphere {
+                            center: v(-0.4, 0.0, 0.0),
+                            radius: 0.6,
+                        },
+                        None,
+                    ),
+                    t,
+                ),
+                with_transform(
+                    object(
+                        desc::Shape::Sphere {
+                            center: v(0.4, 0.0, 0.0),
+                            radius: 0.6,
+                        },
+                        None,
+                    ),
+                    t,
+                ),
+            ],
+        },
+        Some(texture(
+            Color::rgbft(0.6, 1.0, 0.8, 0.7, 0.0),
+            finish(|_| {}),
+        )),
+    );
+    merge.interior = Some(desc::Interior {
+        ior: 1.3,
+        ..desc::Interior::default()
+    });
+    d.objects.push(with_transform(merge, t));
+    d.camera = look_at_camera(v(0.0, 2.5, -6.0), v(0.0, 0.6, 0.0), 4.0 / 3.0);
+    d
+}
+
+#[test]
+fn meshes_sky_and_csg_match_povray() {
+    let (w, h) = (80, 60);
+    let Some(reference) = povray_linear("meshsky", MESH_SKY_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) =
+        compare_with_povray(&lowered(&mesh_sky_scene()), &reference, w, h, 2.0 / 255.0);
+    assert!(
+        bad < 0.005,
+        "{:.2}% pixels differ (max {worst})",
+        bad * 100.0
+    );
+}
+
+/// One pixel of a flat-lit scene: an orthographic camera looking along +z at objects in front of
+/// a background, ambient 1 and no lights.
+fn flat_pixel(objects: Vec<desc::Object>, background: Color, legacy: bool) -> [f32; 4] {
+    let mut d = if legacy {
+        SceneDesc {
+            language_version: 3.62,
+            ..SceneDesc::default()
+        }
+    } else {
+        scene37()
+    };
+    d.background = Some(background);
+    d.objects = objects;
+    d.camera = desc::Camera {
+        kind: desc::CameraKind::Orthographic,
+        location: DVec3::new(0.0, 0.0, -10.0),
+        direction: DVec3::Z,
+        right: DVec3::X,
+        up: DVec3::Y,
+        ..desc::Camera::default()
+    };
+    pixel(&lowered(&d), 2, 2, 1, 1)
+}
+
+fn flat_plane(layers: Vec<(Color, Arc<desc::Finish>)>) -> desc::Object {
+    let tex = desc::Texture {
+        layers: layers
+            .into_iter()
+            .map(|(c, f)| {
+                desc::TextureLayer::Plain(desc::PlainTexture {
+                    pigment: desc::Pigment::solid(c),
+                    normal: None,
+                    finish: f,
+                })
+            })
+            .collect(),
+        span: Span::detached(),
+    };
+    let mut o = object(
+        desc::Shape::Plane {
+            normal: -DVec3::Z,
+            distance: 0.0,
+        },
+        Some(tex),
+    );
+    o.flags.hollow = Some(true);
+    o
+}
+
+#[test]
+fn layers_filter_transmit_and_reflection_rules() {
+    let amb1 = || finish(|f| f.ambient = DVec3::ONE);
+    let green = Color::rgb(0.0, 1.0, 0.0);
+    // §3.3 ✔: top rgbt <0,0,1,0.5> over opaque red, ambient 1 → (0.5, 0, 0.5) (last layer written is the top).
+    let p = flat_pixel(
+        vec![flat_plane(vec![
+            (Color::rgb(1.0, 0.0, 0.0), amb1()),
+            (Color::rgbft(0.0, 0.0, 1.0, 0.0, 0.5), amb1()),
+        ])],
+        Color::BLACK,
+        false,
+    );
+    assert!(close3(p, [0.5, 0.0, 0.5], 1e-6), "{p:?}");
+    // rgbf <1,0,0,0.5> over green → (0.5,0,0); rgbt → (0.5,0.5,0); rgbft <1,0,0,.3,.3> over <.5,1,0> → (0.7, 0.3, 0).
+    let p = flat_pixel(
+        vec![flat_plane(vec![(
+            Color::rgbft(1.0, 0.0, 0.0, 0.5, 0.0),
+            amb1(),
+        )])],
+        green,
+        false,
+    );
+    assert!(close3(p, [0.5, 0.0, 0.0], 1e-6), "{p:?}");
+    let p = flat_pixel(
+        vec![flat_plane(vec![(
+            Color::rgbft(1.0, 0.0, 0.0, 0.0, 0.5),
+            amb1(),
+        )])],
+        green,
+        false,
+    );
+    assert!(close3(p, [0.5, 0.5, 0.0], 1e-6), "{p:?}");
+    let p = flat_pixel(
+        vec![flat_plane(vec![(
+            Color::rgbft(1.0, 0.0, 0.0, 0.3, 0.3),
+            amb1(),
+        )])],
+        Color::rgb(0.5, 1.0, 0.0),
+        false,
+    );
+    assert!(close3(p, [0.7, 0.3, 0.0], 1e-6), "{p:?}");
+    // §2.5 ✔: rgbf <.5,.5,.5,.5>, ambient 1 over black → 0.25 (3.7) vs 0.375 (legacy).
+    let half = Color::rgbft(0.5, 0.5, 0.5, 0.5, 0.0);
+    assert!(close3(
+        flat_pixel(vec![flat_plane(vec![(half, amb1())])], Color::BLACK, false),
+        [0.25; 3],
+        1e-6
+    ));
+    assert!(close3(
+        flat_pixel(vec![flat_plane(vec![(half, amb1())])], Color::BLACK, true),
+        [0.375; 3],
+        1e-6
+    ));
+    // Reflection is added: ambient 1 red + reflection 0.5 of a green background = (1, 0.5, 0).
+    let refl = finish(|f| {
+        f.ambient = DVec3::ONE;
+        f.reflection.min = DVec3::splat(0.5);
+        f.reflection.max = DVec3::splat(0.5);
+    });
+    let mut mirror = flat_plane(vec![(Color::rgb(1.0, 0.0, 0.0), refl)]);
+    // Tilt it so that the reflected ray misses the plane and sees the background.
+    mirror.transform = Transform::rotate(DVec3::new(0.0, 30.0, 0.0));
+    let p = flat_pixel(vec![mirror], green, false);
+    assert!(close3(p, [1.0, 0.5, 0.0], 1e-6), "{p:?}");
+    // conserve_energy: transparent rgbt 1, reflection 0.5, background green 0.5 → 0.75 without, 0.5 with.
+    for (conserve, expect) in [(false, 0.75), (true, 0.5)] {
+        let fin = finish(|f| {
+            f.ambient = DVec3::ZERO;
+            f.diffuse = 0.0;
+            f.reflection.min = DVec3::splat(0.5);
+            f.reflection.max = DVec3::splat(0.5);
+            f.conserve_energy = conserve;
+        });
+        let mut o = flat_plane(vec![(Color::rgbft(1.0, 1.0, 1.0, 0.0, 1.0), fin)]);
+        o.transform = Transform::rotate(DVec3::new(0.0, 30.0, 0.0));
+        let p = flat_pixel(vec![o], Color::rgb(0.0, 0.5, 0.0), false);
+        assert!(
+            (p[1] as f64 - expect).abs() < 1e-6,
+            "conserve {conserve}: {p:?}"
+        );
+    }
+    // §2.6 ✔: background rgbt <1,0,0,0.25> renders as 0.75 red (3.7); legacy drops transmit → 1.0.
+    assert!(close3(
+        flat_pixel(Vec::new(), Color::rgbft(1.0, 0.0, 0.0, 0.0, 0.25), false),
+        [0.75, 0.0, 0.0],
+        1e-6
+    ));
+    assert!(close3(
+        flat_pixel(Vec::new(), Color::rgbft(1.0, 0.0, 0.0, 0.0, 0.25), true),
+        [1.0, 0.0, 0.0],
+        1e-6
+    ));
+}
+
+#[test]
+fn camera_inside_solid_plane_gets_no_fog() {
+    // §3.12 ✔ pitfall: plane{z,0} contains a camera at z = −10, so camera rays get no fog; hollow restores it.
+    let fog = desc::Fog {
+        fog_type: 1,
+        distance: 10.0,
+        color: Color::rgb(1.0, 0.0, 0.0),
+        turbulence: None,
+        turb_depth: 0.5,
+        octaves: 6,
+        omega: 0.5,
+        lambda: 2.0,
+        offset: 0.0,
+        alt: 0.0,
+        up: DVec3::Y,
+        transform: Transform::IDENTITY,
+        span: Span::detached(),
+    };
+    for hollow in [false, true] {
+        let mut d = scene37();
+        d.fogs.push(fog.clone());
+        let mut wall = object(
+            desc::Shape::Plane {
+                normal: DVec3::Z,
+                distance: 0.0,
+            },
+            Some(texture(Color::WHITE, finish(|f| f.ambient = DVec3::ONE))),
+        );
+        wall.flags.hollow = Some(hollow);
+        d.objects.push(wall);
+        d.camera.location = DVec3::new(0.0, 0.0, -10.0);
+        let p = pixel(&lowered(&d), 1, 1, 0, 0);
+        // With fog, a white surface at distance 10 → (1, e⁻¹, e⁻¹).
+        let e = if hollow { (-1.0f64).exp() } else { 1.0 };
+        assert!(close3(p, [1.0, e, e], 1e-6), "hollow {hollow}: {p:?}");
+    }
+}
+
+#[test]
+fn png_and_exr_output() {
+    use crate::render::output::{OutputOptions, write_exr, write_png};
+    let mut img = crate::render::Image::new(2, 1, crate::render::scene::GammaMode::Assumed(1.0));
+    img.pixels = vec![[0.5, 0.2, 0.01, 1.0], [2.0, -1.0, 0.0, 0.5]];
+    let dir = std::env::temp_dir().join(format!("whitted-output-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p8 = dir.join("a.png");
+    write_png(&p8, &img, &OutputOptions::default()).unwrap();
+    let back = image::open(&p8).unwrap().to_rgb8();
+    assert_eq!(back.get_pixel(0, 0).0, [188, 124, 25]);
+    assert_eq!(back.get_pixel(1, 0).0, [255, 0, 0]);
+    let p16 = dir.join("b.png");
+    write_png(
+        &p16,
+        &img,
+        &OutputOptions {
+            bit_depth: 16,
+            alpha: true,
+            ..OutputOptions::default()
+        },
+    )
+    .unwrap();
+    let back = image::open(&p16).unwrap().to_rgba16();
+    assert_eq!(back.get_pixel(1, 0).0[3], 32768);
+    let exr = dir.join("c.exr");
+    write_exr(&exr, &img).unwrap();
+    let back = image::open(&exr).unwrap().to_rgba32f();
+    assert_eq!(back.get_pixel(1, 0).0, [2.0, -1.0, 0.0, 0.5]);
+    // Only the three files: no temporary file left behind.
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 3);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+const MISC_POV: &str = "#version 3.7;
+global_settings { assumed_gamma 1 max_trace_level 6 }
+camera { location <0,3,-7> look_at <0,0.5,0> right x*4/3 }
+background { rgb <0.2,0.2,0.25> }
+light_source { <-4,7,-6> rgb 1 }
+light_source { <2,1,6> rgb <0.5,0.4,0.3> }
+plane { y, -1 pigment { checker rgb 0.8, rgb 0.3 scale 0.7 } }
+plane { z, 4 pigment { rgb 0.1 } finish { reflection 0.7 } }
+sphere { <-2.5,0.3,0>, 1 clipped_by { plane { -z, 0.2 } } pigment { rgb <1,0.4,0.3> } interior_texture { pigment { rgb <0.3,1,0.4> } } }
+disc { <0,0.5,1>, <0,0,1>, 0.9 pigment { rgb <0.9,0.9,0.3> } double_illuminate }
+box { <1.5,-1,-0.5>, <3,1,1> pigment { rgb <0.5,0.7,1> } finish { diffuse 0.6, 0.5 } }
+sphere { <0,2.3,0>, 0.5 pigment { rgb <1,0,1> } no_reflection }
+sphere { <-1,2.3,1>, 0.5 pigment { rgb <0,1,1> } no_image }
+#declare I = 0;
+#while (I < 8)
+  #declare K = 0;
+  #while (K < 8)
+    sphere { <I*0.5-1.75, -0.8, K*0.5-2.5>, 0.2 pigment { rgbf <1,0.8,0.6,0.7> } finish { phong 0.5 } interior { ior 1.4 } }
+    #declare K = K + 1;
+  #end
+  #declare I = I + 1;
+#end
+";
+
+fn misc_scene() -> SceneDesc {
+    let mut d = scene37();
+    d.global.max_trace_level = 6;
+    d.background = Some(Color::rgb(0.2, 0.2, 0.25));
+    d.lights
+        .push(light(DVec3::new(-4.0, 7.0, -6.0), DVec3::ONE));
+    d.lights
+        .push(light(DVec3::new(2.0, 1.0, 6.0), DVec3::new(0.5, 0.4, 0.3)));
+    let checker = desc::Pigment {
+        kind: desc::PigmentKind::ColorMapped {
+            pattern: desc::Pattern::new(desc::PatternKind::Checker),
+            map: desc::ColorMap {
+                entries: vec![
+                    (0.0, Color::rgb(0.8, 0.8, 0.8)),
+                    (1.0, Color::rgb(0.3, 0.3, 0.3)),
+                ],
+            },
+        },
+        transform: Transform::scale(DVec3::splat(0.7)),
+        span: Span::detached(),
+    };
+    let plane_tex = desc::Texture {
+        layers: vec![desc::TextureLayer::Plain(desc::PlainTexture {
+            pigment: checker,
+            normal: None,
+            finish: finish(|_| {}),
+        })],
+        span: Span::detached(),
+    };
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Y,
+            distance: -1.0,
+        },
+        Some(plane_tex),
+    ));
+    let mirror = finish(|f| {
+        f.reflection.min = DVec3::splat(0.7);
+        f.reflection.max = DVec3::splat(0.7);
+    });
+    d.objects.push(object(
+        desc::Shape::Plane {
+            normal: DVec3::Z,
+            distance: 4.0,
+        },
+        Some(texture(Color::rgb(0.1, 0.1, 0.1), mirror)),
+    ));
+    let mut s = object(
+        desc::Shape::Sphere {
+            center: DVec3::new(-2.5, 0.3, 0.0),
+            radius: 1.0,
+        },
+        Some(texture(Color::rgb(1.0, 0.4, 0.3), finish(|_| {}))),
+    );
+    s.clipped_by.push(object(
+        desc::Shape::Plane {
+            normal: -DVec3::Z,
+            distance: 0.2,
+        },
+        None,
+    ));
+    s.interior_texture = Some(texture(Color::rgb(0.3, 1.0, 0.4), finish(|_| {})));
+    d.objects.push(s);
+    let mut disc = object(
+        desc::Shape::Disc {
+            center: DVec3::new(0.0, 0.5, 1.0),
+            normal: DVec3::Z,
+            radius: 0.9,
+            hole_radius: 0.0,
+        },
+        Some(texture(Color::rgb(0.9, 0.9, 0.3), finish(|_| {}))),
+    );
+    disc.flags.double_illuminate = true;
+    d.objects.push(disc);
+    d.objects.push(object(
+        desc::Shape::Box {
+            min: DVec3::new(1.5, -1.0, -0.5),
+            max: DVec3::new(3.0, 1.0, 1.0),
+        },
+        Some(texture(
+            Color::rgb(0.5, 0.7, 1.0),
+            finish(|f| f.diffuse_back = 0.5),
+        )),
+    ));
+    let mut a = object(
+        desc::Shape::Sphere {
+            center: DVec3::new(0.0, 2.3, 0.0),
+            radius: 0.5,
+        },
+        Some(texture(Color::rgb(1.0, 0.0, 1.0), finish(|_| {}))),
+    );
+    a.flags.no_reflection = true;
+    d.objects.push(a);
+    let mut b = object(
+        desc::Shape::Sphere {
+            center: DVec3::new(-1.0, 2.3, 1.0),
+            radius: 0.5,
+        },
+        Some(texture(Color::rgb(0.0, 1.0, 1.0), finish(|_| {}))),
+    );
+    b.flags.no_image = true;
+    d.objects.push(b);
+    for i in 0..8 {
+        for k in 0..8 {
+            let mut o = object(
+                desc::Shape::Sphere {
+                    center: DVec3::new(i as f64 * 0.5 - 1.75, -0.8, k as f64 * 0.5 - 2.5),
+                    radius: 0.2,
+                },
+                Some(texture(
+                    Color::rgbft(1.0, 0.8, 0.6, 0.7, 0.0),
+                    finish(|f| f.phong = 0.5),
+                )),
+            );
+            o.interior = Some(desc::Interior {
+                ior: 1.4,
+                ..desc::Interior::default()
+            });
+            d.objects.push(o);
+        }
+    }
+    d.camera = look_at_camera(
+        DVec3::new(0.0, 3.0, -7.0),
+        DVec3::new(0.0, 0.5, 0.0),
+        4.0 / 3.0,
+    );
+    d
+}
+
+#[test]
+fn object_flags_and_many_glass_spheres_match_povray() {
+    let (w, h) = (80, 60);
+    let Some(reference) = povray_linear("misc", MISC_POV, w, h) else {
+        return;
+    };
+    let (bad, worst) = compare_with_povray(&lowered(&misc_scene()), &reference, w, h, 2.0 / 255.0);
     assert!(
         bad < 0.005,
         "{:.2}% pixels differ (max {worst})",

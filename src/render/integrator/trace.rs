@@ -137,17 +137,14 @@ impl<'a> Tracer<'a> {
     /// The texture that applies to a hit.
     fn texture_of(&self, hit: &Hit, back: bool) -> u32 {
         let prim = &self.scene.geometry.prims[hit.prim as usize];
-        if back {
-            if let Some(t) = prim.interior_texture {
-                return t;
-            }
+        if back && let Some(t) = prim.interior_texture {
+            return t;
         }
         if let (Some(slot), Shape::Mesh { textures, .. }) =
             (hit.shape.face_texture, &prim.shape.shape)
+            && let Some(&t) = textures.get(slot as usize)
         {
-            if let Some(&t) = textures.get(slot as usize) {
-                return t;
-            }
+            return t;
         }
         prim.texture
     }
@@ -171,19 +168,17 @@ impl<'a> Tracer<'a> {
     fn shade(&self, ray: &Ray, hit: &Hit, st: &RayState) -> Color {
         let i = ray.dir;
         let p = ray.at(hit.shape.t);
+        // Like POV-Ray, smooth shapes have only their interpolated normal: it decides the side too.
         let n_out = hit
             .shape
-            .normal
-            .try_normalize()
+            .shading
+            .and_then(|s| s.try_normalize())
+            .or_else(|| hit.shape.normal.try_normalize())
             .filter(|n| n.is_finite())
             .unwrap_or(-i);
         let back = n_out.dot(i) > 0.0;
         let nraw = if back { -n_out } else { n_out };
-        let n = match hit.shape.shading.and_then(|s| s.try_normalize()) {
-            Some(s) if back => -s,
-            Some(s) => s,
-            None => nraw,
-        };
+        let n = nraw;
         let sf = Surface { p, i, nraw, n, hit };
         let tex = self.texture_of(hit, back);
         // A texture made of one texture map blends the shaded results of its entries.
@@ -192,16 +187,16 @@ impl<'a> Tracer<'a> {
 
     fn shade_texture(&self, tex: u32, sf: &Surface, st: &RayState) -> Color {
         let layers = &self.scene.textures[tex as usize].layers;
-        if let [Layer::Mapped { pattern, map }] = layers.as_slice() {
-            if !map.is_empty() {
-                let (a, b, s) = blend_entries(map.iter().map(|e| e.0), pattern.value(sf.p));
-                let ca = self.shade_texture(map[a].1, sf, st);
-                if a == b || s == 0.0 {
-                    return ca;
-                }
-                let cb = self.shade_texture(map[b].1, sf, st);
-                return ca.lerp(cb, s);
+        if let [Layer::Mapped { pattern, map }] = layers.as_slice()
+            && !map.is_empty()
+        {
+            let (a, b, s) = blend_entries(map.iter().map(|e| e.0), pattern.value(sf.p));
+            let ca = self.shade_texture(map[a].1, sf, st);
+            if a == b || s == 0.0 {
+                return ca;
             }
+            let cb = self.shade_texture(map[b].1, sf, st);
+            return ca.lerp(cb, s);
         }
         let mut plain = Vec::with_capacity(layers.len());
         self.collect_layers(tex, sf.p, &mut plain);
@@ -367,9 +362,16 @@ impl<'a> Tracer<'a> {
                 DVec3::ONE
             };
             let w = st.weight * fil.abs().max_element();
+            // Transmitted rays of camera rays are still image rays; below a reflection they stay
+            // reflection rays (POV-Ray's ray flags).
+            let kind = if st.kind == RayKind::Reflection {
+                RayKind::Reflection
+            } else {
+                RayKind::Primary
+            };
             let tst = RayState {
                 weight: w,
-                kind: RayKind::Refraction,
+                kind,
                 interiors: &cr.interiors,
                 ..st.clone()
             };
@@ -386,7 +388,7 @@ impl<'a> Tracer<'a> {
                     let dir = mirror(i, n, sf.nraw);
                     let rst = RayState {
                         interiors: st.interiors,
-                        kind: RayKind::Refraction,
+                        kind: RayKind::Reflection,
                         ..tst
                     };
                     let tc = self.trace(&Ray::new(p, dir), &rst, false);
@@ -434,7 +436,7 @@ impl<'a> Tracer<'a> {
         let ray = Ray::new(p, s.dir);
         let tmin = SHADOW_TOLERANCE;
         let tmax = s.distance - SHADOW_TOLERANCE;
-        if !(tmax > tmin) {
+        if tmax.partial_cmp(&tmin) != Some(std::cmp::Ordering::Greater) {
             return DVec3::ONE;
         }
         let geo = &self.scene.geometry;
@@ -454,7 +456,7 @@ impl<'a> Tracer<'a> {
                 break;
             };
             let q = ray.at(hit.shape.t);
-            let back = hit.shape.normal.dot(s.dir) > 0.0;
+            let back = hit.shape.shading.unwrap_or(hit.shape.normal).dot(s.dir) > 0.0;
             layers.clear();
             self.collect_layers(self.texture_of(&hit, back), q, &mut layers);
             for layer in &layers {
