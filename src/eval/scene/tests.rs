@@ -617,11 +617,11 @@ fn assumed_gamma_first_one_counts() {
 pub(super) fn eval_text(src: &str) -> (Option<SceneDesc>, Vec<String>, String) {
     let mut sources = SourceMap::new();
     let main = sources.add("test.pov", src);
-    let mut options = EvalOptions::default();
-    options.debug_to_stderr = false;
-    options
-        .library_paths
-        .push("/usr/share/povray-3.7/include".into());
+    let options = EvalOptions {
+        debug_to_stderr: false,
+        library_paths: vec!["/usr/share/povray-3.7/include".into()],
+        ..EvalOptions::default()
+    };
     let out = crate::eval::evaluate(&mut sources, main, &options);
     let diags = out.diagnostics.iter().map(|d| d.short(&sources)).collect();
     (out.scene, diags, out.debug_output)
