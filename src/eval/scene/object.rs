@@ -368,6 +368,7 @@ pub fn object_modifier<'a>(
                 match &mut ov.obj.texture {
                     // Each new texture goes on top (layers are bottom first).
                     Some(existing) => {
+                        check_layerable(existing, item.span)?;
                         existing.layers.extend(t.layers);
                         existing.span = existing.span.join(t.span);
                     }
@@ -377,8 +378,10 @@ pub fn object_modifier<'a>(
             "pigment" | "normal" | "finish" => {
                 let default = default_texture(ip, item.span);
                 let tex = ov.obj.texture.get_or_insert_with(|| default.clone());
-                // On a patterned top layer POV-Ray adds a copy of the default texture on top first.
+                // On a patterned top layer POV-Ray layers a copy of the default texture over it,
+                // which is the "cannot layer over a patterned texture" error.
                 if top_plain(tex).is_none() {
+                    check_layerable(tex, item.span)?;
                     tex.layers.extend(default.layers);
                 }
                 let Some(plain) = top_plain(tex) else {
@@ -443,6 +446,19 @@ pub fn object_modifier<'a>(
         _ => return Ok(false),
     }
     Ok(true)
+}
+
+/// POV-Ray refuses to put a layer over a patterned (texture_map) texture.
+fn check_layerable(tex: &crate::desc::Texture, span: Span) -> Result<(), Diag> {
+    if matches!(
+        tex.layers.last(),
+        Some(crate::desc::TextureLayer::Mapped { .. })
+    ) {
+        return Err(Diag::error(span, "cannot layer over a patterned texture")
+            .with_label("the object's texture is already a texture_map")
+            .with_note(tex.span, "the patterned texture"));
+    }
+    Ok(())
 }
 
 fn merge_extras(into: &mut FinishExtras, e: FinishExtras) {
