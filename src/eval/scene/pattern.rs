@@ -1,5 +1,14 @@
 //! Patterns with their parameters and value modifiers (waves, frequency, turbulence, warps), and the
 //! maps that turn pattern values into colours, pigments, normals and textures (reference §4.2–§4.4).
+//!
+//! Placement, as the description holds it: transforms written after the last `warp {}` of a block
+//! (and object transforms applied later) are the block's own `transform` (pattern space → parent
+//! space); transforms written before a warp stay in `Pattern::warps` as `Warp::Transform`, in written
+//! order, so a world point goes through `transform.inverse`, then the warps from the last written to
+//! the first, then the classic `turbulence` (innermost). Pigments/normals/textures inside a map are
+//! evaluated at the outer pattern's point (POV-Ray's `Warp_EPoint` before the map lookup), so their
+//! transforms are relative to the outer pattern space. `marble`, `wood` and `spiral1/2` get
+//! `Wave::Triangle` unless a wave keyword was written.
 
 use std::sync::Arc;
 
