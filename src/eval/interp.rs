@@ -151,6 +151,9 @@ impl<'a> Cursor<'a> {
     }
 }
 
+/// An item with the item list it belongs to and its index there.
+pub type Located<'a> = (&'a Item, &'a [Item], usize);
+
 /// The interpreter.
 pub struct Interp<'a> {
     /// Every source file read so far (included files are added as they are read).
@@ -179,6 +182,8 @@ pub struct Interp<'a> {
     /// The iteration limit (tests lower it).
     pub(crate) loop_limit: u64,
     pub(crate) rand_streams: Vec<u32>,
+    /// Files opened with `#fopen`.
+    pub(crate) files: super::fileio::UserFiles,
     main_file: FileId,
 }
 
@@ -208,6 +213,7 @@ impl<'a> Interp<'a> {
             loop_iterations: 0,
             loop_limit: MAX_LOOP_ITERATIONS,
             rand_streams: Vec::new(),
+            files: Default::default(),
             main_file: main,
         };
         for (name, value) in &options.declares {
@@ -355,10 +361,7 @@ impl<'a> Interp<'a> {
     }
 
     /// Like [`Interp::next_item`], also giving the item list the item belongs to and its index there.
-    pub fn next_item_located(
-        &mut self,
-        cur: &mut Cursor<'a>,
-    ) -> Result<Option<(&'a Item, &'a [Item], usize)>, Diag> {
+    pub fn next_item_located(&mut self, cur: &mut Cursor<'a>) -> Result<Option<Located<'a>>, Diag> {
         let Some(item) = self.advance(cur)? else {
             return Ok(None);
         };
@@ -379,7 +382,7 @@ impl<'a> Interp<'a> {
         what: &str,
     ) -> Result<Value<'a>, Diag> {
         let mut cur = Cursor::new(items);
-        let mut got: Vec<(&'a Item, &'a [Item], usize)> = Vec::new();
+        let mut got: Vec<Located<'a>> = Vec::new();
         let mut first_value = None;
         while let Some(found) = self.next_item_located(&mut cur)? {
             if got.is_empty() {
@@ -726,7 +729,7 @@ impl<'a> Interp<'a> {
                 }
                 Ok(())
             }
-            Directive::Other { name, .. } => Err(self.unsupported(span, &format!("#{name}"))),
+            Directive::Other { name, args } => self.file_directive(name, args, span),
         }
     }
 
@@ -1175,6 +1178,11 @@ impl<'a> Interp<'a> {
         let file: &'a ast::File = self.arena.alloc(file);
         self.parsed.insert(path.to_path_buf(), file);
         Ok(file)
+    }
+
+    /// Forgets the parsed include files (a scene may rewrite a file with `#write` and include it again).
+    pub(crate) fn clear_parse_cache(&mut self) {
+        self.parsed.clear();
     }
 
     /// The folders searched for include files, in order.
