@@ -60,12 +60,8 @@ pub fn pigment_body<'a>(
         first = false;
         if was_first
             && let ItemKind::Expr(e) = &item.kind
-            && let ast::ExprKind::Ident(n) = &e.kind
-            && let Some(Value::Pigment(_)) = ip.lookup(n)
+            && let Some(p) = pigment_identifier(ip, e)?
         {
-            let Value::Pigment(p) = ip.eval_expr(e)? else {
-                unreachable!()
-            };
             st = PigmentState::from(p, span);
             continue;
         }
@@ -142,6 +138,21 @@ fn pigment_keywords() -> Vec<&'static str> {
     v.extend_from_slice(PATTERN_KEYWORDS);
     v.extend_from_slice(PATTERN_MODIFIERS);
     v
+}
+
+/// A pigment named by an identifier or an array element (`P`, `Pigs[i]`) at the start of a body;
+/// `None` for anything else (colours are read as colours).
+fn pigment_identifier<'a>(ip: &mut Interp<'a>, e: &'a ast::Expr) -> Result<Option<Pigment>, Diag> {
+    match &e.kind {
+        ast::ExprKind::Ident(n) if matches!(ip.lookup(n), Some(Value::Pigment(_))) => {}
+        // Indexing has no side effects, so looking at the element first is safe.
+        ast::ExprKind::Index(..) => {}
+        _ => return Ok(None),
+    }
+    match ip.eval_expr(e)? {
+        Value::Pigment(p) => Ok(Some(p)),
+        _ => Ok(None),
+    }
 }
 
 /// Runs through a block we do not interpret, so that its directives still run.

@@ -295,11 +295,12 @@ pub fn normal_body<'a>(
         let was_first = std::mem::replace(&mut first, false);
         if was_first
             && let ItemKind::Expr(e) = &item.kind
-            && let ast::ExprKind::Ident(n) = &e.kind
-            && let Some(Value::Normal(_)) = ip.lookup(n)
+            && matches!(&e.kind, ast::ExprKind::Ident(_) | ast::ExprKind::Index(..))
         {
-            let Value::Normal(s) = ip.eval_expr(e)? else {
-                unreachable!()
+            check_ident(ip, item, "normal", &normal_keywords())?;
+            let s = match ip.eval_expr(e)? {
+                Value::Normal(s) => s,
+                other => return Err(wrong_type(e.span, "a normal identifier", &other)),
             };
             apply_start(
                 s,
