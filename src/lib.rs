@@ -9,6 +9,7 @@
 pub mod cli;
 pub mod color;
 pub mod compare;
+pub mod corpus;
 pub mod desc;
 pub mod diagnostics;
 pub mod eval;
