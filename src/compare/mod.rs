@@ -4,11 +4,13 @@
 //! - [`flip`]: FLIP error maps and their statistics, RMSE/PSNR, the magma heat-map;
 //! - [`process`]: running a renderer with captured output, wall time and a time limit;
 //! - [`protocol`]: render both renderers at 4× without anti-aliasing and box-filter down;
+//! - [`golden`]: golden-image cases (tests/golden);
 //! - [`command`]: `whitted compare`; [`crosscheck`]: `whitted crosscheck`.
 
 pub mod command;
 pub mod crosscheck;
 pub mod flip;
+pub mod golden;
 pub mod image;
 pub mod label;
 pub mod process;
