@@ -124,7 +124,7 @@ impl PovrayCache {
             one_line(&render.status)
         };
         let meta = format!(
-            "status={status}\nseconds={:.6}\nscene={}\n",
+            "status={status}\nseconds={}\nscene={}\n",
             render.seconds,
             scene.display()
         );
