@@ -242,9 +242,9 @@ mod tests {
         let back8 = load(&p8).unwrap();
         let back16 = load(&p16).unwrap();
         for (i, p) in image.pixels.iter().enumerate() {
-            for c in 0..3 {
-                assert!((back8.pixels[i][c] - p[c]).abs() <= 0.5 / 255.0 + 1e-6);
-                assert!((back16.pixels[i][c] - p[c]).abs() <= 0.5 / 65535.0 + 1e-6);
+            for (c, &v) in p.iter().enumerate() {
+                assert!((back8.pixels[i][c] - v).abs() <= 0.5 / 255.0 + 1e-6);
+                assert!((back16.pixels[i][c] - v).abs() <= 0.5 / 65535.0 + 1e-6);
             }
         }
         std::fs::remove_dir_all(&dir).unwrap();
