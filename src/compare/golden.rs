@@ -329,4 +329,71 @@ mod tests {
         ));
         std::fs::remove_dir_all(&dir).unwrap();
     }
+
+    /// A fake `whitted render` writing a flat image of the grey level in `$WHITTED_FAKE_GREY`.
+    #[cfg(unix)]
+    fn fake_whitted(dir: &Path, grey: &str) -> PathBuf {
+        use std::os::unix::fs::PermissionsExt;
+        let image = Image::filled(16, 12, [grey.parse().unwrap(); 3]);
+        let prepared = dir.join(format!("prepared-{grey}.png"));
+        image.save_rgb16(&prepared).unwrap();
+        let script = dir.join(format!("fake-whitted-{grey}"));
+        let body = format!(
+            "#!/bin/sh\nwhile [ $# -gt 0 ]; do [ \"$1\" = --output ] && cp {} \"$2\"; shift; done\n",
+            prepared.display()
+        );
+        std::fs::write(&script, body).unwrap();
+        std::fs::set_permissions(&script, std::fs::Permissions::from_mode(0o755)).unwrap();
+        script
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn bless_pass_and_fail_with_artifacts() {
+        let dir = std::env::temp_dir().join(format!("whitted-golden-fake-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join("case")).unwrap();
+        let case = parse_case(
+            "case",
+            &dir.join("case"),
+            "width=4\nheight=3\nmax_flip=0.02",
+        )
+        .unwrap();
+        let artifacts = dir.join("artifacts");
+        let grey = fake_whitted(&dir, "0.5");
+        // No reference yet: a failure that says how to make one.
+        match check_case(&case, &grey, &artifacts, false) {
+            Verdict::Fail(m) => assert!(m.contains("WHITTED_BLESS=1"), "{m}"),
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(check_case(&case, &grey, &artifacts, true), Verdict::Blessed);
+        let reference = image::load(&case.reference()).unwrap();
+        assert_eq!((reference.width, reference.height), (4, 3));
+        assert!(
+            matches!(check_case(&case, &grey, &artifacts, false), Verdict::Pass(s) if s.mean == 0.0)
+        );
+        // A different image fails and leaves the actual image and heat-map behind.
+        let dark = fake_whitted(&dir, "0.2");
+        match check_case(&case, &dark, &artifacts, false) {
+            Verdict::Fail(m) => assert!(
+                m.contains(&artifacts.join("case").display().to_string()),
+                "{m}"
+            ),
+            other => panic!("{other:?}"),
+        }
+        for file in ["actual.png", "heatmap.png", "reference.png"] {
+            assert!(artifacts.join("case").join(file).is_file(), "{file}");
+        }
+        // POV-Ray-sourced references are never overwritten by blessing.
+        let povray_case = GoldenCase {
+            source: ReferenceSource::Povray,
+            ..case.clone()
+        };
+        assert!(matches!(
+            check_case(&povray_case, &dark, &artifacts, true),
+            Verdict::Fail(_)
+        ));
+        assert_eq!(image::load(&case.reference()).unwrap(), reference);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

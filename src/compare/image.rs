@@ -261,4 +261,27 @@ mod tests {
         assert_eq!(s.get(3, 0), [0.0, 1.0, 0.0]);
         assert_eq!(s.get(3, 1), [0.0; 3]);
     }
+
+    #[test]
+    fn exr_is_linear_and_gets_encoded() {
+        let dir = std::env::temp_dir().join(format!("whitted-exr-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("a.exr");
+        let linear =
+            ::image::Rgb32FImage::from_raw(2, 1, vec![0.5, 0.2, 0.0, 1.0, 2.0, 0.01]).unwrap();
+        ::image::DynamicImage::ImageRgb32F(linear)
+            .save(&path)
+            .unwrap();
+        let back = load(&path).unwrap();
+        let expected = [
+            [srgb::encode(0.5), srgb::encode(0.2), 0.0],
+            [1.0, 1.0, srgb::encode(0.01)],
+        ];
+        for (p, e) in back.pixels.iter().zip(expected) {
+            for (a, b) in p.iter().zip(e) {
+                assert!((a - b).abs() < 1e-3, "{p:?} {e:?}");
+            }
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
