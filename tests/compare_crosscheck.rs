@@ -43,6 +43,8 @@ fn crosscheck_against_povray_itself() {
         out: Some(dir.join("out")),
         include_paths: vec![],
         timeout: Some(120.0),
+        povray_args: vec![],
+        whitted_args: vec![],
         whitted: Some(fake),
     };
     let report = run_crosscheck(&args).unwrap();

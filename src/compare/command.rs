@@ -194,4 +194,26 @@ mod tests {
         );
         std::fs::remove_dir_all(&dir).unwrap();
     }
+
+    #[test]
+    fn arguments_parse_as_a_subcommand() {
+        use clap::Parser;
+        #[derive(clap::Parser)]
+        struct Cli {
+            #[command(flatten)]
+            args: CompareArgs,
+        }
+        let cli = Cli::parse_from([
+            "compare",
+            "r.png",
+            "t.png",
+            "--max-flip",
+            "0.02",
+            "--diff",
+            "h.png",
+        ]);
+        assert_eq!(cli.args.reference, PathBuf::from("r.png"));
+        assert_eq!(cli.args.max_flip, Some(0.02));
+        assert_eq!(cli.args.diff, Some(PathBuf::from("h.png")));
+    }
 }

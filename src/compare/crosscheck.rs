@@ -33,6 +33,12 @@ pub struct CrosscheckArgs {
     /// added).
     #[arg(long = "include-path", value_name = "DIR")]
     pub include_paths: Vec<PathBuf>,
+    /// Passed through to POV-Ray (e.g. `Declare=Detail=2`, `+KFF10`); repeatable.
+    #[arg(long = "povray-arg", value_name = "ARG", allow_hyphen_values = true)]
+    pub povray_args: Vec<String>,
+    /// Passed through to `whitted render`; repeatable.
+    #[arg(long = "whitted-arg", value_name = "ARG", allow_hyphen_values = true)]
+    pub whitted_args: Vec<String>,
     /// Give up on a renderer after this many seconds.
     #[arg(long, value_name = "SECS")]
     pub timeout: Option<f64>,
@@ -87,6 +93,8 @@ pub fn run_crosscheck(args: &CrosscheckArgs) -> Result<CrosscheckReport, Compare
             .push(PathBuf::from(POVRAY_INCLUDE_DIR));
     }
     request.timeout = args.timeout.map(Duration::from_secs_f64);
+    request.povray_args = args.povray_args.clone();
+    request.whitted_args = args.whitted_args.clone();
 
     let (pov, pov_run) = protocol::render_or_fail(
         &Renderer::Povray(povray),
@@ -200,6 +208,8 @@ mod tests {
             out: None,
             include_paths: vec![],
             timeout: None,
+            povray_args: vec![],
+            whitted_args: vec![],
             whitted: None,
         };
         let err = run_crosscheck(&args).unwrap_err();
@@ -243,5 +253,29 @@ mod tests {
         assert!(text.starts_with("FLIP mean: 0.0123\n"), "{text}");
         assert!(text.contains("POV-Ray time: 2.000 s\nwhitted time: 0.500 s\nspeed-up: 4.00x"));
         assert!(text.contains("PSNR: 40.00 dB"));
+    }
+
+    #[test]
+    fn arguments_parse_as_a_subcommand() {
+        use clap::Parser;
+        #[derive(clap::Parser)]
+        struct Cli {
+            #[command(flatten)]
+            args: CrosscheckArgs,
+        }
+        let cli = Cli::parse_from([
+            "crosscheck",
+            "s.pov",
+            "--width",
+            "80",
+            "--povray-arg",
+            "Declare=A=1",
+            "--out",
+            "o",
+        ]);
+        assert_eq!((cli.args.width, cli.args.height), (80, 120));
+        assert_eq!(cli.args.povray_args, ["Declare=A=1"]);
+        assert_eq!(cli.args.out, Some(PathBuf::from("o")));
+        assert_eq!(cli.args.povray, None);
     }
 }

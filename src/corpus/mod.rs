@@ -62,6 +62,12 @@ pub struct CorpusArgs {
     /// Extra library paths for #include (POV-Ray's include folder is always added).
     #[arg(long = "include-path", value_name = "DIR")]
     pub include_paths: Vec<PathBuf>,
+    /// Passed through to POV-Ray (e.g. `Declare=Detail=2`, `+KFF10`); repeatable.
+    #[arg(long = "povray-arg", value_name = "ARG", allow_hyphen_values = true)]
+    pub povray_args: Vec<String>,
+    /// Passed through to `whitted render`; repeatable.
+    #[arg(long = "whitted-arg", value_name = "ARG", allow_hyphen_values = true)]
+    pub whitted_args: Vec<String>,
     /// Print nothing while running (normally one line per scene on stderr).
     #[arg(long)]
     pub quiet: bool,
@@ -84,6 +90,8 @@ impl CorpusArgs {
             povray: None,
             cache: None,
             include_paths: Vec::new(),
+            povray_args: Vec::new(),
+            whitted_args: Vec::new(),
             quiet: true,
             whitted: None,
         }
@@ -307,6 +315,8 @@ impl SceneContext<'_> {
         let mut request = RenderRequest::new(scene, self.args.width, self.args.height);
         request.include_paths = self.include_paths.to_vec();
         request.timeout = Some(Duration::from_secs_f64(self.args.timeout.max(0.001)));
+        request.povray_args = self.args.povray_args.clone();
+        request.whitted_args = self.args.whitted_args.clone();
 
         let reference = self
             .povray
@@ -463,5 +473,30 @@ mod tests {
             .collect();
         assert_eq!(names, ["b/c/y.POV", "b/x.pov", "z.pov"]);
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn arguments_parse_as_a_subcommand() {
+        use clap::Parser;
+        #[derive(clap::Parser)]
+        struct Cli {
+            #[command(flatten)]
+            args: CorpusArgs,
+        }
+        let cli = Cli::parse_from(["corpus", "--jobs", "4", "--timeout", "5"]);
+        assert_eq!(cli.args.dir, None);
+        assert_eq!(
+            (
+                cli.args.jobs,
+                cli.args.timeout,
+                cli.args.width,
+                cli.args.height
+            ),
+            (4, 5.0, 160, 120)
+        );
+        assert_eq!(cli.args.out, PathBuf::from("corpus-report"));
+        let cli = Cli::parse_from(["corpus", "scenes", "--filter", "csg"]);
+        assert_eq!(cli.args.dir, Some(PathBuf::from("scenes")));
+        assert_eq!(cli.args.filter.as_deref(), Some("csg"));
     }
 }
