@@ -10,6 +10,7 @@ pub mod accel;
 pub mod cli;
 pub mod color;
 pub mod compare;
+pub mod corpus;
 pub mod desc;
 pub mod diagnostics;
 pub mod eval;
