@@ -28,6 +28,8 @@ pub enum Command {
     Compare(crate::compare::CompareArgs),
     /// Render a scene with POV-Ray and with whitted (4x size, box-filtered down) and compare.
     Crosscheck(crate::compare::CrosscheckArgs),
+    /// Run a folder of scenes (default: POV-Ray's sample scenes) and report conformance.
+    Corpus(crate::corpus::CorpusArgs),
     /// Run the benchmark suite against POV-Ray.
     Bench(BenchArgs),
     /// Print a shell completion script.

@@ -276,6 +276,16 @@ pub fn other(cmd: Command) -> ExitCode {
                 ExitCode::from(e.exit_code())
             }
         },
+        Command::Corpus(a) => match crate::corpus::run_corpus(&a) {
+            Ok(r) => {
+                print_stdout(&r);
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("whitted: {e}");
+                ExitCode::from(e.exit_code())
+            }
+        },
         Command::Bench(a) => super::bench::run(&a),
         Command::Render(_) | Command::Check(_) | Command::Completions { .. } => ExitCode::FAILURE,
     }
