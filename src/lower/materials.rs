@@ -1,16 +1,15 @@
-//! Textures, pigments, patterns, finishes and interiors: lowered once and shared by index.
+//! Textures, pigments, normals, patterns, finishes and interiors: lowered once and shared by index.
 
 use std::collections::HashMap;
-
-use glam::DVec3;
 
 use super::Report;
 use crate::color::Color;
 use crate::desc::{self, Transform};
-use crate::render::pattern::{Pattern, PatternFn, Wave};
+use crate::pattern::WarpOp;
+use crate::render::pattern::{Normal, Pattern};
 use crate::render::scene::{Features, Interior};
 use crate::render::shade::{Finish, Reflection};
-use crate::render::texture::{ColorMap, Layer, Pigment, PlainLayer, Texture};
+use crate::render::texture::{Layer, Pigment, PlainLayer, Texture};
 
 /// The material tables being built.
 #[derive(Default)]
@@ -20,48 +19,53 @@ pub(crate) struct Materials {
     pub finishes: Vec<Finish>,
     finish_keys: HashMap<String, u32>,
     pub interiors: Vec<Interior>,
+    /// Global `noise_generator` (patterns may override it).
+    pub noise_generator: u32,
+    /// Global `number_of_waves` (ripples and waves).
+    pub number_of_waves: u32,
 }
 
-fn blue() -> Color {
-    Color::rgb(0.0, 0.0, 1.0)
-}
-
-fn green() -> Color {
-    Color::rgb(0.0, 1.0, 0.0)
+/// `t` composed before `post` (object placement applied after the block's own transforms).
+fn placed(t: &Transform, post: Option<&Transform>) -> Transform {
+    match post {
+        Some(post) => t.then(post),
+        None => *t,
+    }
 }
 
 impl Materials {
     /// Lowers a texture (with an extra placement applied after its own, for mesh face textures).
+    /// Textures inside a texture map are evaluated at the map pattern's point, so they get no `post`.
     pub fn texture(&mut self, t: &desc::Texture, post: Option<&Transform>, r: &mut Report) -> u32 {
         let mut layers = Vec::new();
         for layer in t.layers.iter().rev() {
             match layer {
                 desc::TextureLayer::Plain(p) => {
-                    if let Some(n) = &p.normal {
-                        match &n.kind {
-                            desc::NormalKind::Unsupported(u) => r.node(u),
-                            _ => r.unsupported("normal perturbation", n.span),
-                        }
-                    }
+                    let normal = p.normal.as_ref().and_then(|n| self.normal(n, post, r));
                     let pigment = self.pigment(&p.pigment, post, r);
                     let finish = self.finish(&p.finish, t.span, r);
-                    layers.push(Layer::Plain(PlainLayer { pigment, finish }));
+                    layers.push(Layer::Plain(PlainLayer {
+                        pigment,
+                        normal,
+                        finish,
+                    }));
                 }
                 desc::TextureLayer::Mapped {
                     pattern,
                     map,
                     transform,
                 } => {
-                    let tr = match post {
-                        Some(post) => transform.then(post),
-                        None => *transform,
+                    let tr = placed(transform, post);
+                    let Some(pattern) = self.pattern(pattern, &tr, t.span, r) else {
+                        continue;
                     };
-                    let pattern = self.pattern(pattern, &tr, t.span, r);
-                    let map = map
+                    let map: Vec<(f64, u32)> = map
                         .iter()
-                        .map(|(v, tex)| (*v, self.texture(tex, post, r)))
+                        .map(|(v, tex)| (*v, self.texture(tex, None, r)))
                         .collect();
-                    layers.push(Layer::Mapped { pattern, map });
+                    if !map.is_empty() {
+                        layers.push(Layer::Mapped { pattern, map });
+                    }
                 }
                 desc::TextureLayer::Unsupported(u) => r.node(u),
             }
@@ -70,6 +74,7 @@ impl Materials {
             let finish = self.finish(&desc::Finish::default(), t.span, r);
             layers.push(Layer::Plain(PlainLayer {
                 pigment: Pigment::Solid(Color::BLACK),
+                normal: None,
                 finish,
             }));
         }
@@ -97,41 +102,38 @@ impl Materials {
         self.texture(&t, None, r)
     }
 
-    /// Lowers a pigment.
+    /// Lowers a pigment. Pigments inside a pigment map are lowered with `post = None` (they are
+    /// evaluated at the outer pattern's point).
     pub fn pigment(
         &mut self,
         p: &desc::Pigment,
         post: Option<&Transform>,
         r: &mut Report,
     ) -> Pigment {
-        let tr = match post {
-            Some(post) => p.transform.then(post),
-            None => p.transform,
-        };
+        let tr = placed(&p.transform, post);
         match &p.kind {
             desc::PigmentKind::Solid(c) => Pigment::Solid(*c),
             desc::PigmentKind::ColorMapped { pattern, map } => {
-                let entries = if map.entries.is_empty() {
-                    match pattern.kind {
-                        desc::PatternKind::Checker => vec![(0.0, blue()), (1.0, green())],
-                        _ => vec![(0.0, Color::BLACK), (1.0, Color::WHITE)],
-                    }
+                let map = if map.entries.is_empty() {
+                    crate::pattern::default_color_map(&pattern.kind)
                 } else {
-                    map.entries.clone()
+                    map.clone()
                 };
-                Pigment::ColorMapped {
-                    pattern: self.pattern(pattern, &tr, p.span, r),
-                    map: ColorMap { entries },
+                match self.pattern(pattern, &tr, p.span, r) {
+                    Some(pattern) => Pigment::ColorMapped { pattern, map },
+                    None => Pigment::Solid(Color::BLACK),
                 }
             }
             desc::PigmentKind::PigmentMapped { pattern, map } => {
                 if map.is_empty() {
                     return Pigment::Solid(Color::BLACK);
                 }
-                let pattern = self.pattern(pattern, &tr, p.span, r);
+                let Some(pattern) = self.pattern(pattern, &tr, p.span, r) else {
+                    return Pigment::Solid(Color::BLACK);
+                };
                 let map = map
                     .iter()
-                    .map(|(v, sub)| (*v, self.pigment(sub, post, r)))
+                    .map(|(v, sub)| (*v, self.pigment(sub, None, r)))
                     .collect();
                 Pigment::PigmentMapped { pattern, map }
             }
@@ -146,64 +148,88 @@ impl Materials {
         }
     }
 
-    /// Lowers a pattern placed by `tr` (pattern space → world).
+    /// Lowers a normal perturbation (`None`: nothing to perturb, or unsupported and reported).
+    pub fn normal(
+        &mut self,
+        n: &desc::Normal,
+        post: Option<&Transform>,
+        r: &mut Report,
+    ) -> Option<Normal> {
+        let tr = placed(&n.transform, post);
+        match &n.kind {
+            desc::NormalKind::Pattern {
+                pattern,
+                amount,
+                accuracy,
+                slope_map,
+            } => {
+                if *amount == 0.0 {
+                    return None;
+                }
+                Some(Normal::Pattern {
+                    pattern: self.pattern(pattern, &tr, n.span, r)?,
+                    amount: *amount,
+                    accuracy: *accuracy,
+                    slope_map: slope_map.clone().filter(|m| !m.is_empty()),
+                })
+            }
+            desc::NormalKind::Mapped { pattern, map } => {
+                let pattern = self.pattern(pattern, &tr, n.span, r)?;
+                let map: Option<Vec<(f64, Normal)>> = map
+                    .iter()
+                    .map(|(v, sub)| {
+                        // An entry without perturbation keeps the normal: a zero-amount bump.
+                        let nm = self.normal(sub, None, r).unwrap_or(Normal::Pattern {
+                            pattern: Pattern::new(crate::pattern::Kind::Noise),
+                            amount: 0.0,
+                            accuracy: crate::pattern::DEFAULT_ACCURACY,
+                            slope_map: None,
+                        });
+                        Some((*v, nm))
+                    })
+                    .collect();
+                let map = map?;
+                (!map.is_empty()).then_some(Normal::Mapped { pattern, map })
+            }
+            desc::NormalKind::BumpMap { .. } => {
+                r.unsupported("bump_map", n.span);
+                None
+            }
+            desc::NormalKind::Unsupported(u) => {
+                r.node(u);
+                None
+            }
+        }
+    }
+
+    /// Lowers a pattern placed by `tr` (pattern space → parent space): the inverse placement is the
+    /// first link of the warp chain. `None` when the pattern is unsupported (reported).
     pub fn pattern(
         &mut self,
         p: &desc::Pattern,
         tr: &Transform,
         span: crate::diagnostics::Span,
         r: &mut Report,
-    ) -> Pattern {
-        use desc::PatternKind as K;
-        let func = match &p.kind {
-            K::Checker => PatternFn::Checker,
-            K::Gradient(v) => PatternFn::Gradient(v.try_normalize().unwrap_or(DVec3::ZERO)),
-            K::Onion => PatternFn::Onion,
-            K::Spherical => PatternFn::Spherical,
-            K::Leopard => PatternFn::Leopard,
-            K::Radial => PatternFn::Radial,
-            K::Unsupported(u) => {
-                r.node(u);
-                PatternFn::Constant(0.0)
-            }
-            other => {
-                let name = format!("{other:?}");
-                let name = name
-                    .split([' ', '(', '{'])
-                    .next()
-                    .unwrap_or("?")
-                    .to_lowercase();
-                r.unsupported(&format!("pattern {name}"), span);
-                PatternFn::Constant(0.0)
+    ) -> Option<Pattern> {
+        let mut pat = match crate::pattern::lower(p, self.noise_generator, self.number_of_waves) {
+            Ok(pat) => pat,
+            Err(u) => {
+                let span = if u.span.is_detached() { span } else { u.span };
+                r.unsupported(&u.what, span);
+                return None;
             }
         };
-        if p.turbulence.is_some() {
-            r.unsupported("turbulence", span);
-        }
-        for w in &p.warps {
-            match w {
-                // Transforms inside the pattern are part of the pigment's transform already.
-                desc::Warp::Transform(_) => {}
-                desc::Warp::Unsupported(u) => r.node(u),
-                _ => r.unsupported("warp", span),
+        if !tr.is_identity() {
+            // POV-Ray composes a transform with an adjacent transform link into one.
+            match pat.warps.first_mut() {
+                Some(WarpOp::Affine { map, .. }) => {
+                    let merged = *map * tr.inverse;
+                    pat.warps[0] = WarpOp::affine(merged);
+                }
+                _ => pat.warps.insert(0, WarpOp::affine(tr.inverse)),
             }
         }
-        // Marble, wood and spirals default to the triangle wave, which the interpreter records.
-        let wave = match p.wave {
-            desc::Wave::Ramp => Wave::Ramp,
-            desc::Wave::Triangle => Wave::Triangle,
-            desc::Wave::Sine => Wave::Sine,
-            desc::Wave::Scallop => Wave::Scallop,
-            desc::Wave::Cubic => Wave::Cubic,
-            desc::Wave::Poly(e) => Wave::Poly(e),
-        };
-        Pattern {
-            func,
-            pattern_from_render: (!tr.is_identity()).then_some(tr.inverse),
-            frequency: p.frequency,
-            phase: p.phase,
-            wave,
-        }
+        Some(pat)
     }
 
     /// Lowers and shares a finish.
@@ -301,7 +327,10 @@ impl Materials {
         for t in &self.textures {
             for l in &t.layers {
                 match l {
-                    Layer::Plain(pl) => pig(&pl.pigment, f),
+                    Layer::Plain(pl) => {
+                        pig(&pl.pigment, f);
+                        f.varying_textures |= pl.normal.is_some();
+                    }
                     Layer::Mapped { .. } => f.varying_textures = true,
                 }
             }

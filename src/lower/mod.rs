@@ -68,6 +68,8 @@ pub fn lower(desc: &SceneDesc, options: &LowerOptions) -> (Option<Scene>, Diagno
         strict: options.strict,
     };
     let mut mats = materials::Materials::default();
+    mats.noise_generator = desc.global.noise_generator;
+    mats.number_of_waves = desc.global.number_of_waves;
     let mut features = Features::default();
     let env = environment::lower_environment(desc, &mut report, &mut mats, &mut features);
     let geometry = objects::lower_objects(desc, options, &mut report, &mut mats, &mut features);

@@ -1,159 +1,58 @@
-//! Lowered patterns: a pattern function, its placement and value modifiers (semantics reference §4.2).
+//! Lowered patterns and normal perturbations: the renderer evaluates [`crate::pattern`] directly.
 //!
-//! New patterns are added as variants of [`PatternFn`] with their evaluation in [`PatternFn::eval`].
+//! A [`Pattern`] carries its whole placement (pigment/normal transforms are the first links of its
+//! warp chain), so the tracer hands it world-space points (or the outer pattern's point for map
+//! entries, as POV-Ray's `Warp_EPoint` does before a map lookup).
 
-use glam::{DAffine3, DVec3};
+use glam::{DVec2, DVec3};
 
-/// Wave forms.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Wave {
-    Ramp,
-    Triangle,
-    Sine,
-    Scallop,
-    Cubic,
-    Poly(f64),
-}
+pub use crate::pattern::Pattern;
+use crate::pattern::{map_search, normal_perturbation};
 
-/// The pattern functions the renderer evaluates.
+/// A lowered `normal {}`.
 #[derive(Debug, Clone, PartialEq)]
-pub enum PatternFn {
-    /// 3-D checker: 0 or 1.
-    Checker,
-    /// `gradient V` with `V` normalized.
-    Gradient(DVec3),
-    /// `onion`.
-    Onion,
-    /// `spherical`.
-    Spherical,
-    /// `leopard`.
-    Leopard,
-    /// `radial`.
-    Radial,
-    /// A pattern that cannot be evaluated yet (lowering has warned): constant 0.
-    Constant(f64),
+pub enum Normal {
+    /// A pattern used as a height field (or one of POV-Ray's own normal functions).
+    Pattern {
+        pattern: Pattern,
+        /// `bump_size`.
+        amount: f64,
+        accuracy: f64,
+        slope_map: Option<Vec<(f64, DVec2)>>,
+    },
+    /// `normal_map`: normals blended by a pattern, evaluated at the pattern's point.
+    Mapped {
+        pattern: Pattern,
+        map: Vec<(f64, Normal)>,
+    },
 }
 
-impl PatternFn {
-    /// Whether the value is a blend-list index (no frequency, phase or wave).
-    pub fn is_discrete(&self) -> bool {
-        matches!(self, PatternFn::Checker)
-    }
-
-    /// The raw value at a point in pattern space.
-    pub fn eval(&self, p: DVec3) -> f64 {
+impl Normal {
+    /// The perturbed unit normal at point `p` for the unit normal `n` (POV-Ray's `Perturb_Normal`).
+    pub fn perturb(&self, p: DVec3, n: DVec3) -> DVec3 {
         match self {
-            PatternFn::Checker => {
-                const E: f64 = 1e-10;
-                let k = (p.x + E).floor() + (p.y + E).floor() + (p.z + E).floor();
-                if k.rem_euclid(2.0) == 0.0 { 0.0 } else { 1.0 }
+            Normal::Pattern {
+                pattern,
+                amount,
+                accuracy,
+                slope_map,
+            } => normal_perturbation(pattern, p, n, *amount, *accuracy, slope_map.as_deref()),
+            Normal::Mapped { pattern, map } => {
+                if map.is_empty() {
+                    return n;
+                }
+                let tp = pattern.warp_point(p);
+                let v = pattern.value_at_warped(tp);
+                let values: Vec<f64> = map.iter().map(|e| e.0).collect();
+                let (prev, cur, s) = map_search(&values, v);
+                let np = pattern.normal_to_pattern(n);
+                let mut out = map[cur].1.perturb(tp, np);
+                if prev != cur {
+                    let a = map[prev].1.perturb(tp, np);
+                    out = out * s + a * (1.0 - s);
+                }
+                pattern.normal_from_pattern(out).normalize_or_zero()
             }
-            PatternFn::Gradient(v) => {
-                let x = p.dot(*v);
-                if x > 1.0 { x % 1.0 } else { x }
-            }
-            PatternFn::Onion => p.length().fract(),
-            PatternFn::Spherical => (1.0 - p.length()).clamp(0.0, 1.0),
-            PatternFn::Leopard => {
-                let s = (p.x.sin() + p.y.sin() + p.z.sin()) / 3.0;
-                s * s
-            }
-            PatternFn::Radial => {
-                let v = 0.25 + (p.x.atan2(p.z) + std::f64::consts::PI) / std::f64::consts::TAU;
-                v.fract()
-            }
-            PatternFn::Constant(v) => *v,
         }
-    }
-}
-
-/// A placed pattern with its value modifiers.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Pattern {
-    pub func: PatternFn,
-    /// Render space → pattern space (`None`: identity).
-    pub pattern_from_render: Option<DAffine3>,
-    pub frequency: f64,
-    pub phase: f64,
-    pub wave: Wave,
-}
-
-impl Pattern {
-    /// A pattern with default modifiers.
-    pub fn new(func: PatternFn) -> Pattern {
-        Pattern {
-            func,
-            pattern_from_render: None,
-            frequency: 1.0,
-            phase: 0.0,
-            wave: Wave::Ramp,
-        }
-    }
-
-    /// The value at a render-space point, after frequency, phase and wave.
-    pub fn value(&self, p: DVec3) -> f64 {
-        let q = match &self.pattern_from_render {
-            Some(m) => m.transform_point3(p),
-            None => p,
-        };
-        let v = self.func.eval(q);
-        if self.func.is_discrete() {
-            return v;
-        }
-        apply_wave(v, self.frequency, self.phase, self.wave)
-    }
-}
-
-/// Frequency/phase wrap and the wave form (§4.2).
-pub fn apply_wave(v: f64, frequency: f64, phase: f64, wave: Wave) -> f64 {
-    let mut v = v;
-    if frequency != 0.0 {
-        v = (v * frequency + phase) % 1.00001;
-    }
-    if v < 0.0 {
-        v -= v.floor();
-    }
-    match wave {
-        Wave::Ramp => v,
-        Wave::Triangle => {
-            let f = v - v.floor();
-            if f < 0.5 { 2.0 * f } else { 2.0 * (1.0 - f) }
-        }
-        Wave::Sine => {
-            let f = ((v - v.floor()) * 50000.0).round() / 50000.0;
-            (1.0 + (std::f64::consts::TAU * f).sin()) * 0.5
-        }
-        Wave::Scallop => {
-            let f = ((v - v.floor()) * 50000.0).round() / 50000.0;
-            (std::f64::consts::PI * f).sin().abs()
-        }
-        Wave::Cubic => v * v * (3.0 - 2.0 * v),
-        Wave::Poly(e) => v.powf(e),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn checker_cells_are_half_open() {
-        let c = PatternFn::Checker;
-        // §4.3: on z = 0, (0.25, 0.25) is the first colour, (−0.25, 0.25) the second.
-        assert_eq!(c.eval(DVec3::new(0.25, 0.25, 0.0)), 0.0);
-        assert_eq!(c.eval(DVec3::new(-0.25, 0.25, 0.0)), 1.0);
-        // A point exactly on x = 1 belongs to the cell above: [1, 2).
-        assert_eq!(c.eval(DVec3::new(1.0, 0.5, 0.5)), 1.0);
-        assert_eq!(c.eval(DVec3::new(1.0 - 1e-9, 0.5, 0.5)), 0.0);
-        assert_eq!(c.eval(DVec3::new(-1.0, 0.0, 0.0)), 1.0);
-        assert_eq!(c.eval(DVec3::new(-1.0, -1.0, 0.0)), 0.0);
-    }
-
-    #[test]
-    fn gradient_wraps_negative_values() {
-        // §4.2 ✔: gradient x at x = −1.75, −1.25 → 0.25, 0.75.
-        let p = Pattern::new(PatternFn::Gradient(DVec3::X));
-        assert!((p.value(DVec3::new(-1.75, 0.0, 0.0)) - 0.25).abs() < 1e-4);
-        assert!((p.value(DVec3::new(-1.25, 0.0, 0.0)) - 0.75).abs() < 1e-4);
     }
 }

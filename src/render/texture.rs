@@ -1,50 +1,22 @@
-//! Lowered pigments and textures, and colour map lookup (semantics reference §4.4).
+//! Lowered pigments and textures: colour maps, pigment maps and texture layers (reference §4.4).
 
-use super::pattern::Pattern;
-use crate::color::Color;
 use glam::DVec3;
 
-/// A colour map: entries ascending by value.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct ColorMap {
-    pub entries: Vec<(f64, Color)>,
-}
-
-impl ColorMap {
-    /// POV-Ray's lookup: clamp at the ends, exact at entries, linear in between; with equal values
-    /// the lower entry wins at exactly that value.
-    pub fn lookup(&self, v: f64) -> Color {
-        let e = &self.entries;
-        match e.len() {
-            0 => Color::BLACK,
-            1 => e[0].1,
-            _ => {
-                if v <= e[0].0 {
-                    return e[0].1;
-                }
-                let Some(i) = e.iter().position(|(x, _)| *x >= v) else {
-                    return e[e.len() - 1].1;
-                };
-                if e[i].0 == v {
-                    return e[i].1;
-                }
-                let (x0, c0) = e[i - 1];
-                let (x1, c1) = e[i];
-                c0.lerp(c1, (v - x0) / (x1 - x0))
-            }
-        }
-    }
-}
+use super::pattern::{Normal, Pattern};
+use crate::color::Color;
+pub use crate::desc::ColorMap;
+use crate::pattern::{Kind, color_map_lookup, map_search};
 
 /// A lowered pigment.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Pigment {
     Solid(Color),
+    /// A pattern looked up in a colour map (the pattern's default map when none was written).
     ColorMapped {
         pattern: Pattern,
         map: ColorMap,
     },
-    /// Pigments selected (and blended) by a pattern.
+    /// Pigments selected (and blended) by a pattern, evaluated at the pattern's point.
     PigmentMapped {
         pattern: Pattern,
         map: Vec<(f64, Pigment)>,
@@ -52,19 +24,29 @@ pub enum Pigment {
 }
 
 impl Pigment {
-    /// The colour at a render-space point.
+    /// The colour at a point (world space, or the outer pattern's space inside a map).
     pub fn eval(&self, p: DVec3) -> Color {
         match self {
             Pigment::Solid(c) => *c,
-            Pigment::ColorMapped { pattern, map } => map.lookup(pattern.value(p)),
+            Pigment::ColorMapped { pattern, map } => {
+                if pattern.kind == Kind::Average {
+                    return average(map.entries.iter().map(|(v, c)| (*v, *c)));
+                }
+                color_map_lookup(map, pattern.value(p))
+            }
             Pigment::PigmentMapped { pattern, map } => {
-                let v = pattern.value(p);
-                let (a, b, s) = blend_entries(map.iter().map(|(x, _)| *x), v);
-                let ca = map[a].1.eval(p);
-                if s == 0.0 || a == b {
-                    ca
+                let tp = pattern.warp_point(p);
+                if pattern.kind == Kind::Average {
+                    return average(map.iter().map(|(v, pig)| (*v, pig.eval(tp))));
+                }
+                let v = pattern.value_at_warped(tp);
+                let (a, b, s) = entry_search(map.iter().map(|e| e.0), v);
+                let cb = map[b].1.eval(tp);
+                if a == b {
+                    cb
                 } else {
-                    ca.lerp(map[b].1.eval(p), s)
+                    let ca = map[a].1.eval(tp);
+                    ca + (cb - ca) * s
                 }
             }
         }
@@ -76,24 +58,39 @@ impl Pigment {
     }
 }
 
-/// The two entries of a blend map around `v` and the weight of the second (map lookup rules).
-/// An empty map gives `(0, 0, 0)`; callers never build empty maps.
-pub fn blend_entries(values: impl Iterator<Item = f64>, v: f64) -> (usize, usize, f64) {
-    let vals: Vec<f64> = values.collect();
-    if vals.len() <= 1 || v <= vals[0] {
-        return (0, 0, 0.0);
+/// POV-Ray's `average` pattern: the entries weighted by their values (plain mean when all are 0).
+fn average(entries: impl Iterator<Item = (f64, Color)>) -> Color {
+    let mut sum = Color::rgbft(0.0, 0.0, 0.0, 0.0, 0.0);
+    let mut total = 0.0;
+    let mut count = 0usize;
+    let mut plain = Color::rgbft(0.0, 0.0, 0.0, 0.0, 0.0);
+    for (w, c) in entries {
+        sum = sum + c * w;
+        plain = plain + c;
+        total += w;
+        count += 1;
     }
-    match vals.iter().position(|x| *x >= v) {
-        None => (vals.len() - 1, vals.len() - 1, 0.0),
-        Some(i) if vals[i] == v => (i, i, 0.0),
-        Some(i) => (i - 1, i, (v - vals[i - 1]) / (vals[i] - vals[i - 1])),
+    if total != 0.0 {
+        sum * (1.0 / total)
+    } else if count > 0 {
+        plain * (1.0 / count as f64)
+    } else {
+        Color::BLACK
     }
 }
 
-/// One plain layer: a pigment and a finish (by index into the scene's finishes).
+/// The two entries of a blend map around `v` and the weight of the second (`a == b`: that entry
+/// alone). The map must not be empty.
+pub fn entry_search(values: impl Iterator<Item = f64>, v: f64) -> (usize, usize, f64) {
+    let vals: Vec<f64> = values.collect();
+    map_search(&vals, v)
+}
+
+/// One plain layer: a pigment, an optional normal and a finish (by index into the scene's finishes).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlainLayer {
     pub pigment: Pigment,
+    pub normal: Option<Normal>,
     pub finish: u32,
 }
 
@@ -101,7 +98,7 @@ pub struct PlainLayer {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Layer {
     Plain(PlainLayer),
-    /// A texture map: textures (scene indices) blended by a pattern.
+    /// A texture map: textures (scene indices) blended by a pattern, evaluated at its point.
     Mapped {
         pattern: Pattern,
         map: Vec<(f64, u32)>,
@@ -117,29 +114,38 @@ pub struct Texture {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::pattern::Kind;
 
     #[test]
-    fn color_map_lookup() {
-        // §4.4 ✔: [0.25 red][0.75 blue].
-        let m = ColorMap {
+    fn pigment_map_blends_at_the_pattern_point() {
+        // gradient x pigment_map { [0 red] [1 blue] }: halfway is the mean of the two.
+        let map = vec![
+            (0.0, Pigment::Solid(Color::rgb(1.0, 0.0, 0.0))),
+            (1.0, Pigment::Solid(Color::rgb(0.0, 0.0, 1.0))),
+        ];
+        let p = Pigment::PigmentMapped {
+            pattern: Pattern::new(Kind::Gradient(DVec3::X)),
+            map,
+        };
+        let c = p.eval(DVec3::new(0.5, 0.0, 0.0));
+        assert!((c.r - 0.5).abs() < 1e-12 && (c.b - 0.5).abs() < 1e-12 && c.g == 0.0);
+        let c = p.eval(DVec3::new(0.25, 3.0, 0.0));
+        assert!((c.r - 0.75).abs() < 1e-12, "{c:?}");
+    }
+
+    #[test]
+    fn average_weights_entries() {
+        let map = ColorMap {
             entries: vec![
-                (0.25, Color::rgb(1.0, 0.0, 0.0)),
-                (0.75, Color::rgb(0.0, 0.0, 1.0)),
+                (1.0, Color::rgb(1.0, 0.0, 0.0)),
+                (3.0, Color::rgb(0.0, 0.0, 1.0)),
             ],
         };
-        assert_eq!(m.lookup(0.1), Color::rgb(1.0, 0.0, 0.0));
-        assert_eq!(m.lookup(0.9), Color::rgb(0.0, 0.0, 1.0));
-        assert_eq!(m.lookup(0.5), Color::rgb(0.5, 0.0, 0.5));
-        // A hard step: the lower entry is used at exactly that value.
-        let s = ColorMap {
-            entries: vec![
-                (0.0, Color::BLACK),
-                (0.5, Color::BLACK),
-                (0.5, Color::WHITE),
-                (1.0, Color::WHITE),
-            ],
+        let p = Pigment::ColorMapped {
+            pattern: Pattern::new(Kind::Average),
+            map,
         };
-        assert_eq!(s.lookup(0.5), Color::BLACK);
-        assert_eq!(s.lookup(0.5001), Color::WHITE);
+        let c = p.eval(DVec3::ZERO);
+        assert!((c.r - 0.25).abs() < 1e-12 && (c.b - 0.75).abs() < 1e-12);
     }
 }

@@ -6,11 +6,12 @@ use glam::DVec3;
 use crate::color::{Color, gray};
 use crate::render::csg::{Hit, RayKind};
 use crate::render::light::LightSample;
+use crate::render::pattern::{Normal, Pattern};
 use crate::render::ray::Ray;
 use crate::render::scene::Scene;
 use crate::render::shade::{self, EPSILON};
 use crate::render::shapes::Shape;
-use crate::render::texture::{Layer, PlainLayer, blend_entries};
+use crate::render::texture::{Layer, PlainLayer, entry_search};
 
 /// Hits closer than this along any ray are ignored (POV-Ray's `MIN_ISECT_DEPTH`).
 pub const MIN_ISECT_DEPTH: f64 = 1e-4;
@@ -77,6 +78,11 @@ struct Surface<'h> {
     /// Shading normal facing the ray.
     n: DVec3,
     hit: &'h Hit,
+    /// Where textures are evaluated: `p`, or the texture map pattern's point inside a map entry.
+    tp: DVec3,
+    /// Texture map patterns the texture sits in, outermost first (layer normals are warped
+    /// through them, as POV-Ray's `Warp_Normal` does).
+    maps: Vec<&'h Pattern>,
 }
 
 impl<'a> Tracer<'a> {
@@ -149,19 +155,40 @@ impl<'a> Tracer<'a> {
         prim.texture
     }
 
-    /// Plain layers of a texture at `p`, top first (texture maps choose their nearest entry).
-    fn collect_layers(&self, tex: u32, p: DVec3, out: &mut Vec<&'a PlainLayer>) {
+    /// Plain layers of a texture at `p`, top first, each with the point its patterns are evaluated
+    /// at (texture maps inside layered textures choose their nearest entry).
+    fn collect_layers(&self, tex: u32, p: DVec3, out: &mut Vec<(&'a PlainLayer, DVec3)>) {
         for layer in &self.scene.textures[tex as usize].layers {
             match layer {
-                Layer::Plain(pl) => out.push(pl),
+                Layer::Plain(pl) => out.push((pl, p)),
                 Layer::Mapped { pattern, map } => {
                     if map.is_empty() {
                         continue;
                     }
-                    let (a, b, s) = blend_entries(map.iter().map(|e| e.0), pattern.value(p));
-                    self.collect_layers(map[if s < 0.5 { a } else { b }].1, p, out);
+                    let tp = pattern.warp_point(p);
+                    let v = pattern.value_at_warped(tp);
+                    let (a, b, s) = entry_search(map.iter().map(|e| e.0), v);
+                    self.collect_layers(map[if s < 0.5 { a } else { b }].1, tp, out);
                 }
             }
+        }
+    }
+
+    /// A layer's perturbed normal (POV-Ray's `Perturb_Normal`, warped through the texture maps
+    /// around the layer).
+    fn layer_normal(&self, normal: &Normal, tp: DVec3, sf: &Surface) -> DVec3 {
+        let mut n = sf.n;
+        for m in &sf.maps {
+            n = m.normal_to_pattern(n);
+        }
+        n = normal.perturb(tp, n);
+        for m in sf.maps.iter().rev() {
+            n = m.normal_from_pattern(n);
+        }
+        if n == DVec3::ZERO || !n.is_finite() {
+            sf.n
+        } else {
+            n
         }
     }
 
@@ -179,7 +206,15 @@ impl<'a> Tracer<'a> {
         let back = n_out.dot(i) > 0.0;
         let nraw = if back { -n_out } else { n_out };
         let n = nraw;
-        let sf = Surface { p, i, nraw, n, hit };
+        let sf = Surface {
+            p,
+            i,
+            nraw,
+            n,
+            hit,
+            tp: p,
+            maps: Vec::new(),
+        };
         let tex = self.texture_of(hit, back);
         // A texture made of one texture map blends the shaded results of its entries.
         self.shade_texture(tex, &sf, st)
@@ -190,16 +225,28 @@ impl<'a> Tracer<'a> {
         if let [Layer::Mapped { pattern, map }] = layers.as_slice()
             && !map.is_empty()
         {
-            let (a, b, s) = blend_entries(map.iter().map(|e| e.0), pattern.value(sf.p));
-            let ca = self.shade_texture(map[a].1, sf, st);
-            if a == b || s == 0.0 {
-                return ca;
+            // The entries are shaded at the pattern's point (POV-Ray's `Warp_EPoint` before the
+            // blend map lookup), with normals warped through the pattern.
+            let tp = pattern.warp_point(sf.tp);
+            let v = pattern.value_at_warped(tp);
+            let (a, b, s) = entry_search(map.iter().map(|e| e.0), v);
+            let mut maps = sf.maps.clone();
+            maps.push(pattern);
+            let inner = Surface {
+                tp,
+                maps,
+                hit: sf.hit,
+                ..*sf
+            };
+            let cb = self.shade_texture(map[b].1, &inner, st);
+            if a == b {
+                return cb;
             }
-            let cb = self.shade_texture(map[b].1, sf, st);
-            return ca.lerp(cb, s);
+            let ca = self.shade_texture(map[a].1, &inner, st);
+            return ca + (cb - ca) * s;
         }
         let mut plain = Vec::with_capacity(layers.len());
-        self.collect_layers(tex, sf.p, &mut plain);
+        self.collect_layers(tex, sf.tp, &mut plain);
         self.shade_layers(&plain, sf, st)
     }
 
@@ -239,14 +286,15 @@ impl<'a> Tracer<'a> {
         }
     }
 
-    fn shade_layers(&self, layers: &[&PlainLayer], sf: &Surface, st: &RayState) -> Color {
+    fn shade_layers(&self, layers: &[(&PlainLayer, DVec3)], sf: &Surface, st: &RayState) -> Color {
         let scene = self.scene;
         let settings = &scene.settings;
         let features = &scene.features;
         let prim = &scene.geometry.prims[sf.hit.prim as usize];
         let interior = prim.interior;
-        let (p, i, n) = (sf.p, sf.i, sf.n);
-        let cos_view = -i.dot(n);
+        let (p, i) = (sf.p, sf.i);
+        // Refraction uses the top layer's normal (POV-Ray's `TopNormal`).
+        let mut top_n = None;
 
         let mut crossing: Option<Crossing> = None;
         let mut lights: Vec<LightState> = vec![LightState::Unknown; scene.lights.len()];
@@ -257,11 +305,17 @@ impl<'a> Tracer<'a> {
         // (reflectivity, ray weight, normal, 1/exponent) per reflecting layer.
         let mut reflections: Vec<(DVec3, f64, DVec3, f64)> = Vec::new();
 
-        for layer in layers {
+        for &(layer, tp) in layers {
             if trans <= settings.adc_bailout {
                 break;
             }
-            let c = layer.pigment.eval(p);
+            let n = match &layer.normal {
+                Some(normal) => self.layer_normal(normal, tp, sf),
+                None => sf.n,
+            };
+            top_n.get_or_insert(n);
+            let cos_view = -i.dot(n);
+            let c = layer.pigment.eval(tp);
             let fin = &scene.finishes[layer.finish as usize];
             let rgb = c.rgb_vec();
 
@@ -344,6 +398,7 @@ impl<'a> Tracer<'a> {
             trans = gray(fil).abs().min(1.0);
         }
 
+        let n = top_n.unwrap_or(sf.n);
         let mut out_t = 0.0;
         let mut tir = false;
         if features.transparency && trans > settings.adc_bailout {
@@ -459,8 +514,8 @@ impl<'a> Tracer<'a> {
             let back = hit.shape.shading.unwrap_or(hit.shape.normal).dot(s.dir) > 0.0;
             layers.clear();
             self.collect_layers(self.texture_of(&hit, back), q, &mut layers);
-            for layer in &layers {
-                let c = layer.pigment.eval(q);
+            for (layer, tq) in &layers {
+                let c = layer.pigment.eval(*tq);
                 filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
             }
             if filter == DVec3::ZERO {
