@@ -137,6 +137,8 @@ fn render_frame(s: &Settings, frame: &Frame) -> ExitCode {
     }
     options.antialias.depth = s.aa_depth;
     options.antialias.jitter = if s.jitter { s.jitter_amount } else { 0.0 };
+    options.antialias.method = s.aa_method;
+    options.antialias.gamma = s.aa_gamma;
     let show = s
         .show_progress
         .unwrap_or_else(|| std::io::stderr().is_terminal());

@@ -12,6 +12,7 @@ pub mod light;
 pub mod output;
 pub mod pattern;
 pub mod ray;
+pub mod sampling;
 pub mod scene;
 pub mod shade;
 pub mod shapes;
@@ -28,13 +29,32 @@ use self::integrator::trace::Tracer;
 pub use self::scene::Scene;
 use crate::color::Color;
 
-/// Anti-aliasing options (sampling beyond one ray per pixel is a later feature).
-#[derive(Debug, Clone, PartialEq, Default)]
+/// Anti-aliasing options (semantics reference §6).
+#[derive(Debug, Clone, PartialEq)]
 pub struct AntialiasOptions {
     /// `+A` threshold; `None` = off.
     pub threshold: Option<f64>,
+    /// `+R`: sub-samples per axis (method 1) or recursion depth (method 2).
     pub depth: u32,
+    /// Jitter amount (0 = off).
     pub jitter: f64,
+    /// `+AM`: 1 (non-recursive) or 2 (adaptive recursive).
+    pub method: u32,
+    /// `Antialias_Gamma`: colours are compared after encoding with it.
+    pub gamma: f64,
+}
+
+impl Default for AntialiasOptions {
+    /// POV-Ray's defaults with AA off.
+    fn default() -> Self {
+        AntialiasOptions {
+            threshold: None,
+            depth: 3,
+            jitter: 1.0,
+            method: 1,
+            gamma: 2.5,
+        }
+    }
 }
 
 /// How to render.
@@ -62,6 +82,7 @@ impl RenderOptions {
     }
 }
 
+/// Render block size; also POV-Ray's AA block (method 1 compares only inside a block).
 const TILE: u32 = 32;
 
 /// Samples one image position (pixel centre = integer + 0.5) of the full frame.
@@ -102,7 +123,11 @@ impl<'a> PixelSampler<'a> {
 
     /// One pixel without anti-aliasing.
     pub fn pixel(&self, px: u32, py: u32) -> [f32; 4] {
-        let c = self.sample(px as f64 + 0.5, py as f64 + 0.5);
+        Self::to_pixel(&self.sample(px as f64 + 0.5, py as f64 + 0.5))
+    }
+
+    /// A sample colour as an image pixel (alpha = 1 − transmit).
+    pub fn to_pixel(c: &Color) -> [f32; 4] {
         [c.r as f32, c.g as f32, c.b as f32, (1.0 - c.t) as f32]
     }
 }
@@ -120,17 +145,34 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Image {
     let tiles: Vec<(u32, u32)> = (0..rh.div_ceil(TILE))
         .flat_map(|ty| (0..rw.div_ceil(TILE)).map(move |tx| (tx * TILE, ty * TILE)))
         .collect();
+    let aa = options.antialias.threshold.map(|thr| {
+        let a = &options.antialias;
+        (
+            a.method,
+            sampling::AaParams::new(thr, a.depth, a.jitter, a.gamma, scene.gamma),
+        )
+    });
     let work = || -> Vec<Vec<[f32; 4]>> {
         tiles
             .par_iter()
             .map(|&(tx, ty)| {
-                let mut out = Vec::with_capacity((TILE * TILE) as usize);
-                for y in ty..(ty + TILE).min(rh) {
-                    for x in tx..(tx + TILE).min(rw) {
-                        out.push(sampler.pixel(x0 + x, y0 + y));
+                let (tw, th) = ((TILE).min(rw - tx), (TILE).min(rh - ty));
+                let Some((method, params)) = &aa else {
+                    let mut out = Vec::with_capacity((tw * th) as usize);
+                    for y in ty..ty + th {
+                        for x in tx..tx + tw {
+                            out.push(sampler.pixel(x0 + x, y0 + y));
+                        }
                     }
-                }
-                out
+                    return out;
+                };
+                let (bx, by) = (i64::from(x0 + tx), i64::from(y0 + ty));
+                let colours = if *method == 2 {
+                    sampling::block_m2(&sampler, params, bx, by, tw as usize, th as usize)
+                } else {
+                    sampling::block_m1(&sampler, params, bx, by, tw as usize, th as usize)
+                };
+                colours.iter().map(PixelSampler::to_pixel).collect()
             })
             .collect()
     };
