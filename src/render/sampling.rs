@@ -256,7 +256,7 @@ fn subdivide(
         return (c00 + c02 + c20 + c22) / 4.0;
     }
     let half = step / 2;
-    let mut fill = |buf: &mut SubBuffer, u: usize, v: usize, dx: f64, dy: f64| {
+    let fill = |buf: &mut SubBuffer, u: usize, v: usize, dx: f64, dy: f64| {
         if buf.get(u, v).is_none() {
             let (mut px, mut py) = (x + 0.5 + dx, y + 0.5 + dy);
             if jitter_scale > 0.0 {
@@ -413,9 +413,10 @@ mod tests {
             let b = render(&s, &o);
             assert_eq!(a.pixels, b.pixels);
             // Jitter moves edge samples.
-            let r = row(&s, 70, method, 3, 1.0);
-            let r0 = row(&s, 70, method, 3, 0.0);
-            assert!(r[40] != r0[40] || r[39] != r0[39], "{method}");
+            o.antialias.jitter = 0.0;
+            let c = render(&s, &o);
+            o.antialias.jitter = 1.0;
+            assert_ne!(a.pixels, c.pixels, "method {method}");
         }
     }
 
