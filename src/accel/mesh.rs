@@ -149,4 +149,21 @@ impl TriMesh {
                 })
             })
     }
+
+    /// How many triangles the ray of `pre` crosses in `(t_min, t_max)`, counting every triangle
+    /// (inside tests by crossing parity). `t_min` must not be negative.
+    pub fn count_hits(&self, pre: &RayPre, t_min: f64, t_max: f64) -> usize {
+        let mut count = 0;
+        self.bvh
+            .closest_slots(&pre.boxes, t_min, t_max, |start, count_in_leaf, _| {
+                for slot in start..start + count_in_leaf {
+                    let [a, b, c] = self.corners(slot);
+                    if intersect_triangle(pre, a, b, c, t_min, t_max).is_some() {
+                        count += 1;
+                    }
+                }
+                None
+            });
+        count
+    }
 }

@@ -1,12 +1,550 @@
-//! `whitted bench`: the benchmark suite against POV-Ray.
+//! `whitted bench`: the benchmark suite against POV-Ray — wall time, peak memory, pixels per second
+//! and FLIP against a 2×-supersampled POV-Ray reference, as a table, Markdown and an SVG plot.
 
-use std::process::ExitCode;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode, Stdio};
+use std::time::{Duration, Instant};
 
 use super::args::BenchArgs;
+use super::bench_scenes::{BenchScene, suite};
+use super::commands::EXIT_UNSUPPORTED;
+use crate::compare::flip::flip;
+use crate::compare::image::{box_downsample_linear, load};
+
+/// Runs per renderer and scene; the median is reported.
+const RUNS: usize = 3;
+/// POV-Ray renders the reference at this many times the size, box-filtered down.
+const REFERENCE_SCALE: u32 = 2;
+
+/// How one process run ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct RunStats {
+    wall: Duration,
+    /// Peak resident set size in bytes.
+    max_rss: u64,
+    /// Exit status (`None`: killed by a signal or not waited for).
+    code: Option<i32>,
+}
+
+/// The median-of-`RUNS` figures of one renderer on one scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Measured {
+    wall: Duration,
+    max_rss: u64,
+    flip: Option<f64>,
+}
+
+/// One row of the report.
+#[derive(Debug, Clone, PartialEq)]
+struct Row {
+    name: String,
+    whitted: Option<Measured>,
+    povray: Option<Measured>,
+    note: String,
+}
+
+/// GNU time, which reports the peak memory of the process it runs.
+const GNU_TIME: &str = "/usr/bin/time";
+
+/// Runs `program args` to completion and measures its wall time and, through GNU time's `-v`
+/// report when it is installed, its peak memory.
+fn run_measured(program: &Path, args: &[std::ffi::OsString]) -> std::io::Result<RunStats> {
+    let time = Path::new(GNU_TIME);
+    let mut cmd = if time.is_file() {
+        let mut c = Command::new(time);
+        c.arg("-v").arg(program).args(args);
+        c
+    } else {
+        let mut c = Command::new(program);
+        c.args(args);
+        c
+    };
+    let start = Instant::now();
+    let out = cmd
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .output()?;
+    let wall = start.elapsed();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    Ok(RunStats {
+        wall,
+        max_rss: max_rss_kib(&stderr).map_or(0, |k| k * 1024),
+        code: out.status.code(),
+    })
+}
+
+/// The peak memory GNU time's `-v` report gives, in KiB.
+fn max_rss_kib(report: &str) -> Option<u64> {
+    report
+        .lines()
+        .rev()
+        .find_map(|l| l.trim().strip_prefix("Maximum resident set size (kbytes):"))
+        .and_then(|v| v.trim().parse().ok())
+}
+
+/// The median of the runs by wall time (memory taken from the same run).
+fn median(mut runs: Vec<RunStats>) -> Option<RunStats> {
+    if runs.is_empty() {
+        return None;
+    }
+    runs.sort_by(|a, b| a.wall.cmp(&b.wall));
+    Some(runs[runs.len() / 2])
+}
+
+/// `povray` on the `PATH`, if any.
+fn find_povray() -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join("povray"))
+        .find(|p| p.is_file())
+}
+
+fn povray_args(scene: &Path, out: &Path, w: u32, h: u32) -> Vec<std::ffi::OsString> {
+    [
+        format!("+I{}", scene.display()),
+        format!("+O{}", out.display()),
+        format!("+W{w}"),
+        format!("+H{h}"),
+        "-D".into(),
+        "-GA".into(),
+        "+WT2".into(),
+        "+FN8".into(),
+    ]
+    .into_iter()
+    .map(Into::into)
+    .collect()
+}
+
+fn whitted_args(scene: &Path, out: &Path, w: u32, h: u32) -> Vec<std::ffi::OsString> {
+    let mut v: Vec<std::ffi::OsString> = vec!["render".into(), scene.into()];
+    for a in [
+        "--width".to_string(),
+        w.to_string(),
+        "--height".into(),
+        h.to_string(),
+        "--threads".into(),
+        "2".into(),
+        "--output".into(),
+    ] {
+        v.push(a.into());
+    }
+    v.push(out.into());
+    v
+}
+
+/// Mean FLIP of the image at `test` against `reference` (`None` if either is missing or sizes differ).
+fn flip_against(reference: Option<&crate::compare::image::Image>, test: &Path) -> Option<f64> {
+    let reference = reference?;
+    let image = load(test).ok()?;
+    Some(flip(reference, &image)?.stats().mean)
+}
+
+/// Runs `make()` `RUNS` times; stops at the first failing run.
+fn repeat(program: &Path, args: &[std::ffi::OsString]) -> Result<RunStats, String> {
+    let mut runs = Vec::new();
+    for _ in 0..RUNS {
+        let r = run_measured(program, args).map_err(|e| format!("cannot start: {e}"))?;
+        match r.code {
+            Some(0) => runs.push(r),
+            Some(c) => return Err(format!("exit status {c}")),
+            None => return Err("killed by a signal".into()),
+        }
+    }
+    median(runs).ok_or_else(|| "no run".into())
+}
+
+fn bench_scene(
+    scene: &BenchScene,
+    args: &BenchArgs,
+    exe: &Path,
+    povray: Option<&Path>,
+) -> std::io::Result<Row> {
+    let (w, h) = (args.width, args.height);
+    let pov = args.out.join(format!("{}.pov", scene.name));
+    std::fs::write(&pov, &scene.text)?;
+    let whitted_png = args.out.join(format!("{}.whitted.png", scene.name));
+    let povray_png = args.out.join(format!("{}.povray.png", scene.name));
+    let reference_png = args.out.join(format!("{}.reference.png", scene.name));
+    let mut row = Row {
+        name: scene.name.to_string(),
+        whitted: None,
+        povray: None,
+        note: String::new(),
+    };
+    let mut notes = Vec::new();
+
+    // The reference first, so that both renderers are scored against the same image.
+    let mut reference = None;
+    if let Some(p) = povray {
+        let (rw, rh) = (w * REFERENCE_SCALE, h * REFERENCE_SCALE);
+        match run_measured(p, &povray_args(&pov, &reference_png, rw, rh)) {
+            Ok(RunStats { code: Some(0), .. }) => match load(&reference_png) {
+                Ok(img) => reference = Some(box_downsample_linear(&img, REFERENCE_SCALE)),
+                Err(e) => notes.push(format!("reference unreadable: {e}")),
+            },
+            Ok(r) => notes.push(format!("POV-Ray reference failed ({:?})", r.code)),
+            Err(e) => notes.push(format!("POV-Ray reference: {e}")),
+        }
+    }
+
+    // A first run decides whether whitted supports the scene at all.
+    match run_measured(exe, &whitted_args(&pov, &whitted_png, w, h)) {
+        Ok(RunStats { code: Some(0), .. }) => {
+            match repeat(exe, &whitted_args(&pov, &whitted_png, w, h)) {
+                Ok(r) => {
+                    row.whitted = Some(Measured {
+                        wall: r.wall,
+                        max_rss: r.max_rss,
+                        flip: flip_against(reference.as_ref(), &whitted_png),
+                    })
+                }
+                Err(e) => notes.push(format!("whitted: {e}")),
+            }
+        }
+        Ok(RunStats { code: Some(c), .. }) if c == EXIT_UNSUPPORTED as i32 => {
+            notes.push("skipped: whitted reports unsupported features".into())
+        }
+        Ok(r) => notes.push(format!("whitted failed ({:?})", r.code)),
+        Err(e) => notes.push(format!("whitted: {e}")),
+    }
+
+    if let Some(p) = povray {
+        match repeat(p, &povray_args(&pov, &povray_png, w, h)) {
+            Ok(r) => {
+                row.povray = Some(Measured {
+                    wall: r.wall,
+                    max_rss: r.max_rss,
+                    flip: flip_against(reference.as_ref(), &povray_png),
+                })
+            }
+            Err(e) => notes.push(format!("POV-Ray: {e}")),
+        }
+    }
+    row.note = notes.join("; ");
+    Ok(row)
+}
+
+fn secs(m: Option<&Measured>) -> String {
+    m.map_or("–".into(), |m| format!("{:.3}", m.wall.as_secs_f64()))
+}
+
+fn mib(m: Option<&Measured>) -> String {
+    m.map_or("–".into(), |m| {
+        format!("{:.1}", m.max_rss as f64 / (1024.0 * 1024.0))
+    })
+}
+
+fn mpix(m: Option<&Measured>, pixels: f64) -> String {
+    m.map_or("–".into(), |m| {
+        format!("{:.3}", pixels / m.wall.as_secs_f64() / 1e6)
+    })
+}
+
+fn flip_cell(m: Option<&Measured>) -> String {
+    match m.and_then(|m| m.flip) {
+        Some(f) => format!("{f:.4}"),
+        None => "–".into(),
+    }
+}
+
+/// The report as a Markdown table.
+fn markdown(rows: &[Row], width: u32, height: u32) -> String {
+    let pixels = width as f64 * height as f64;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# whitted bench, {width}×{height}\n\nWhole-process wall time (median of {RUNS}), peak RSS, \
+         megapixels per second, and mean FLIP against POV-Ray at {REFERENCE_SCALE}× size box-filtered down.\n"
+    );
+    s.push_str("| scene | whitted s | POV-Ray s | speed-up | whitted MiB | POV-Ray MiB | whitted Mpx/s | POV-Ray Mpx/s | FLIP whitted | FLIP POV-Ray | note |\n");
+    s.push_str("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+    for r in rows {
+        let (w, p) = (r.whitted.as_ref(), r.povray.as_ref());
+        let ratio = match (w, p) {
+            (Some(w), Some(p)) => format!("{:.2}×", p.wall.as_secs_f64() / w.wall.as_secs_f64()),
+            _ => "–".into(),
+        };
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            r.name,
+            secs(w),
+            secs(p),
+            ratio,
+            mib(w),
+            mib(p),
+            mpix(w, pixels),
+            mpix(p, pixels),
+            flip_cell(w),
+            flip_cell(p),
+            r.note
+        );
+    }
+    s
+}
+
+fn xml_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// Time (log scale) against FLIP for both renderers, one labelled point per scene and renderer.
+fn svg(rows: &[Row]) -> String {
+    let (w, h) = (720.0, 440.0);
+    let (left, right, top, bottom) = (70.0, 20.0, 30.0, 50.0);
+    let points: Vec<(&str, bool, f64, f64)> = rows
+        .iter()
+        .flat_map(|r| {
+            [(r.whitted.as_ref(), true), (r.povray.as_ref(), false)]
+                .into_iter()
+                .filter_map(|(m, is_whitted)| {
+                    let m = m?;
+                    Some((
+                        r.name.as_str(),
+                        is_whitted,
+                        m.wall.as_secs_f64().max(1e-3),
+                        m.flip?,
+                    ))
+                })
+        })
+        .collect();
+    let tmin = points.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
+    let tmax = points.iter().map(|p| p.2).fold(0.0, f64::max);
+    let (lmin, lmax) = if points.is_empty() {
+        (-1.0, 1.0)
+    } else {
+        let (a, b) = (tmin.log10().floor(), tmax.log10().ceil());
+        (a, if b > a { b } else { a + 1.0 })
+    };
+    let fmax = points.iter().map(|p| p.3).fold(0.0, f64::max);
+    let fmax = if fmax > 0.0 {
+        (fmax * 1.15 * 100.0).ceil() / 100.0
+    } else {
+        0.05
+    };
+    let x = |t: f64| left + (t.log10() - lmin) / (lmax - lmin) * (w - left - right);
+    let y = |f: f64| h - bottom - f / fmax * (h - top - bottom);
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
+    );
+    let _ = writeln!(s, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    let _ = writeln!(
+        s,
+        r#"<text x="{}" y="18" text-anchor="middle" font-size="14">time against FLIP (lower left is better)</text>"#,
+        w / 2.0
+    );
+    // Axes, decades on x and five steps on y.
+    let _ = writeln!(
+        s,
+        r#"<path d="M{left},{top} V{} H{}" stroke="black" fill="none"/>"#,
+        h - bottom,
+        w - right
+    );
+    let mut d = lmin;
+    while d <= lmax + 1e-9 {
+        let t = 10f64.powf(d);
+        let px = x(t);
+        let _ = writeln!(
+            s,
+            r#"<line x1="{px:.1}" y1="{}" x2="{px:.1}" y2="{}" stroke="black"/><text x="{px:.1}" y="{}" text-anchor="middle">{}</text>"#,
+            h - bottom,
+            h - bottom + 5.0,
+            h - bottom + 18.0,
+            format!("{} s", (t * 1000.0).round() / 1000.0)
+        );
+        d += 1.0;
+    }
+    for k in 0..=5 {
+        let f = fmax * k as f64 / 5.0;
+        let py = y(f);
+        let _ = writeln!(
+            s,
+            r#"<line x1="{}" y1="{py:.1}" x2="{left}" y2="{py:.1}" stroke="black"/><text x="{}" y="{:.1}" text-anchor="end">{f:.3}</text>"#,
+            left - 5.0,
+            left - 8.0,
+            py + 4.0
+        );
+    }
+    let _ = writeln!(
+        s,
+        r#"<text x="{}" y="{}" text-anchor="middle">whole-process wall time (log)</text>"#,
+        (left + w - right) / 2.0,
+        h - 12.0
+    );
+    let _ = writeln!(
+        s,
+        r#"<text x="16" y="{}" text-anchor="middle" transform="rotate(-90 16 {})">mean FLIP</text>"#,
+        (top + h - bottom) / 2.0,
+        (top + h - bottom) / 2.0
+    );
+    for (name, is_whitted, t, f) in &points {
+        let colour = if *is_whitted { "#d62728" } else { "#1f77b4" };
+        let (px, py) = (x(*t), y(*f));
+        let _ = writeln!(
+            s,
+            r#"<circle cx="{px:.1}" cy="{py:.1}" r="4" fill="{colour}"><title>{} {}: {t:.3} s, FLIP {f:.4}</title></circle><text x="{:.1}" y="{:.1}" fill="{colour}">{}</text>"#,
+            if *is_whitted { "whitted" } else { "POV-Ray" },
+            xml_escape(name),
+            px + 6.0,
+            py - 6.0,
+            xml_escape(name)
+        );
+    }
+    let _ = writeln!(
+        s,
+        r##"<circle cx="{0}" cy="{1}" r="4" fill="#d62728"/><text x="{2}" y="{3}">whitted</text><circle cx="{0}" cy="{4}" r="4" fill="#1f77b4"/><text x="{2}" y="{5}">POV-Ray</text>"##,
+        w - right - 80.0,
+        top + 10.0,
+        w - right - 70.0,
+        top + 14.0,
+        top + 28.0,
+        top + 32.0
+    );
+    s.push_str("</svg>\n");
+    s
+}
 
 /// Runs the suite.
 pub fn run(args: &BenchArgs) -> ExitCode {
-    let _ = args;
-    eprintln!("whitted bench: not implemented yet");
-    ExitCode::FAILURE
+    if args.width == 0 || args.height == 0 {
+        eprintln!("whitted bench: width and height must be positive");
+        return ExitCode::FAILURE;
+    }
+    if let Err(e) = std::fs::create_dir_all(&args.out) {
+        eprintln!("whitted bench: cannot create {}: {e}", args.out.display());
+        return ExitCode::FAILURE;
+    }
+    let exe = match std::env::current_exe() {
+        Ok(e) => e,
+        Err(e) => {
+            eprintln!("whitted bench: cannot find the whitted executable: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let povray = find_povray();
+    if povray.is_none() {
+        eprintln!("whitted bench: povray is not installed; measuring whitted only (no FLIP)");
+    }
+    let scenes: Vec<BenchScene> = suite()
+        .into_iter()
+        .filter(|s| {
+            args.only
+                .as_ref()
+                .is_none_or(|o| s.name.contains(o.as_str()))
+        })
+        .collect();
+    if scenes.is_empty() {
+        eprintln!("whitted bench: no scene matches");
+        return ExitCode::FAILURE;
+    }
+    let mut rows = Vec::new();
+    for scene in &scenes {
+        eprintln!("whitted bench: {} ({})", scene.name, scene.about);
+        match bench_scene(scene, args, &exe, povray.as_deref()) {
+            Ok(r) => rows.push(r),
+            Err(e) => {
+                eprintln!("whitted bench: {}: {e}", scene.name);
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    let md = markdown(&rows, args.width, args.height);
+    print!("{md}");
+    let written = std::fs::write(args.out.join("bench.md"), &md)
+        .and_then(|_| std::fs::write(args.out.join("bench.svg"), svg(&rows)));
+    if let Err(e) = written {
+        eprintln!("whitted bench: cannot write the report: {e}");
+        return ExitCode::FAILURE;
+    }
+    eprintln!(
+        "whitted bench: wrote {} and {}",
+        args.out.join("bench.md").display(),
+        args.out.join("bench.svg").display()
+    );
+    ExitCode::SUCCESS
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn measured(secs: f64, flip: Option<f64>) -> Measured {
+        Measured {
+            wall: Duration::from_secs_f64(secs),
+            max_rss: 64 << 20,
+            flip,
+        }
+    }
+
+    #[test]
+    fn measures_a_child_process() {
+        let r =
+            run_measured(Path::new("/bin/sh"), &["-c".into(), "exit 7".into()]).expect("sh runs");
+        assert_eq!(r.code, Some(7));
+        if Path::new(GNU_TIME).is_file() {
+            assert!(r.max_rss > 0);
+        }
+    }
+
+    #[test]
+    fn reads_gnu_time_peak_memory() {
+        let report = "\tUser time (seconds): 0.00\n\tMaximum resident set size (kbytes): 3456\n\tExit status: 0\n";
+        assert_eq!(max_rss_kib(report), Some(3456));
+        assert_eq!(max_rss_kib("nothing"), None);
+    }
+
+    #[test]
+    fn median_picks_the_middle_run() {
+        let run = |ms| RunStats {
+            wall: Duration::from_millis(ms),
+            max_rss: ms,
+            code: Some(0),
+        };
+        assert_eq!(median(vec![run(30), run(10), run(20)]), Some(run(20)));
+        assert_eq!(median(Vec::new()), None);
+    }
+
+    #[test]
+    fn table_and_plot_hold_every_measurement() {
+        let rows = vec![
+            Row {
+                name: "a".into(),
+                whitted: Some(measured(0.5, Some(0.01))),
+                povray: Some(measured(2.0, Some(0.005))),
+                note: String::new(),
+            },
+            Row {
+                name: "b<c".into(),
+                whitted: None,
+                povray: Some(measured(1.0, None)),
+                note: "skipped".into(),
+            },
+        ];
+        let md = markdown(&rows, 100, 100);
+        assert!(md.contains("| a | 0.500 | 2.000 | 4.00× |"), "{md}");
+        assert!(md.contains("| 0.0100 | 0.0050 |"), "{md}");
+        assert!(md.contains("| b<c | – | 1.000 | – |"), "{md}");
+        let plot = svg(&rows);
+        // Points only where a FLIP exists: a's two.
+        assert_eq!(plot.matches("<circle").count(), 2 + 2, "{plot}");
+        assert!(!plot.contains("b<c"));
+    }
+
+    /// Writes the suite's scenes to `$WHITTED_BENCH_SCENES` (for timing renders by hand).
+    #[test]
+    #[ignore = "writes files; run by hand"]
+    fn write_suite_scenes() {
+        let dir =
+            std::env::var("WHITTED_BENCH_SCENES").unwrap_or_else(|_| "target/bench-scenes".into());
+        std::fs::create_dir_all(&dir).expect("create dir");
+        for s in suite() {
+            std::fs::write(Path::new(&dir).join(format!("{}.pov", s.name)), &s.text)
+                .expect("write");
+        }
+    }
 }

@@ -9,12 +9,12 @@ use glam::{DAffine3, DVec3};
 use super::LowerOptions;
 use super::Report;
 use super::materials::Materials;
+use crate::accel;
 use crate::desc::{self, CsgOp, SceneDesc, Transform};
-use crate::render::bvh::Bvh;
 use crate::render::ray::Aabb;
 use crate::render::scene::{Condition, Features, Geometry, PrimFlags, Primitive, Solid};
 use crate::render::shapes::{
-    BoxShape, Cone, Disc, MeshAccel, MeshTriangle, PlacedShape, Placement, Polygon, Shape,
+    BoxShape, Cone, Disc, MeshAccel, MeshFace, PlacedShape, Placement, Polygon, Shape,
     SmoothTriangle, Sphere, Torus, Triangle,
 };
 
@@ -133,7 +133,11 @@ impl Lowerer<'_> {
                 _ => self.geo.unbounded.push(i as u32),
             }
         }
-        self.geo.bvh = Bvh::build(&boxes);
+        let boxes: Vec<accel::Aabb> = boxes
+            .iter()
+            .map(|b| accel::Aabb::new(b.min, b.max))
+            .collect();
+        self.geo.bvh = accel::Bvh::build(&boxes);
         self.geo
     }
 
@@ -653,30 +657,21 @@ fn unit_or_x(n: DVec3) -> DVec3 {
 }
 
 fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
-    let v = |i: u32| m.vertices.get(i as usize).copied();
-    let tris = m
+    let faces: Vec<MeshFace> = m
         .faces
         .iter()
-        .filter_map(|f| {
-            let points = [v(f.vertices[0])?, v(f.vertices[1])?, v(f.vertices[2])?];
-            let normals = f.normals.and_then(|n| {
-                let nv = |k: u32| m.normals.get(k as usize).map(|&n| unit_or_x(n));
-                Some([nv(n[0])?, nv(n[1])?, nv(n[2])?])
-            });
-            let uvs = f.uvs.and_then(|n| {
-                Some([
-                    *m.uvs.get(n[0] as usize)?,
-                    *m.uvs.get(n[1] as usize)?,
-                    *m.uvs.get(n[2] as usize)?,
-                ])
-            });
-            Some(MeshTriangle {
-                points,
-                normals,
-                uvs,
-                texture: f.textures.map(|t| t[0]),
-            })
+        .map(|f| MeshFace {
+            vertices: f.vertices,
+            normals: f.normals,
+            uvs: f.uvs,
+            texture: f.textures.map(|t| t[0]),
         })
         .collect();
-    MeshAccel::new(tris, m.inside_vector)
+    MeshAccel::new(
+        m.vertices.clone(),
+        m.normals.iter().map(|&n| unit_or_x(n)).collect(),
+        m.uvs.clone(),
+        &faces,
+        m.inside_vector,
+    )
 }

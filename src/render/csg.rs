@@ -78,16 +78,17 @@ impl Geometry {
                 best = Some(Hit { prim: i, shape: h });
             }
         }
-        self.bvh.traverse(ray, &mut limit, |item, limit| {
-            let i = self.bounded[item as usize];
-            if Self::visible(&self.prims[i as usize], kind)
-                && let Some(h) = self.prim_hit(i, ray, tmin, *limit)
-            {
-                *limit = h.t;
+        let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
+        self.bvh
+            .closest(&accel_ray, tmin.max(0.0), limit, |item, limit| {
+                let i = self.bounded[item as usize];
+                if !Self::visible(&self.prims[i as usize], kind) {
+                    return None;
+                }
+                let h = self.prim_hit(i, ray, tmin, limit)?;
                 best = Some(Hit { prim: i, shape: h });
-            }
-            false
-        });
+                Some(h.t)
+            });
         best
     }
 
@@ -100,11 +101,13 @@ impl Geometry {
                 return true;
             }
         }
-        let mut limit = tmax;
-        self.bvh.traverse(ray, &mut limit, |item, limit| {
-            let i = self.bounded[item as usize];
-            !self.prims[i as usize].flags.no_shadow && self.prim_hit(i, ray, tmin, *limit).is_some()
-        })
+        let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
+        self.bvh
+            .any(&accel_ray, tmin.max(0.0), tmax, |item, limit| {
+                let i = self.bounded[item as usize];
+                !self.prims[i as usize].flags.no_shadow
+                    && self.prim_hit(i, ray, tmin, limit).is_some()
+            })
     }
 
     /// Whether all conditions of constraint `c` hold at `p`.

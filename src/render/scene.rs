@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::bvh::Bvh;
+use crate::accel::Bvh;
 use super::camera::Camera;
 use super::light::Light;
 use super::shade::Finish;

@@ -1,29 +1,39 @@
-//! Triangle meshes (mesh and mesh2) with their own BVH, shared between instances.
+//! Triangle meshes (mesh and mesh2): a [`crate::accel::TriMesh`] (shared vertices, 4-wide BVH,
+//! watertight test) plus per-face shading data, shared between instances.
 
 use glam::{DVec2, DVec3};
 
 use super::ShapeHit;
-use super::triangle::watertight;
-use crate::render::bvh::Bvh;
+use crate::accel::{self, RayPre, TriMesh};
 use crate::render::ray::{Aabb, Ray};
 
-/// One mesh triangle in object space.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MeshTriangle {
-    pub points: [DVec3; 3],
-    pub normals: Option<[DVec3; 3]>,
-    pub uvs: Option<[DVec2; 3]>,
+/// One mesh face: indices into the mesh's vertices, normals and uvs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MeshFace {
+    pub vertices: [u32; 3],
+    /// Smooth triangles: indices into the (unit) normals.
+    pub normals: Option<[u32; 3]>,
+    pub uvs: Option<[u32; 3]>,
     /// Texture slot of the mesh (mapped per instance).
     pub texture: Option<u32>,
 }
 
+/// Shading data of one face, indexed like the triangles the [`TriMesh`] was built from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct FaceData {
+    normals: Option<[u32; 3]>,
+    uvs: Option<[u32; 3]>,
+    texture: Option<u32>,
+}
+
 /// A mesh ready for tracing.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct MeshAccel {
-    pub triangles: Vec<MeshTriangle>,
+    tris: TriMesh,
+    faces: Vec<FaceData>,
+    normals: Vec<DVec3>,
+    uvs: Vec<DVec2>,
     pub inside_vector: Option<DVec3>,
-    bvh: Bvh,
-    bounds: Option<Aabb>,
 }
 
 impl PartialEq for MeshAccel {
@@ -32,69 +42,104 @@ impl PartialEq for MeshAccel {
     }
 }
 
+fn accel_ray(ray: &Ray) -> accel::Ray {
+    accel::Ray::new(ray.origin, ray.dir)
+}
+
 impl MeshAccel {
-    /// Builds the BVH (degenerate triangles are dropped).
-    pub fn new(triangles: Vec<MeshTriangle>, inside_vector: Option<DVec3>) -> MeshAccel {
-        let triangles: Vec<MeshTriangle> = triangles
-            .into_iter()
-            .filter(|t| {
-                let n = (t.points[1] - t.points[0]).cross(t.points[2] - t.points[0]);
-                n.length_squared() > 0.0 && n.is_finite()
-            })
-            .collect();
-        let boxes: Vec<Aabb> = triangles
-            .iter()
-            .map(|t| Aabb::from_points(t.points))
-            .collect();
-        let bounds = boxes.iter().copied().reduce(Aabb::union);
-        MeshAccel {
-            bvh: Bvh::build(&boxes),
-            triangles,
-            inside_vector: inside_vector.filter(|v| v.length_squared() > 0.0),
-            bounds,
+    /// Builds the mesh; faces with out-of-range indices and degenerate triangles are dropped
+    /// (POV-Ray drops degenerate mesh triangles too). `normals` must be unit vectors.
+    pub fn new(
+        vertices: Vec<DVec3>,
+        normals: Vec<DVec3>,
+        uvs: Vec<DVec2>,
+        faces: &[MeshFace],
+        inside_vector: Option<DVec3>,
+    ) -> MeshAccel {
+        let nv = vertices.len();
+        let in_range =
+            |ix: Option<[u32; 3]>, n: usize| ix.is_none_or(|i| i.iter().all(|&k| (k as usize) < n));
+        let mut triples = Vec::with_capacity(faces.len());
+        let mut data = Vec::with_capacity(faces.len());
+        for f in faces {
+            if !in_range(Some(f.vertices), nv) {
+                continue;
+            }
+            let p = f.vertices.map(|i| vertices[i as usize]);
+            let n = (p[1] - p[0]).cross(p[2] - p[0]);
+            if !(n.length_squared() > 0.0 && n.is_finite()) {
+                continue;
+            }
+            triples.push(f.vertices);
+            data.push(FaceData {
+                normals: f.normals.filter(|&i| in_range(Some(i), normals.len())),
+                uvs: f.uvs.filter(|&i| in_range(Some(i), uvs.len())),
+                texture: f.texture,
+            });
         }
+        // Every index was checked above, so the build cannot fail.
+        let tris = TriMesh::new(vertices, &triples).unwrap_or_else(|_| {
+            TriMesh::new(Vec::new(), &[]).expect("an empty mesh is always valid")
+        });
+        MeshAccel {
+            tris,
+            faces: data,
+            normals,
+            uvs,
+            inside_vector: inside_vector.filter(|v| v.length_squared() > 0.0),
+        }
+    }
+
+    /// Number of triangles kept.
+    pub fn len(&self) -> usize {
+        self.faces.len()
+    }
+
+    /// Whether no triangle was kept.
+    pub fn is_empty(&self) -> bool {
+        self.faces.is_empty()
     }
 
     /// Bounds (a point at the origin for an empty mesh).
     pub fn bounds(&self) -> Aabb {
-        self.bounds.unwrap_or(Aabb::new(DVec3::ZERO, DVec3::ZERO))
+        match self.tris.bounds() {
+            Some(b) => Aabb::new(b.min, b.max),
+            None => Aabb::new(DVec3::ZERO, DVec3::ZERO),
+        }
     }
 
     /// Nearest hit in `(tmin, tmax)`.
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
-        let mut best: Option<(f64, u32, [f64; 3])> = None;
-        let mut limit = tmax;
-        self.bvh.traverse(ray, &mut limit, |i, limit| {
-            if let Some((t, b)) = watertight(&self.triangles[i as usize].points, ray, tmin, *limit)
-            {
-                *limit = t;
-                best = Some((t, i, b));
-            }
-            false
-        });
-        let (t, i, b) = best?;
-        let tri = &self.triangles[i as usize];
-        let mut normal = (tri.points[1] - tri.points[0]).cross(tri.points[2] - tri.points[0]);
+        let pre = RayPre::new(&accel_ray(ray));
+        let h = self.tris.closest(&pre, tmin.max(0.0), tmax)?;
+        let face = &self.faces[h.triangle as usize];
+        let b = [1.0 - h.u - h.v, h.u, h.v];
+        let mut normal = h.normal;
         let mut shading = None;
-        if let Some(n) = tri.normals {
+        if let Some(ix) = face.normals {
+            let n = ix.map(|i| self.normals[i as usize]);
             let s = n[0] * b[0] + n[1] * b[1] + n[2] * b[2];
             if s.length_squared() > 0.0 && s.is_finite() {
+                // Keep the geometric normal on the side the shading normal chose.
                 if s.dot(normal) < 0.0 {
                     normal = -normal;
                 }
                 shading = Some(s);
             }
         }
-        let uv = match tri.uvs {
-            Some(uv) => uv[0] * b[0] + uv[1] * b[1] + uv[2] * b[2],
+        let uv = match face.uvs {
+            Some(ix) => {
+                let uv = ix.map(|i| self.uvs[i as usize]);
+                uv[0] * b[0] + uv[1] * b[1] + uv[2] * b[2]
+            }
             None => DVec2::new(b[1], b[2]),
         };
         Some(ShapeHit {
-            t,
+            t: h.t,
             normal,
             shading,
             uv,
-            face_texture: tri.texture,
+            face_texture: face.texture,
         })
     }
 
@@ -103,15 +148,94 @@ impl MeshAccel {
         let Some(v) = self.inside_vector else {
             return false;
         };
-        let ray = Ray::new(p, v);
-        let mut count = 0u32;
-        let mut limit = f64::INFINITY;
-        self.bvh.traverse(&ray, &mut limit, |i, _| {
-            if watertight(&self.triangles[i as usize].points, &ray, 0.0, f64::INFINITY).is_some() {
-                count += 1;
-            }
-            false
-        });
-        count % 2 == 1
+        let pre = RayPre::new(&accel::Ray::new(p, v));
+        self.tris.count_hits(&pre, 0.0, f64::INFINITY) % 2 == 1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A closed octahedron of unit radius.
+    fn octahedron() -> MeshAccel {
+        let v = vec![
+            DVec3::X,
+            -DVec3::X,
+            DVec3::Y,
+            -DVec3::Y,
+            DVec3::Z,
+            -DVec3::Z,
+        ];
+        let mut faces = Vec::new();
+        for (a, b) in [(0, 4), (4, 1), (1, 5), (5, 0)] {
+            faces.push(MeshFace {
+                vertices: [a, b, 2],
+                ..MeshFace::default()
+            });
+            faces.push(MeshFace {
+                vertices: [b, a, 3],
+                ..MeshFace::default()
+            });
+        }
+        MeshAccel::new(
+            v,
+            Vec::new(),
+            Vec::new(),
+            &faces,
+            Some(DVec3::new(0.3, 1.0, 0.2)),
+        )
+    }
+
+    #[test]
+    fn inside_counts_crossings() {
+        let m = octahedron();
+        assert!(m.inside(DVec3::new(0.1, 0.1, 0.1)));
+        assert!(!m.inside(DVec3::new(0.9, 0.9, 0.0)));
+        assert!(!m.inside(DVec3::new(3.0, 0.0, 0.0)));
+    }
+
+    #[test]
+    fn hit_distance_and_uv() {
+        let m = octahedron();
+        let h = m
+            .intersect(
+                &Ray::new(DVec3::new(0.0, 0.0, -3.0), DVec3::Z),
+                1e-4,
+                f64::INFINITY,
+            )
+            .expect("hit");
+        assert!((h.t - 2.0).abs() < 1e-12, "{}", h.t);
+        // Behind tmax nothing is found.
+        assert!(
+            m.intersect(&Ray::new(DVec3::new(0.0, 0.0, -3.0), DVec3::Z), 1e-4, 1.5)
+                .is_none()
+        );
+    }
+
+    #[test]
+    fn drops_bad_faces() {
+        let faces = [
+            MeshFace {
+                vertices: [0, 1, 2],
+                ..MeshFace::default()
+            },
+            MeshFace {
+                vertices: [0, 1, 9],
+                ..MeshFace::default()
+            },
+            MeshFace {
+                vertices: [0, 0, 2],
+                ..MeshFace::default()
+            },
+        ];
+        let m = MeshAccel::new(
+            vec![DVec3::ZERO, DVec3::X, DVec3::Y],
+            Vec::new(),
+            Vec::new(),
+            &faces,
+            None,
+        );
+        assert_eq!(m.len(), 1);
     }
 }

@@ -17,7 +17,7 @@ use glam::{DAffine3, DVec2, DVec3};
 
 pub use self::boxes::BoxShape;
 pub use self::disc::Disc;
-pub use self::mesh::{MeshAccel, MeshTriangle};
+pub use self::mesh::{MeshAccel, MeshFace};
 pub use self::polygon::Polygon;
 pub use self::quadrics::{Cone, Cylinder};
 
