@@ -3,7 +3,6 @@
 //! Entry point: [`render`]. Pixels are independent (one sample function per pixel position), so
 //! the image is bit-identical for any thread count and tile order.
 
-pub mod bvh;
 pub mod camera;
 pub mod csg;
 pub mod image;
