@@ -14,13 +14,31 @@ pub struct Color {
 
 impl Color {
     /// Black, opaque.
-    pub const BLACK: Color = Color { r: 0.0, g: 0.0, b: 0.0, f: 0.0, t: 0.0 };
+    pub const BLACK: Color = Color {
+        r: 0.0,
+        g: 0.0,
+        b: 0.0,
+        f: 0.0,
+        t: 0.0,
+    };
     /// White, opaque.
-    pub const WHITE: Color = Color { r: 1.0, g: 1.0, b: 1.0, f: 0.0, t: 0.0 };
+    pub const WHITE: Color = Color {
+        r: 1.0,
+        g: 1.0,
+        b: 1.0,
+        f: 0.0,
+        t: 0.0,
+    };
 
     /// An opaque colour.
     pub const fn rgb(r: f64, g: f64, b: f64) -> Color {
-        Color { r, g, b, f: 0.0, t: 0.0 }
+        Color {
+            r,
+            g,
+            b,
+            f: 0.0,
+            t: 0.0,
+        }
     }
 
     /// All five components.
@@ -30,7 +48,13 @@ impl Color {
 
     /// A float promoted to a colour the way POV-Ray promotes it in colour expressions: all five components.
     pub const fn splat5(v: f64) -> Color {
-        Color { r: v, g: v, b: v, f: v, t: v }
+        Color {
+            r: v,
+            g: v,
+            b: v,
+            f: v,
+            t: v,
+        }
     }
 
     /// The components as an array `[r, g, b, f, t]`.
@@ -40,7 +64,13 @@ impl Color {
 
     /// From `[r, g, b, f, t]`.
     pub fn from_array(a: [f64; 5]) -> Color {
-        Color { r: a[0], g: a[1], b: a[2], f: a[3], t: a[4] }
+        Color {
+            r: a[0],
+            g: a[1],
+            b: a[2],
+            f: a[3],
+            t: a[4],
+        }
     }
 
     /// The rgb part.
@@ -67,14 +97,18 @@ pub fn gray(c: glam::DVec3) -> f64 {
 impl Add for Color {
     type Output = Color;
     fn add(self, o: Color) -> Color {
-        Color::from_array(std::array::from_fn(|i| self.to_array()[i] + o.to_array()[i]))
+        Color::from_array(std::array::from_fn(|i| {
+            self.to_array()[i] + o.to_array()[i]
+        }))
     }
 }
 
 impl Sub for Color {
     type Output = Color;
     fn sub(self, o: Color) -> Color {
-        Color::from_array(std::array::from_fn(|i| self.to_array()[i] - o.to_array()[i]))
+        Color::from_array(std::array::from_fn(|i| {
+            self.to_array()[i] - o.to_array()[i]
+        }))
     }
 }
 
@@ -88,7 +122,9 @@ impl Mul<f64> for Color {
 impl Mul for Color {
     type Output = Color;
     fn mul(self, o: Color) -> Color {
-        Color::from_array(std::array::from_fn(|i| self.to_array()[i] * o.to_array()[i]))
+        Color::from_array(std::array::from_fn(|i| {
+            self.to_array()[i] * o.to_array()[i]
+        }))
     }
 }
 

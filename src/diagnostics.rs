@@ -24,12 +24,20 @@ pub struct Span {
 impl Span {
     /// A span covering `start..end` of `file`.
     pub fn new(file: FileId, start: usize, end: usize) -> Span {
-        Span { file, start: start as u32, end: end.max(start) as u32 }
+        Span {
+            file,
+            start: start as u32,
+            end: end.max(start) as u32,
+        }
     }
 
     /// The span used for values that do not come from any source text (built-ins, defaults).
     pub const fn detached() -> Span {
-        Span { file: FileId(u32::MAX), start: 0, end: 0 }
+        Span {
+            file: FileId(u32::MAX),
+            start: 0,
+            end: 0,
+        }
     }
 
     /// Whether this span points at no source text.
@@ -45,7 +53,11 @@ impl Span {
         if self.is_detached() {
             return other;
         }
-        Span { file: self.file, start: self.start.min(other.start), end: self.end.max(other.end) }
+        Span {
+            file: self.file,
+            start: self.start.min(other.start),
+            end: self.end.max(other.end),
+        }
     }
 
     /// Length in bytes.
@@ -72,7 +84,11 @@ impl SourceFile {
     fn new(path: PathBuf, text: Arc<str>) -> SourceFile {
         let mut line_starts = vec![0];
         line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
-        SourceFile { path, text, line_starts }
+        SourceFile {
+            path,
+            text,
+            line_starts,
+        }
     }
 
     /// 1-based line and column (in characters) of a byte offset.
@@ -83,7 +99,11 @@ impl SourceFile {
             Err(l) => l - 1,
         };
         let start = self.line_starts[line];
-        let col = self.text.get(start..offset).map(|s| s.chars().count()).unwrap_or(offset - start);
+        let col = self
+            .text
+            .get(start..offset)
+            .map(|s| s.chars().count())
+            .unwrap_or(offset - start);
         (line + 1, col + 1)
     }
 }
@@ -109,7 +129,10 @@ impl SourceMap {
 
     /// The id of a file already added under this path, if any.
     pub fn find(&self, path: &Path) -> Option<FileId> {
-        self.files.iter().position(|f| f.path == path).map(|i| FileId(i as u32))
+        self.files
+            .iter()
+            .position(|f| f.path == path)
+            .map(|i| FileId(i as u32))
     }
 
     /// The file with this id.
@@ -182,7 +205,10 @@ impl Diagnostic {
 
     /// A warning at `span`.
     pub fn warning(span: Span, message: impl Into<String>) -> Diagnostic {
-        Diagnostic { severity: Severity::Warning, ..Diagnostic::error(span, message) }
+        Diagnostic {
+            severity: Severity::Warning,
+            ..Diagnostic::error(span, message)
+        }
     }
 
     /// Sets the primary label text.
@@ -193,7 +219,10 @@ impl Diagnostic {
 
     /// Adds a secondary label.
     pub fn with_note(mut self, span: Span, message: impl Into<String>) -> Diagnostic {
-        self.notes.push(Label { span, message: message.into() });
+        self.notes.push(Label {
+            span,
+            message: message.into(),
+        });
         self
     }
 
@@ -214,7 +243,12 @@ impl Diagnostic {
             Severity::Warning => "warning",
             Severity::Error => "error",
         };
-        format!("{}: {}: {}", sources.location(self.span), kind, self.message)
+        format!(
+            "{}: {}: {}",
+            sources.location(self.span),
+            kind,
+            self.message
+        )
     }
 }
 
@@ -257,7 +291,9 @@ impl miette::Diagnostic for MietteView {
         Some(self.severity)
     }
     fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
-        self.help.as_ref().map(|h| Box::new(h) as Box<dyn fmt::Display>)
+        self.help
+            .as_ref()
+            .map(|h| Box::new(h) as Box<dyn fmt::Display>)
     }
     fn source_code(&self) -> Option<&dyn miette::SourceCode> {
         Some(&self.src)
@@ -269,20 +305,29 @@ impl miette::Diagnostic for MietteView {
         if self.related.is_empty() {
             None
         } else {
-            Some(Box::new(self.related.iter().map(|r| r as &dyn miette::Diagnostic)))
+            Some(Box::new(
+                self.related.iter().map(|r| r as &dyn miette::Diagnostic),
+            ))
         }
     }
 }
 
 fn view_for(sources: &SourceMap, span: Span) -> (miette::NamedSource<Arc<str>>, bool) {
     match sources.get(span.file) {
-        Some(f) => (miette::NamedSource::new(f.path.display().to_string(), f.text.clone()), true),
+        Some(f) => (
+            miette::NamedSource::new(f.path.display().to_string(), f.text.clone()),
+            true,
+        ),
         None => (miette::NamedSource::new("<built-in>", Arc::from("")), false),
     }
 }
 
 fn labeled(span: Span, text: &str, primary: bool) -> miette::LabeledSpan {
-    let label = if text.is_empty() { None } else { Some(text.to_string()) };
+    let label = if text.is_empty() {
+        None
+    } else {
+        Some(text.to_string())
+    };
     let s = miette::SourceSpan::new((span.start as usize).into(), span.len());
     if primary {
         miette::LabeledSpan::new_primary_with_span(label, s)
@@ -309,7 +354,11 @@ pub fn render_report(sources: &SourceMap, diag: &Diagnostic, fancy: bool) -> Str
                 severity: miette::Severity::Advice,
                 help: None,
                 src: nsrc,
-                labels: if nreal { vec![labeled(note.span, "", true)] } else { vec![] },
+                labels: if nreal {
+                    vec![labeled(note.span, "", true)]
+                } else {
+                    vec![]
+                },
                 related: vec![],
             });
         }
@@ -338,7 +387,10 @@ pub fn render_report(sources: &SourceMap, diag: &Diagnostic, fancy: bool) -> Str
 }
 
 /// The closest of `candidates` to `word` by edit distance, for "did you mean" help.
-pub fn did_you_mean<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+pub fn did_you_mean<'a>(
+    word: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<&'a str> {
     let limit = (word.chars().count() / 3).max(1);
     candidates
         .into_iter()
@@ -382,7 +434,10 @@ mod tests {
 
     #[test]
     fn suggestions_pick_nearest() {
-        assert_eq!(did_you_mean("spher", ["sphere", "plane", "box"]), Some("sphere"));
+        assert_eq!(
+            did_you_mean("spher", ["sphere", "plane", "box"]),
+            Some("sphere")
+        );
         assert_eq!(did_you_mean("xyzzy", ["sphere", "plane"]), None);
     }
 }

@@ -167,27 +167,65 @@ pub struct ObjectFlags {
 /// Shapes, in object space (before `Object::transform`).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Shape {
-    Sphere { center: DVec3, radius: f64 },
+    Sphere {
+        center: DVec3,
+        radius: f64,
+    },
     /// `plane { normal, distance }`; `normal` is already normalized: the surface is `p·normal = distance`,
     /// inside is `p·normal < distance`.
-    Plane { normal: DVec3, distance: f64 },
+    Plane {
+        normal: DVec3,
+        distance: f64,
+    },
     /// Corners sorted per axis.
-    Box { min: DVec3, max: DVec3 },
-    Cylinder { base: DVec3, cap: DVec3, radius: f64, open: bool },
-    Cone { base: DVec3, base_radius: f64, cap: DVec3, cap_radius: f64, open: bool },
+    Box {
+        min: DVec3,
+        max: DVec3,
+    },
+    Cylinder {
+        base: DVec3,
+        cap: DVec3,
+        radius: f64,
+        open: bool,
+    },
+    Cone {
+        base: DVec3,
+        base_radius: f64,
+        cap: DVec3,
+        cap_radius: f64,
+        open: bool,
+    },
     /// In the XZ plane around the Y axis.
-    Torus { major: f64, minor: f64 },
+    Torus {
+        major: f64,
+        minor: f64,
+    },
     /// `normal` normalized.
-    Disc { center: DVec3, normal: DVec3, radius: f64, hole_radius: f64 },
-    Triangle { points: [DVec3; 3] },
-    SmoothTriangle { points: [DVec3; 3], normals: [DVec3; 3] },
+    Disc {
+        center: DVec3,
+        normal: DVec3,
+        radius: f64,
+        hole_radius: f64,
+    },
+    Triangle {
+        points: [DVec3; 3],
+    },
+    SmoothTriangle {
+        points: [DVec3; 3],
+        normals: [DVec3; 3],
+    },
     /// mesh and mesh2. Shared so that a `#declare`d mesh used many times is stored once.
     Mesh(Arc<Mesh>),
     /// Sub-polygons already split and closed; points in the polygon's plane (POV-Ray's polygons lie in
     /// z = 0 after its own transform; we keep the 3-D points as written).
-    Polygon { points: Vec<DVec3> },
+    Polygon {
+        points: Vec<DVec3>,
+    },
     /// union, merge, intersection, difference.
-    Csg { op: CsgOp, children: Vec<Object> },
+    Csg {
+        op: CsgOp,
+        children: Vec<Object>,
+    },
     /// A shape we cannot render yet (blob, isosurface, text, ...).
     Unsupported(Unsupported),
 }
@@ -240,7 +278,11 @@ pub struct Texture {
 pub enum TextureLayer {
     Plain(PlainTexture),
     /// `texture { pattern texture_map { [v T] ... } }` (and `material_map`): textures blended by a pattern.
-    Mapped { pattern: Pattern, map: Vec<(f64, Texture)>, transform: Transform },
+    Mapped {
+        pattern: Pattern,
+        map: Vec<(f64, Texture)>,
+        transform: Transform,
+    },
     Unsupported(Unsupported),
 }
 
@@ -264,7 +306,11 @@ pub struct Pigment {
 impl Pigment {
     /// A solid colour pigment.
     pub fn solid(color: Color) -> Pigment {
-        Pigment { kind: PigmentKind::Solid(color), transform: Transform::IDENTITY, span: Span::detached() }
+        Pigment {
+            kind: PigmentKind::Solid(color),
+            transform: Transform::IDENTITY,
+            span: Span::detached(),
+        }
     }
 }
 
@@ -273,10 +319,16 @@ impl Pigment {
 pub enum PigmentKind {
     Solid(Color),
     /// A pattern looked up in a colour map (or the pattern's default map).
-    ColorMapped { pattern: Pattern, map: ColorMap },
+    ColorMapped {
+        pattern: Pattern,
+        map: ColorMap,
+    },
     /// A pattern selecting pigments (`pigment_map`, and blend lists of pigments such as
     /// `checker pigment{..} pigment{..}`).
-    PigmentMapped { pattern: Pattern, map: Vec<(f64, Pigment)> },
+    PigmentMapped {
+        pattern: Pattern,
+        map: Vec<(f64, Pigment)>,
+    },
     /// `image_map {}`.
     Image(Arc<ImageMap>),
     Unsupported(Unsupported),
@@ -294,11 +346,22 @@ pub struct Normal {
 #[derive(Debug, Clone, PartialEq)]
 pub enum NormalKind {
     /// A pattern used as a height field with `bump_size` (amount), with an optional slope map.
-    Pattern { pattern: Pattern, amount: f64, accuracy: f64, slope_map: Option<Vec<(f64, DVec2)>> },
+    Pattern {
+        pattern: Pattern,
+        amount: f64,
+        accuracy: f64,
+        slope_map: Option<Vec<(f64, DVec2)>>,
+    },
     /// `normal_map`.
-    Mapped { pattern: Pattern, map: Vec<(f64, Normal)> },
+    Mapped {
+        pattern: Pattern,
+        map: Vec<(f64, Normal)>,
+    },
     /// `bump_map {}`.
-    BumpMap { image: Arc<ImageMap>, amount: f64 },
+    BumpMap {
+        image: Arc<ImageMap>,
+        amount: f64,
+    },
     Unsupported(Unsupported),
 }
 

@@ -53,7 +53,12 @@ pub struct Turbulence {
 impl Turbulence {
     /// `turbulence v` with POV-Ray's defaults (octaves 6, omega 0.5, lambda 2).
     pub fn new(amount: DVec3) -> Turbulence {
-        Turbulence { amount, octaves: 6, omega: 0.5, lambda: 2.0 }
+        Turbulence {
+            amount,
+            octaves: 6,
+            omega: 0.5,
+            lambda: 2.0,
+        }
     }
 }
 
@@ -74,12 +79,37 @@ pub enum Warp {
     /// A transform inside the pattern (stored so that warps and transforms keep their relative order).
     Transform(Transform),
     Turbulence(Turbulence),
-    Repeat { direction: DVec3, offset: DVec3, flip: DVec3 },
-    BlackHole { center: DVec3, radius: f64, strength: f64, falloff: f64, inverse: bool, repeat: Option<DVec3>, turbulence: Option<DVec3> },
-    Cylindrical { orientation: DVec3, dist_exp: f64 },
-    Spherical { orientation: DVec3, dist_exp: f64 },
-    Toroidal { orientation: DVec3, dist_exp: f64, major_radius: f64 },
-    Planar { orientation: DVec3, offset: f64 },
+    Repeat {
+        direction: DVec3,
+        offset: DVec3,
+        flip: DVec3,
+    },
+    BlackHole {
+        center: DVec3,
+        radius: f64,
+        strength: f64,
+        falloff: f64,
+        inverse: bool,
+        repeat: Option<DVec3>,
+        turbulence: Option<DVec3>,
+    },
+    Cylindrical {
+        orientation: DVec3,
+        dist_exp: f64,
+    },
+    Spherical {
+        orientation: DVec3,
+        dist_exp: f64,
+    },
+    Toroidal {
+        orientation: DVec3,
+        dist_exp: f64,
+        major_radius: f64,
+    },
+    Planar {
+        orientation: DVec3,
+        offset: f64,
+    },
     Unsupported(Unsupported),
 }
 
@@ -95,10 +125,15 @@ pub struct CrackleForm {
 /// The pattern functions. Parameters are as written in the scene.
 #[derive(Debug, Clone, PartialEq)]
 pub enum PatternKind {
-    Agate { turbulence: f64 },
+    Agate {
+        turbulence: f64,
+    },
     Average,
     Boxed,
-    Brick { size: DVec3, mortar: f64 },
+    Brick {
+        size: DVec3,
+        mortar: f64,
+    },
     Bozo,
     Bumps,
     Cells,
@@ -110,16 +145,26 @@ pub enum PatternKind {
     Granite,
     Hexagon,
     Leopard,
-    Mandel { iterations: u32, exponent: u32 },
+    Mandel {
+        iterations: u32,
+        exponent: u32,
+    },
     Marble,
     Onion,
     Planar,
-    Quilted { control0: f64, control1: f64 },
+    Quilted {
+        control0: f64,
+        control1: f64,
+    },
     Radial,
     Ripples,
     Spherical,
-    Spiral1 { arms: f64 },
-    Spiral2 { arms: f64 },
+    Spiral1 {
+        arms: f64,
+    },
+    Spiral2 {
+        arms: f64,
+    },
     Spotted,
     Square,
     Triangular,

@@ -20,7 +20,10 @@ impl Default for Transform {
 
 impl Transform {
     /// The identity.
-    pub const IDENTITY: Transform = Transform { forward: DAffine3::IDENTITY, inverse: DAffine3::IDENTITY };
+    pub const IDENTITY: Transform = Transform {
+        forward: DAffine3::IDENTITY,
+        inverse: DAffine3::IDENTITY,
+    };
 
     /// From a forward map; `None` if it is singular (the interpreter reports that).
     pub fn from_affine(forward: DAffine3) -> Option<Transform> {
@@ -28,17 +31,26 @@ impl Transform {
         if !det.is_finite() || det.abs() < 1e-300 {
             return None;
         }
-        Some(Transform { forward, inverse: forward.inverse() })
+        Some(Transform {
+            forward,
+            inverse: forward.inverse(),
+        })
     }
 
     /// `translate v`.
     pub fn translate(v: DVec3) -> Transform {
-        Transform { forward: DAffine3::from_translation(v), inverse: DAffine3::from_translation(-v) }
+        Transform {
+            forward: DAffine3::from_translation(v),
+            inverse: DAffine3::from_translation(-v),
+        }
     }
 
     /// `scale v` (components equal to 0 must be replaced by 1 before, as POV-Ray does with a warning).
     pub fn scale(v: DVec3) -> Transform {
-        Transform { forward: DAffine3::from_scale(v), inverse: DAffine3::from_scale(v.recip()) }
+        Transform {
+            forward: DAffine3::from_scale(v),
+            inverse: DAffine3::from_scale(v.recip()),
+        }
     }
 
     /// `rotate <a, b, c>` in degrees: about x by a, then y by b, then z by c, with POV-Ray's
@@ -48,7 +60,10 @@ impl Transform {
         let r = rotate_y(degrees.y.to_radians()) * r;
         let r = rotate_z(degrees.z.to_radians()) * r;
         let forward = DAffine3::from_mat3(r);
-        Transform { forward, inverse: DAffine3::from_mat3(r.transpose()) }
+        Transform {
+            forward,
+            inverse: DAffine3::from_mat3(r.transpose()),
+        }
     }
 
     /// Rotation about an arbitrary axis through the origin by `degrees` (same sense as `rotate`).
@@ -60,7 +75,10 @@ impl Transform {
         // POV-Ray's row-vector formulas written as column matrices are glam's rotations with the same
         // angle (checked by `vaxis_rotate(x, y, 90) = −z` in the tests).
         let m = DMat3::from_axis_angle(a, degrees.to_radians());
-        Transform { forward: DAffine3::from_mat3(m), inverse: DAffine3::from_mat3(m.transpose()) }
+        Transform {
+            forward: DAffine3::from_mat3(m),
+            inverse: DAffine3::from_mat3(m.transpose()),
+        }
     }
 
     /// POV-Ray's `matrix <m00..m32>` (12 numbers, rows of the 4×3 row-vector matrix).
@@ -70,17 +88,26 @@ impl Transform {
             DVec3::new(m[3], m[4], m[5]),
             DVec3::new(m[6], m[7], m[8]),
         );
-        Transform::from_affine(DAffine3::from_mat3_translation(cols, DVec3::new(m[9], m[10], m[11])))
+        Transform::from_affine(DAffine3::from_mat3_translation(
+            cols,
+            DVec3::new(m[9], m[10], m[11]),
+        ))
     }
 
     /// First `self`, then `next` (the order in which modifiers are written).
     pub fn then(&self, next: &Transform) -> Transform {
-        Transform { forward: next.forward * self.forward, inverse: self.inverse * next.inverse }
+        Transform {
+            forward: next.forward * self.forward,
+            inverse: self.inverse * next.inverse,
+        }
     }
 
     /// The inverse transform.
     pub fn inverted(&self) -> Transform {
-        Transform { forward: self.inverse, inverse: self.forward }
+        Transform {
+            forward: self.inverse,
+            inverse: self.forward,
+        }
     }
 
     /// Whether this is (exactly) the identity.
@@ -133,13 +160,34 @@ mod tests {
     #[test]
     fn rotations_match_povray() {
         // Values from the semantics reference §5.3 (verified against POV-Ray's vrotate).
-        assert!(close(Transform::rotate(DVec3::new(90.0, 0.0, 0.0)).point(DVec3::Y), DVec3::Z));
-        assert!(close(Transform::rotate(DVec3::new(0.0, 90.0, 0.0)).point(DVec3::X), -DVec3::Z));
-        assert!(close(Transform::rotate(DVec3::new(0.0, 90.0, 0.0)).point(DVec3::Z), DVec3::X));
-        assert!(close(Transform::rotate(DVec3::new(0.0, 0.0, 90.0)).point(DVec3::X), DVec3::Y));
-        assert!(close(Transform::rotate(DVec3::new(90.0, 90.0, 0.0)).point(DVec3::Y), DVec3::X));
-        assert!(close(Transform::rotate(DVec3::new(90.0, 0.0, 90.0)).point(DVec3::Z), DVec3::X));
-        assert!(close(Transform::axis_rotate(DVec3::Y, 90.0).point(DVec3::X), -DVec3::Z));
+        assert!(close(
+            Transform::rotate(DVec3::new(90.0, 0.0, 0.0)).point(DVec3::Y),
+            DVec3::Z
+        ));
+        assert!(close(
+            Transform::rotate(DVec3::new(0.0, 90.0, 0.0)).point(DVec3::X),
+            -DVec3::Z
+        ));
+        assert!(close(
+            Transform::rotate(DVec3::new(0.0, 90.0, 0.0)).point(DVec3::Z),
+            DVec3::X
+        ));
+        assert!(close(
+            Transform::rotate(DVec3::new(0.0, 0.0, 90.0)).point(DVec3::X),
+            DVec3::Y
+        ));
+        assert!(close(
+            Transform::rotate(DVec3::new(90.0, 90.0, 0.0)).point(DVec3::Y),
+            DVec3::X
+        ));
+        assert!(close(
+            Transform::rotate(DVec3::new(90.0, 0.0, 90.0)).point(DVec3::Z),
+            DVec3::X
+        ));
+        assert!(close(
+            Transform::axis_rotate(DVec3::Y, 90.0).point(DVec3::X),
+            -DVec3::Z
+        ));
     }
 
     #[test]
@@ -149,14 +197,21 @@ mod tests {
         assert!(close(t.point(DVec3::ZERO), DVec3::new(0.0, 2.0, 0.0)));
         let t = Transform::rotate(DVec3::Z * 90.0).then(&Transform::translate(DVec3::X * 2.0));
         assert!(close(t.point(DVec3::ZERO), DVec3::new(2.0, 0.0, 0.0)));
-        assert!(close(t.inverse.transform_point3(DVec3::new(2.0, 0.0, 0.0)), DVec3::ZERO));
+        assert!(close(
+            t.inverse.transform_point3(DVec3::new(2.0, 0.0, 0.0)),
+            DVec3::ZERO
+        ));
     }
 
     #[test]
     fn pov_matrix_rows() {
         let t = Transform::pov_matrix([1., 0., 0., 0., 1., 0., 0., 0., 1., 3., 4., 5.]).unwrap();
         assert!(close(t.point(DVec3::ZERO), DVec3::new(3.0, 4.0, 5.0)));
-        let shear = Transform::pov_matrix([1., 0., 0., 1., 1., 0., 0., 0., 1., 0., 0., 0.]).unwrap();
-        assert!(close(shear.point(DVec3::new(0.0, 1.0, 0.0)), DVec3::new(1.0, 1.0, 0.0)));
+        let shear =
+            Transform::pov_matrix([1., 0., 0., 1., 1., 0., 0., 0., 1., 0., 0., 0.]).unwrap();
+        assert!(close(
+            shear.point(DVec3::new(0.0, 1.0, 0.0)),
+            DVec3::new(1.0, 1.0, 0.0)
+        ));
     }
 }

@@ -3,12 +3,12 @@
 
 use glam::DVec3;
 
-use crate::accel::Bvh;
 use super::camera::Camera;
 use super::light::Light;
 use super::shade::Finish;
 use super::shapes::PlacedShape;
 use super::texture::{Pigment, Texture};
+use crate::accel::Bvh;
 use crate::color::Color;
 
 /// Boolean properties of a primitive.

@@ -43,7 +43,12 @@ pub enum ItemKind {
     Block(Block),
     /// POV-Ray's idiom `#if (C) merge { #else union { #end ... }`: the condition picks the block
     /// keyword, the body is shared.
-    CondBlock { cond: Expr, then_keyword: &'static str, else_keyword: &'static str, block: Block },
+    CondBlock {
+        cond: Expr,
+        then_keyword: &'static str,
+        else_keyword: &'static str,
+        block: Block,
+    },
     /// A bracketed map entry: `[0.5 color Red]`, `[0.2, 0.4 color A color B]`, `[1 T_Wood]`.
     Entry(Vec<Item>),
     /// A directive: `#declare`, `#if`, `#macro`, `#include`, ...
@@ -103,7 +108,11 @@ pub enum ExprKind {
     Color(ColorKind, Box<Expr>),
     /// `name(arg, arg, ...)`: a built-in function, a macro, a user function or a spline.
     /// Each argument is a list of items, since macro arguments may be whole blocks (`M(texture{T}, 2)`).
-    Call { callee: Name, callee_span: Span, args: Vec<Arg> },
+    Call {
+        callee: Name,
+        callee_span: Span,
+        args: Vec<Arg>,
+    },
     /// `base[index]`.
     Index(Box<Expr>, Box<Expr>),
     /// `base.member` (`.x`, `.red`, `.u`, `.gray`, ... as written, without the dot).
@@ -222,19 +231,41 @@ pub struct SwitchClause {
 pub enum Directive {
     /// `#declare T = ...;` or `#local T = ...;`. The value is the items of the right-hand side
     /// (usually one: an expression or a block; `color red 1 green 1` gives several).
-    Declare { local: bool, target: LValue, value: Vec<Item> },
+    Declare {
+        local: bool,
+        target: LValue,
+        value: Vec<Item>,
+    },
     /// `#undef Name`.
     Undef(Name, Span),
     /// `#if (c) ... #elseif (c) ... #else ... #end`.
-    If { branches: Vec<(Expr, Vec<Item>)>, otherwise: Option<Vec<Item>> },
+    If {
+        branches: Vec<(Expr, Vec<Item>)>,
+        otherwise: Option<Vec<Item>>,
+    },
     /// `#ifdef (Id)` / `#ifndef (Id)` (`negate` for ifndef); the target may be an array element.
-    IfDef { negate: bool, target: LValue, then: Vec<Item>, otherwise: Option<Vec<Item>> },
+    IfDef {
+        negate: bool,
+        target: LValue,
+        then: Vec<Item>,
+        otherwise: Option<Vec<Item>>,
+    },
     /// `#while (c) ... #end`.
     While { cond: Expr, body: Vec<Item> },
     /// `#for (Var, start, end [, step]) ... #end`.
-    For { var: Name, var_span: Span, start: Expr, end: Expr, step: Option<Expr>, body: Vec<Item> },
+    For {
+        var: Name,
+        var_span: Span,
+        start: Expr,
+        end: Expr,
+        step: Option<Expr>,
+        body: Vec<Item>,
+    },
     /// `#switch (v) clauses #end`.
-    Switch { value: Expr, clauses: Vec<SwitchClause> },
+    Switch {
+        value: Expr,
+        clauses: Vec<SwitchClause>,
+    },
     /// `#break`.
     Break,
     /// `#macro Name(params) body #end`.
