@@ -89,7 +89,7 @@ fn median(mut runs: Vec<RunStats>) -> Option<RunStats> {
     if runs.is_empty() {
         return None;
     }
-    runs.sort_by(|a, b| a.wall.cmp(&b.wall));
+    runs.sort_by_key(|a| a.wall);
     Some(runs[runs.len() / 2])
 }
 

@@ -520,12 +520,13 @@ impl Settings {
             } else if let Some((k, v)) = line.split_once('=') {
                 self.apply_ini_key(k, v).map_err(at)?;
                 // Relative input paths in an INI are relative to the INI's folder.
-                if k.trim().eq_ignore_ascii_case("input_file_name") {
-                    if let Some(p) = &self.input {
-                        if p.is_relative() && !p.exists() && base.join(p).exists() {
-                            self.input = Some(base.join(p));
-                        }
-                    }
+                if k.trim().eq_ignore_ascii_case("input_file_name")
+                    && let Some(p) = &self.input
+                    && p.is_relative()
+                    && !p.exists()
+                    && base.join(p).exists()
+                {
+                    self.input = Some(base.join(p));
                 }
             } else {
                 self.apply_plain_arg(line).map_err(at)?;
@@ -536,10 +537,11 @@ impl Settings {
 
     /// A bare argument: a scene file, an INI file (optionally `file.ini[Section]`), or `Key=Value`.
     pub fn apply_plain_arg(&mut self, arg: &str) -> Result<(), SettingsError> {
-        if let Some((k, v)) = arg.split_once('=') {
-            if !k.contains('/') && !k.contains('.') {
-                return self.apply_ini_key(k, v);
-            }
+        if let Some((k, v)) = arg.split_once('=')
+            && !k.contains('/')
+            && !k.contains('.')
+        {
+            return self.apply_ini_key(k, v);
         }
         let (file, section) = match arg.find('[') {
             Some(i) if arg.ends_with(']') => (&arg[..i], Some(&arg[i + 1..arg.len() - 1])),
