@@ -2,7 +2,8 @@
 //!
 //! The `whitted render` contract: exit 0 with an image on success; 1 with diagnostics on stderr for
 //! errors in the scene (a diagnostic that mentions "parse error" or "syntax error", or whose code is
-//! in the `parse`/`syntax` family, is a parse error; other errors are evaluation errors); 3 with lines
+//! in the `parse`/`syntax` family, is a parse error; other errors are evaluation errors, unless the
+//! corpus finds by re-parsing that the file they point at does not parse); 3 with lines
 //! `unsupported: <what>` for features not implemented yet. A signal, a Rust panic (status 101 or
 //! "panicked at") is a crash.
 

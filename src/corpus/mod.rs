@@ -296,6 +296,42 @@ pub fn scene_id(name: &str) -> String {
         .collect()
 }
 
+/// The file of the first diagnostic location in miette's output (`╭─[path:line:col]`), resolved
+/// against the scene's folder and the include paths.
+pub fn first_diagnostic_file(
+    stderr: &str,
+    scene: &Path,
+    include_paths: &[PathBuf],
+) -> Option<PathBuf> {
+    let text = classify::strip_ansi(stderr);
+    let start = text.find("─[")? + "─[".len();
+    let location = &text[start..start + text[start..].find(']')?];
+    let mut parts = location.rsplitn(3, ':');
+    let (_col, _line, path) = (parts.next()?, parts.next()?, parts.next()?);
+    let path = Path::new(path);
+    if path.is_absolute() {
+        return path.is_file().then(|| path.to_path_buf());
+    }
+    let scene_dir = scene.parent().unwrap_or(Path::new("."));
+    std::iter::once(scene_dir)
+        .chain(include_paths.iter().map(PathBuf::as_path))
+        .map(|d| d.join(path))
+        .find(|p| p.is_file())
+}
+
+/// Whether whitted's parser rejects the file the first diagnostic points at (else the scene itself).
+fn fails_to_parse(stderr: &str, scene: &Path, include_paths: &[PathBuf]) -> bool {
+    let file =
+        first_diagnostic_file(stderr, scene, include_paths).unwrap_or_else(|| scene.to_path_buf());
+    let Ok(text) = std::fs::read_to_string(&file) else {
+        return false;
+    };
+    let mut sources = crate::diagnostics::SourceMap::new();
+    let id = sources.add(file, text);
+    let (_, diagnostics) = crate::syntax::parse(&sources, id);
+    crate::diagnostics::has_errors(&diagnostics)
+}
+
 /// What every scene job shares.
 struct SceneContext<'a> {
     dir: &'a Path,
@@ -329,7 +365,14 @@ impl SceneContext<'_> {
             &full,
         ) {
             Ok(run) => {
-                let outcome = classify::classify(&run.outcome, run.image.is_some());
+                let mut outcome = classify::classify(&run.outcome, run.image.is_some());
+                // Diagnostics do not say which stage they come from: re-parse the file the
+                // first one points at with whitted's own parser to tell syntax from evaluation.
+                if let Outcome::EvalError(message) = &outcome {
+                    if fails_to_parse(&run.outcome.stderr, scene, self.include_paths) {
+                        outcome = Outcome::ParseError(message.clone());
+                    }
+                }
                 (outcome, Some(run.outcome.wall.as_secs_f64()), run.image)
             }
             Err(e) => (Outcome::RenderFailure(e.to_string()), None, None),
@@ -498,5 +541,30 @@ mod tests {
         let cli = Cli::parse_from(["corpus", "scenes", "--filter", "csg"]);
         assert_eq!(cli.args.dir, Some(PathBuf::from("scenes")));
         assert_eq!(cli.args.filter.as_deref(), Some("csg"));
+    }
+
+    #[test]
+    fn parse_errors_are_told_from_evaluation_errors_by_reparsing() {
+        let dir = std::env::temp_dir().join(format!("whitted-reparse-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join("inc")).unwrap();
+        let scene = dir.join("s.pov");
+        std::fs::write(&scene, "#include \"bad.inc\"\nsphere { 0, 1 }\n").unwrap();
+        std::fs::write(dir.join("inc/bad.inc"), "sphere { <0, 0 0> 1 \n").unwrap();
+        let includes = vec![dir.join("inc")];
+        let stderr = "  \u{1b}[31m× unexpected `0`\u{1b}[0m\n    ╭─[bad.inc:1:15]\n";
+        assert_eq!(
+            first_diagnostic_file(stderr, &scene, &includes),
+            Some(dir.join("inc/bad.inc"))
+        );
+        assert!(fails_to_parse(stderr, &scene, &includes));
+        let eval = "  × undeclared identifier\n    ╭─[s.pov:2:10]\n";
+        assert_eq!(
+            first_diagnostic_file(eval, &scene, &includes),
+            Some(scene.clone())
+        );
+        assert!(!fails_to_parse(eval, &scene, &includes));
+        assert!(!fails_to_parse("no location", &scene, &includes));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
