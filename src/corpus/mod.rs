@@ -368,10 +368,10 @@ impl SceneContext<'_> {
                 let mut outcome = classify::classify(&run.outcome, run.image.is_some());
                 // Diagnostics do not say which stage they come from: re-parse the file the
                 // first one points at with whitted's own parser to tell syntax from evaluation.
-                if let Outcome::EvalError(message) = &outcome {
-                    if fails_to_parse(&run.outcome.stderr, scene, self.include_paths) {
-                        outcome = Outcome::ParseError(message.clone());
-                    }
+                if let Outcome::EvalError(message) = &outcome
+                    && fails_to_parse(&run.outcome.stderr, scene, self.include_paths)
+                {
+                    outcome = Outcome::ParseError(message.clone());
                 }
                 (outcome, Some(run.outcome.wall.as_secs_f64()), run.image)
             }
