@@ -203,6 +203,7 @@ impl Lowerer<'_> {
         };
         let interior = self.interior_of(obj, &inherited);
         self.geo.containers.push((built.solid, interior));
+        let first_prim = self.geo.prims.len();
         self.emit(
             obj,
             &built,
@@ -212,6 +213,59 @@ impl Lowerer<'_> {
             drop_bounds,
             Some(interior),
         );
+        self.cull_by_bounds(obj, first_prim);
+    }
+
+    /// POV-Ray gives a top-level object the box of its `bounded_by` objects when that box has the
+    /// smaller volume, and keeps it when Remove_Bounds drops the bound itself; every ray is then
+    /// first tested against that box (up to its current nearest hit). A bound smaller than the
+    /// object therefore culls the rays that miss it, though hits outside it are kept. Recorded
+    /// only where the box can cull, so other objects pay nothing.
+    fn cull_by_bounds(&mut self, obj: &desc::Object, first_prim: usize) {
+        if obj.bounded_by.is_empty() || first_prim == self.geo.prims.len() {
+            return;
+        }
+        let mut bound_box: Option<Aabb> = None;
+        for b in &obj.bounded_by {
+            if b.flags.inverse {
+                continue;
+            }
+            let Some(built) = self.build(b, false) else {
+                continue;
+            };
+            if let Some(bb) = self.solid_bounds(built.solid) {
+                bound_box = Some(bound_box.map_or(bb, |a| a.intersection(bb)));
+            }
+        }
+        let Some(bound_box) = bound_box.filter(|b| b.is_finite()) else {
+            return;
+        };
+        let mut object_box = Some(Aabb::EMPTY);
+        for i in first_prim..self.geo.prims.len() {
+            object_box = match (object_box, self.prim_bounds(i)) {
+                (Some(acc), Some(b)) if b.is_finite() => Some(acc.union(b)),
+                _ => None,
+            };
+        }
+        let volume = |b: &Aabb| {
+            if b.is_empty() {
+                0.0
+            } else {
+                let d = b.max - b.min;
+                d.x * d.y * d.z
+            }
+        };
+        let smaller = object_box.is_none_or(|o| volume(&bound_box) < volume(&o));
+        let contained = object_box
+            .is_some_and(|o| o.min.cmpge(bound_box.min).all() && o.max.cmple(bound_box.max).all());
+        if !smaller || contained {
+            return;
+        }
+        self.geo.cull_boxes.push(bound_box);
+        let c = (self.geo.cull_boxes.len() - 1) as u32;
+        for p in &mut self.geo.prims[first_prim..] {
+            p.cull_box = Some(c);
+        }
     }
 
     fn interior_of(&mut self, obj: &desc::Object, inh: &Inherited) -> u32 {
@@ -456,6 +510,7 @@ impl Lowerer<'_> {
                     },
                     constraint,
                     bound,
+                    cull_box: None,
                 });
             }
         }

@@ -43,6 +43,13 @@ impl Geometry {
     /// The nearest hit of primitive `i` with `tmin < t < tmax` that passes its conditions.
     pub fn prim_hit(&self, i: u32, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let p = &self.prims[i as usize];
+        if let Some(c) = p.cull_box
+            && self.cull_boxes[c as usize]
+                .hit_interval(ray, 0.0, tmax)
+                .is_none()
+        {
+            return None;
+        }
         if let Some(b) = p.bound
             && !self.ray_meets(b, ray)
         {

@@ -34,6 +34,11 @@ pub struct Primitive {
     pub constraint: Option<u32>,
     /// A kept `bounded_by`: the ray must meet this solid (or start inside it).
     pub bound: Option<u32>,
+    /// POV-Ray's bounding-box cull (index into [`Geometry::cull_boxes`]): a ray is tested against
+    /// this primitive only when it meets the box before its current nearest hit. Set only where the
+    /// top-level object's box is smaller than its geometry (a `bounded_by` smaller than the object,
+    /// kept or removed), since elsewhere the test cannot reject a hit.
+    pub cull_box: Option<u32>,
 }
 
 /// A solid for inside tests (CSG siblings, clip objects, bounds, ray containers).
@@ -63,6 +68,8 @@ pub struct Geometry {
     pub unbounded: Vec<u32>,
     pub solids: Vec<Solid>,
     pub constraints: Vec<Vec<Condition>>,
+    /// Boxes of [`Primitive::cull_box`].
+    pub cull_boxes: Vec<super::ray::Aabb>,
     /// Top-level objects for the initial ray container: `(solid, interior)`.
     pub containers: Vec<(u32, u32)>,
 }
