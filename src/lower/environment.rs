@@ -6,6 +6,7 @@ use super::Report;
 use super::materials::Materials;
 use crate::color::Color;
 use crate::desc::{self, SceneDesc};
+use crate::render::area_light::AreaLight;
 use crate::render::camera::{Camera, Projection};
 use crate::render::light::{Light, LightKind};
 use crate::render::scene::{Features, Fog, GammaMode, Settings, Sky, SkyLayer};
@@ -141,10 +142,23 @@ fn light(l: &desc::Light, r: &mut Report, features: &mut Features) -> Light {
             tightness: l.tightness,
         },
     };
-    if l.area.is_some() {
+    let area = l.area.as_ref().map(|a| {
         features.area_lights = true;
-        r.unsupported("area_light (lit as a point light at its centre)", l.span);
-    }
+        Box::new(AreaLight {
+            axis1: a.axis1,
+            axis2: a.axis2,
+            size1: a.size1.max(1),
+            size2: a.size2.max(1),
+            adaptive: a.adaptive,
+            jitter: a.jitter,
+            // POV-Ray needs more than one sample per axis for a disc (the interpreter already
+            // refuses it; keep the tracer safe anyway).
+            circular: a.circular && a.size1 > 1 && a.size2 > 1,
+            orient: a.orient,
+            full_area: a.area_illumination,
+            point_at: l.point_at,
+        })
+    });
     if l.projected_through.is_some() {
         r.unsupported("projected_through", l.span);
     }
@@ -156,5 +170,6 @@ fn light(l: &desc::Light, r: &mut Report, features: &mut Features) -> Light {
         fade_distance: l.fade_distance,
         fade_power: l.fade_power,
         shadowless: l.shadowless,
+        area,
     }
 }

@@ -2,6 +2,7 @@
 
 use glam::DVec3;
 
+use super::area_light::AreaLight;
 use super::shade::{light_fade, smooth_step};
 
 /// Light shapes.
@@ -35,6 +36,9 @@ pub struct Light {
     pub fade_distance: f64,
     pub fade_power: f64,
     pub shadowless: bool,
+    /// `area_light`: sampled over its area (see [`crate::render::area_light`]); `None` for lights
+    /// that are a single point.
+    pub area: Option<Box<AreaLight>>,
 }
 
 /// The light as seen from one point: unit direction to the light, shadow-ray length, colour.
@@ -47,6 +51,7 @@ pub struct LightSample {
 
 impl Light {
     /// Direction, distance and attenuated colour at `p` (before shadows); `None` when no light arrives.
+    /// For an area light this is the light as seen at its centre.
     pub fn sample(&self, p: DVec3) -> Option<LightSample> {
         let to_light = self.location - p;
         let (dir, distance) = match (self.parallel, self.kind) {
@@ -63,6 +68,71 @@ impl Light {
                 (to_light / d, d)
             }
         };
+        let att = self.attenuation(p, dir, distance)?;
+        let color = self.color * att;
+        if color.abs().max_element() < 1e-10 {
+            return None;
+        }
+        Some(LightSample {
+            dir,
+            distance,
+            color,
+        })
+    }
+
+    /// Like [`Light::sample`] but without spot/cylinder/fade attenuation (`area_illumination`
+    /// attenuates each of its samples instead, as POV-Ray does).
+    pub fn sample_unattenuated(&self, p: DVec3) -> Option<LightSample> {
+        let (dir, distance) = self.toward(p, DVec3::ZERO)?;
+        if self.color.abs().max_element() < 1e-10 {
+            return None;
+        }
+        Some(LightSample {
+            dir,
+            distance,
+            color: self.color,
+        })
+    }
+
+    /// Unit direction from `p` toward the light position `location + offset`, and the shadow-ray
+    /// length (POV-Ray's `ComputeOneWhiteLightRay`). Parallel and cylinder area lights aim each
+    /// sample from `point_at`, so their samples arrive from slightly different directions.
+    pub fn toward(&self, p: DVec3, offset: DVec3) -> Option<(DVec3, f64)> {
+        let pos = self.location + offset;
+        let (mut dir, mut distance) = match (self.kind, &self.area) {
+            (LightKind::Cylinder { axis, .. }, Some(a)) => {
+                let d = (pos - a.point_at).try_normalize().unwrap_or(-axis);
+                (d, (pos - p).dot(d))
+            }
+            (LightKind::Cylinder { axis, .. }, None) => (-axis, (pos - p).dot(-axis)),
+            _ => {
+                let v = pos - p;
+                let d = v.length();
+                if d.is_nan() || d <= 0.0 {
+                    return None;
+                }
+                (v / d, d)
+            }
+        };
+        if let Some(d) = self.parallel {
+            match &self.area {
+                Some(a) => {
+                    let v1 = (pos - a.point_at).try_normalize().unwrap_or(-d);
+                    distance *= v1.dot(dir);
+                    dir = v1;
+                }
+                None => {
+                    distance *= -d.dot(dir);
+                    dir = -d;
+                }
+            }
+        }
+        distance.is_finite().then_some((dir, distance))
+    }
+
+    /// Spot/cylinder profile times distance fade for light arriving at `p` along `dir` (unit, from `p`
+    /// toward the light) from `distance` away (POV-Ray's `Attenuate_Light`); `None` outside the beam.
+    pub fn attenuation(&self, p: DVec3, dir: DVec3, distance: f64) -> Option<f64> {
         let mut att = 1.0;
         match self.kind {
             LightKind::Point => {}
@@ -110,16 +180,7 @@ impl Light {
                 }
             }
         }
-        att *= light_fade(distance, self.fade_distance, self.fade_power);
-        let color = self.color * att;
-        if color.abs().max_element() < 1e-10 {
-            return None;
-        }
-        Some(LightSample {
-            dir,
-            distance,
-            color,
-        })
+        Some(att * light_fade(distance, self.fade_distance, self.fade_power))
     }
 }
 
@@ -143,6 +204,7 @@ mod tests {
             fade_distance: 0.0,
             fade_power: 0.0,
             shadowless: false,
+            area: None,
         };
         let at = |deg: f64| {
             let p = DVec3::new(10.0 * deg.to_radians().tan(), 0.0, 0.0);

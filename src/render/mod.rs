@@ -3,6 +3,7 @@
 //! Entry point: [`render`]. Pixels are independent (one sample function per pixel position), so
 //! the image is bit-identical for any thread count and tile order.
 
+pub mod area_light;
 pub mod camera;
 pub mod csg;
 pub mod image;

@@ -4,6 +4,7 @@
 use glam::DVec3;
 
 use crate::color::{Color, gray};
+use crate::render::area_light::LightPoints;
 use crate::render::csg::{Hit, RayKind};
 use crate::render::light::LightSample;
 use crate::render::pattern::{Normal, Pattern};
@@ -37,6 +38,8 @@ struct RayState<'s> {
     kind: RayKind,
     /// Interiors the ray is inside, innermost last.
     interiors: &'s [u32],
+    /// Where area lights are sampled (the same for the whole ray tree).
+    light_points: LightPoints<'s>,
 }
 
 /// The outcome of crossing a surface with an interior.
@@ -93,11 +96,23 @@ impl<'a> Tracer<'a> {
 
     /// The colour seen along a camera ray: rgb and transmit (`t`) of the result.
     pub fn trace_primary(&self, ray: &Ray, interiors: &[u32]) -> Color {
+        self.trace_primary_with(ray, interiors, LightPoints::Grid)
+    }
+
+    /// [`Tracer::trace_primary`] with area lights sampled at `light_points` at every surface the
+    /// ray tree meets (see [`LightPoints`]); `LightPoints::Grid` is POV-Ray's sampling.
+    pub fn trace_primary_with(
+        &self,
+        ray: &Ray,
+        interiors: &[u32],
+        light_points: LightPoints,
+    ) -> Color {
         let st = RayState {
             level: 0,
             weight: 1.0,
             kind: RayKind::Primary,
             interiors,
+            light_points,
         };
         self.trace(ray, &st, false)
     }
@@ -337,8 +352,17 @@ impl<'a> Tracer<'a> {
             let mut local =
                 rgb * fin.ambient * settings.ambient_light * att + rgb * fin.emission * att;
             for (j, light) in scene.lights.iter().enumerate() {
+                // `area_illumination` shades per sample, each attenuated on its own.
+                let full_area = match &light.area {
+                    Some(a) if a.full_area => Some(&**a),
+                    _ => None,
+                };
                 if let LightState::Unknown = lights[j] {
-                    lights[j] = light.sample(p).map_or(LightState::Dark, LightState::Lit);
+                    let s = match full_area {
+                        None => light.sample(p),
+                        Some(_) => light.sample_unattenuated(p),
+                    };
+                    lights[j] = s.map_or(LightState::Dark, LightState::Lit);
                 }
                 let sample = match lights[j] {
                     LightState::Lit(s) | LightState::Shadowed(s) => s,
@@ -346,7 +370,8 @@ impl<'a> Tracer<'a> {
                 };
                 let cos = n.dot(sample.dir);
                 let mut backside = false;
-                if !prim.flags.double_illuminate && cos < EPSILON {
+                // POV-Ray skips this test for `area_illumination` lights (each sample has its own).
+                if !prim.flags.double_illuminate && cos < EPSILON && full_area.is_none() {
                     if fin.diffuse_back != 0.0 {
                         backside = true;
                     } else {
@@ -358,7 +383,10 @@ impl<'a> Tracer<'a> {
                     let color = if light.shadowless {
                         s.color
                     } else {
-                        s.color * self.shadow_filter(p, &s)
+                        match &light.area {
+                            None => s.color * self.shadow_filter(p, &s),
+                            Some(_) => self.area_shadow(j, p, &s, st.light_points),
+                        }
                     };
                     lights[j] = LightState::Shadowed(LightSample { color, ..s });
                 }
@@ -366,28 +394,57 @@ impl<'a> Tracer<'a> {
                 if lc == DVec3::ZERO {
                     continue;
                 }
-                let dk = if backside {
-                    fin.diffuse_back
-                } else {
-                    fin.diffuse
+                // Diffuse and highlights of light `lc` arriving along `dir`.
+                let term = |local: &mut DVec3, dir: DVec3, lc: DVec3, cos: f64, backside: bool| {
+                    let dk = if backside {
+                        fin.diffuse_back
+                    } else {
+                        fin.diffuse
+                    };
+                    if dk != 0.0 {
+                        *local +=
+                            lc * rgb * (dk * att * shade::diffuse_intensity(cos, fin.brilliance));
+                    }
+                    if !backside
+                        && !light.shadowless
+                        && cos > 0.0
+                        && (fin.phong > 0.0 || fin.specular > 0.0)
+                    {
+                        let tint = shade::metallic_tint(rgb, fin.metallic, cos);
+                        let mut h = 0.0;
+                        if fin.phong > 0.0 {
+                            h += shade::phong(i, n, dir, fin.phong, fin.phong_size);
+                        }
+                        if fin.specular > 0.0 {
+                            h += shade::specular(i, n, dir, fin.specular, fin.specular_exponent);
+                        }
+                        *local += lc * tint * h;
+                    }
                 };
-                if dk != 0.0 {
-                    local += lc * rgb * (dk * att * shade::diffuse_intensity(cos, fin.brilliance));
-                }
-                if !backside
-                    && !light.shadowless
-                    && cos > 0.0
-                    && (fin.phong > 0.0 || fin.specular > 0.0)
-                {
-                    let tint = shade::metallic_tint(rgb, fin.metallic, cos);
-                    let mut h = 0.0;
-                    if fin.phong > 0.0 {
-                        h += shade::phong(i, n, sample.dir, fin.phong, fin.phong_size);
+                match full_area {
+                    None => term(&mut local, sample.dir, lc, cos, backside),
+                    Some(a) => {
+                        let double = prim.flags.double_illuminate;
+                        let back = fin.diffuse_back != 0.0;
+                        self.area_illumination(
+                            light,
+                            j,
+                            a,
+                            p,
+                            sample.dir,
+                            lc,
+                            st.light_points,
+                            |dir, c| {
+                                let cos = n.dot(dir);
+                                let backside = !double && cos < EPSILON;
+                                if !backside || back {
+                                    let mut t = DVec3::ZERO;
+                                    term(&mut t, dir, c, cos, backside);
+                                    local += t;
+                                }
+                            },
+                        );
                     }
-                    if fin.specular > 0.0 {
-                        h += shade::specular(i, n, sample.dir, fin.specular, fin.specular_exponent);
-                    }
-                    local += lc * tint * h;
                 }
             }
             result += fil * local;
@@ -487,7 +544,7 @@ impl<'a> Tracer<'a> {
     }
 
     /// The filter a light's shadow ray accumulates on its way from `p` (§3.9).
-    fn shadow_filter(&self, p: DVec3, s: &LightSample) -> DVec3 {
+    pub(crate) fn shadow_filter(&self, p: DVec3, s: &LightSample) -> DVec3 {
         let ray = Ray::new(p, s.dir);
         let tmin = SHADOW_TOLERANCE;
         let tmax = s.distance - SHADOW_TOLERANCE;
