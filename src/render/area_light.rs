@@ -4,9 +4,30 @@
 //!
 //! Only the shadow visibility is averaged over the area; diffuse and highlights use the light's
 //! centre, unless `area_illumination` is on (then each sample shades with `1/(size1·size2)` of the
-//! colour, attenuated for its own direction and distance). The tracer side is in
-//! `Tracer::area_shadow` and `Tracer::area_illumination`
-//! (`src/render/integrator/area.rs`).
+//! colour, attenuated for its own direction and distance). The tracer side is
+//! `src/render/integrator/area.rs`.
+//!
+//! # Driving the light samples from another sampler
+//!
+//! A sampling mode that chooses its own points (e.g. Owen-scrambled Sobol) renders a camera ray
+//! with [`Tracer::trace_primary_with`](crate::render::integrator::trace::Tracer::trace_primary_with)
+//! and `LightPoints::Explicit(&points)`: every area light at every surface of that ray tree
+//! (reflections and refractions included) then averages its shadow rays over exactly those
+//! points in `[0,1)²`, equally weighted, instead of POV-Ray's grid. With `area_illumination` the
+//! same points also place the per-sample diffuse and highlights. Point, spot, cylinder and parallel
+//! lights without `area_light` ignore the points. The mapping onto the light is
+//! [`AreaLight::unit_offset`]: `s = (0.5, 0.5)` is the centre, the unit square covers the rectangle
+//! spanned by the two axes (the disc with `circular`), so uniformly distributed points converge to
+//! POV-Ray's full-grid image as their number grows (the grid's non-uniform adaptive weights are a
+//! quadrature of the same integral). For one shading point,
+//! [`Tracer::light_visibility`](crate::render::integrator::trace::Tracer::light_visibility)
+//! returns the mean shadow filter of a light over a point list directly.
+//!
+//! ```ignore
+//! // Per pixel sample i: two Sobol dimensions for the light, others for pixel and lens.
+//! let pts = [DVec2::new(sobol(i, 4), sobol(i, 5))];
+//! let c = tracer.trace_primary_with(&ray, &container, LightPoints::Explicit(&pts));
+//! ```
 
 use glam::{DVec2, DVec3};
 
@@ -41,7 +62,8 @@ pub enum LightPoints<'p> {
     Grid,
     /// Explicit points in `[0,1)²` on the light's shape (see [`AreaLight::unit_offset`]), each with
     /// weight `1/len`; an empty slice falls back to [`LightPoints::Grid`]. The same points are used
-    /// for every area light and for every surface the ray tree meets.
+    /// for every area light and for every surface the ray tree meets; `size1`/`size2` only decide
+    /// whether an axis has extent, and `adaptive` and `jitter` do not apply.
     Explicit(&'p [DVec2]),
 }
 
