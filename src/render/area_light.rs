@@ -343,7 +343,10 @@ mod tests {
         assert_eq!(a.grid_offset(ax, 0.0, 0.0), DVec3::new(-1.0, 0.0, -2.0));
         assert_eq!(a.grid_offset(ax, 2.0, 4.0), DVec3::new(1.0, 0.0, 2.0));
         assert_eq!(a.grid_offset(ax, 1.0, 2.0), DVec3::ZERO);
-        assert_eq!(a.unit_offset(ax, DVec2::new(0.75, 0.25)), DVec3::new(0.5, 0.0, -1.0));
+        assert_eq!(
+            a.unit_offset(ax, DVec2::new(0.75, 0.25)),
+            DVec3::new(0.5, 0.0, -1.0)
+        );
         // An axis with one sample has no extent.
         let b = light(1, 5, false, false);
         assert_eq!(b.grid_offset(ax, 0.0, 0.0), DVec3::new(0.0, 0.0, -2.0));

@@ -217,4 +217,44 @@ mod tests {
         let s = (c30 - lo) / (hi - lo);
         assert!((at(30.0) - s * s * (3.0 - 2.0 * s)).abs() < 1e-12);
     }
+
+    #[test]
+    fn parallel_area_samples_aim_from_point_at() {
+        // POV-Ray's `ComputeOneWhiteLightRay`: each sample of a parallel area light arrives along
+        // `normalize(sample − point_at)`, the shadow ray ending at the sample's plane.
+        let area = AreaLight {
+            axis1: DVec3::new(2.0, 0.0, 0.0),
+            axis2: DVec3::Z,
+            size1: 3,
+            size2: 1,
+            adaptive: 100,
+            jitter: false,
+            circular: false,
+            orient: false,
+            full_area: false,
+            point_at: DVec3::ZERO,
+        };
+        let l = Light {
+            kind: LightKind::Point,
+            location: DVec3::new(0.0, 10.0, 0.0),
+            color: DVec3::ONE,
+            parallel: Some(-DVec3::Y),
+            fade_distance: 0.0,
+            fade_power: 0.0,
+            shadowless: false,
+            area: Some(Box::new(area)),
+        };
+        let p = DVec3::new(0.5, 0.0, 0.0);
+        let (d0, t0) = l.toward(p, DVec3::ZERO).expect("centre");
+        assert!((d0 - DVec3::Y).length() < 1e-12 && (t0 - 10.0).abs() < 1e-12);
+        let (d1, t1) = l.toward(p, DVec3::X).expect("sample");
+        let v1 = DVec3::new(1.0, 10.0, 0.0).normalize();
+        assert!((d1 - v1).length() < 1e-12, "{d1}");
+        // |sample − p| · cos(angle between v1 and the direction to the sample).
+        let to = DVec3::new(0.5, 10.0, 0.0);
+        assert!(
+            (t1 - to.length() * v1.dot(to.normalize())).abs() < 1e-12,
+            "{t1}"
+        );
+    }
 }

@@ -41,10 +41,7 @@ impl<'a> Tracer<'a> {
         };
         match points {
             LightPoints::Explicit(pts) if !pts.is_empty() => {
-                let sum: DVec3 = pts
-                    .iter()
-                    .map(|&s| through(a.unit_offset(axes, s)))
-                    .sum();
+                let sum: DVec3 = pts.iter().map(|&s| through(a.unit_offset(axes, s))).sum();
                 sum / pts.len() as f64
             }
             _ => {
@@ -235,11 +232,15 @@ mod tests {
         let p = DVec3::ZERO;
         // Points along axis 1 (a size-1 axis 2 has no extent): the first two fifths are blocked
         // (samples at grid 0 and 1 lie at s = 0 and 0.25).
-        let pts: Vec<DVec2> = (0..5).map(|k| DVec2::new(f64::from(k) / 4.0, 0.5)).collect();
+        let pts: Vec<DVec2> = (0..5)
+            .map(|k| DVec2::new(f64::from(k) / 4.0, 0.5))
+            .collect();
         let vis = t.light_visibility(0, p, &pts).expect("light arrives");
         assert!((vis - DVec3::splat(0.6)).length() < 1e-12, "{vis}");
         // Any single point is either fully blocked or clear.
-        let one = t.light_visibility(0, p, &[DVec2::new(0.0, 0.5)]).expect("light");
+        let one = t
+            .light_visibility(0, p, &[DVec2::new(0.0, 0.5)])
+            .expect("light");
         assert_eq!(one, DVec3::ZERO);
         // Through the whole tracer: the pixel seen with explicit points is their mean visibility.
         let ray = Ray::new(DVec3::new(0.0, 1.0, 0.0), -DVec3::Y);
