@@ -2,11 +2,12 @@
 
 use glam::DVec3;
 
-use super::Report;
 use super::materials::Materials;
+use super::Report;
 use crate::color::Color;
 use crate::desc::{self, SceneDesc};
 use crate::render::camera::{Camera, Projection};
+use crate::render::focal::FocalBlur;
 use crate::render::light::{Light, LightKind};
 use crate::render::scene::{Features, Fog, GammaMode, Settings, Sky, SkyLayer};
 
@@ -47,15 +48,25 @@ pub(crate) fn lower_environment(
             Projection::Perspective
         }
     };
-    if c.aperture != 0.0 && c.blur_samples.1 > 0 {
-        r.unsupported("focal blur", c.span);
-    }
+    // POV-Ray's condition for focal blur; otherwise the camera is a pinhole and pays nothing.
+    let focal_blur = (c.aperture != 0.0 && c.blur_samples.1 > 0).then(|| {
+        FocalBlur::new(
+            c.aperture,
+            c.blur_samples,
+            c.confidence,
+            c.variance,
+            c.direction,
+            c.up,
+            c.focal_distance,
+        )
+    });
     let camera = Camera {
         projection,
         location: c.location,
         direction: c.direction,
         right: c.right,
         up: c.up,
+        focal_blur,
     };
 
     let lights = d.lights.iter().map(|l| light(l, r, features)).collect();

@@ -469,3 +469,9 @@ pub fn hash3d(a: i32, b: i32, c: i32) -> usize {
     h[h[h[(a & 0xfff) as usize] as usize ^ (b & 0xfff) as usize] as usize ^ (c & 0xfff) as usize]
         as usize
 }
+
+/// POV-Ray's `PseudoRandom(v)`: entry `v & 0xfff` of the noise hash table (a permutation of
+/// 0..4095). POV-Ray's focal blur picks its sub-pixel cells with it.
+pub fn hash_table_entry(v: i32) -> u16 {
+    tables().hash[(v & 0xfff) as usize]
+}

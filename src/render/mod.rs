@@ -5,6 +5,7 @@
 
 pub mod camera;
 pub mod csg;
+pub mod focal;
 pub mod image;
 pub mod integrator;
 pub mod light;
@@ -25,6 +26,7 @@ use rayon::prelude::*;
 use self::camera::Projection;
 pub use self::image::Image;
 use self::integrator::trace::Tracer;
+use self::ray::Ray;
 pub use self::scene::Scene;
 use crate::color::Color;
 
@@ -107,17 +109,35 @@ impl<'a> PixelSampler<'a> {
         }
     }
 
-    /// The colour (rgb + transmit) at image position `(x, y)`.
+    /// The colour (rgb + transmit) at image position `(x, y)`: one camera ray, or POV-Ray's focal
+    /// blur loop when the camera has an aperture.
     pub fn sample(&self, x: f64, y: f64) -> Color {
-        let ray = self.tracer.scene.camera.ray(x, y, self.width, self.height);
-        let c = match &self.camera_container {
-            Some(c) => self.tracer.trace_primary(&ray, c),
-            None => self
+        let camera = &self.tracer.scene.camera;
+        match &camera.focal_blur {
+            None => {
+                let ray = camera.ray(x, y, self.width, self.height);
+                self.trace_camera_ray(&ray, true)
+            }
+            Some(fb) => focal::sample_blurred(self, fb, x, y),
+        }
+    }
+
+    /// Traces one camera ray; `from_location`: it starts at the camera location (the precomputed
+    /// container applies), otherwise its container is found.
+    pub(crate) fn trace_camera_ray(&self, ray: &Ray, from_location: bool) -> Color {
+        let c = match (&self.camera_container, from_location) {
+            (Some(c), true) => self.tracer.trace_primary(ray, c),
+            _ => self
                 .tracer
-                .trace_primary(&ray, &self.tracer.camera_container(ray.origin)),
+                .trace_primary(ray, &self.tracer.camera_container(ray.origin)),
         };
         let clean = |v: f64| if v.is_finite() { v } else { 0.0 };
         Color::rgbft(clean(c.r), clean(c.g), clean(c.b), 0.0, clean(c.t))
+    }
+
+    /// Frame size in pixels.
+    pub(crate) fn frame(&self) -> (u32, u32) {
+        (self.width, self.height)
     }
 
     /// One pixel without anti-aliasing.

@@ -1,0 +1,484 @@
+//! Focal blur with POV-Ray 3.7's semantics: its lens sample grid, its sub-pixel positions and its
+//! confidence test for stopping early.
+//!
+//! POV-Ray (`TraceRayWithFocalBlur`) traces up to `blur_samples` rays per image sample. Sample `k`
+//! starts at a fixed lens point `grid[k]` (a hexagonal grid when there are at least 7 samples,
+//! completed by a Halton(2, 3) sequence on the disc), moved by a small jitter; the image position
+//! is one of 16 × 16 sub-pixel cells picked by POV-Ray's noise hash table from a per-pixel seed.
+//! After each group of samples the variance of the mean is compared against a threshold derived
+//! from `variance` and `confidence` (chi-square quantiles), and the loop stops once every channel is
+//! below it. The lens points lie in a disc of radius 0.5 that is scaled by `aperture / 2`, so the
+//! effective lens radius is a quarter of the aperture.
+//!
+//! Jitter comes from our own hash (POV-Ray uses a fixed table): the pattern is POV-Ray's, the noise
+//! is statistically the same but not bit-identical.
+
+use glam::{DVec2, DVec3};
+
+use super::sampling::hash_jitter;
+use super::PixelSampler;
+use crate::color::Color;
+
+/// Sub-pixel grid (per axis) for the image position of blur samples.
+const SUB_PIXEL_GRID: i32 = 16;
+
+/// Focal blur, resolved at lowering.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FocalBlur {
+    /// Lens points in the disc of radius 0.5, one per sample.
+    pub grid: Vec<DVec2>,
+    /// Half-width of the square jitter added to each lens point (in grid units).
+    pub max_jitter: f64,
+    /// Variance threshold after `k + 1` samples.
+    pub thresholds: Vec<f64>,
+    /// Samples per group before the first stopping tests (later groups have 4).
+    pub groups: &'static [u32],
+    /// `blur_samples` minimum (the test is skipped below it).
+    pub min_samples: u32,
+    /// `aperture / 2`.
+    pub radius: f64,
+    /// Unit lens axes: perpendicular to `up` and `direction`, and to `direction` and `x_perp`.
+    pub x_perp: DVec3,
+    pub y_perp: DVec3,
+    /// `focal distance / |direction|`: the unnormalised camera direction scaled by it reaches the
+    /// focal plane.
+    pub focal_scale: f64,
+}
+
+/// Samples per group (stopping tests after each) for the 7-, 19- and 37-point hexagonal grids.
+const HEX_GROUPS_7: &[u32] = &[7];
+const HEX_GROUPS_19: &[u32] = &[7, 6, 6];
+const HEX_GROUPS_37: &[u32] = &[7, 6, 6, 4, 4, 4, 4, 2];
+
+impl FocalBlur {
+    /// Focal blur for `aperture`, `(min, max)` samples, `confidence`, `variance`, the camera's
+    /// final `direction` and `up` and the focal distance (along `direction`).
+    pub fn new(
+        aperture: f64,
+        (min_samples, max_samples): (u32, u32),
+        confidence: f64,
+        variance: f64,
+        direction: DVec3,
+        up: DVec3,
+        focal_distance: f64,
+    ) -> FocalBlur {
+        let n = max_samples.max(1) as usize;
+        let thresholds = if n > 1 {
+            let t1 = variance / chdtri((n - 1) as f64, confidence);
+            (0..n)
+                .map(|i| t1 * chdtri((i + 1) as f64, confidence))
+                .collect()
+        } else {
+            vec![0.0]
+        };
+        let (standard, groups, hex_spacing) = if n >= 37 {
+            (hex_grid(3), HEX_GROUPS_37, Some(hex_step(3)))
+        } else if n >= 19 {
+            (hex_grid(2), HEX_GROUPS_19, Some(hex_step(2)))
+        } else if n >= 7 {
+            (hex_grid(1), HEX_GROUPS_7, Some(hex_step(1)))
+        } else {
+            let q = 0.25;
+            (
+                vec![
+                    DVec2::new(-q, q),
+                    DVec2::new(q, q),
+                    DVec2::new(-q, -q),
+                    DVec2::new(q, -q),
+                ],
+                &[][..],
+                None,
+            )
+        };
+        // An exact hex grid jitters by half its spacing; otherwise by half the mean spacing.
+        let max_jitter = match hex_spacing {
+            Some(s) if standard.len() == n => s * 0.5,
+            _ => 0.5 / (n as f64).sqrt(),
+        };
+        let mut grid: Vec<DVec2> = standard.iter().copied().take(n).collect();
+        if n > standard.len() {
+            fill_disc(&mut grid, &standard, n);
+        }
+        let x_perp = up.cross(direction).try_normalize().unwrap_or(DVec3::X);
+        let y_perp = direction.cross(x_perp).try_normalize().unwrap_or(DVec3::Y);
+        let len = direction.length();
+        FocalBlur {
+            grid,
+            max_jitter,
+            thresholds,
+            groups,
+            min_samples,
+            radius: aperture * 0.5,
+            x_perp,
+            y_perp,
+            focal_scale: if len > 0.0 { focal_distance / len } else { 1.0 },
+        }
+    }
+
+    /// Maximum samples per image sample.
+    pub fn max_samples(&self) -> u32 {
+        self.grid.len() as u32
+    }
+
+    /// The lens offset (world space) of sample `k` from the unit-square point `jit` ∈ [-0.5, 0.5)².
+    pub fn lens_offset(&self, k: usize, jit: DVec2) -> DVec3 {
+        let g = self.grid[k] + jit * (self.max_jitter * 2.0);
+        self.lens_point(g * self.radius)
+    }
+
+    /// The world offset of lens point `l` (in world units along the two lens axes).
+    pub fn lens_point(&self, l: DVec2) -> DVec3 {
+        self.x_perp * l.x - self.y_perp * l.y
+    }
+
+    /// The image offset of blur sample `k` of the image sample at `(x, y)`: POV-Ray's 16 × 16
+    /// sub-pixel cell picked from its noise hash table, jittered in the cell (offset by half a cell
+    /// towards the top left, as POV-Ray's jitter is).
+    pub fn subpixel(x: f64, y: f64, k: u32) -> DVec2 {
+        let seed = ((x - 0.5) * 313.0 + 11.0) as i32 + ((y - 0.5) * 311.0 + 17.0) as i32;
+        let pick = |v: i32| i32::from(crate::pattern::noise::hash_table_entry(v)) % SUB_PIXEL_GRID;
+        let (dxi, dyi) = (pick(seed + k as i32), pick(seed + k as i32 + 1));
+        let cell = |i: i32| f64::from(2 * i + 1) / f64::from(2 * SUB_PIXEL_GRID) - 0.5;
+        let (jx, jy) = (
+            hash_jitter(i64::from(dxi), i64::from(dyi), 11),
+            hash_jitter(i64::from(dxi), i64::from(dyi), 12),
+        );
+        let g = f64::from(SUB_PIXEL_GRID);
+        DVec2::new(cell(dxi) + (jx - 0.5) / g, cell(dyi) + (jy - 0.5) / g)
+    }
+
+    /// Lens jitter in [-0.5, 0.5)² for blur sample `k` at image position `(x, y)`.
+    pub fn lens_jitter(x: f64, y: f64, k: u32) -> DVec2 {
+        let (kx, ky) = ((x * 1021.0) as i64, (y * 1019.0) as i64);
+        let salt = 20 + u64::from(k) * 2;
+        DVec2::new(hash_jitter(kx, ky, salt), hash_jitter(kx, ky, salt + 1))
+    }
+
+    /// Whether the loop may stop after `n` samples with per-channel variance of the mean `v`.
+    pub fn converged(&self, n: u32, v: [f64; 4]) -> bool {
+        if n < self.min_samples || n == 0 {
+            return false;
+        }
+        let t = self.thresholds[(n as usize - 1).min(self.thresholds.len() - 1)];
+        v.iter().all(|c| c.abs() < t)
+    }
+
+    /// The size of stopping group `level` (4 after the listed ones).
+    pub fn group(&self, level: usize) -> u32 {
+        self.groups.get(level).copied().unwrap_or(4)
+    }
+}
+
+/// POV-Ray's focal blur loop for the image sample at `(x, y)`: blur samples in groups until the
+/// confidence test passes or `blur_samples` are taken; the mean of the traced colours.
+pub(crate) fn sample_blurred(s: &PixelSampler, fb: &FocalBlur, x: f64, y: f64) -> Color {
+    let camera = &s.tracer.scene.camera;
+    let (w, h) = s.frame();
+    let max = fb.max_samples();
+    let mut sum = Color::default();
+    let (mut s1, mut s2) = ([0.0f64; 4], [0.0f64; 4]);
+    let mut nr = 0u32;
+    let mut level = 0usize;
+    while nr < max {
+        let group = fb.group(level);
+        level += 1;
+        for _ in 0..group {
+            if nr >= max {
+                break;
+            }
+            let d = FocalBlur::subpixel(x, y, nr);
+            let (px, py) = (x + d.x, y + d.y);
+            let lens = fb.lens_offset(nr as usize, FocalBlur::lens_jitter(px, py, nr));
+            let ray = camera.lens_ray(px, py, w, h, lens);
+            let c = s.trace_camera_ray(&ray, false);
+            sum = sum + c;
+            for (k, v) in [c.r, c.g, c.b, c.t].into_iter().enumerate() {
+                s1[k] += v;
+                s2[k] += v * v;
+            }
+            nr += 1;
+        }
+        let n = f64::from(nr);
+        let var = std::array::from_fn(|k| (s2[k] / n - (s1[k] / n).powi(2)) / n);
+        if fb.converged(nr, var) {
+            break;
+        }
+    }
+    sum / f64::from(nr.max(1))
+}
+
+/// Spacing of the hexagonal grid with `rings` rings inside the disc of radius 0.5.
+fn hex_step(rings: u32) -> f64 {
+    1.0 / ((rings + 1) as f64 * 3f64.sqrt())
+}
+
+/// A hexagonal grid of `1 + 3·rings·(rings + 1)` points within radius `rings · step`, in
+/// coarse-to-fine order: the points of the sub-lattice of spacing `k · step` for
+/// `k = rings, rings − 1, …, 1`, each class sorted by distance then angle. A prefix of this order
+/// covers the disc evenly, which is what early stopping after a group needs.
+fn hex_grid(rings: u32) -> Vec<DVec2> {
+    let s = hex_step(rings);
+    let r = rings as i32;
+    let (a, b) = (
+        DVec2::new(s, 0.0),
+        DVec2::new(s * 0.5, s * 3f64.sqrt() * 0.5),
+    );
+    // (coarsest class, distance, angle, point) for every lattice point within `rings` steps.
+    let mut pts = Vec::new();
+    for i in -r..=r {
+        for j in -r..=r {
+            let k = -i - j;
+            let hex_dist = i.abs().max(j.abs()).max(k.abs());
+            if hex_dist > r {
+                continue;
+            }
+            let p = a * i as f64 + b * j as f64;
+            let class = (1..=rings as i32)
+                .rev()
+                .find(|&m| i % m == 0 && j % m == 0)
+                .unwrap_or(1);
+            let rank = if i == 0 && j == 0 { i32::MAX } else { class };
+            let angle = p.y.atan2(p.x);
+            pts.push((rank, p.length(), angle, p));
+        }
+    }
+    pts.sort_by(|x, y| {
+        y.0.cmp(&x.0)
+            .then(x.1.total_cmp(&y.1))
+            .then(x.2.total_cmp(&y.2))
+    });
+    pts.into_iter().map(|t| t.3).collect()
+}
+
+/// Completes `grid` to `n` points with Halton(2, 3) points uniform on the disc of radius 0.5,
+/// skipping points whose cell in a coarse grid is taken while the draw budget (10 per sample)
+/// allows, as POV-Ray does for "best coverage".
+fn fill_disc(grid: &mut Vec<DVec2>, standard: &[DVec2], n: usize) {
+    let size = 2 * (n as f64 / std::f64::consts::PI).sqrt().ceil() as usize + 1;
+    let mut taken = vec![false; size * size];
+    let cell = |v: DVec2| {
+        let c = |t: f64| (((t + 0.5) * size as f64) as usize).min(size - 1);
+        c(v.y) * size + c(v.x)
+    };
+    for &p in standard {
+        taken[cell(p)] = true;
+    }
+    let mut remain = n * 10;
+    let mut index = 0usize;
+    let mut next = || {
+        index += 1;
+        let r = (radical_inverse(index, 2) * 0.25).sqrt();
+        let theta = radical_inverse(index, 3) * std::f64::consts::TAU;
+        DVec2::new(r * theta.cos(), r * theta.sin())
+    };
+    for i in standard.len()..n {
+        let mut v = next();
+        remain -= 1;
+        while (taken[cell(v)] || v.length_squared() > 0.25) && remain > n - i {
+            v = next();
+            remain -= 1;
+        }
+        taken[cell(v)] = true;
+        grid.push(v);
+    }
+}
+
+/// The van der Corput radical inverse of `i` in `base`.
+fn radical_inverse(mut i: usize, base: usize) -> f64 {
+    let (mut h, mut q) = (0.0, 1.0 / base as f64);
+    while i > 0 {
+        h += (i % base) as f64 * q;
+        i /= base;
+        q /= base as f64;
+    }
+    h
+}
+
+/// `ln Γ(x)` for `x > 0` (Lanczos, g = 7, nine terms).
+fn ln_gamma(x: f64) -> f64 {
+    const G: f64 = 7.0;
+    const C: [f64; 9] = [
+        0.999_999_999_999_809_9,
+        676.520_368_121_885_1,
+        -1_259.139_216_722_402_8,
+        771.323_428_777_653_1,
+        -176.615_029_162_140_6,
+        12.507_343_278_686_905,
+        -0.138_571_095_265_720_12,
+        9.984_369_578_019_572e-6,
+        1.505_632_735_149_311_6e-7,
+    ];
+    if x < 0.5 {
+        let pi = std::f64::consts::PI;
+        return (pi / (pi * x).sin()).ln() - ln_gamma(1.0 - x);
+    }
+    let x = x - 1.0;
+    let mut a = C[0];
+    let t = x + G + 0.5;
+    for (i, c) in C.iter().enumerate().skip(1) {
+        a += c / (x + i as f64);
+    }
+    0.5 * (2.0 * std::f64::consts::PI).ln() + (x + 0.5) * t.ln() - t + a.ln()
+}
+
+/// The regularised upper incomplete gamma function `Q(a, x)`.
+fn gamma_q(a: f64, x: f64) -> f64 {
+    if x <= 0.0 {
+        return 1.0;
+    }
+    let lead = -x + a * x.ln() - ln_gamma(a);
+    if x < a + 1.0 {
+        // Series for P.
+        let (mut sum, mut term, mut ap) = (1.0 / a, 1.0 / a, a);
+        for _ in 0..1000 {
+            ap += 1.0;
+            term *= x / ap;
+            sum += term;
+            if term.abs() < sum.abs() * 1e-16 {
+                break;
+            }
+        }
+        1.0 - sum * lead.exp()
+    } else {
+        // Continued fraction for Q (modified Lentz).
+        let tiny = 1e-300;
+        let mut b = x + 1.0 - a;
+        let mut c = 1.0 / tiny;
+        let mut d = 1.0 / b;
+        let mut h = d;
+        for i in 1..1000 {
+            let an = -(i as f64) * (i as f64 - a);
+            b += 2.0;
+            d = an * d + b;
+            if d.abs() < tiny {
+                d = tiny;
+            }
+            c = b + an / c;
+            if c.abs() < tiny {
+                c = tiny;
+            }
+            d = 1.0 / d;
+            let del = d * c;
+            h *= del;
+            if (del - 1.0).abs() < 1e-16 {
+                break;
+            }
+        }
+        lead.exp() * h
+    }
+}
+
+/// The `x` where the upper tail of the chi-square distribution with `df` degrees of freedom equals
+/// `y` (Cephes' `chdtri`, which POV-Ray uses), by bisection.
+pub fn chdtri(df: f64, y: f64) -> f64 {
+    let tail = |x: f64| gamma_q(df * 0.5, x * 0.5);
+    let (mut lo, mut hi) = (0.0, df.max(1.0));
+    while tail(hi) > y && hi < 1e12 {
+        hi *= 2.0;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if tail(mid) > y {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo <= hi * 1e-15 {
+            break;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Chi-square quantiles from tables (upper tail 0.9 = 10th percentile; 0.5 = median).
+    #[test]
+    fn chdtri_matches_tables() {
+        for (df, y, want) in [
+            (1.0, 0.9, 0.015_790_8),
+            (2.0, 0.9, 0.210_721),
+            (10.0, 0.9, 4.865_18),
+            (36.0, 0.9, 26.492_1),
+            (3.0, 0.5, 2.365_97),
+            (100.0, 0.9, 82.358_1),
+        ] {
+            let got = chdtri(df, y);
+            assert!(
+                (got - want).abs() < want * 2e-5,
+                "chdtri({df}, {y}) = {got}"
+            );
+        }
+    }
+
+    /// The hexagonal grids are POV-Ray's point sets: 7, 19 and 37 points, spacing 1/(2√3), 1/(3√3)
+    /// and 1/(4√3), all inside the disc of radius 0.5, with the coarse sub-grid first.
+    #[test]
+    fn hex_grids() {
+        for (rings, n, s) in [(1, 7, 0.288675), (2, 19, 0.192450), (3, 37, 0.144338)] {
+            let g = hex_grid(rings);
+            assert_eq!(g.len(), n);
+            assert!((hex_step(rings) - s).abs() < 1e-6);
+            assert!(g.iter().all(|p| p.length() <= 0.5));
+            // First 7: centre and the hexagon of the coarsest spacing.
+            assert_eq!(g[0], DVec2::ZERO);
+            for p in &g[1..7] {
+                assert!((p.length() - s * rings as f64).abs() < 1e-9, "{p}");
+            }
+        }
+        // POV-Ray's outermost points of the 37 grid.
+        let g = hex_grid(3);
+        assert!(g
+            .iter()
+            .any(|p| (*p - DVec2::new(0.433013, 0.0)).length() < 1e-6));
+        assert!(g
+            .iter()
+            .any(|p| (*p - DVec2::new(-0.360844, 0.125)).length() < 1e-6));
+    }
+
+    #[test]
+    fn grid_sizes_and_jitter() {
+        let mk = |n| FocalBlur::new(1.0, (0, n), 0.9, 1e-4, DVec3::Z, DVec3::Y, 5.0);
+        for n in [1, 4, 5, 7, 8, 19, 20, 37, 50, 200] {
+            let f = mk(n);
+            assert_eq!(f.max_samples(), n);
+            assert!(f.grid.iter().all(|p| p.length() <= 0.5 + 1e-12), "{n}");
+        }
+        assert!((mk(7).max_jitter - 0.144338).abs() < 1e-6);
+        assert!((mk(37).max_jitter - 0.0721688).abs() < 1e-6);
+        assert!((mk(50).max_jitter - 0.5 / 50f64.sqrt()).abs() < 1e-12);
+        // Fill points are spread: no two of the 200 closer than a small fraction of the spacing.
+        let f = mk(200);
+        let mut close = 0;
+        for i in 0..200 {
+            for j in 0..i {
+                if (f.grid[i] - f.grid[j]).length() < 0.01 {
+                    close += 1;
+                }
+            }
+        }
+        assert!(close < 5, "{close}");
+    }
+
+    #[test]
+    fn thresholds_grow_with_samples() {
+        let f = FocalBlur::new(1.0, (0, 37), 0.9, 1e-4, DVec3::Z, DVec3::Y, 5.0);
+        assert!((f.thresholds[36] - 1e-4 * chdtri(37.0, 0.9) / chdtri(36.0, 0.9)).abs() < 1e-12);
+        assert!(f.thresholds.windows(2).all(|w| w[0] < w[1]));
+        assert!(!f.converged(36, [0.0; 4]) || f.min_samples <= 36);
+        let g = FocalBlur::new(1.0, (20, 37), 0.9, 1e-4, DVec3::Z, DVec3::Y, 5.0);
+        assert!(!g.converged(19, [0.0; 4]));
+        assert!(g.converged(20, [0.0; 4]));
+    }
+
+    #[test]
+    fn subpixel_positions_in_pixel() {
+        for k in 0..64 {
+            let d = FocalBlur::subpixel(10.5, 3.5, k);
+            assert!(d.x >= -0.5 - 1.0 / 16.0 && d.x < 0.5, "{d}");
+            assert!(d.y >= -0.5 - 1.0 / 16.0 && d.y < 0.5, "{d}");
+        }
+    }
+}
