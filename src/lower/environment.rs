@@ -2,8 +2,8 @@
 
 use glam::DVec3;
 
-use super::materials::Materials;
 use super::Report;
+use super::materials::Materials;
 use crate::color::Color;
 use crate::desc::{self, SceneDesc};
 use crate::render::camera::{Camera, Projection};

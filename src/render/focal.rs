@@ -15,8 +15,8 @@
 
 use glam::{DVec2, DVec3};
 
-use super::sampling::hash_jitter;
 use super::PixelSampler;
+use super::sampling::hash_jitter;
 use crate::color::Color;
 
 /// Sub-pixel grid (per axis) for the image position of blur samples.
@@ -430,12 +430,14 @@ mod tests {
         }
         // POV-Ray's outermost points of the 37 grid.
         let g = hex_grid(3);
-        assert!(g
-            .iter()
-            .any(|p| (*p - DVec2::new(0.433013, 0.0)).length() < 1e-6));
-        assert!(g
-            .iter()
-            .any(|p| (*p - DVec2::new(-0.360844, 0.125)).length() < 1e-6));
+        assert!(
+            g.iter()
+                .any(|p| (*p - DVec2::new(0.433013, 0.0)).length() < 1e-6)
+        );
+        assert!(
+            g.iter()
+                .any(|p| (*p - DVec2::new(-0.360844, 0.125)).length() < 1e-6)
+        );
     }
 
     #[test]
