@@ -32,6 +32,9 @@ pub enum Command {
     Corpus(crate::corpus::CorpusArgs),
     /// Run the benchmark suite against POV-Ray.
     Bench(BenchArgs),
+    /// Error against time: POV-Ray's quality settings against whitted's Sobol sampling on an
+    /// area-light, a focal-blur and a combined scene (Markdown table and SVG plot).
+    BenchSampling(super::bench_sampling::BenchSamplingArgs),
     /// Print a shell completion script.
     Completions {
         /// The shell.
@@ -86,6 +89,15 @@ pub struct RenderArgs {
     /// No anti-aliasing jitter (-J).
     #[arg(long)]
     pub no_jitter: bool,
+    /// whitted's own sampling instead of POV-Ray's: N Owen-scrambled Sobol samples per pixel, shared
+    /// by pixel area, lens (focal blur) and area lights; replaces anti-aliasing and blur_samples
+    /// (INI: Sobol_Samples=N). Default with --target-error: 1024.
+    #[arg(long)]
+    pub samples: Option<u32>,
+    /// With whitted's sampling: stop a pixel once its estimated error (display-encoded, 0..1) is
+    /// below E, checked after 16, 32, 64, ... samples (INI: Target_Error=E). E.g. 0.01.
+    #[arg(long)]
+    pub target_error: Option<f64>,
     /// Language version as with POV-Ray's +MV.
     #[arg(long = "language-version")]
     pub language_version: Option<f64>,
@@ -176,6 +188,12 @@ impl RenderArgs {
         }
         if self.no_jitter {
             s.jitter = false;
+        }
+        if let Some(n) = self.samples {
+            s.sobol_samples = Some(n.clamp(1, 65536));
+        }
+        if let Some(t) = self.target_error {
+            s.target_error = Some(t.max(0.0));
         }
         s.version = self.language_version;
         if let Some(c) = self.clock {

@@ -139,6 +139,7 @@ fn render_frame(s: &Settings, frame: &Frame) -> ExitCode {
     options.antialias.jitter = if s.jitter { s.jitter_amount } else { 0.0 };
     options.antialias.method = s.aa_method;
     options.antialias.gamma = s.aa_gamma;
+    options.sobol = super::sampling_mode::sobol_options(s);
     let show = s
         .show_progress
         .unwrap_or_else(|| std::io::stderr().is_terminal());
@@ -289,6 +290,7 @@ pub fn other(cmd: Command) -> ExitCode {
             }
         },
         Command::Bench(a) => super::bench::run(&a),
+        Command::BenchSampling(a) => super::bench_sampling::run(&a),
         Command::Render(_) | Command::Check(_) | Command::Completions { .. } => ExitCode::FAILURE,
     }
 }

@@ -5,8 +5,10 @@
 
 pub mod args;
 mod bench;
+pub mod bench_sampling;
 pub mod bench_scenes;
 mod progress;
+mod sampling_mode;
 pub mod settings;
 
 use std::process::ExitCode;

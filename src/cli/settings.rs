@@ -59,6 +59,10 @@ pub struct Settings {
     pub jitter: bool,
     pub jitter_amount: f64,
     pub aa_gamma: f64,
+    /// whitted's Sobol sampling mode: samples per pixel (`Sobol_Samples=`; `None`: POV-Ray's sampling).
+    pub sobol_samples: Option<u32>,
+    /// Sobol mode: per-pixel target error (`Target_Error=`).
+    pub target_error: Option<f64>,
     pub library_paths: Vec<PathBuf>,
     pub output_type: OutputType,
     pub bits_per_color: u8,
@@ -107,6 +111,8 @@ impl Default for Settings {
             jitter: true,
             jitter_amount: 1.0,
             aa_gamma: 2.5,
+            sobol_samples: None,
+            target_error: None,
             library_paths: Vec::new(),
             output_type: OutputType::Png,
             bits_per_color: 8,
@@ -425,6 +431,8 @@ impl Settings {
             "sampling_method" => self.aa_method = num::<u32>(what, v)?.clamp(1, 2),
             "antialias_depth" => self.aa_depth = num::<u32>(what, v)?.clamp(1, 9),
             "jitter" => self.jitter = b(v)?,
+            "sobol_samples" => self.sobol_samples = Some(num::<u32>(what, v)?.clamp(1, 65536)),
+            "target_error" => self.target_error = Some(num::<f64>(what, v)?.max(0.0)),
             "jitter_amount" => self.jitter_amount = num::<f64>(what, v)?.clamp(0.0, 1.0),
             "antialias_gamma" => self.aa_gamma = num(what, v)?,
             "library_path" => self.library_paths.push(PathBuf::from(v)),

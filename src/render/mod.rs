@@ -16,6 +16,7 @@ pub mod sampling;
 pub mod scene;
 pub mod shade;
 pub mod shapes;
+pub mod sobol;
 pub mod texture;
 
 #[cfg(test)]
@@ -68,6 +69,8 @@ pub struct RenderOptions {
     /// `(x0, y0, x1, y1)` in pixels, end exclusive; `None`: the whole frame.
     pub region: Option<(u32, u32, u32, u32)>,
     pub antialias: AntialiasOptions,
+    /// The Sobol sampling mode (`None`: POV-Ray's sampling, anti-aliasing and focal blur).
+    pub sobol: Option<sobol::SobolOptions>,
 }
 
 impl RenderOptions {
@@ -79,6 +82,7 @@ impl RenderOptions {
             threads: None,
             region: None,
             antialias: AntialiasOptions::default(),
+            sobol: None,
         }
     }
 }
@@ -176,6 +180,16 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Image {
             .par_iter()
             .map(|&(tx, ty)| {
                 let (tw, th) = ((TILE).min(rw - tx), (TILE).min(rh - ty));
+                if let Some(so) = &options.sobol {
+                    let mut out = Vec::with_capacity((tw * th) as usize);
+                    for y in ty..ty + th {
+                        for x in tx..tx + tw {
+                            let c = sobol::sobol_pixel(&sampler, so, x0 + x, y0 + y);
+                            out.push(PixelSampler::to_pixel(&c));
+                        }
+                    }
+                    return out;
+                }
                 let Some((method, params)) = &aa else {
                     let mut out = Vec::with_capacity((tw * th) as usize);
                     for y in ty..ty + th {
