@@ -484,3 +484,93 @@ mod tests {
         }
     }
 }
+
+#[cfg(test)]
+mod render_tests {
+    use glam::DVec3;
+
+    use crate::color::Color;
+    use crate::desc;
+    use crate::render::sobol::SobolOptions;
+    use crate::render::tests::{finish, lowered, object, scene37, texture};
+    use crate::render::{RenderOptions, render};
+
+    /// A white half-plane (x < 0) at depth `z` on black, seen by a perspective camera focused at
+    /// distance 5 with the given aperture.
+    fn edge(z: f64, aperture: f64, samples: u32) -> crate::render::Scene {
+        let mut d = scene37();
+        d.global.ambient_light = DVec3::ONE;
+        d.background = Some(Color::rgb(0.0, 0.0, 0.0));
+        let fin = finish(|f| {
+            f.ambient = DVec3::ONE;
+            f.diffuse = 0.0;
+        });
+        d.objects.push(object(
+            desc::Shape::Box {
+                min: DVec3::new(-100.0, -100.0, z),
+                max: DVec3::new(0.0, 100.0, z + 0.1),
+            },
+            Some(texture(Color::WHITE, fin)),
+        ));
+        d.camera = desc::Camera {
+            location: DVec3::new(0.0, 0.0, -5.0),
+            direction: DVec3::Z,
+            right: DVec3::X,
+            up: DVec3::Y * 0.75,
+            aperture,
+            blur_samples: (0, samples),
+            focal_distance: 5.0,
+            ..desc::Camera::default()
+        };
+        lowered(&d)
+    }
+
+    fn row(s: &crate::render::Scene, o: &RenderOptions) -> Vec<f32> {
+        let img = render(s, o);
+        (0..o.width).map(|x| img.get(x, o.height / 2)[0]).collect()
+    }
+
+    /// Gradient width of the edge: pixels strictly between black and white.
+    fn soft(r: &[f32]) -> usize {
+        r.iter().filter(|&&v| v > 0.02 && v < 0.98).count()
+    }
+
+    #[test]
+    fn in_focus_stays_sharp_out_of_focus_blurs() {
+        let o = RenderOptions::new(40, 30);
+        assert!(soft(&row(&edge(0.0, 3.0, 37), &o)) <= 2);
+        let far = row(&edge(10.0, 3.0, 37), &o);
+        assert!(soft(&far) >= 3, "{far:?}");
+        // Without aperture the far edge is sharp: blur comes from the lens.
+        assert!(soft(&row(&edge(10.0, 0.0, 37), &o)) <= 1);
+        // Sobol mode blurs the same edge by about as much.
+        let mut so = o.clone();
+        so.sobol = Some(SobolOptions {
+            samples: 64,
+            target_error: None,
+        });
+        let sob = row(&edge(10.0, 3.0, 37), &so);
+        assert!((soft(&sob) as i64 - soft(&far) as i64).abs() <= 2, "{sob:?} {far:?}");
+    }
+
+    #[test]
+    fn blur_and_sobol_are_thread_independent() {
+        let s = edge(10.0, 3.0, 19);
+        let mut o = RenderOptions::new(40, 30);
+        for sobol in [
+            None,
+            Some(SobolOptions {
+                samples: 32,
+                target_error: Some(0.01),
+            }),
+        ] {
+            o.sobol = sobol;
+            o.antialias.threshold = sobol.is_none().then_some(0.1);
+            o.threads = Some(1);
+            let a = render(&s, &o);
+            o.threads = Some(3);
+            let b = render(&s, &o);
+            assert_eq!(a.pixels, b.pixels);
+        }
+    }
+}

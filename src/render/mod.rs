@@ -130,11 +130,23 @@ impl<'a> PixelSampler<'a> {
     /// Traces one camera ray; `from_location`: it starts at the camera location (the precomputed
     /// container applies), otherwise its container is found.
     pub(crate) fn trace_camera_ray(&self, ray: &Ray, from_location: bool) -> Color {
+        self.trace_camera_ray_with(ray, from_location, area_light::LightPoints::Grid)
+    }
+
+    /// [`PixelSampler::trace_camera_ray`] with area lights sampled at `points`.
+    pub(crate) fn trace_camera_ray_with(
+        &self,
+        ray: &Ray,
+        from_location: bool,
+        points: area_light::LightPoints,
+    ) -> Color {
         let c = match (&self.camera_container, from_location) {
-            (Some(c), true) => self.tracer.trace_primary(ray, c),
-            _ => self
-                .tracer
-                .trace_primary(ray, &self.tracer.camera_container(ray.origin)),
+            (Some(c), true) => self.tracer.trace_primary_with(ray, c, points),
+            _ => self.tracer.trace_primary_with(
+                ray,
+                &self.tracer.camera_container(ray.origin),
+                points,
+            ),
         };
         let clean = |v: f64| if v.is_finite() { v } else { 0.0 };
         Color::rgbft(clean(c.r), clean(c.g), clean(c.b), 0.0, clean(c.t))

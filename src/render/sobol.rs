@@ -3,9 +3,10 @@
 //!
 //! Sample `i` of a pixel takes one 4-D point of the pixel's scrambled Sobol sequence for the image
 //! position (dimensions 0, 1) and the lens (dimensions 2, 3), so pixel and lens are stratified
-//! jointly; every area light gets its own 2-D point from a sequence with an independent seed (the
-//! seed shuffles the sample order too, which decorrelates the pairs while each stays a (0, 2)
-//! sequence). Seeds come from the pixel position alone, so images do not depend on threads.
+//! jointly; area lights get a 2-D point from a second sequence with an independent seed (the
+//! seed shuffles the sample order too, which decorrelates it from pixel and lens while it stays a
+//! (0, 2) sequence). The tracer's explicit-point interface applies one point list to every area
+//! light, so all area lights share that point. Seeds come from the pixel position alone, so images do not depend on threads.
 //!
 //! Adaptive stopping: after 16, 32, 64, … samples the pixel's error is estimated as the largest
 //! channel difference between the mean of all samples and the mean of the first half, on
@@ -16,6 +17,7 @@
 use glam::DVec2;
 
 use super::PixelSampler;
+use super::area_light::LightPoints;
 use crate::color::Color;
 
 /// Settings of the Sobol mode.
@@ -84,6 +86,7 @@ pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) 
     let max = o.samples.clamp(1, MAX_SAMPLES);
     // Lens radius: POV-Ray's lens points fill a disc of radius 0.5 scaled by aperture / 2.
     let lens = camera.focal_blur.as_ref().map(|fb| fb.radius * 0.5);
+    let area_lights = s.tracer.scene.features.area_lights;
     let mut sum = Color::default();
     let mut half = Color::default();
     let mut next_check = MIN_ADAPTIVE;
@@ -94,15 +97,21 @@ pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) 
             f64::from(px) + f64::from(u[0]),
             f64::from(py) + f64::from(u[1]),
         );
+        let light = [light_point(n, seed, 0)];
+        let points = if area_lights {
+            LightPoints::Explicit(&light)
+        } else {
+            LightPoints::Grid
+        };
         let c = match (lens, camera.focal_blur.as_ref()) {
             (Some(r), Some(fb)) => {
                 let d = concentric_disc(DVec2::new(f64::from(u[2]), f64::from(u[3]))) * r;
                 let ray = camera.lens_ray(x, y, w, h, fb.lens_point(d));
-                s.trace_camera_ray(&ray, false)
+                s.trace_camera_ray_with(&ray, false, points)
             }
             _ => {
                 let ray = camera.ray(x, y, w, h);
-                s.trace_camera_ray(&ray, true)
+                s.trace_camera_ray_with(&ray, true, points)
             }
         };
         sum = sum + c;
