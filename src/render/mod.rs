@@ -6,6 +6,7 @@
 pub mod area_light;
 pub mod camera;
 pub mod csg;
+pub mod focal;
 pub mod image;
 pub mod integrator;
 pub mod light;
@@ -16,6 +17,7 @@ pub mod sampling;
 pub mod scene;
 pub mod shade;
 pub mod shapes;
+pub mod sobol;
 pub mod texture;
 
 #[cfg(test)]
@@ -26,6 +28,7 @@ use rayon::prelude::*;
 use self::camera::Projection;
 pub use self::image::Image;
 use self::integrator::trace::Tracer;
+use self::ray::Ray;
 pub use self::scene::Scene;
 use crate::color::Color;
 
@@ -67,6 +70,8 @@ pub struct RenderOptions {
     /// `(x0, y0, x1, y1)` in pixels, end exclusive; `None`: the whole frame.
     pub region: Option<(u32, u32, u32, u32)>,
     pub antialias: AntialiasOptions,
+    /// The Sobol sampling mode (`None`: POV-Ray's sampling, anti-aliasing and focal blur).
+    pub sobol: Option<sobol::SobolOptions>,
 }
 
 impl RenderOptions {
@@ -78,6 +83,7 @@ impl RenderOptions {
             threads: None,
             region: None,
             antialias: AntialiasOptions::default(),
+            sobol: None,
         }
     }
 }
@@ -108,17 +114,47 @@ impl<'a> PixelSampler<'a> {
         }
     }
 
-    /// The colour (rgb + transmit) at image position `(x, y)`.
+    /// The colour (rgb + transmit) at image position `(x, y)`: one camera ray, or POV-Ray's focal
+    /// blur loop when the camera has an aperture.
     pub fn sample(&self, x: f64, y: f64) -> Color {
-        let ray = self.tracer.scene.camera.ray(x, y, self.width, self.height);
-        let c = match &self.camera_container {
-            Some(c) => self.tracer.trace_primary(&ray, c),
-            None => self
-                .tracer
-                .trace_primary(&ray, &self.tracer.camera_container(ray.origin)),
+        let camera = &self.tracer.scene.camera;
+        match &camera.focal_blur {
+            None => {
+                let ray = camera.ray(x, y, self.width, self.height);
+                self.trace_camera_ray(&ray, true)
+            }
+            Some(fb) => focal::sample_blurred(self, fb, x, y),
+        }
+    }
+
+    /// Traces one camera ray; `from_location`: it starts at the camera location (the precomputed
+    /// container applies), otherwise its container is found.
+    pub(crate) fn trace_camera_ray(&self, ray: &Ray, from_location: bool) -> Color {
+        self.trace_camera_ray_with(ray, from_location, area_light::LightPoints::Grid)
+    }
+
+    /// [`PixelSampler::trace_camera_ray`] with area lights sampled at `points`.
+    pub(crate) fn trace_camera_ray_with(
+        &self,
+        ray: &Ray,
+        from_location: bool,
+        points: area_light::LightPoints,
+    ) -> Color {
+        let c = match (&self.camera_container, from_location) {
+            (Some(c), true) => self.tracer.trace_primary_with(ray, c, points),
+            _ => self.tracer.trace_primary_with(
+                ray,
+                &self.tracer.camera_container(ray.origin),
+                points,
+            ),
         };
         let clean = |v: f64| if v.is_finite() { v } else { 0.0 };
         Color::rgbft(clean(c.r), clean(c.g), clean(c.b), 0.0, clean(c.t))
+    }
+
+    /// Frame size in pixels.
+    pub(crate) fn frame(&self) -> (u32, u32) {
+        (self.width, self.height)
     }
 
     /// One pixel without anti-aliasing.
@@ -157,6 +193,16 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Image {
             .par_iter()
             .map(|&(tx, ty)| {
                 let (tw, th) = ((TILE).min(rw - tx), (TILE).min(rh - ty));
+                if let Some(so) = &options.sobol {
+                    let mut out = Vec::with_capacity((tw * th) as usize);
+                    for y in ty..ty + th {
+                        for x in tx..tx + tw {
+                            let c = sobol::sobol_pixel(&sampler, so, x0 + x, y0 + y);
+                            out.push(PixelSampler::to_pixel(&c));
+                        }
+                    }
+                    return out;
+                }
                 let Some((method, params)) = &aa else {
                     let mut out = Vec::with_capacity((tw * th) as usize);
                     for y in ty..ty + th {
