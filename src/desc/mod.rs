@@ -7,6 +7,7 @@
 //! A feature the renderer cannot draw yet is an `Unsupported` node carrying its span: it becomes a
 //! diagnostic only if lowering meets it.
 
+pub mod image;
 pub mod pattern;
 pub mod transform;
 
@@ -14,6 +15,7 @@ use std::sync::Arc;
 
 use glam::{DVec2, DVec3};
 
+pub use self::image::*;
 pub use self::pattern::*;
 pub use self::transform::Transform;
 pub use crate::color::Color;
@@ -329,8 +331,12 @@ pub enum PigmentKind {
         pattern: Pattern,
         map: Vec<(f64, Pigment)>,
     },
-    /// `image_map {}`.
-    Image(Arc<ImageMap>),
+    /// `image_map {}`: colours from the image of the pattern (always [`PatternKind::Image`]), whose
+    /// warps and transforms place it.
+    Image(Pattern),
+    /// `uv_mapping` (in the pigment, its texture or its object): the inner pigment is evaluated at
+    /// the surface's `<u, v, 0>`; transforms outside it do not move it.
+    UvMapped(Box<Pigment>),
     Unsupported(Unsupported),
 }
 
@@ -359,9 +365,12 @@ pub enum NormalKind {
     },
     /// `bump_map {}`.
     BumpMap {
-        image: Arc<ImageMap>,
+        /// Always [`PatternKind::Image`].
+        pattern: Pattern,
         amount: f64,
     },
+    /// `uv_mapping`: the inner normal is evaluated at the surface's `<u, v, 0>`.
+    UvMapped(Box<Normal>),
     Unsupported(Unsupported),
 }
 

@@ -173,6 +173,9 @@ pub enum PatternKind {
     Wrinkles,
     /// `object { O }` pattern: 1 inside, 0 outside.
     Object(Arc<Object>),
+    /// `image_pattern {}` (also the pattern of `image_map` pigments and `bump_map` normals, which
+    /// carries their warps).
+    Image(Arc<crate::desc::ImageMap>),
     /// `function { ... }` pattern.
     Function(Arc<crate::desc::FunctionRef>),
     /// A pattern we cannot evaluate yet.
@@ -205,18 +208,4 @@ pub enum FnExpr {
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct ColorMap {
     pub entries: Vec<(f64, Color)>,
-}
-
-/// `image_map {}` data, decoded into linear working-space floats by the interpreter.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ImageMap {
-    pub width: u32,
-    pub height: u32,
-    /// Row-major from the top, `r g b f t` per texel.
-    pub texels: Vec<Color>,
-    /// 0 planar, 1 spherical, 2 cylindrical, 5 torus.
-    pub map_type: u32,
-    pub once: bool,
-    /// 0 none, 2 bilinear, 4 normalized distance.
-    pub interpolate: u32,
 }

@@ -137,9 +137,21 @@ impl Materials {
                     .collect();
                 Pigment::PigmentMapped { pattern, map }
             }
-            desc::PigmentKind::Image(_) => {
-                r.unsupported("image_map", p.span);
-                Pigment::Solid(Color::BLACK)
+            desc::PigmentKind::Image(pattern) => {
+                let desc::PatternKind::Image(image) = &pattern.kind else {
+                    return Pigment::Solid(Color::BLACK);
+                };
+                match self.pattern(pattern, &tr, p.span, r) {
+                    Some(pat) => Pigment::Image {
+                        pattern: pat,
+                        image: image.clone(),
+                    },
+                    None => Pigment::Solid(Color::BLACK),
+                }
+            }
+            // The transforms outside a uv-mapped pigment (object placement) do not move it.
+            desc::PigmentKind::UvMapped(inner) => {
+                Pigment::UvMapped(Box::new(self.pigment(inner, None, r)))
             }
             desc::PigmentKind::Unsupported(u) => {
                 r.node(u);
@@ -191,9 +203,21 @@ impl Materials {
                 let map = map?;
                 (!map.is_empty()).then_some(Normal::Mapped { pattern, map })
             }
-            desc::NormalKind::BumpMap { .. } => {
-                r.unsupported("bump_map", n.span);
-                None
+            desc::NormalKind::BumpMap { pattern, amount } => {
+                let desc::PatternKind::Image(image) = &pattern.kind else {
+                    return None;
+                };
+                if *amount == 0.0 {
+                    return None;
+                }
+                Some(Normal::BumpMap {
+                    pattern: self.pattern(pattern, &tr, n.span, r)?,
+                    image: image.clone(),
+                    amount: *amount,
+                })
+            }
+            desc::NormalKind::UvMapped(inner) => {
+                Some(Normal::UvMapped(Box::new(self.normal(inner, None, r)?)))
             }
             desc::NormalKind::Unsupported(u) => {
                 r.node(u);
@@ -305,6 +329,20 @@ impl Materials {
         (self.interiors.len() - 1) as u32
     }
 
+    /// Whether texture `i` (or a texture its texture maps select) is uv-mapped somewhere.
+    pub fn texture_uses_uv(&self, i: u32) -> bool {
+        let Some(t) = self.textures.get(i as usize) else {
+            return false;
+        };
+        t.uses_uv()
+            || t.layers.iter().any(|l| match l {
+                Layer::Mapped { map, .. } => {
+                    map.iter().any(|&(_, k)| k != i && self.texture_uses_uv(k))
+                }
+                Layer::Plain(_) => false,
+            })
+    }
+
     /// Sets the feature flags that depend on materials.
     pub fn record_features(&self, f: &mut Features) {
         fn pig(p: &Pigment, f: &mut Features) {
@@ -322,6 +360,14 @@ impl Materials {
                         pig(p, f);
                     }
                 }
+                Pigment::Image { image, .. } => {
+                    f.varying_textures = true;
+                    f.transparency |= crate::render::image_map::may_be_transparent(image);
+                }
+                Pigment::UvMapped(inner) => {
+                    f.uv_mapping = true;
+                    pig(inner, f);
+                }
             }
         }
         for t in &self.textures {
@@ -330,6 +376,7 @@ impl Materials {
                     Layer::Plain(pl) => {
                         pig(&pl.pigment, f);
                         f.varying_textures |= pl.normal.is_some();
+                        f.uv_mapping |= pl.normal.as_ref().is_some_and(Normal::uses_uv);
                     }
                     Layer::Mapped { .. } => f.varying_textures = true,
                 }

@@ -8,6 +8,7 @@
 mod environment;
 mod materials;
 mod objects;
+mod uv;
 
 use crate::desc::{SceneDesc, Unsupported};
 use crate::diagnostics::{Diagnostic, Diagnostics, Span};

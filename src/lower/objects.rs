@@ -28,6 +28,8 @@ struct Inherited<'d> {
     flags: desc::ObjectFlags,
     /// A kept `bounded_by` solid.
     bound: Option<u32>,
+    /// `uv_mapping` travels with the texture it applies to.
+    uv_mapping: bool,
 }
 
 /// Solid indices of an object and its children (for sibling conditions).
@@ -77,6 +79,7 @@ pub(crate) fn lower_objects(
         }
     }
     features.csg = l.csg;
+    features.uv_mapping |= l.geo.prims.iter().any(|p| p.flags.uv_mapping);
     l.finish()
 }
 
@@ -103,7 +106,8 @@ fn is_axis_scale(m: &DAffine3) -> bool {
         && a.z_axis.y == 0.0
 }
 
-fn placed(shape: Shape, t: &Transform) -> PlacedShape {
+/// A shape in object space with the object's transform as its placement.
+pub(super) fn placed(shape: Shape, t: &Transform) -> PlacedShape {
     if t.is_identity() {
         PlacedShape {
             shape,
@@ -189,6 +193,7 @@ impl Lowerer<'_> {
             interior: None,
             flags,
             bound: None,
+            uv_mapping: false,
         };
         let simple = !matches!(obj.shape, desc::Shape::Csg { .. });
         let drop_bounds = simple && options.remove_bounds;
@@ -337,9 +342,6 @@ impl Lowerer<'_> {
         own_interior: Option<u32>,
     ) {
         let inv = push != obj.flags.inverse;
-        if obj.uv_mapping {
-            self.report.unsupported("uv_mapping", obj.span);
-        }
         let mut conds = conds.to_vec();
         // The clip solids were built in `build`: the parts after the object's own solid.
         if !obj.clipped_by.is_empty()
@@ -382,6 +384,11 @@ impl Lowerer<'_> {
             interior: Some(interior),
             flags,
             bound,
+            uv_mapping: if obj.texture.is_some() {
+                obj.uv_mapping
+            } else {
+                obj.uv_mapping || inh.uv_mapping
+            },
         };
         match &obj.shape {
             desc::Shape::Csg { op, children } => {
@@ -432,6 +439,16 @@ impl Lowerer<'_> {
                     self.geo.constraints.push(conds);
                     Some((self.geo.constraints.len() - 1) as u32)
                 };
+                // Surface uv coordinates need the shape in its own space (baking a rotation or
+                // translation into the shape would lose them).
+                let uv = inh.uv_mapping
+                    || self.mats.texture_uses_uv(texture)
+                    || interior_texture.is_some_and(|t| self.mats.texture_uses_uv(t));
+                let shape = if uv && shape.placement.is_none() {
+                    super::uv::unbaked(obj).unwrap_or(shape)
+                } else {
+                    shape
+                };
                 let shape = match shape.shape {
                     Shape::Mesh { mesh, .. } => {
                         let textures = self.mesh_textures(obj);
@@ -453,6 +470,7 @@ impl Lowerer<'_> {
                         no_reflection: flags.no_reflection,
                         double_illuminate: flags.double_illuminate,
                         inverted: inv,
+                        uv_mapping: inh.uv_mapping,
                     },
                     constraint,
                     bound,

@@ -88,6 +88,8 @@ pub enum Kind {
     Wrinkles,
     /// `function { ... }`: a user function of x, y, z; values above 1 wrap with `fmod(v, 1)`.
     Function(Arc<desc::FunctionRef>),
+    /// `image_pattern` (and the placement of `image_map` pigments and `bump_map` normals).
+    Image(Arc<desc::ImageMap>),
 }
 
 /// A lowered pattern, ready for evaluation. Cheap to clone (wave sources are shared).
@@ -243,6 +245,11 @@ pub fn lower(
             Kind::Wrinkles
         }
         PatternKind::Object(_) => return Err(unsupported("object pattern")),
+        PatternKind::Image(im) => {
+            // POV-Ray's parser gives image patterns frequency 0 (no modulo step).
+            discrete = true;
+            Kind::Image(im.clone())
+        }
         PatternKind::Function(f) => {
             // A body the evaluator cannot run (e.g. an unsupported internal function) is reported
             // now rather than rendering as a silent 0.
@@ -539,6 +546,7 @@ impl Pattern {
                 self.classic_turbulence.as_ref().map(|t| (t.amount, &t.fbm)),
             ),
             Kind::Wrinkles => kinds::wrinkles(p, ng),
+            Kind::Image(im) => crate::render::image_map::image_value(im, p),
             Kind::Function(f) => {
                 let v = crate::eval::function::call(&f.body, &[p.x, p.y, p.z]).unwrap_or(0.0);
                 // POV-Ray's function_pattern; NaN (0/0 in the user's function) becomes 0.

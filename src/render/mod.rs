@@ -6,6 +6,7 @@
 pub mod camera;
 pub mod csg;
 pub mod image;
+pub mod image_map;
 pub mod integrator;
 pub mod light;
 pub mod output;

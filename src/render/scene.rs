@@ -20,6 +20,8 @@ pub struct PrimFlags {
     pub double_illuminate: bool,
     /// `inverse` (after pushing CSG inversions down to the leaves): normal and inside swapped.
     pub inverted: bool,
+    /// `uv_mapping` on the object: its whole texture is evaluated at the surface's `<u, v, 0>`.
+    pub uv_mapping: bool,
 }
 
 /// A traceable surface: a shape leaf with its material.
@@ -141,6 +143,8 @@ pub struct Features {
     /// Some pigment is not a single colour.
     pub varying_textures: bool,
     pub highlights: bool,
+    /// Some texture is uv-mapped: hits compute their surface uv coordinates.
+    pub uv_mapping: bool,
 }
 
 /// The flat render scene.

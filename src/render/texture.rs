@@ -1,7 +1,10 @@
 //! Lowered pigments and textures: colour maps, pigment maps and texture layers (reference §4.4).
 
-use glam::DVec3;
+use std::sync::Arc;
 
+use glam::{DVec2, DVec3};
+
+use super::image_map::{ImageMap, image_color};
 use super::pattern::{Normal, Pattern};
 use crate::color::Color;
 pub use crate::desc::ColorMap;
@@ -21,11 +24,24 @@ pub enum Pigment {
         pattern: Pattern,
         map: Vec<(f64, Pigment)>,
     },
+    /// `image_map`: the image's colour at the pattern's point (the pattern only places it).
+    Image {
+        pattern: Pattern,
+        image: Arc<ImageMap>,
+    },
+    /// `uv_mapping`: the inner pigment at the surface's `<u, v, 0>`.
+    UvMapped(Box<Pigment>),
 }
 
 impl Pigment {
-    /// The colour at a point (world space, or the outer pattern's space inside a map).
+    /// The colour at a point (world space, or the outer pattern's space inside a map), for
+    /// surfaces without uv coordinates (uv-mapped parts see `<0, 0, 0>`).
     pub fn eval(&self, p: DVec3) -> Color {
+        self.eval_uv(p, DVec2::ZERO)
+    }
+
+    /// The colour at a point of a surface whose uv coordinates there are `uv`.
+    pub fn eval_uv(&self, p: DVec3, uv: DVec2) -> Color {
         match self {
             Pigment::Solid(c) => *c,
             Pigment::ColorMapped { pattern, map } => {
@@ -37,18 +53,29 @@ impl Pigment {
             Pigment::PigmentMapped { pattern, map } => {
                 let tp = pattern.warp_point(p);
                 if pattern.kind == Kind::Average {
-                    return average(map.iter().map(|(v, pig)| (*v, pig.eval(tp))));
+                    return average(map.iter().map(|(v, pig)| (*v, pig.eval_uv(tp, uv))));
                 }
                 let v = pattern.value_at_warped(tp);
                 let (a, b, s) = entry_search(map.iter().map(|e| e.0), v);
-                let cb = map[b].1.eval(tp);
+                let cb = map[b].1.eval_uv(tp, uv);
                 if a == b {
                     cb
                 } else {
-                    let ca = map[a].1.eval(tp);
+                    let ca = map[a].1.eval_uv(tp, uv);
                     ca + (cb - ca) * s
                 }
             }
+            Pigment::Image { pattern, image } => image_color(image, pattern.warp_point(p)),
+            Pigment::UvMapped(inner) => inner.eval_uv(DVec3::new(uv.x, uv.y, 0.0), uv),
+        }
+    }
+
+    /// Whether the pigment (or a pigment inside it) is uv-mapped.
+    pub fn uses_uv(&self) -> bool {
+        match self {
+            Pigment::UvMapped(_) => true,
+            Pigment::PigmentMapped { map, .. } => map.iter().any(|(_, p)| p.uses_uv()),
+            _ => false,
         }
     }
 
@@ -109,6 +136,19 @@ pub enum Layer {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Texture {
     pub layers: Vec<Layer>,
+}
+
+impl Texture {
+    /// Whether some plain layer is uv-mapped (texture maps refer to other textures by index,
+    /// which lowering checks separately).
+    pub fn uses_uv(&self) -> bool {
+        self.layers.iter().any(|l| match l {
+            Layer::Plain(pl) => {
+                pl.pigment.uses_uv() || pl.normal.as_ref().is_some_and(Normal::uses_uv)
+            }
+            Layer::Mapped { .. } => false,
+        })
+    }
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@ pub mod atmosphere;
 pub mod camera;
 pub mod finish;
 pub mod global;
+pub mod image;
 pub mod interior;
 pub mod light;
 pub mod meshdata;
@@ -47,6 +48,8 @@ pub struct SceneState<'a> {
     pub noise_generator_set: bool,
     /// The first top-level statement (where scene-wide warnings point).
     pub first_statement: Option<Span>,
+    /// Decoded image files by path, format and gamma handling (each file is read once).
+    pub images: std::collections::HashMap<String, Arc<desc::ImageData>>,
     _marker: std::marker::PhantomData<&'a ()>,
 }
 
@@ -62,6 +65,7 @@ impl Default for SceneState<'_> {
             camera_seen: None,
             noise_generator_set: false,
             first_statement: None,
+            images: std::collections::HashMap::new(),
             _marker: std::marker::PhantomData,
         }
     }

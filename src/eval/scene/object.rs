@@ -435,7 +435,14 @@ pub fn object_modifier<'a>(
                 "hollow" => f.hollow = Some(b.opt_bool(ip)?),
                 "inverse" => f.inverse = !f.inverse,
                 "sturm" => f.sturm = b.opt_bool(ip)?,
-                "uv_mapping" => ov.obj.uv_mapping = true,
+                "uv_mapping" => {
+                    if let Some(t) = &ov.obj.texture {
+                        return Err(Diag::error(item.span, "uv_mapping must be specified before texture")
+                            .with_label("the object already has a texture")
+                            .with_note(t.span, "the texture"));
+                    }
+                    ov.obj.uv_mapping = true
+                }
                 "no_radiosity" | "cutaway_textures" => {}
                 "split_union" => {
                     b.opt_bool(ip)?;

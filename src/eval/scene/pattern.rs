@@ -342,7 +342,13 @@ pub fn block_pattern<'a>(
             Value::Function(f) => PatternKind::Function(f.func.clone()),
             other => return Err(wrong_type(span, "a function", &other)),
         },
-        "pigment_pattern" | "image_pattern" | "slope" | "tiles" => {
+        "image_pattern" => {
+            match super::image::image_block(ip, blk, span, super::image::ImageUse::Pattern)? {
+                Ok(im) => PatternKind::Image(Arc::new(im.map)),
+                Err(u) => PatternKind::Unsupported(u),
+            }
+        }
+        "pigment_pattern" | "slope" | "tiles" => {
             PatternKind::Unsupported(Unsupported {
                 what: format!("pattern {}", blk.keyword),
                 span,

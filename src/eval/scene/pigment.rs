@@ -1,6 +1,9 @@
 //! `pigment {}`: solid colours, patterns with colour maps, pigment maps and blend lists.
 
+use std::sync::Arc;
+
 use super::args::{Body, check_ident, is_component, unexpected};
+use super::image::{ImageUse, image_block};
 use super::pattern::{
     PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern, color_map_block, list_map,
     pattern_kind, pattern_modifier, pigment_map_block,
@@ -82,9 +85,13 @@ pub fn pigment_body<'a>(
                 b.color(ip, "a colour after quick_color")?;
             }
             ItemKind::Keyword("uv_mapping") => {
-                st.unsupported = Some(Unsupported {
-                    what: "uv_mapping in a pigment".into(),
-                    span: item.span,
+                // POV-Ray reads the rest of the block as the pigment evaluated in uv space; the
+                // block's own transforms after that point belong to the inner pigment.
+                let inner = pigment_body(ip, b, span, default_pigment(ip))?;
+                return Ok(Pigment {
+                    kind: PigmentKind::UvMapped(Box::new(inner)),
+                    transform: crate::desc::Transform::IDENTITY,
+                    span,
                 });
             }
             ItemKind::Keyword(k) => match pattern_kind(ip, &mut b, k, item.span)? {
@@ -101,11 +108,11 @@ pub fn pigment_body<'a>(
                     st.list.push(ListEntry::Pigment(Box::new(p)));
                 }
                 "image_map" => {
-                    skip_block(ip, inner)?;
-                    st.unsupported = Some(Unsupported {
-                        what: "image_map".into(),
-                        span: item.span,
-                    });
+                    match image_block(ip, inner, item.span, ImageUse::Pigment)? {
+                        Ok(im) => st.set_pattern(PatternKind::Image(Arc::new(im.map)), item.span),
+                        Err(u) => st.unsupported = Some(u),
+                    }
+                    st.image = true;
                 }
                 _ => match block_pattern(ip, inner, item.span)? {
                     Some(kind) => st.set_pattern(kind, item.span),
@@ -169,6 +176,10 @@ struct PigmentState {
     pigment_map: Option<Vec<(f64, Pigment)>>,
     list: Vec<ListEntry>,
     unsupported: Option<Unsupported>,
+    /// The pattern is an `image_map`'s (the image gives the colours).
+    image: bool,
+    /// A uv-mapped pigment named by an identifier, kept whole.
+    uv: Option<Pigment>,
 }
 
 impl PigmentState {
@@ -180,7 +191,15 @@ impl PigmentState {
             pigment_map: None,
             list: Vec::new(),
             unsupported: None,
+            image: false,
+            uv: None,
         };
+        if matches!(p.kind, PigmentKind::UvMapped(_)) {
+            // Modifiers after a uv-mapped pigment identifier cannot reach its inner pigment:
+            // keep it whole (later transforms do not move uv-mapped pigments anyway).
+            st.uv = Some(p);
+            return st;
+        }
         match p.kind {
             PigmentKind::Solid(c) => st.solid = c,
             PigmentKind::ColorMapped { pattern, map } => {
@@ -191,12 +210,12 @@ impl PigmentState {
                 st.pattern = PatternBuild::from_pattern(Some(&pattern), p.transform, span);
                 st.pigment_map = Some(map);
             }
-            PigmentKind::Image(_) => {
-                st.unsupported = Some(Unsupported {
-                    what: "image_map".into(),
-                    span: p.span,
-                });
+            PigmentKind::Image(pattern) => {
+                st.pattern = PatternBuild::from_pattern(Some(&pattern), p.transform, span);
+                st.image = true;
             }
+            // Handled above.
+            PigmentKind::UvMapped(_) => {}
             PigmentKind::Unsupported(u) => st.unsupported = Some(u),
         }
         st
@@ -205,6 +224,8 @@ impl PigmentState {
     fn set_pattern(&mut self, kind: PatternKind, span: Span) {
         self.pattern.set_kind(kind, span);
         self.list.clear();
+        self.image = false;
+        self.uv = None;
     }
 
     /// A colour in the block: a blend-list entry after a list pattern, else the solid colour.
@@ -216,6 +237,8 @@ impl PigmentState {
             _ => {
                 // A colour makes the pigment plain again (POV-Ray's behaviour).
                 self.solid = c;
+                self.image = false;
+                self.uv = None;
                 self.pattern.kind = None;
                 self.color_map = None;
                 self.pigment_map = None;
@@ -233,8 +256,14 @@ impl PigmentState {
                 span,
             };
         }
+        if let Some(p) = self.uv
+            && pattern.is_none()
+        {
+            return p;
+        }
         let kind = match pattern {
             None => PigmentKind::Solid(self.solid),
+            Some(pattern) if self.image => PigmentKind::Image(pattern),
             Some(pattern) => {
                 if let Some(map) = self.pigment_map {
                     PigmentKind::PigmentMapped { pattern, map }

@@ -4,6 +4,7 @@ use std::sync::Arc;
 
 use super::args::{Body, check_ident, unexpected, wrong_type};
 use super::finish::{FinishExtras, finish_block};
+use super::image::{ImageUse, image_block};
 use super::pattern::{
     PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern, normal_map_block,
     pattern_kind, pattern_modifier, slope_map_block, texture_map_block,
@@ -11,12 +12,44 @@ use super::pattern::{
 use super::pigment::{default_pigment, pigment_block, skip_block, takes_list};
 use super::transform::transform_texture;
 use crate::desc::{
-    Normal, NormalKind, PlainTexture, Texture, TextureLayer, Transform, Unsupported,
+    Normal, NormalKind, PatternKind, Pigment, PigmentKind, PlainTexture, Texture, TextureLayer,
+    Transform, Unsupported,
 };
 use crate::diagnostics::Span;
 use crate::eval::interp::{Diag, Interp};
 use crate::eval::value::Value;
 use crate::syntax::ast::{self, Item, ItemKind};
+
+/// `texture { uv_mapping ... }`: every layer's pigment and normal evaluated in uv space.
+fn uv_mapped(mut tex: Texture, span: Span) -> Texture {
+    for layer in &mut tex.layers {
+        match layer {
+            TextureLayer::Plain(p) => {
+                let inner = std::mem::replace(&mut p.pigment, Pigment::solid(Default::default()));
+                p.pigment = Pigment {
+                    span: inner.span,
+                    kind: PigmentKind::UvMapped(Box::new(inner)),
+                    transform: Transform::IDENTITY,
+                };
+                if let Some(n) = p.normal.take() {
+                    p.normal = Some(Normal {
+                        span: n.span,
+                        kind: NormalKind::UvMapped(Box::new(n)),
+                        transform: Transform::IDENTITY,
+                    });
+                }
+            }
+            TextureLayer::Mapped { .. } => {
+                *layer = TextureLayer::Unsupported(Unsupported {
+                    what: "uv_mapping on a texture_map".into(),
+                    span,
+                });
+            }
+            TextureLayer::Unsupported(_) => {}
+        }
+    }
+    tex
+}
 
 /// A texture made of the `#default` texture alone.
 pub fn default_texture(ip: &Interp<'_>, span: Span) -> Texture {
@@ -133,10 +166,9 @@ pub fn texture_body<'a>(
                     list.clear();
                 }
                 None if *k == "uv_mapping" => {
-                    unsupported = Some(Unsupported {
-                        what: "uv_mapping in a texture".into(),
-                        span: item.span,
-                    });
+                    // The rest of the block is the texture evaluated in uv space.
+                    let (inner, e) = texture_body(ip, b, span)?;
+                    return Ok((uv_mapped(inner, item.span), e));
                 }
                 None => return Err(unexpected(ip, item, "texture", &texture_keywords())),
             },
@@ -246,13 +278,22 @@ pub fn normal_body<'a>(
     let mut list: Vec<Normal> = Vec::new();
     let mut unsupported: Option<Unsupported> = None;
     let mut pb = PatternBuild::new(span);
+    // The pattern is a bump_map's; a uv-mapped normal identifier is kept whole.
+    let mut bump = false;
+    let mut uv_whole: Option<Normal> = None;
     let apply_start = |s: Normal,
                        pb: &mut PatternBuild,
                        amount: &mut f64,
                        accuracy: &mut f64,
                        slope_map: &mut Option<Vec<(f64, glam::DVec2)>>,
                        normal_map: &mut Option<Vec<(f64, Normal)>>,
-                       unsupported: &mut Option<Unsupported>| {
+                       unsupported: &mut Option<Unsupported>,
+                       bump: &mut bool,
+                       uv_whole: &mut Option<Normal>| {
+        if matches!(s.kind, NormalKind::UvMapped(_)) {
+            *uv_whole = Some(s);
+            return;
+        }
         match s.kind {
             NormalKind::Pattern {
                 pattern,
@@ -269,12 +310,12 @@ pub fn normal_body<'a>(
                 *pb = PatternBuild::from_pattern(Some(&pattern), s.transform, span);
                 *normal_map = Some(map);
             }
-            NormalKind::BumpMap { .. } => {
-                *unsupported = Some(Unsupported {
-                    what: "bump_map".into(),
-                    span: s.span,
-                });
+            NormalKind::BumpMap { pattern, amount: a } => {
+                *pb = PatternBuild::from_pattern(Some(&pattern), s.transform, span);
+                *amount = a;
+                *bump = true;
             }
+            NormalKind::UvMapped(_) => {}
             NormalKind::Unsupported(u) => *unsupported = Some(u),
         }
     };
@@ -287,6 +328,8 @@ pub fn normal_body<'a>(
             &mut slope_map,
             &mut normal_map,
             &mut unsupported,
+            &mut bump,
+            &mut uv_whole,
         );
     }
     let mut first = true;
@@ -310,6 +353,8 @@ pub fn normal_body<'a>(
                 &mut slope_map,
                 &mut normal_map,
                 &mut unsupported,
+                &mut bump,
+                &mut uv_whole,
             );
             after_pattern = true;
             continue;
@@ -327,16 +372,21 @@ pub fn normal_body<'a>(
             ItemKind::Keyword("bump_size") => amount = b.float(ip, "a bump size")?,
             ItemKind::Keyword("accuracy") => accuracy = b.float(ip, "an accuracy")?,
             ItemKind::Keyword("uv_mapping") => {
-                unsupported = Some(Unsupported {
-                    what: "uv_mapping in a normal".into(),
-                    span: item.span,
-                });
+                // The rest of the block is the normal evaluated in uv space.
+                let inner = normal_body(ip, b, span, None)?;
+                return Ok(inner.map(|n| Normal {
+                    kind: NormalKind::UvMapped(Box::new(n)),
+                    transform: crate::desc::Transform::IDENTITY,
+                    span,
+                }));
             }
             ItemKind::Keyword(k) => match pattern_kind(ip, &mut b, k, item.span)? {
                 Some(kind) => {
                     pb.set_kind(kind, item.span);
                     list.clear();
                     after_pattern = true;
+                    bump = false;
+                    uv_whole = None;
                 }
                 None => return Err(unexpected(ip, item, "normal", &normal_keywords())),
             },
@@ -349,17 +399,26 @@ pub fn normal_body<'a>(
                     }
                 }
                 "bump_map" => {
-                    skip_block(ip, inner)?;
-                    unsupported = Some(Unsupported {
-                        what: "bump_map".into(),
-                        span: item.span,
-                    });
+                    match image_block(ip, inner, item.span, ImageUse::Bump)? {
+                        Ok(im) => {
+                            pb.set_kind(PatternKind::Image(Arc::new(im.map)), item.span);
+                            list.clear();
+                            if let Some(a) = im.bump_size {
+                                amount = a;
+                            }
+                            bump = true;
+                            uv_whole = None;
+                        }
+                        Err(u) => unsupported = Some(u),
+                    }
                     after_pattern = true;
                 }
                 _ => match block_pattern(ip, inner, item.span)? {
                     Some(kind) => {
                         pb.set_kind(kind, item.span);
                         after_pattern = true;
+                        bump = false;
+                        uv_whole = None;
                     }
                     None => return Err(unexpected(ip, item, "normal", &normal_keywords())),
                 },
@@ -381,9 +440,11 @@ pub fn normal_body<'a>(
     // POV-Ray accepts a normal without a pattern (`normal { bump_size 1.5 }` in `#default`); it does
     // not perturb. (Its bump_size is not kept for a later pattern: a known small difference.)
     let Some(pattern) = pattern else {
-        return Ok(None);
+        return Ok(uv_whole);
     };
-    let kind = if let Some(map) = normal_map {
+    let kind = if bump {
+        NormalKind::BumpMap { pattern, amount }
+    } else if let Some(map) = normal_map {
         NormalKind::Mapped { pattern, map }
     } else if !list.is_empty() {
         NormalKind::Mapped {

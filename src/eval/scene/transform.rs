@@ -13,11 +13,14 @@ use crate::diagnostics::{Diagnostic, Span};
 /// Composes `t` after the object's transform and after everything attached to it.
 pub fn transform_object(obj: &mut Object, t: &Transform) {
     obj.transform = obj.transform.then(t);
-    if let Some(tex) = &mut obj.texture {
-        transform_texture(tex, t);
-    }
-    if let Some(tex) = &mut obj.interior_texture {
-        transform_texture(tex, t);
+    // A uv-mapped object's textures live in uv space: POV-Ray does not move them.
+    if !obj.uv_mapping {
+        if let Some(tex) = &mut obj.texture {
+            transform_texture(tex, t);
+        }
+        if let Some(tex) = &mut obj.interior_texture {
+            transform_texture(tex, t);
+        }
     }
     for o in obj.clipped_by.iter_mut().chain(obj.bounded_by.iter_mut()) {
         transform_object(o, t);

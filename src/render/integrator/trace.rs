@@ -1,7 +1,7 @@
 //! POV-Ray 3.7's whole-ray algorithm (semantics reference §3.13): nearest hit, layered shading with
 //! lights and filtered shadows, transmission/refraction with interior fade, reflection, sky and fog.
 
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 use crate::color::{Color, gray};
 use crate::render::csg::{Hit, RayKind};
@@ -83,6 +83,8 @@ struct Surface<'h> {
     /// Texture map patterns the texture sits in, outermost first (layer normals are warped
     /// through them, as POV-Ray's `Warp_Normal` does).
     maps: Vec<&'h Pattern>,
+    /// The surface's uv coordinates (zero unless the scene uses uv mapping).
+    uv: DVec2,
 }
 
 impl<'a> Tracer<'a> {
@@ -181,7 +183,7 @@ impl<'a> Tracer<'a> {
         for m in &sf.maps {
             n = m.normal_to_pattern(n);
         }
-        n = normal.perturb(tp, n);
+        n = normal.perturb_uv(tp, n, sf.uv);
         for m in sf.maps.iter().rev() {
             n = m.normal_from_pattern(n);
         }
@@ -206,18 +208,36 @@ impl<'a> Tracer<'a> {
         let back = n_out.dot(i) > 0.0;
         let nraw = if back { -n_out } else { n_out };
         let n = nraw;
+        let (uv, tp) = self.surface_uv(hit, p);
         let sf = Surface {
             p,
             i,
             nraw,
             n,
             hit,
-            tp: p,
+            tp,
             maps: Vec::new(),
+            uv,
         };
         let tex = self.texture_of(hit, back);
         // A texture made of one texture map blends the shaded results of its entries.
         self.shade_texture(tex, &sf, st)
+    }
+
+    /// The hit's uv coordinates and the point its texture is evaluated at: `<u, v, 0>` for objects
+    /// with `uv_mapping`, else `p` (POV-Ray switches the whole texture to uv space there).
+    fn surface_uv(&self, hit: &Hit, p: DVec3) -> (DVec2, DVec3) {
+        if !self.scene.features.uv_mapping {
+            return (DVec2::ZERO, p);
+        }
+        let prim = &self.scene.geometry.prims[hit.prim as usize];
+        let uv = prim.shape.uv(p, &hit.shape);
+        let tp = if prim.flags.uv_mapping {
+            DVec3::new(uv.x, uv.y, 0.0)
+        } else {
+            p
+        };
+        (uv, tp)
     }
 
     fn shade_texture(&self, tex: u32, sf: &Surface, st: &RayState) -> Color {
@@ -315,7 +335,7 @@ impl<'a> Tracer<'a> {
             };
             top_n.get_or_insert(n);
             let cos_view = -i.dot(n);
-            let c = layer.pigment.eval(tp);
+            let c = layer.pigment.eval_uv(tp, sf.uv);
             let fin = &scene.finishes[layer.finish as usize];
             let rgb = c.rgb_vec();
 
@@ -513,9 +533,10 @@ impl<'a> Tracer<'a> {
             let q = ray.at(hit.shape.t);
             let back = hit.shape.shading.unwrap_or(hit.shape.normal).dot(s.dir) > 0.0;
             layers.clear();
-            self.collect_layers(self.texture_of(&hit, back), q, &mut layers);
+            let (uv, tq) = self.surface_uv(&hit, q);
+            self.collect_layers(self.texture_of(&hit, back), tq, &mut layers);
             for (layer, tq) in &layers {
-                let c = layer.pigment.eval(*tq);
+                let c = layer.pigment.eval_uv(*tq, uv);
                 filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
             }
             if filter == DVec3::ZERO {

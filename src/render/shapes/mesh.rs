@@ -132,7 +132,8 @@ impl MeshAccel {
                 let uv = ix.map(|i| self.uvs[i as usize]);
                 uv[0] * b[0] + uv[1] * b[1] + uv[2] * b[2]
             }
-            None => DVec2::new(b[1], b[2]),
+            // POV-Ray gives mesh triangles without uv_vectors the uv <0, 0> at every corner.
+            None => DVec2::ZERO,
         };
         Some(ShapeHit {
             t: h.t,

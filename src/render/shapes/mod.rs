@@ -10,6 +10,7 @@ mod quadrics;
 mod sphere;
 mod torus;
 mod triangle;
+mod uv;
 
 use std::sync::Arc;
 

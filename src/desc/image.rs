@@ -1,0 +1,90 @@
+//! Decoded image files and the `image_map` / `bump_map` / `image_pattern` settings that use them.
+
+use std::sync::Arc;
+
+use glam::DVec3;
+
+use crate::color::Color;
+
+/// A decoded image file, shared by every block that names it with the same gamma handling.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImageData {
+    pub width: u32,
+    pub height: u32,
+    /// What each texel is.
+    pub texels: Texels,
+    /// Whether the file had an alpha channel (or a transparent palette entry).
+    pub has_alpha: bool,
+}
+
+/// The texels of an image, row-major from the top row.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Texels {
+    /// `r g b f t` per texel in the scene's working space (filter 0, transmit `1 - alpha`).
+    Direct(Vec<Color>),
+    /// A palette image (PNG palette, GIF): the palette entry of each texel and the palette itself
+    /// (working space, transmit `1 - alpha`).
+    Indexed {
+        indices: Vec<u8>,
+        palette: Vec<Color>,
+    },
+}
+
+impl ImageData {
+    /// The palette, for palette images.
+    pub fn palette(&self) -> Option<&[Color]> {
+        match &self.texels {
+            Texels::Indexed { palette, .. } => Some(palette),
+            Texels::Direct(_) => None,
+        }
+    }
+}
+
+/// How the 2-D image is wrapped around the pattern space (`map_type`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MapType {
+    /// 0: the unit square of the x-y plane, repeated.
+    Planar,
+    /// 1: around the unit sphere (longitude, latitude).
+    Spherical,
+    /// 2: around the unit cylinder along y (angle, height).
+    Cylindrical,
+    /// 5: around a torus of major radius 1 in the x-z plane.
+    Torus,
+    /// 7: Debevec's mirror-ball (angular) mapping.
+    Angular,
+}
+
+/// Texel interpolation (`interpolate`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interpolation {
+    None,
+    /// 2: bilinear.
+    Bilinear,
+    /// 3: bicubic.
+    Bicubic,
+    /// 4: normalized distance.
+    NormalizedDistance,
+}
+
+/// One `image_map {}`, `bump_map {}` or `image_pattern {}`: an image and how it is looked up.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImageMap {
+    pub image: Arc<ImageData>,
+    /// The palette with this block's `filter`/`transmit` entries applied (palette images only).
+    pub palette: Option<Vec<Color>>,
+    pub map_type: MapType,
+    pub once: bool,
+    pub interpolate: Interpolation,
+    /// `use_color` (true, the default) or `use_index` (bump maps and image patterns of palette images).
+    pub use_color: bool,
+    /// `filter all` / `transmit all` for images without a palette (POV-Ray 3.7 adds them to every
+    /// texel, before interpolation).
+    pub filter_all: f64,
+    pub transmit_all: f64,
+    /// Which pattern axes give u (positive component) and v (negative component); POV-Ray's fixed
+    /// `<1, -1, 0>`.
+    pub gradient: DVec3,
+    /// `use_alpha` (image_pattern): the value is the alpha channel.
+    pub use_alpha: bool,
+}

@@ -1,0 +1,35 @@
+//! Shapes kept in their own space for uv mapping (POV-Ray's uv coordinates are defined there).
+
+use super::objects::placed;
+use crate::desc;
+use crate::render::shapes::{BoxShape, Cone, PlacedShape, Shape, Sphere};
+
+/// The object's shape in object space, placed by its transform; `None` for shapes whose uv
+/// coordinates do not depend on their own space (or that lowering never bakes).
+pub(super) fn unbaked(obj: &desc::Object) -> Option<PlacedShape> {
+    let shape = match &obj.shape {
+        desc::Shape::Sphere { center, radius } => Shape::Sphere(Sphere {
+            center: *center,
+            radius: radius.abs(),
+        }),
+        desc::Shape::Box { min, max } => Shape::Box(BoxShape {
+            min: min.min(*max),
+            max: min.max(*max),
+        }),
+        desc::Shape::Cylinder {
+            base,
+            cap,
+            radius,
+            open,
+        } => Shape::Cone(Cone::new(*base, *radius, *cap, *radius, *open)?),
+        desc::Shape::Cone {
+            base,
+            base_radius,
+            cap,
+            cap_radius,
+            open,
+        } => Shape::Cone(Cone::new(*base, *base_radius, *cap, *cap_radius, *open)?),
+        _ => return None,
+    };
+    Some(placed(shape, &obj.transform))
+}
