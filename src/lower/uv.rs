@@ -2,7 +2,7 @@
 
 use super::objects::placed;
 use crate::desc;
-use crate::render::shapes::{BoxShape, Cone, PlacedShape, Shape, Sphere};
+use crate::render::shapes::{BoxShape, PlacedShape, Shape, Sphere};
 
 /// The object's shape in object space, placed by its transform; `None` for shapes whose uv
 /// coordinates do not depend on their own space (or that lowering never bakes).
@@ -16,19 +16,6 @@ pub(super) fn unbaked(obj: &desc::Object) -> Option<PlacedShape> {
             min: min.min(*max),
             max: min.max(*max),
         }),
-        desc::Shape::Cylinder {
-            base,
-            cap,
-            radius,
-            open,
-        } => Shape::Cone(Cone::new(*base, *radius, *cap, *radius, *open)?),
-        desc::Shape::Cone {
-            base,
-            base_radius,
-            cap,
-            cap_radius,
-            open,
-        } => Shape::Cone(Cone::new(*base, *base_radius, *cap, *cap_radius, *open)?),
         _ => return None,
     };
     Some(placed(shape, &obj.transform))

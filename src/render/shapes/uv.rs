@@ -3,9 +3,9 @@
 
 use std::f64::consts::{PI, TAU};
 
-use glam::{DMat3, DVec2, DVec3};
+use glam::{DVec2, DVec3};
 
-use super::{Cone, PlacedShape, Shape, ShapeHit};
+use super::{PlacedShape, Shape, ShapeHit};
 
 /// POV-Ray's `EPSILON`.
 const EPSILON: f64 = 1e-10;
@@ -20,11 +20,12 @@ impl PlacedShape {
         match &self.shape {
             Shape::Sphere(s) => sphere_uv(local - s.center),
             Shape::Box(b) => box_uv((local - b.min) / (b.max - b.min)),
-            Shape::Cone(c) => cone_uv(c, local),
             Shape::Torus(t) => torus_uv(local, t.major),
             Shape::Mesh { .. } => hit.uv,
-            // POV-Ray's default: the intersection point's x and y (in world space).
-            Shape::Plane { .. }
+            // POV-Ray 3.7's default: the intersection point's x and y (in world space); cones
+            // and cylinders get their own uv coordinates only in 3.8.
+            Shape::Cone(_)
+            | Shape::Plane { .. }
             | Shape::Disc(_)
             | Shape::Triangle(_)
             | Shape::SmoothTriangle(_)
@@ -86,76 +87,6 @@ fn box_uv(q: DVec3) -> DVec2 {
     }
 }
 
-/// The rotation POV-Ray uses to stand its canonical cone (axis +z) along `up`: about
-/// `<-up.y, up.x, 0>` by `acos(up.z)`.
-fn standing_rotation(up: DVec3) -> DMat3 {
-    if up.z.abs() > 1.0 - EPSILON {
-        let angle = if up.z < 0.0 { PI } else { 0.0 };
-        return DMat3::from_axis_angle(DVec3::X, angle);
-    }
-    let axis = DVec3::new(-up.y, up.x, 0.0).normalize();
-    DMat3::from_axis_angle(axis, up.z.clamp(-1.0, 1.0).acos())
-}
-
-/// POV-Ray's canonical cone space for a cone or cylinder: `(point, dist)` where the surface is
-/// `x² + y² = z²` for `dist <= z <= 1` (cones) or `x² + y² = 1`, `0 <= z <= 1` (cylinders, dist 0).
-fn canonical(c: &Cone, p: DVec3) -> (DVec3, f64) {
-    let (base, base_r, apex_r, len) = (c.base, c.base_radius, c.cap_radius, c.height);
-    let cylinder = |origin: DVec3, up: DVec3, r: f64| {
-        let q = standing_rotation(up).transpose() * (p - origin);
-        (DVec3::new(q.x / r, q.y / r, q.z / len), 0.0)
-    };
-    if (apex_r - base_r).abs() < EPSILON {
-        return cylinder(base, c.axis, apex_r);
-    }
-    // The wider end is the apex.
-    let (base, up, base_r, apex_r) = if apex_r < base_r {
-        (base + c.axis * len, -c.axis, apex_r, base_r)
-    } else {
-        (base, c.axis, base_r, apex_r)
-    };
-    let tip = base_r * len / (apex_r - base_r);
-    let origin = base - up * tip;
-    let tlen = tip + len;
-    if (apex_r - base_r) * len / tlen < EPSILON {
-        return cylinder(base, up, apex_r);
-    }
-    let q = standing_rotation(up).transpose() * (p - origin);
-    (
-        DVec3::new(q.x / apex_r, q.y / apex_r, q.z / tlen),
-        tip / tlen,
-    )
-}
-
-/// Angle around the axis for u; v runs 0-0.25 over the base cap, 0.25-0.75 up the side and
-/// 0.75-1 over the top cap (POV-Ray's `Cone::CalcUV`).
-fn cone_uv(c: &Cone, p: DVec3) -> DVec2 {
-    let (q, dist) = canonical(c, p);
-    let l2 = q.x * q.x + q.y * q.y;
-    let v = if q.z > dist + EPSILON && q.z < 1.0 - EPSILON {
-        0.75 - 0.5 * (q.z - dist) / (1.0 - dist)
-    } else if q.z > dist + EPSILON {
-        l2.sqrt() / 4.0
-    } else {
-        // The narrower end (POV-Ray's base after it puts the wide end on top).
-        let (narrow, wide) = (
-            c.base_radius.min(c.cap_radius),
-            c.base_radius.max(c.cap_radius),
-        );
-        if narrow != 0.0 {
-            1.0 - l2.sqrt() * wide / (narrow * 4.0)
-        } else {
-            1.0
-        }
-    };
-    let u = if l2 > EPSILON {
-        turn(q.x, q.y, l2.sqrt())
-    } else {
-        0.0
-    };
-    DVec2::new(u, v)
-}
-
 /// Around the y axis for u, around the tube for v (POV-Ray's `Torus::CalcUV`).
 fn torus_uv(p: DVec3, major: f64) -> DVec2 {
     let u = 1.0 - (p.z.atan2(p.x) + PI) / TAU;
@@ -174,23 +105,6 @@ mod tests {
         let uv = sphere_uv(DVec3::new(0.0, 0.0, -1.0));
         assert!((uv.x - 0.75).abs() < 1e-12 && (uv.y - 0.5).abs() < 1e-12);
         assert!((sphere_uv(DVec3::Y).y - 1.0).abs() < 1e-12);
-    }
-
-    #[test]
-    fn standing_rotation_maps_z_to_up() {
-        for up in [DVec3::Y, -DVec3::Z, DVec3::new(1.0, 2.0, -0.5).normalize()] {
-            let r = standing_rotation(up);
-            assert!((r * DVec3::Z - up).length() < 1e-12, "{up}");
-        }
-    }
-
-    #[test]
-    fn cylinder_side_spans_the_middle_half() {
-        let c = Cone::new(DVec3::ZERO, 1.0, DVec3::Y * 2.0, 1.0, false).unwrap();
-        let mid = cone_uv(&c, DVec3::new(1.0, 1.0, 0.0));
-        assert!((mid.y - 0.5).abs() < 1e-9, "{mid}");
-        let low = cone_uv(&c, DVec3::new(1.0, 0.5, 0.0));
-        assert!((low.y - 0.625).abs() < 1e-9, "{low}");
     }
 
     #[test]
