@@ -8,6 +8,7 @@ pub mod camera;
 pub mod csg;
 pub mod focal;
 pub mod image;
+pub mod image_map;
 pub mod integrator;
 pub mod light;
 pub mod output;
