@@ -6,6 +6,7 @@ use super::Report;
 use crate::color::Color;
 use crate::desc::{self, Transform};
 use crate::pattern::WarpOp;
+use crate::pattern::object::InsideTest;
 use crate::render::pattern::{Normal, Pattern};
 use crate::render::scene::{Features, Interior};
 use crate::render::shade::{Finish, Reflection};
@@ -211,7 +212,25 @@ impl Materials {
         span: crate::diagnostics::Span,
         r: &mut Report,
     ) -> Option<Pattern> {
-        let mut pat = match crate::pattern::lower(p, self.noise_generator, self.number_of_waves) {
+        // The object pattern's object is lowered to the same solids the render scene's inside
+        // tests use.
+        let object = match &p.kind {
+            desc::PatternKind::Object(obj) => {
+                let Some((solids, root)) = super::objects::lower_inside(obj, r, self) else {
+                    r.unsupported("object pattern with an object whitted cannot lower", span);
+                    return None;
+                };
+                Some(std::sync::Arc::new(InsideTest { solids, root }))
+            }
+            _ => None,
+        };
+        let lowered = crate::pattern::lower_with_object(
+            p,
+            self.noise_generator,
+            self.number_of_waves,
+            object,
+        );
+        let mut pat = match lowered {
             Ok(pat) => pat,
             Err(u) => {
                 let span = if u.span.is_detached() { span } else { u.span };
@@ -270,6 +289,7 @@ impl Materials {
                 metallic: f.reflection.metallic,
             },
             conserve_energy: f.conserve_energy,
+            crand: f.crand,
         };
         let key = format!("{fin:?}");
         if let Some(&i) = self.finish_keys.get(&key) {

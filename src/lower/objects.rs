@@ -80,6 +80,25 @@ pub(crate) fn lower_objects(
     l.finish()
 }
 
+/// The solids of one object on its own and the one that stands for it, for the `object` pattern's
+/// inside test (`None` when the object has no shape whitted can lower, reported as usual).
+pub(crate) fn lower_inside(
+    obj: &desc::Object,
+    report: &mut Report,
+    mats: &mut Materials,
+) -> Option<(Vec<Solid>, u32)> {
+    let mut l = Lowerer {
+        report,
+        mats,
+        geo: Geometry::default(),
+        meshes: HashMap::new(),
+        default_texture: None,
+        csg: false,
+    };
+    let built = l.build(obj, false)?;
+    Some((std::mem::take(&mut l.geo.solids), built.solid))
+}
+
 /// Whether `m` is a similarity (rotation/reflection times a uniform scale); returns the scale.
 fn similarity_scale(m: &DAffine3) -> Option<f64> {
     let a = m.matrix3;

@@ -17,6 +17,7 @@
 mod kinds;
 pub mod noise;
 mod normal;
+pub mod object;
 mod rands;
 pub mod warp;
 
@@ -88,6 +89,8 @@ pub enum Kind {
     Wrinkles,
     /// `function { ... }`: a user function of x, y, z; values above 1 wrap with `fmod(v, 1)`.
     Function(Arc<desc::FunctionRef>),
+    /// `object { O }`: 1 inside the object, 0 outside.
+    Object(Arc<object::InsideTest>),
 }
 
 /// A lowered pattern, ready for evaluation. Cheap to clone (wave sources are shared).
@@ -147,6 +150,17 @@ pub fn lower(
     p: &desc::Pattern,
     noise_generator: u32,
     number_of_waves: u32,
+) -> Result<Pattern, Unsupported> {
+    lower_with_object(p, noise_generator, number_of_waves, None)
+}
+
+/// [`lower`], with the inside test of an `object` pattern's object (lowered by the caller, which
+/// knows how to lower objects).
+pub fn lower_with_object(
+    p: &desc::Pattern,
+    noise_generator: u32,
+    number_of_waves: u32,
+    object: Option<Arc<object::InsideTest>>,
 ) -> Result<Pattern, Unsupported> {
     let unsupported = |what: &str| Unsupported {
         what: what.to_string(),
@@ -242,7 +256,13 @@ pub fn lower(
             normal_kind = NormalKind::Wrinkles;
             Kind::Wrinkles
         }
-        PatternKind::Object(_) => return Err(unsupported("object pattern")),
+        PatternKind::Object(_) => match object {
+            Some(test) => {
+                discrete = true;
+                Kind::Object(test)
+            }
+            None => return Err(unsupported("object pattern")),
+        },
         PatternKind::Function(f) => {
             // A body the evaluator cannot run (e.g. an unsupported internal function) is reported
             // now rather than rendering as a silent 0.
@@ -539,6 +559,13 @@ impl Pattern {
                 self.classic_turbulence.as_ref().map(|t| (t.amount, &t.fbm)),
             ),
             Kind::Wrinkles => kinds::wrinkles(p, ng),
+            Kind::Object(test) => {
+                if test.inside(p) {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
             Kind::Function(f) => {
                 let v = crate::eval::function::call(&f.body, &[p.x, p.y, p.z]).unwrap_or(0.0);
                 // POV-Ray's function_pattern; NaN (0/0 in the user's function) becomes 0.
@@ -564,6 +591,7 @@ fn is_discrete_kind(kind: &Kind) -> bool {
             | Kind::Triangular
             | Kind::Cubic
             | Kind::Quilted { .. }
+            | Kind::Object(_)
     )
 }
 
