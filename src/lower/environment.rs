@@ -6,9 +6,12 @@ use super::Report;
 use super::materials::Materials;
 use crate::color::Color;
 use crate::desc::{self, SceneDesc};
+use crate::pattern::noise::Fbm;
 use crate::render::camera::{Camera, Projection};
 use crate::render::light::{Light, LightKind};
-use crate::render::scene::{Features, Fog, GammaMode, Settings, Sky, SkyLayer};
+use crate::render::scene::{
+    Features, Fog, FogTurbulence, GammaMode, Rainbow, Settings, Sky, SkyLayer,
+};
 
 /// Everything but geometry and materials.
 pub(crate) struct Environment {
@@ -87,9 +90,16 @@ pub(crate) fn lower_environment(
         // POV-Ray ignores fogs with zero distance.
         .filter(|f| f.distance.abs() > 1e-10)
         .map(|f| {
-            if f.turbulence.is_some() {
-                r.unsupported("fog turbulence", f.span);
-            }
+            let turbulence = f.turbulence.map(|amount| FogTurbulence {
+                amount,
+                depth: f.turb_depth,
+                fbm: Fbm {
+                    octaves: f.octaves,
+                    omega: f.omega,
+                    lambda: f.lambda,
+                },
+                noise_generator: mats.noise_generator,
+            });
             Fog {
                 ground: f.fog_type == 2,
                 distance: f.distance,
@@ -97,12 +107,11 @@ pub(crate) fn lower_environment(
                 offset: f.offset,
                 alt: f.alt,
                 up: f.transform.vector(f.up).try_normalize().unwrap_or(DVec3::Y),
+                turbulence,
             }
         })
         .collect();
-    for rb in &d.rainbows {
-        r.unsupported("rainbow", rb.span);
-    }
+    let rainbows = d.rainbows.iter().filter_map(|rb| rainbow(rb, r)).collect();
     let settings = Settings {
         ambient_light: d.global.ambient_light,
         max_trace_level: d.global.max_trace_level.clamp(1, 256),
@@ -115,11 +124,57 @@ pub(crate) fn lower_environment(
         sky: Sky {
             spheres,
             background,
+            rainbows,
         },
         fogs,
         settings,
         gamma,
     }
+}
+
+/// A rainbow set up as POV-Ray's parser does it; `None` (with a warning) for one that cannot show.
+fn rainbow(rb: &desc::Rainbow, r: &mut Report) -> Option<Rainbow> {
+    // POV-Ray draws no rainbow without a colour map, or with zero distance or width.
+    if rb.color_map.entries.is_empty() || rb.distance == 0.0 || rb.width == 0.0 {
+        r.warn(
+            rb.span,
+            "this rainbow has no colour map, distance or width, so it is not drawn",
+        );
+        return None;
+    }
+    let (Some(antisolar), Some(up)) = (rb.direction.try_normalize(), rb.up.try_normalize()) else {
+        r.warn(
+            rb.span,
+            "a rainbow's direction and up vectors must not be zero",
+        );
+        return None;
+    };
+    let right = up.cross(antisolar).try_normalize();
+    let Some(right) = right.filter(|_| (1.0 - up.dot(antisolar).abs()).abs() >= 1e-10) else {
+        r.warn(
+            rb.span,
+            "a rainbow's up and direction vectors must not be parallel",
+        );
+        return None;
+    };
+    let up = antisolar.cross(right).normalize();
+    // Half angles in radians. A falloff angle wider than the arc can only be the default (POV-Ray
+    // rejects a larger one written out), and then the falloff starts at the arc: no falloff.
+    let arc_angle = rb.arc_angle.to_radians() * 0.5;
+    let falloff_angle = (rb.falloff_angle.to_radians() * 0.5).min(arc_angle);
+    Some(Rainbow {
+        antisolar,
+        up,
+        right,
+        angle: (rb.angle - 0.5 * rb.width).to_radians(),
+        width: rb.width.to_radians(),
+        distance: rb.distance,
+        jitter: rb.jitter,
+        arc_angle,
+        falloff_angle,
+        falloff_width: arc_angle - falloff_angle,
+        color_map: rb.color_map.clone(),
+    })
 }
 
 fn light(l: &desc::Light, r: &mut Report, features: &mut Features) -> Light {

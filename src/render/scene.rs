@@ -94,6 +94,29 @@ pub struct Sky {
     pub spheres: Vec<SkyLayer>,
     /// Background colour, filter/transmit as POV-Ray keeps them for this language version.
     pub background: Color,
+    /// Rainbows: POV-Ray adds them to every ray through the atmosphere (hit or not), before fog.
+    pub rainbows: Vec<Rainbow>,
+}
+
+/// `rainbow {}`, prepared as POV-Ray prepares it: an orthonormal frame and angles in radians.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rainbow {
+    /// Unit direction away from the sun (`direction`).
+    pub antisolar: DVec3,
+    /// Unit `up`, made perpendicular to `antisolar`, and `up × antisolar`.
+    pub up: DVec3,
+    pub right: DVec3,
+    /// Angle of the inner edge (`angle − width/2`) and the width, radians.
+    pub angle: f64,
+    pub width: f64,
+    pub distance: f64,
+    pub jitter: f64,
+    /// Half the `arc_angle`, half the `falloff_angle` and their difference, radians.
+    pub arc_angle: f64,
+    pub falloff_angle: f64,
+    pub falloff_width: f64,
+    /// Looked up at the position across the band (0 inner edge, 1 outer).
+    pub color_map: crate::desc::ColorMap,
 }
 
 /// `fog {}`.
@@ -105,6 +128,21 @@ pub struct Fog {
     pub offset: f64,
     pub alt: f64,
     pub up: DVec3,
+    /// `turbulence` thins the fog along each ray by a noise value (`None`: uniform fog).
+    pub turbulence: Option<FogTurbulence>,
+}
+
+/// A fog's turbulence: POV-Ray scales the fog depth of a ray by
+/// `1 - exp(-depth / distance) * min(1, turbulence(mid-point * amount) * turb_depth)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FogTurbulence {
+    /// Multiplies the segment's mid-point (per axis) before the noise lookup.
+    pub amount: DVec3,
+    /// `turb_depth`.
+    pub depth: f64,
+    pub fbm: crate::pattern::noise::Fbm,
+    /// The scene's `noise_generator`.
+    pub noise_generator: u32,
 }
 
 /// Global settings the tracer uses.

@@ -21,6 +21,8 @@ pub struct Finish {
     pub metallic: f64,
     pub reflection: Reflection,
     pub conserve_energy: bool,
+    /// `crand`: each diffuse light contribution loses up to this much intensity at random.
+    pub crand: f64,
 }
 
 /// Reflection parameters.
@@ -53,6 +55,25 @@ pub fn opacity(rgb: DVec3, f: f64, t: f64, legacy: bool) -> f64 {
     } else {
         1.0 - f - t
     }
+}
+
+/// A pseudo-random number in [0, 1] for a vector and a salt: what `crand` scales (point and light)
+/// and rainbow `jitter` shifts (ray direction and rainbow).
+///
+/// POV-Ray draws these from per-thread sequences, so its grain differs from run to run; a hash of
+/// the inputs keeps renders deterministic with the same statistics.
+pub fn hash_random(p: DVec3, salt: usize) -> f64 {
+    let mut h = p.x.to_bits() ^ (salt as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    h = splitmix(h) ^ p.y.to_bits();
+    h = splitmix(h) ^ p.z.to_bits();
+    (splitmix(h) >> 11) as f64 / (1u64 << 53) as f64
+}
+
+fn splitmix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
 }
 
 /// Diffuse intensity `|cos|^brilliance`.

@@ -128,8 +128,15 @@ impl<'a> Tracer<'a> {
             Some(h) => (self.shade(ray, &h, &st), h.shape.t),
             None => (self.sky(ray.dir), BOUND_HUGE),
         };
-        if self.scene.features.fog && self.is_hollow(st.interiors) {
-            return self.fog(col, ray, dist);
+        let atmosphere = !self.scene.sky.rainbows.is_empty() || self.scene.features.fog;
+        if atmosphere && self.is_hollow(st.interiors) {
+            // POV-Ray adds rainbows first, then fog.
+            let col = self.rainbows(col, ray, dist);
+            return if self.scene.features.fog {
+                self.fog(col, ray, dist)
+            } else {
+                col
+            };
         }
         col
     }
@@ -371,8 +378,12 @@ impl<'a> Tracer<'a> {
                 } else {
                     fin.diffuse
                 };
-                if dk != 0.0 {
-                    local += lc * rgb * (dk * att * shade::diffuse_intensity(cos, fin.brilliance));
+                if dk > 0.0 {
+                    let mut intensity = dk * att * shade::diffuse_intensity(cos, fin.brilliance);
+                    if fin.crand > 0.0 {
+                        intensity -= shade::hash_random(p, j) * fin.crand;
+                    }
+                    local += lc * rgb * intensity;
                 }
                 if !backside
                     && !light.shadowless
@@ -574,6 +585,63 @@ impl<'a> Tracer<'a> {
         )
     }
 
+    /// The rainbows seen along a ray whose segment has length `dist` (POV-Ray's `ComputeRainbow`):
+    /// each rainbow the ray meets blends its colour-map colour in, the more the farther the
+    /// segment reaches; the results of several rainbows are averaged.
+    fn rainbows(&self, col: Color, ray: &Ray, dist: f64) -> Color {
+        let rainbows = &self.scene.sky.rainbows;
+        if rainbows.is_empty() {
+            return col;
+        }
+        let d = ray.dir;
+        let mut sum = DVec3::ZERO;
+        let mut transm = 1.0;
+        let mut n = 0usize;
+        for (index, rb) in rainbows.iter().enumerate() {
+            let x = d.dot(rb.right);
+            let mut y = d.dot(rb.up);
+            let l = (x * x + y * y).sqrt();
+            if l > 0.0 {
+                y /= l;
+            }
+            let angle = y.clamp(-1.0, 1.0).acos().abs();
+            if angle > rb.arc_angle {
+                continue;
+            }
+            let cos_antisolar = d.dot(rb.antisolar);
+            if cos_antisolar < 0.0 {
+                continue;
+            }
+            let mut v = (cos_antisolar.min(1.0).acos() - rb.angle) / rb.width;
+            if rb.jitter > 0.0 {
+                v += (2.0 * shade::hash_random(d, index) - 1.0) * rb.jitter;
+            }
+            if !(0.0..=1.0 - EPSILON).contains(&v) {
+                continue;
+            }
+            let cr = crate::pattern::color_map_lookup(&rb.color_map, v);
+            let fade = if rb.falloff_width > 0.0 && angle > rb.falloff_angle {
+                let f = (angle - rb.falloff_angle) / rb.falloff_width;
+                (3.0 - 2.0 * f) * f * f
+            } else {
+                0.0
+            };
+            // The colour's transmit is the least attenuation.
+            let k = (-dist / rb.distance).exp().max(fade * (1.0 - cr.t) + cr.t);
+            let ki = 1.0 - k;
+            let f = cr.f * ki;
+            let c = cr.rgb_vec();
+            sum += k * col.rgb_vec() * (DVec3::splat(1.0 - f) + f * c) + ki * c;
+            transm *= k * cr.t;
+            n += 1;
+        }
+        if n == 0 {
+            return col;
+        }
+        let rgb = sum / n as f64;
+        Color::rgbft(rgb.x, rgb.y, rgb.z, col.f, col.t * transm)
+    }
+
     /// Fog over a ray segment of length `dist` (§3.12). All fogs see the same segment: their
     /// colours add up, their attenuations multiply.
     fn fog(&self, col: Color, ray: &Ray, dist: f64) -> Color {
@@ -585,7 +653,11 @@ impl<'a> Tracer<'a> {
             } else {
                 1.0
             };
-            let att = (-dist * density / fog.distance).exp().max(fog.color.t);
+            let depth = match &fog.turbulence {
+                Some(turb) => turbulent_depth(turb, fog.distance, ray, dist),
+                None => dist,
+            };
+            let att = (-depth * density / fog.distance).exp().max(fog.color.t);
             let c = fog.color.rgb_vec();
             sum_att *= att * (DVec3::splat(1.0 - fog.color.f) + c * fog.color.f);
             sum_col += (1.0 - att) * c;
@@ -593,6 +665,24 @@ impl<'a> Tracer<'a> {
         let rgb = sum_col + sum_att * col.rgb_vec();
         Color::rgbft(rgb.x, rgb.y, rgb.z, 0.0, col.t * gray(sum_att))
     }
+}
+
+/// The fog depth of a ray segment thinned by the fog's turbulence at the segment's mid-point; the
+/// farther the segment reaches, the less the turbulence counts (POV-Ray's fog turbulence).
+fn turbulent_depth(
+    turb: &crate::render::scene::FogTurbulence,
+    distance: f64,
+    ray: &Ray,
+    dist: f64,
+) -> f64 {
+    let k = (-dist / distance).exp();
+    if k == 0.0 {
+        // Rays to the sky: no turbulence left (and no noise lookup at huge coordinates).
+        return dist;
+    }
+    let p = ray.at(dist * 0.5) * turb.amount;
+    let t = crate::pattern::noise::turbulence(p, &turb.fbm, turb.noise_generator);
+    dist * (1.0 - k * (t * turb.depth).min(1.0))
 }
 
 /// Mean ground-fog density along the segment: 1 below height 0, `1/(1+h²)` above.
