@@ -137,7 +137,9 @@ fn strip_comments(text: &str) -> String {
         } else {
             // Copy one (possibly multi-byte) character.
             let len = utf8_len(bytes[i]);
-            out.push_str(&String::from_utf8_lossy(&bytes[i..(i + len).min(bytes.len())]));
+            out.push_str(&String::from_utf8_lossy(
+                &bytes[i..(i + len).min(bytes.len())],
+            ));
             i += len;
         }
     }
@@ -181,7 +183,12 @@ fn tokens(text: &str) -> Vec<String> {
             while i < chars.len() && (chars[i].is_alphanumeric() || chars[i] == '_') {
                 i += 1;
             }
-            out.push(chars[start..i].iter().filter(|c| !c.is_whitespace()).collect());
+            out.push(
+                chars[start..i]
+                    .iter()
+                    .filter(|c| !c.is_whitespace())
+                    .collect(),
+            );
         } else {
             out.push(c.to_string());
             i += 1;
@@ -387,7 +394,11 @@ fn all_scenes() -> Option<Vec<Scene>> {
         .filter(|s| !s.is_empty())
         .collect();
     if !selected.is_empty() {
-        scenes.retain(|s| selected.iter().any(|n| s.stem == *n || s.stem.starts_with(&format!("{n}_"))));
+        scenes.retain(|s| {
+            selected
+                .iter()
+                .any(|n| s.stem == *n || s.stem.starts_with(&format!("{n}_")))
+        });
     }
     Some(scenes)
 }
@@ -415,7 +426,9 @@ fn committed_scene(scene: &Scene) -> Result<PathBuf, String> {
 
 fn request(scene: &Scene, path: &Path) -> RenderRequest {
     let mut request = RenderRequest::new(path, scene.columns * scene.tile, scene.rows * scene.tile);
-    request.include_paths.push(PathBuf::from(POVRAY_INCLUDE_DIR));
+    request
+        .include_paths
+        .push(PathBuf::from(POVRAY_INCLUDE_DIR));
     request.timeout = Some(Duration::from_secs(1200));
     // A feature whitted lacks leaves its tiles wrong (listed in known_gaps.txt), not the scene.
     request.whitted_args.push("--allow-unsupported".to_string());
@@ -498,8 +511,11 @@ fn gallery_tiles_match_povray() {
         std::fs::create_dir_all(&dir).unwrap();
         let full = dir.join(format!("{}-4x.png", scene.stem));
         let started = std::time::Instant::now();
-        let rendered =
-            protocol::render_or_fail(&Renderer::Whitted(whitted.clone()), &request(scene, &path), &full);
+        let rendered = protocol::render_or_fail(
+            &Renderer::Whitted(whitted.clone()),
+            &request(scene, &path),
+            &full,
+        );
         let _ = std::fs::remove_file(&full);
         let actual = match rendered {
             Ok((image, _)) => image,
@@ -509,7 +525,10 @@ fn gallery_tiles_match_povray() {
             }
         };
         if (actual.width, actual.height) != (reference.width, reference.height) {
-            failures.push(format!("{}: image size differs from the reference", scene.stem));
+            failures.push(format!(
+                "{}: image size differs from the reference",
+                scene.stem
+            ));
             continue;
         }
         println!(
@@ -548,16 +567,25 @@ fn gallery_tiles_match_povray() {
                 }
                 (false, None) => {
                     failed_here = true;
-                    failures.push(format!("{}/{name}: FLIP {mean:.4} > {MAX_TILE_FLIP}", scene.stem));
+                    failures.push(format!(
+                        "{}/{name}: FLIP {mean:.4} > {MAX_TILE_FLIP}",
+                        scene.stem
+                    ));
                     "FAILED".to_string()
                 }
             };
             println!("  {:<24} {mean:.4}  {verdict}", name);
         }
         if failed_here {
-            actual.save_rgb8(&dir.join(format!("{}-actual.png", scene.stem))).unwrap();
+            actual
+                .save_rgb8(&dir.join(format!("{}-actual.png", scene.stem)))
+                .unwrap();
             if let Some(map) = flip::flip(&reference, &actual) {
-                image::save(&map.heatmap(), &dir.join(format!("{}-heatmap.png", scene.stem))).unwrap();
+                image::save(
+                    &map.heatmap(),
+                    &dir.join(format!("{}-heatmap.png", scene.stem)),
+                )
+                .unwrap();
             }
         }
     }
@@ -567,7 +595,11 @@ fn gallery_tiles_match_povray() {
         failures.len(),
         artifacts().display()
     );
-    assert!(failures.is_empty(), "gallery failures:\n{}", failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "gallery failures:\n{}",
+        failures.join("\n")
+    );
 }
 
 /// Renders the references with POV-Ray (run by tools/make_gallery_refs.sh).
@@ -591,12 +623,21 @@ fn make_gallery_references() {
     for scene in &scenes {
         let path = committed_scene(scene).unwrap_or_else(|e| panic!("{e}"));
         let full = work.join(format!("{}-povray-4x.png", scene.stem));
-        let (image, _) =
-            protocol::render_or_fail(&Renderer::Povray(povray.clone()), &request(scene, &path), &full)
-                .unwrap_or_else(|e| panic!("{}: {e}", scene.stem));
+        let (image, _) = protocol::render_or_fail(
+            &Renderer::Povray(povray.clone()),
+            &request(scene, &path),
+            &full,
+        )
+        .unwrap_or_else(|e| panic!("{}: {e}", scene.stem));
         let _ = std::fs::remove_file(&full);
         let out = gallery_dir().join(format!("{}.png", scene.stem));
         image.save_rgb8(&out).unwrap();
-        println!("{}: wrote {} ({}x{})", scene.stem, out.display(), image.width, image.height);
+        println!(
+            "{}: wrote {} ({}x{})",
+            scene.stem,
+            out.display(),
+            image.width,
+            image.height
+        );
     }
 }
