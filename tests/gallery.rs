@@ -225,15 +225,13 @@ fn scan_declarations(dir: &Path, file: &str) -> Result<Vec<Declaration>, String>
             "#declare" if !blocks.iter().any(|&m| m) => {
                 if let (Some(name), Some(eq), Some(word)) =
                     (tokens.get(i + 1), tokens.get(i + 2), tokens.get(i + 3))
+                    && eq == "="
+                    && let Some(kind) = Kind::keyword(word)
                 {
-                    if eq == "=" {
-                        if let Some(kind) = Kind::keyword(word) {
-                            declarations.push(Declaration {
-                                name: name.clone(),
-                                kind,
-                            });
-                        }
-                    }
+                    declarations.push(Declaration {
+                        name: name.clone(),
+                        kind,
+                    });
                 }
             }
             _ => {}
