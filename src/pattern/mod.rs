@@ -17,6 +17,7 @@
 mod kinds;
 pub mod noise;
 mod normal;
+pub mod object;
 mod rands;
 pub mod warp;
 
@@ -90,6 +91,8 @@ pub enum Kind {
     Function(Arc<desc::FunctionRef>),
     /// `image_pattern` (and the placement of `image_map` pigments and `bump_map` normals).
     Image(Arc<desc::ImageMap>),
+    /// `object { O }`: 1 inside the object, 0 outside.
+    Object(Arc<object::InsideTest>),
 }
 
 /// A lowered pattern, ready for evaluation. Cheap to clone (wave sources are shared).
@@ -149,6 +152,17 @@ pub fn lower(
     p: &desc::Pattern,
     noise_generator: u32,
     number_of_waves: u32,
+) -> Result<Pattern, Unsupported> {
+    lower_with_object(p, noise_generator, number_of_waves, None)
+}
+
+/// [`lower`], with the inside test of an `object` pattern's object (lowered by the caller, which
+/// knows how to lower objects).
+pub fn lower_with_object(
+    p: &desc::Pattern,
+    noise_generator: u32,
+    number_of_waves: u32,
+    object: Option<Arc<object::InsideTest>>,
 ) -> Result<Pattern, Unsupported> {
     let unsupported = |what: &str| Unsupported {
         what: what.to_string(),
@@ -244,12 +258,18 @@ pub fn lower(
             normal_kind = NormalKind::Wrinkles;
             Kind::Wrinkles
         }
-        PatternKind::Object(_) => return Err(unsupported("object pattern")),
         PatternKind::Image(im) => {
             // POV-Ray's parser gives image patterns frequency 0 (no modulo step).
             discrete = true;
             Kind::Image(im.clone())
         }
+        PatternKind::Object(_) => match object {
+            Some(test) => {
+                discrete = true;
+                Kind::Object(test)
+            }
+            None => return Err(unsupported("object pattern")),
+        },
         PatternKind::Function(f) => {
             // A body the evaluator cannot run (e.g. an unsupported internal function) is reported
             // now rather than rendering as a silent 0.
@@ -547,6 +567,13 @@ impl Pattern {
             ),
             Kind::Wrinkles => kinds::wrinkles(p, ng),
             Kind::Image(im) => crate::render::image_map::image_value(im, p),
+            Kind::Object(test) => {
+                if test.inside(p) {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
             Kind::Function(f) => {
                 let v = crate::eval::function::call(&f.body, &[p.x, p.y, p.z]).unwrap_or(0.0);
                 // POV-Ray's function_pattern; NaN (0/0 in the user's function) becomes 0.
@@ -572,6 +599,7 @@ fn is_discrete_kind(kind: &Kind) -> bool {
             | Kind::Triangular
             | Kind::Cubic
             | Kind::Quilted { .. }
+            | Kind::Object(_)
     )
 }
 
