@@ -431,7 +431,7 @@ impl<'a> Interp<'a> {
             }
             "vturbulence" => Err(self.unsupported(span, "vturbulence")),
             "trace" | "inside" | "min_extent" | "max_extent" => {
-                Err(self.unsupported(span, &format!("{name}()")))
+                self.geometry_call(name, args, span)
             }
             "seed" => {
                 count(1)?;

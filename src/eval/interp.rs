@@ -184,6 +184,8 @@ pub struct Interp<'a> {
     pub(crate) rand_streams: Vec<u32>,
     /// Files opened with `#fopen`.
     pub(crate) files: super::fileio::UserFiles,
+    /// Objects lowered for `trace()` and `inside()`.
+    pub(crate) probes: super::geometry::ProbeCache,
     main_file: FileId,
 }
 
@@ -214,6 +216,7 @@ impl<'a> Interp<'a> {
             loop_limit: MAX_LOOP_ITERATIONS,
             rand_streams: Vec::new(),
             files: Default::default(),
+            probes: Default::default(),
             main_file: main,
         };
         for (name, value) in &options.declares {

@@ -9,6 +9,7 @@ pub mod expr;
 pub mod fileio;
 pub mod format;
 pub mod function;
+pub mod geometry;
 pub mod interp;
 pub mod scene;
 pub mod spline;

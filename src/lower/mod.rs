@@ -8,6 +8,7 @@
 mod environment;
 mod materials;
 mod objects;
+pub mod probe;
 
 use crate::desc::{SceneDesc, Unsupported};
 use crate::diagnostics::{Diagnostic, Diagnostics, Span};
