@@ -10,6 +10,7 @@ pub mod fileio;
 pub mod format;
 pub mod function;
 pub mod imagefile;
+pub mod geometry;
 pub mod interp;
 pub mod scene;
 pub mod spline;

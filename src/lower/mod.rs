@@ -9,6 +9,7 @@ mod environment;
 mod materials;
 mod objects;
 mod uv;
+pub mod probe;
 
 use crate::desc::{SceneDesc, Unsupported};
 use crate::diagnostics::{Diagnostic, Diagnostics, Span};
