@@ -13,10 +13,17 @@ use crate::render::shade::{self, EPSILON};
 use crate::render::shapes::Shape;
 use crate::render::texture::{Layer, PlainLayer, entry_search};
 
-/// Hits closer than this along any ray are ignored (POV-Ray's `MIN_ISECT_DEPTH`).
+/// POV-Ray's `MIN_ISECT_DEPTH`: POV-Ray ignores hits closer than this along every ray. whitted does
+/// not use it: secondary rays start off the surface by the hit point's error bound (see
+/// [`Surface::spawn`]), which works at every scale, where a fixed distance leaks light below it.
 pub const MIN_ISECT_DEPTH: f64 = 1e-4;
-/// Shadow rays ignore hits this close to either end.
+/// POV-Ray's shadow-ray tolerance (ignored near both ends); kept for reference, see [`MIN_ISECT_DEPTH`].
 pub const SHADOW_TOLERANCE: f64 = 1e-3;
+/// Secondary rays start this many error bounds off the surface and ignore hits closer than that:
+/// the bound covers the hit point, the factor covers the rounding of the next intersection's own `t`.
+const OFFSET_ERRORS: f64 = 4.0;
+/// Shadow rays stop this fraction short of the light (lights are points: nothing is hidden there).
+const SHADOW_END: f64 = 1e-9;
 /// POV-Ray's "infinite" distance.
 pub const BOUND_HUGE: f64 = 2e10;
 /// Guard against endless walks along shadow rays through many transparent surfaces.
@@ -68,6 +75,24 @@ fn sample_color(s: &LightState) -> DVec3 {
     }
 }
 
+/// The rounding bound of a ray origin given as a point (camera rays).
+fn shade_error_origin(o: DVec3) -> f64 {
+    crate::render::shapes::error::gamma(3) * o.abs().max_element()
+}
+
+impl Surface<'_> {
+    /// A secondary ray leaving this point along the unit `dir`, and the `tmin` it must use (pbrt-v4's
+    /// spawned rays): the origin is pushed off the surface along the geometric normal, to the side the
+    /// ray leaves to, by a multiple of the hit point's error bound, so the surface it starts on lies
+    /// behind it at any scale; hits closer than that push are ignored as well.
+    fn spawn(&self, dir: DVec3) -> (Ray, f64) {
+        let off = OFFSET_ERRORS * self.hit.shape.error;
+        let side = if self.nraw.dot(dir) < 0.0 { -1.0 } else { 1.0 };
+        let off = if off.is_finite() { off } else { 0.0 };
+        (Ray::new(self.p + self.nraw * (side * off), dir), off)
+    }
+}
+
 /// One surface point being shaded.
 struct Surface<'h> {
     p: DVec3,
@@ -99,7 +124,9 @@ impl<'a> Tracer<'a> {
             kind: RayKind::Primary,
             interiors,
         };
-        self.trace(ray, &st, false)
+        // Only the rounding of the camera position limits how close a visible surface may be.
+        let tmin = shade_error_origin(ray.origin);
+        self.trace(ray, tmin, &st, false)
     }
 
     /// The interiors a camera ray starting at `p` is inside.
@@ -109,7 +136,7 @@ impl<'a> Tracer<'a> {
 
     /// `TraceRay`: `st.level` is the parent's level; `continued` rays (ior-matched transmission)
     /// keep it.
-    fn trace(&self, ray: &Ray, st: &RayState, continued: bool) -> Color {
+    fn trace(&self, ray: &Ray, tmin: f64, st: &RayState, continued: bool) -> Color {
         let s = &self.scene.settings;
         // POV-Ray checks the level before counting this ray, so a continued ray at the last level is refused too.
         if st.level >= s.max_trace_level || st.weight < s.adc_bailout {
@@ -120,10 +147,7 @@ impl<'a> Tracer<'a> {
             level,
             ..st.clone()
         };
-        let hit = self
-            .scene
-            .geometry
-            .closest(ray, MIN_ISECT_DEPTH, BOUND_HUGE, st.kind);
+        let hit = self.scene.geometry.closest(ray, tmin, BOUND_HUGE, st.kind);
         let (col, dist) = match hit {
             Some(h) => (self.shade(ray, &h, &st), h.shape.t),
             None => (self.sky(ray.dir), BOUND_HUGE),
@@ -358,7 +382,7 @@ impl<'a> Tracer<'a> {
                     let color = if light.shadowless {
                         s.color
                     } else {
-                        s.color * self.shadow_filter(p, &s)
+                        s.color * self.shadow_filter(sf, &s)
                     };
                     lights[j] = LightState::Shadowed(LightSample { color, ..s });
                 }
@@ -431,7 +455,8 @@ impl<'a> Tracer<'a> {
                 ..st.clone()
             };
             if (cr.eta - 1.0).abs() < EPSILON {
-                let tc = self.trace(&Ray::new(p, i), &tst, true);
+                let (ray, tmin) = sf.spawn(i);
+                let tc = self.trace(&ray, tmin, &tst, true);
                 result += fade * tc.rgb_vec() * fil;
                 out_t = gray(fade) * tc.t * trans;
             } else {
@@ -446,13 +471,15 @@ impl<'a> Tracer<'a> {
                         kind: RayKind::Reflection,
                         ..tst
                     };
-                    let tc = self.trace(&Ray::new(p, dir), &rst, false);
+                    let (ray, tmin) = sf.spawn(dir);
+                    let tc = self.trace(&ray, tmin, &rst, false);
                     result += fade * tc.rgb_vec();
                 } else {
                     let dir = (i * eta + n * (eta * c - k.sqrt()))
                         .try_normalize()
                         .unwrap_or(i);
-                    let tc = self.trace(&Ray::new(p, dir), &tst, false);
+                    let (ray, tmin) = sf.spawn(dir);
+                    let tc = self.trace(&ray, tmin, &tst, false);
                     result += fade * tc.rgb_vec() * fil;
                     out_t = gray(fade) * tc.t * trans;
                 }
@@ -469,7 +496,8 @@ impl<'a> Tracer<'a> {
                 kind: RayKind::Reflection,
                 ..st.clone()
             };
-            let rc = self.trace(&Ray::new(p, dir), &rst, false).rgb_vec();
+            let (ray, tmin) = sf.spawn(dir);
+            let rc = self.trace(&ray, tmin, &rst, false).rgb_vec();
             let rc = if inv_exp == 1.0 {
                 rc
             } else {
@@ -487,10 +515,9 @@ impl<'a> Tracer<'a> {
     }
 
     /// The filter a light's shadow ray accumulates on its way from `p` (§3.9).
-    fn shadow_filter(&self, p: DVec3, s: &LightSample) -> DVec3 {
-        let ray = Ray::new(p, s.dir);
-        let tmin = SHADOW_TOLERANCE;
-        let tmax = s.distance - SHADOW_TOLERANCE;
+    fn shadow_filter(&self, sf: &Surface, s: &LightSample) -> DVec3 {
+        let (ray, tmin) = sf.spawn(s.dir);
+        let tmax = s.distance * (1.0 - SHADOW_END);
         if tmax.partial_cmp(&tmin) != Some(std::cmp::Ordering::Greater) {
             return DVec3::ONE;
         }
@@ -542,7 +569,8 @@ impl<'a> Tracer<'a> {
             if filter.abs().max_element() < 1e-12 {
                 return DVec3::ZERO;
             }
-            t0 = hit.shape.t;
+            // Step past this surface by its own error bound, so that it is not met again.
+            t0 = hit.shape.t + OFFSET_ERRORS * hit.shape.error;
         }
         filter
     }

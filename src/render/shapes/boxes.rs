@@ -3,6 +3,7 @@
 use glam::DVec3;
 
 use super::ShapeHit;
+use super::error::{at_error, gamma, refine};
 use crate::render::ray::Ray;
 
 /// A box with sorted corners.
@@ -48,14 +49,28 @@ impl BoxShape {
         if t0 > t1 {
             return None;
         }
-        let mut n = DVec3::ZERO;
+        // The hit lies on the plane of one face: refine `t` onto it and bound the rest.
+        let face_hit = |t: f64, axis: usize, sign: f64| {
+            let face = if sign < 0.0 {
+                self.min[axis]
+            } else {
+                self.max[axis]
+            };
+            let d = ray.dir[axis];
+            let tr = refine(t, |t| (ray.at(t)[axis] - face, d));
+            // Never lose an accepted hit to a last-bit change.
+            let t = if tr > tmin && tr < tmax { tr } else { t };
+            let residual = (ray.at(t)[axis] - face).abs();
+            let err = residual + gamma(2) * face.abs() + at_error(ray, t);
+            let mut n = DVec3::ZERO;
+            n[axis] = sign;
+            ShapeHit::new(t, n).with_error(err)
+        };
         if t0 > tmin && t0 < tmax {
-            n[a0] = s0;
-            return Some(ShapeHit::new(t0, n));
+            return Some(face_hit(t0, a0, s0));
         }
         if t1 > tmin && t1 < tmax {
-            n[a1] = s1;
-            return Some(ShapeHit::new(t1, n));
+            return Some(face_hit(t1, a1, s1));
         }
         None
     }

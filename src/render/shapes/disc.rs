@@ -3,6 +3,7 @@
 use glam::DVec3;
 
 use super::ShapeHit;
+use super::error::{max_abs, planar_in};
 use crate::render::ray::{Aabb, Ray};
 
 /// A disc through `center` perpendicular to the unit `normal`, between `hole_radius` and `radius`.
@@ -26,8 +27,18 @@ impl Disc {
             return None;
         }
         let d2 = (ray.at(t) - self.center).length_squared();
-        (d2 <= self.radius * self.radius && d2 >= self.hole_radius * self.hole_radius)
-            .then(|| ShapeHit::new(t, self.normal))
+        if !(d2 <= self.radius * self.radius && d2 >= self.hole_radius * self.hole_radius) {
+            return None;
+        }
+        let (t, err) = planar_in(
+            ray,
+            t,
+            (tmin, tmax),
+            self.normal,
+            self.normal.dot(self.center),
+            max_abs(self.center),
+        );
+        Some(ShapeHit::new(t, self.normal).with_error(err))
     }
 
     /// POV-Ray treats a disc as the half space behind its normal for inside tests.

@@ -4,6 +4,7 @@
 use glam::{DVec2, DVec3};
 
 use super::ShapeHit;
+use super::error::{max_abs, planar_in};
 use crate::accel::{self, RayPre, TriMesh};
 use crate::render::ray::{Aabb, Ray};
 
@@ -21,6 +22,8 @@ pub struct MeshFace {
 /// Shading data of one face, indexed like the triangles the [`TriMesh`] was built from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct FaceData {
+    /// Vertex indices (for the plane the hit is refined onto).
+    vertices: [u32; 3],
     normals: Option<[u32; 3]>,
     uvs: Option<[u32; 3]>,
     texture: Option<u32>,
@@ -72,6 +75,7 @@ impl MeshAccel {
             }
             triples.push(f.vertices);
             data.push(FaceData {
+                vertices: f.vertices,
                 normals: f.normals.filter(|&i| in_range(Some(i), normals.len())),
                 uvs: f.uvs.filter(|&i| in_range(Some(i), uvs.len())),
                 texture: f.texture,
@@ -114,6 +118,16 @@ impl MeshAccel {
         let h = self.tris.closest(&pre, tmin.max(0.0), tmax)?;
         let face = &self.faces[h.triangle as usize];
         let b = [1.0 - h.u - h.v, h.u, h.v];
+        let p = face.vertices.map(|i| self.tris.vertices()[i as usize]);
+        let magnitude = max_abs(p[0]).max(max_abs(p[1])).max(max_abs(p[2]));
+        let (t, error) = planar_in(
+            ray,
+            h.t,
+            (tmin, tmax),
+            h.normal,
+            h.normal.dot(p[0]),
+            magnitude,
+        );
         let mut normal = h.normal;
         let mut shading = None;
         if let Some(ix) = face.normals {
@@ -135,11 +149,12 @@ impl MeshAccel {
             None => DVec2::new(b[1], b[2]),
         };
         Some(ShapeHit {
-            t: h.t,
+            t,
             normal,
             shading,
             uv,
             face_texture: face.texture,
+            error,
         })
     }
 

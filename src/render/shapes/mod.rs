@@ -3,6 +3,7 @@
 
 mod boxes;
 mod disc;
+pub mod error;
 mod mesh;
 pub mod poly;
 mod polygon;
@@ -38,6 +39,10 @@ pub struct ShapeHit {
     pub uv: DVec2,
     /// Per-face texture slot (meshes).
     pub face_texture: Option<u32>,
+    /// Conservative bound on the distance of the computed point `ray.at(t)` from the true surface,
+    /// in the space of the ray (object space inside a shape, render space after placement). Secondary
+    /// rays start this far (times a safety factor) off the surface.
+    pub error: f64,
 }
 
 impl ShapeHit {
@@ -48,7 +53,14 @@ impl ShapeHit {
             shading: None,
             uv: DVec2::ZERO,
             face_texture: None,
+            error: 0.0,
         }
+    }
+
+    /// The same hit with its error bound.
+    fn with_error(mut self, error: f64) -> ShapeHit {
+        self.error = error;
+        self
     }
 }
 
@@ -90,7 +102,12 @@ impl Shape {
                     return None;
                 }
                 let t = (distance - normal.dot(ray.origin)) / nd;
-                (t > tmin && t < tmax && t <= PLANE_MAX_DISTANCE).then(|| ShapeHit::new(t, *normal))
+                if !(t > tmin && t < tmax && t <= PLANE_MAX_DISTANCE) {
+                    return None;
+                }
+                let (t, err) =
+                    error::planar_in(ray, t, (tmin, tmax), *normal, *distance, distance.abs());
+                Some(ShapeHit::new(t, *normal).with_error(err))
             }
             Shape::Box(b) => b.intersect(ray, tmin, tmax),
             Shape::Cone(c) => c.intersect(ray, tmin, tmax),
@@ -179,6 +196,13 @@ impl PlacedShape {
             None => self.shape.intersect(ray, tmin, tmax),
             Some(pl) => {
                 let mut h = self.shape.intersect(&pl.ray_to_object(ray), tmin, tmax)?;
+                h.error = error::to_render(
+                    h.error,
+                    ray,
+                    h.t,
+                    &pl.render_from_object,
+                    &pl.object_from_render,
+                );
                 h.normal = pl.normal_to_render(h.normal);
                 h.shading = h.shading.map(|n| pl.normal_to_render(n));
                 Some(h)

@@ -2,7 +2,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::ShapeHit;
+use super::{ShapeHit, error};
 use crate::render::ray::{Aabb, Ray};
 
 /// A planar polygon. The points form one cyclic list (sub-polygons closed by repeating their first
@@ -85,6 +85,17 @@ impl Polygon {
                 }
             }
         }
-        inside.then(|| ShapeHit::new(t, self.normal))
+        if !inside {
+            return None;
+        }
+        let (t, err) = error::planar_in(
+            ray,
+            t,
+            (tmin, tmax),
+            self.normal,
+            self.distance,
+            self.distance.abs(),
+        );
+        Some(ShapeHit::new(t, self.normal).with_error(err))
     }
 }

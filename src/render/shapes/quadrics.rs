@@ -2,6 +2,7 @@
 
 use glam::DVec3;
 
+use super::error::{at_error, gamma, max_abs, planar, refine};
 use super::{ShapeHit, poly};
 use crate::render::ray::{Aabb, Ray};
 
@@ -61,13 +62,24 @@ impl Cone {
         let b = 2.0 * (rdv.dot(r0v) - k * sd * rad0);
         let c = r0v.length_squared() - rad0 * rad0;
         let mut best: Option<ShapeHit> = None;
-        let consider = |t: f64, n: DVec3, best: &mut Option<ShapeHit>| {
-            if t > tmin && t < tmax && best.is_none_or(|h| t < h.t) {
-                *best = Some(ShapeHit::new(t, n));
+        let consider = |h: ShapeHit, best: &mut Option<ShapeHit>| {
+            if h.t > tmin && h.t < tmax && best.is_none_or(|b| h.t < b.t) {
+                *best = Some(h);
             }
+        };
+        // Size of the numbers the side's equation is built from (for its rounding bound).
+        let scale = max_abs(w0) + self.base_radius.abs() + self.cap_radius.abs() + self.height;
+        let side = |t: f64| {
+            let radial = r0v + rdv * t;
+            let rad = rad0 + k * sd * t;
+            (
+                radial.length_squared() - rad * rad,
+                2.0 * (rdv.dot(radial) - k * sd * rad),
+            )
         };
         if let Some((ta, tb)) = poly::quadratic(a, b, c) {
             for t in [ta, tb] {
+                let t = refine(t, side);
                 let s = s0 + t * sd;
                 // The radius must be the sheet we meant (a double cone has two).
                 if s >= 0.0 && s <= self.height && self.base_radius + k * s >= 0.0 {
@@ -75,7 +87,13 @@ impl Cone {
                     let len = radial.length();
                     if len > 0.0 {
                         let n = radial / len - self.axis * k;
-                        consider(t, n, &mut best);
+                        let residual =
+                            (len - (self.base_radius + k * s)).abs() / (1.0 + k * k).sqrt();
+                        let err = residual
+                            + gamma(10) * (scale + max_abs(ray.dir * t)) * (1.0 + k.abs())
+                            + gamma(1) * (max_abs(ray.origin) + max_abs(self.base))
+                            + at_error(ray, t);
+                        consider(ShapeHit::new(t, n).with_error(err), &mut best);
                     }
                 }
             }
@@ -91,7 +109,13 @@ impl Cone {
                 let t = (s_cap - s0) / sd;
                 let radial = r0v + rdv * t;
                 if radial.length_squared() <= r * r {
-                    consider(t, self.axis * sign, &mut best);
+                    let centre = self.base + self.axis * s_cap;
+                    let (t, err) =
+                        planar(ray, t, self.axis, self.axis.dot(centre), max_abs(centre));
+                    consider(
+                        ShapeHit::new(t, self.axis * sign).with_error(err),
+                        &mut best,
+                    );
                 }
             }
         }

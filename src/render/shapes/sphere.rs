@@ -3,6 +3,7 @@
 use glam::DVec3;
 
 use super::ShapeHit;
+use super::error::{at_error, gamma, max_abs, refine};
 use crate::render::ray::Ray;
 
 /// A sphere.
@@ -13,26 +14,46 @@ pub struct Sphere {
 }
 
 impl Sphere {
-    /// Nearest hit in `(tmin, tmax)`. The discriminant is computed from the distance of the closest
-    /// approach (no cancellation for distant spheres).
+    /// Nearest hit in `(tmin, tmax)`, in the numerically stable form of Ray Tracing Gems ch. 7: the
+    /// discriminant from the distance of closest approach (no cancellation for distant or large
+    /// spheres), the roots by the cancellation-free quadratic formula, and each root refined onto the
+    /// sphere by a Newton step.
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let oc = ray.origin - self.center;
         let a = ray.dir.length_squared();
-        if a == 0.0 {
+        if !(a > 0.0) || !a.is_finite() {
             return None;
         }
-        let tc = -oc.dot(ray.dir) / a;
-        let l = oc + ray.dir * tc;
+        let b = oc.dot(ray.dir);
+        let l = oc - ray.dir * (b / a);
         let r2 = self.radius * self.radius;
-        let disc = r2 - l.length_squared();
-        if disc < 0.0 {
+        let disc = a * (r2 - l.length_squared());
+        if !(disc >= 0.0) {
             return None;
         }
-        let h = (disc / a).sqrt();
-        for t in [tc - h, tc + h] {
+        let q = -(b + b.signum() * disc.sqrt());
+        let c = oc.length_squared() - r2;
+        let (t0, t1) = if q == 0.0 {
+            (0.0, 0.0)
+        } else {
+            let (x, y) = (c / q, q / a);
+            if x <= y { (x, y) } else { (y, x) }
+        };
+        let f = |t: f64| {
+            let p = oc + ray.dir * t;
+            (p.length_squared() - r2, 2.0 * p.dot(ray.dir))
+        };
+        for t in [t0, t1] {
+            let t = refine(t, f);
             if t > tmin && t < tmax {
-                let n = ray.at(t) - self.center;
-                return Some(ShapeHit::new(t, n));
+                let p = ray.at(t);
+                let rel = oc + ray.dir * t;
+                let residual = (rel.length() - self.radius).abs();
+                let err = residual
+                    + gamma(6) * (max_abs(rel) + self.radius.abs() + max_abs(ray.dir * t))
+                    + gamma(1) * (max_abs(ray.origin) + max_abs(self.center))
+                    + at_error(ray, t);
+                return Some(ShapeHit::new(t, p - self.center).with_error(err));
             }
         }
         None

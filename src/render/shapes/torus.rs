@@ -2,6 +2,7 @@
 
 use glam::DVec3;
 
+use super::error::{at_error, gamma, max_abs, refine};
 use super::{ShapeHit, poly};
 use crate::render::ray::{Aabb, Ray};
 
@@ -48,15 +49,37 @@ impl Torus {
         ];
         let span = (t1 - start) * len;
         for u in poly::roots_in(&coeffs, 0.0, span + 1e-9) {
-            let t = start + u / len;
+            // Polish the root on the torus equation itself, in the ray's own parameter.
+            let t = refine(start + u / len, |t| {
+                let (f, g) = self.eval(ray.at(t));
+                (f, g.dot(ray.dir))
+            });
             if t > tmin && t < tmax {
                 let p = ray.at(t);
-                let s = p.length_squared() + rr - r;
-                let n = DVec3::new(p.x * (s - 2.0 * rr), p.y * s, p.z * (s - 2.0 * rr));
-                return Some(ShapeHit::new(t, n));
+                let (f, n) = self.eval(p);
+                let s = p.length_squared() + rr + r;
+                let glen = n.length();
+                // |F|/|∇F| estimates the distance to the surface; F's own rounding is of the
+                // size of its terms.
+                let err = if glen > 0.0 {
+                    (f.abs() + gamma(12) * s * s) / glen
+                } else {
+                    gamma(12) * (max_abs(p) + self.major.abs() + self.minor.abs())
+                } + gamma(4) * (max_abs(p) + self.major.abs())
+                    + at_error(ray, t);
+                return Some(ShapeHit::new(t, n).with_error(err));
             }
         }
         None
+    }
+
+    /// `F(p) = (|p|² + R² − r²)² − 4R²(x² + z²)` and its gradient (the outward normal).
+    fn eval(&self, p: DVec3) -> (f64, DVec3) {
+        let (rr, r) = (self.major * self.major, self.minor * self.minor);
+        let s = p.length_squared() + rr - r;
+        let f = s * s - 4.0 * rr * (p.x * p.x + p.z * p.z);
+        let g = DVec3::new(p.x * (s - 2.0 * rr), p.y * s, p.z * (s - 2.0 * rr)) * 4.0;
+        (f, g)
     }
 
     /// Inside the tube.

@@ -3,6 +3,7 @@
 use glam::{DVec2, DVec3};
 
 use super::ShapeHit;
+use super::error::{max_abs, planar_in};
 use crate::render::ray::Ray;
 
 /// A flat triangle.
@@ -71,10 +72,19 @@ impl Triangle {
         (self.points[1] - self.points[0]).cross(self.points[2] - self.points[0])
     }
 
+    /// `t` refined onto the triangle's plane (staying in `range`) and the error bound of `ray.at(t)`.
+    pub fn refined(&self, ray: &Ray, t: f64, range: (f64, f64)) -> (f64, f64) {
+        let n = self.normal();
+        let p = self.points;
+        let magnitude = max_abs(p[0]).max(max_abs(p[1])).max(max_abs(p[2]));
+        planar_in(ray, t, range, n, n.dot(p[0]), magnitude)
+    }
+
     /// Nearest hit in `(tmin, tmax)`.
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let (t, b) = watertight(&self.points, ray, tmin, tmax)?;
-        let mut h = ShapeHit::new(t, self.normal());
+        let (t, err) = self.refined(ray, t, (tmin, tmax));
+        let mut h = ShapeHit::new(t, self.normal()).with_error(err);
         h.uv = DVec2::new(b[1], b[2]);
         Some(h)
     }
@@ -84,7 +94,8 @@ impl SmoothTriangle {
     /// Nearest hit in `(tmin, tmax)` with the interpolated shading normal.
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let (t, b) = watertight(&self.tri.points, ray, tmin, tmax)?;
-        let mut h = ShapeHit::new(t, self.tri.normal());
+        let (t, err) = self.tri.refined(ray, t, (tmin, tmax));
+        let mut h = ShapeHit::new(t, self.tri.normal()).with_error(err);
         h.uv = DVec2::new(b[1], b[2]);
         let s = self.normals[0] * b[0] + self.normals[1] * b[1] + self.normals[2] * b[2];
         if s.length_squared() > 0.0 && s.is_finite() {

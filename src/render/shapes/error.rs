@@ -1,0 +1,118 @@
+//! Floating-point error bounds of hit points (pbrt-v4 §6.8) and the refinement of a hit onto the
+//! surface, so that secondary rays can start at a conservative distance from the surface instead of
+//! a fixed epsilon.
+
+use glam::{DAffine3, DVec3};
+
+use crate::render::ray::Ray;
+
+/// Unit roundoff of f64: half the machine epsilon.
+pub const UNIT_ROUNDOFF: f64 = f64::EPSILON * 0.5;
+
+/// `γ(n) = n·u / (1 − n·u)`: bounds the relative error of `n` chained floating-point operations.
+pub const fn gamma(n: u32) -> f64 {
+    let nu = n as f64 * UNIT_ROUNDOFF;
+    nu / (1.0 - nu)
+}
+
+/// The largest absolute component.
+pub fn max_abs(v: DVec3) -> f64 {
+    v.abs().max_element()
+}
+
+/// Rounding bound of `ray.at(t)` itself (two operations per component).
+pub fn at_error(ray: &Ray, t: f64) -> f64 {
+    gamma(2) * (max_abs(ray.origin) + max_abs(ray.dir * t))
+}
+
+/// One safeguarded Newton step on `f(t) = 0`, with `f` returning the value and its derivative: the
+/// step is taken only when it lowers `|f|`, so a grazing hit with a tiny derivative never jumps away.
+pub fn refine(t: f64, f: impl Fn(f64) -> (f64, f64)) -> f64 {
+    let (v, dv) = f(t);
+    if v == 0.0 || dv == 0.0 || !v.is_finite() || !dv.is_finite() {
+        return t;
+    }
+    let t1 = t - v / dv;
+    if t1.is_finite() && f(t1).0.abs() < v.abs() {
+        t1
+    } else {
+        t
+    }
+}
+
+/// A hit on the plane `normal·p = distance` (normal of any length): the refined `t` and the bound on
+/// the distance of `ray.at(t)` from the plane. `magnitude` bounds the size of the numbers that define
+/// the plane (a point on it, or `|distance|`).
+pub fn planar(ray: &Ray, t: f64, normal: DVec3, distance: f64, magnitude: f64) -> (f64, f64) {
+    let len = normal.length();
+    if !(len > 0.0) || !len.is_finite() {
+        return (t, at_error(ray, t) + gamma(4) * magnitude);
+    }
+    let n = normal / len;
+    let d = distance / len;
+    let nd = n.dot(ray.dir);
+    let t = refine(t, |t| (n.dot(ray.at(t)) - d, nd));
+    let p = ray.at(t);
+    let residual = (n.dot(p) - d).abs();
+    // The residual is itself computed with rounding of the size of |p| and |d|.
+    let eval = gamma(5) * (max_abs(p) * 3.0 + d.abs() + magnitude);
+    (t, residual + eval + at_error(ray, t))
+}
+
+/// [`planar`] for a hit already accepted in `(tmin, tmax)`: the refined `t` only if it stays there
+/// (a hit is never lost to a last-bit change).
+pub fn planar_in(
+    ray: &Ray,
+    t: f64,
+    (tmin, tmax): (f64, f64),
+    normal: DVec3,
+    distance: f64,
+    magnitude: f64,
+) -> (f64, f64) {
+    let (tr, err) = planar(ray, t, normal, distance, magnitude);
+    if tr > tmin && tr < tmax {
+        (tr, err)
+    } else {
+        (t, err + (tr - t).abs() * normal_speed(ray, normal))
+    }
+}
+
+/// How fast the ray approaches the plane with this normal, per unit of `t`.
+fn normal_speed(ray: &Ray, normal: DVec3) -> f64 {
+    let len = normal.length();
+    if len > 0.0 {
+        (normal.dot(ray.dir) / len).abs()
+    } else {
+        0.0
+    }
+}
+
+/// Operator ∞-norm bound of the linear part of an affine map (largest absolute row sum).
+fn linear_norm(m: &DAffine3) -> f64 {
+    let c = m.matrix3;
+    let rows = [
+        c.x_axis.x.abs() + c.y_axis.x.abs() + c.z_axis.x.abs(),
+        c.x_axis.y.abs() + c.y_axis.y.abs() + c.z_axis.y.abs(),
+        c.x_axis.z.abs() + c.y_axis.z.abs() + c.z_axis.z.abs(),
+    ];
+    rows[0].max(rows[1]).max(rows[2])
+}
+
+/// Carries an object-space error bound into render space: the object ray was computed from the
+/// render ray with rounding (mapped back through `render_from_object`), the object-space bound grows
+/// with the map's norm, and the render-space point `render_ray.at(t)` has its own rounding.
+pub fn to_render(
+    object_error: f64,
+    render_ray: &Ray,
+    t: f64,
+    render_from_object: &DAffine3,
+    object_from_render: &DAffine3,
+) -> f64 {
+    let size = max_abs(render_ray.origin) + max_abs(render_ray.dir * t);
+    let inverse = linear_norm(object_from_render);
+    let object_ray_error = gamma(3) * (inverse * size + max_abs(object_from_render.translation));
+    let forward = linear_norm(render_from_object);
+    forward * (object_error + object_ray_error)
+        + gamma(3) * (forward * (inverse * size) + max_abs(render_from_object.translation))
+        + at_error(render_ray, t)
+}
