@@ -4,7 +4,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::trace::Tracer;
+use super::trace::{ShadowStart, Tracer};
 use crate::render::area_light::{self, AreaLight, LightPoints};
 use crate::render::light::{Light, LightSample};
 
@@ -19,13 +19,14 @@ impl<'a> Tracer<'a> {
     pub(crate) fn area_shadow(
         &self,
         light: usize,
-        p: DVec3,
+        start: ShadowStart,
         centre: &LightSample,
         points: LightPoints,
     ) -> DVec3 {
+        let p = start.p;
         let l = &self.scene.lights[light];
         let Some(a) = l.area.as_deref() else {
-            return centre.color * self.shadow_filter(p, centre);
+            return centre.color * self.shadow_filter(start, centre);
         };
         let axes = a.axes(centre.dir);
         let through = |offset: DVec3| match l.toward(p, offset) {
@@ -35,7 +36,7 @@ impl<'a> Tracer<'a> {
                     distance,
                     color: centre.color,
                 };
-                centre.color * self.shadow_filter(p, &s)
+                centre.color * self.shadow_filter(start, &s)
             }
             None => centre.color,
         };
@@ -75,7 +76,12 @@ impl<'a> Tracer<'a> {
         }
         // Unit colour: the result is the filter itself.
         centre.color = DVec3::ONE;
-        Some(self.area_shadow(light, p, &centre, LightPoints::Explicit(points)))
+        Some(self.area_shadow(
+            light,
+            ShadowStart::at(p),
+            &centre,
+            LightPoints::Explicit(points),
+        ))
     }
 
     /// `area_illumination`: calls `shade(dir, colour)` for every sample of area light `light`,
