@@ -17,4 +17,5 @@ pub mod eval;
 pub mod lower;
 pub mod pattern;
 pub mod render;
+pub mod stats;
 pub mod syntax;

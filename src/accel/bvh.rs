@@ -157,6 +157,7 @@ impl Bvh {
 
     /// [`Bvh::build`] with leaves of at most `max_leaf` (clamped to 1..=8) primitives.
     pub fn build_with_leaf(bounds: &[Aabb], max_leaf: usize) -> Bvh {
+        let _timer = crate::stats::PhaseTimer::start(crate::stats::Phase::BuildBvh);
         let built = build_binary(bounds, max_leaf.clamp(1, MAX_LEAF));
         let Some(root) = built.root else {
             return Bvh::default();

@@ -3,12 +3,14 @@
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use super::args::{CheckArgs, Command};
 use super::settings::{Frame, OutputType, Settings};
 use crate::diagnostics::{Diagnostic, SourceMap, has_errors, render_report};
 use crate::eval::{EvalOptions, EvalOutput};
+use crate::render::Image;
+use crate::stats::{self, Phase, Report};
 
 /// The scene `whitted render` draws when it is given none.
 pub const BUILTIN_SCENE: &str = include_str!("../../examples/whitted.pov");
@@ -59,26 +61,39 @@ fn eval_options(s: &Settings, frame: &Frame) -> EvalOptions {
     }
 }
 
-/// Parses and evaluates a scene for one frame, printing diagnostics.
-fn evaluate(s: &Settings, frame: &Frame) -> Result<(SourceMap, EvalOutput), ExitCode> {
+/// Parses and evaluates a scene for one frame, printing diagnostics unless `quiet`.
+fn evaluate(s: &Settings, frame: &Frame, quiet: bool) -> Result<(SourceMap, EvalOutput), ExitCode> {
     let (mut sources, id) = load(s.input.as_deref()).map_err(|e| {
-        eprintln!("whitted: {e}");
+        if !quiet {
+            eprintln!("whitted: {e}");
+        }
         ExitCode::FAILURE
     })?;
     let out = crate::eval::evaluate(&mut sources, id, &eval_options(s, frame));
-    print_diagnostics(&sources, &out.diagnostics, s.warning_stream);
+    if !quiet {
+        print_diagnostics(&sources, &out.diagnostics, s.warning_stream);
+    }
     if has_errors(&out.diagnostics) || out.scene.is_none() {
         return Err(ExitCode::FAILURE);
     }
     Ok((sources, out))
 }
 
-/// `whitted render` and the POV-Ray-style command line.
+/// `whitted render` and the POV-Ray-style command line (spread over MPI ranks when started by
+/// `mpirun` and built with the `mpi` feature).
 pub fn render(s: Settings) -> ExitCode {
+    if let Err(e) = s.check_region() {
+        eprintln!("whitted: {e}");
+        return ExitCode::from(2);
+    }
     let frames = s.frames();
     if frames.is_empty() {
         eprintln!("whitted: the frame subset selects no frames");
         return ExitCode::from(2);
+    }
+    #[cfg(feature = "mpi")]
+    if super::mpi::launched_by_mpirun() {
+        return super::mpi::render(&s, &frames);
     }
     for frame in &frames {
         let code = render_frame(&s, frame);
@@ -89,45 +104,81 @@ pub fn render(s: Settings) -> ExitCode {
     ExitCode::SUCCESS
 }
 
-fn render_frame(s: &Settings, frame: &Frame) -> ExitCode {
+/// A frame evaluated and lowered, ready to render.
+pub(super) struct Prepared {
+    pub scene: crate::render::Scene,
+    /// The statistics so far: size and the parse/evaluate/lower/BVH times.
+    pub report: Report,
+}
+
+/// Parses, evaluates and lowers the scene for one frame. `quiet`: print no diagnostics (the other
+/// MPI ranks, which repeat rank 0's work).
+pub(super) fn prepare(s: &Settings, frame: &Frame, quiet: bool) -> Result<Prepared, ExitCode> {
     let t0 = Instant::now();
-    let (sources, out) = match evaluate(s, frame) {
-        Ok(v) => v,
-        Err(code) => return code,
-    };
+    let parse0 = stats::accumulated(Phase::Parse);
+    let mut settings = s.clone();
+    if quiet {
+        settings.debug_stream = false;
+        settings.warning_stream = false;
+    }
+    let s = &settings;
+    let (sources, out) = evaluate(s, frame, quiet)?;
     let Some(desc) = out.scene else {
-        return ExitCode::FAILURE;
+        return Err(ExitCode::FAILURE);
     };
-    let t_parse = t0.elapsed();
+    let t_eval = t0.elapsed();
+    let t_parse = stats::accumulated(Phase::Parse) - parse0;
+    let bvh0 = stats::accumulated(Phase::BuildBvh);
     let lower_opts = crate::lower::LowerOptions {
         strict: !s.allow_unsupported,
         remove_bounds: s.remove_bounds,
     };
     let (scene, diags) = crate::lower::lower(&desc, &lower_opts);
-    print_diagnostics(&sources, &diags, s.warning_stream);
+    let t_bvh = stats::accumulated(Phase::BuildBvh) - bvh0;
+    if !quiet {
+        print_diagnostics(&sources, &diags, s.warning_stream);
+    }
     let unsupported: Vec<&Diagnostic> = diags
         .iter()
         .filter(|d| d.message.starts_with("unsupported"))
         .collect();
-    for d in &unsupported {
-        // One plain line per feature, for scripts (and the corpus) to read.
-        eprintln!("{}", d.message);
+    if !quiet {
+        for d in &unsupported {
+            // One plain line per feature, for scripts (and the corpus) to read.
+            eprintln!("{}", d.message);
+        }
     }
-    let Some(scene) = scene else {
-        return if unsupported.is_empty() {
+    let failed = || {
+        if unsupported.is_empty() {
             ExitCode::FAILURE
         } else {
             ExitCode::from(EXIT_UNSUPPORTED)
-        };
+        }
+    };
+    let Some(mut scene) = scene else {
+        return Err(failed());
     };
     if has_errors(&diags) {
-        return if unsupported.is_empty() {
-            ExitCode::FAILURE
-        } else {
-            ExitCode::from(EXIT_UNSUPPORTED)
-        };
+        return Err(failed());
     }
-    let t_lower = t0.elapsed();
+    scene.settings.quality = crate::render::scene::Quality::level(s.quality);
+    let t_lower = t0.elapsed() - t_eval;
+    let mut report = Report {
+        width: s.width,
+        height: s.height,
+        threads: s.threads.unwrap_or_else(rayon::current_num_threads),
+        processes: 1,
+        ..Report::default()
+    };
+    report.set(Phase::Parse, t_parse);
+    report.set(Phase::Evaluate, t_eval.saturating_sub(t_parse));
+    report.set(Phase::BuildBvh, t_bvh);
+    report.set(Phase::Lower, t_lower.saturating_sub(t_bvh));
+    Ok(Prepared { scene, report })
+}
+
+/// The renderer's options for these settings.
+pub(super) fn render_options(s: &Settings) -> crate::render::RenderOptions {
     let mut options = crate::render::RenderOptions::new(s.width, s.height);
     options.threads = s.threads;
     // Settings give inclusive bounds; the renderer takes end-exclusive ones.
@@ -139,48 +190,78 @@ fn render_frame(s: &Settings, frame: &Frame) -> ExitCode {
     options.antialias.jitter = if s.jitter { s.jitter_amount } else { 0.0 };
     options.antialias.method = s.aa_method;
     options.antialias.gamma = s.aa_gamma;
+    options
+}
+
+/// A region rendered alone is written as POV-Ray 3.7 writes it: the full frame, opaque black
+/// outside the region.
+pub(super) fn full_frame(image: Image, width: u32, height: u32) -> Image {
+    if image.offset == (0, 0) && (image.width, image.height) == (width, height) {
+        return image;
+    }
+    let mut full = Image::new(width, height, image.gamma);
+    full.pixels.fill([0.0, 0.0, 0.0, 1.0]);
+    let (ox, oy) = image.offset;
+    for y in 0..image.height.min(height.saturating_sub(oy)) {
+        let w = image.width.min(width.saturating_sub(ox)) as usize;
+        let src = (y * image.width) as usize;
+        let dst = ((oy + y) * width + ox) as usize;
+        full.pixels[dst..dst + w].copy_from_slice(&image.pixels[src..src + w]);
+    }
+    full
+}
+
+/// Writes a frame's image (if the settings ask for a file), returning the time it took.
+pub(super) fn write_image(s: &Settings, frame: &Frame, image: Image) -> Result<Duration, ExitCode> {
+    let t0 = Instant::now();
+    let Some(path) = &frame.output else {
+        return Ok(t0.elapsed());
+    };
+    let image = full_frame(image, s.width, s.height);
+    let res = match s.output_type {
+        OutputType::Png => crate::render::output::write_png(
+            path,
+            &image,
+            &crate::render::output::OutputOptions {
+                bit_depth: s.bits_per_color,
+                alpha: s.alpha,
+                gamma: match s.file_gamma {
+                    None => crate::render::output::FileGamma::Srgb,
+                    Some(g) => crate::render::output::FileGamma::Power(g),
+                },
+            },
+        ),
+        OutputType::Exr => crate::render::output::write_exr(path, &image),
+    };
+    match res {
+        Ok(()) => Ok(t0.elapsed()),
+        Err(e) => {
+            eprintln!("whitted: cannot write {}: {e}", path.display());
+            Err(ExitCode::FAILURE)
+        }
+    }
+}
+
+fn render_frame(s: &Settings, frame: &Frame) -> ExitCode {
+    let Prepared { scene, mut report } = match prepare(s, frame, false) {
+        Ok(p) => p,
+        Err(code) => return code,
+    };
+    let options = render_options(s);
     let show = s
         .show_progress
         .unwrap_or_else(|| std::io::stderr().is_terminal());
-    let image = super::progress::render_with_progress(&scene, &options, show);
-    let t_render = t0.elapsed();
-    if let Some(path) = &frame.output {
-        let res = match s.output_type {
-            OutputType::Png => crate::render::output::write_png(
-                path,
-                &image,
-                &crate::render::output::OutputOptions {
-                    bit_depth: s.bits_per_color,
-                    alpha: s.alpha,
-                    gamma: match s.file_gamma {
-                        None => crate::render::output::FileGamma::Srgb,
-                        Some(g) => crate::render::output::FileGamma::Power(g),
-                    },
-                },
-            ),
-            OutputType::Exr => crate::render::output::write_exr(path, &image),
-        };
-        if let Err(e) = res {
-            eprintln!("whitted: cannot write {}: {e}", path.display());
-            return ExitCode::FAILURE;
-        }
+    let t_render = Instant::now();
+    let (image, counts) = super::progress::render_with_progress(&scene, &options, show);
+    report.set(Phase::Render, t_render.elapsed());
+    report.pixels = u64::from(image.width) * u64::from(image.height);
+    report.counts = counts;
+    match write_image(s, frame, image) {
+        Ok(t) => report.set(Phase::Write, t),
+        Err(code) => return code,
     }
     if s.stats {
-        eprintln!("Parse and evaluate: {:>9.3} s", t_parse.as_secs_f64());
-        eprintln!(
-            "Lower:              {:>9.3} s",
-            (t_lower - t_parse).as_secs_f64()
-        );
-        eprintln!(
-            "Render:             {:>9.3} s",
-            (t_render - t_lower).as_secs_f64()
-        );
-        let px = u64::from(image.width) * u64::from(image.height);
-        let secs = (t_render - t_lower).as_secs_f64().max(1e-9);
-        eprintln!(
-            "Pixels:             {px:>9} ({:.2} Mpx/s)",
-            px as f64 / secs / 1e6
-        );
+        eprint!("{report}");
     }
     ExitCode::SUCCESS
 }
@@ -200,7 +281,7 @@ pub fn check(c: &CheckArgs) -> ExitCode {
     }
     s.debug_stream = true;
     let frame = &s.frames()[0];
-    let (sources, out) = match evaluate(&s, frame) {
+    let (sources, out) = match evaluate(&s, frame, false) {
         Ok(v) => v,
         Err(code) => return code,
     };

@@ -6,6 +6,8 @@
 pub mod args;
 mod bench;
 pub mod bench_scenes;
+#[cfg(feature = "mpi")]
+mod mpi;
 mod progress;
 pub mod settings;
 

@@ -7,15 +7,17 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::render::{Image, RenderOptions, Scene, render};
+use crate::render::{Image, RenderOptions, Scene, render_with_stats};
+use crate::stats::Counts;
 
 /// Rows per band: enough tiles per band to keep every core busy.
 const BAND: u32 = 64;
 
-/// Renders `options`' region (or the whole frame), showing a bar with ETA and pixel rate if `show`.
-pub fn render_with_progress(scene: &Scene, options: &RenderOptions, show: bool) -> Image {
+/// Renders `options`' region (or the whole frame), showing a bar with ETA and rays per second if
+/// `show`; returns the image and the render's ray and intersection counts.
+pub fn render_with_progress(scene: &Scene, options: &RenderOptions, show: bool) -> (Image, Counts) {
     if !show {
-        return render(scene, options);
+        return render_with_stats(scene, options);
     }
     let (x0, y0, x1, y1) = options
         .region
@@ -29,10 +31,11 @@ pub fn render_with_progress(scene: &Scene, options: &RenderOptions, show: bool) 
     );
     let start = Instant::now();
     let mut full: Option<Image> = None;
+    let mut counts = Counts::default();
     let mut y = y0;
     while y < y1 {
         let band_end = (y + BAND).min(y1);
-        let band = render(
+        let (band, band_counts) = render_with_stats(
             scene,
             &RenderOptions {
                 region: Some((x0, y, x1, band_end)),
@@ -47,11 +50,19 @@ pub fn render_with_progress(scene: &Scene, options: &RenderOptions, show: bool) 
         let w = (x1 - x0) as usize;
         let at = (y - y0) as usize * w;
         img.pixels[at..at + band.pixels.len()].copy_from_slice(&band.pixels);
+        counts.merge(&band_counts);
         bar.inc(band.pixels.len() as u64);
-        let rate = bar.position() as f64 / start.elapsed().as_secs_f64().max(1e-6);
-        bar.set_message(format!("{:.2} Mpx/s", rate / 1e6));
+        let secs = start.elapsed().as_secs_f64().max(1e-6);
+        bar.set_message(format!(
+            "{:.2} Mrays/s, {:.2} Mpx/s",
+            counts.total_rays() as f64 / secs / 1e6,
+            bar.position() as f64 / secs / 1e6
+        ));
         y = band_end;
     }
     bar.finish_and_clear();
-    full.unwrap_or_else(|| render(scene, options))
+    match full {
+        Some(img) => (img, counts),
+        None => render_with_stats(scene, options),
+    }
 }

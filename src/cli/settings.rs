@@ -26,9 +26,8 @@ impl Bound {
     pub fn resolve(self, size: u32) -> u32 {
         let v = match self {
             Bound::Pixel(p) => p.saturating_sub(1),
-            Bound::Fraction(f) => {
-                ((f.clamp(0.0, 1.0) * size as f64).round() as u32).saturating_sub(1)
-            }
+            // POV-Ray truncates: `int(width * fraction) - 1`.
+            Bound::Fraction(f) => ((f.clamp(0.0, 1.0) * size as f64) as u32).saturating_sub(1),
         };
         v.min(size.saturating_sub(1))
     }
@@ -195,6 +194,24 @@ impl Settings {
         Some((x0, y0, x1, y1))
     }
 
+    /// POV-Ray's check of the region: a start or end beyond the image is an error.
+    pub fn check_region(&self) -> Result<(), SettingsError> {
+        let beyond = |b: Option<Bound>, size: u32| matches!(b, Some(Bound::Pixel(p)) if p > size);
+        if beyond(self.start_col, self.width) || beyond(self.start_row, self.height) {
+            return Err(err(format!(
+                "invalid start column or row: the image is {}x{}",
+                self.width, self.height
+            )));
+        }
+        if beyond(self.end_col, self.width) || beyond(self.end_row, self.height) {
+            return Err(err(format!(
+                "invalid end column or row: the image is {}x{}",
+                self.width, self.height
+            )));
+        }
+        Ok(())
+    }
+
     /// The output path for a non-animated render: the given one, or the scene's name with the
     /// format's extension, in the current directory (as POV-Ray names it).
     pub fn output_path(&self) -> Option<PathBuf> {
@@ -286,15 +303,18 @@ fn num<T: std::str::FromStr>(what: &str, v: &str) -> Result<T, SettingsError> {
         .map_err(|_| err(format!("{what}: `{v}` is not a valid number")))
 }
 
-fn bound(what: &str, v: &str) -> Result<Bound, SettingsError> {
+/// A region bound as POV-Ray 3.7 reads it: a start in [0, 1) or an end in [0, 1] is a fraction of
+/// the image (so `+EC1` is the last column, `+SC1` the first), anything else a 1-based pixel number
+/// (truncated).
+fn bound(what: &str, v: &str, end: bool) -> Result<Bound, SettingsError> {
     let f: f64 = num(what, v)?;
-    // POV-Ray: a value with a decimal point between 0 and 1 is a fraction of the image.
-    if v.contains('.') && (0.0..=1.0).contains(&f) {
+    if f < 0.0 || !f.is_finite() {
+        return Err(err(format!("{what}: `{v}` must not be negative")));
+    }
+    if f < 1.0 || (end && f == 1.0) {
         Ok(Bound::Fraction(f))
-    } else if f >= 0.0 {
-        Ok(Bound::Pixel(f as u32))
     } else {
-        Err(err(format!("{what}: `{v}` must not be negative")))
+        Ok(Bound::Pixel(f as u32))
     }
 }
 
@@ -375,7 +395,7 @@ impl Settings {
             "UA" => self.alpha = on,
             "UR" => self.remove_bounds = on,
             "MV" => self.version = Some(num(arg, v)?),
-            "Q" => self.quality = num::<u32>(arg, v)?.min(11),
+            "Q" => self.quality = num::<u32>(arg, v)?.min(9),
             "WT" => self.threads = Some(num::<usize>(arg, v)?.max(1)),
             "KFI" => self.initial_frame = num(arg, v)?,
             "KFF" => self.final_frame = num(arg, v)?,
@@ -385,10 +405,10 @@ impl Settings {
             "K" => self.clock = num(arg, v)?,
             "SF" => self.subset_start = Some(num(arg, v)?),
             "EF" => self.subset_end = Some(num(arg, v)?),
-            "SR" => self.start_row = Some(bound(arg, v)?),
-            "ER" => self.end_row = Some(bound(arg, v)?),
-            "SC" => self.start_col = Some(bound(arg, v)?),
-            "EC" => self.end_col = Some(bound(arg, v)?),
+            "SR" => self.start_row = Some(bound(arg, v, false)?),
+            "ER" => self.end_row = Some(bound(arg, v, true)?),
+            "SC" => self.start_col = Some(bound(arg, v, false)?),
+            "EC" => self.end_col = Some(bound(arg, v, true)?),
             "GA" => {
                 self.debug_stream = on;
                 self.warning_stream = on;
@@ -451,7 +471,7 @@ impl Settings {
                     .push((name.trim().to_string(), num(what, val)?));
             }
             "version" => self.version = Some(num(what, v)?),
-            "quality" => self.quality = num::<u32>(what, v)?.min(11),
+            "quality" => self.quality = num::<u32>(what, v)?.min(9),
             "work_threads" => self.threads = Some(num::<usize>(what, v)?.max(1)),
             "initial_frame" => self.initial_frame = num(what, v)?,
             "final_frame" => self.final_frame = num(what, v)?,
@@ -461,10 +481,10 @@ impl Settings {
             "subset_start_frame" => self.subset_start = Some(num(what, v)?),
             "subset_end_frame" => self.subset_end = Some(num(what, v)?),
             "clock" => self.clock = num(what, v)?,
-            "start_row" => self.start_row = Some(bound(what, v)?),
-            "end_row" => self.end_row = Some(bound(what, v)?),
-            "start_column" => self.start_col = Some(bound(what, v)?),
-            "end_column" => self.end_col = Some(bound(what, v)?),
+            "start_row" => self.start_row = Some(bound(what, v, false)?),
+            "end_row" => self.end_row = Some(bound(what, v, true)?),
+            "start_column" => self.start_col = Some(bound(what, v, false)?),
+            "end_column" => self.end_col = Some(bound(what, v, true)?),
             "file_gamma" => {
                 self.file_gamma = if v.eq_ignore_ascii_case("srgb") {
                     None
@@ -637,6 +657,18 @@ mod tests {
         let s = Settings::from_povray_args(["+W100", "+H50", "+SR11", "+ER20", "+SC0.5", "+EC1.0"])
             .unwrap();
         assert_eq!(s.region(), Some((50, 10, 99, 19)));
+        // POV-Ray 3.7's rule: an end of 1 is the whole image, a start of 1 the first pixel; fractions
+        // are truncated (int(W * f) - 1).
+        let s = Settings::from_povray_args(["+W100", "+H50", "+SR1", "+ER1", "+SC0", "+EC0.335"])
+            .unwrap();
+        assert_eq!(s.region(), Some((0, 0, 32, 49)));
+        let s = Settings::from_povray_args(["+W100", "+H50", "+SC101"]).unwrap();
+        assert!(
+            s.check_region()
+                .unwrap_err()
+                .message
+                .contains("start column")
+        );
     }
 
     #[test]

@@ -108,6 +108,7 @@ pub(crate) fn lower_environment(
         max_trace_level: d.global.max_trace_level.clamp(1, 256),
         adc_bailout: d.global.adc_bailout,
         legacy,
+        quality: Default::default(),
     };
     Environment {
         camera,

@@ -48,6 +48,7 @@ impl Geometry {
         {
             return None;
         }
+        let kind = crate::stats::test(&p.shape.shape);
         let mut t0 = tmin;
         for _ in 0..MAX_SKIPS {
             let mut h = p.shape.intersect(ray, t0, tmax)?;
@@ -56,6 +57,7 @@ impl Geometry {
                     h.normal = -h.normal;
                     h.shading = h.shading.map(|n| -n);
                 }
+                crate::stats::hit(kind);
                 return Some(h);
             }
             if h.t.partial_cmp(&t0) != Some(std::cmp::Ordering::Greater) {

@@ -110,6 +110,7 @@ impl<'a> PixelSampler<'a> {
     /// The colour (rgb + transmit) at image position `(x, y)`.
     pub fn sample(&self, x: f64, y: f64) -> Color {
         let ray = self.tracer.scene.camera.ray(x, y, self.width, self.height);
+        crate::stats::bump(crate::stats::ray::CAMERA);
         let c = match &self.camera_container {
             Some(c) => self.tracer.trace_primary(&ray, c),
             None => self
@@ -133,6 +134,11 @@ impl<'a> PixelSampler<'a> {
 
 /// Renders the scene (or a region of it).
 pub fn render(scene: &Scene, options: &RenderOptions) -> Image {
+    render_with_stats(scene, options).0
+}
+
+/// [`render`], with the ray and intersection counts of the render (summed over tiles).
+pub fn render_with_stats(scene: &Scene, options: &RenderOptions) -> (Image, crate::stats::Counts) {
     let (w, h) = (options.width.max(1), options.height.max(1));
     let (x0, y0, x1, y1) = options.region.unwrap_or((0, 0, w, h));
     let (x1, y1) = (x1.min(w), y1.min(h));
@@ -151,27 +157,33 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Image {
             sampling::AaParams::new(thr, a.depth, a.jitter, a.gamma, scene.gamma),
         )
     });
-    let work = || -> Vec<Vec<[f32; 4]>> {
+    let tile = |tx: u32, ty: u32| -> Vec<[f32; 4]> {
+        let (tw, th) = ((TILE).min(rw - tx), (TILE).min(rh - ty));
+        let Some((method, params)) = &aa else {
+            let mut out = Vec::with_capacity((tw * th) as usize);
+            for y in ty..ty + th {
+                for x in tx..tx + tw {
+                    out.push(sampler.pixel(x0 + x, y0 + y));
+                }
+            }
+            return out;
+        };
+        let (bx, by) = (i64::from(x0 + tx), i64::from(y0 + ty));
+        let colours = if *method == 2 {
+            sampling::block_m2(&sampler, params, bx, by, tw as usize, th as usize)
+        } else {
+            sampling::block_m1(&sampler, params, bx, by, tw as usize, th as usize)
+        };
+        colours.iter().map(PixelSampler::to_pixel).collect()
+    };
+    let work = || -> Vec<(Vec<[f32; 4]>, crate::stats::Counts)> {
         tiles
             .par_iter()
             .map(|&(tx, ty)| {
-                let (tw, th) = ((TILE).min(rw - tx), (TILE).min(rh - ty));
-                let Some((method, params)) = &aa else {
-                    let mut out = Vec::with_capacity((tw * th) as usize);
-                    for y in ty..ty + th {
-                        for x in tx..tx + tw {
-                            out.push(sampler.pixel(x0 + x, y0 + y));
-                        }
-                    }
-                    return out;
-                };
-                let (bx, by) = (i64::from(x0 + tx), i64::from(y0 + ty));
-                let colours = if *method == 2 {
-                    sampling::block_m2(&sampler, params, bx, by, tw as usize, th as usize)
-                } else {
-                    sampling::block_m1(&sampler, params, bx, by, tw as usize, th as usize)
-                };
-                colours.iter().map(PixelSampler::to_pixel).collect()
+                // Counts left on this thread by earlier work are not this tile's.
+                crate::stats::take();
+                let pixels = tile(tx, ty);
+                (pixels, crate::stats::take())
             })
             .collect()
     };
@@ -185,7 +197,9 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Image {
         },
         None => work(),
     };
-    for (&(tx, ty), tile) in tiles.iter().zip(results) {
+    let mut counts = crate::stats::Counts::default();
+    for (&(tx, ty), (tile, tile_counts)) in tiles.iter().zip(results) {
+        counts.merge(&tile_counts);
         let mut k = 0;
         for y in ty..(ty + TILE).min(rh) {
             for x in tx..(tx + TILE).min(rw) {
@@ -194,5 +208,5 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Image {
             }
         }
     }
-    image
+    (image, counts)
 }

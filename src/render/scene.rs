@@ -115,6 +115,47 @@ pub struct Settings {
     pub adc_bailout: f64,
     /// Language version below 3.7: legacy opacity formula and background.
     pub legacy: bool,
+    /// What the `+Q` quality level lets the tracer compute.
+    pub quality: Quality,
+}
+
+/// What POV-Ray's quality level (`+Q0` .. `+Q9`) turns on, as POV-Ray 3.7's `QualityFlags` do.
+/// Levels above 9 are 9.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Quality {
+    /// 0 and 1: each surface shows its pigment colour, unlit and opaque.
+    pub ambient_only: bool,
+    /// 4 and up: light is blocked by objects (shadow rays).
+    pub shadows: bool,
+    /// 5 and up: area lights are sampled over their area.
+    pub area_lights: bool,
+    /// 6 and up: transmitted and refracted rays.
+    pub refractions: bool,
+    /// 8 and up: reflected rays.
+    pub reflections: bool,
+    /// 8 and up: normal perturbation (`normal { }`).
+    pub normals: bool,
+}
+
+impl Quality {
+    /// The flags of quality level `level`.
+    pub fn level(level: u32) -> Quality {
+        Quality {
+            ambient_only: level <= 1,
+            shadows: level >= 4,
+            area_lights: level >= 5,
+            refractions: level >= 6,
+            reflections: level >= 8,
+            normals: level >= 8,
+        }
+    }
+}
+
+impl Default for Quality {
+    /// Level 9, POV-Ray's default: everything.
+    fn default() -> Self {
+        Quality::level(9)
+    }
 }
 
 /// How output values are encoded (semantics reference §2.2).

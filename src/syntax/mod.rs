@@ -45,6 +45,7 @@ const PARSE_STACK: usize = 256 << 20;
 /// what was expected where (the grammar stops at the first error); unknown block keywords and
 /// directives are reported without stopping.
 pub fn parse(sources: &SourceMap, file: FileId) -> (ast::File, Diagnostics) {
+    let _timer = crate::stats::PhaseTimer::start(crate::stats::Phase::Parse);
     let Some(src) = sources.get(file) else {
         let d = Diagnostic::error(Span::new(file, 0, 0), "internal error: no such source file");
         return (

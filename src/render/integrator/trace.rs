@@ -12,6 +12,7 @@ use crate::render::scene::Scene;
 use crate::render::shade::{self, EPSILON};
 use crate::render::shapes::Shape;
 use crate::render::texture::{Layer, PlainLayer, entry_search};
+use crate::stats;
 
 /// Hits closer than this along any ray are ignored (POV-Ray's `MIN_ISECT_DEPTH`).
 pub const MIN_ISECT_DEPTH: f64 = 1e-4;
@@ -116,6 +117,7 @@ impl<'a> Tracer<'a> {
             return Color::BLACK;
         }
         let level = if continued { st.level } else { st.level + 1 };
+        stats::level(level);
         let st = RayState {
             level,
             ..st.clone()
@@ -310,8 +312,8 @@ impl<'a> Tracer<'a> {
                 break;
             }
             let n = match &layer.normal {
-                Some(normal) => self.layer_normal(normal, tp, sf),
-                None => sf.n,
+                Some(normal) if settings.quality.normals => self.layer_normal(normal, tp, sf),
+                _ => sf.n,
             };
             top_n.get_or_insert(n);
             let cos_view = -i.dot(n);
@@ -320,7 +322,7 @@ impl<'a> Tracer<'a> {
             let rgb = c.rgb_vec();
 
             let mut r_l = DVec3::ZERO;
-            if features.reflection && fin.reflection.is_active() {
+            if features.reflection && settings.quality.reflections && fin.reflection.is_active() {
                 let eta = if fin.reflection.fresnel {
                     let cr = crossing.get_or_insert_with(|| self.crossing(st.interiors, interior));
                     1.0 / cr.eta
@@ -336,7 +338,13 @@ impl<'a> Tracer<'a> {
             let att = shade::opacity(rgb, c.f, c.t, settings.legacy);
             let mut local =
                 rgb * fin.ambient * settings.ambient_light * att + rgb * fin.emission * att;
-            for (j, light) in scene.lights.iter().enumerate() {
+            // At quality 0 and 1 POV-Ray shows the pigment colour, unlit.
+            let lit = if settings.quality.ambient_only {
+                &[][..]
+            } else {
+                &scene.lights[..]
+            };
+            for (j, light) in lit.iter().enumerate() {
                 if let LightState::Unknown = lights[j] {
                     lights[j] = light.sample(p).map_or(LightState::Dark, LightState::Lit);
                 }
@@ -355,10 +363,15 @@ impl<'a> Tracer<'a> {
                 }
                 // Shadow rays are traced once per hit and light, and only when some layer needs them.
                 if let LightState::Lit(s) = lights[j] {
-                    let color = if light.shadowless {
+                    let color = if light.shadowless || !settings.quality.shadows {
                         s.color
                     } else {
-                        s.color * self.shadow_filter(p, &s)
+                        let filter = self.shadow_filter(p, &s);
+                        stats::bump(stats::ray::SHADOW);
+                        if filter != DVec3::ONE {
+                            stats::bump(stats::ray::SHADOW_BLOCKED);
+                        }
+                        s.color * filter
                     };
                     lights[j] = LightState::Shadowed(LightSample { color, ..s });
                 }
@@ -390,7 +403,11 @@ impl<'a> Tracer<'a> {
                     local += lc * tint * h;
                 }
             }
-            result += fil * local;
+            if settings.quality.ambient_only {
+                result = rgb;
+            } else {
+                result += fil * local;
+            }
             fil *= rgb * c.f + DVec3::splat(c.t);
             if fin.conserve_energy {
                 fil *= (DVec3::ONE - r_l).min(DVec3::ONE);
@@ -401,7 +418,7 @@ impl<'a> Tracer<'a> {
         let n = top_n.unwrap_or(sf.n);
         let mut out_t = 0.0;
         let mut tir = false;
-        if features.transparency && trans > settings.adc_bailout {
+        if features.transparency && settings.quality.refractions && trans > settings.adc_bailout {
             let cr = crossing
                 .take()
                 .unwrap_or_else(|| self.crossing(st.interiors, interior));
@@ -431,6 +448,7 @@ impl<'a> Tracer<'a> {
                 ..st.clone()
             };
             if (cr.eta - 1.0).abs() < EPSILON {
+                stats::bump(stats::ray::TRANSMITTED);
                 let tc = self.trace(&Ray::new(p, i), &tst, true);
                 result += fade * tc.rgb_vec() * fil;
                 out_t = gray(fade) * tc.t * trans;
@@ -440,6 +458,7 @@ impl<'a> Tracer<'a> {
                 let k = 1.0 + eta * eta * (c * c - 1.0);
                 if k < 0.0 {
                     tir = true;
+                    stats::bump(stats::ray::INTERNAL_REFLECTED);
                     let dir = mirror(i, n, sf.nraw);
                     let rst = RayState {
                         interiors: st.interiors,
@@ -452,6 +471,7 @@ impl<'a> Tracer<'a> {
                     let dir = (i * eta + n * (eta * c - k.sqrt()))
                         .try_normalize()
                         .unwrap_or(i);
+                    stats::bump(stats::ray::REFRACTED);
                     let tc = self.trace(&Ray::new(p, dir), &tst, false);
                     result += fade * tc.rgb_vec() * fil;
                     out_t = gray(fade) * tc.t * trans;
@@ -464,6 +484,7 @@ impl<'a> Tracer<'a> {
                 continue;
             }
             let dir = mirror(i, nl, sf.nraw);
+            stats::bump(stats::ray::REFLECTED);
             let rst = RayState {
                 weight: w * r.abs().max_element(),
                 kind: RayKind::Reflection,
