@@ -111,15 +111,153 @@ fn a_region_has_exactly_the_pixels_of_the_full_render() {
             .args(["+W96", "+H72", "+SR11", "+ER40", "+SC21", "+EC70"]),
     );
     let (f, p) = (pixels(&full), pixels(&part));
-    assert_eq!(p.dimensions(), (50, 30));
-    for y in 0..30 {
-        for x in 0..50 {
-            assert_eq!(
-                p.get_pixel(x, y),
-                f.get_pixel(x + 20, y + 10),
-                "pixel ({x}, {y}) of the region"
-            );
+    // POV-Ray 3.7 writes the whole frame, opaque black outside the region.
+    assert_eq!(p.dimensions(), (96, 72));
+    for y in 0..72 {
+        for x in 0..96 {
+            let inside = (20..70).contains(&x) && (10..40).contains(&y);
+            let want = if inside {
+                *f.get_pixel(x, y)
+            } else {
+                image::Rgba([0, 0, 0, 255])
+            };
+            assert_eq!(*p.get_pixel(x, y), want, "pixel ({x}, {y})");
         }
+    }
+    // The modern spelling (0-based, inclusive) gives the same file.
+    let part2 = dir.join("part2.png");
+    run_ok(
+        whitted()
+            .args([
+                "render",
+                s.to_str().unwrap(),
+                "--width",
+                "96",
+                "--height",
+                "72",
+                "--region",
+                "20,10,69,39",
+                "-o",
+            ])
+            .arg(&part2),
+    );
+    assert!(pixels(&part2) == p);
+    // A region beyond the image is refused, as POV-Ray refuses it.
+    let out = whitted()
+        .arg(format!("+I{}", s.display()))
+        .args(["+W96", "+H72", "+SC97", "-F"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("start column"));
+}
+
+/// Renders `scene` with POV-Ray into `out` (None with a SKIPPED message when POV-Ray is absent).
+fn povray(scene: &Path, out: &Path, extra: &[&str]) -> Option<()> {
+    let status = Command::new("povray")
+        .arg(format!("+I{}", scene.display()))
+        .arg(format!("+O{}", out.display()))
+        .args(["-D", "-GA", "+FN"])
+        .args(extra)
+        .output();
+    match status {
+        Ok(o) if o.status.success() => Some(()),
+        Ok(o) => panic!("povray failed: {}", String::from_utf8_lossy(&o.stderr)),
+        Err(_) => {
+            eprintln!("SKIPPED: povray is not installed");
+            None
+        }
+    }
+}
+
+fn flip_mean(a: &Path, b: &Path) -> f64 {
+    let out = whitted().arg("compare").arg(a).arg(b).output().unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    text.lines()
+        .find_map(|l| l.strip_prefix("FLIP mean:"))
+        .and_then(|v| v.trim().split_whitespace().next()?.parse().ok())
+        .unwrap_or_else(|| panic!("no FLIP mean in: {text}"))
+}
+
+#[test]
+fn quality_levels_do_what_povray_does() {
+    let dir = out_dir("quality");
+    let s = scene("glass.pov");
+    let mut images = Vec::new();
+    for q in [0, 1, 3, 5, 7, 9] {
+        let ours = dir.join(format!("q{q}.png"));
+        run_ok(
+            whitted()
+                .arg(format!("+I{}", s.display()))
+                .arg(format!("+O{}", ours.display()))
+                .args(["+W96", "+H72", &format!("+Q{q}")]),
+        );
+        images.push(pixels(&ours));
+        let theirs = dir.join(format!("q{q}-povray.png"));
+        if povray(&s, &theirs, &["+W96", "+H72", &format!("+Q{q}")]).is_none() {
+            continue;
+        }
+        let m = flip_mean(&theirs, &ours);
+        eprintln!("+Q{q}: FLIP {m:.4} against POV-Ray");
+        assert!(m <= 0.02, "+Q{q}: FLIP {m} against POV-Ray");
+    }
+    // 0 and 1 are the same level; every other step changes the picture.
+    assert!(images[0] == images[1], "+Q0 and +Q1 differ");
+    for w in images[1..].windows(2) {
+        assert!(w[0] != w[1], "two quality levels give the same image");
+    }
+    // At +Q0 a surface is its pigment, unlit: the mirror ball's centre is rgb <0.9, 0.9, 1> in sRGB.
+    let centre = images[0].get_pixel(26, 33).0;
+    assert_eq!(&centre[..3], &[243, 243, 255], "{centre:?}");
+}
+
+fn stats_lines(log: &str) -> Vec<String> {
+    // Everything but the times, which differ from run to run.
+    log.lines()
+        .take_while(|l| !l.starts_with("Time by phase"))
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn stats_count_rays_and_tests_the_same_for_any_thread_count() {
+    let s = scene("glass.pov");
+    let run = |threads: &str| {
+        let out = whitted()
+            .arg(format!("+I{}", s.display()))
+            .args(["+W64", "+H48", "+A0.3", "-F", "+GS", "-GD"])
+            .arg(format!("+WT{threads}"))
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        String::from_utf8_lossy(&out.stderr).into_owned()
+    };
+    let one = run("1");
+    let two = run("2");
+    assert_eq!(stats_lines(&one), stats_lines(&two), "{one}\n{two}");
+    let num = |label: &str| -> u64 {
+        one.lines()
+            .find_map(|l| l.trim_start().strip_prefix(label))
+            .and_then(|v| v.split_whitespace().next()?.parse().ok())
+            .unwrap_or_else(|| panic!("no `{label}` in:\n{one}"))
+    };
+    assert_eq!(num("Pixels:"), 64 * 48);
+    // Anti-aliasing adds samples: more camera rays than pixels.
+    assert!(num("Camera Rays:") > 64 * 48, "{one}");
+    assert!(num("Shadow Ray Tests:") > 0 && num("Reflected Rays:") > 0);
+    assert!(num("Refracted Rays:") > 0 && num("Transmitted Rays:") > 0);
+    for shape in ["Sphere", "Plane", "Box"] {
+        assert!(num(shape) > 0, "{shape}: {one}");
+    }
+    for phase in [
+        "Parse:",
+        "Evaluate:",
+        "Lower:",
+        "Build BVH:",
+        "Render:",
+        "Write:",
+    ] {
+        assert!(one.contains(phase), "{phase} missing: {one}");
     }
 }
 
@@ -203,4 +341,86 @@ fn completions_are_generated() {
     let out = whitted().args(["completions", "bash"]).output().unwrap();
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stdout).contains("crosscheck"));
+}
+
+/// `mpirun` with what it needs on one machine (as root, more ranks than cores), or None with a
+/// SKIPPED message where MPI is not there.
+fn mpirun(ranks: u32) -> Option<Command> {
+    if !cfg!(feature = "mpi") {
+        eprintln!(
+            "SKIPPED: whitted was built without the `mpi` feature (tools/test.sh turns it on where mpicc is installed)"
+        );
+        return None;
+    }
+    if Command::new("mpirun").arg("--version").output().is_err() {
+        eprintln!("SKIPPED: mpirun is not installed");
+        return None;
+    }
+    let mut c = Command::new("mpirun");
+    c.args(["--allow-run-as-root", "--oversubscribe", "-n"])
+        .arg(ranks.to_string())
+        // Shared memory between the ranks without the kernel's cross-memory attach (containers).
+        .env("OMPI_MCA_btl_vader_single_copy_mechanism", "none")
+        .arg(env!("CARGO_BIN_EXE_whitted"));
+    Some(c)
+}
+
+#[test]
+fn mpi_ranks_give_the_single_process_image_and_statistics() {
+    let Some(mut tiles) = mpirun(3) else { return };
+    let dir = out_dir("mpi");
+    let s = scene("glass.pov");
+    let single = dir.join("single.png");
+    let common = |c: &mut Command| {
+        c.arg(format!("+I{}", s.display()))
+            .args(["+W100", "+H70", "+A0.1", "+AM2", "+GS", "-GD", "+WT1"]);
+    };
+    let mut one = whitted();
+    common(&mut one);
+    let log1 = run_ok(one.arg(format!("+O{}", single.display())));
+    // Tiles dealt out over 3 ranks.
+    let split = dir.join("split.png");
+    common(&mut tiles);
+    let log3 = run_ok(tiles.arg(format!("+O{}", split.display())));
+    assert!(
+        std::fs::read(&single).unwrap() == std::fs::read(&split).unwrap(),
+        "3 ranks give another file than one process"
+    );
+    assert_eq!(stats_lines(&log1), stats_lines(&log3), "{log1}\n{log3}");
+    assert!(log3.contains("1 thread(s) x 3 process(es)"), "{log3}");
+    // A region over 3 ranks.
+    let region1 = dir.join("region1.png");
+    let region3 = dir.join("region3.png");
+    let reg = ["+SR7", "+ER60", "+SC15", "+EC81"];
+    let mut one = whitted();
+    common(&mut one);
+    run_ok(one.args(reg).arg(format!("+O{}", region1.display())));
+    let mut three = mpirun(3).unwrap();
+    common(&mut three);
+    run_ok(three.args(reg).arg(format!("+O{}", region3.display())));
+    assert!(std::fs::read(&region1).unwrap() == std::fs::read(&region3).unwrap());
+    // An animation of 4 frames over 3 ranks: split by frames, rank 0 writes every file.
+    let anim = dir.join("anim");
+    std::fs::create_dir_all(&anim).unwrap();
+    let clock = scene("clock.pov");
+    let frames = ["+W40", "+H30", "+KFI1", "+KFF4", "-GD"];
+    run_ok(
+        whitted()
+            .arg(format!("+I{}", clock.display()))
+            .arg(format!("+O{}/one.png", anim.display()))
+            .args(frames),
+    );
+    let mut three = mpirun(3).unwrap();
+    run_ok(
+        three
+            .arg(format!("+I{}", clock.display()))
+            .arg(format!("+O{}/three.png", anim.display()))
+            .args(frames),
+    );
+    for n in 1..=4 {
+        let a = std::fs::read(anim.join(format!("one{n}.png"))).unwrap();
+        let b = std::fs::read(anim.join(format!("three{n}.png")))
+            .unwrap_or_else(|e| panic!("frame {n} of the MPI run: {e}"));
+        assert!(a == b, "frame {n} differs");
+    }
 }
