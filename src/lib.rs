@@ -18,4 +18,5 @@ pub mod lower;
 pub mod pattern;
 pub mod render;
 pub mod stress;
+pub mod stats;
 pub mod syntax;

@@ -7,6 +7,8 @@ pub mod args;
 mod bench;
 pub mod bench_sampling;
 pub mod bench_scenes;
+#[cfg(feature = "mpi")]
+mod mpi;
 mod progress;
 mod sampling_mode;
 pub mod settings;

@@ -13,6 +13,7 @@ use crate::render::scene::Scene;
 use crate::render::shade::{self, EPSILON};
 use crate::render::shapes::Shape;
 use crate::render::texture::{Layer, PlainLayer, entry_search};
+use crate::stats;
 
 /// POV-Ray's `MIN_ISECT_DEPTH`: POV-Ray ignores hits closer than this along every ray. whitted does
 /// not use it: secondary rays start off the surface by the hit point's error bound (see
@@ -197,6 +198,7 @@ impl<'a> Tracer<'a> {
             return Color::BLACK;
         }
         let level = if continued { st.level } else { st.level + 1 };
+        stats::level(level);
         let st = RayState {
             level,
             ..st.clone()
@@ -413,8 +415,8 @@ impl<'a> Tracer<'a> {
                 break;
             }
             let n = match &layer.normal {
-                Some(normal) => self.layer_normal(normal, tp, sf),
-                None => sf.n,
+                Some(normal) if settings.quality.normals => self.layer_normal(normal, tp, sf),
+                _ => sf.n,
             };
             top_n.get_or_insert(n);
             let cos_view = -i.dot(n);
@@ -423,7 +425,7 @@ impl<'a> Tracer<'a> {
             let rgb = c.rgb_vec();
 
             let mut r_l = DVec3::ZERO;
-            if features.reflection && fin.reflection.is_active() {
+            if features.reflection && settings.quality.reflections && fin.reflection.is_active() {
                 let eta = if fin.reflection.fresnel {
                     let cr = crossing.get_or_insert_with(|| self.crossing(st.interiors, interior));
                     1.0 / cr.eta
@@ -439,7 +441,13 @@ impl<'a> Tracer<'a> {
             let att = shade::opacity(rgb, c.f, c.t, settings.legacy);
             let mut local =
                 rgb * fin.ambient * settings.ambient_light * att + rgb * fin.emission * att;
-            for (j, light) in scene.lights.iter().enumerate() {
+            // At quality 0 and 1 POV-Ray shows the pigment colour, unlit.
+            let lit = if settings.quality.ambient_only {
+                &[][..]
+            } else {
+                &scene.lights[..]
+            };
+            for (j, light) in lit.iter().enumerate() {
                 // `area_illumination` shades per sample, each attenuated on its own.
                 let full_area = match &light.area {
                     Some(a) if a.full_area => Some(&**a),
@@ -468,7 +476,7 @@ impl<'a> Tracer<'a> {
                 }
                 // Shadow rays are traced once per hit and light, and only when some layer needs them.
                 if let LightState::Lit(s) = lights[j] {
-                    let color = if light.shadowless {
+                    let color = if light.shadowless || !settings.quality.shadows {
                         s.color
                     } else {
                         match &light.area {
@@ -541,7 +549,11 @@ impl<'a> Tracer<'a> {
                     }
                 }
             }
-            result += fil * local;
+            if settings.quality.ambient_only {
+                result = rgb;
+            } else {
+                result += fil * local;
+            }
             fil *= rgb * c.f + DVec3::splat(c.t);
             if fin.conserve_energy {
                 fil *= (DVec3::ONE - r_l).min(DVec3::ONE);
@@ -552,7 +564,7 @@ impl<'a> Tracer<'a> {
         let n = top_n.unwrap_or(sf.n);
         let mut out_t = 0.0;
         let mut tir = false;
-        if features.transparency && trans > settings.adc_bailout {
+        if features.transparency && settings.quality.refractions && trans > settings.adc_bailout {
             let cr = crossing
                 .take()
                 .unwrap_or_else(|| self.crossing(st.interiors, interior));
@@ -582,6 +594,7 @@ impl<'a> Tracer<'a> {
                 ..st.clone()
             };
             if (cr.eta - 1.0).abs() < EPSILON {
+                stats::bump(stats::ray::TRANSMITTED);
                 let (ray, tmin) = sf.spawn(i);
                 let tc = self.trace(&ray, tmin, &tst, true);
                 result += fade * tc.rgb_vec() * fil;
@@ -592,6 +605,7 @@ impl<'a> Tracer<'a> {
                 let k = 1.0 + eta * eta * (c * c - 1.0);
                 if k < 0.0 {
                     tir = true;
+                    stats::bump(stats::ray::INTERNAL_REFLECTED);
                     let dir = mirror(i, n, sf.nraw);
                     let rst = RayState {
                         interiors: st.interiors,
@@ -605,6 +619,7 @@ impl<'a> Tracer<'a> {
                     let dir = (i * eta + n * (eta * c - k.sqrt()))
                         .try_normalize()
                         .unwrap_or(i);
+                    stats::bump(stats::ray::REFRACTED);
                     let (ray, tmin) = sf.spawn(dir);
                     let tc = self.trace(&ray, tmin, &tst, false);
                     result += fade * tc.rgb_vec() * fil;
@@ -618,6 +633,7 @@ impl<'a> Tracer<'a> {
                 continue;
             }
             let dir = mirror(i, nl, sf.nraw);
+            stats::bump(stats::ray::REFLECTED);
             let rst = RayState {
                 weight: w * r.abs().max_element(),
                 kind: RayKind::Reflection,
@@ -643,6 +659,15 @@ impl<'a> Tracer<'a> {
 
     /// The filter a light's shadow ray accumulates on its way from `p` (§3.9).
     pub(crate) fn shadow_filter(&self, start: ShadowStart, s: &LightSample) -> DVec3 {
+        stats::bump(stats::ray::SHADOW);
+        let filter = self.shadow_filter_uncounted(start, s);
+        if filter != DVec3::ONE {
+            stats::bump(stats::ray::SHADOW_BLOCKED);
+        }
+        filter
+    }
+
+    fn shadow_filter_uncounted(&self, start: ShadowStart, s: &LightSample) -> DVec3 {
         let (ray, tmin) = start.spawn(s.dir);
         let tmax = s.distance * (1.0 - SHADOW_END);
         if tmax.partial_cmp(&tmin) != Some(std::cmp::Ordering::Greater) {
