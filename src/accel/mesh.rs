@@ -47,6 +47,14 @@ pub struct TriMesh {
 impl TriMesh {
     /// Builds a mesh from vertices and index triples (object space).
     pub fn new(vertices: Vec<DVec3>, triangles: &[[u32; 3]]) -> Result<TriMesh, MeshError> {
+        TriMesh::from_triangles(vertices, triangles.to_vec())
+    }
+
+    /// [`TriMesh::new`] taking the triples by value, so that no copy of them outlives the build.
+    pub fn from_triangles(
+        vertices: Vec<DVec3>,
+        triangles: Vec<[u32; 3]>,
+    ) -> Result<TriMesh, MeshError> {
         let n = vertices.len();
         for (triangle, t) in triangles.iter().enumerate() {
             if let Some(&index) = t.iter().find(|&&i| i as usize >= n) {
@@ -65,6 +73,7 @@ impl TriMesh {
         drop(bounds);
         let ids = bvh.take_order();
         let tris = ids.iter().map(|&i| triangles[i as usize]).collect();
+        drop(triangles);
         Ok(TriMesh {
             vertices,
             tris,

@@ -267,6 +267,9 @@ pub struct BenchArgs {
     /// Run only the scenes whose name contains this.
     #[arg(long)]
     pub only: Option<String>,
+    /// Internal: parse and evaluate this scene and exit (the measured child of the parse benchmark).
+    #[arg(long, hide = true)]
+    pub parse_only: Option<PathBuf>,
 }
 
 #[cfg(test)]

@@ -50,6 +50,14 @@ const GNU_TIME: &str = "/usr/bin/time";
 /// Runs `program args` to completion and measures its wall time and, through GNU time's `-v`
 /// report when it is installed, its peak memory.
 fn run_measured(program: &Path, args: &[std::ffi::OsString]) -> std::io::Result<RunStats> {
+    run_with_stderr(program, args).map(|(r, _)| r)
+}
+
+/// [`run_measured`], also returning what the program wrote to stderr (followed by GNU time's report).
+fn run_with_stderr(
+    program: &Path,
+    args: &[std::ffi::OsString],
+) -> std::io::Result<(RunStats, String)> {
     let time = Path::new(GNU_TIME);
     let mut cmd = if time.is_file() {
         let mut c = Command::new(time);
@@ -67,12 +75,15 @@ fn run_measured(program: &Path, args: &[std::ffi::OsString]) -> std::io::Result<
         .stderr(Stdio::piped())
         .output()?;
     let wall = start.elapsed();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    Ok(RunStats {
-        wall,
-        max_rss: max_rss_kib(&stderr).map_or(0, |k| k * 1024),
-        code: out.status.code(),
-    })
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    Ok((
+        RunStats {
+            wall,
+            max_rss: max_rss_kib(&stderr).map_or(0, |k| k * 1024),
+            code: out.status.code(),
+        },
+        stderr,
+    ))
 }
 
 /// The peak memory GNU time's `-v` report gives, in KiB.
@@ -409,8 +420,211 @@ fn svg(rows: &[Row]) -> String {
     s
 }
 
+/// POV-Ray's own "Parse Time" statistic (seconds), from its stderr.
+fn povray_parse_time(stderr: &str) -> Option<f64> {
+    let line = stderr
+        .lines()
+        .find(|l| l.trim_start().starts_with("Parse Time:"))?;
+    let inner = line.rsplit_once('(')?.1.split_whitespace().next()?;
+    inner.parse().ok()
+}
+
+/// The figures of the mesh2 parse benchmark.
+#[derive(Debug, Clone, PartialEq)]
+struct ParseRow {
+    file_bytes: u64,
+    /// `whitted bench --parse-only`: parse and evaluation, the whole process.
+    whitted: Option<RunStats>,
+    /// POV-Ray rendering one pixel: the whole process.
+    povray: Option<RunStats>,
+    /// POV-Ray's "Parse Time" statistic of the same run.
+    povray_parse: Option<f64>,
+    /// POV-Ray rendering one pixel of an empty scene (its start-up and shut-down).
+    povray_empty: Option<RunStats>,
+    note: String,
+}
+
+/// Parse and evaluation of the 1M-triangle mesh2 scene: `whitted bench --parse-only` (whole process) against
+/// POV-Ray rendering it at 1×1 (its "Parse Time" statistic, and its whole-process time minus
+/// that of an empty scene), with peak memory of both. Median of [`RUNS`] runs each.
+fn bench_parse(args: &BenchArgs, exe: &Path, povray: Option<&Path>) -> std::io::Result<ParseRow> {
+    let Some(scene) = suite().into_iter().find(|s| s.name == "mesh_1m") else {
+        return Err(std::io::Error::other("no mesh_1m scene in the suite"));
+    };
+    let pov = args.out.join("parse_mesh_1m.pov");
+    std::fs::write(&pov, &scene.text)?;
+    let mut row = ParseRow {
+        file_bytes: scene.text.len() as u64,
+        whitted: None,
+        povray: None,
+        povray_parse: None,
+        povray_empty: None,
+        note: String::new(),
+    };
+    let mut notes = Vec::new();
+    match repeat(
+        exe,
+        &["bench".into(), "--parse-only".into(), pov.clone().into()],
+    ) {
+        Ok(r) => row.whitted = Some(r),
+        Err(e) => notes.push(format!("whitted parse: {e}")),
+    }
+    if let Some(p) = povray {
+        let png = args.out.join("parse_mesh_1m.povray.png");
+        let pargs: Vec<std::ffi::OsString> = [
+            format!("+I{}", pov.display()),
+            format!("+O{}", png.display()),
+            "+W1".into(),
+            "+H1".into(),
+            "-D".into(),
+            "+WT2".into(),
+        ]
+        .into_iter()
+        .map(Into::into)
+        .collect();
+        let mut runs = Vec::new();
+        for _ in 0..RUNS {
+            match run_with_stderr(p, &pargs) {
+                Ok((r, err)) if r.code == Some(0) => runs.push((r, povray_parse_time(&err))),
+                Ok((r, _)) => {
+                    notes.push(format!("POV-Ray failed ({:?})", r.code));
+                    break;
+                }
+                Err(e) => {
+                    notes.push(format!("POV-Ray: {e}"));
+                    break;
+                }
+            }
+        }
+        runs.sort_by_key(|(r, _)| r.wall);
+        if let Some((r, parse)) = runs.get(runs.len() / 2) {
+            row.povray = Some(*r);
+            row.povray_parse = *parse;
+        }
+        let empty = args.out.join("parse_empty.pov");
+        std::fs::write(
+            &empty,
+            "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n",
+        )?;
+        let mut eargs = pargs.clone();
+        eargs[0] = format!("+I{}", empty.display()).into();
+        match repeat(p, &eargs) {
+            Ok(r) => row.povray_empty = Some(r),
+            Err(e) => notes.push(format!("POV-Ray empty scene: {e}")),
+        }
+    }
+    row.note = notes.join("; ");
+    Ok(row)
+}
+
+/// The parse benchmark as a Markdown table.
+fn parse_markdown(r: &ParseRow) -> String {
+    let mib = |b: u64| b as f64 / (1024.0 * 1024.0);
+    let secs =
+        |r: &Option<RunStats>| r.map_or("–".into(), |r| format!("{:.3}", r.wall.as_secs_f64()));
+    let mem = |r: &Option<RunStats>| r.map_or("–".into(), |r| format!("{:.1}", mib(r.max_rss)));
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "\n## mesh2 parse, 1M triangles ({:.1} MiB file)\n\n`whitted bench --parse-only` (parse and evaluate, \
+         whole process) against POV-Ray rendering the same file at 1×1: its \"Parse Time\" \
+         statistic, and its whole-process time minus that of an empty scene. Median of {RUNS}.\n",
+        mib(r.file_bytes)
+    );
+    s.push_str("| | whitted | POV-Ray |\n|---|---:|---:|\n");
+    let pov_net = match (r.povray, r.povray_empty) {
+        (Some(a), Some(b)) => format!(
+            "{:.3}",
+            (a.wall.as_secs_f64() - b.wall.as_secs_f64()).max(0.0)
+        ),
+        _ => "–".into(),
+    };
+    let _ = writeln!(
+        s,
+        "| parse + evaluate s | {} | {} (Parse Time statistic) |",
+        secs(&r.whitted),
+        r.povray_parse.map_or("–".into(), |t| format!("{t:.3}"))
+    );
+    let _ = writeln!(
+        s,
+        "| whole process s | {} | {} ({} net of an empty scene) |",
+        secs(&r.whitted),
+        secs(&r.povray),
+        pov_net
+    );
+    let _ = writeln!(s, "| peak MiB | {} | {} |", mem(&r.whitted), mem(&r.povray));
+    let _ = writeln!(
+        s,
+        "| peak / file size | {} | {} |",
+        r.whitted.map_or("–".into(), |w| format!(
+            "{:.2}",
+            w.max_rss as f64 / r.file_bytes as f64
+        )),
+        r.povray.map_or("–".into(), |p| format!(
+            "{:.2}",
+            p.max_rss as f64 / r.file_bytes as f64
+        ))
+    );
+    if !r.note.is_empty() {
+        let _ = writeln!(s, "\n{}", r.note);
+    }
+    s
+}
+
+/// Reads a file straight into the `Arc<str>` a source map holds: `Arc::from(String)` would copy
+/// it, and for a 60 MB mesh that copy alone is as large as the file.
+pub fn read_source(path: &Path) -> std::io::Result<std::sync::Arc<str>> {
+    use std::io::Read;
+    let mut f = std::fs::File::open(path)?;
+    let len = usize::try_from(f.metadata()?.len()).map_err(std::io::Error::other)?;
+    let bytes = std::sync::Arc::<[u8]>::new_zeroed_slice(len);
+    // SAFETY: zeroed memory is a valid [u8].
+    let mut bytes = unsafe { bytes.assume_init() };
+    let Some(buf) = std::sync::Arc::get_mut(&mut bytes) else {
+        return Err(std::io::Error::other("fresh Arc is not unique"));
+    };
+    f.read_exact(buf)?;
+    if f.read(&mut [0u8])? != 0 {
+        return Err(std::io::Error::other("the file grew while it was read"));
+    }
+    std::str::from_utf8(&bytes)
+        .map_err(|e| std::io::Error::new(std::io::ErrorKind::InvalidData, e))?;
+    // SAFETY: the bytes were just checked to be UTF-8, and str has the layout of [u8].
+    Ok(unsafe { std::sync::Arc::from_raw(std::sync::Arc::into_raw(bytes) as *const str) })
+}
+
+/// `whitted bench --parse-only SCENE`: parses and evaluates the scene (no lowering) and exits;
+/// the process the parse benchmark times.
+fn parse_only(path: &Path) -> ExitCode {
+    let t = Instant::now();
+    let text = match read_source(path) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("whitted bench: cannot read {}: {e}", path.display());
+            return ExitCode::FAILURE;
+        }
+    };
+    let mut sources = crate::diagnostics::SourceMap::new();
+    let id = sources.add(path.to_path_buf(), text);
+    let out = crate::eval::evaluate(&mut sources, id, &crate::eval::EvalOptions::default());
+    let Some(scene) = out.scene else {
+        eprintln!("whitted bench: {} did not evaluate", path.display());
+        return ExitCode::FAILURE;
+    };
+    eprintln!(
+        "whitted bench: parsed and evaluated {} ({} objects) in {:.3} s",
+        path.display(),
+        scene.objects.len(),
+        t.elapsed().as_secs_f64()
+    );
+    ExitCode::SUCCESS
+}
+
 /// Runs the suite.
 pub fn run(args: &BenchArgs) -> ExitCode {
+    if let Some(p) = &args.parse_only {
+        return parse_only(p);
+    }
     if args.width == 0 || args.height == 0 {
         eprintln!("whitted bench: width and height must be positive");
         return ExitCode::FAILURE;
@@ -438,7 +652,12 @@ pub fn run(args: &BenchArgs) -> ExitCode {
                 .is_none_or(|o| s.name.contains(o.as_str()))
         })
         .collect();
-    if scenes.is_empty() {
+    // The parse benchmark counts as a scene named "parse" for `--only`.
+    let want_parse = args
+        .only
+        .as_ref()
+        .is_none_or(|o| "parse".contains(o.as_str()));
+    if scenes.is_empty() && !want_parse {
         eprintln!("whitted bench: no scene matches");
         return ExitCode::FAILURE;
     }
@@ -453,7 +672,14 @@ pub fn run(args: &BenchArgs) -> ExitCode {
             }
         }
     }
-    let md = markdown(&rows, args.width, args.height);
+    let mut md = markdown(&rows, args.width, args.height);
+    if want_parse {
+        eprintln!("whitted bench: parse (the 1M-triangle mesh2, parse and evaluation only)");
+        match bench_parse(args, &exe, povray.as_deref()) {
+            Ok(r) => md.push_str(&parse_markdown(&r)),
+            Err(e) => eprintln!("whitted bench: parse: {e}"),
+        }
+    }
     print!("{md}");
     let written = std::fs::write(args.out.join("bench.md"), &md)
         .and_then(|_| std::fs::write(args.out.join("bench.svg"), svg(&rows)));

@@ -253,6 +253,74 @@ pub struct Mesh {
     pub textures: Vec<Texture>,
     /// `inside_vector`: makes the mesh solid for CSG and inside tests.
     pub inside_vector: Option<DVec3>,
+    /// More triangles, after those of `faces`, in compact structure-of-arrays form: what a mesh2
+    /// is read into (12 bytes a triangle when it has no per-face normals, uvs or textures).
+    pub indexed: MeshIndices,
+}
+
+impl Mesh {
+    /// Number of triangles: `faces` and then `indexed`.
+    pub fn triangle_count(&self) -> usize {
+        self.faces.len() + self.indexed.vertices.len()
+    }
+
+    /// Triangle `i` (counting `faces` first, then `indexed`), or `None` past the end.
+    pub fn face(&self, i: usize) -> Option<MeshFace> {
+        if let Some(f) = self.faces.get(i) {
+            return Some(*f);
+        }
+        self.indexed.face(i - self.faces.len())
+    }
+}
+
+/// Triangles as parallel index arrays (mesh2's `face_indices`, `normal_indices`, `uv_indices` and
+/// the texture indices of `face_indices`).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MeshIndices {
+    /// Vertex index triples, one per triangle.
+    pub vertices: Vec<[u32; 3]>,
+    pub normals: IndexTriples,
+    pub uvs: IndexTriples,
+    /// Empty when no triangle has a texture index; otherwise one entry per triangle.
+    pub textures: Vec<Option<[u32; 3]>>,
+}
+
+impl MeshIndices {
+    /// Triangle `i` as a [`MeshFace`].
+    pub fn face(&self, i: usize) -> Option<MeshFace> {
+        let vertices = *self.vertices.get(i)?;
+        Some(MeshFace {
+            vertices,
+            normals: self.normals.get(i, vertices),
+            uvs: self.uvs.get(i, vertices),
+            textures: self.textures.get(i).copied().flatten(),
+        })
+    }
+}
+
+/// Per-triangle normal or uv indices of a [`MeshIndices`].
+#[derive(Debug, Clone, PartialEq, Default)]
+pub enum IndexTriples {
+    /// No triangle has them.
+    #[default]
+    None,
+    /// The same indices as the triangle's vertices (mesh2 with as many normals or uvs as vertices
+    /// and no index section).
+    SameAsVertices,
+    /// Triangle `i` has `list[i]`; triangles past the end of the list have none (POV-Ray allows
+    /// fewer `normal_indices` than faces).
+    List(Vec<[u32; 3]>),
+}
+
+impl IndexTriples {
+    /// The indices of triangle `i` whose vertex indices are `vertices`.
+    pub fn get(&self, i: usize, vertices: [u32; 3]) -> Option<[u32; 3]> {
+        match self {
+            IndexTriples::None => None,
+            IndexTriples::SameAsVertices => Some(vertices),
+            IndexTriples::List(l) => l.get(i).copied(),
+        }
+    }
 }
 
 /// One mesh triangle.

@@ -657,21 +657,20 @@ fn unit_or_x(n: DVec3) -> DVec3 {
 }
 
 fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
-    let faces: Vec<MeshFace> = m
-        .faces
-        .iter()
+    // Streamed: no per-face list is built between the description and the mesh.
+    let faces = (0..m.triangle_count())
+        .filter_map(|i| m.face(i))
         .map(|f| MeshFace {
             vertices: f.vertices,
             normals: f.normals,
             uvs: f.uvs,
             texture: f.textures.map(|t| t[0]),
-        })
-        .collect();
+        });
     MeshAccel::new(
         m.vertices.clone(),
         m.normals.iter().map(|&n| unit_or_x(n)).collect(),
         m.uvs.clone(),
-        &faces,
+        faces,
         m.inside_vector,
     )
 }

@@ -1185,6 +1185,7 @@ fn mesh_sky_scene() -> SceneDesc {
             texture(Color::rgb(0.2, 0.8, 0.3), finish(|_| {})),
         ],
         inside_vector: Some(DVec3::Y),
+        indexed: Default::default(),
     };
     d.objects.push(with_transform(
         object(desc::Shape::Mesh(Arc::new(mesh)), None),

@@ -347,7 +347,7 @@ impl<'t> Builder<'t> {
             Rule::numbers_block => {
                 for q in parts {
                     if q.as_rule() == Rule::number_text {
-                        block.body = Some(Body::Numbers(self.span(&q)));
+                        block.body = Some(self.number_body(&q));
                     }
                 }
             }
@@ -362,6 +362,28 @@ impl<'t> Builder<'t> {
             }
         }
         block
+    }
+
+    /// The body of a mesh2 number list: raw text when it is a plain number list (the grammar only
+    /// found its closing brace), otherwise the text parsed as generic items.
+    fn number_body(&self, q: &Pair<Rule>) -> Body {
+        let text = q.as_str();
+        if super::numbers::is_plain_number_list(text) {
+            return Body::Numbers(self.span(q));
+        }
+        let base = self.base + q.as_span().start();
+        match PovParser::parse(Rule::items_only, text) {
+            Ok(mut pairs) => {
+                let b = Builder::new(text, self.file, base);
+                let items = pairs.next().map(|p| b.items_of(p)).unwrap_or_default();
+                self.diags.borrow_mut().extend(b.diags.into_inner());
+                Body::Items(items)
+            }
+            Err(e) => {
+                self.error(errors::from_pest(&e, text, self.file, base));
+                Body::Items(Vec::new())
+            }
+        }
     }
 
     /// A nested `{ ... }` initialiser of a multi-dimensional array: an `array` block without dims.

@@ -3,7 +3,7 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::desc::{Mesh, MeshFace};
+use crate::desc::{IndexTriples, Mesh, MeshIndices};
 use crate::diagnostics::{Diagnostic, Span};
 
 /// One element of a mesh2 section: a number or a vector (2 to 5 components), with its source.
@@ -38,9 +38,19 @@ impl NumItem {
     }
 }
 
+/// Where a section's elements come from.
+#[derive(Debug, Clone, Copy)]
+pub enum NumSource<'s> {
+    /// Elements already evaluated (a list with expressions or directives in it).
+    Items(&'s [NumItem]),
+    /// The raw text of a plain number list, scanned as it is read (`span`: where the text lies), so
+    /// that a huge mesh2 goes straight into the mesh's arrays.
+    Text { text: &'s str, span: Span },
+}
+
 /// A section that starts with its element count: `{ n, e1, e2, ... }`.
 pub struct Section<'s> {
-    pub items: &'s [NumItem],
+    pub source: NumSource<'s>,
     /// The whole section (for count errors).
     pub span: Span,
     pub name: &'static str,
@@ -50,19 +60,88 @@ fn err(span: Span, msg: impl Into<String>, label: &str) -> Diagnostic {
     Diagnostic::error(span, msg).with_label(label)
 }
 
-impl<'s> Section<'s> {
-    /// The declared count and the elements after it.
-    fn counted(&self) -> Result<(usize, &'s [NumItem]), Diagnostic> {
-        match self.items.first() {
+/// Reads the elements of a section in order, with one element of look-ahead.
+struct Reader<'s> {
+    kind: ReaderKind<'s>,
+    peeked: Option<NumItem>,
+}
+
+enum ReaderKind<'s> {
+    Items(std::slice::Iter<'s, NumItem>),
+    Text {
+        scanner: crate::syntax::numbers::NumberScanner<'s>,
+        span: Span,
+    },
+}
+
+impl<'s> Reader<'s> {
+    fn new(source: NumSource<'s>) -> Reader<'s> {
+        let kind = match source {
+            NumSource::Items(items) => ReaderKind::Items(items.iter()),
+            NumSource::Text { text, span } => ReaderKind::Text {
+                scanner: crate::syntax::numbers::NumberScanner::new(text),
+                span,
+            },
+        };
+        Reader { kind, peeked: None }
+    }
+
+    fn next(&mut self) -> Result<Option<NumItem>, Diagnostic> {
+        if let Some(p) = self.peeked.take() {
+            return Ok(Some(p));
+        }
+        match &mut self.kind {
+            ReaderKind::Items(it) => Ok(it.next().copied()),
+            ReaderKind::Text { scanner, span } => {
+                use crate::syntax::numbers::NumberListEntry;
+                let at = |off: usize| {
+                    let a = span.start as usize + off;
+                    Span::new(span.file, a, a + 1)
+                };
+                match scanner.next() {
+                    None => Ok(None),
+                    Some(Err((off, msg))) => Err(err(at(off), msg, "in this number list")),
+                    Some(Ok((NumberListEntry::Float(v), off))) => {
+                        Ok(Some(NumItem::Scalar(v, at(off))))
+                    }
+                    Some(Ok((NumberListEntry::Vector { comps, len }, off))) => {
+                        Ok(Some(NumItem::Vector(comps, len, at(off))))
+                    }
+                }
+            }
+        }
+    }
+
+    fn peek(&mut self) -> Result<Option<NumItem>, Diagnostic> {
+        if self.peeked.is_none() {
+            self.peeked = self.next()?;
+        }
+        Ok(self.peeked)
+    }
+
+    /// A bound on the elements left, for reserving memory without trusting a count in the file.
+    fn max_remaining(&self) -> usize {
+        match &self.kind {
+            ReaderKind::Items(it) => it.len(),
+            ReaderKind::Text { scanner, .. } => scanner.max_remaining(),
+        }
+    }
+}
+
+impl Section<'_> {
+    /// The declared count and a reader over the elements after it.
+    fn counted(&self) -> Result<(usize, Reader<'_>), Diagnostic> {
+        let mut r = Reader::new(self.source);
+        match r.next()? {
             Some(NumItem::Scalar(n, s)) => {
-                if *n < 0.0 || !n.is_finite() {
+                if n < 0.0 || !n.is_finite() {
                     return Err(err(
-                        *s,
+                        s,
                         format!("invalid element count in {}", self.name),
                         "this count",
                     ));
                 }
-                Ok((*n as usize, &self.items[1..]))
+                Ok((n as usize, r))
             }
             Some(other) => Err(err(
                 other.span(),
@@ -77,29 +156,33 @@ impl<'s> Section<'s> {
         }
     }
 
-    /// `n` vectors, exactly.
-    fn vectors(&self) -> Result<(usize, &'s [NumItem]), Diagnostic> {
-        let (n, rest) = self.counted()?;
-        if rest.len() < n {
-            return Err(err(
-                self.span,
-                format!(
-                    "{} declares {} elements but has {}",
-                    self.name,
-                    n,
-                    rest.len()
-                ),
-                "not enough elements",
-            ));
+    /// Exactly the declared number of elements, each converted by `each`, in order.
+    fn vectors<T>(
+        &self,
+        mut each: impl FnMut(NumItem) -> Result<T, Diagnostic>,
+    ) -> Result<Vec<T>, Diagnostic> {
+        let (n, mut r) = self.counted()?;
+        let mut out = Vec::with_capacity(n.min(r.max_remaining()));
+        for k in 0..n {
+            match r.next()? {
+                Some(item) => out.push(each(item)?),
+                None => {
+                    return Err(err(
+                        self.span,
+                        format!("{} declares {} elements but has {}", self.name, n, k),
+                        "not enough elements",
+                    ));
+                }
+            }
         }
-        if rest.len() > n {
+        if let Some(extra) = r.next()? {
             return Err(err(
-                rest[n].span(),
+                extra.span(),
                 format!("{} declares {} elements but has more", self.name, n),
                 "unexpected element",
             ));
         }
-        Ok((n, rest))
+        Ok(out)
     }
 }
 
@@ -140,7 +223,13 @@ fn index3(item: &NumItem, limit: usize, what: &str) -> Result<[u32; 3], Diagnost
     Ok(out)
 }
 
-/// Builds the mesh data of a mesh2 (`textures` is the parsed `texture_list`).
+/// An index section (`normal_indices`, `uv_indices`) read into triples.
+fn index_list(sec: &Section<'_>, limit: usize, what: &str) -> Result<Vec<[u32; 3]>, Diagnostic> {
+    sec.vectors(|it| index3(&it, limit, what))
+}
+
+/// Builds the mesh data of a mesh2 (`textures` is the parsed `texture_list`). The triangles go
+/// into [`Mesh::indexed`], read from the sections in one pass without intermediate lists.
 pub fn build_mesh2(
     s: &Mesh2Sections<'_>,
     textures: Vec<crate::desc::Texture>,
@@ -150,17 +239,16 @@ pub fn build_mesh2(
     let Some(vsec) = &s.vertex_vectors else {
         return Err(err(span, "vertex_vectors not found in mesh2", "this mesh2"));
     };
-    let (nv, vitems) = vsec.vectors()?;
+    let vertices = vsec.vectors(|it| Ok(it.vec3()))?;
+    let nv = vertices.len();
     if nv == 0 {
         return Err(err(vsec.span, "no vertices in triangle mesh", "empty"));
     }
-    let vertices: Vec<DVec3> = vitems.iter().map(NumItem::vec3).collect();
 
     let mut normals = Vec::new();
     if let Some(nsec) = &s.normal_vectors {
-        let (_, items) = nsec.vectors()?;
         let mut warned = false;
-        for it in items {
+        normals = nsec.vectors(|it| {
             let mut n = it.vec3();
             if n.x.abs() < 1e-10 && n.y.abs() < 1e-10 && n.z.abs() < 1e-10 {
                 n = DVec3::X;
@@ -175,67 +263,67 @@ pub fn build_mesh2(
                     warned = true;
                 }
             }
-            normals.push(n.normalize());
-        }
+            Ok(n.normalize())
+        })?;
     }
     let mut uvs = Vec::new();
     if let Some(usec) = &s.uv_vectors {
-        let (_, items) = usec.vectors()?;
-        uvs = items.iter().map(NumItem::vec2).collect();
+        uvs = usec.vectors(|it| Ok(it.vec2()))?;
     }
 
     let Some(fsec) = &s.face_indices else {
         return Err(err(span, "face_indices not found in mesh2", "this mesh2"));
     };
-    let (nf, fitems) = fsec.counted()?;
+    let (nf, mut r) = fsec.counted()?;
     if nf == 0 {
         return Err(err(fsec.span, "no triangles in triangle mesh", "empty"));
     }
-    let mut faces = Vec::with_capacity(nf);
-    let mut i = 0;
+    let mut indexed = MeshIndices::default();
+    indexed.vertices.reserve_exact(nf.min(r.max_remaining()));
     let ntex = textures.len();
-    for _ in 0..nf {
-        let Some(item) = fitems.get(i) else {
+    for f in 0..nf {
+        let Some(item) = r.next()? else {
             return Err(err(
                 fsec.span,
-                format!("face_indices declares {nf} faces but has {}", faces.len()),
+                format!("face_indices declares {nf} faces but has {f}"),
                 "not enough faces",
             ));
         };
-        let vertices3 = index3(item, nv, "face")?;
-        i += 1;
-        let mut tex = Vec::new();
-        while tex.len() < 3 {
-            match fitems.get(i) {
-                Some(NumItem::Scalar(t, ts)) => {
-                    let t = *t as i64;
-                    if t < 0 || t as usize >= ntex {
-                        return Err(err(
-                            *ts,
-                            "texture index out of range in mesh2",
-                            &format!("the texture_list has {ntex} textures"),
-                        ));
-                    }
-                    tex.push(t as u32);
-                    i += 1;
-                }
-                _ => break,
+        indexed.vertices.push(index3(&item, nv, "face")?);
+        let mut tex = [0u32; 3];
+        let mut k = 0;
+        while k < 3 {
+            let Some(NumItem::Scalar(t, ts)) = r.peek()? else {
+                break;
+            };
+            r.next()?;
+            let t = t as i64;
+            if t < 0 || t as usize >= ntex {
+                return Err(err(
+                    ts,
+                    "texture index out of range in mesh2",
+                    &format!("the texture_list has {ntex} textures"),
+                ));
             }
+            tex[k] = t as u32;
+            k += 1;
         }
-        let textures = match tex.len() {
+        let face_textures = match k {
             0 => None,
             1 => Some([tex[0]; 3]),
             2 => Some([tex[0], tex[1], tex[0]]),
-            _ => Some([tex[0], tex[1], tex[2]]),
+            _ => Some(tex),
         };
-        faces.push(MeshFace {
-            vertices: vertices3,
-            normals: None,
-            uvs: None,
-            textures,
-        });
+        if face_textures.is_some() || !indexed.textures.is_empty() {
+            // Only meshes with texture indices pay for the list.
+            indexed.textures.resize(f, None);
+            indexed.textures.push(face_textures);
+        }
     }
-    if let Some(extra) = fitems.get(i) {
+    if !indexed.textures.is_empty() {
+        indexed.textures.resize(nf, None);
+    }
+    if let Some(extra) = r.next()? {
         return Err(err(
             extra.span(),
             format!("face_indices declares {nf} faces but has more"),
@@ -243,26 +331,20 @@ pub fn build_mesh2(
         ));
     }
 
-    match &s.uv_indices {
+    indexed.uvs = match &s.uv_indices {
         Some(sec) => {
-            let (n, items) = sec.vectors()?;
-            if n != nf {
+            let list = index_list(sec, uvs.len(), "uv")?;
+            if list.len() != nf {
                 return Err(err(
                     sec.span,
                     "number of uv indices must equal number of faces",
                     "wrong count",
                 ));
             }
-            for (f, it) in faces.iter_mut().zip(items) {
-                f.uvs = Some(index3(it, uvs.len(), "uv")?);
-            }
+            IndexTriples::List(list)
         }
-        None if !uvs.is_empty() && uvs.len() == nv => {
-            for f in &mut faces {
-                f.uvs = Some(f.vertices);
-            }
-        }
-        None if uvs.len() <= 1 => {}
+        None if !uvs.is_empty() && uvs.len() == nv => IndexTriples::SameAsVertices,
+        None if uvs.len() <= 1 => IndexTriples::None,
         None => {
             return Err(err(
                 span,
@@ -270,28 +352,22 @@ pub fn build_mesh2(
                 "uv_vectors count differs from vertex count",
             ));
         }
-    }
+    };
 
-    match &s.normal_indices {
+    indexed.normals = match &s.normal_indices {
         Some(sec) => {
-            let (n, items) = sec.vectors()?;
-            if n > nf {
+            let list = index_list(sec, normals.len(), "normal")?;
+            if list.len() > nf {
                 return Err(err(
                     sec.span,
                     "number of normal indices cannot be more than the number of faces",
                     "too many",
                 ));
             }
-            for (f, it) in faces.iter_mut().zip(items) {
-                f.normals = Some(index3(it, normals.len(), "normal")?);
-            }
+            IndexTriples::List(list)
         }
-        None if !normals.is_empty() && normals.len() == nv => {
-            for f in &mut faces {
-                f.normals = Some(f.vertices);
-            }
-        }
-        None if normals.is_empty() => {}
+        None if !normals.is_empty() && normals.len() == nv => IndexTriples::SameAsVertices,
+        None if normals.is_empty() => IndexTriples::None,
         None => {
             return Err(err(
                 span,
@@ -299,15 +375,16 @@ pub fn build_mesh2(
                 "normal_vectors count differs from vertex count",
             ));
         }
-    }
+    };
 
     Ok(Mesh {
         vertices,
         normals,
         uvs,
-        faces,
+        faces: Vec::new(),
         textures,
         inside_vector: None,
+        indexed,
     })
 }
 
@@ -343,39 +420,8 @@ pub fn close_polygon(
     Ok(out)
 }
 
-/// The entries of a raw number list (`Body::Numbers`), scanned by the syntax stage's scanner, with
-/// spans for messages. `span` is the span of `text` in its file.
-pub fn scan_numbers(text: &str, span: Span) -> Result<Vec<NumItem>, Diagnostic> {
-    use crate::syntax::numbers::{NumberListEntry, scan_number_list};
-    let at =
-        |a: usize, b: usize| Span::new(span.file, span.start as usize + a, span.start as usize + b);
-    let entries = scan_number_list(text)
-        .map_err(|(off, msg)| err(at(off, off + 1), msg, "in this number list"))?;
-    Ok(entries
-        .into_iter()
-        .map(|(e, off)| match e {
-            NumberListEntry::Float(v) => NumItem::Scalar(v, at(off, off + 1)),
-            NumberListEntry::Vector { comps, len } => NumItem::Vector(comps, len, at(off, off + 1)),
-        })
-        .collect())
-}
-
 #[cfg(test)]
 mod tests {
-    #[test]
-    fn scans_numbers_and_vectors() {
-        let items = scan_numbers(
-            "3, <0,1, -2.5e1>, // c\n 4 /* x */ ,<1,2>",
-            Span::detached(),
-        )
-        .unwrap();
-        assert_eq!(items.len(), 4);
-        assert_eq!(items[0], NumItem::Scalar(3.0, items[0].span()));
-        assert_eq!(items[1].vec3(), DVec3::new(0.0, 1.0, -25.0));
-        assert_eq!(items[3].vec2(), DVec2::new(1.0, 2.0));
-        assert!(scan_numbers("1, foo", Span::detached()).is_err());
-    }
-
     use super::*;
 
     fn v(a: f64, b: f64, c: f64) -> NumItem {
@@ -386,7 +432,7 @@ mod tests {
     }
     fn sec<'a>(items: &'a [NumItem], name: &'static str) -> Option<Section<'a>> {
         Some(Section {
-            items,
+            source: NumSource::Items(items),
             span: Span::detached(),
             name,
         })
@@ -429,11 +475,67 @@ mod tests {
         };
         let mut d = Vec::new();
         let m = build_mesh2(&s, vec![tex.clone(), tex], Span::detached(), &mut d).unwrap();
-        assert_eq!(m.faces.len(), 2);
-        assert_eq!(m.faces[0].textures, Some([0, 0, 0]));
-        assert_eq!(m.faces[1].textures, Some([0, 1, 1]));
-        assert_eq!(m.faces[1].normals, Some([1, 3, 2]));
+        assert_eq!(m.triangle_count(), 2);
+        assert_eq!(m.face(0).unwrap().textures, Some([0, 0, 0]));
+        assert_eq!(m.face(1).unwrap().textures, Some([0, 1, 1]));
+        assert_eq!(m.face(1).unwrap().normals, Some([1, 3, 2]));
+        assert_eq!(m.indexed.normals, IndexTriples::SameAsVertices);
         assert_eq!(m.normals[0], DVec3::Z);
+    }
+
+    fn text(text: &str) -> Option<Section<'_>> {
+        Some(Section {
+            source: NumSource::Text {
+                text,
+                span: Span::detached(),
+            },
+            span: Span::detached(),
+            name: "list",
+        })
+    }
+
+    #[test]
+    fn mesh2_from_raw_text_streams_into_compact_arrays() {
+        let s = Mesh2Sections {
+            vertex_vectors: text("4, <0,0,0>, <1,0,0> // c\n <0,1,0> /* x */ <1,1,-2.5e1>"),
+            face_indices: text("2, <0,1,2>, <1,3,2>"),
+            uv_vectors: text("4, <0,0>, <1,0>, <0,1>, <1,1>"),
+            ..Default::default()
+        };
+        let m = build_mesh2(&s, vec![], Span::detached(), &mut Vec::new()).unwrap();
+        assert_eq!(m.vertices[3], DVec3::new(1.0, 1.0, -25.0));
+        assert_eq!(m.indexed.vertices, vec![[0, 1, 2], [1, 3, 2]]);
+        assert!(
+            m.indexed.textures.is_empty(),
+            "no texture list without texture indices"
+        );
+        assert_eq!(m.face(1).unwrap().uvs, Some([1, 3, 2]));
+        assert_eq!(m.face(2), None);
+    }
+
+    #[test]
+    fn mesh2_counts_and_scan_errors_from_raw_text() {
+        let build = |v: &str, f: &str| {
+            let s = Mesh2Sections {
+                vertex_vectors: text(v),
+                face_indices: text(f),
+                ..Default::default()
+            };
+            build_mesh2(&s, vec![], Span::detached(), &mut Vec::new()).map_err(|d| d.message)
+        };
+        let verts = "3, <0,0,0>, <1,0,0>, <0,1,0>";
+        assert!(build(verts, "1, <0,1,2>").is_ok());
+        let e = build("4, <0,0,0>, <1,0,0>, <0,1,0>", "1, <0,1,2>").unwrap_err();
+        assert!(e.contains("declares 4 elements but has 3"), "{e}");
+        let e = build(verts, "1, <0,1,2>, <0,1,2>").unwrap_err();
+        assert!(e.contains("has more"), "{e}");
+        let e = build(verts, "2, <0,1,2>").unwrap_err();
+        assert!(e.contains("declares 2 faces but has 1"), "{e}");
+        let e = build(verts, "1, <0,1,x>").unwrap_err();
+        assert!(e.contains("expected a number"), "{e}");
+        // A count written in the file is not trusted for reserving memory.
+        let e = build("4000000000000, <0,0,0>", "1, <0,1,2>").unwrap_err();
+        assert!(e.contains("but has 1"), "{e}");
     }
 
     #[test]

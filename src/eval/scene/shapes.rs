@@ -5,7 +5,7 @@ use std::sync::Arc;
 use glam::{DVec2, DVec3};
 
 use super::args::{Body, check_ident, unexpected, wrong_type};
-use super::meshdata::{Mesh2Sections, NumItem, Section, build_mesh2, close_polygon};
+use super::meshdata::{Mesh2Sections, NumItem, NumSource, Section, build_mesh2, close_polygon};
 use super::object::{ObjectValue, object_modifier};
 use crate::desc::{Mesh, MeshFace, Shape, Texture};
 use crate::diagnostics::Span;
@@ -318,7 +318,7 @@ pub fn mesh2_block<'a>(
 ) -> Result<ObjectValue, Diag> {
     let mut b = Body::of(blk, span);
     // The number lists, kept until face_indices is known.
-    let mut lists: Vec<(&'static str, Vec<NumItem>, Span)> = Vec::new();
+    let mut lists: Vec<(&'static str, NumList, Span)> = Vec::new();
     let mut textures: Vec<Texture> = Vec::new();
     let mut inside: Option<DVec3> = None;
     let mut from_id: Option<ObjectValue> = None;
@@ -370,8 +370,14 @@ pub fn mesh2_block<'a>(
                 lists
                     .iter()
                     .find(|(n, _, _)| *n == name)
-                    .map(|(n, items, s)| Section {
-                        items,
+                    .map(|(n, list, s)| Section {
+                        source: match list {
+                            NumList::Items(items) => NumSource::Items(items),
+                            NumList::Text(t) => NumSource::Text {
+                                text: ip.sources.snippet(*t),
+                                span: *t,
+                            },
+                        },
                         span: *s,
                         name: n,
                     })
@@ -434,17 +440,17 @@ fn texture_list<'a>(
     Ok(out)
 }
 
-/// The elements of a mesh2 number list: raw text scanned directly, or generic items evaluated.
-fn number_list<'a>(
-    ip: &mut Interp<'a>,
-    blk: &'a ast::Block,
-    span: Span,
-) -> Result<Vec<NumItem>, Diag> {
+/// A mesh2 number list as written: the span of a plain list's raw text (scanned later, straight
+/// into the mesh's arrays), or the values of a list with expressions in it.
+enum NumList {
+    Text(Span),
+    Items(Vec<NumItem>),
+}
+
+/// The elements of a mesh2 number list: raw text kept for scanning, or generic items evaluated.
+fn number_list<'a>(ip: &mut Interp<'a>, blk: &'a ast::Block, span: Span) -> Result<NumList, Diag> {
     match &blk.body {
-        Some(ast::Body::Numbers(text_span)) => {
-            let text = ip.sources.snippet(*text_span);
-            super::meshdata::scan_numbers(text, *text_span).map_err(Diag::from)
-        }
+        Some(ast::Body::Numbers(text_span)) => Ok(NumList::Text(*text_span)),
         _ => {
             let mut b = Body::of(blk, span);
             let mut out = Vec::new();
@@ -463,7 +469,7 @@ fn number_list<'a>(
                     other => return Err(wrong_type(e.span, "a number or a vector", &other)),
                 });
             }
-            Ok(out)
+            Ok(NumList::Items(out))
         }
     }
 }

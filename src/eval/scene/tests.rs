@@ -398,7 +398,7 @@ fn mesh2_declared_once_is_shared() {
         panic!()
     };
     assert!(Arc::ptr_eq(a, b));
-    assert_eq!(a.faces.len(), 1);
+    assert_eq!(a.triangle_count(), 1);
 }
 
 #[test]
@@ -721,8 +721,8 @@ fn mesh2_from_text_with_textures_and_normals() {
     assert!(Arc::ptr_eq(a, b));
     assert_eq!(a.vertices.len(), 4);
     assert_eq!(a.normals[3], DVec3::Z);
-    assert_eq!(a.faces[0].normals, Some([0, 1, 2]));
-    assert_eq!(a.faces[1].textures, Some([0, 1, 1]));
+    assert_eq!(a.face(0).and_then(|f| f.normals), Some([0, 1, 2]));
+    assert_eq!(a.face(1).and_then(|f| f.textures), Some([0, 1, 1]));
     assert_eq!(a.textures.len(), 2);
     assert_eq!(a.inside_vector, Some(DVec3::Y));
 }

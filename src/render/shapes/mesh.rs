@@ -18,19 +18,36 @@ pub struct MeshFace {
     pub texture: Option<u32>,
 }
 
-/// Shading data of one face, indexed like the triangles the [`TriMesh`] was built from.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Shading data of the faces, indexed like the triangles the [`TriMesh`] was built from, in
+/// parallel arrays that stay empty when no face has that kind of data (a plain 1M-triangle mesh
+/// carries none of them). [`NONE`] marks a face without an entry.
+#[derive(Debug, Clone, Default, PartialEq)]
 struct FaceData {
-    normals: Option<[u32; 3]>,
-    uvs: Option<[u32; 3]>,
-    texture: Option<u32>,
+    normals: Vec<[u32; 3]>,
+    uvs: Vec<[u32; 3]>,
+    textures: Vec<u32>,
+}
+
+/// The entry of a face without normals, uvs or a texture.
+const NONE: u32 = u32::MAX;
+
+/// Appends `value` as entry `face` of `list`, filling earlier faces with `none` the first time.
+fn push_sparse<T: Copy>(list: &mut Vec<T>, face: usize, value: Option<T>, none: T) {
+    if value.is_some() || !list.is_empty() {
+        list.resize(face, none);
+        list.push(value.unwrap_or(none));
+    }
+}
+
+fn get_sparse(list: &[[u32; 3]], face: usize) -> Option<[u32; 3]> {
+    list.get(face).copied().filter(|ix| ix[0] != NONE)
 }
 
 /// A mesh ready for tracing.
 #[derive(Debug, Clone)]
 pub struct MeshAccel {
     tris: TriMesh,
-    faces: Vec<FaceData>,
+    faces: FaceData,
     normals: Vec<DVec3>,
     uvs: Vec<DVec2>,
     pub inside_vector: Option<DVec3>,
@@ -48,19 +65,21 @@ fn accel_ray(ray: &Ray) -> accel::Ray {
 
 impl MeshAccel {
     /// Builds the mesh; faces with out-of-range indices and degenerate triangles are dropped
-    /// (POV-Ray drops degenerate mesh triangles too). `normals` must be unit vectors.
+    /// (POV-Ray drops degenerate mesh triangles too). `normals` must be unit vectors. The faces
+    /// are streamed: only the kept index triples and the shading data some face uses are stored.
     pub fn new(
         vertices: Vec<DVec3>,
         normals: Vec<DVec3>,
         uvs: Vec<DVec2>,
-        faces: &[MeshFace],
+        faces: impl IntoIterator<Item = MeshFace>,
         inside_vector: Option<DVec3>,
     ) -> MeshAccel {
         let nv = vertices.len();
         let in_range =
             |ix: Option<[u32; 3]>, n: usize| ix.is_none_or(|i| i.iter().all(|&k| (k as usize) < n));
-        let mut triples = Vec::with_capacity(faces.len());
-        let mut data = Vec::with_capacity(faces.len());
+        let faces = faces.into_iter();
+        let mut triples = Vec::with_capacity(faces.size_hint().0);
+        let mut data = FaceData::default();
         for f in faces {
             if !in_range(Some(f.vertices), nv) {
                 continue;
@@ -70,15 +89,29 @@ impl MeshAccel {
             if !(n.length_squared() > 0.0 && n.is_finite()) {
                 continue;
             }
+            let k = triples.len();
             triples.push(f.vertices);
-            data.push(FaceData {
-                normals: f.normals.filter(|&i| in_range(Some(i), normals.len())),
-                uvs: f.uvs.filter(|&i| in_range(Some(i), uvs.len())),
-                texture: f.texture,
-            });
+            let fnormals = f.normals.filter(|&i| in_range(Some(i), normals.len()));
+            push_sparse(&mut data.normals, k, fnormals, [NONE; 3]);
+            push_sparse(
+                &mut data.uvs,
+                k,
+                f.uvs.filter(|&i| in_range(Some(i), uvs.len())),
+                [NONE; 3],
+            );
+            push_sparse(&mut data.textures, k, f.texture, NONE);
+        }
+        for list in [&mut data.normals, &mut data.uvs] {
+            if !list.is_empty() {
+                list.resize(triples.len(), [NONE; 3]);
+            }
+            list.shrink_to_fit();
+        }
+        if !data.textures.is_empty() {
+            data.textures.resize(triples.len(), NONE);
         }
         // Every index was checked above, so the build cannot fail.
-        let tris = TriMesh::new(vertices, &triples).unwrap_or_else(|_| {
+        let tris = TriMesh::from_triangles(vertices, triples).unwrap_or_else(|_| {
             TriMesh::new(Vec::new(), &[]).expect("an empty mesh is always valid")
         });
         MeshAccel {
@@ -92,12 +125,21 @@ impl MeshAccel {
 
     /// Number of triangles kept.
     pub fn len(&self) -> usize {
-        self.faces.len()
+        self.tris.len()
     }
 
     /// Whether no triangle was kept.
     pub fn is_empty(&self) -> bool {
-        self.faces.is_empty()
+        self.tris.is_empty()
+    }
+
+    /// Bytes held by the mesh (triangles, BVH, shading data).
+    pub fn memory_bytes(&self) -> usize {
+        self.tris.memory_bytes()
+            + (self.faces.normals.capacity() + self.faces.uvs.capacity()) * 12
+            + self.faces.textures.capacity() * 4
+            + self.normals.capacity() * 24
+            + self.uvs.capacity() * 16
     }
 
     /// Bounds (a point at the origin for an empty mesh).
@@ -112,11 +154,11 @@ impl MeshAccel {
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let pre = RayPre::new(&accel_ray(ray));
         let h = self.tris.closest(&pre, tmin.max(0.0), tmax)?;
-        let face = &self.faces[h.triangle as usize];
+        let face = h.triangle as usize;
         let b = [1.0 - h.u - h.v, h.u, h.v];
         let mut normal = h.normal;
         let mut shading = None;
-        if let Some(ix) = face.normals {
+        if let Some(ix) = get_sparse(&self.faces.normals, face) {
             let n = ix.map(|i| self.normals[i as usize]);
             let s = n[0] * b[0] + n[1] * b[1] + n[2] * b[2];
             if s.length_squared() > 0.0 && s.is_finite() {
@@ -127,7 +169,7 @@ impl MeshAccel {
                 shading = Some(s);
             }
         }
-        let uv = match face.uvs {
+        let uv = match get_sparse(&self.faces.uvs, face) {
             Some(ix) => {
                 let uv = ix.map(|i| self.uvs[i as usize]);
                 uv[0] * b[0] + uv[1] * b[1] + uv[2] * b[2]
@@ -139,7 +181,12 @@ impl MeshAccel {
             normal,
             shading,
             uv,
-            face_texture: face.texture,
+            face_texture: self
+                .faces
+                .textures
+                .get(face)
+                .copied()
+                .filter(|&t| t != NONE),
         })
     }
 
@@ -182,7 +229,7 @@ mod tests {
             v,
             Vec::new(),
             Vec::new(),
-            &faces,
+            faces,
             Some(DVec3::new(0.3, 1.0, 0.2)),
         )
     }
@@ -233,7 +280,7 @@ mod tests {
             vec![DVec3::ZERO, DVec3::X, DVec3::Y],
             Vec::new(),
             Vec::new(),
-            &faces,
+            faces,
             None,
         );
         assert_eq!(m.len(), 1);
