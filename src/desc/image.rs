@@ -7,7 +7,7 @@ use glam::DVec3;
 use crate::color::Color;
 
 /// A decoded image file, shared by every block that names it with the same gamma handling.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Clone, PartialEq)]
 pub struct ImageData {
     pub width: u32,
     pub height: u32,
@@ -28,6 +28,18 @@ pub enum Texels {
         indices: Vec<u8>,
         palette: Vec<Color>,
     },
+}
+
+/// Short on purpose: textures are told apart by their debug text, and an image's texels would
+/// make that text huge. The address tells decoded files apart (each is decoded once).
+impl std::fmt::Debug for ImageData {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "ImageData({}x{} at {:p})",
+            self.width, self.height, self as *const ImageData
+        )
+    }
 }
 
 impl ImageData {

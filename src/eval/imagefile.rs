@@ -277,10 +277,7 @@ fn load_png(path: &Path, dec: &Decoding) -> Result<ImageData, String> {
         return Ok(ImageData {
             width: w,
             height: h,
-            texels: Texels::Indexed {
-                indices,
-                palette: pad_palette(palette),
-            },
+            texels: Texels::Indexed { indices, palette },
             has_alpha,
         });
     }
@@ -322,12 +319,6 @@ fn load_png(path: &Path, dec: &Decoding) -> Result<ImageData, String> {
         texels: Texels::Direct(texels),
         has_alpha,
     })
-}
-
-/// Palettes are padded to 256 entries so that every index byte is valid.
-fn pad_palette(mut p: Vec<Color>) -> Vec<Color> {
-    p.resize(256, Color::BLACK);
-    p
 }
 
 fn load_gif(path: &Path, dec: &Decoding) -> Result<ImageData, String> {
@@ -383,10 +374,7 @@ fn load_gif(path: &Path, dec: &Decoding) -> Result<ImageData, String> {
     Ok(ImageData {
         width: w,
         height: h,
-        texels: Texels::Indexed {
-            indices,
-            palette: pad_palette(palette),
-        },
+        texels: Texels::Indexed { indices, palette },
         has_alpha: frame.transparent.is_some(),
     })
 }

@@ -329,3 +329,124 @@ fn load(
     ip.scene.images.insert(key, img.clone());
     Ok(img)
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::desc::{PatternKind, PigmentKind, Shape, Texels};
+    use crate::diagnostics::SourceMap;
+    use crate::eval::{EvalOptions, EvalOutput, evaluate};
+
+    fn images() -> String {
+        concat!(env!("CARGO_MANIFEST_DIR"), "/tests/images/").to_string()
+    }
+
+    fn run(src: &str) -> (EvalOutput, SourceMap) {
+        let mut sources = SourceMap::new();
+        let id = sources.add("test.pov", src);
+        let options = EvalOptions {
+            debug_to_stderr: false,
+            ..EvalOptions::default()
+        };
+        let out = evaluate(&mut sources, id, &options);
+        (out, sources)
+    }
+
+    fn image_of(out: &EvalOutput) -> std::sync::Arc<crate::desc::ImageMap> {
+        let desc = out.scene.as_ref().expect("a scene");
+        let obj = &desc.objects[0];
+        assert!(matches!(obj.shape, Shape::Sphere { .. }));
+        let tex = obj.texture.as_ref().expect("a texture");
+        let crate::desc::TextureLayer::Plain(p) = &tex.layers[0] else {
+            panic!("a plain layer");
+        };
+        let PigmentKind::Image(pat) = &p.pigment.kind else {
+            panic!("an image pigment: {:?}", p.pigment.kind);
+        };
+        let PatternKind::Image(im) = &pat.kind else {
+            panic!("an image pattern");
+        };
+        im.clone()
+    }
+
+    #[test]
+    fn missing_image_points_at_the_file_name() {
+        let src = "#version 3.7;\nsphere { 0, 1 pigment { image_map { png \"nowhere.png\" } } }\n";
+        let (out, _) = run(src);
+        let d = out
+            .diagnostics
+            .iter()
+            .find(|d| d.is_error())
+            .expect("an error");
+        assert!(
+            d.message.contains("cannot find image file"),
+            "{}",
+            d.message
+        );
+        let at = src.find("\"nowhere").unwrap();
+        assert_eq!(d.span.start as usize, at, "{d:?}");
+        assert_eq!(d.span.end as usize, at + "\"nowhere.png\"".len());
+    }
+
+    #[test]
+    fn png_texels_are_decoded_into_linear_light() {
+        let src = format!(
+            "#version 3.7;\nglobal_settings {{ assumed_gamma 1 }}\nsphere {{ 0, 1 pigment {{ image_map {{ png \"{}rgb8.png\" once interpolate 2 }} }} }}\n",
+            images()
+        );
+        let (out, _) = run(&src);
+        let im = image_of(&out);
+        assert_eq!((im.image.width, im.image.height), (8, 6));
+        assert!(im.once);
+        let Texels::Direct(t) = &im.image.texels else {
+            panic!("a true-colour image");
+        };
+        // The top-left pixel is (0, 0, 255); pixel (3, 0) has red 109, which sRGB decodes to 0.1529.
+        assert_eq!((t[0].r, t[0].b), (0.0, 1.0));
+        assert!((t[3].r - 0.152_926).abs() < 1e-5, "{:?}", t[3]);
+    }
+
+    #[test]
+    fn palette_entries_take_filter_and_transmit() {
+        let src = format!(
+            "#version 3.7;\nsphere {{ 0, 1 pigment {{ image_map {{ png \"{}palette.png\" filter 0, 0.8 transmit all 0.25 }} }} }}\n",
+            images()
+        );
+        let (out, _) = run(&src);
+        let im = image_of(&out);
+        let pal = im.palette.as_ref().expect("a palette");
+        assert_eq!(pal.len(), 4);
+        assert_eq!((pal[0].f, pal[0].t), (0.8, 0.25));
+        assert_eq!((pal[1].f, pal[1].t), (0.0, 0.25));
+    }
+
+    #[test]
+    fn palette_register_out_of_range_is_an_error() {
+        let src = format!(
+            "#version 3.7;\nsphere {{ 0, 1 pigment {{ image_map {{ png \"{}palette.png\" filter 9, 0.5 }} }} }}\n",
+            images()
+        );
+        let (out, _) = run(&src);
+        let d = out
+            .diagnostics
+            .iter()
+            .find(|d| d.is_error())
+            .expect("an error");
+        assert!(d.message.contains("out of range"), "{}", d.message);
+    }
+
+    #[test]
+    fn uv_mapping_after_the_texture_is_an_error() {
+        let (out, _) = run("#version 3.7;\nsphere { 0, 1 pigment { rgb 1 } uv_mapping }\n");
+        let d = out
+            .diagnostics
+            .iter()
+            .find(|d| d.is_error())
+            .expect("an error");
+        assert!(
+            d.message
+                .contains("uv_mapping must be specified before texture"),
+            "{}",
+            d.message
+        );
+    }
+}
