@@ -437,9 +437,12 @@ pub fn object_modifier<'a>(
                 "sturm" => f.sturm = b.opt_bool(ip)?,
                 "uv_mapping" => {
                     if let Some(t) = &ov.obj.texture {
-                        return Err(Diag::error(item.span, "uv_mapping must be specified before texture")
-                            .with_label("the object already has a texture")
-                            .with_note(t.span, "the texture"));
+                        return Err(Diag::error(
+                            item.span,
+                            "uv_mapping must be specified before texture",
+                        )
+                        .with_label("the object already has a texture")
+                        .with_note(t.span, "the texture"));
                     }
                     ov.obj.uv_mapping = true
                 }

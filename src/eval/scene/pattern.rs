@@ -348,12 +348,10 @@ pub fn block_pattern<'a>(
                 Err(u) => PatternKind::Unsupported(u),
             }
         }
-        "pigment_pattern" | "slope" | "tiles" => {
-            PatternKind::Unsupported(Unsupported {
-                what: format!("pattern {}", blk.keyword),
-                span,
-            })
-        }
+        "pigment_pattern" | "slope" | "tiles" => PatternKind::Unsupported(Unsupported {
+            what: format!("pattern {}", blk.keyword),
+            span,
+        }),
         _ => return Ok(None),
     }))
 }
