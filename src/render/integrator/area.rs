@@ -5,8 +5,8 @@
 use glam::{DVec2, DVec3};
 
 use super::trace::Tracer;
-use crate::render::area_light::{self, AreaLight, LightPoints};
-use crate::render::light::{Light, LightSample};
+use crate::render::area_light::{self, LightPoints};
+use crate::render::light::LightSample;
 
 /// Seed salts, so that shadows and `area_illumination` jitter independently.
 const SHADOW_SALT: u64 = 0;
@@ -60,12 +60,13 @@ impl<'a> Tracer<'a> {
     /// explicit points in `[0,1)²` on the light's shape, each with weight `1/points.len()`.
     ///
     /// This is the hook for other sampling modes: feed it, e.g., Owen-scrambled Sobol points. The
-    /// points map onto the light as [`AreaLight::unit_offset`] says (rectangle spanned by the axes,
-    /// or POV-Ray's disc with `circular`, oriented with `orient`); uniform points converge to
-    /// POV-Ray's full-grid average. A point light (or an empty slice) gives its single shadow ray's
-    /// filter. Spot and cylinder profiles and fade are not applied (this is visibility only).
-    /// Shadowless lights give 1; `None` for a black light, a light index out of range, or `p`
-    /// exactly at the light. To render whole images with such points, use
+    /// points map onto the light as
+    /// [`AreaLight::unit_offset`](crate::render::area_light::AreaLight::unit_offset) says
+    /// (rectangle spanned by the axes, or POV-Ray's disc with `circular`, oriented with `orient`);
+    /// uniform points converge to POV-Ray's full-grid average. A point light (or an empty slice)
+    /// gives its single shadow ray's filter. Spot and cylinder profiles and fade are not applied
+    /// (this is visibility only). Shadowless lights give 1; `None` for a black light, a light index
+    /// out of range, or `p` exactly at the light. To render whole images with such points, use
     /// [`Tracer::trace_primary_with`] with [`LightPoints::Explicit`].
     pub fn light_visibility(&self, light: usize, p: DVec3, points: &[DVec2]) -> Option<DVec3> {
         let l = self.scene.lights.get(light)?;
@@ -83,15 +84,17 @@ impl<'a> Tracer<'a> {
     /// divided by the number of samples and attenuated for that sample's direction and distance.
     pub(crate) fn area_illumination(
         &self,
-        light: &Light,
         index: usize,
-        a: &AreaLight,
         p: DVec3,
         centre_dir: DVec3,
         shadowed: DVec3,
         points: LightPoints,
         mut shade: impl FnMut(DVec3, DVec3),
     ) {
+        let light = &self.scene.lights[index];
+        let Some(a) = light.area.as_deref() else {
+            return;
+        };
         let axes = a.axes(centre_dir);
         let mut one = |offset: DVec3, colour: DVec3| {
             if let Some((dir, distance)) = light.toward(p, offset)

@@ -423,27 +423,18 @@ impl<'a> Tracer<'a> {
                 };
                 match full_area {
                     None => term(&mut local, sample.dir, lc, cos, backside),
-                    Some(a) => {
+                    Some(_) => {
                         let double = prim.flags.double_illuminate;
                         let back = fin.diffuse_back != 0.0;
-                        self.area_illumination(
-                            light,
-                            j,
-                            a,
-                            p,
-                            sample.dir,
-                            lc,
-                            st.light_points,
-                            |dir, c| {
-                                let cos = n.dot(dir);
-                                let backside = !double && cos < EPSILON;
-                                if !backside || back {
-                                    let mut t = DVec3::ZERO;
-                                    term(&mut t, dir, c, cos, backside);
-                                    local += t;
-                                }
-                            },
-                        );
+                        self.area_illumination(j, p, sample.dir, lc, st.light_points, |dir, c| {
+                            let cos = n.dot(dir);
+                            let backside = !double && cos < EPSILON;
+                            if !backside || back {
+                                let mut t = DVec3::ZERO;
+                                term(&mut t, dir, c, cos, backside);
+                                local += t;
+                            }
+                        });
                     }
                 }
             }
