@@ -1,14 +1,14 @@
 //! Render statistics (`--stats`): rays by kind and intersection tests by shape kind, counted per
 //! thread, and the time spent in the pipeline's phases.
 //!
-//! The tracer bumps plain counters in a thread-local block: an add to memory, no atomics and no
-//! test of whether statistics were asked for, so that a render without `--stats` pays next to
-//! nothing. [`crate::render::render_with_stats`] takes each tile's counts when the tile is done and
-//! sums them, so the totals are the same for any thread count or tile order.
+//! The tracer bumps plain counters in a thread-local block (no atomics), and only after one test of
+//! a process-wide flag, so that a render without `--stats` pays one predictable branch per hook.
+//! [`crate::render::render_with_stats`] takes each tile's counts when the tile is done and sums
+//! them, so the totals are the same for any thread count or tile order.
 
 use std::cell::Cell;
 use std::fmt;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 use crate::render::shapes::Shape;
@@ -72,6 +72,19 @@ const HITS: usize = TESTS + SHAPE_KINDS.len();
 /// Number of counters.
 pub const COUNTERS: usize = HITS + SHAPE_KINDS.len();
 
+/// Whether the tracer counts (set by the command line for `--stats` and the progress bar).
+static ENABLED: AtomicBool = AtomicBool::new(false);
+
+/// Turns counting on or off for the whole process.
+pub fn set_enabled(on: bool) {
+    ENABLED.store(on, Ordering::Relaxed);
+}
+
+#[inline(always)]
+fn enabled() -> bool {
+    ENABLED.load(Ordering::Relaxed)
+}
+
 thread_local! {
     static LOCAL: [Cell<u64>; COUNTERS] = const { [const { Cell::new(0) }; COUNTERS] };
 }
@@ -79,21 +92,28 @@ thread_local! {
 /// Adds one to counter `i` of this thread.
 #[inline(always)]
 pub fn bump(i: usize) {
-    LOCAL.with(|c| c[i].set(c[i].get() + 1));
+    if enabled() {
+        LOCAL.with(|c| c[i].set(c[i].get() + 1));
+    }
 }
 
 /// Records that a ray reached trace level `level`.
 #[inline(always)]
 pub fn level(level: u32) {
-    LOCAL.with(|c| {
-        let m = &c[ray::MAX_LEVEL];
-        m.set(m.get().max(u64::from(level)))
-    });
+    if enabled() {
+        LOCAL.with(|c| {
+            let m = &c[ray::MAX_LEVEL];
+            m.set(m.get().max(u64::from(level)))
+        });
+    }
 }
 
 /// Counts an intersection test of `shape`.
 #[inline(always)]
 pub fn test(shape: &Shape) -> usize {
+    if !enabled() {
+        return 0;
+    }
     let k = shape_kind(shape);
     bump(TESTS + k);
     k
@@ -365,6 +385,7 @@ mod tests {
 
     #[test]
     fn counters_are_per_thread_and_taken_once() {
+        set_enabled(true);
         take();
         bump(ray::CAMERA);
         bump(ray::CAMERA);

@@ -212,8 +212,9 @@ fn quality_levels_do_what_povray_does() {
 }
 
 fn stats_lines(log: &str) -> Vec<String> {
-    // Everything but the times, which differ from run to run.
+    // The counts, without the times, which differ from run to run (and without what mpirun prints).
     log.lines()
+        .skip_while(|l| !l.starts_with("Render Statistics"))
         .take_while(|l| !l.starts_with("Time by phase"))
         .map(str::to_string)
         .collect()
@@ -234,6 +235,7 @@ fn stats_count_rays_and_tests_the_same_for_any_thread_count() {
     };
     let one = run("1");
     let two = run("2");
+    assert!(stats_lines(&one).len() > 10, "{one}");
     assert_eq!(stats_lines(&one), stats_lines(&two), "{one}\n{two}");
     let num = |label: &str| -> u64 {
         one.lines()
@@ -284,6 +286,24 @@ fn animation_numbers_frames_and_advances_the_clock() {
     assert!(log.contains("frame 4 clock 0.333"), "{log}");
     // The ball moves between frames.
     assert!(pixels(&dir.join("clock02.png")) != pixels(&dir.join("clock04.png")));
+    // POV-Ray 3.7's numbering (checked with povray): as many digits as the final frame number has,
+    // after the name given with +O.
+    run_ok(
+        whitted()
+            .current_dir(&dir)
+            .arg(format!("+I{}", s.display()))
+            .args(["+W16", "+H12", "+KFI1", "+KFF5", "+SF4", "+EF4", "-GD"]),
+    );
+    assert!(dir.join("clock4.png").exists());
+    run_ok(
+        whitted()
+            .current_dir(&dir)
+            .arg(format!("+I{}", s.display()))
+            .args([
+                "+W16", "+H12", "+KFI8", "+KFF12", "+SF8", "+EF8", "+Ocl.png", "-GD",
+            ]),
+    );
+    assert!(dir.join("cl08.png").exists());
 }
 
 #[test]
@@ -386,6 +406,7 @@ fn mpi_ranks_give_the_single_process_image_and_statistics() {
         std::fs::read(&single).unwrap() == std::fs::read(&split).unwrap(),
         "3 ranks give another file than one process"
     );
+    assert!(stats_lines(&log1).len() > 10, "{log1}");
     assert_eq!(stats_lines(&log1), stats_lines(&log3), "{log1}\n{log3}");
     assert!(log3.contains("1 thread(s) x 3 process(es)"), "{log3}");
     // A region over 3 ranks.

@@ -251,6 +251,7 @@ fn render_frame(s: &Settings, frame: &Frame) -> ExitCode {
     let show = s
         .show_progress
         .unwrap_or_else(|| std::io::stderr().is_terminal());
+    stats::set_enabled(s.stats || show);
     let t_render = Instant::now();
     let (image, counts) = super::progress::render_with_progress(&scene, &options, show);
     report.set(Phase::Render, t_render.elapsed());

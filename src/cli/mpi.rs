@@ -58,6 +58,7 @@ pub fn render(s: &Settings, frames: &[Frame]) -> ExitCode {
         return ExitCode::FAILURE;
     };
     let world = universe.world();
+    crate::stats::set_enabled(s.stats);
     let (rank, size) = (world.rank() as usize, world.size() as usize);
     let pool = match rayon::ThreadPoolBuilder::new()
         .num_threads(s.threads.unwrap_or(0))
