@@ -175,7 +175,7 @@ fn flip_mean(a: &Path, b: &Path) -> f64 {
     let text = String::from_utf8_lossy(&out.stdout);
     text.lines()
         .find_map(|l| l.strip_prefix("FLIP mean:"))
-        .and_then(|v| v.trim().split_whitespace().next()?.parse().ok())
+        .and_then(|v| v.split_whitespace().next()?.parse().ok())
         .unwrap_or_else(|| panic!("no FLIP mean in: {text}"))
 }
 
