@@ -98,6 +98,10 @@ pub struct RenderArgs {
     /// below E, checked after 16, 32, 64, ... samples (INI: Target_Error=E). E.g. 0.01.
     #[arg(long)]
     pub target_error: Option<f64>,
+    /// With whitted's sampling: the scramble seed (INI: Sobol_Seed=S). Images with different seeds
+    /// have independent noise.
+    #[arg(long)]
+    pub seed: Option<u32>,
     /// Language version as with POV-Ray's +MV.
     #[arg(long = "language-version")]
     pub language_version: Option<f64>,
@@ -194,6 +198,9 @@ impl RenderArgs {
         }
         if let Some(t) = self.target_error {
             s.target_error = Some(t.max(0.0));
+        }
+        if let Some(seed) = self.seed {
+            s.sobol_seed = seed;
         }
         s.version = self.language_version;
         if let Some(c) = self.clock {

@@ -53,6 +53,10 @@ struct Study {
     povray: Vec<(u32, u32, Option<f64>)>,
 }
 
+/// The reference's scramble seed: different from the measured images' (0), so that its own
+/// remaining noise is independent of theirs.
+const REFERENCE_SEED: u32 = 7919;
+
 const COMMON: &str = "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n";
 
 fn objects() -> &'static str {
@@ -80,12 +84,7 @@ fn camera(blur: u32) -> String {
 }
 
 fn area_scene(n: u32, _blur: u32) -> String {
-    format!(
-        "{COMMON}{}{}{}",
-        camera(0),
-        area_light(n),
-        objects()
-    )
+    format!("{COMMON}{}{}{}", camera(0), area_light(n), objects())
 }
 
 fn focal_scene(_n: u32, blur: u32) -> String {
@@ -97,12 +96,29 @@ fn focal_scene(_n: u32, blur: u32) -> String {
 }
 
 fn both_scene(n: u32, blur: u32) -> String {
-    format!("{COMMON}{}{}{}", camera(blur.max(1)), area_light(n), objects())
+    format!(
+        "{COMMON}{}{}{}",
+        camera(blur.max(1)),
+        area_light(n),
+        objects()
+    )
 }
 
 fn studies(big: bool) -> Vec<Study> {
-    let mut area = vec![(2, 0, None), (4, 0, None), (8, 0, None), (4, 0, Some(0.1)), (8, 0, Some(0.1))];
-    let mut focal = vec![(1, 7, None), (1, 19, None), (1, 37, None), (1, 100, None), (1, 300, None)];
+    let mut area = vec![
+        (2, 0, None),
+        (4, 0, None),
+        (8, 0, None),
+        (4, 0, Some(0.1)),
+        (8, 0, Some(0.1)),
+    ];
+    let mut focal = vec![
+        (1, 7, None),
+        (1, 19, None),
+        (1, 37, None),
+        (1, 100, None),
+        (1, 300, None),
+    ];
     let mut both = vec![(3, 7, Some(0.3)), (5, 19, Some(0.3)), (8, 37, Some(0.1))];
     if big {
         area.extend([(16, 0, None), (16, 0, Some(0.1))]);
@@ -184,7 +200,12 @@ fn timed(program: &Path, args: &[OsString]) -> Result<Duration, String> {
     Ok(wall)
 }
 
-fn whitted_args(scene: &Path, out: &Path, w: u32, h: u32, samples: u32, target: Option<f64>) -> Vec<OsString> {
+fn whitted_args(
+    scene: &Path,
+    out: &Path,
+    (w, h): (u32, u32),
+    (samples, target, seed): (u32, Option<f64>, u32),
+) -> Vec<OsString> {
     let mut v: Vec<OsString> = vec!["render".into(), scene.into()];
     let mut push = |s: String| v.push(s.into());
     push("--width".into());
@@ -201,6 +222,8 @@ fn whitted_args(scene: &Path, out: &Path, w: u32, h: u32, samples: u32, target: 
         push("--target-error".into());
         push(t.to_string());
     }
+    push("--seed".into());
+    push(seed.to_string());
     push("--output".into());
     v.push(out.into());
     v
@@ -275,7 +298,10 @@ fn whitted_time_for(points: &[Point], e: f64, key: fn(&Point) -> f64) -> Option<
 fn markdown(name: &str, about: &str, points: &[Point], summary: &mut String) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "### {name}: {about}\n");
-    let _ = writeln!(s, "| renderer | setting | wall s | FLIP | relMSE | whitted s at this FLIP | ratio |");
+    let _ = writeln!(
+        s,
+        "| renderer | setting | wall s | FLIP | relMSE | whitted s at this FLIP | ratio |"
+    );
     let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|");
     let mut ratios = Vec::new();
     for p in points {
@@ -311,7 +337,11 @@ fn markdown(name: &str, about: &str, points: &[Point], summary: &mut String) -> 
                 b.setting,
                 b.wall,
                 b.flip,
-                if min_ratio.is_finite() { format!("{min_ratio:.1}x") } else { "-".into() }
+                if min_ratio.is_finite() {
+                    format!("{min_ratio:.1}x")
+                } else {
+                    "-".into()
+                }
             )
         }
         None => writeln!(summary, "| {name} | no POV-Ray run | - | - |"),
@@ -332,17 +362,28 @@ fn svg(panels: &[(String, Vec<Point>)]) -> String {
     let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
     for (k, (name, pts)) in panels.iter().enumerate() {
         let ox = k as f64 * pw;
-        let good: Vec<&Point> = pts.iter().filter(|p| p.wall > 0.0 && p.flip > 0.0).collect();
+        let good: Vec<&Point> = pts
+            .iter()
+            .filter(|p| p.wall > 0.0 && p.flip > 0.0)
+            .collect();
         if good.is_empty() {
             continue;
         }
-        let (t0, t1) = good.iter().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.wall), b.max(p.wall)));
-        let (e0, e1) = good.iter().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.flip), b.max(p.flip)));
+        let (t0, t1) = good.iter().fold((f64::MAX, f64::MIN), |(a, b), p| {
+            (a.min(p.wall), b.max(p.wall))
+        });
+        let (e0, e1) = good.iter().fold((f64::MAX, f64::MIN), |(a, b), p| {
+            (a.min(p.flip), b.max(p.flip))
+        });
         let (lt0, lt1) = ((t0 * 0.8).log10(), (t1 * 1.25).log10());
         let (le0, le1) = ((e0 * 0.8).log10(), (e1 * 1.25).log10());
         let x = |t: f64| ox + m + (t.log10() - lt0) / (lt1 - lt0) * (pw - 1.5 * m);
         let y = |e: f64| ph - m - (e.log10() - le0) / (le1 - le0) * (ph - 1.8 * m);
-        let _ = writeln!(s, r#"<text x="{}" y="16" font-weight="bold">{name}</text>"#, ox + m);
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="16" font-weight="bold">{name}</text>"#,
+            ox + m
+        );
         let _ = writeln!(
             s,
             r##"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#888"/>"##,
@@ -351,7 +392,12 @@ fn svg(panels: &[(String, Vec<Point>)]) -> String {
             pw - 1.5 * m,
             ph - 1.8 * m
         );
-        let _ = writeln!(s, r#"<text x="{}" y="{}">wall time (s, log)</text>"#, ox + pw / 2.0 - 40.0, ph - 12.0);
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{}">wall time (s, log)</text>"#,
+            ox + pw / 2.0 - 40.0,
+            ph - 12.0
+        );
         let _ = writeln!(
             s,
             r#"<text x="{}" y="{}" transform="rotate(-90 {} {})">FLIP mean (log)</text>"#,
@@ -360,14 +406,37 @@ fn svg(panels: &[(String, Vec<Point>)]) -> String {
             ox + 14.0,
             ph / 2.0 + 30.0
         );
-        let _ = writeln!(s, r#"<text x="{}" y="{}">{t0:.2}</text>"#, ox + m, ph - m + 14.0);
-        let _ = writeln!(s, r#"<text x="{}" y="{}" text-anchor="end">{t1:.2}</text>"#, ox + pw - 0.5 * m, ph - m + 14.0);
-        let _ = writeln!(s, r#"<text x="{}" y="{}" text-anchor="end">{e1:.3}</text>"#, ox + m - 3.0, 0.8 * m + 10.0);
-        let _ = writeln!(s, r#"<text x="{}" y="{}" text-anchor="end">{e0:.4}</text>"#, ox + m - 3.0, ph - m);
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{}">{t0:.2}</text>"#,
+            ox + m,
+            ph - m + 14.0
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{}" text-anchor="end">{t1:.2}</text>"#,
+            ox + pw - 0.5 * m,
+            ph - m + 14.0
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{}" text-anchor="end">{e1:.3}</text>"#,
+            ox + m - 3.0,
+            0.8 * m + 10.0
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{}" text-anchor="end">{e0:.4}</text>"#,
+            ox + m - 3.0,
+            ph - m
+        );
         for (renderer, colour) in [("povray", "#d95f02"), ("whitted", "#1b9e77")] {
             let mut line: Vec<&&Point> = good.iter().filter(|p| p.renderer == renderer).collect();
             line.sort_by(|a, b| a.wall.total_cmp(&b.wall));
-            let path: Vec<String> = line.iter().map(|p| format!("{:.1},{:.1}", x(p.wall), y(p.flip))).collect();
+            let path: Vec<String> = line
+                .iter()
+                .map(|p| format!("{:.1},{:.1}", x(p.wall), y(p.flip)))
+                .collect();
             if !path.is_empty() {
                 let _ = writeln!(
                     s,
@@ -388,8 +457,18 @@ fn svg(panels: &[(String, Vec<Point>)]) -> String {
                 );
             }
         }
-        let _ = writeln!(s, r##"<text x="{}" y="{}" fill="#d95f02">POV-Ray</text>"##, ox + pw - 110.0, 0.8 * m + 14.0);
-        let _ = writeln!(s, r##"<text x="{}" y="{}" fill="#1b9e77">whitted Sobol</text>"##, ox + pw - 110.0, 0.8 * m + 28.0);
+        let _ = writeln!(
+            s,
+            r##"<text x="{}" y="{}" fill="#d95f02">POV-Ray</text>"##,
+            ox + pw - 110.0,
+            0.8 * m + 14.0
+        );
+        let _ = writeln!(
+            s,
+            r##"<text x="{}" y="{}" fill="#1b9e77">whitted Sobol</text>"##,
+            ox + pw - 110.0,
+            0.8 * m + 28.0
+        );
     }
     s.push_str("</svg>\n");
     s
@@ -414,7 +493,8 @@ pub fn run(args: &BenchSamplingArgs) -> ExitCode {
 fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
     let out = &args.out;
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let exe = std::env::current_exe().map_err(|e| format!("cannot find the whitted executable: {e}"))?;
+    let exe =
+        std::env::current_exe().map_err(|e| format!("cannot find the whitted executable: {e}"))?;
     let povray = find_povray();
     if povray.is_none() {
         eprintln!("whitted bench-sampling: povray is not installed; measuring whitted only");
@@ -428,17 +508,33 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
     );
     let mut panels = Vec::new();
     for st in studies(args.big) {
-        if args.only.as_ref().is_some_and(|o| !st.name.contains(o.as_str())) {
+        if args
+            .only
+            .as_ref()
+            .is_some_and(|o| !st.name.contains(o.as_str()))
+        {
             continue;
         }
         eprintln!("whitted bench-sampling: {} ({})", st.name, st.about);
         // whitted renders the scene written for POV-Ray's highest setting (its own sampler ignores
         // the grid sizes and blur_samples, but the light and lens are the same).
-        let &(n_max, b_max, _) = st.povray.iter().max_by_key(|c| (c.0, c.1)).unwrap_or(&(8, 37, None));
+        let &(n_max, b_max, _) = st
+            .povray
+            .iter()
+            .max_by_key(|c| (c.0, c.1))
+            .unwrap_or(&(8, 37, None));
         let wscene = out.join(format!("{}.pov", st.name));
         std::fs::write(&wscene, (st.scene)(n_max, b_max)).map_err(|e| e.to_string())?;
         let refpath = out.join(format!("{}-reference.png", st.name));
-        let t = timed(&exe, &whitted_args(&wscene, &refpath, w, h, args.reference_samples, None))?;
+        let t = timed(
+            &exe,
+            &whitted_args(
+                &wscene,
+                &refpath,
+                (w, h),
+                (args.reference_samples, None, REFERENCE_SEED),
+            ),
+        )?;
         eprintln!("  reference: {:.1} s", t.as_secs_f64());
         let reference = load(&refpath).map_err(|e| e.to_string())?;
         let mut points = Vec::new();
@@ -457,21 +553,39 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
                     setting.push(format!("blur_samples {blur}"));
                 }
                 setting.push(aa.map_or("-A".into(), |t| format!("+A{t}")));
-                let p = Point { renderer: "povray", setting: setting.join(", "), wall: t.as_secs_f64(), flip: f, rel_mse: r };
+                let p = Point {
+                    renderer: "povray",
+                    setting: setting.join(", "),
+                    wall: t.as_secs_f64(),
+                    flip: f,
+                    rel_mse: r,
+                };
                 eprintln!("  povray {}: {:.2} s FLIP {:.4}", p.setting, p.wall, p.flip);
                 points.push(p);
             }
         }
         for (k, &(samples, target)) in whitted_ladder(args.big).iter().enumerate() {
             let img = out.join(format!("{}-whitted{k}.png", st.name));
-            let t = timed(&exe, &whitted_args(&wscene, &img, w, h, samples, target))?;
+            let t = timed(
+                &exe,
+                &whitted_args(&wscene, &img, (w, h), (samples, target, 0)),
+            )?;
             let (f, r) = errors(&reference, &img)?;
             let setting = match target {
                 Some(e) => format!("--target-error {e} (max {samples})"),
                 None => format!("--samples {samples}"),
             };
-            let p = Point { renderer: "whitted", setting, wall: t.as_secs_f64(), flip: f, rel_mse: r };
-            eprintln!("  whitted {}: {:.2} s FLIP {:.4}", p.setting, p.wall, p.flip);
+            let p = Point {
+                renderer: "whitted",
+                setting,
+                wall: t.as_secs_f64(),
+                flip: f,
+                rel_mse: r,
+            };
+            eprintln!(
+                "  whitted {}: {:.2} s FLIP {:.4}",
+                p.setting, p.wall, p.flip
+            );
             points.push(p);
         }
         report.push_str(&markdown(st.name, st.about, &points, &mut summary));
@@ -496,12 +610,22 @@ mod tests {
     use super::*;
 
     fn pt(renderer: &'static str, wall: f64, flip: f64) -> Point {
-        Point { renderer, setting: String::new(), wall, flip, rel_mse: flip }
+        Point {
+            renderer,
+            setting: String::new(),
+            wall,
+            flip,
+            rel_mse: flip,
+        }
     }
 
     #[test]
     fn interpolates_whitted_time_in_log_log() {
-        let pts = vec![pt("whitted", 1.0, 0.04), pt("whitted", 4.0, 0.01), pt("povray", 10.0, 0.02)];
+        let pts = vec![
+            pt("whitted", 1.0, 0.04),
+            pt("whitted", 4.0, 0.01),
+            pt("povray", 10.0, 0.02),
+        ];
         let t = whitted_time_for(&pts, 0.02, |p| p.flip).unwrap();
         assert!((t - 2.0).abs() < 1e-9, "{t}");
         assert_eq!(whitted_time_for(&pts, 0.001, |p| p.flip), None);
@@ -510,15 +634,27 @@ mod tests {
 
     #[test]
     fn rel_mse_of_identical_images_is_zero_and_grows() {
-        let a = Image { width: 1, height: 1, pixels: vec![[0.5, 0.5, 0.5]] };
-        let b = Image { width: 1, height: 1, pixels: vec![[0.6, 0.5, 0.5]] };
+        let a = Image {
+            width: 1,
+            height: 1,
+            pixels: vec![[0.5, 0.5, 0.5]],
+        };
+        let b = Image {
+            width: 1,
+            height: 1,
+            pixels: vec![[0.6, 0.5, 0.5]],
+        };
         assert_eq!(rel_mse(&a, &a), 0.0);
         assert!(rel_mse(&a, &b) > 0.0);
     }
 
     #[test]
     fn report_and_plot_hold_every_point() {
-        let pts = vec![pt("povray", 8.0, 0.03), pt("whitted", 0.5, 0.05), pt("whitted", 1.0, 0.02)];
+        let pts = vec![
+            pt("povray", 8.0, 0.03),
+            pt("whitted", 0.5, 0.05),
+            pt("whitted", 1.0, 0.02),
+        ];
         let mut summary = String::new();
         let md = markdown("s", "about", &pts, &mut summary);
         assert_eq!(md.matches("| povray |").count(), 1);

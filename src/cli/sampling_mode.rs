@@ -14,5 +14,6 @@ pub fn sobol_options(s: &Settings) -> Option<SobolOptions> {
     Some(SobolOptions {
         samples: s.sobol_samples.unwrap_or(DEFAULT_MAX_SAMPLES),
         target_error: s.target_error,
+        seed: s.sobol_seed,
     })
 }

@@ -63,6 +63,8 @@ pub struct Settings {
     pub sobol_samples: Option<u32>,
     /// Sobol mode: per-pixel target error (`Target_Error=`).
     pub target_error: Option<f64>,
+    /// Sobol mode: scramble seed (`Sobol_Seed=`).
+    pub sobol_seed: u32,
     pub library_paths: Vec<PathBuf>,
     pub output_type: OutputType,
     pub bits_per_color: u8,
@@ -113,6 +115,7 @@ impl Default for Settings {
             aa_gamma: 2.5,
             sobol_samples: None,
             target_error: None,
+            sobol_seed: 0,
             library_paths: Vec::new(),
             output_type: OutputType::Png,
             bits_per_color: 8,
@@ -433,6 +436,7 @@ impl Settings {
             "jitter" => self.jitter = b(v)?,
             "sobol_samples" => self.sobol_samples = Some(num::<u32>(what, v)?.clamp(1, 65536)),
             "target_error" => self.target_error = Some(num::<f64>(what, v)?.max(0.0)),
+            "sobol_seed" => self.sobol_seed = num::<u32>(what, v)?,
             "jitter_amount" => self.jitter_amount = num::<f64>(what, v)?.clamp(0.0, 1.0),
             "antialias_gamma" => self.aa_gamma = num(what, v)?,
             "library_path" => self.library_paths.push(PathBuf::from(v)),

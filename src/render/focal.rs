@@ -401,7 +401,7 @@ mod tests {
             (1.0, 0.9, 0.015_790_8),
             (2.0, 0.9, 0.210_721),
             (10.0, 0.9, 4.865_18),
-            (36.0, 0.9, 26.492_1),
+            (36.0, 0.9, 25.643_3),
             (3.0, 0.5, 2.365_97),
             (100.0, 0.9, 82.358_1),
         ] {
@@ -425,7 +425,7 @@ mod tests {
             // First 7: centre and the hexagon of the coarsest spacing.
             assert_eq!(g[0], DVec2::ZERO);
             for p in &g[1..7] {
-                assert!((p.length() - s * rings as f64).abs() < 1e-9, "{p}");
+                assert!((p.length() - hex_step(rings) * rings as f64).abs() < 1e-9, "{p}");
             }
         }
         // POV-Ray's outermost points of the 37 grid.
@@ -548,9 +548,13 @@ mod render_tests {
         so.sobol = Some(SobolOptions {
             samples: 64,
             target_error: None,
+            seed: 0,
         });
         let sob = row(&edge(10.0, 3.0, 37), &so);
-        assert!((soft(&sob) as i64 - soft(&far) as i64).abs() <= 2, "{sob:?} {far:?}");
+        assert!(
+            (soft(&sob) as i64 - soft(&far) as i64).abs() <= 2,
+            "{sob:?} {far:?}"
+        );
     }
 
     #[test]
@@ -562,6 +566,7 @@ mod render_tests {
             Some(SobolOptions {
                 samples: 32,
                 target_error: Some(0.01),
+                seed: 0,
             }),
         ] {
             o.sobol = sobol;

@@ -27,6 +27,9 @@ pub struct SobolOptions {
     pub samples: u32,
     /// Target error per pixel on display-encoded values in [0, 1] (`None`: always `samples`).
     pub target_error: Option<f64>,
+    /// Scramble seed: images with different seeds have independent errors (a reference image for
+    /// measuring error must not share the seed of the image measured).
+    pub seed: u32,
 }
 
 /// Samples before the first stopping test.
@@ -36,7 +39,8 @@ const MAX_SAMPLES: u32 = 1 << 16;
 
 /// Per-pixel scramble seed.
 pub(crate) fn pixel_seed(px: u32, py: u32) -> u32 {
-    let mut h = u64::from(px).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ u64::from(py).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
+    let mut h = u64::from(px).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ u64::from(py).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
     h ^= h >> 31;
     h = h.wrapping_mul(0xBF58_476D_1CE4_E5B9);
     h ^= h >> 29;
@@ -82,7 +86,7 @@ fn encode(v: f64) -> f64 {
 pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) -> Color {
     let camera = &s.tracer.scene.camera;
     let (w, h) = s.frame();
-    let seed = pixel_seed(px, py);
+    let seed = pixel_seed(px, py) ^ pixel_seed(o.seed, 0x5EED);
     let max = o.samples.clamp(1, MAX_SAMPLES);
     // Lens radius: POV-Ray's lens points fill a disc of radius 0.5 scaled by aperture / 2.
     let lens = camera.focal_blur.as_ref().map(|fb| fb.radius * 0.5);
@@ -157,7 +161,10 @@ mod tests {
             sum += d;
         }
         // A quarter of the area lies within radius 0.5.
-        assert!((f64::from(inner) / f64::from(n) - 0.25).abs() < 0.005, "{inner}");
+        assert!(
+            (f64::from(inner) / f64::from(n) - 0.25).abs() < 0.005,
+            "{inner}"
+        );
         assert!(sum.length() / f64::from(n) < 0.01);
     }
 
@@ -178,13 +185,15 @@ mod tests {
         let (mut e_sobol, mut e_rand) = (0.0, 0.0);
         let trials = 64;
         for t in 0..trials {
-            let (mut a, mut b) = (0.0, 0.0);
+            let (mut a, mut b) = (0.0f64, 0.0f64);
             for i in 0..1024u32 {
                 a += f(DVec2::new(
                     f64::from(sobol_burley::sample(i, 0, t)),
                     f64::from(sobol_burley::sample(i, 1, t)),
                 ));
-                let r = |salt| super::super::sampling::hash_jitter(i64::from(i), i64::from(t), salt) + 0.5;
+                let r = |salt| {
+                    super::super::sampling::hash_jitter(i64::from(i), i64::from(t), salt) + 0.5
+                };
                 b += f(DVec2::new(r(1), r(2)));
             }
             e_sobol += (a / 1024.0 - truth).powi(2);
