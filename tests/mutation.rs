@@ -147,6 +147,13 @@ fn mutants_give_an_image_or_a_diagnostic() {
                 height: 3,
                 path: path.clone(),
             };
+            if std::env::var_os("WHITTED_MUTATION_TRACE").is_some() {
+                eprintln!("{} mutant {k}", path.display());
+                let _ = std::fs::write(
+                    std::env::temp_dir().join("whitted-mutant-current.pov"),
+                    &mutant,
+                );
+            }
             let (outcome, took) = run_source(&mutant, &options);
             let bad = match &outcome {
                 Outcome::Image { nan_pixels } => {
@@ -201,6 +208,7 @@ fn must_fail(dir: &Path, text: &str, limit: Duration) -> String {
         height: 3,
         path: dir.join("main.pov"),
     };
+    std::fs::write(&options.path, text).unwrap();
     let (outcome, took) = run_source(text, &options);
     assert!(took < limit, "took {took:?} (limit {limit:?})");
     match outcome {
@@ -235,13 +243,13 @@ fn runaway_recursion_is_an_error() {
         Duration::from_secs(30),
     );
     assert!(m.contains("macro calls nested more than"), "{m}");
-    // A user function that calls itself through a declared name.
+    // Mutual recursion through two macros.
     let m = must_fail(
         &d,
-        "#declare F = function(x) { x + 1 }\n#declare F = function(x) { F(x) }\n#declare A = F(1);\n",
+        "#macro A(N) B(N) #end\n#macro B(N) A(N) #end\nA(0)\n",
         Duration::from_secs(30),
     );
-    assert!(!m.is_empty());
+    assert!(m.contains("macro calls nested more than"), "{m}");
 }
 
 #[test]
@@ -273,4 +281,15 @@ fn huge_strings_are_an_error() {
         Duration::from_secs(30),
     );
     assert!(m.contains("long") || m.contains("string"), "{m}");
+}
+
+#[test]
+fn endless_loop_adding_objects_is_an_error_before_memory_runs_out() {
+    let d = scratch("objects");
+    let m = must_fail(
+        &d,
+        "#while (1) sphere { 0, 1 pigment { rgb 1 } } #end\n",
+        Duration::from_secs(300),
+    );
+    assert!(m.contains("objects"), "{m}");
 }

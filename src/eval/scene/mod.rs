@@ -35,6 +35,10 @@ use self::object::{complete_top_level, csg_body, is_object_keyword, object_block
 use super::interp::{Diag, Interp};
 use super::value::Value;
 
+/// How many objects a scene may build: an endless loop that adds objects must end in an error
+/// before it exhausts memory (the iteration limit alone comes too late for that).
+pub const MAX_OBJECTS: usize = 2_000_000;
+
 /// What the top-level statements have built so far.
 #[derive(Debug)]
 pub struct SceneState<'a> {
@@ -47,6 +51,8 @@ pub struct SceneState<'a> {
     pub noise_generator_set: bool,
     /// The first top-level statement (where scene-wide warnings point).
     pub first_statement: Option<Span>,
+    /// Objects built so far, nested ones included (bounded by [`MAX_OBJECTS`]).
+    pub objects_made: usize,
     _marker: std::marker::PhantomData<&'a ()>,
 }
 
@@ -62,6 +68,7 @@ impl Default for SceneState<'_> {
             camera_seen: None,
             noise_generator_set: false,
             first_statement: None,
+            objects_made: 0,
             _marker: std::marker::PhantomData,
         }
     }

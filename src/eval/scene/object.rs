@@ -208,6 +208,17 @@ pub fn object_block<'a>(
     span: Span,
 ) -> Result<ObjectValue, Diag> {
     let kw = blk.keyword;
+    ip.scene.objects_made += 1;
+    if ip.scene.objects_made > super::MAX_OBJECTS {
+        return Err(Diag::error(
+            span,
+            format!(
+                "more than {} objects: is a loop endless?",
+                super::MAX_OBJECTS
+            ),
+        )
+        .with_label("this object would be one too many"));
+    }
     let mut b = Body::of(blk, span);
     let mut ov = if kw == "object" {
         object_start(ip, &mut b, span)?
