@@ -45,7 +45,7 @@ pub fn refine(t: f64, f: impl Fn(f64) -> (f64, f64)) -> f64 {
 /// the plane (a point on it, or `|distance|`).
 pub fn planar(ray: &Ray, t: f64, normal: DVec3, distance: f64, magnitude: f64) -> (f64, f64) {
     let len = normal.length();
-    if !(len > 0.0) || !len.is_finite() {
+    if len.is_nan() || len <= 0.0 || len.is_infinite() {
         return (t, at_error(ray, t) + gamma(4) * magnitude);
     }
     let n = normal / len;

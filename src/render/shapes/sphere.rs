@@ -21,14 +21,14 @@ impl Sphere {
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let oc = ray.origin - self.center;
         let a = ray.dir.length_squared();
-        if !(a > 0.0) || !a.is_finite() {
+        if a.is_nan() || a <= 0.0 || a.is_infinite() {
             return None;
         }
         let b = oc.dot(ray.dir);
         let l = oc - ray.dir * (b / a);
         let r2 = self.radius * self.radius;
         let disc = a * (r2 - l.length_squared());
-        if !(disc >= 0.0) {
+        if disc.is_nan() || disc < 0.0 {
             return None;
         }
         let q = -(b + b.signum() * disc.sqrt());
