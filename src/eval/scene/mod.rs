@@ -36,6 +36,10 @@ use self::object::{complete_top_level, csg_body, is_object_keyword, object_block
 use super::interp::{Diag, Interp};
 use super::value::Value;
 
+/// How many objects a scene may build: an endless loop that adds objects must end in an error
+/// before it exhausts memory (the iteration limit alone comes too late for that).
+pub const MAX_OBJECTS: usize = 2_000_000;
+
 /// What the top-level statements have built so far.
 #[derive(Debug)]
 pub struct SceneState<'a> {
@@ -50,6 +54,8 @@ pub struct SceneState<'a> {
     pub first_statement: Option<Span>,
     /// Decoded image files by path, format and gamma handling (each file is read once).
     pub images: std::collections::HashMap<String, Arc<desc::ImageData>>,
+    /// Objects built so far, nested ones included (bounded by [`MAX_OBJECTS`]).
+    pub objects_made: usize,
     _marker: std::marker::PhantomData<&'a ()>,
 }
 
@@ -66,6 +72,7 @@ impl Default for SceneState<'_> {
             noise_generator_set: false,
             first_statement: None,
             images: std::collections::HashMap::new(),
+            objects_made: 0,
             _marker: std::marker::PhantomData,
         }
     }
