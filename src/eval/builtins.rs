@@ -267,6 +267,19 @@ impl<'a> Interp<'a> {
                 for a in args {
                     vals.push(self.arg_float(a)?);
                 }
+                if let Some(v) = &f.vector {
+                    let p = DVec3::new(
+                        vals.first().copied().unwrap_or(0.0),
+                        vals.get(1).copied().unwrap_or(0.0),
+                        vals.get(2).copied().unwrap_or(0.0),
+                    );
+                    return Ok(match v {
+                        super::value::VectorFunction::Transform(t) => {
+                            Value::Vector(Vector::v3(t.point(p)))
+                        }
+                        super::value::VectorFunction::Pigment(pig) => Value::Color(pig.eval(p)),
+                    });
+                }
                 super::function::call(&f.func.body, &vals)
                     .map(Value::Float)
                     .map_err(|m| {

@@ -83,7 +83,7 @@ impl Num {
     }
 }
 
-fn truth(v: f64) -> bool {
+pub(crate) fn truth(v: f64) -> bool {
     v.abs() > EPSILON
 }
 
@@ -163,6 +163,9 @@ impl<'a> Interp<'a> {
                 self.member(v, member, base.span, e.span)
             }
             ExprKind::Block(b) => self.block_value(b, e.span),
+            ExprKind::Directive(item) => {
+                self.expanded_value(std::slice::from_ref(&**item), e.span, "this directive")
+            }
         }
     }
 
@@ -200,7 +203,7 @@ impl<'a> Interp<'a> {
         self.binary_values(op, lv, l.span, rv, r.span, span)
     }
 
-    fn binary_values(
+    pub(crate) fn binary_values(
         &mut self,
         op: BinOp,
         lv: Value<'a>,

@@ -7,10 +7,10 @@ use std::sync::Arc;
 
 use super::builtins::{FLOAT_FUNCTIONS, apply_float};
 use super::interp::{Diag, EPSILON, Interp};
-use super::value::{FunctionValue, Value};
+use super::value::{FunctionValue, Value, VectorFunction};
 use crate::desc::{FnExpr, FunctionRef};
 use crate::diagnostics::Span;
-use crate::syntax::ast::{BinOp, Block, Body, Expr, ExprKind, ItemKind, Name, UnOp};
+use crate::syntax::ast::{BinOp, Block, Body, Expr, ExprKind, Item, ItemKind, Name, UnOp};
 
 /// The marker body of functions whose body is not a float expression (`function { pigment {...} }`).
 const UNSUPPORTED: &str = "unsupported";
@@ -40,9 +40,27 @@ impl<'a> Interp<'a> {
             Some(Body::Items(items)) => items.as_slice(),
             _ => &[],
         };
+        let mut vector = None;
         let body = match items {
             [item] => match &item.kind {
                 ItemKind::Expr(e) => self.compile_fn(e, &params)?,
+                ItemKind::Block(b) if b.keyword == "transform" || b.keyword == "pigment" => {
+                    vector = Some(match self.item_value(item)? {
+                        Value::Transform(t) => VectorFunction::Transform(t),
+                        Value::Pigment(p) => match crate::lower::probe::PigmentProbe::new(&p) {
+                            Ok(probe) => VectorFunction::Pigment(Arc::new(probe)),
+                            // Kept as a function that fails when called from the scene language.
+                            Err(_) => return Ok(self.unsupported_function(params, span)),
+                        },
+                        other => {
+                            return Err(Diag::error(
+                                item.span,
+                                format!("{} found in a function body", other.type_name()),
+                            ));
+                        }
+                    });
+                    FnExpr::Builtin(UNSUPPORTED, vec![])
+                }
                 // `function { spline {...} }`: a spline called like a function, `F(t)` giving a vector.
                 ItemKind::Block(b) if b.keyword == "spline" => {
                     return self.spline_block(b, item.span);
@@ -56,8 +74,21 @@ impl<'a> Interp<'a> {
         Ok(Value::Function(Arc::new(FunctionValue {
             params,
             func,
+            vector,
             span,
         })))
+    }
+
+    /// A function whose body cannot be evaluated (calls report "unsupported").
+    fn unsupported_function(&self, params: Vec<Name>, span: Span) -> Value<'a> {
+        Value::Function(Arc::new(FunctionValue {
+            params,
+            func: Arc::new(FunctionRef {
+                body: FnExpr::Builtin(UNSUPPORTED, vec![]),
+            }),
+            vector: None,
+            span,
+        }))
     }
 
     fn compile_fn(&mut self, e: &'a Expr, params: &[Name]) -> Result<FnExpr, Diag> {
@@ -177,6 +208,43 @@ impl<'a> Interp<'a> {
             }
             // `F(x,y,z).gray` of pigment and vector functions: only their float use is missing.
             ExprKind::Member(..) => FnExpr::Builtin(UNSUPPORTED, vec![]),
+            // `#if (C) x #else y #end` inside a body: the condition is decided now.
+            ExprKind::Directive(item) => match &item.kind {
+                ItemKind::Directive(crate::syntax::ast::Directive::If {
+                    branches,
+                    otherwise,
+                }) => {
+                    let mut chosen = otherwise.as_deref();
+                    for (cond, body) in branches {
+                        if super::expr::truth(self.expect_float(cond)?) {
+                            chosen = Some(body);
+                            break;
+                        }
+                    }
+                    match chosen {
+                        Some(
+                            [
+                                Item {
+                                    kind: ItemKind::Expr(inner),
+                                    ..
+                                },
+                            ],
+                        ) => self.compile_fn(inner, params)?,
+                        _ => {
+                            return Err(Diag::error(
+                                e.span,
+                                "the branch taken must be one float expression inside a function",
+                            ));
+                        }
+                    }
+                }
+                _ => {
+                    return Err(Diag::error(
+                        e.span,
+                        "only `#if` can stand in an expression inside a function",
+                    ));
+                }
+            },
             _ => {
                 return Err(Diag::error(
                     e.span,
@@ -200,6 +268,8 @@ fn mentions(e: &Expr, params: &[Name]) -> bool {
     match &e.kind {
         ExprKind::Ident(n) => params.contains(n),
         ExprKind::Number(_) | ExprKind::String(_) | ExprKind::Block(_) => false,
+        // Decided when the function is compiled; its branches may use the parameters.
+        ExprKind::Directive(_) => true,
         ExprKind::Vector(v) => v.iter().any(|c| mentions(c, params)),
         ExprKind::Unary(_, a) | ExprKind::Color(_, a) | ExprKind::Member(a, _) => {
             mentions(a, params)

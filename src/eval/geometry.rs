@@ -58,7 +58,8 @@ impl<'a> Interp<'a> {
                 };
                 let probe = self.probe(&obj, args[0].span)?;
                 let hit = probe.trace(origin, dir);
-                let (point, normal) = hit.map_or((DVec3::ZERO, DVec3::ZERO), |h| (h.point, h.normal));
+                let (point, normal) =
+                    hit.map_or((DVec3::ZERO, DVec3::ZERO), |h| (h.point, h.normal));
                 if let Some(target) = normal_target {
                     self.assign(&target, Value::Vector(Vector::v3(normal)), false);
                 }
@@ -96,10 +97,11 @@ impl<'a> Interp<'a> {
     fn object_arg(&mut self, arg: &'a Arg) -> Result<desc::Object, Diag> {
         match self.arg_value(arg)? {
             Value::Object(o) | Value::ObjectWithLights(o, _) => Ok(*o),
-            other => Err(
-                Diag::error(arg.span, format!("object identifier expected but {} found", other.type_name()))
-                    .with_label("not an object"),
-            ),
+            other => Err(Diag::error(
+                arg.span,
+                format!("object identifier expected but {} found", other.type_name()),
+            )
+            .with_label("not an object")),
         }
     }
 
@@ -111,10 +113,12 @@ impl<'a> Interp<'a> {
     /// The name of the declared vector variable that receives `trace()`'s normal.
     fn vector_variable(&mut self, arg: &'a Arg) -> Result<crate::syntax::ast::Name, Diag> {
         let name = match arg.items.as_slice() {
-            [Item {
-                kind: ItemKind::Expr(e),
-                ..
-            }] => match &e.kind {
+            [
+                Item {
+                    kind: ItemKind::Expr(e),
+                    ..
+                },
+            ] => match &e.kind {
                 ExprKind::Ident(n) => Some(n.clone()),
                 _ => None,
             },

@@ -928,6 +928,11 @@ impl<'a> Interp<'a> {
                 args
             };
         let required = def.params.iter().filter(|p| !p.optional).count();
+        if args.len() < required
+            && let Some(entries) = self.split_object_args(args, def.params.len())?
+        {
+            return self.bind_entries(def, entries, call_span);
+        }
         if args.len() > def.params.len() || args.len() < required {
             let expected = if required == def.params.len() {
                 format!("{}", def.params.len())
@@ -998,6 +1003,16 @@ impl<'a> Interp<'a> {
                 bound.push((param.name.clone(), entry));
             }
         }
+        Ok(self.open_macro_scope(def, bound, call_span))
+    }
+
+    /// Opens the macro's scope with its bound parameters.
+    fn open_macro_scope(
+        &mut self,
+        def: &'a ast::MacroDef,
+        bound: Vec<(Name, Entry<'a>)>,
+        call_span: Span,
+    ) -> (usize, usize) {
         let call_depth = self.calls.len();
         self.calls.push(CallSite {
             span: call_span,
@@ -1007,7 +1022,167 @@ impl<'a> Interp<'a> {
         self.macro_depth += 1;
         let scope_depth = self.push_scope();
         self.scopes[scope_depth].table.extend(bound);
-        Ok((scope_depth, call_depth))
+        (scope_depth, call_depth)
+    }
+
+    /// POV-Ray ends an expression after an object (or other non-numeric) value, so that
+    /// `Align_Object(Obj -y, <0,0,0>)` passes `Obj` and `-y` as two arguments (commas between macro
+    /// arguments are optional). Used only when a call has too few arguments: when one of them is a
+    /// `+`/`-` chain starting with such a value, every argument is evaluated here, in order, and the
+    /// chain is split. `None` when no argument is such a chain.
+    fn split_object_args(
+        &mut self,
+        args: &'a [ast::Arg],
+        params: usize,
+    ) -> Result<Option<Vec<(Option<Entry<'a>>, Span)>>, Diag> {
+        fn spine(e: &Expr) -> (&Expr, Vec<(ast::BinOp, &Expr)>) {
+            let mut terms = Vec::new();
+            let mut cur = e;
+            while let ExprKind::Binary(op @ (ast::BinOp::Add | ast::BinOp::Sub), l, r) = &cur.kind {
+                terms.push((*op, &**r));
+                cur = l;
+            }
+            terms.reverse();
+            (cur, terms)
+        }
+        let chain = |a: &'a ast::Arg| -> Option<&'a Expr> {
+            match a.items.as_slice() {
+                [
+                    Item {
+                        kind: ItemKind::Expr(e),
+                        ..
+                    },
+                ] if matches!(spine(e).0.kind, ExprKind::Ident(_) | ExprKind::Call { .. })
+                    && !spine(e).1.is_empty() =>
+                {
+                    Some(e)
+                }
+                _ => None,
+            }
+        };
+        // `M(object { O } -y)`: a block followed by more items.
+        let block_then_more =
+            |a: &'a ast::Arg| a.items.len() >= 2 && matches!(a.items[0].kind, ItemKind::Block(_));
+        if !args
+            .iter()
+            .any(|a| chain(a).is_some() || block_then_more(a))
+        {
+            return Ok(None);
+        }
+        let mut out = Vec::with_capacity(params);
+        for arg in args {
+            if block_then_more(arg) {
+                let (first, rest) = arg.items.split_at(1);
+                let v = self.item_value(&first[0])?;
+                out.push((Some(Entry::Value(v)), first[0].span));
+                let whole = rest[0].span.join(rest[rest.len() - 1].span);
+                let r = self.items_value(rest, whole)?.deep_clone();
+                out.push((Some(Entry::Value(r)), whole));
+                continue;
+            }
+            let Some(e) = chain(arg) else {
+                if arg.items.is_empty() {
+                    out.push((None, arg.span));
+                } else {
+                    let v = self.items_value(&arg.items, arg.span)?.deep_clone();
+                    out.push((Some(Entry::Value(v)), arg.span));
+                }
+                continue;
+            };
+            let (first, terms) = spine(e);
+            let v = self.eval_expr(first)?;
+            let numeric = super::expr::Num::of(&v).is_some() || matches!(v, Value::String(_));
+            let mut rest: Option<(Value<'a>, Span)> = None;
+            let mut acc = if numeric {
+                Some((v.clone(), first.span))
+            } else {
+                None
+            };
+            for (op, t) in terms {
+                let tv = self.eval_expr(t)?;
+                let next = match acc.take().or_else(|| rest.take()) {
+                    Some((a, sp)) => {
+                        let whole = sp.join(t.span);
+                        (self.binary_values(op, a, sp, tv, t.span, whole)?, whole)
+                    }
+                    // The first term after the object: its sign is a prefix.
+                    None => {
+                        let mut n = self.num(&tv, t.span, "a number")?;
+                        if op == ast::BinOp::Sub {
+                            for x in n.c.iter_mut().take(n.terms) {
+                                *x = -*x;
+                            }
+                        }
+                        (n.into_value(), t.span)
+                    }
+                };
+                if numeric {
+                    acc = Some(next);
+                } else {
+                    rest = Some(next);
+                }
+            }
+            if let Some((a, sp)) = acc {
+                out.push((Some(Entry::Value(a)), sp));
+                continue;
+            }
+            // The object itself, by reference when it is a plain identifier.
+            let entry = match &first.kind {
+                ExprKind::Ident(name) if !super::builtins::is_builtin_ident(name) => {
+                    match self.resolve_slot(name) {
+                        Some((scope, key)) => Entry::Alias { scope, name: key },
+                        None => Entry::Value(v),
+                    }
+                }
+                _ => Entry::Value(v),
+            };
+            out.push((Some(entry), first.span));
+            if let Some((r, sp)) = rest {
+                out.push((Some(Entry::Value(r)), sp));
+            }
+        }
+        Ok(Some(out))
+    }
+
+    /// Binds already evaluated arguments (see [`Interp::split_object_args`]).
+    fn bind_entries(
+        &mut self,
+        def: &'a ast::MacroDef,
+        entries: Vec<(Option<Entry<'a>>, Span)>,
+        call_span: Span,
+    ) -> Result<(usize, usize), Diag> {
+        let required = def.params.iter().filter(|p| !p.optional).count();
+        if entries.len() > def.params.len() || entries.len() < required {
+            return Err(Diag::error(
+                call_span,
+                format!(
+                    "macro `{}` takes {} argument{}, but {} {} given",
+                    def.name,
+                    def.params.len(),
+                    if def.params.len() == 1 { "" } else { "s" },
+                    entries.len(),
+                    if entries.len() == 1 { "was" } else { "were" }
+                ),
+            )
+            .with_note(def.name_span, "macro defined here"));
+        }
+        let mut bound = Vec::with_capacity(entries.len());
+        for (param, (entry, span)) in def.params.iter().zip(entries) {
+            match entry {
+                Some(e) => bound.push((param.name.clone(), e)),
+                None if param.optional => {}
+                None => {
+                    return Err(Diag::error(
+                        span,
+                        format!(
+                            "missing argument for parameter `{}` of macro `{}`",
+                            param.name, def.name
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(self.open_macro_scope(def, bound, call_span))
     }
 
     /// A macro called inside an expression: its body must leave exactly one item, whose value is the

@@ -122,7 +122,19 @@ pub struct FunctionValue {
     pub params: Vec<ast::Name>,
     /// The compiled body, shared with render-time function patterns.
     pub func: Arc<desc::FunctionRef>,
+    /// For `function { transform {...} }` and `function { pigment {...} }`: what a call from the scene
+    /// language gives (a vector or a colour); `func` is then the unsupported marker.
+    pub vector: Option<VectorFunction>,
     pub span: Span,
+}
+
+/// The vector- and colour-valued kinds of user function.
+#[derive(Debug, Clone, PartialEq)]
+pub enum VectorFunction {
+    /// `function { transform { T } }`: `F(x, y, z)` is the transformed point.
+    Transform(desc::Transform),
+    /// `function { pigment { P } }`: `F(x, y, z)` is the colour there.
+    Pigment(Arc<crate::lower::probe::PigmentProbe>),
 }
 
 /// Spline kinds.

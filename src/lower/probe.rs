@@ -73,7 +73,10 @@ impl Probe {
         let hit = self
             .geometry
             .closest(&ray, MIN_ISECT_DEPTH, f64::INFINITY, RayKind::Any)?;
-        let n = match (hit.shape.shading, &self.geometry.prims[hit.prim as usize].shape.shape) {
+        let n = match (
+            hit.shape.shading,
+            &self.geometry.prims[hit.prim as usize].shape.shape,
+        ) {
             (Some(n), _) => n,
             // POV-Ray's triangle normal is (P1 - P2) × (P3 - P2), the opposite of the renderer's
             // (which shading does not care about, but trace() reports it).
@@ -89,6 +92,33 @@ impl Probe {
     /// Whether `p` is inside the object (and all its clip objects), POV-Ray's `inside()`.
     pub fn inside(&self, p: DVec3) -> bool {
         self.solid.is_some_and(|s| self.geometry.inside(s, p))
+    }
+}
+
+/// A pigment lowered for `function { pigment { ... } }` called from the scene language.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PigmentProbe {
+    pigment: crate::render::texture::Pigment,
+}
+
+impl PigmentProbe {
+    /// Lowers a pigment; fails with the first part the renderer cannot evaluate.
+    pub fn new(p: &desc::Pigment) -> Result<PigmentProbe, String> {
+        let mut report = Report {
+            diags: Vec::new(),
+            strict: true,
+        };
+        let mut mats = Materials::default();
+        let pigment = mats.pigment(p, None, &mut report);
+        match report.diags.into_iter().find(|d| d.is_error()) {
+            Some(d) => Err(d.message),
+            None => Ok(PigmentProbe { pigment }),
+        }
+    }
+
+    /// The colour at a point.
+    pub fn eval(&self, p: DVec3) -> crate::color::Color {
+        self.pigment.eval(p)
     }
 }
 
@@ -175,7 +205,11 @@ impl BBox {
     }
 
     fn size(&self) -> DVec3 {
-        DVec3::new(self.size[0] as f64, self.size[1] as f64, self.size[2] as f64)
+        DVec3::new(
+            self.size[0] as f64,
+            self.size[1] as f64,
+            self.size[2] as f64,
+        )
     }
 
     /// `BOUNDS_VOLUME` (a product in `f32`; negative for an empty box).
@@ -418,8 +452,11 @@ fn cone_box(base: DVec3, r0: f64, apex: DVec3, r1: f64, m: &DAffine3) -> Option<
     let dist = tmpf / tlen;
     let c = coordinate_transform(origin, axis, r1, tlen);
     Some(
-        BBox::make(DVec3::new(-1.0, -1.0, dist), DVec3::new(2.0, 2.0, 1.0 - dist))
-            .transformed(&(*m * c)),
+        BBox::make(
+            DVec3::new(-1.0, -1.0, dist),
+            DVec3::new(2.0, 2.0, 1.0 - dist),
+        )
+        .transformed(&(*m * c)),
     )
 }
 
@@ -470,8 +507,11 @@ fn shape_box(
         } => cone_box(*cap, *cap_radius, *base, *base_radius, m).ok_or_else(degenerate)?,
         desc::Shape::Torus { major, minor } => {
             let (r1, r2) = (minor.abs(), major + minor.abs());
-            BBox::make(DVec3::new(-r2, -r1, -r2), DVec3::new(2.0 * r2, 2.0 * r1, 2.0 * r2))
-                .transformed(m)
+            BBox::make(
+                DVec3::new(-r2, -r1, -r2),
+                DVec3::new(2.0 * r2, 2.0 * r1, 2.0 * r2),
+            )
+            .transformed(m)
         }
         desc::Shape::Disc {
             center,
@@ -487,8 +527,7 @@ fn shape_box(
             )
             .transformed(&(*m * c))
         }
-        desc::Shape::Triangle { points }
-        | desc::Shape::SmoothTriangle { points, .. } => {
+        desc::Shape::Triangle { points } | desc::Shape::SmoothTriangle { points, .. } => {
             let p = points.map(|p| m.transform_point3(p));
             let lo = p[0].min(p[1]).min(p[2]) - DVec3::splat(EPSILON);
             let hi = p[0].max(p[1]).max(p[2]) + DVec3::splat(EPSILON);

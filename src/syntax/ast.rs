@@ -120,6 +120,9 @@ pub enum ExprKind {
     /// A block in expression position: `function { ... }` inside an expression, `object{...}` as a call
     /// argument handled via [`Arg`]. Rare; kept so every syntactic form has a home.
     Block(Box<Block>),
+    /// A conditional directive where an operand stands (`<1, #if (A) 2 #else 3 #end>`); the item is an
+    /// [`ItemKind::Directive`], and the items its branch leaves are the operand's value.
+    Directive(Box<Item>),
 }
 
 /// One argument of a call.

@@ -80,12 +80,123 @@ fn found_at(text: &str, pos: usize) -> String {
     format!("`{c}`")
 }
 
-/// A diagnostic for a pest error. `text` is the text that was parsed; `base` its offset in `file`.
-pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) -> Diagnostic {
-    let pos = match e.location {
+/// The byte offset (in the parsed text) where a pest error was found.
+pub(crate) fn error_pos(e: &Error<Rule>) -> usize {
+    match e.location {
         InputLocation::Pos(p) => p,
         InputLocation::Span((s, _)) => s,
+    }
+}
+
+/// Directives that start a statement: where parsing may resume after a syntax error.
+const STATEMENT_DIRECTIVES: &[&str] = &[
+    "declare", "local", "macro", "include", "version", "default", "if", "ifdef", "ifndef", "while",
+    "for", "switch", "debug", "warning", "error", "undef",
+];
+
+/// The first offset after `pos` where a statement starts at the beginning of a line, outside every
+/// bracket, string, comment and block directive: a `#declare`-like directive or a keyword followed by
+/// `{` (`sphere {`, `camera {`). `None` when there is none (the error left something open).
+pub(crate) fn resync_point(text: &str, pos: usize) -> Option<usize> {
+    let b = text.as_bytes();
+    let mut depth = 0usize;
+    let mut directives = 0usize;
+    let mut line_start = true;
+    let mut i = 0;
+    while i < b.len() {
+        let c = b[i];
+        if line_start && (c == b' ' || c == b'\t' || c == b'\r') {
+            i += 1;
+            continue;
+        }
+        let at_line_start = std::mem::replace(&mut line_start, false);
+        if at_line_start && i > pos && depth == 0 && directives == 0 && starts_statement(text, i) {
+            return Some(i);
+        }
+        match c {
+            b'\n' => {
+                line_start = true;
+                i += 1;
+            }
+            b'/' if b.get(i + 1) == Some(&b'/') => {
+                while i < b.len() && b[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if b.get(i + 1) == Some(&b'*') => {
+                let mut level = 0usize;
+                while i < b.len() {
+                    if b[i] == b'/' && b.get(i + 1) == Some(&b'*') {
+                        level += 1;
+                        i += 2;
+                    } else if b[i] == b'*' && b.get(i + 1) == Some(&b'/') {
+                        level = level.saturating_sub(1);
+                        i += 2;
+                        if level == 0 {
+                            break;
+                        }
+                    } else {
+                        i += 1;
+                    }
+                }
+            }
+            b'"' => {
+                i += 1;
+                while i < b.len() && b[i] != b'"' && b[i] != b'\n' {
+                    i += if b[i] == b'\\' { 2 } else { 1 };
+                }
+                i += 1;
+            }
+            b'{' | b'(' | b'[' => {
+                depth += 1;
+                i += 1;
+            }
+            b'}' | b')' | b']' => {
+                depth = depth.saturating_sub(1);
+                i += 1;
+            }
+            b'#' => {
+                let mut j = i + 1;
+                while j < b.len() && (b[j] == b' ' || b[j] == b'\t') {
+                    j += 1;
+                }
+                let start = j;
+                while j < b.len() && (b[j].is_ascii_alphanumeric() || b[j] == b'_') {
+                    j += 1;
+                }
+                match text.get(start..j).unwrap_or("") {
+                    "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro" => {
+                        directives += 1
+                    }
+                    "end" => directives = directives.saturating_sub(1),
+                    _ => {}
+                }
+                i = j.max(i + 1);
+            }
+            _ => i += 1,
+        }
+    }
+    None
+}
+
+/// Whether a statement starts at `i` (see [`resync_point`]).
+fn starts_statement(text: &str, i: usize) -> bool {
+    let rest = &text[i..];
+    let word_len = |s: &str| {
+        s.find(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_'))
+            .unwrap_or(s.len())
     };
+    if let Some(after) = rest.strip_prefix('#') {
+        let after = after.trim_start_matches([' ', '\t']);
+        return STATEMENT_DIRECTIVES.contains(&&after[..word_len(after)]);
+    }
+    let n = word_len(rest);
+    n > 0 && keywords::is_keyword(&rest[..n]) && rest[n..].trim_start().starts_with('{')
+}
+
+/// A diagnostic for a pest error. `text` is the text that was parsed; `base` its offset in `file`.
+pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) -> Diagnostic {
+    let pos = error_pos(e);
     let found = found_at(text, pos);
     let rest = text.get(pos..).unwrap_or("");
     let word_end = rest
@@ -127,7 +238,50 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
         n => format!("{} or {}", expected[..n - 1].join(", "), expected[n - 1]),
     };
     let trimmed = rest.trim_start_matches('#').trim_start_matches([' ', '\t']);
-    let mut d = if rest.starts_with('#')
+    let opens = open_at(text, pos);
+    let unclosed_string = rest.starts_with('"') && {
+        let mut chars = rest[1..].chars();
+        let mut closed = false;
+        while let Some(c) = chars.next() {
+            match c {
+                '\\' => {
+                    chars.next();
+                }
+                '"' => {
+                    closed = true;
+                    break;
+                }
+                _ => {}
+            }
+        }
+        !closed
+    };
+    let mut d = if unclosed_string {
+        Diagnostic::error(
+            Span::new(file, base + pos, base + pos + 1),
+            "this string is never closed",
+        )
+        .with_label("the string starts here")
+        .with_help("add the closing `\"`")
+    } else if rest.starts_with("/*") {
+        Diagnostic::error(
+            Span::new(file, base + pos, base + pos + 2),
+            "this comment is never closed",
+        )
+        .with_label("the comment starts here")
+        .with_help("block comments end with `*/` (and nest: each `/*` needs its own `*/`)")
+    } else if rest.starts_with(['}', ')', ']']) && opens.brackets.is_empty() {
+        let (close, open) = match rest.as_bytes()[0] {
+            b'}' => ('}', '{'),
+            b')' => (')', '('),
+            _ => (']', '['),
+        };
+        Diagnostic::error(
+            span,
+            format!("unexpected `{close}`: there is no open `{open}` it could close"),
+        )
+        .with_label(format!("unmatched `{close}`"))
+    } else if rest.starts_with('#')
         && ["end", "else", "elseif", "case", "range"].iter().any(|w| {
             trimmed.starts_with(w)
                 && !trimmed[w.len()..].starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_')
@@ -159,7 +313,6 @@ pub(crate) fn from_pest(e: &Error<Rule>, text: &str, file: FileId, base: usize) 
             .with_label(format!("expected {list}"))
     };
     // Point at the bracket or directive that is still open, which is usually where the mistake is.
-    let opens = open_at(text, pos);
     let closer_wanted = |c: &str| expected.contains(&c);
     if let Some(&(at, c)) = opens.brackets.last() {
         let want = match c {

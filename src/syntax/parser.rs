@@ -48,8 +48,42 @@ pub(crate) fn parse_text(text: &str, file: FileId) -> (Vec<Item>, Diagnostics) {
             };
             (items, b.diags.into_inner())
         }
-        Err(e) => (Vec::new(), vec![errors::from_pest(&e, text, file, 0)]),
+        Err(e) => (Vec::new(), recover(text, file, &e)),
     }
+}
+
+/// At most this many syntax errors are reported for one file.
+const MAX_SYNTAX_ERRORS: usize = 20;
+
+/// The diagnostics of a file that does not parse: the first error, then the errors found by parsing
+/// on from the next statement that starts outside every bracket and directive after it (typst-style
+/// recovery: later mistakes are reported too, without cascades from the first one).
+fn recover(text: &str, file: FileId, first: &pest::error::Error<Rule>) -> Diagnostics {
+    let mut diags = vec![errors::from_pest(first, text, file, 0)];
+    let mut pos = errors::error_pos(first);
+    while diags.len() < MAX_SYNTAX_ERRORS {
+        let Some(start) = errors::resync_point(text, pos) else {
+            break;
+        };
+        let rest = &text[start..];
+        match PovParser::parse(Rule::items_only, rest) {
+            Ok(mut pairs) => {
+                // The rest parses: its AST is dropped (the file has errors), its warnings and
+                // errors from building (unknown blocks, ...) are kept.
+                let b = Builder::new(rest, file, start);
+                if let Some(p) = pairs.next() {
+                    let _ = b.items_of(p);
+                }
+                diags.extend(b.diags.into_inner());
+                break;
+            }
+            Err(e) => {
+                diags.push(errors::from_pest(&e, rest, file, start));
+                pos = start + errors::error_pos(&e).max(1);
+            }
+        }
+    }
+    diags
 }
 
 /// Builds AST nodes from pairs. `base` is the byte offset of the parsed text in the file (non-zero
@@ -232,6 +266,13 @@ impl<'t> Builder<'t> {
                 ExprKind::String(Arc::from(unescape(raw)))
             }
             Rule::ident => ExprKind::Ident(Arc::from(p.as_str())),
+            Rule::expr_directive => match self.directive(p) {
+                Some(d) => ExprKind::Directive(Box::new(Item {
+                    kind: ItemKind::Directive(d),
+                    span,
+                })),
+                None => ExprKind::Number(0.0),
+            },
             Rule::paren => {
                 return match p.into_inner().find(|q| q.as_rule() == Rule::full_expr) {
                     Some(q) => Expr {
@@ -256,15 +297,27 @@ impl<'t> Builder<'t> {
                     Some(q) => (Arc::from(q.as_str()), self.span(&q)),
                     None => (Arc::from(""), span),
                 };
-                let args = inner
-                    .filter(|q| matches!(q.as_rule(), Rule::arg | Rule::full_arg))
+                let mut args: Vec<Arg> = inner
+                    .filter(|q| matches!(q.as_rule(), Rule::arg | Rule::full_arg | Rule::empty_arg))
                     .map(|q| {
+                        if q.as_rule() == Rule::empty_arg {
+                            // Point at the `,` or `)` where the argument is missing.
+                            let at = self.base + q.as_span().start();
+                            return Arg {
+                                items: Vec::new(),
+                                span: Span::new(self.file, at, at + 1),
+                            };
+                        }
                         let aspan = self.span(&q);
                         let mut items = Vec::new();
                         self.push_items(q.into_inner(), &mut items);
                         Arg { items, span: aspan }
                     })
                     .collect();
+                // `f(a, b,)`: a trailing comma adds no argument (`f()` keeps its one empty argument).
+                if args.len() > 1 && args.last().is_some_and(|a| a.items.is_empty()) {
+                    args.pop();
+                }
                 ExprKind::Call {
                     callee,
                     callee_span,
