@@ -79,6 +79,7 @@ fn sx(e: &Expr) -> String {
         ExprKind::Index(a, i) => format!("{}[{}]", sx(a), sx(i)),
         ExprKind::Member(a, m) => format!("{}.{m}", sx(a)),
         ExprKind::Block(b) => format!("{}{{}}", b.keyword),
+        ExprKind::Directive(item) => format!("(directive {})", sitem(item)),
     }
 }
 
