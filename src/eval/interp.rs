@@ -84,6 +84,9 @@ struct Scope<'a> {
     table: HashMap<Name, Entry<'a>>,
 }
 
+/// An evaluated macro argument (`None`: left empty) and where it was written.
+type ArgEntry<'a> = (Option<Entry<'a>>, Span);
+
 /// An active macro call or include, for the notes of an error raised inside it.
 #[derive(Debug, Clone)]
 struct CallSite {
@@ -1034,7 +1037,7 @@ impl<'a> Interp<'a> {
         &mut self,
         args: &'a [ast::Arg],
         params: usize,
-    ) -> Result<Option<Vec<(Option<Entry<'a>>, Span)>>, Diag> {
+    ) -> Result<Option<Vec<ArgEntry<'a>>>, Diag> {
         fn spine(e: &Expr) -> (&Expr, Vec<(ast::BinOp, &Expr)>) {
             let mut terms = Vec::new();
             let mut cur = e;
@@ -1148,7 +1151,7 @@ impl<'a> Interp<'a> {
     fn bind_entries(
         &mut self,
         def: &'a ast::MacroDef,
-        entries: Vec<(Option<Entry<'a>>, Span)>,
+        entries: Vec<ArgEntry<'a>>,
         call_span: Span,
     ) -> Result<(usize, usize), Diag> {
         let required = def.params.iter().filter(|p| !p.optional).count();
