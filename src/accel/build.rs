@@ -49,10 +49,10 @@ pub(crate) fn build_binary(bounds: &[Aabb], max_leaf: usize) -> Built {
     if bounds.is_empty() {
         return Built { root: None, order };
     }
-    let centroids: Vec<DVec3> = bounds.iter().map(centroid).collect();
+    // Centroids are recomputed from the boxes where needed rather than stored: for a 1M-triangle
+    // mesh that is 23 MB less at the build's peak, for a few additions per visit.
     let ctx = Ctx {
         bounds,
-        centroids: &centroids,
         max_leaf: max_leaf.max(1),
     };
     let root = ctx.build(&mut order, 0, 0);
@@ -72,18 +72,22 @@ fn centroid(b: &Aabb) -> DVec3 {
 
 struct Ctx<'a> {
     bounds: &'a [Aabb],
-    centroids: &'a [DVec3],
     max_leaf: usize,
 }
 
 impl Ctx<'_> {
+    #[inline(always)]
+    fn centroid(&self, i: u32) -> DVec3 {
+        centroid(&self.bounds[i as usize])
+    }
+
     fn build(&self, idx: &mut [u32], start: u32, depth: u32) -> BNode {
         let n = idx.len();
         let mut bounds = Aabb::EMPTY;
         let mut cbounds = Aabb::EMPTY;
         for &i in idx.iter() {
             bounds = bounds.union(self.bounds[i as usize]);
-            cbounds = cbounds.grow(self.centroids[i as usize]);
+            cbounds = cbounds.grow(self.centroid(i));
         }
         let leaf = BNode::Leaf {
             bounds,
@@ -108,9 +112,8 @@ impl Ctx<'_> {
             }
             n / 2
         } else if depth >= SAH_MAX_DEPTH {
-            let c = self.centroids;
             idx.select_nth_unstable_by(n / 2, |&a, &b| {
-                c[a as usize][axis].total_cmp(&c[b as usize][axis])
+                self.centroid(a)[axis].total_cmp(&self.centroid(b)[axis])
             });
             n / 2
         } else {
@@ -118,9 +121,8 @@ impl Ctx<'_> {
                 Some(m) => m,
                 None if n <= self.max_leaf => return leaf,
                 None => {
-                    let c = self.centroids;
                     idx.select_nth_unstable_by(n / 2, |&a, &b| {
-                        c[a as usize][axis].total_cmp(&c[b as usize][axis])
+                        self.centroid(a)[axis].total_cmp(&self.centroid(b)[axis])
                     });
                     n / 2
                 }
@@ -160,8 +162,8 @@ impl Ctx<'_> {
         };
         let mut bins = [[(Aabb::EMPTY, 0u32); BINS]; 3];
         for &i in idx.iter() {
-            let c = self.centroids[i as usize];
             let b = self.bounds[i as usize];
+            let c = centroid(&b);
             for (axis, axis_bins) in bins.iter_mut().enumerate() {
                 let k = bin_of(c, axis);
                 axis_bins[k].0 = axis_bins[k].0.union(b);
@@ -209,7 +211,7 @@ impl Ctx<'_> {
         let mut i = 0;
         let mut j = n;
         while i < j {
-            if bin_of(self.centroids[idx[i] as usize], axis) < k {
+            if bin_of(self.centroid(idx[i]), axis) < k {
                 i += 1;
             } else {
                 j -= 1;

@@ -155,14 +155,25 @@ impl Bvh {
         Bvh::build_with_leaf(bounds, 4)
     }
 
+    /// [`Bvh::build`] taking the boxes by value: they are freed before the binary tree is
+    /// collapsed into 4-wide nodes, which lowers the peak memory of building a big mesh.
+    pub fn build_owned(bounds: Vec<Aabb>) -> Bvh {
+        let built = build_binary(&bounds, 4);
+        drop(bounds);
+        Bvh::from_binary(built)
+    }
+
     /// [`Bvh::build`] with leaves of at most `max_leaf` (clamped to 1..=8) primitives.
     pub fn build_with_leaf(bounds: &[Aabb], max_leaf: usize) -> Bvh {
-        let built = build_binary(bounds, max_leaf.clamp(1, MAX_LEAF));
+        Bvh::from_binary(build_binary(bounds, max_leaf.clamp(1, MAX_LEAF)))
+    }
+
+    fn from_binary(built: super::build::Built) -> Bvh {
         let Some(root) = built.root else {
             return Bvh::default();
         };
         let frame = Frame::new(root.bounds());
-        let mut nodes = Vec::with_capacity(bounds.len() / 6 + 1);
+        let mut nodes = Vec::with_capacity(built.order.len() / 6 + 1);
         let top = collapse(&root, &mut nodes, &frame);
         let mut root_ref = 0;
         if is_leaf(top) {

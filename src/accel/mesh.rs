@@ -69,8 +69,7 @@ impl TriMesh {
             .iter()
             .map(|t| Aabb::from_points(t.iter().map(|&i| vertices[i as usize])))
             .collect();
-        let mut bvh = Bvh::build(&bounds);
-        drop(bounds);
+        let mut bvh = Bvh::build_owned(bounds);
         let ids = bvh.take_order();
         let tris = ids.iter().map(|&i| triangles[i as usize]).collect();
         drop(triangles);
