@@ -184,7 +184,7 @@ fn quality_levels_do_what_povray_does() {
     let dir = out_dir("quality");
     let s = scene("glass.pov");
     let mut images = Vec::new();
-    for q in [0, 1, 3, 5, 7, 9] {
+    for q in [0, 1, 3, 4, 5, 7, 9] {
         let ours = dir.join(format!("q{q}.png"));
         run_ok(
             whitted()

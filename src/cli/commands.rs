@@ -132,6 +132,7 @@ pub(super) fn prepare(s: &Settings, frame: &Frame, quiet: bool) -> Result<Prepar
     let lower_opts = crate::lower::LowerOptions {
         strict: !s.allow_unsupported,
         remove_bounds: s.remove_bounds,
+        quick_colors: s.quality <= 5,
     };
     let (scene, diags) = crate::lower::lower(&desc, &lower_opts);
     let t_bvh = stats::accumulated(Phase::BuildBvh) - bvh0;
@@ -295,6 +296,7 @@ pub fn check(c: &CheckArgs) -> ExitCode {
         &crate::lower::LowerOptions {
             strict: false,
             remove_bounds: true,
+            quick_colors: false,
         },
     );
     let unsupported: Vec<&Diagnostic> = diags

@@ -405,6 +405,9 @@ pub enum PigmentKind {
     /// `uv_mapping` (in the pigment, its texture or its object): the inner pigment is evaluated at
     /// the surface's `<u, v, 0>`; transforms outside it do not move it.
     UvMapped(Box<Pigment>),
+    /// A pigment with a `quick_color`: render qualities `+Q5` and below show `color` instead of
+    /// `full` (POV-Ray's quick colours). The outer transform composes after `full`'s own.
+    Quick { color: Color, full: Box<Pigment> },
     Unsupported(Unsupported),
 }
 

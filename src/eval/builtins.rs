@@ -442,7 +442,14 @@ impl<'a> Interp<'a> {
                 let deg = self.arg_float(&args[2])?;
                 vec3(Transform::axis_rotate(axis, deg).point(a))
             }
-            "vturbulence" => Err(self.unsupported(span, "vturbulence")),
+            "vturbulence" => {
+                count(4)?;
+                let lambda = self.arg_float(&args[0])?;
+                let omega = self.arg_float(&args[1])?;
+                let octaves = self.arg_float(&args[2])?;
+                let p = self.arg_vector3(&args[3])?;
+                vec3(crate::pattern::noise::vturbulence(lambda, omega, octaves, p))
+            }
             "trace" | "inside" | "min_extent" | "max_extent" => {
                 self.geometry_call(name, args, span)
             }

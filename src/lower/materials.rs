@@ -24,6 +24,8 @@ pub(crate) struct Materials {
     pub noise_generator: u32,
     /// Global `number_of_waves` (ripples and waves).
     pub number_of_waves: u32,
+    /// Pigments with a `quick_color` show it (render quality `+Q5` and below).
+    pub quick_colors: bool,
 }
 
 /// `t` composed before `post` (object placement applied after the block's own transforms).
@@ -151,6 +153,15 @@ impl Materials {
                 }
             }
             // The transforms outside a uv-mapped pigment (object placement) do not move it.
+            desc::PigmentKind::Quick { color, full } => {
+                if self.quick_colors {
+                    Pigment::Solid(*color)
+                } else {
+                    let mut full = (**full).clone();
+                    full.transform = full.transform.then(&p.transform);
+                    self.pigment(&full, post, r)
+                }
+            }
             desc::PigmentKind::UvMapped(inner) => {
                 Pigment::UvMapped(Box::new(self.pigment(inner, None, r)))
             }

@@ -23,6 +23,8 @@ pub struct LowerOptions {
     pub strict: bool,
     /// POV-Ray's `Remove_Bounds` (default on): `bounded_by` on simple top-level objects is dropped.
     pub remove_bounds: bool,
+    /// Render quality `+Q5` or below: pigments with a `quick_color` show it instead.
+    pub quick_colors: bool,
 }
 
 impl Default for LowerOptions {
@@ -30,6 +32,7 @@ impl Default for LowerOptions {
         LowerOptions {
             strict: false,
             remove_bounds: true,
+            quick_colors: false,
         }
     }
 }
@@ -72,6 +75,7 @@ pub fn lower(desc: &SceneDesc, options: &LowerOptions) -> (Option<Scene>, Diagno
     let mut mats = materials::Materials::default();
     mats.noise_generator = desc.global.noise_generator;
     mats.number_of_waves = desc.global.number_of_waves;
+    mats.quick_colors = options.quick_colors;
     let mut features = Features::default();
     let env = environment::lower_environment(desc, &mut report, &mut mats, &mut features);
     let geometry = objects::lower_objects(desc, options, &mut report, &mut mats, &mut features);

@@ -55,6 +55,7 @@ impl Probe {
         let options = LowerOptions {
             strict: false,
             remove_bounds: false,
+            quick_colors: false,
         };
         let geometry =
             objects::lower_objects(&scene, &options, &mut report, &mut mats, &mut features);

@@ -82,7 +82,7 @@ pub fn pigment_body<'a>(
                 st.color(c);
             }
             ItemKind::Keyword("quick_color" | "quick_colour") => {
-                b.color(ip, "a colour after quick_color")?;
+                st.quick = Some(b.color(ip, "a colour after quick_color")?);
             }
             ItemKind::Keyword("uv_mapping") => {
                 // POV-Ray reads the rest of the block as the pigment evaluated in uv space; the
@@ -122,7 +122,19 @@ pub fn pigment_body<'a>(
             _ => return Err(unexpected(ip, item, "pigment", &pigment_keywords())),
         }
     }
-    Ok(st.finish(span))
+    let quick = st.quick;
+    let full = st.finish(span);
+    Ok(match quick {
+        Some(color) => Pigment {
+            kind: PigmentKind::Quick {
+                color,
+                full: Box::new(full),
+            },
+            transform: crate::desc::Transform::IDENTITY,
+            span,
+        },
+        None => full,
+    })
 }
 
 fn pigment_keywords() -> Vec<&'static str> {
@@ -180,6 +192,8 @@ struct PigmentState {
     image: bool,
     /// A uv-mapped pigment named by an identifier, kept whole.
     uv: Option<Pigment>,
+    /// `quick_color`.
+    quick: Option<Color>,
 }
 
 impl PigmentState {
@@ -193,7 +207,15 @@ impl PigmentState {
             unsupported: None,
             image: false,
             uv: None,
+            quick: None,
         };
+        if let PigmentKind::Quick { color, full } = p.kind {
+            let mut full = *full;
+            full.transform = full.transform.then(&p.transform);
+            let mut st = PigmentState::from(full, span);
+            st.quick = Some(color);
+            return st;
+        }
         if matches!(p.kind, PigmentKind::UvMapped(_)) {
             // Modifiers after a uv-mapped pigment identifier cannot reach its inner pigment:
             // keep it whole (later transforms do not move uv-mapped pigments anyway).
@@ -215,7 +237,7 @@ impl PigmentState {
                 st.image = true;
             }
             // Handled above.
-            PigmentKind::UvMapped(_) => {}
+            PigmentKind::UvMapped(_) | PigmentKind::Quick { .. } => {}
             PigmentKind::Unsupported(u) => st.unsupported = Some(u),
         }
         st

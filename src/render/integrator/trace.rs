@@ -450,7 +450,7 @@ impl<'a> Tracer<'a> {
             for (j, light) in lit.iter().enumerate() {
                 // `area_illumination` shades per sample, each attenuated on its own.
                 let full_area = match &light.area {
-                    Some(a) if a.full_area => Some(&**a),
+                    Some(a) if a.full_area && settings.quality.area_lights => Some(&**a),
                     _ => None,
                 };
                 if let LightState::Unknown = lights[j] {
@@ -479,11 +479,12 @@ impl<'a> Tracer<'a> {
                     let color = if light.shadowless || !settings.quality.shadows {
                         s.color
                     } else {
+                        // Below quality 5 POV-Ray lights an area light as a point light.
                         match &light.area {
-                            None => s.color * self.shadow_filter(sf.shadow_start(), &s),
-                            Some(_) => {
+                            Some(_) if settings.quality.area_lights => {
                                 self.area_shadow(j, sf.shadow_start(), &s, st.light_points)
                             }
+                            _ => s.color * self.shadow_filter(sf.shadow_start(), &s),
                         }
                     };
                     lights[j] = LightState::Shadowed(LightSample { color, ..s });
