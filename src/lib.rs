@@ -17,6 +17,6 @@ pub mod eval;
 pub mod lower;
 pub mod pattern;
 pub mod render;
-pub mod stress;
 pub mod stats;
+pub mod stress;
 pub mod syntax;

@@ -362,11 +362,11 @@ fn svg(rows: &[Row]) -> String {
         let px = x(t);
         let _ = writeln!(
             s,
-            r#"<line x1="{px:.1}" y1="{}" x2="{px:.1}" y2="{}" stroke="black"/><text x="{px:.1}" y="{}" text-anchor="middle">{}</text>"#,
+            r#"<line x1="{px:.1}" y1="{}" x2="{px:.1}" y2="{}" stroke="black"/><text x="{px:.1}" y="{}" text-anchor="middle">{} s</text>"#,
             h - bottom,
             h - bottom + 5.0,
             h - bottom + 18.0,
-            format!("{} s", (t * 1000.0).round() / 1000.0)
+            (t * 1000.0).round() / 1000.0
         );
         d += 1.0;
     }

@@ -344,6 +344,9 @@ pub struct Texture {
 }
 
 /// One texture layer.
+// Plain layers are the common case and are read on every lookup; boxing them to shrink the rare
+// map variant would add an indirection where it costs most.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub enum TextureLayer {
     Plain(PlainTexture),
@@ -407,7 +410,10 @@ pub enum PigmentKind {
     UvMapped(Box<Pigment>),
     /// A pigment with a `quick_color`: render qualities `+Q5` and below show `color` instead of
     /// `full` (POV-Ray's quick colours). The outer transform composes after `full`'s own.
-    Quick { color: Color, full: Box<Pigment> },
+    Quick {
+        color: Color,
+        full: Box<Pigment>,
+    },
     Unsupported(Unsupported),
 }
 

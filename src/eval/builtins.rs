@@ -448,7 +448,9 @@ impl<'a> Interp<'a> {
                 let omega = self.arg_float(&args[1])?;
                 let octaves = self.arg_float(&args[2])?;
                 let p = self.arg_vector3(&args[3])?;
-                vec3(crate::pattern::noise::vturbulence(lambda, omega, octaves, p))
+                vec3(crate::pattern::noise::vturbulence(
+                    lambda, omega, octaves, p,
+                ))
             }
             "trace" | "inside" | "min_extent" | "max_extent" => {
                 self.geometry_call(name, args, span)

@@ -8,8 +8,8 @@
 mod environment;
 mod materials;
 mod objects;
-mod uv;
 pub mod probe;
+mod uv;
 
 use crate::desc::{SceneDesc, Unsupported};
 use crate::diagnostics::{Diagnostic, Diagnostics, Span};

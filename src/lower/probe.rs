@@ -537,8 +537,9 @@ fn shape_box(
         desc::Shape::Mesh(mesh) => {
             let mut lo = DVec3::splat(BOUND_HUGE);
             let mut hi = DVec3::splat(-BOUND_HUGE);
-            for f in &mesh.faces {
-                for &v in &f.vertices {
+            let faces = mesh.faces.iter().map(|f| f.vertices);
+            for vertices in faces.chain(mesh.indexed.vertices.iter().copied()) {
+                for &v in &vertices {
                     if let Some(p) = mesh.vertices.get(v as usize) {
                         lo = lo.min(*p);
                         hi = hi.max(*p);

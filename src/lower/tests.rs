@@ -60,18 +60,26 @@ fn unsupported_features_are_diagnostics() {
 
 #[test]
 fn bounds_removed_on_simple_objects_only() {
-    // §5.2 ✔: a sphere with a small bound renders whole by default, clipped with -UR; a union keeps it.
-    let bound = || {
+    // §5.2, corrected by POV-Ray 3.7.0.10's renders (golden case bounded_by_removed): Remove_Bounds
+    // drops a simple object's bound but keeps the bound's box as the object's box, so a ray that
+    // misses the box misses the object either way; hits are never clipped to the bound.
+    let bound = |h: f64| {
         object(
             desc::Shape::Box {
-                min: DVec3::splat(-0.5),
-                max: DVec3::splat(0.5),
+                min: DVec3::splat(-h),
+                max: DVec3::splat(h),
             },
             None,
         )
     };
-    let ray = Ray::new(DVec3::new(0.9, 0.0, -5.0), DVec3::Z);
-    let hits = |d: &desc::SceneDesc, remove_bounds| {
+    // Misses the small box [-0.5, 0.5]^3, meets the sphere.
+    let beside = Ray::new(DVec3::new(0.9, 0.0, -5.0), DVec3::Z);
+    // Meets the sphere at z ~ -0.93 (outside the box), then passes through the box.
+    let through = Ray::new(
+        DVec3::new(0.8, 0.0, -5.0),
+        DVec3::new(-0.1, 0.0, 1.0).normalize(),
+    );
+    let hit = |d: &desc::SceneDesc, remove_bounds, ray: &Ray| {
         let (s, _) = lower(
             d,
             &LowerOptions {
@@ -81,32 +89,42 @@ fn bounds_removed_on_simple_objects_only() {
         );
         s.unwrap()
             .geometry
-            .closest(&ray, 1e-4, 1e9, RayKind::Primary)
-            .is_some()
+            .closest(ray, 1e-4, 1e9, RayKind::Primary)
+            .map(|h| h.shape.t)
+    };
+    let sphere = |h: f64| {
+        let mut s = object(
+            desc::Shape::Sphere {
+                center: DVec3::ZERO,
+                radius: 1.0,
+            },
+            None,
+        );
+        s.bounded_by.push(bound(h));
+        s
     };
     let mut d = scene37();
-    let mut s = object(
-        desc::Shape::Sphere {
-            center: DVec3::ZERO,
-            radius: 1.0,
-        },
-        None,
-    );
-    s.bounded_by.push(bound());
-    d.objects.push(s.clone());
-    assert!(hits(&d, true));
-    assert!(!hits(&d, false));
+    d.objects.push(sphere(0.5));
+    for remove in [true, false] {
+        assert!(hit(&d, remove, &beside).is_none(), "remove_bounds {remove}");
+        let t = hit(&d, remove, &through).expect("the ray meets the box");
+        assert!(through.at(t).z < -0.9, "hits outside the bound are kept");
+    }
+    // A bound larger than the object changes nothing.
+    let mut d = scene37();
+    d.objects.push(sphere(2.0));
+    assert!(hit(&d, true, &beside).is_some());
     let mut d = scene37();
     let mut u = object(
         desc::Shape::Csg {
             op: desc::CsgOp::Union,
-            children: vec![s],
+            children: vec![sphere(2.0)],
         },
         None,
     );
-    u.bounded_by.push(bound());
+    u.bounded_by.push(bound(0.5));
     d.objects.push(u);
-    assert!(!hits(&d, true));
+    assert!(hit(&d, true, &beside).is_none());
 }
 
 #[test]

@@ -425,7 +425,10 @@ mod tests {
             // First 7: centre and the hexagon of the coarsest spacing.
             assert_eq!(g[0], DVec2::ZERO);
             for p in &g[1..7] {
-                assert!((p.length() - hex_step(rings) * rings as f64).abs() < 1e-9, "{p}");
+                assert!(
+                    (p.length() - hex_step(rings) * rings as f64).abs() < 1e-9,
+                    "{p}"
+                );
             }
         }
         // POV-Ray's outermost points of the 37 grid.

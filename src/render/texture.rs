@@ -122,6 +122,9 @@ pub struct PlainLayer {
 }
 
 /// A texture layer.
+// Plain layers are what the tracer reads for nearly every hit; boxing them to shrink the rare map
+// variant would add a pointer chase in the hot path.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub enum Layer {
     Plain(PlainLayer),

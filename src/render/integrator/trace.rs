@@ -130,7 +130,10 @@ impl ShadowStart {
     /// A ray from this point along the unit `dir`, and its `tmin`.
     pub(crate) fn spawn(&self, dir: DVec3) -> (Ray, f64) {
         let side = if self.nraw.dot(dir) < 0.0 { -1.0 } else { 1.0 };
-        (Ray::new(self.p + self.nraw * (side * self.off), dir), self.off)
+        (
+            Ray::new(self.p + self.nraw * (side * self.off), dir),
+            self.off,
+        )
     }
 }
 
