@@ -103,7 +103,7 @@ pub(crate) fn lower_inside(
 }
 
 /// Whether `m` is a similarity (rotation/reflection times a uniform scale); returns the scale.
-fn similarity_scale(m: &DAffine3) -> Option<f64> {
+pub(super) fn similarity_scale(m: &DAffine3) -> Option<f64> {
     let a = m.matrix3;
     let s2 = a.x_axis.length_squared();
     let tol = 1e-12 * s2;
@@ -115,7 +115,8 @@ fn similarity_scale(m: &DAffine3) -> Option<f64> {
     (ok && s2 > 0.0).then(|| s2.sqrt())
 }
 
-fn is_axis_scale(m: &DAffine3) -> bool {
+/// Whether `m` is a pure per-axis scale (no rotation or shear).
+pub(super) fn is_axis_scale(m: &DAffine3) -> bool {
     let a = m.matrix3;
     a.x_axis.y == 0.0
         && a.x_axis.z == 0.0

@@ -6,6 +6,7 @@
 //! than the render bounds (transformed boxes of the unit shapes, `f32` storage, CSG and
 //! `clipped_by`/`bounded_by` rules), so they are computed here on the description.
 
+use super::objects::{is_axis_scale, similarity_scale};
 use glam::{DAffine3, DVec3};
 
 use super::materials::Materials;
@@ -381,29 +382,6 @@ fn plane_min_max(
         }
     }
     (lo, hi)
-}
-
-/// Whether `m` keeps spheres spheres (rotation or reflection times a uniform scale); the scale.
-fn similarity_scale(m: &DAffine3) -> Option<f64> {
-    let a = m.matrix3;
-    let s2 = a.x_axis.length_squared();
-    let tol = 1e-12 * s2;
-    let ok = (a.y_axis.length_squared() - s2).abs() <= tol
-        && (a.z_axis.length_squared() - s2).abs() <= tol
-        && a.x_axis.dot(a.y_axis).abs() <= tol
-        && a.y_axis.dot(a.z_axis).abs() <= tol
-        && a.z_axis.dot(a.x_axis).abs() <= tol;
-    (ok && s2 > 0.0).then(|| s2.sqrt())
-}
-
-fn is_axis_scale(m: &DAffine3) -> bool {
-    let a = m.matrix3;
-    a.x_axis.y == 0.0
-        && a.x_axis.z == 0.0
-        && a.y_axis.x == 0.0
-        && a.y_axis.z == 0.0
-        && a.z_axis.x == 0.0
-        && a.z_axis.y == 0.0
 }
 
 /// `Compute_Coordinate_Transform`: the unit shape along +z scaled by `radius` across and `length`
