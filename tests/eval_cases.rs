@@ -293,10 +293,14 @@ fn sample_scenes_survey() {
         };
         let mut sources = SourceMap::new();
         let id = sources.add(scene.clone(), text);
-        let options = EvalOptions {
+        let mut options = EvalOptions {
             debug_to_stderr: false,
             ..EvalOptions::default()
         };
+        // Animated scenes evaluate as the first frame of the INI beside them (as the corpus renders them).
+        if let Some(first) = whitted::corpus::animation::first_frame(scene) {
+            options = first.eval_options(options);
+        }
         let out = evaluate(&mut sources, id, &options);
         match out.diagnostics.iter().find(|d| d.is_error()) {
             None => ok += 1,

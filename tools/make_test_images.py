@@ -89,6 +89,20 @@ def main():
         rows.append(bytes(row))
     png("palette.png", 3, 2, rows,
         chunk(b"PLTE", b"".join(bytes(c) for c in pal)) + chunk(b"tRNS", bytes([255, 255, 255, 0])))
+    # The same palette image as colour-mapped TGA files (24-bit map entries, bottom-up rows), raw
+    # (type 1) and run-length encoded (type 9, one run and one literal packet per row).
+    cmap = b"".join(bytes((c[2], c[1], c[0])) for c in pal)
+    for name, ftype in [("palette.tga", 1), ("palette_rle.tga", 9)]:
+        header = struct.pack("<BBBHHBHHHHBB", 0, 1, ftype, 0, len(pal), 24, 0, 0, W, H, 8, 0)
+        body = b""
+        for y in reversed(range(H)):
+            row = [idx[y][x] for x in range(W)]
+            if ftype == 1:
+                body += bytes(row)
+            else:
+                body += bytes([0x80 | 1, row[0]]) + bytes([W - 3]) + bytes(row[2:])
+        with open(os.path.join(OUT, name), "wb") as f:
+            f.write(header + cmap + body)
     # Netpbm files (read without gamma adjustment by POV-Ray 3.7).
     with open(os.path.join(OUT, "rgb.ppm"), "wb") as f:
         f.write(b"P6\n%d %d\n255\n" % (W, H) + b"".join(bytes(p) for row in px for p in row))

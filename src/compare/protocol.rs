@@ -50,6 +50,10 @@ pub struct RenderRequest {
     pub povray_args: Vec<String>,
     /// Passed through to `whitted render`.
     pub whitted_args: Vec<String>,
+    /// `Some((n, last))` when the arguments make both renderers write frame `n` of an animation
+    /// ending at frame `last`: they then append the frame number to the output name
+    /// ([`frame_path`]), and [`render`] reads that file.
+    pub frame: Option<(i64, i64)>,
 }
 
 impl RenderRequest {
@@ -63,6 +67,7 @@ impl RenderRequest {
             timeout: None,
             povray_args: Vec::new(),
             whitted_args: Vec::new(),
+            frame: None,
         }
     }
 
@@ -134,6 +139,12 @@ pub fn render(
     };
     let outcome = run_with_timeout(&mut command, request.timeout)
         .map_err(|source| CompareError::Spawn { program, source })?;
+    if let Some((n, last)) = request.frame {
+        let numbered = frame_path(&full_output, n, last);
+        if numbered.exists() {
+            let _ = std::fs::rename(&numbered, &full_output);
+        }
+    }
     let image = if outcome.success() && full_output.exists() {
         image::load(&full_output)
             .ok()
@@ -142,6 +153,22 @@ pub fn render(
         None
     };
     Ok(ProtocolRender { outcome, image })
+}
+
+/// The file an animation frame is written to when the output is `output`: the frame number
+/// appended to the stem with as many digits as the last frame number has (`out01.png` for frame 1
+/// of 51), POV-Ray 3.7's rule, which `whitted render` follows.
+pub fn frame_path(output: &Path, frame: i64, last: i64) -> PathBuf {
+    let digits = last.abs().to_string().len();
+    let stem = output
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let ext = output
+        .extension()
+        .map(|e| format!(".{}", e.to_string_lossy()))
+        .unwrap_or_default();
+    output.with_file_name(format!("{stem}{frame:0digits$}{ext}"))
 }
 
 /// Like [`render`], but a failure (non-zero exit, timeout, no image) becomes an error carrying stderr.

@@ -6,6 +6,7 @@
 //! - [`cache`]: POV-Ray renders cached by scene file and options;
 //! - [`report`]: the three report formats and the headline.
 
+pub mod animation;
 pub mod cache;
 pub mod classify;
 pub mod report;
@@ -353,6 +354,10 @@ impl SceneContext<'_> {
         request.timeout = Some(Duration::from_secs_f64(self.args.timeout.max(0.001)));
         request.povray_args = self.args.povray_args.clone();
         request.whitted_args = self.args.whitted_args.clone();
+        // Scenes with an animation INI beside them render its first frame (see `animation`).
+        if let Some(first) = animation::first_frame(scene) {
+            first.apply(&mut request);
+        }
 
         let reference = self
             .povray

@@ -99,4 +99,10 @@ pub struct ImageMap {
     pub gradient: DVec3,
     /// `use_alpha` (image_pattern): the value is the alpha channel.
     pub use_alpha: bool,
+    /// `material_map`: the image picks one of this many textures, and the pattern's value is the
+    /// texture's index (see `render::image_map::material_index`).
+    pub materials: Option<u32>,
+    /// `premultiplied on` (image_map): the file's colours are taken as premultiplied by alpha, so
+    /// the lookup divides them by it (POV-Ray's `image_colour_at` for pigments).
+    pub premultiplied: bool,
 }

@@ -202,6 +202,14 @@ pub enum FnExpr {
     Builtin(&'static str, Vec<FnExpr>),
     /// Another user function.
     Call(Arc<FunctionRef>, Vec<FnExpr>),
+    /// One component of a vector- or colour-valued user function called with float arguments
+    /// (`P(x, y, z).red`, `T(x, y, z).x`, `.gray`): the weights times its value read as
+    /// `<x|red, y|green, z|blue, filter, transmit>`.
+    VectorMember(
+        Arc<crate::eval::value::VectorFunction>,
+        [f64; 5],
+        Vec<FnExpr>,
+    ),
 }
 
 /// A colour map: `(value, colour)` entries in ascending order of value.

@@ -133,31 +133,7 @@ impl<'a> Interp<'a> {
                 callee_span,
                 args,
             } => {
-                let args = if args.len() == 1 && args[0].items.is_empty() {
-                    &args[..0]
-                } else {
-                    &args[..]
-                };
-                let mut compiled = Vec::with_capacity(args.len());
-                for a in args {
-                    match a.items.as_slice() {
-                        [item] => match &item.kind {
-                            ItemKind::Expr(ae) => compiled.push(self.compile_fn(ae, params)?),
-                            _ => {
-                                return Err(Diag::error(
-                                    a.span,
-                                    "function arguments must be float expressions",
-                                ));
-                            }
-                        },
-                        _ => {
-                            return Err(Diag::error(
-                                a.span,
-                                "function arguments must be float expressions",
-                            ));
-                        }
-                    }
-                }
+                let compiled = self.compile_args(args, params)?;
                 if &**callee == INTERNAL {
                     FnExpr::Builtin(INTERNAL, compiled)
                 } else if let Some((name, arity)) =
@@ -206,8 +182,52 @@ impl<'a> Interp<'a> {
                     }
                 }
             }
-            // `F(x,y,z).gray` of pigment and vector functions: only their float use is missing.
-            ExprKind::Member(..) => FnExpr::Builtin(UNSUPPORTED, vec![]),
+            // `P(x, y, z).red` of a pigment function, `T(x, y, z).x` of a transform function.
+            ExprKind::Member(base, member) => {
+                let ExprKind::Call {
+                    callee,
+                    callee_span,
+                    args,
+                } = &base.kind
+                else {
+                    return Err(Diag::error(
+                        e.span,
+                        "only the result of a vector or pigment function call has members here",
+                    ));
+                };
+                let vector = match self.lookup(callee) {
+                    Some(Value::Function(f)) => match &f.vector {
+                        Some(v) => Some(v.clone()),
+                        // A function the evaluator cannot run (e.g. an unsupported pigment).
+                        None if f.func.body == FnExpr::Builtin(UNSUPPORTED, vec![]) => None,
+                        None => {
+                            return Err(Diag::error(
+                                e.span,
+                                format!("`{callee}` is a float function: it has no `.{member}`"),
+                            )
+                            .with_label("members are for vector and pigment functions"));
+                        }
+                    },
+                    Some(other) => {
+                        return Err(Diag::error(
+                            *callee_span,
+                            format!("a {} cannot be called inside a function", other.type_name()),
+                        ));
+                    }
+                    None => return Err(self.undeclared(callee, *callee_span)),
+                };
+                let Some(vector) = vector else {
+                    return Ok(FnExpr::Builtin(UNSUPPORTED, vec![]));
+                };
+                let Some(weights) = member_weights(member) else {
+                    return Err(Diag::error(e.span, format!("unknown member `.{member}`"))
+                        .with_label(
+                            "use .x .y .z .u .v .t, .red .green .blue .filter .transmit or .gray",
+                        ));
+                };
+                let compiled = self.compile_args(args, params)?;
+                FnExpr::VectorMember(Arc::new(vector), weights, compiled)
+            }
             // `#if (C) x #else y #end` inside a body: the condition is decided now.
             ExprKind::Directive(item) => match &item.kind {
                 ItemKind::Directive(crate::syntax::ast::Directive::If {
@@ -254,6 +274,54 @@ impl<'a> Interp<'a> {
             }
         })
     }
+}
+
+impl<'a> Interp<'a> {
+    /// The arguments of a call inside a function body, compiled (`F()` has none).
+    fn compile_args(
+        &mut self,
+        args: &'a [crate::syntax::ast::Arg],
+        params: &[Name],
+    ) -> Result<Vec<FnExpr>, Diag> {
+        let args = if args.len() == 1 && args[0].items.is_empty() {
+            &args[..0]
+        } else {
+            args
+        };
+        let mut compiled = Vec::with_capacity(args.len());
+        for a in args {
+            match a.items.as_slice() {
+                [
+                    Item {
+                        kind: ItemKind::Expr(ae),
+                        ..
+                    },
+                ] => compiled.push(self.compile_fn(ae, params)?),
+                _ => {
+                    return Err(Diag::error(
+                        a.span,
+                        "function arguments must be float expressions",
+                    ));
+                }
+            }
+        }
+        Ok(compiled)
+    }
+}
+
+/// POV-Ray's members of a vector or colour function result inside a function (`compile_member`):
+/// weights over `<x, y, z, filter, transmit>`; `.t` is the fourth component, `.gray` POV-Ray's
+/// luminance.
+fn member_weights(member: &str) -> Option<[f64; 5]> {
+    Some(match member {
+        "x" | "u" | "red" => [1.0, 0.0, 0.0, 0.0, 0.0],
+        "y" | "v" | "green" => [0.0, 1.0, 0.0, 0.0, 0.0],
+        "z" | "blue" => [0.0, 0.0, 1.0, 0.0, 0.0],
+        "t" | "filter" => [0.0, 0.0, 0.0, 1.0, 0.0],
+        "transmit" => [0.0, 0.0, 0.0, 0.0, 1.0],
+        "gray" | "grey" => [0.297, 0.589, 0.114, 0.0, 0.0],
+        _ => return None,
+    })
 }
 
 fn unreachable_const(e: &Expr) -> Result<FnExpr, Diag> {
@@ -375,6 +443,24 @@ pub fn call(body: &FnExpr, args: &[f64]) -> Result<f64, String> {
                 .map(|e| call(e, args))
                 .collect::<Result<Vec<_>, _>>()?;
             call(&fr.body, &vals)?
+        }
+        FnExpr::VectorMember(v, weights, a) => {
+            let mut p = [0.0; 3];
+            for (slot, e) in p.iter_mut().zip(a) {
+                *slot = call(e, args)?;
+            }
+            let p = glam::DVec3::from_array(p);
+            let value = match &**v {
+                VectorFunction::Transform(t) => {
+                    let q = t.point(p);
+                    [q.x, q.y, q.z, 0.0, 0.0]
+                }
+                VectorFunction::Pigment(pig) => {
+                    let c = pig.eval(p);
+                    [c.r, c.g, c.b, c.f, c.t]
+                }
+            };
+            weights.iter().zip(value).map(|(w, v)| w * v).sum()
         }
     })
 }

@@ -178,6 +178,10 @@ pub fn load(path: &Path, format: Format, dec: &Decoding) -> Result<ImageData, St
     match format {
         Format::Png => load_png(path, dec),
         Format::Gif => load_gif(path, dec),
+        Format::Tga => match load_tga_colour_mapped(path, dec)? {
+            Some(img) => Ok(img),
+            None => load_other(path, format, dec),
+        },
         _ => load_other(path, format, dec),
     }
 }
@@ -377,6 +381,123 @@ fn load_gif(path: &Path, dec: &Decoding) -> Result<ImageData, String> {
         texels: Texels::Indexed { indices, palette },
         has_alpha: frame.transparent.is_some(),
     })
+}
+
+/// A TGA file with a colour map, read as POV-Ray 3.7 reads it: as a palette image whose indices
+/// are kept (for `use_index`, `material_map` and palette `filter`/`transmit`), any file type with a
+/// colour map of up to 256 entries and 8-bit pixels, raw or run-length encoded. `None` for files
+/// without a colour map (read as true colour).
+fn load_tga_colour_mapped(path: &Path, dec: &Decoding) -> Result<Option<ImageData>, String> {
+    let data = std::fs::read(path).map_err(|e| format!("cannot open the file: {e}"))?;
+    let bad = |why: &str| format!("not a readable TGA file: {why}");
+    let Some(header) = data.get(..18) else {
+        return Err(bad("the header is cut short"));
+    };
+    let id_len = header[0] as usize;
+    let ftype = header[2];
+    let map_len = u16::from_le_bytes([header[5], header[6]]) as usize;
+    let map_bits = header[7] as usize;
+    let width = u16::from_le_bytes([header[12], header[13]]) as usize;
+    let height = u16::from_le_bytes([header[14], header[15]]) as usize;
+    let pixel_bits = header[16];
+    let top_down = header[17] & 0x20 != 0;
+    if map_len == 0 {
+        return Ok(None);
+    }
+    if !matches!(ftype, 1..=3 | 9..=11) {
+        return Err(bad("unsupported file type"));
+    }
+    if map_len > 256 {
+        return Err(bad("a colour map longer than 256 entries"));
+    }
+    if pixel_bits != 8 {
+        return Err(bad("a colour map needs 8-bit pixels"));
+    }
+    let entry_bytes = map_bits.div_ceil(8);
+    let mut pos = 18 + id_len;
+    let map = data
+        .get(pos..pos + map_len * entry_bytes)
+        .ok_or_else(|| bad("the colour map is cut short"))?;
+    pos += map_len * entry_bytes;
+    let table = dec.table(dec.curve(None, Some(Curve::Srgb)), 256);
+    let mut has_alpha = false;
+    let mut palette = Vec::with_capacity(map_len);
+    for e in map.chunks_exact(entry_bytes) {
+        let (r, g, b, a) = match map_bits {
+            8 => (e[0], e[0], e[0], 255),
+            15 | 16 => {
+                let r = (e[1] & 0x7c) << 1;
+                let g = (((e[1] & 0x03) << 3) | ((e[0] & 0xe0) >> 5)) << 3;
+                let b = (e[0] & 0x1f) << 3;
+                let a = if map_bits == 16 && e[1] & 0x80 == 0 {
+                    0
+                } else {
+                    255
+                };
+                (r, g, b, a)
+            }
+            24 => (e[2], e[1], e[0], 255),
+            32 => (e[2], e[1], e[0], e[3]),
+            _ => return Err(bad("unsupported colour map entry size")),
+        };
+        has_alpha |= a != 255;
+        palette.push(Color::rgbft(
+            table[r as usize],
+            table[g as usize],
+            table[b as usize],
+            0.0,
+            1.0 - a as f64 / 255.0,
+        ));
+    }
+    let n = width * height;
+    let mut indices = vec![0u8; n];
+    let rle = ftype >= 9;
+    let mut k = 0;
+    let mut put = |k: &mut usize, v: u8| -> Result<(), String> {
+        if v as usize >= map_len {
+            return Err(bad("a colour index past the colour map"));
+        }
+        if *k < n {
+            let (x, y) = (*k % width, *k / width);
+            let row = if top_down { y } else { height - 1 - y };
+            indices[row * width + x] = v;
+        }
+        *k += 1;
+        Ok(())
+    };
+    let next = |pos: &mut usize| -> Result<u8, String> {
+        let v = *data
+            .get(*pos)
+            .ok_or_else(|| bad("the pixel data is cut short"))?;
+        *pos += 1;
+        Ok(v)
+    };
+    while k < n {
+        if rle {
+            let h = next(&mut pos)?;
+            let count = (h & 0x7f) as usize + 1;
+            if h & 0x80 != 0 {
+                let v = next(&mut pos)?;
+                for _ in 0..count {
+                    put(&mut k, v)?;
+                }
+            } else {
+                for _ in 0..count {
+                    let v = next(&mut pos)?;
+                    put(&mut k, v)?;
+                }
+            }
+        } else {
+            let v = next(&mut pos)?;
+            put(&mut k, v)?;
+        }
+    }
+    Ok(Some(ImageData {
+        width: width as u32,
+        height: height as u32,
+        texels: Texels::Indexed { indices, palette },
+        has_alpha,
+    }))
 }
 
 fn load_other(path: &Path, format: Format, dec: &Decoding) -> Result<ImageData, String> {

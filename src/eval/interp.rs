@@ -1223,10 +1223,12 @@ impl<'a> Interp<'a> {
                 .all(|i| matches!(&i.kind, ItemKind::Block(b) if b.keyword == "texture")) =>
             {
                 // `#declare T = texture {...} texture {...}`: a layered texture, the last on top.
-                let mut layers = Vec::new();
+                let mut tex: Option<crate::desc::Texture> = None;
                 for item in items {
                     match self.item_value(item)? {
-                        Value::Texture(t) => layers.extend(t.layers),
+                        Value::Texture(t) => {
+                            crate::eval::scene::object::link_textures(&mut tex, t, item.span)?
+                        }
                         other => {
                             return Err(Diag::error(
                                 item.span,
@@ -1235,6 +1237,7 @@ impl<'a> Interp<'a> {
                         }
                     }
                 }
+                let layers = tex.map(|t| t.layers).unwrap_or_default();
                 Ok(Value::Texture(crate::desc::Texture { layers, span }))
             }
             _ => super::scene::items_value(self, items, span),

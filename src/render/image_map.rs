@@ -271,12 +271,49 @@ pub fn may_be_transparent(im: &ImageMap) -> bool {
 pub fn image_color(im: &ImageMap, p: DVec3) -> Color {
     match map_pos(im, p) {
         None => CLEAR,
-        Some((x, y)) => colour_at(im, x, y).0,
+        Some((x, y)) => {
+            let c = colour_at(im, x, y).0;
+            if im.premultiplied && im.image.has_alpha {
+                // POV-Ray 3.7: the (interpolated) premultiplied colour divided by its alpha, in
+                // its `float` colours.
+                let a = (1.0 - c.t) as f32;
+                if f64::from(a) > 1.0e-10 {
+                    let div = |v: f64| f64::from(v as f32 / a);
+                    return Color {
+                        r: div(c.r),
+                        g: div(c.g),
+                        b: div(c.b),
+                        ..c
+                    };
+                }
+            }
+            c
+        }
     }
 }
 
-/// The `image_pattern` value at pattern point `p`, in `[0, 1]`.
+/// POV-Ray's `material_map` lookup: the texel's palette index (for a true-colour image its red
+/// channel times 255, truncated, read as POV-Ray's `float` colours), wrapped into `n` materials the
+/// way POV-Ray does (`m > n` becomes `m % n`, `m = n` the last one); 0 off a `once` image.
+pub fn material_index(im: &ImageMap, p: DVec3, n: u32) -> u32 {
+    let Some((x, y)) = map_pos(im, p) else {
+        return 0;
+    };
+    let (c, index) = colour_at(im, x, y);
+    let m = match index {
+        Some(i) => i.max(0.0) as u32,
+        None => ((c.r as f32) as f64 * 255.0).max(0.0) as u32,
+    };
+    let n = n.max(1);
+    if m > n { m % n } else { m.min(n - 1) }
+}
+
+/// The `image_pattern` value at pattern point `p`, in `[0, 1]` (a `material_map`'s: the index of
+/// its texture).
 pub fn image_value(im: &ImageMap, p: DVec3) -> f64 {
+    if let Some(n) = im.materials {
+        return f64::from(material_index(im, p, n));
+    }
     let Some((x, y)) = map_pos(im, p) else {
         return 0.0;
     };
@@ -372,6 +409,8 @@ mod tests {
             transmit_all: 0.0,
             gradient: DVec3::new(1.0, -1.0, 0.0),
             use_alpha: false,
+            materials: None,
+            premultiplied: false,
         }
     }
 

@@ -265,7 +265,7 @@ impl<'t> Builder<'t> {
                 let raw = p.into_inner().next().map(|q| q.as_str()).unwrap_or("");
                 ExprKind::String(Arc::from(unescape(raw)))
             }
-            Rule::ident => ExprKind::Ident(Arc::from(p.as_str())),
+            Rule::ident | Rule::gamma_word => ExprKind::Ident(Arc::from(p.as_str())),
             Rule::expr_directive => match self.directive(p) {
                 Some(d) => ExprKind::Directive(Box::new(Item {
                     kind: ItemKind::Directive(d),

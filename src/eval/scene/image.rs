@@ -21,6 +21,8 @@ pub enum ImageUse {
     Bump,
     /// `image_pattern`: raw values, `use_alpha`.
     Pattern,
+    /// `material_map` in a texture: raw values (palette indices or red), followed by the textures.
+    Material,
 }
 
 /// A read image block.
@@ -54,7 +56,18 @@ pub fn image_block<'a>(
     usage: ImageUse,
 ) -> Result<Result<ImageBlock, Unsupported>, Diag> {
     let mut b = Body::of(blk, span);
-    let what = blk.keyword;
+    image_body(ip, &mut b, span, blk.keyword, usage)
+}
+
+/// The file and settings of an image block read from `b`; a `material_map`'s stop before its first
+/// `texture {}`.
+pub fn image_body<'a>(
+    ip: &mut Interp<'a>,
+    b: &mut Body<'a>,
+    span: Span,
+    what: &'static str,
+    usage: ImageUse,
+) -> Result<Result<ImageBlock, Unsupported>, Diag> {
     // The file: `[format] "name"`, or `function W, H { ... }`.
     let mut format: Option<Format> = None;
     let (name, name_span) = loop {
@@ -158,11 +171,26 @@ pub fn image_block<'a>(
         transmit_all: 0.0,
         gradient: DVec3::new(1.0, -1.0, 0.0),
         use_alpha: false,
+        materials: None,
+        premultiplied: false,
     };
     let mut bump_size = None;
     let mut loaded = false;
+    let mut unsupported = None;
     // `gamma` and `premultiplied` come right after the file name; the file is read after them.
-    while let Some(item) = b.next(ip)? {
+    loop {
+        if usage == ImageUse::Material
+            && let Some(ast::Item {
+                kind: ItemKind::Block(inner),
+                ..
+            }) = b.peek(ip)?
+            && inner.keyword == "texture"
+        {
+            break;
+        }
+        let Some(item) = b.next(ip)? else {
+            break;
+        };
         let kw = match &item.kind {
             ItemKind::Keyword(k) => *k,
             _ => return Err(unexpected(ip, item, what, IMAGE_KEYWORDS)),
@@ -192,9 +220,10 @@ pub fn image_block<'a>(
                 dec.working = gamma_on.then(|| assumed.unwrap_or(1.0));
             }
             "premultiplied" if !loaded => {
-                // Alpha is kept unpremultiplied either way; the setting only matters for files
-                // that store premultiplied data, which the formats read here do not.
-                b.float(ip, "0 or 1 after premultiplied")?;
+                // The formats read here store straight alpha, so `premultiplied on` declares the
+                // data premultiplied: image_map lookups divide by alpha then (POV-Ray 3.7).
+                let v = b.float(ip, "0 or 1 after premultiplied")?;
+                map.premultiplied = (v as i64) != 0 && usage == ImageUse::Pigment;
             }
             "once" => map.once = true,
             "interpolate" => {
@@ -231,6 +260,13 @@ pub fn image_block<'a>(
             "use_color" | "use_colour" => map.use_color = true,
             "use_index" => map.use_color = false,
             "use_alpha" if usage == ImageUse::Pattern => map.use_alpha = true,
+            "repeat" | "offset" if usage == ImageUse::Material => {
+                b.expr(ip, &format!("a uv vector after `{kw}`"))?;
+                unsupported = Some(Unsupported {
+                    what: format!("material_map {kw}"),
+                    span: item.span,
+                });
+            }
             "bump_size" if usage == ImageUse::Bump => {
                 bump_size = Some(b.float(ip, "a bump size")?);
             }
@@ -297,6 +333,9 @@ pub fn image_block<'a>(
     if map.image.palette().is_some() {
         map.filter_all = 0.0;
         map.transmit_all = 0.0;
+    }
+    if let Some(u) = unsupported {
+        return Ok(Err(u));
     }
     Ok(Ok(ImageBlock { map, bump_size }))
 }

@@ -129,10 +129,7 @@ pub fn material_block<'a>(
             }
             ItemKind::Block(inner) if inner.keyword == "texture" => {
                 let (t, _) = super::texture::texture_block(ip, inner, item.span)?;
-                match &mut tex {
-                    Some(existing) => existing.layers.extend(t.layers),
-                    None => tex = Some(t),
-                }
+                super::object::link_textures(&mut tex, t, item.span)?;
             }
             ItemKind::Block(inner) if inner.keyword == "interior" => {
                 let start = int.take().unwrap_or_default();

@@ -329,12 +329,14 @@ pub fn items_value<'a>(
         .iter()
         .all(|i| matches!(&i.kind, ItemKind::Block(b) if b.keyword == "texture"))
     {
-        let mut layers = Vec::new();
+        let mut tex: Option<desc::Texture> = None;
         for item in items {
             if let ItemKind::Block(b) = &item.kind {
-                layers.extend(texture::texture_block(interp, b, item.span)?.0.layers);
+                let t = texture::texture_block(interp, b, item.span)?.0;
+                object::link_textures(&mut tex, t, item.span)?;
             }
         }
+        let layers = tex.map(|t| t.layers).unwrap_or_default();
         return Ok(Value::Texture(desc::Texture { layers, span }));
     }
     let mut b = Body::of_items(items, "declaration", span);

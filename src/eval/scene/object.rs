@@ -261,7 +261,7 @@ pub fn object_block<'a>(
 }
 
 /// The start of `object { ... }`: an identifier or an object block.
-fn object_start<'a>(
+pub(super) fn object_start<'a>(
     ip: &mut Interp<'a>,
     b: &mut Body<'a>,
     span: Span,
@@ -376,15 +376,8 @@ pub fn object_modifier<'a>(
             "texture" => {
                 let (t, e) = texture_block(ip, inner, item.span)?;
                 merge_extras(&mut ov.extras, e);
-                match &mut ov.obj.texture {
-                    // Each new texture goes on top (layers are bottom first).
-                    Some(existing) => {
-                        check_layerable(existing, item.span)?;
-                        existing.layers.extend(t.layers);
-                        existing.span = existing.span.join(t.span);
-                    }
-                    None => ov.obj.texture = Some(t),
-                }
+                // Each new texture goes on top (layers are bottom first).
+                link_textures(&mut ov.obj.texture, t, item.span)?;
             }
             "pigment" | "normal" | "finish" => {
                 let default = default_texture(ip, item.span);
@@ -404,10 +397,7 @@ pub fn object_modifier<'a>(
             }
             "interior_texture" => {
                 let (t, _) = texture_block(ip, inner, item.span)?;
-                match &mut ov.obj.interior_texture {
-                    Some(existing) => existing.layers.extend(t.layers),
-                    None => ov.obj.interior_texture = Some(t),
-                }
+                link_textures(&mut ov.obj.interior_texture, t, item.span)?;
             }
             "interior" => {
                 let start = ov.obj.interior.take().unwrap_or_default();
@@ -416,10 +406,7 @@ pub fn object_modifier<'a>(
             "material" => {
                 let (t, i) = material_block(ip, inner, item.span)?;
                 if let Some(t) = t {
-                    match &mut ov.obj.texture {
-                        Some(existing) => existing.layers.extend(t.layers),
-                        None => ov.obj.texture = Some(t),
-                    }
+                    link_textures(&mut ov.obj.texture, t, item.span)?;
                 }
                 if let Some(i) = i {
                     ov.obj.interior = Some(i);
@@ -478,6 +465,41 @@ fn check_layerable(tex: &crate::desc::Texture, span: Span) -> Result<(), Diag> {
         return Err(Diag::error(span, "cannot layer over a patterned texture")
             .with_label("the object's texture is already a texture_map")
             .with_note(tex.span, "the patterned texture"));
+    }
+    Ok(())
+}
+
+/// Puts `new` (bottom layer first) on top of `existing` with POV-Ray's two layering errors
+/// (`Link_Textures`): nothing goes over a patterned texture, and a patterned texture cannot go over
+/// anything (it must be the only layer of its texture).
+pub fn link_textures(
+    existing: &mut Option<crate::desc::Texture>,
+    new: crate::desc::Texture,
+    span: Span,
+) -> Result<(), Diag> {
+    if let Some(old) = existing.as_ref() {
+        check_layerable(old, span)?;
+    }
+    let below = existing.as_ref().is_some_and(|t| !t.layers.is_empty()) || new.layers.len() > 1;
+    if below
+        && matches!(
+            new.layers.last(),
+            Some(crate::desc::TextureLayer::Mapped { .. })
+        )
+    {
+        let mut d = Diag::error(span, "cannot layer a patterned texture over another")
+            .with_label("this texture is patterned, so it can only be the one layer of a texture");
+        if let Some(old) = existing.as_ref() {
+            d = d.with_note(old.span, "the texture it would go over");
+        }
+        return Err(d);
+    }
+    match existing {
+        Some(old) => {
+            old.layers.extend(new.layers);
+            old.span = old.span.join(new.span);
+        }
+        None => *existing = Some(new),
     }
     Ok(())
 }

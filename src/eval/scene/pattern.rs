@@ -323,6 +323,104 @@ pub fn pattern_kind<'a>(
     Ok(Some(k))
 }
 
+/// The blend list written inside an object pattern's braces.
+pub enum ObjectEntries {
+    Colors(Vec<Color>),
+    Pigments(Vec<Pigment>),
+    Normals(Vec<Normal>),
+    Textures(Vec<Texture>),
+}
+
+/// `object { OBJECT [entry [,] entry] }` used as a pattern: one object (an identifier or an object
+/// block), then up to two blend-list entries of the enclosing block's kind (colours or `pigment {}`s
+/// in a pigment, `normal {}`s in a normal, `texture {}`s in a texture), as POV-Ray reads them inside
+/// the braces. Missing entries are filled in by the caller.
+pub fn object_pattern<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+    ctx: Ctx,
+) -> Result<(PatternKind, ObjectEntries), Diag> {
+    let mut b = Body::of(blk, span);
+    let obj = super::object::object_start(ip, &mut b, span)?;
+    if obj.is_light_container() {
+        return Err(Diag::error(span, "object or object identifier expected")
+            .with_label("a light source cannot be an object pattern"));
+    }
+    let kind = PatternKind::Object(Arc::new(obj.obj));
+    let wrong = |_: &Interp<'a>, item: &'a Item, what: &str| {
+        Diag::error(
+            item.span,
+            format!("unexpected {} in an object pattern", describe(item)),
+        )
+        .with_label(format!(
+            "after its object, an object pattern takes up to two {what}"
+        ))
+    };
+    let entries = match ctx {
+        Ctx::Pigment => {
+            let pigments = matches!(
+                b.peek(ip)?,
+                Some(Item { kind: ItemKind::Block(inner), .. }) if inner.keyword == "pigment"
+            );
+            if pigments {
+                let mut v = Vec::new();
+                while let Some(item) = b.next(ip)? {
+                    match &item.kind {
+                        ItemKind::Block(inner) if inner.keyword == "pigment" && v.len() < 2 => {
+                            let start = super::pigment::default_pigment(ip);
+                            v.push(super::pigment::pigment_block(ip, inner, item.span, start)?);
+                        }
+                        _ => return Err(wrong(ip, item, "pigments")),
+                    }
+                }
+                ObjectEntries::Pigments(v)
+            } else {
+                let mut v = Vec::new();
+                while let Some(item) = b.next(ip)? {
+                    let is_color = match &item.kind {
+                        ItemKind::Expr(_) | ItemKind::Keyword("color" | "colour") => true,
+                        ItemKind::Keyword(k) => super::args::is_component(k),
+                        _ => false,
+                    };
+                    if !is_color || v.len() >= 2 {
+                        return Err(wrong(ip, item, "colours"));
+                    }
+                    v.push(b.color_from(ip, item)?);
+                }
+                ObjectEntries::Colors(v)
+            }
+        }
+        Ctx::Normal => {
+            let mut v = Vec::new();
+            while let Some(item) = b.next(ip)? {
+                match &item.kind {
+                    ItemKind::Block(inner) if inner.keyword == "normal" && v.len() < 2 => {
+                        let start = ip.scene.default_texture.normal.clone();
+                        let n = super::texture::normal_block(ip, inner, item.span, start)?;
+                        v.push(n.unwrap_or_else(|| super::texture::flat_normal(item.span)));
+                    }
+                    _ => return Err(wrong(ip, item, "normals")),
+                }
+            }
+            ObjectEntries::Normals(v)
+        }
+        Ctx::Texture => {
+            let mut v = Vec::new();
+            while let Some(item) = b.next(ip)? {
+                match &item.kind {
+                    ItemKind::Block(inner) if inner.keyword == "texture" && v.len() < 2 => {
+                        v.push(super::texture::texture_block(ip, inner, item.span)?.0);
+                    }
+                    _ => return Err(wrong(ip, item, "textures")),
+                }
+            }
+            ObjectEntries::Textures(v)
+        }
+    };
+    Ok((kind, entries))
+}
+
 /// Block patterns: `object { ... }` and `function { ... }` inside a pigment/normal/texture, and
 /// `pigment_pattern { ... }`, `image_pattern { ... }`.
 pub fn block_pattern<'a>(

@@ -5,8 +5,8 @@ use std::sync::Arc;
 use super::args::{Body, check_ident, is_component, unexpected};
 use super::image::{ImageUse, image_block};
 use super::pattern::{
-    PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern, color_map_block, list_map,
-    pattern_kind, pattern_modifier, pigment_map_block,
+    Ctx, ObjectEntries, PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern,
+    color_map_block, list_map, object_pattern, pattern_kind, pattern_modifier, pigment_map_block,
 };
 use crate::color::Color;
 use crate::desc::{ColorMap, PatternKind, Pigment, PigmentKind, Unsupported};
@@ -30,7 +30,6 @@ pub fn takes_list(kind: &PatternKind) -> bool {
             | PatternKind::Hexagon
             | PatternKind::Square
             | PatternKind::Triangular
-            | PatternKind::Object(_)
     )
 }
 
@@ -74,10 +73,12 @@ pub fn pigment_body<'a>(
         match &item.kind {
             ItemKind::Expr(_) | ItemKind::Keyword("color" | "colour") => {
                 check_ident(ip, item, "pigment", &pigment_keywords())?;
+                st.check_not_object_list(item)?;
                 let c = b.color_from(ip, item)?;
                 st.color(c);
             }
             ItemKind::Keyword(k) if is_component(k) => {
+                st.check_not_object_list(item)?;
                 let c = b.color_from(ip, item)?;
                 st.color(c);
             }
@@ -106,6 +107,33 @@ pub fn pigment_body<'a>(
                 "pigment" if st.pattern.kind.is_some() => {
                     let p = pigment_block(ip, inner, item.span, default_pigment(ip))?;
                     st.list.push(ListEntry::Pigment(Box::new(p)));
+                }
+                "object" => {
+                    let (kind, entries) = object_pattern(ip, inner, item.span, Ctx::Pigment)?;
+                    let defaults = crate::pattern::default_color_map(&kind);
+                    st.set_pattern(kind, item.span);
+                    // Entries left out take the default map's colours (pigments: the default
+                    // pigment), as POV-Ray's blend lists do.
+                    match entries {
+                        ObjectEntries::Colors(c) if !c.is_empty() => {
+                            let n = c.len();
+                            st.list = c.into_iter().map(ListEntry::Color).collect();
+                            for (_, d) in defaults.entries.iter().skip(n).take(2 - n.min(2)) {
+                                st.list.push(ListEntry::Color(*d));
+                            }
+                        }
+                        ObjectEntries::Pigments(p) if !p.is_empty() => {
+                            st.list = p
+                                .into_iter()
+                                .map(|p| ListEntry::Pigment(Box::new(p)))
+                                .collect();
+                            while st.list.len() < 2 {
+                                st.list
+                                    .push(ListEntry::Pigment(Box::new(default_pigment(ip))));
+                            }
+                        }
+                        _ => {}
+                    }
                 }
                 "image_map" => {
                     match image_block(ip, inner, item.span, ImageUse::Pigment)? {
@@ -248,6 +276,20 @@ impl PigmentState {
         self.list.clear();
         self.image = false;
         self.uv = None;
+    }
+
+    /// POV-Ray reads an object pattern's colours inside its braces; one written after them is an
+    /// error there ("No matching }"), with a clearer message here.
+    fn check_not_object_list(&self, item: &Item) -> Result<(), Diag> {
+        if matches!(self.pattern.kind, Some(PatternKind::Object(_)))
+            && self.color_map.is_none()
+            && self.pigment_map.is_none()
+        {
+            return Err(Diag::error(item.span, "colour after an object pattern")
+                .with_label("the object pattern's colours go inside its braces")
+                .with_help("write `object { Obj color A color B }`"));
+        }
+        Ok(())
     }
 
     /// A colour in the block: a blend-list entry after a list pattern, else the solid colour.

@@ -6,8 +6,9 @@ use super::args::{Body, check_ident, unexpected, wrong_type};
 use super::finish::{FinishExtras, finish_block};
 use super::image::{ImageUse, image_block};
 use super::pattern::{
-    PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern, normal_map_block,
-    pattern_kind, pattern_modifier, slope_map_block, texture_map_block,
+    Ctx, ObjectEntries, PATTERN_KEYWORDS, PATTERN_MODIFIERS, PatternBuild, block_pattern,
+    normal_map_block, object_pattern, pattern_kind, pattern_modifier, slope_map_block,
+    texture_map_block,
 };
 use super::pigment::{default_pigment, pigment_block, skip_block, takes_list};
 use super::transform::transform_texture;
@@ -103,8 +104,12 @@ pub fn texture_body<'a>(
     let mut list: Vec<Texture> = Vec::new();
     let mut unsupported: Option<Unsupported> = None;
     let mut first = true;
+    // POV-Ray's `texture { [TEXTURE_ID] [PIGMENT_ID] [NORMAL_ID] [FINISH_ID] ... }`: identifiers at
+    // the start replace the parts of the (plain) texture they start from.
+    let mut ids = true;
     while let Some(item) = b.next(ip)? {
         let was_first = std::mem::replace(&mut first, false);
+        let in_ids = std::mem::replace(&mut ids, false);
         let patterned = pb.kind.is_some();
         if patterned && pattern_modifier(ip, &mut b, &mut pb, item)? {
             continue;
@@ -114,12 +119,42 @@ pub fn texture_body<'a>(
             continue;
         }
         match &item.kind {
-            ItemKind::Expr(e) if was_first => {
+            ItemKind::Expr(e) if in_ids => {
                 check_ident(ip, item, "texture", &texture_keywords())?;
-                match ip.eval_expr(e)? {
-                    Value::Texture(t) => tex = t,
-                    other => return Err(wrong_type(e.span, "a texture identifier", &other)),
+                let v = ip.eval_expr(e)?;
+                let part = match v {
+                    Value::Texture(t) if was_first => {
+                        tex = t;
+                        ids = true;
+                        continue;
+                    }
+                    v @ (Value::Pigment(_) | Value::Normal(_) | Value::Finish(_)) => v,
+                    other => {
+                        let expected = if was_first {
+                            "a texture, pigment, normal or finish identifier"
+                        } else {
+                            "a pigment, normal or finish identifier"
+                        };
+                        return Err(wrong_type(e.span, expected, &other));
+                    }
+                };
+                let Some(plain) = top_plain(&mut tex) else {
+                    return Err(Diag::error(
+                        e.span,
+                        format!(
+                            "a {} identifier cannot change a patterned texture",
+                            part.type_name()
+                        ),
+                    )
+                    .with_label("the texture identifier before it is a texture_map"));
+                };
+                match part {
+                    Value::Pigment(p) => plain.pigment = p,
+                    Value::Normal(n) => plain.normal = Some(n),
+                    Value::Finish(f) => plain.finish = f,
+                    _ => {}
                 }
+                ids = true;
             }
             ItemKind::Block(inner) => match inner.keyword {
                 "pigment" | "normal" | "finish" => {
@@ -133,7 +168,21 @@ pub fn texture_body<'a>(
                     edit_plain(ip, plain, inner, item.span, &mut extras)?;
                 }
                 "texture_map" => map = Some(texture_map_block(ip, inner, item.span)?),
-                "texture" if patterned => list.push(texture_block(ip, inner, item.span)?.0),
+                "texture" if patterned && !matches!(pb.kind, Some(PatternKind::Object(_))) => {
+                    list.push(texture_block(ip, inner, item.span)?.0)
+                }
+                "object" => {
+                    let (kind, entries) = object_pattern(ip, inner, item.span, Ctx::Texture)?;
+                    pb.set_kind(kind, item.span);
+                    list.clear();
+                    if let ObjectEntries::Textures(t) = entries {
+                        list = t;
+                    }
+                    // Entries left out are the default texture (POV-Ray's blend list).
+                    while list.len() < 2 {
+                        list.push(default_texture(ip, item.span));
+                    }
+                }
                 "tiles" | "tile2" => {
                     skip_block(ip, inner)?;
                     unsupported = Some(Unsupported {
@@ -141,19 +190,22 @@ pub fn texture_body<'a>(
                         span: item.span,
                     });
                 }
-                "material_map" => {
-                    skip_block(ip, inner)?;
-                    unsupported = Some(Unsupported {
-                        what: "material_map".into(),
-                        span: item.span,
-                    });
-                }
+                "material_map" => match material_map(ip, inner, item.span)? {
+                    Ok(layer) => {
+                        tex = Texture {
+                            layers: vec![layer],
+                            span,
+                        };
+                    }
+                    Err(u) => unsupported = Some(u),
+                },
+                // POV-Ray: "image_map only in pigment" (there is no texture shortcut).
                 "image_map" => {
-                    skip_block(ip, inner)?;
-                    unsupported = Some(Unsupported {
-                        what: "image_map texture".into(),
-                        span: item.span,
-                    });
+                    return Err(
+                        Diag::error(item.span, "image_map is only allowed in a pigment")
+                            .with_label("not in a texture")
+                            .with_help("write `texture { pigment { image_map { ... } } }`"),
+                    );
                 }
                 _ => match block_pattern(ip, inner, item.span)? {
                     Some(kind) => pb.set_kind(kind, item.span),
@@ -215,6 +267,48 @@ pub fn texture_body<'a>(
     }
     tex.span = span;
     Ok((tex, extras))
+}
+
+/// `material_map { [type] "file" [once] [interpolate n] [map_type n] texture {..} texture {..} ... }`:
+/// the image's palette index (or red channel) at each point picks one of the textures, as a
+/// texture map whose entries sit at 0, 1, 2, ... (the index is computed by the image pattern).
+fn material_map<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<Result<TextureLayer, Unsupported>, Diag> {
+    let mut b = Body::of(blk, span);
+    let image = super::image::image_body(ip, &mut b, span, blk.keyword, ImageUse::Material)?;
+    let mut textures = Vec::new();
+    while let Some(item) = b.next(ip)? {
+        match &item.kind {
+            ItemKind::Block(inner) if inner.keyword == "texture" => {
+                textures.push(texture_block(ip, inner, item.span)?.0);
+            }
+            _ => return Err(unexpected(ip, item, "material_map", &["texture"])),
+        }
+    }
+    let mut im = match image {
+        Ok(im) => im.map,
+        Err(u) => return Ok(Err(u)),
+    };
+    if textures.is_empty() {
+        return Err(
+            Diag::error(span, "a material_map needs at least one texture")
+                .with_label("no texture {} in this material_map"),
+        );
+    }
+    im.materials = Some(textures.len() as u32);
+    let map = textures
+        .into_iter()
+        .enumerate()
+        .map(|(i, t)| (i as f64, t))
+        .collect();
+    Ok(Ok(TextureLayer::Mapped {
+        pattern: crate::desc::Pattern::new(PatternKind::Image(Arc::new(im))),
+        map,
+        transform: Transform::IDENTITY,
+    }))
 }
 
 /// `pigment {}`, `normal {}` or `finish {}` written on a plain texture (in a texture block or
@@ -393,10 +487,32 @@ pub fn normal_body<'a>(
             ItemKind::Block(inner) => match inner.keyword {
                 "slope_map" => slope_map = Some(slope_map_block(ip, inner, item.span)?),
                 "normal_map" => normal_map = Some(normal_map_block(ip, inner, item.span)?),
-                "normal" if pb.kind.is_some() => {
+                "normal"
+                    if pb.kind.is_some() && !matches!(pb.kind, Some(PatternKind::Object(_))) =>
+                {
                     if let Some(n) = normal_block(ip, inner, item.span, None)? {
                         list.push(n);
                     }
+                }
+                "object" => {
+                    let (kind, entries) = object_pattern(ip, inner, item.span, Ctx::Normal)?;
+                    pb.set_kind(kind, item.span);
+                    list.clear();
+                    // With no entries the object pattern itself is the bump pattern (POV-Ray's
+                    // blend list of normals is then empty); entries left out are the default
+                    // normal, which does not perturb here.
+                    if let ObjectEntries::Normals(n) = entries
+                        && !n.is_empty()
+                    {
+                        list = n;
+                        while list.len() < 2 {
+                            let d = ip.scene.default_texture.normal.clone();
+                            list.push(d.unwrap_or_else(|| flat_normal(item.span)));
+                        }
+                    }
+                    after_pattern = true;
+                    bump = false;
+                    uv_whole = None;
                 }
                 "bump_map" => {
                     match image_block(ip, inner, item.span, ImageUse::Bump)? {
