@@ -41,16 +41,42 @@ pub struct BenchSamplingArgs {
     /// Run only the scenes whose name contains this.
     #[arg(long)]
     pub only: Option<String>,
+    /// Runs of every configuration; the wall time reported is their median (the images of a
+    /// configuration are compared from its first run).
+    #[arg(long, default_value_t = 3)]
+    pub repeats: u32,
+}
+
+/// One POV-Ray quality setting.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct PovSetting {
+    /// Area light samples per axis.
+    area: u32,
+    /// `blur_samples` (0: no focal blur in the setting's name).
+    blur: u32,
+    /// Focal blur `variance` (`None`: POV-Ray's default 1/128).
+    variance: Option<f64>,
+    /// `+A` threshold (`None`: `-A`).
+    aa: Option<f64>,
+}
+
+const fn pov(area: u32, blur: u32, variance: Option<f64>, aa: Option<f64>) -> PovSetting {
+    PovSetting {
+        area,
+        blur,
+        variance,
+        aa,
+    }
 }
 
 /// One scene of the study and its quality ladders.
 struct Study {
     name: &'static str,
     about: &'static str,
-    /// Scene text for POV-Ray's settings `(area light size, blur samples)`.
-    scene: fn(u32, u32) -> String,
-    /// POV-Ray configurations: (area size, blur samples, AA threshold).
-    povray: Vec<(u32, u32, Option<f64>)>,
+    /// Scene text for a POV-Ray setting (whitted renders the highest one with its own sampler,
+    /// which ignores the grid sizes and blur settings; light and lens are the same).
+    scene: fn(&PovSetting) -> String,
+    povray: Vec<PovSetting>,
 }
 
 /// The reference's scramble seed: different from the measured images' (0), so that its own
@@ -74,56 +100,69 @@ fn area_light(n: u32) -> String {
     )
 }
 
-fn camera(blur: u32) -> String {
+fn camera(blur: u32, variance: Option<f64>) -> String {
     let blur = if blur > 0 {
-        format!("  aperture 0.5 blur_samples {blur} focal_point <-1.3, 0.8, -0.6>\n")
+        let variance = variance.map_or(String::new(), |v| format!(" variance {v}"));
+        format!("  aperture 0.5 blur_samples {blur}{variance} focal_point <-1.3, 0.8, -0.6>\n")
     } else {
         String::new()
     };
     format!("camera {{\n  location <0, 2.2, -7>\n  look_at <0, 0.7, 0>\n  angle 40\n{blur}}}\n")
 }
 
-fn area_scene(n: u32, _blur: u32) -> String {
-    format!("{COMMON}{}{}{}", camera(0), area_light(n), objects())
-}
-
-fn focal_scene(_n: u32, blur: u32) -> String {
+fn area_scene(p: &PovSetting) -> String {
     format!(
-        "{COMMON}{}light_source {{ <-3, 6, -4> color rgb 1 }}\nlight_source {{ <4, 5, -6> color rgb 0.25 shadowless }}\n{}",
-        camera(blur.max(1)),
+        "{COMMON}{}{}{}",
+        camera(0, None),
+        area_light(p.area),
         objects()
     )
 }
 
-fn both_scene(n: u32, blur: u32) -> String {
+fn focal_scene(p: &PovSetting) -> String {
+    format!(
+        "{COMMON}{}light_source {{ <-3, 6, -4> color rgb 1 }}\nlight_source {{ <4, 5, -6> color rgb 0.25 shadowless }}\n{}",
+        camera(p.blur.max(1), p.variance),
+        objects()
+    )
+}
+
+fn both_scene(p: &PovSetting) -> String {
     format!(
         "{COMMON}{}{}{}",
-        camera(blur.max(1)),
-        area_light(n),
+        camera(p.blur.max(1), p.variance),
+        area_light(p.area),
         objects()
     )
 }
 
 fn studies(big: bool) -> Vec<Study> {
     let mut area = vec![
-        (2, 0, None),
-        (4, 0, None),
-        (8, 0, None),
-        (4, 0, Some(0.1)),
-        (8, 0, Some(0.1)),
+        pov(2, 0, None, None),
+        pov(4, 0, None, None),
+        pov(8, 0, None, None),
+        pov(4, 0, None, Some(0.1)),
+        pov(8, 0, None, Some(0.1)),
+        pov(16, 0, None, Some(0.05)),
     ];
     let mut focal = vec![
-        (1, 7, None),
-        (1, 19, None),
-        (1, 37, None),
-        (1, 100, None),
-        (1, 300, None),
+        pov(1, 7, None, None),
+        pov(1, 19, None, None),
+        pov(1, 37, None, None),
+        pov(1, 100, None, None),
+        pov(1, 300, None, None),
+        pov(1, 300, Some(1e-4), None),
     ];
-    let mut both = vec![(3, 7, Some(0.3)), (5, 19, Some(0.3)), (8, 37, Some(0.1))];
+    let mut both = vec![
+        pov(3, 7, None, Some(0.3)),
+        pov(5, 19, None, Some(0.3)),
+        pov(8, 37, None, Some(0.1)),
+        pov(8, 100, Some(1e-3), Some(0.1)),
+    ];
     if big {
-        area.extend([(16, 0, None), (16, 0, Some(0.1))]);
-        focal.push((1, 1000, None));
-        both.push((12, 100, Some(0.1)));
+        area.extend([pov(16, 0, None, None), pov(32, 0, None, Some(0.02))]);
+        focal.push(pov(1, 1000, Some(1e-5), None));
+        both.push(pov(12, 300, Some(1e-4), Some(0.05)));
     }
     vec![
         Study {
@@ -147,16 +186,17 @@ fn studies(big: bool) -> Vec<Study> {
     ]
 }
 
-/// whitted's ladder: fixed sample counts, then target errors (with 1024 samples at most).
+/// whitted's ladder: fixed sample counts, then target errors (with 4096 samples at most).
 fn whitted_ladder(big: bool) -> Vec<(u32, Option<f64>)> {
     let mut v = vec![
         (4, None),
         (16, None),
         (64, None),
         (256, None),
-        (1024, Some(0.02)),
-        (1024, Some(0.01)),
-        (1024, Some(0.005)),
+        (4096, Some(0.04)),
+        (4096, Some(0.02)),
+        (4096, Some(0.01)),
+        (4096, Some(0.005)),
     ];
     if big {
         v.push((1024, None));
@@ -198,6 +238,25 @@ fn timed(program: &Path, args: &[OsString]) -> Result<Duration, String> {
         return Err(format!("{} failed: {tail}", program.display()));
     }
     Ok(wall)
+}
+
+/// The median wall time (seconds) of `repeats` runs (at least one).
+fn median_timed(program: &Path, args: &[OsString], repeats: u32) -> Result<f64, String> {
+    let mut t = Vec::new();
+    for _ in 0..repeats.max(1) {
+        t.push(timed(program, args)?.as_secs_f64());
+    }
+    Ok(median(&mut t))
+}
+
+/// The median of `v` (the mean of the middle two for an even count; 0 when empty).
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    match v.len() {
+        0 => 0.0,
+        n if n % 2 == 1 => v[n / 2],
+        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
+    }
 }
 
 fn whitted_args(
@@ -300,25 +359,35 @@ fn markdown(name: &str, about: &str, points: &[Point], summary: &mut String) -> 
     let _ = writeln!(s, "### {name}: {about}\n");
     let _ = writeln!(
         s,
-        "| renderer | setting | wall s | FLIP | relMSE | whitted s at this FLIP | ratio |"
+        "| renderer | setting | wall s | FLIP | relMSE | whitted s at this FLIP | ratio | whitted s at this relMSE | ratio |"
     );
-    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|");
     let mut ratios = Vec::new();
-    for p in points {
-        let (tw, ratio) = if p.renderer == "povray" {
-            match whitted_time_for(points, p.flip, |q| q.flip) {
-                Some(t) => {
-                    ratios.push(p.wall / t);
-                    (format!("{t:.2}"), format!("{:.1}x", p.wall / t))
+    let equal =
+        |p: &Point, key: fn(&Point) -> f64, ratios: Option<&mut Vec<f64>>| match whitted_time_for(
+            points,
+            key(p),
+            key,
+        ) {
+            Some(t) => {
+                if let Some(r) = ratios {
+                    r.push(p.wall / t);
                 }
-                None => ("not reached".into(), "-".into()),
+                (format!("{t:.3}"), format!("{:.1}x", p.wall / t))
             }
+            None => ("not reached".into(), "-".into()),
+        };
+    for p in points {
+        let cols = if p.renderer == "povray" {
+            let (tf, rf) = equal(p, |q| q.flip, Some(&mut ratios));
+            let (tr, rr) = equal(p, |q| q.rel_mse, None);
+            format!("{tf} | {rf} | {tr} | {rr}")
         } else {
-            (String::new(), String::new())
+            " |  |  | ".to_string()
         };
         let _ = writeln!(
             s,
-            "| {} | {} | {:.2} | {:.4} | {:.5} | {tw} | {ratio} |",
+            "| {} | {} | {:.3} | {:.4} | {:.5} | {cols} |",
             p.renderer, p.setting, p.wall, p.flip, p.rel_mse
         );
     }
@@ -327,13 +396,15 @@ fn markdown(name: &str, about: &str, points: &[Point], summary: &mut String) -> 
         .filter(|p| p.renderer == "povray")
         .min_by(|a, b| a.flip.total_cmp(&b.flip));
     let min_ratio = ratios.iter().copied().fold(f64::INFINITY, f64::min);
+    let mut sorted = ratios.clone();
+    let med = median(&mut sorted);
     let _ = match best_pov {
         Some(b) => {
             let at_best = whitted_time_for(points, b.flip, |q| q.flip)
                 .map_or("not reached".to_string(), |t| format!("{:.1}x", b.wall / t));
             writeln!(
                 summary,
-                "| {name} | {} ({:.2} s, FLIP {:.4}) | {at_best} | {} |",
+                "| {name} | {} ({:.2} s, FLIP {:.4}) | {at_best} | {} | {} |",
                 b.setting,
                 b.wall,
                 b.flip,
@@ -341,10 +412,15 @@ fn markdown(name: &str, about: &str, points: &[Point], summary: &mut String) -> 
                     format!("{min_ratio:.1}x")
                 } else {
                     "-".into()
+                },
+                if ratios.is_empty() {
+                    "-".into()
+                } else {
+                    format!("{med:.1}x")
                 }
             )
         }
-        None => writeln!(summary, "| {name} | no POV-Ray run | - | - |"),
+        None => writeln!(summary, "| {name} | no POV-Ray run | - | - | - |"),
     };
     s.push('\n');
     s
@@ -499,12 +575,36 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
     if povray.is_none() {
         eprintln!("whitted bench-sampling: povray is not installed; measuring whitted only");
     }
+    // Start-up: an empty scene at 1x1 (parse, set-up and writing, no rendering to speak of).
+    let empty = out.join("empty.pov");
+    std::fs::write(
+        &empty,
+        format!("{COMMON}camera {{ location -z look_at 0 }}\n"),
+    )
+    .map_err(|e| e.to_string())?;
+    let empty_png = out.join("empty.png");
+    let whitted_start = median_timed(
+        &exe,
+        &whitted_args(&empty, &empty_png, (1, 1), (1, None, 0)),
+        args.repeats,
+    )?;
+    let povray_start = match &povray {
+        Some(p) => Some(median_timed(
+            p,
+            &povray_args(&empty, &empty_png, 1, 1, None),
+            args.repeats,
+        )?),
+        None => None,
+    };
     let mut report = format!(
-        "## Error against time ({w}x{h}, 2 threads; reference: whitted, {} Sobol samples per pixel)\n\n",
-        args.reference_samples
+        "## Error against time ({w}x{h}, 2 threads, wall time the median of {} runs; reference: whitted, {} Sobol samples per pixel)\n\n\
+         Start-up (an empty scene at 1x1): whitted {whitted_start:.3} s, POV-Ray {}.\n\n",
+        args.repeats.max(1),
+        args.reference_samples,
+        povray_start.map_or("not run".to_string(), |t| format!("{t:.3} s"))
     );
     let mut summary = String::from(
-        "| scene | best POV-Ray setting | POV-Ray time / whitted time at its FLIP | smallest ratio over POV-Ray settings |\n|---|---|---:|---:|\n",
+        "| scene | best POV-Ray setting | POV-Ray time / whitted time at its FLIP | smallest ratio over POV-Ray settings | median ratio |\n|---|---|---:|---:|---:|\n",
     );
     let mut panels = Vec::new();
     for st in studies(args.big) {
@@ -516,15 +616,14 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
             continue;
         }
         eprintln!("whitted bench-sampling: {} ({})", st.name, st.about);
-        // whitted renders the scene written for POV-Ray's highest setting (its own sampler ignores
-        // the grid sizes and blur_samples, but the light and lens are the same).
-        let &(n_max, b_max, _) = st
+        let top = st
             .povray
             .iter()
-            .max_by_key(|c| (c.0, c.1))
-            .unwrap_or(&(8, 37, None));
+            .max_by_key(|c| (c.area, c.blur))
+            .copied()
+            .unwrap_or(pov(8, 37, None, None));
         let wscene = out.join(format!("{}.pov", st.name));
-        std::fs::write(&wscene, (st.scene)(n_max, b_max)).map_err(|e| e.to_string())?;
+        std::fs::write(&wscene, (st.scene)(&top)).map_err(|e| e.to_string())?;
         let refpath = out.join(format!("{}-reference.png", st.name));
         let t = timed(
             &exe,
@@ -539,36 +638,40 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
         let reference = load(&refpath).map_err(|e| e.to_string())?;
         let mut points = Vec::new();
         if let Some(pov) = &povray {
-            for (k, &(n, blur, aa)) in st.povray.iter().enumerate() {
+            for (k, c) in st.povray.iter().enumerate() {
                 let scene = out.join(format!("{}-pov{k}.pov", st.name));
-                std::fs::write(&scene, (st.scene)(n, blur)).map_err(|e| e.to_string())?;
+                std::fs::write(&scene, (st.scene)(c)).map_err(|e| e.to_string())?;
                 let img = out.join(format!("{}-pov{k}.png", st.name));
-                let t = timed(pov, &povray_args(&scene, &img, w, h, aa))?;
+                let wall = median_timed(pov, &povray_args(&scene, &img, w, h, c.aa), args.repeats)?;
                 let (f, r) = errors(&reference, &img)?;
                 let mut setting = Vec::new();
                 if st.name != "focal_blur" {
-                    setting.push(format!("area {n}x{n}"));
+                    setting.push(format!("area {0}x{0}", c.area));
                 }
-                if blur > 0 {
-                    setting.push(format!("blur_samples {blur}"));
+                if c.blur > 0 {
+                    setting.push(format!("blur_samples {}", c.blur));
                 }
-                setting.push(aa.map_or("-A".into(), |t| format!("+A{t}")));
+                if let Some(v) = c.variance {
+                    setting.push(format!("variance {v}"));
+                }
+                setting.push(c.aa.map_or("-A".into(), |t| format!("+A{t}")));
                 let p = Point {
                     renderer: "povray",
                     setting: setting.join(", "),
-                    wall: t.as_secs_f64(),
+                    wall,
                     flip: f,
                     rel_mse: r,
                 };
-                eprintln!("  povray {}: {:.2} s FLIP {:.4}", p.setting, p.wall, p.flip);
+                eprintln!("  povray {}: {:.3} s FLIP {:.4}", p.setting, p.wall, p.flip);
                 points.push(p);
             }
         }
         for (k, &(samples, target)) in whitted_ladder(args.big).iter().enumerate() {
             let img = out.join(format!("{}-whitted{k}.png", st.name));
-            let t = timed(
+            let wall = median_timed(
                 &exe,
                 &whitted_args(&wscene, &img, (w, h), (samples, target, 0)),
+                args.repeats,
             )?;
             let (f, r) = errors(&reference, &img)?;
             let setting = match target {
@@ -578,12 +681,12 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
             let p = Point {
                 renderer: "whitted",
                 setting,
-                wall: t.as_secs_f64(),
+                wall,
                 flip: f,
                 rel_mse: r,
             };
             eprintln!(
-                "  whitted {}: {:.2} s FLIP {:.4}",
+                "  whitted {}: {:.3} s FLIP {:.4}",
                 p.setting, p.wall, p.flip
             );
             points.push(p);
@@ -666,9 +769,21 @@ mod tests {
 
     #[test]
     fn scenes_use_the_settings() {
-        assert!(area_scene(5, 0).contains("5, 5 jitter"));
-        assert!(focal_scene(1, 37).contains("blur_samples 37"));
-        let b = both_scene(3, 19);
+        assert!(area_scene(&pov(5, 0, None, None)).contains("5, 5 jitter"));
+        let f = focal_scene(&pov(1, 37, None, None));
+        assert!(f.contains("blur_samples 37 focal_point"), "{f}");
+        assert!(
+            focal_scene(&pov(1, 300, Some(1e-4), None))
+                .contains("blur_samples 300 variance 0.0001")
+        );
+        let b = both_scene(&pov(3, 19, None, Some(0.3)));
         assert!(b.contains("3, 3 jitter") && b.contains("blur_samples 19"));
+    }
+
+    #[test]
+    fn median_of_runs() {
+        assert_eq!(median(&mut [3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(&mut [4.0, 1.0, 2.0, 3.0]), 2.5);
+        assert_eq!(median(&mut []), 0.0);
     }
 }

@@ -65,6 +65,11 @@ pub enum LightPoints<'p> {
     /// for every area light and for every surface the ray tree meets; `size1`/`size2` only decide
     /// whether an axis has extent, and `adaptive` and `jitter` do not apply.
     Explicit(&'p [DVec2]),
+    /// One point per light: area light `k` (its index in the scene's lights) takes point `index`
+    /// of its own Owen-scrambled Sobol sequence, [`crate::render::sobol::light_point`]`(index,
+    /// seed, k)`, so that two area lights get decorrelated points (and noise). Used for every
+    /// surface the ray tree meets; `adaptive` and `jitter` do not apply.
+    Sobol { index: u32, seed: u32 },
 }
 
 /// POV-Ray's threshold on `|Δr| + |Δg| + |Δb|` between neighbouring corners above which a region is

@@ -10,13 +10,17 @@
 //! below it. The lens points lie in a disc of radius 0.5 that is scaled by `aperture / 2`, so the
 //! effective lens radius is a quarter of the aperture.
 //!
-//! Jitter comes from our own hash (POV-Ray uses a fixed table): the pattern is POV-Ray's, the noise
-//! is statistically the same but not bit-identical.
+//! Jitter comes from POV-Ray's fixed jitter table, indexed as POV-Ray indexes it, so the lens and
+//! sub-pixel positions are POV-Ray's (the Halton fill beyond 37 samples follows POV-Ray's rule).
 
 use glam::{DVec2, DVec3};
 
 use super::PixelSampler;
-use super::sampling::hash_jitter;
+use super::area_light::LightPoints;
+use super::ray::Aabb;
+use super::sampling::povray_jitter2d;
+use super::scene::{Geometry, Solid};
+use super::shapes::Shape;
 use crate::color::Color;
 
 /// Sub-pixel grid (per axis) for the image position of blur samples.
@@ -132,26 +136,24 @@ impl FocalBlur {
     }
 
     /// The image offset of blur sample `k` of the image sample at `(x, y)`: POV-Ray's 16 × 16
-    /// sub-pixel cell picked from its noise hash table, jittered in the cell (offset by half a cell
-    /// towards the top left, as POV-Ray's jitter is).
+    /// sub-pixel cell picked from its noise hash table, jittered in the cell by POV-Ray's jitter
+    /// table (offset by half a cell towards the top left, as POV-Ray's jitter is).
     pub fn subpixel(x: f64, y: f64, k: u32) -> DVec2 {
         let seed = ((x - 0.5) * 313.0 + 11.0) as i32 + ((y - 0.5) * 311.0 + 17.0) as i32;
         let pick = |v: i32| i32::from(crate::pattern::noise::hash_table_entry(v)) % SUB_PIXEL_GRID;
         let (dxi, dyi) = (pick(seed + k as i32), pick(seed + k as i32 + 1));
         let cell = |i: i32| f64::from(2 * i + 1) / f64::from(2 * SUB_PIXEL_GRID) - 0.5;
-        let (jx, jy) = (
-            hash_jitter(i64::from(dxi), i64::from(dyi), 11),
-            hash_jitter(i64::from(dxi), i64::from(dyi), 12),
-        );
+        let (dx, dy) = (cell(dxi), cell(dyi));
+        let (jx, jy) = povray_jitter2d(dx, dy);
         let g = f64::from(SUB_PIXEL_GRID);
-        DVec2::new(cell(dxi) + (jx - 0.5) / g, cell(dyi) + (jy - 0.5) / g)
+        DVec2::new(dx + (jx - 0.5) / g, dy + (jy - 0.5) / g)
     }
 
-    /// Lens jitter in [-0.5, 0.5)² for blur sample `k` at image position `(x, y)`.
-    pub fn lens_jitter(x: f64, y: f64, k: u32) -> DVec2 {
-        let (kx, ky) = ((x * 1021.0) as i64, (y * 1019.0) as i64);
-        let salt = 20 + u64::from(k) * 2;
-        DVec2::new(hash_jitter(kx, ky, salt), hash_jitter(kx, ky, salt + 1))
+    /// Lens jitter in [-0.5, 0.5)² at image position `(x, y)` (POV-Ray's `Jitter2d` of the
+    /// position: the same for every blur sample that lands there).
+    pub fn lens_jitter(x: f64, y: f64) -> DVec2 {
+        let (jx, jy) = povray_jitter2d(x, y);
+        DVec2::new(jx, jy)
     }
 
     /// Whether the loop may stop after `n` samples with per-channel variance of the mean `v`.
@@ -188,9 +190,9 @@ pub(crate) fn sample_blurred(s: &PixelSampler, fb: &FocalBlur, x: f64, y: f64) -
             }
             let d = FocalBlur::subpixel(x, y, nr);
             let (px, py) = (x + d.x, y + d.y);
-            let lens = fb.lens_offset(nr as usize, FocalBlur::lens_jitter(px, py, nr));
+            let lens = fb.lens_offset(nr as usize, FocalBlur::lens_jitter(px, py));
             let ray = camera.lens_ray(px, py, w, h, lens);
-            let c = s.trace_camera_ray(&ray, false);
+            let c = s.trace_lens_ray(&ray, LightPoints::Grid);
             sum = sum + c;
             for (k, v) in [c.r, c.g, c.b, c.t].into_iter().enumerate() {
                 s1[k] += v;
@@ -205,6 +207,125 @@ pub(crate) fn sample_blurred(s: &PixelSampler, fb: &FocalBlur, x: f64, y: f64) -
         }
     }
     sum / f64::from(nr.max(1))
+}
+
+/// The interiors a lens ray starts in, found once per render: for every top-level container,
+/// whether the whole lens (a box around the camera location holding every lens point) is inside
+/// it, outside it, or crossed by its surface. Only the crossed ones are tested per ray, and the
+/// result is the same list, in the same order, as testing all of them at the ray's origin.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct LensContainers {
+    /// Per container (in [`Geometry::containers`] order): `Some(inside)` when constant over the
+    /// lens.
+    fixed: Vec<Option<bool>>,
+    /// The list when every container is constant (the common case: nothing to test per ray).
+    constant: Option<Vec<u32>>,
+}
+
+impl LensContainers {
+    /// The classification for lens points within `lens` of the camera location.
+    pub(crate) fn new(geometry: &Geometry, lens: Aabb) -> LensContainers {
+        let fixed: Vec<Option<bool>> = geometry
+            .containers
+            .iter()
+            .map(|&(s, _)| solid_over_box(geometry, s, &lens))
+            .collect();
+        let constant = fixed.iter().all(Option::is_some).then(|| {
+            let mut v = Vec::new();
+            for (&(_, interior), f) in geometry.containers.iter().zip(&fixed) {
+                if *f == Some(true) && !v.contains(&interior) {
+                    v.push(interior);
+                }
+            }
+            v
+        });
+        LensContainers { fixed, constant }
+    }
+
+    /// The lens box of focal blur `fb` around `location` (every lens point of POV-Ray's grid with
+    /// its jitter, and of the Sobol mode's disc, lies inside it).
+    pub(crate) fn lens_box(fb: &FocalBlur, location: DVec3) -> Aabb {
+        let reach = fb.radius.abs() * (0.5 + 2.0 * fb.max_jitter) * 1.01 + 1e-9;
+        Aabb::new(
+            location - DVec3::splat(reach),
+            location + DVec3::splat(reach),
+        )
+    }
+
+    /// The interiors containing lens point `p` (a point of the lens box).
+    pub(crate) fn at(&self, geometry: &Geometry, p: DVec3) -> std::borrow::Cow<'_, [u32]> {
+        if let Some(c) = &self.constant {
+            return std::borrow::Cow::Borrowed(c);
+        }
+        let mut v = Vec::new();
+        for (&(s, interior), f) in geometry.containers.iter().zip(&self.fixed) {
+            let inside = f.unwrap_or_else(|| geometry.inside(s, p));
+            if inside && !v.contains(&interior) {
+                v.push(interior);
+            }
+        }
+        std::borrow::Cow::Owned(v)
+    }
+}
+
+/// `Some(inside)` when solid `s` is inside (or outside) at every point of `b`; `None` when its
+/// surface may cross the box. A bounded shape is outside away from its (slightly enlarged)
+/// bounds; a convex one (sphere, box) or a half-space (plane) holds the whole box when it holds
+/// its eight corners, and a half-space is outside it when all eight corners are outside.
+fn solid_over_box(geometry: &Geometry, s: u32, b: &Aabb) -> Option<bool> {
+    match &geometry.solids[s as usize] {
+        Solid::Shape { shape, inverted } => {
+            let corners = |want: bool| {
+                (0..8u32).all(|i| {
+                    let c = DVec3::new(
+                        if i & 1 == 0 { b.min.x } else { b.max.x },
+                        if i & 2 == 0 { b.min.y } else { b.max.y },
+                        if i & 4 == 0 { b.min.z } else { b.max.z },
+                    );
+                    shape.inside(c) == want
+                })
+            };
+            let convex = matches!(
+                shape.shape,
+                Shape::Sphere(_) | Shape::Box(_) | Shape::Plane { .. }
+            );
+            if let Some(sb) = shape.bounds() {
+                let pad = DVec3::splat(1e-6 * (1.0 + sb.max.abs().max(sb.min.abs()).max_element()));
+                if Aabb::new(sb.min - pad, sb.max + pad)
+                    .intersection(*b)
+                    .is_empty()
+                {
+                    return Some(*inverted);
+                }
+            } else if matches!(shape.shape, Shape::Plane { .. }) && corners(false) {
+                // The outside of a plane is a half-space too.
+                return Some(*inverted);
+            }
+            (convex && corners(true)).then_some(!*inverted)
+        }
+        Solid::All(v) => {
+            let mut all = Some(true);
+            for &c in v {
+                match solid_over_box(geometry, c, b) {
+                    Some(false) => return Some(false),
+                    Some(true) => {}
+                    None => all = None,
+                }
+            }
+            all
+        }
+        Solid::Any(v) => {
+            let mut any = Some(false);
+            for &c in v {
+                match solid_over_box(geometry, c, b) {
+                    Some(true) => return Some(true),
+                    Some(false) => {}
+                    None => any = None,
+                }
+            }
+            any
+        }
+    }
 }
 
 /// Spacing of the hexagonal grid with `rings` rings inside the disc of radius 0.5.
@@ -580,5 +701,85 @@ mod render_tests {
             let b = render(&s, &o);
             assert_eq!(a.pixels, b.pixels);
         }
+    }
+}
+
+#[cfg(test)]
+mod lens_container_tests {
+    use glam::{DVec2, DVec3};
+
+    use super::{FocalBlur, LensContainers};
+    use crate::diagnostics::SourceMap;
+    use crate::eval::{EvalOptions, evaluate};
+    use crate::lower::{LowerOptions, lower};
+    use crate::render::Scene;
+
+    fn scene(src: &str) -> Scene {
+        let mut sources = SourceMap::new();
+        let main = sources.add("test.pov", src);
+        let options = EvalOptions {
+            debug_to_stderr: false,
+            ..EvalOptions::default()
+        };
+        let desc = evaluate(&mut sources, main, &options)
+            .scene
+            .expect("scene evaluates");
+        lower(&desc, &LowerOptions::default())
+            .0
+            .expect("scene lowers")
+    }
+
+    /// The per-render classification gives, at every lens point, exactly the list a full inside
+    /// test gives: containers around the whole lens are fixed, far ones dropped, and only a
+    /// surface through the lens (here a plane and a small sphere) is tested per ray.
+    #[test]
+    fn lens_containers_equal_the_full_test() {
+        let s = scene(
+            "#version 3.7;
+             camera { location <0, 0, -5> look_at 0 aperture 2 blur_samples 20 focal_point 0 }
+             sphere { <0, 0, -5>, 20 hollow pigment { color rgb 1 } }
+             sphere { <0, 0, 8>, 1 pigment { color rgb 1 } }
+             plane { y, 0.1 pigment { color rgb 1 } }
+             sphere { <0.3, 0, -5>, 0.2 pigment { color rgb 1 } }
+             intersection { sphere { <0, 0, -5>, 3 } box { <-4, -4, -9>, <4, 4, -1> } pigment { color rgb 1 } }",
+        );
+        let fb = s.camera.focal_blur.as_ref().expect("focal blur");
+        let g = &s.geometry;
+        let lens = LensContainers::lens_box(fb, s.camera.location);
+        let lc = LensContainers::new(g, lens);
+        assert_eq!(
+            lc.fixed,
+            vec![Some(true), Some(false), None, None, Some(true)]
+        );
+        assert!(lc.constant.is_none());
+        let mut seen = std::collections::HashSet::new();
+        for k in 0..fb.max_samples() {
+            for j in 0..8u32 {
+                let jit = DVec2::new(f64::from(j) / 8.0 - 0.5, f64::from(7 - j) / 8.0 - 0.5);
+                let p = s.camera.location + fb.lens_offset(k as usize, jit);
+                assert!(p.cmpge(lens.min).all() && p.cmple(lens.max).all(), "{p}");
+                let want = g.containing_interiors(p);
+                assert_eq!(&*lc.at(g, p), &want[..], "{p}");
+                seen.insert(want);
+            }
+        }
+        // The lens really straddles the plane and the small sphere.
+        assert!(seen.len() >= 3, "{seen:?}");
+        // Without the crossing surfaces the list is computed once.
+        let s = scene(
+            "#version 3.7;
+             camera { location <0, 0, -5> look_at 0 aperture 2 blur_samples 20 focal_point 0 }
+             sphere { <0, 0, -5>, 20 hollow pigment { color rgb 1 } }
+             sphere { <0, 0, 8>, 1 pigment { color rgb 1 } }
+             plane { y, -3 pigment { color rgb 1 } }",
+        );
+        let fb = s.camera.focal_blur.as_ref().expect("focal blur");
+        let lc = LensContainers::new(&s.geometry, LensContainers::lens_box(fb, s.camera.location));
+        let want = s
+            .geometry
+            .containing_interiors(s.camera.location + DVec3::X * 0.2);
+        assert_eq!(lc.constant.as_deref(), Some(&want[..]));
+        assert_eq!(want.len(), 1);
+        let _ = FocalBlur::lens_jitter(0.5, 0.5);
     }
 }

@@ -99,6 +99,8 @@ pub struct PixelSampler<'a> {
     height: u32,
     /// Container of camera rays when they all start at the same point (perspective).
     camera_container: Option<Vec<u32>>,
+    /// Containers of lens rays (perspective camera with focal blur), classified once.
+    lens_containers: Option<focal::LensContainers>,
 }
 
 impl<'a> PixelSampler<'a> {
@@ -107,11 +109,20 @@ impl<'a> PixelSampler<'a> {
         let tracer = Tracer::new(scene);
         let camera_container = (scene.camera.projection == Projection::Perspective)
             .then(|| tracer.camera_container(scene.camera.location));
+        let camera = &scene.camera;
+        let lens_containers = match (&camera.focal_blur, camera.projection) {
+            (Some(fb), Projection::Perspective) => Some(focal::LensContainers::new(
+                &scene.geometry,
+                focal::LensContainers::lens_box(fb, camera.location),
+            )),
+            _ => None,
+        };
         PixelSampler {
             tracer,
             width,
             height,
             camera_container,
+            lens_containers,
         }
     }
 
@@ -150,8 +161,26 @@ impl<'a> PixelSampler<'a> {
                 points,
             ),
         };
+        Self::clean(c)
+    }
+
+    /// A traced colour without non-finite channels and without filter.
+    fn clean(c: Color) -> Color {
         let clean = |v: f64| if v.is_finite() { v } else { 0.0 };
         Color::rgbft(clean(c.r), clean(c.g), clean(c.b), 0.0, clean(c.t))
+    }
+
+    /// Traces a focal-blur camera ray (its origin on the lens), with the lens containers found
+    /// once per render where they apply.
+    pub(crate) fn trace_lens_ray(&self, ray: &Ray, points: area_light::LightPoints) -> Color {
+        match &self.lens_containers {
+            Some(lc) => {
+                crate::stats::bump(crate::stats::ray::CAMERA);
+                let interiors = lc.at(&self.tracer.scene.geometry, ray.origin);
+                Self::clean(self.tracer.trace_primary_with(ray, &interiors, points))
+            }
+            None => self.trace_camera_ray_with(ray, false, points),
+        }
     }
 
     /// Frame size in pixels.

@@ -67,7 +67,8 @@ impl AaParams {
     }
 }
 
-/// A deterministic pseudo-random offset in `[-0.5, 0.5)` for an integer sample key.
+/// A deterministic pseudo-random offset in `[-0.5, 0.5)` for an integer sample key (tests).
+#[cfg(test)]
 pub(crate) fn hash_jitter(a: i64, b: i64, salt: u64) -> f64 {
     let mut h = (a as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
         ^ (b as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
@@ -80,10 +81,46 @@ pub(crate) fn hash_jitter(a: i64, b: i64, salt: u64) -> f64 {
     (h >> 11) as f64 / (1u64 << 53) as f64 - 0.5
 }
 
-/// Jitter pair for a position quantised to 1/1024 pixel (shared positions get the same jitter).
+/// POV-Ray 3.7's jitter table: 256 offsets in `[-0.5, 0.5)`, a scrambled stratification of the
+/// interval in steps of 1/512 (rebuilt here from its structure, see [`jitter_entry`]).
+fn jitter_table() -> &'static [f64; 256] {
+    static TABLE: std::sync::OnceLock<[f64; 256]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| std::array::from_fn(|i| jitter_entry(i as u32)))
+}
+
+/// Entry `i` of POV-Ray's jitter table. The table orders the 9-bit numerators `k` (value
+/// `k / 512 − 0.5`) by a Gray code: `m` is the Gray code of `i` with bit 7 flipped for an odd
+/// number of set bits in `i`, and `k = 2m + (bits 1, 3, 5 and 7 of m, exclusive-or'ed)`. Half of
+/// the entries carry an extra 2⁻¹⁵ (those where bit 8 of `k` differs from bit 7 of `i`). The
+/// values were printed with six decimals (halves away from zero) and read as single precision;
+/// this reproduces all 256 to the bit.
+fn jitter_entry(i: u32) -> f64 {
+    let parity = |v: u32| v.count_ones() & 1;
+    let m = ((i ^ (i >> 1)) ^ (parity(i) << 7)) & 0xff;
+    let k = 2 * m + (((m >> 1) ^ (m >> 3) ^ (m >> 5) ^ (m >> 7)) & 1);
+    let extra = ((k >> 8) ^ (i >> 7)) & 1;
+    let v = f64::from(k) / 512.0 - 0.5 + f64::from(extra) / 32768.0;
+    let printed = (v * 1e6).round() / 1e6;
+    f64::from(printed as f32)
+}
+
+/// POV-Ray's `Jitter2d` for a real position: two table entries picked through the noise hash
+/// table from the position scaled by the primes 1021 and 1019 (truncated towards zero, as C's
+/// conversion does), so the same position always gets the same offsets in `[-0.5, 0.5)`.
+pub(crate) fn povray_jitter2d(x: f64, y: f64) -> (f64, f64) {
+    use crate::pattern::noise::hash_table_entry;
+    let t = jitter_table();
+    let pick = |a: f64, b: f64| {
+        let h = i32::from(hash_table_entry(a as i32));
+        t[usize::from(hash_table_entry(h ^ b as i32) & 0xff)]
+    };
+    (pick(x * 1021.0, y * 1019.0), pick(x * 1019.0, y * 1021.0))
+}
+
+/// Jitter pair of an anti-aliasing sub-sample keyed by its unjittered offset position (POV-Ray
+/// keys it by `x + xx, y + yy`; shared positions get the same jitter).
 fn jitter2d(x: f64, y: f64) -> (f64, f64) {
-    let (kx, ky) = ((x * 1024.0).round() as i64, (y * 1024.0).round() as i64);
-    (hash_jitter(kx, ky, 1), hash_jitter(kx, ky, 2))
+    povray_jitter2d(x, y)
 }
 
 /// Method 1 over the block at full-frame pixel `(bx, by)`, `w × h` pixels; row-major colours.
@@ -418,6 +455,50 @@ mod tests {
             o.antialias.jitter = 1.0;
             assert_ne!(a.pixels, c.pixels, "method {method}");
         }
+    }
+
+    /// Entries of POV-Ray 3.7's jitter table (`source/core/math/jitter.cpp`, as single precision),
+    /// and its structure: one entry in each 1/256 of the interval.
+    #[test]
+    fn jitter_table_is_povrays() {
+        let t = super::jitter_table();
+        for (i, v) in [
+            (0, -0.5f32),
+            (1, 0.005890),
+            (3, -0.490234),
+            (20, -0.382813),
+            (127, 0.251984),
+            (128, -0.249969),
+            (129, 0.255859),
+            (200, -0.328094),
+            (252, 0.007813),
+            (255, 0.001953),
+        ] {
+            assert_eq!(t[i], f64::from(v), "entry {i}");
+        }
+        // Numerators k of k/512 (to the table's six decimals), halved: one per 1/256.
+        let mut cells: Vec<i64> = t
+            .iter()
+            .map(|v| ((v + 0.5) * 512.0).round() as i64 / 2)
+            .collect();
+        cells.sort_unstable();
+        assert_eq!(cells, (0..256).collect::<Vec<_>>());
+    }
+
+    /// `Jitter2d` picks entries through the noise hash table: the same position gives the same
+    /// pair, the two offsets of a pair differ, and positions spread over the whole table.
+    #[test]
+    fn povray_jitter2d_is_a_table_lookup() {
+        let t = super::jitter_table();
+        let mut seen = std::collections::HashSet::new();
+        for i in 0..400 {
+            let (x, y) = (f64::from(i) * 0.37 - 40.0, f64::from(i % 17) * 1.3);
+            let (a, b) = super::povray_jitter2d(x, y);
+            assert_eq!((a, b), super::povray_jitter2d(x, y));
+            assert!(t.contains(&a) && t.contains(&b));
+            seen.insert(a.to_bits());
+        }
+        assert!(seen.len() > 150, "{}", seen.len());
     }
 
     #[test]

@@ -3,16 +3,18 @@
 //!
 //! Sample `i` of a pixel takes one 4-D point of the pixel's scrambled Sobol sequence for the image
 //! position (dimensions 0, 1) and the lens (dimensions 2, 3), so pixel and lens are stratified
-//! jointly; area lights get a 2-D point from a second sequence with an independent seed (the
-//! seed shuffles the sample order too, which decorrelates it from pixel and lens while it stays a
-//! (0, 2) sequence). The tracer's explicit-point interface applies one point list to every area
-//! light, so all area lights share that point. Seeds come from the pixel position alone, so images do not depend on threads.
+//! jointly; each area light `k` takes a 2-D point from a sequence of its own, whose seed mixes the
+//! pixel's seed with `k` (the seed shuffles the sample order too, which decorrelates the lights
+//! from each other and from pixel and lens while each stays a (0, 2) sequence). Seeds come from the
+//! pixel position alone, so images do not depend on threads.
 //!
-//! Adaptive stopping: after 16, 32, 64, … samples the pixel's error is estimated as the largest
-//! channel difference between the mean of all samples and the mean of the first half, on
-//! display-encoded values (gamma 2.2); once it is below the target the pixel is done. For
-//! scrambled Sobol points the error of `n / 2` samples is about twice that of `n`, so this is a
-//! direct, cheap estimate of the error of the result.
+//! Adaptive stopping ([`Stopping`]): the samples taken so far are split into [`BLOCKS`]
+//! consecutive blocks of equal power-of-two size (each block is itself a scrambled net), and the
+//! spread of the block means gives the standard error of the pixel's mean. That error is taken
+//! to display space (gamma 2.2, through the slope over ± one standard error) and the pixel stops
+//! once it is below a threshold derived from the target; checks come after 32, 64, 128, …
+//! samples. The threshold is calibrated so that the image's FLIP against a converged reference
+//! comes out near the target (see [`threshold_for`]).
 
 use glam::DVec2;
 
@@ -33,7 +35,9 @@ pub struct SobolOptions {
 }
 
 /// Samples before the first stopping test.
-const MIN_ADAPTIVE: u32 = 16;
+const MIN_ADAPTIVE: u32 = 32;
+/// Blocks whose means estimate the error (a power of two).
+pub const BLOCKS: usize = 8;
 /// Largest sample index the Sobol generator supports.
 const MAX_SAMPLES: u32 = 1 << 16;
 
@@ -82,6 +86,81 @@ fn encode(v: f64) -> f64 {
     v.clamp(0.0, 1.0).powf(1.0 / 2.2)
 }
 
+/// The per-pixel standard-error threshold (display-encoded) that gives an image FLIP of about
+/// `target` (calibrated on the `bench-sampling` scenes, see the tests).
+pub fn threshold_for(target: f64) -> f64 {
+    CALIBRATION_SCALE * target.max(0.0).powf(CALIBRATION_POWER)
+}
+
+const CALIBRATION_SCALE: f64 = 1.0;
+const CALIBRATION_POWER: f64 = 1.0;
+
+/// The block statistics of one pixel: sums over [`BLOCKS`] consecutive blocks of `block` samples
+/// each (the last one partly filled while sampling).
+#[derive(Debug, Clone)]
+pub struct Stopping {
+    sums: [Color; BLOCKS],
+    block: u32,
+}
+
+impl Stopping {
+    /// Empty statistics for checks from `MIN_ADAPTIVE` samples on.
+    pub fn new() -> Stopping {
+        Stopping {
+            sums: [Color::default(); BLOCKS],
+            block: MIN_ADAPTIVE / BLOCKS as u32,
+        }
+    }
+
+    /// Adds sample `n` (0-based) of the pixel.
+    pub fn add(&mut self, n: u32, c: Color) {
+        let k = ((n / self.block) as usize).min(BLOCKS - 1);
+        self.sums[k] = self.sums[k] + c;
+    }
+
+    /// Whether `n` samples is a checkpoint (`BLOCKS` full blocks).
+    pub fn is_check(&self, n: u32) -> bool {
+        n == self.block * BLOCKS as u32
+    }
+
+    /// The estimated display-space standard error of the mean at a checkpoint (largest over
+    /// rgb and transmit); afterwards the blocks are merged pairwise, so that the next checkpoint
+    /// (twice the samples) again has `BLOCKS` blocks.
+    pub fn error_and_advance(&mut self) -> f64 {
+        let b = f64::from(self.block);
+        let k = BLOCKS as f64;
+        let channel = |f: fn(&Color) -> f64, enc: bool| {
+            let means: Vec<f64> = self.sums.iter().map(|c| f(c) / b).collect();
+            let m = means.iter().sum::<f64>() / k;
+            let var = means.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (k - 1.0);
+            let se = (var / k).sqrt();
+            if enc {
+                (encode(m + se) - encode(m - se)) * 0.5
+            } else {
+                se
+            }
+        };
+        let err = channel(|c| c.r, true)
+            .max(channel(|c| c.g, true))
+            .max(channel(|c| c.b, true))
+            .max(channel(|c| c.t, false));
+        for i in 0..BLOCKS / 2 {
+            self.sums[i] = self.sums[2 * i] + self.sums[2 * i + 1];
+        }
+        for s in &mut self.sums[BLOCKS / 2..] {
+            *s = Color::default();
+        }
+        self.block *= 2;
+        err
+    }
+}
+
+impl Default for Stopping {
+    fn default() -> Self {
+        Stopping::new()
+    }
+}
+
 /// One pixel in the Sobol mode.
 pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) -> Color {
     let camera = &s.tracer.scene.camera;
@@ -91,9 +170,16 @@ pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) 
     // Lens radius: POV-Ray's lens points fill a disc of radius 0.5 scaled by aperture / 2.
     let lens = camera.focal_blur.as_ref().map(|fb| fb.radius * 0.5);
     let area_lights = s.tracer.scene.features.area_lights;
+    let points = |index| {
+        if area_lights {
+            LightPoints::Sobol { index, seed }
+        } else {
+            LightPoints::Grid
+        }
+    };
+    let threshold = o.target_error.map(threshold_for);
+    let mut stop = Stopping::new();
     let mut sum = Color::default();
-    let mut half = Color::default();
-    let mut next_check = MIN_ADAPTIVE;
     let mut n = 0u32;
     while n < max {
         let u = sobol_burley::sample_4d(n, 0, seed);
@@ -101,40 +187,26 @@ pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) 
             f64::from(px) + f64::from(u[0]),
             f64::from(py) + f64::from(u[1]),
         );
-        let light = [light_point(n, seed, 0)];
-        let points = if area_lights {
-            LightPoints::Explicit(&light)
-        } else {
-            LightPoints::Grid
-        };
         let c = match (lens, camera.focal_blur.as_ref()) {
             (Some(r), Some(fb)) => {
                 let d = concentric_disc(DVec2::new(f64::from(u[2]), f64::from(u[3]))) * r;
                 let ray = camera.lens_ray(x, y, w, h, fb.lens_point(d));
-                s.trace_camera_ray_with(&ray, false, points)
+                s.trace_lens_ray(&ray, points(n))
             }
             _ => {
                 let ray = camera.ray(x, y, w, h);
-                s.trace_camera_ray_with(&ray, true, points)
+                s.trace_camera_ray_with(&ray, true, points(n))
             }
         };
         sum = sum + c;
-        n += 1;
-        if n == next_check / 2 {
-            half = sum;
-        }
-        if let Some(target) = o.target_error
-            && n == next_check
-        {
-            let (a, b) = (sum / f64::from(n), half / f64::from(n / 2));
-            let err = [(a.r, b.r), (a.g, b.g), (a.b, b.b)]
-                .iter()
-                .map(|&(p, q)| (encode(p) - encode(q)).abs())
-                .fold((a.t - b.t).abs(), f64::max);
-            if err < target {
+        if let Some(t) = threshold {
+            stop.add(n, c);
+            n += 1;
+            if stop.is_check(n) && stop.error_and_advance() < t {
                 break;
             }
-            next_check *= 2;
+        } else {
+            n += 1;
         }
     }
     sum / f64::from(n)
@@ -174,6 +246,69 @@ mod tests {
         assert_ne!(light_seed(5, 0), light_seed(5, 1));
         let a = light_point(3, pixel_seed(4, 4), 0);
         assert!((0.0..1.0).contains(&a.x) && (0.0..1.0).contains(&a.y));
+    }
+
+    /// Two area lights of one pixel get uncorrelated points (each light its own scrambled
+    /// sequence), while each light's points stay stratified.
+    #[test]
+    fn lights_are_decorrelated() {
+        let seed = pixel_seed(17, 23);
+        let n = 1024;
+        let (mut sab, mut sa, mut sb, mut saa, mut sbb) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for i in 0..n {
+            let (a, b) = (light_point(i, seed, 0).x, light_point(i, seed, 1).x);
+            sab += a * b;
+            sa += a;
+            sb += b;
+            saa += a * a;
+            sbb += b * b;
+        }
+        let k = f64::from(n);
+        let cov = sab / k - sa / k * sb / k;
+        let corr = cov / ((saa / k - (sa / k).powi(2)) * (sbb / k - (sb / k).powi(2))).sqrt();
+        assert!(corr.abs() < 0.1, "correlation {corr}");
+        // Stratified: each of the 1024 intervals of width 1/1024 holds one x coordinate.
+        let mut cells: Vec<u32> = (0..n)
+            .map(|i| (light_point(i, seed, 1).x * k) as u32)
+            .collect();
+        cells.sort_unstable();
+        assert_eq!(cells, (0..n).collect::<Vec<_>>());
+    }
+
+    /// The block estimate: zero for a constant pixel; for independent noise of standard deviation
+    /// σ (in linear units around 0.5) about σ/√n, carried to display space by the slope there.
+    #[test]
+    fn block_error_estimate() {
+        let mut st = Stopping::new();
+        for n in 0..MIN_ADAPTIVE {
+            st.add(n, Color::rgb(0.3, 0.3, 0.3));
+        }
+        assert!(st.is_check(MIN_ADAPTIVE));
+        assert_eq!(st.error_and_advance(), 0.0);
+        let mut errs = Vec::new();
+        let trials = 200;
+        for t in 0..trials {
+            let mut st = Stopping::new();
+            let mut n = 0;
+            let mut e = 0.0;
+            while n < 256 {
+                let v = 0.5
+                    + 0.1
+                        * 3f64.sqrt()
+                        * 2.0
+                        * crate::render::sampling::hash_jitter(i64::from(n), t, 9);
+                st.add(n, Color::rgb(v, v, v));
+                n += 1;
+                if st.is_check(n) {
+                    e = st.error_and_advance();
+                }
+            }
+            errs.push(e);
+        }
+        let mean = errs.iter().sum::<f64>() / f64::from(trials as u32);
+        // σ = 0.1, n = 256: 0.00625 linear; slope of v^(1/2.2) at 0.5 is 0.661.
+        let want = 0.1 / 16.0 * (1.0 / 2.2) * 0.5f64.powf(1.0 / 2.2 - 1.0);
+        assert!((mean / want - 1.0).abs() < 0.15, "{mean} vs {want}");
     }
 
     /// Owen-scrambled Sobol beats independent random points by far on a penumbra-like integral

@@ -7,6 +7,7 @@ use glam::{DVec2, DVec3};
 use super::trace::{ShadowStart, Tracer};
 use crate::render::area_light::{self, LightPoints};
 use crate::render::light::LightSample;
+use crate::render::sobol;
 
 /// Seed salts, so that shadows and `area_illumination` jitter independently.
 const SHADOW_SALT: u64 = 0;
@@ -44,6 +45,9 @@ impl<'a> Tracer<'a> {
             LightPoints::Explicit(pts) if !pts.is_empty() => {
                 let sum: DVec3 = pts.iter().map(|&s| through(a.unit_offset(axes, s))).sum();
                 sum / pts.len() as f64
+            }
+            LightPoints::Sobol { index, seed } => {
+                through(a.unit_offset(axes, sobol::light_point(index, seed, light)))
             }
             _ => {
                 let seed = a
@@ -115,6 +119,12 @@ impl<'a> Tracer<'a> {
                 for &s in pts {
                     one(a.unit_offset(axes, s), colour);
                 }
+            }
+            LightPoints::Sobol { index: i, seed } => {
+                one(
+                    a.unit_offset(axes, sobol::light_point(i, seed, index)),
+                    shadowed,
+                );
             }
             _ => {
                 let colour = shadowed / f64::from(a.size1 * a.size2);
