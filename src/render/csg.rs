@@ -55,7 +55,12 @@ impl Geometry {
         {
             return None;
         }
-        let kind = crate::stats::test(&p.shape.shape);
+        let counting = crate::stats::enabled();
+        let kind = if counting {
+            crate::stats::test(&p.shape.shape)
+        } else {
+            0
+        };
         let mut t0 = tmin;
         for _ in 0..MAX_SKIPS {
             let mut h = p.shape.intersect(ray, t0, tmax)?;
@@ -64,7 +69,9 @@ impl Geometry {
                     h.normal = -h.normal;
                     h.shading = h.shading.map(|n| -n);
                 }
-                crate::stats::hit(kind);
+                if counting {
+                    crate::stats::hit(kind);
+                }
                 return Some(h);
             }
             if h.t.partial_cmp(&t0) != Some(std::cmp::Ordering::Greater) {

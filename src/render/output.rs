@@ -102,10 +102,87 @@ fn to_io(e: image::ImageError) -> io::Error {
     io::Error::other(e)
 }
 
+/// `quantize(encode(c))` for 8-bit output through a table of the 255 linear values where the
+/// file value steps up, found once per image by bisection over the f32 bit patterns; a pixel
+/// then costs a binary search instead of two `pow` calls.
+///
+/// What we measured: on the Whitted scene at 160x120 `write_png` took 650 instructions per pixel
+/// (callgrind), nearly all in `powf`; at 1024x768 that was ~0.1 s of one core, most of the
+/// whole-process budget of issue 6's 10x target.
+///
+/// The table assumes the encoding is monotone in `c` (it is: clamp, powers and the sRGB curve all
+/// are); the tests compare it with [`encode`] around every step and across the range.
+pub struct Encoder8 {
+    mode: GammaMode,
+    file: FileGamma,
+    /// `steps[k]`: the bits of the smallest positive finite f32 whose file value is above `k`.
+    steps: [u32; 255],
+}
+
+impl Encoder8 {
+    /// The table for one gamma mode and file curve.
+    pub fn new(mode: GammaMode, file: FileGamma) -> Encoder8 {
+        let q = |bits: u32| quantize(encode(f32::from_bits(bits) as f64, mode, file), 8);
+        // Positive finite f32 are ordered like their bit patterns.
+        const MAX: u32 = 0x7F7F_FFFF;
+        let mut steps = [MAX + 1; 255];
+        let mut lo = 1u32;
+        for (k, step) in steps.iter_mut().enumerate() {
+            let level = k as u32 + 1;
+            if q(MAX) < level {
+                break;
+            }
+            // Smallest bits in [lo, MAX] with q(bits) >= level.
+            let mut hi = MAX;
+            while lo < hi {
+                let mid = lo + (hi - lo) / 2;
+                if q(mid) >= level {
+                    hi = mid;
+                } else {
+                    lo = mid + 1;
+                }
+            }
+            *step = lo;
+        }
+        Encoder8 { mode, file, steps }
+    }
+
+    /// The 8-bit file value of a computed component.
+    #[inline]
+    pub fn encode(&self, c: f32) -> u8 {
+        if c > 0.0 && c.is_finite() {
+            self.steps.partition_point(|&s| s <= c.to_bits()) as u8
+        } else {
+            // Zero, negative, NaN and infinity: as rare as they are cheap to compute directly.
+            quantize(encode(c as f64, self.mode, self.file), 8) as u8
+        }
+    }
+}
+
 /// Writes a PNG with POV-Ray's encoding rules.
 pub fn write_png(path: &Path, img: &Image, opts: &OutputOptions) -> io::Result<()> {
     let bits = if opts.bit_depth == 16 { 16 } else { 8 };
     let channels = if opts.alpha { 4 } else { 3 };
+    if bits == 8 {
+        let enc = Encoder8::new(img.gamma, opts.gamma);
+        let mut bytes: Vec<u8> = Vec::with_capacity(img.pixels.len() * channels);
+        for px in &img.pixels {
+            bytes.extend(px[..3].iter().map(|&c| enc.encode(c)));
+            if opts.alpha {
+                bytes.push(quantize(px[3] as f64, 8) as u8);
+            }
+        }
+        let color = if opts.alpha {
+            image::ExtendedColorType::Rgba8
+        } else {
+            image::ExtendedColorType::Rgb8
+        };
+        let (w, h) = (img.width, img.height);
+        return write_atomic(path, |tmp| {
+            image::save_buffer_with_format(tmp, &bytes, w, h, color, image::ImageFormat::Png)
+                .map_err(to_io)
+        });
+    }
     let mut values: Vec<u32> = Vec::with_capacity(img.pixels.len() * channels);
     for px in &img.pixels {
         for c in &px[..3] {
@@ -174,5 +251,48 @@ mod tests {
         assert_eq!(q(0.5, on, FileGamma::Power(2.2)), 186);
         assert_eq!(quantize(encode(2.0, on, FileGamma::Srgb), 16), 65535);
         assert_eq!(quantize(encode(f64::NAN, on, FileGamma::Srgb), 8), 0);
+    }
+
+    #[test]
+    fn encoder8_matches_the_direct_encoding() {
+        let modes = [
+            (GammaMode::Assumed(1.0), FileGamma::Srgb),
+            (GammaMode::Assumed(2.2), FileGamma::Srgb),
+            (GammaMode::Off, FileGamma::Srgb),
+            (GammaMode::Assumed(1.0), FileGamma::Power(2.2)),
+            (GammaMode::Assumed(1.0), FileGamma::Power(1.0)),
+            (GammaMode::Assumed(0.5), FileGamma::Power(1.8)),
+        ];
+        for (mode, file) in modes {
+            let enc = Encoder8::new(mode, file);
+            let direct = |c: f32| quantize(encode(c as f64, mode, file), 8) as u8;
+            // Around every step, where a wrong table entry would show first.
+            for &s in &enc.steps {
+                for d in -3i64..=3 {
+                    let bits = (i64::from(s) + d).clamp(0, 0x7F7F_FFFF) as u32;
+                    let c = f32::from_bits(bits);
+                    assert_eq!(enc.encode(c), direct(c), "{mode:?} {file:?} {c:e}");
+                }
+            }
+            // Across the range (every 4099th bit pattern up to 2.0), and the special values.
+            let mut bits = 0u32;
+            while bits <= 2.0f32.to_bits() {
+                let c = f32::from_bits(bits);
+                assert_eq!(enc.encode(c), direct(c), "{mode:?} {file:?} {c:e}");
+                bits += 4099;
+            }
+            for c in [
+                0.0,
+                -0.0,
+                -1.0,
+                1.0,
+                1e30,
+                f32::INFINITY,
+                f32::NAN,
+                f32::MAX,
+            ] {
+                assert_eq!(enc.encode(c), direct(c), "{mode:?} {file:?} {c:e}");
+            }
+        }
     }
 }

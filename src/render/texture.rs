@@ -109,7 +109,8 @@ fn average(entries: impl Iterator<Item = (f64, Color)>) -> Color {
 /// The two entries of a blend map around `v` and the weight of the second (`a == b`: that entry
 /// alone). The map must not be empty.
 pub fn entry_search(values: impl Iterator<Item = f64>, v: f64) -> (usize, usize, f64) {
-    let vals: Vec<f64> = values.collect();
+    // On the stack for maps of up to 16 entries: this runs for every hit on a mapped texture.
+    let vals: smallvec::SmallVec<[f64; 16]> = values.collect();
     map_search(&vals, v)
 }
 

@@ -2,6 +2,7 @@
 //! lights and filtered shadows, transmission/refraction with interior fade, reflection, sky and fog.
 
 use glam::{DVec2, DVec3};
+use smallvec::SmallVec;
 
 use crate::color::{Color, gray};
 use crate::render::area_light::LightPoints;
@@ -50,12 +51,19 @@ struct RayState<'s> {
     light_points: LightPoints<'s>,
 }
 
+// Shading buffers live on the stack up to these sizes (a heap allocation per hit and buffer cost
+// about 10% of the Whitted scene's instructions, measured with callgrind).
+/// Interiors a ray is inside.
+type Interiors = SmallVec<[u32; 8]>;
+/// Plain layers of a texture at a point, top first.
+type Layers<'a> = SmallVec<[(&'a PlainLayer, DVec3); 4]>;
+
 /// The outcome of crossing a surface with an interior.
 struct Crossing {
     /// Refraction ratio `n_from / n_to`.
     eta: f64,
     /// The container after crossing.
-    interiors: Vec<u32>,
+    interiors: Interiors,
     /// Whether the ray leaves the innermost interior it was in (interior fade applies).
     leaving: bool,
 }
@@ -247,7 +255,7 @@ impl<'a> Tracer<'a> {
 
     /// Plain layers of a texture at `p`, top first, each with the point its patterns are evaluated
     /// at (texture maps inside layered textures choose their nearest entry).
-    fn collect_layers(&self, tex: u32, p: DVec3, out: &mut Vec<(&'a PlainLayer, DVec3)>) {
+    fn collect_layers(&self, tex: u32, p: DVec3, out: &mut Layers<'a>) {
         for layer in &self.scene.textures[tex as usize].layers {
             match layer {
                 Layer::Plain(pl) => out.push((pl, p)),
@@ -353,7 +361,7 @@ impl<'a> Tracer<'a> {
             let ca = self.shade_texture(map[a].1, &inner, st);
             return ca + (cb - ca) * s;
         }
-        let mut plain = Vec::with_capacity(layers.len());
+        let mut plain = Layers::new();
         self.collect_layers(tex, sf.tp, &mut plain);
         self.shade_layers(&plain, sf, st)
     }
@@ -365,7 +373,7 @@ impl<'a> Tracer<'a> {
         match interiors.iter().position(|&k| k == interior) {
             None => {
                 let outside = interiors.last().map_or(atmosphere, |&k| ior(k));
-                let mut v = interiors.to_vec();
+                let mut v = Interiors::from_slice(interiors);
                 v.push(interior);
                 Crossing {
                     eta: outside / ior(interior),
@@ -374,7 +382,7 @@ impl<'a> Tracer<'a> {
                 }
             }
             Some(pos) => {
-                let mut v = interiors.to_vec();
+                let mut v = Interiors::from_slice(interiors);
                 v.remove(pos);
                 if pos + 1 == interiors.len() {
                     let next = v.last().map_or(atmosphere, |&k| ior(k));
@@ -405,13 +413,14 @@ impl<'a> Tracer<'a> {
         let mut top_n = None;
 
         let mut crossing: Option<Crossing> = None;
-        let mut lights: Vec<LightState> = vec![LightState::Unknown; scene.lights.len()];
+        let mut lights: SmallVec<[LightState; 8]> =
+            smallvec::smallvec![LightState::Unknown; scene.lights.len()];
 
         let mut fil = DVec3::ONE;
         let mut trans = 1.0f64;
         let mut result = DVec3::ZERO;
         // (reflectivity, ray weight, normal, 1/exponent) per reflecting layer.
-        let mut reflections: Vec<(DVec3, f64, DVec3, f64)> = Vec::new();
+        let mut reflections: SmallVec<[(DVec3, f64, DVec3, f64); 2]> = SmallVec::new();
 
         for &(layer, tp) in layers {
             if trans <= settings.adc_bailout {
@@ -678,8 +687,8 @@ impl<'a> Tracer<'a> {
         }
         let mut filter = DVec3::ONE;
         let mut t0 = tmin;
-        let mut entered: Vec<(u32, f64)> = Vec::new();
-        let mut layers = Vec::new();
+        let mut entered: SmallVec<[(u32, f64); 8]> = SmallVec::new();
+        let mut layers = Layers::new();
         for _ in 0..MAX_SHADOW_SURFACES {
             let Some(hit) = geo.closest(&ray, t0, tmax, RayKind::Shadow) else {
                 break;

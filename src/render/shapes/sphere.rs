@@ -16,8 +16,16 @@ pub struct Sphere {
 impl Sphere {
     /// Nearest hit in `(tmin, tmax)`, in the numerically stable form of Ray Tracing Gems ch. 7: the
     /// discriminant from the distance of closest approach (no cancellation for distant or large
-    /// spheres), the roots by the cancellation-free quadratic formula, and each root refined onto the
-    /// sphere by a Newton step.
+    /// spheres), the roots by the cancellation-free quadratic formula, and the accepted root refined
+    /// onto the sphere by a Newton step.
+    ///
+    /// What we measured (callgrind, Whitted scene): two thirds of the sphere tests meet the sphere's
+    /// line but have no root in range (behind the ray, beyond the nearest hit so far); refining
+    /// both roots before the range test made a test cost 228 instructions against 73 before the
+    /// refinement existed. The range test now comes first, on the unrefined roots, and only the
+    /// accepted root is refined (kept unrefined if the step would leave the interval, so a hit is
+    /// never lost to a last-bit change); its error bound is computed once.
+    #[inline]
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let oc = ray.origin - self.center;
         let a = ray.dir.length_squared();
@@ -39,23 +47,25 @@ impl Sphere {
             let (x, y) = (c / q, q / a);
             if x <= y { (x, y) } else { (y, x) }
         };
-        let f = |t: f64| {
+        let t = if t0 > tmin && t0 < tmax {
+            t0
+        } else if t1 > tmin && t1 < tmax {
+            t1
+        } else {
+            return None;
+        };
+        let tr = refine(t, |t: f64| {
             let p = oc + ray.dir * t;
             (p.length_squared() - r2, 2.0 * p.dot(ray.dir))
-        };
-        for t in [t0, t1] {
-            let t = refine(t, f);
-            if t > tmin && t < tmax {
-                let p = ray.at(t);
-                let rel = oc + ray.dir * t;
-                let residual = (rel.length() - self.radius).abs();
-                let err = residual
-                    + gamma(6) * (max_abs(rel) + self.radius.abs() + max_abs(ray.dir * t))
-                    + gamma(1) * (max_abs(ray.origin) + max_abs(self.center))
-                    + at_error(ray, t);
-                return Some(ShapeHit::new(t, p - self.center).with_error(err));
-            }
-        }
-        None
+        });
+        let t = if tr > tmin && tr < tmax { tr } else { t };
+        let p = ray.at(t);
+        let rel = oc + ray.dir * t;
+        let residual = (rel.length() - self.radius).abs();
+        let err = residual
+            + gamma(6) * (max_abs(rel) + self.radius.abs() + max_abs(ray.dir * t))
+            + gamma(1) * (max_abs(ray.origin) + max_abs(self.center))
+            + at_error(ray, t);
+        Some(ShapeHit::new(t, p - self.center).with_error(err))
     }
 }
