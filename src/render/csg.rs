@@ -41,6 +41,7 @@ impl Geometry {
     }
 
     /// The nearest hit of primitive `i` with `tmin < t < tmax` that passes its conditions.
+    #[inline]
     pub fn prim_hit(&self, i: u32, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let p = &self.prims[i as usize];
         if let Some(c) = p.cull_box

@@ -94,6 +94,9 @@ const PLANE_MAX_DISTANCE: f64 = 1e7;
 
 impl Shape {
     /// The nearest hit with `tmin < t < tmax`.
+    // Inlined into the BVH leaf loop: the call chain leaf → prim_hit → PlacedShape → Shape moved a
+    // 100-byte hit through every level (about 30 instructions per test, callgrind).
+    #[inline]
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         match self {
             Shape::Sphere(s) => s.intersect(ray, tmin, tmax),
@@ -192,6 +195,7 @@ pub struct PlacedShape {
 
 impl PlacedShape {
     /// The nearest hit with `tmin < t < tmax`, normals in render space.
+    #[inline]
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         match &self.placement {
             None => self.shape.intersect(ray, tmin, tmax),
