@@ -16,9 +16,9 @@ use crate::render::texture::{Layer, Pigment, PlainLayer, Texture};
 #[derive(Default)]
 pub(crate) struct Materials {
     pub textures: Vec<Texture>,
-    texture_keys: HashMap<String, u32>,
+    texture_keys: HashMap<TextureKey, u32>,
     pub finishes: Vec<Finish>,
-    finish_keys: HashMap<String, u32>,
+    finish_keys: HashMap<FinishKey, u32>,
     pub interiors: Vec<Interior>,
     /// Global `noise_generator` (patterns may override it).
     pub noise_generator: u32,
@@ -26,6 +26,97 @@ pub(crate) struct Materials {
     pub number_of_waves: u32,
     /// Pigments with a `quick_color` show it (render quality `+Q5` and below).
     pub quick_colors: bool,
+}
+
+// Sharing keys. What we measured: on the 10,000-sphere bench scene the Debug strings that keyed
+// textures and finishes took 320M of the process's 741M instructions at 160x120 (callgrind), more
+// than parsing, evaluating and rendering; bit patterns cost a few hundred.
+
+/// A finish's sharing key: the bits of every field (so `-0` and `0` stay apart, as the Debug
+/// strings kept them).
+type FinishKey = [u64; 26];
+
+fn finish_key(f: &Finish) -> FinishKey {
+    // Exhaustive, so that a new field cannot be left out of the key.
+    let Finish {
+        ambient,
+        emission,
+        diffuse,
+        diffuse_back,
+        brilliance,
+        phong,
+        phong_size,
+        specular,
+        specular_exponent,
+        metallic,
+        reflection,
+        conserve_energy,
+        crand,
+    } = f;
+    let Reflection {
+        min,
+        max,
+        fresnel,
+        falloff,
+        inv_exponent,
+        metallic: reflection_metallic,
+    } = reflection;
+    let mut k = [0u64; 26];
+    let values = [
+        ambient.x,
+        ambient.y,
+        ambient.z,
+        emission.x,
+        emission.y,
+        emission.z,
+        *diffuse,
+        *diffuse_back,
+        *brilliance,
+        *phong,
+        *phong_size,
+        *specular,
+        *specular_exponent,
+        *metallic,
+        min.x,
+        min.y,
+        min.z,
+        max.x,
+        max.y,
+        max.z,
+        *falloff,
+        *inv_exponent,
+        *reflection_metallic,
+        *crand,
+    ];
+    for (k, v) in k.iter_mut().zip(values) {
+        *k = v.to_bits();
+    }
+    k[24] = u64::from(*fresnel);
+    k[25] = u64::from(*conserve_energy);
+    k
+}
+
+/// A texture's sharing key: one plain layer of a solid colour (most objects' textures) by bits,
+/// anything else by its Debug text.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+enum TextureKey {
+    Solid([u64; 5], u32),
+    Other(String),
+}
+
+fn texture_key(t: &Texture) -> TextureKey {
+    if let [
+        Layer::Plain(PlainLayer {
+            pigment: Pigment::Solid(c),
+            normal: None,
+            finish,
+        }),
+    ] = t.layers.as_slice()
+    {
+        let Color { r, g, b, f, t } = *c;
+        return TextureKey::Solid([r, g, b, f, t].map(f64::to_bits), *finish);
+    }
+    TextureKey::Other(format!("{t:?}"))
 }
 
 /// `t` composed before `post` (object placement applied after the block's own transforms).
@@ -82,7 +173,7 @@ impl Materials {
             }));
         }
         let tex = Texture { layers };
-        let key = format!("{tex:?}");
+        let key = texture_key(&tex);
         if let Some(&i) = self.texture_keys.get(&key) {
             return i;
         }
@@ -326,7 +417,7 @@ impl Materials {
             conserve_energy: f.conserve_energy,
             crand: f.crand,
         };
-        let key = format!("{fin:?}");
+        let key = finish_key(&fin);
         if let Some(&i) = self.finish_keys.get(&key) {
             return i;
         }

@@ -83,6 +83,25 @@ impl Geometry {
         None
     }
 
+    /// Whether primitive `i` has a hit in `(tmin, tmax)` that passes its conditions: the same
+    /// answer as `prim_hit(..).is_some()`, cheaper for a plain primitive (no CSG condition, bound
+    /// or cull box), whose shape need not compute the hit itself.
+    #[inline]
+    pub fn prim_occludes(&self, i: u32, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+        let p = &self.prims[i as usize];
+        if p.constraint.is_some() || p.bound.is_some() || p.cull_box.is_some() {
+            return self.prim_hit(i, ray, tmin, tmax).is_some();
+        }
+        let hit = p.shape.occludes(ray, tmin, tmax);
+        if crate::stats::enabled() {
+            let kind = crate::stats::test(&p.shape.shape);
+            if hit {
+                crate::stats::hit(kind);
+            }
+        }
+        hit
+    }
+
     /// The nearest hit of any primitive visible to `kind` in `(tmin, tmax)`.
     pub fn closest(&self, ray: &Ray, tmin: f64, tmax: f64, kind: RayKind) -> Option<Hit> {
         let mut best: Option<Hit> = None;
@@ -112,9 +131,7 @@ impl Geometry {
     /// Whether any shadow-casting primitive is hit in `(tmin, tmax)`.
     pub fn any_shadow_hit(&self, ray: &Ray, tmin: f64, tmax: f64) -> bool {
         for &i in &self.unbounded {
-            if !self.prims[i as usize].flags.no_shadow
-                && self.prim_hit(i, ray, tmin, tmax).is_some()
-            {
+            if !self.prims[i as usize].flags.no_shadow && self.prim_occludes(i, ray, tmin, tmax) {
                 return true;
             }
         }
@@ -122,8 +139,7 @@ impl Geometry {
         self.bvh
             .any(&accel_ray, tmin.max(0.0), tmax, |item, limit| {
                 let i = self.bounded[item as usize];
-                !self.prims[i as usize].flags.no_shadow
-                    && self.prim_hit(i, ray, tmin, limit).is_some()
+                !self.prims[i as usize].flags.no_shadow && self.prim_occludes(i, ray, tmin, limit)
             })
     }
 

@@ -99,6 +99,11 @@ pub struct PixelSampler<'a> {
     height: u32,
     /// Container of camera rays when they all start at the same point (perspective).
     camera_container: Option<Vec<u32>>,
+    /// Whether anything reads a ray's container: refraction and interior fade (transparency),
+    /// fresnel reflection (its ior ratio), fog and rainbows (only in hollow interiors). Without
+    /// them camera rays from lens points skip the inside tests (on the area_focal bench scene
+    /// those cost 120M instructions at 160x120, callgrind).
+    container_matters: bool,
 }
 
 impl<'a> PixelSampler<'a> {
@@ -107,11 +112,20 @@ impl<'a> PixelSampler<'a> {
         let tracer = Tracer::new(scene);
         let camera_container = (scene.camera.projection == Projection::Perspective)
             .then(|| tracer.camera_container(scene.camera.location));
+        let f = &scene.features;
+        let container_matters = f.transparency
+            || f.fog
+            || !scene.sky.rainbows.is_empty()
+            || scene
+                .finishes
+                .iter()
+                .any(|fin| fin.reflection.fresnel && fin.reflection.is_active());
         PixelSampler {
             tracer,
             width,
             height,
             camera_container,
+            container_matters,
         }
     }
 
@@ -143,6 +157,7 @@ impl<'a> PixelSampler<'a> {
     ) -> Color {
         crate::stats::bump(crate::stats::ray::CAMERA);
         let c = match (&self.camera_container, from_location) {
+            _ if !self.container_matters => self.tracer.trace_primary_with(ray, &[], points),
             (Some(c), true) => self.tracer.trace_primary_with(ray, c, points),
             _ => self.tracer.trace_primary_with(
                 ray,

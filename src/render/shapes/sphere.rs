@@ -27,6 +27,28 @@ impl Sphere {
     /// never lost to a last-bit change); its error bound is computed once.
     #[inline]
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
+        let t = self.root_in(ray, tmin, tmax)?;
+        let oc = ray.origin - self.center;
+        let r2 = self.radius * self.radius;
+        let tr = refine(t, |t: f64| {
+            let p = oc + ray.dir * t;
+            (p.length_squared() - r2, 2.0 * p.dot(ray.dir))
+        });
+        let t = if tr > tmin && tr < tmax { tr } else { t };
+        let p = ray.at(t);
+        let rel = oc + ray.dir * t;
+        let residual = (rel.length() - self.radius).abs();
+        let err = residual
+            + gamma(6) * (max_abs(rel) + self.radius.abs() + max_abs(ray.dir * t))
+            + gamma(1) * (max_abs(ray.origin) + max_abs(self.center))
+            + at_error(ray, t);
+        Some(ShapeHit::new(t, p - self.center).with_error(err))
+    }
+
+    /// The nearer unrefined root in `(tmin, tmax)`: what [`Sphere::intersect`] accepts, without
+    /// its refinement and error bound (shadow rays only ask whether there is one).
+    #[inline]
+    pub fn root_in(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
         let oc = ray.origin - self.center;
         let a = ray.dir.length_squared();
         if a.is_nan() || a <= 0.0 || a.is_infinite() {
@@ -47,25 +69,12 @@ impl Sphere {
             let (x, y) = (c / q, q / a);
             if x <= y { (x, y) } else { (y, x) }
         };
-        let t = if t0 > tmin && t0 < tmax {
-            t0
+        if t0 > tmin && t0 < tmax {
+            Some(t0)
         } else if t1 > tmin && t1 < tmax {
-            t1
+            Some(t1)
         } else {
-            return None;
-        };
-        let tr = refine(t, |t: f64| {
-            let p = oc + ray.dir * t;
-            (p.length_squared() - r2, 2.0 * p.dot(ray.dir))
-        });
-        let t = if tr > tmin && tr < tmax { tr } else { t };
-        let p = ray.at(t);
-        let rel = oc + ray.dir * t;
-        let residual = (rel.length() - self.radius).abs();
-        let err = residual
-            + gamma(6) * (max_abs(rel) + self.radius.abs() + max_abs(ray.dir * t))
-            + gamma(1) * (max_abs(ray.origin) + max_abs(self.center))
-            + at_error(ray, t);
-        Some(ShapeHit::new(t, p - self.center).with_error(err))
+            None
+        }
     }
 }
