@@ -104,22 +104,29 @@ fn process_cpu_ns() -> u64 {
     let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
     // Fields after the command name (which is in parentheses): utime is the 12th, stime the 13th.
     let rest = stat.rsplit_once(')').map_or("", |(_, r)| r);
+    // Index by position: the first field (the state) is a letter, so parsing must not drop it.
     let f: Vec<u64> = rest
         .split_whitespace()
-        .filter_map(|x| x.parse().ok())
+        .map(|x| x.parse().unwrap_or(0))
         .collect();
     let ticks = f.get(11).copied().unwrap_or(0) + f.get(12).copied().unwrap_or(0);
     // Linux reports in clock ticks of 1/100 s on every architecture this runs on.
     ticks * 10_000_000
 }
 
-/// The median over 7 runs of the CPU time of `f`.
+/// Renders per CPU-time sample: the clock ticks are 10 ms and one render takes a few, so each
+/// sample times this many renders (and reports the time of one).
+const REPS: u32 = 50;
+
+/// The median over 7 samples of the CPU time of `f`.
 fn cpu_median(mut f: impl FnMut() -> usize) -> f64 {
     let mut v: Vec<f64> = (0..7)
         .map(|_| {
             let t = process_cpu_ns();
-            black_box(f());
-            (process_cpu_ns() - t) as f64
+            for _ in 0..REPS {
+                black_box(f());
+            }
+            (process_cpu_ns() - t) as f64 / f64::from(REPS)
         })
         .collect();
     v.sort_by(f64::total_cmp);
