@@ -101,6 +101,11 @@ pub struct PixelSampler<'a> {
     camera_container: Option<Vec<u32>>,
     /// Containers of lens rays (perspective camera with focal blur), classified once.
     lens_containers: Option<focal::LensContainers>,
+    /// Whether anything reads a ray's container: refraction and interior fade (transparency),
+    /// fresnel reflection (its ior ratio), fog and rainbows (only in hollow interiors). Without
+    /// them camera rays from lens points skip the inside tests (on the area_focal bench scene
+    /// those cost 120M instructions at 160x120, callgrind).
+    container_matters: bool,
 }
 
 impl<'a> PixelSampler<'a> {
@@ -109,9 +114,17 @@ impl<'a> PixelSampler<'a> {
         let tracer = Tracer::new(scene);
         let camera_container = (scene.camera.projection == Projection::Perspective)
             .then(|| tracer.camera_container(scene.camera.location));
+        let f = &scene.features;
+        let container_matters = f.transparency
+            || f.fog
+            || !scene.sky.rainbows.is_empty()
+            || scene
+                .finishes
+                .iter()
+                .any(|fin| fin.reflection.fresnel && fin.reflection.is_active());
         let camera = &scene.camera;
         let lens_containers = match (&camera.focal_blur, camera.projection) {
-            (Some(fb), Projection::Perspective) => Some(focal::LensContainers::new(
+            (Some(fb), Projection::Perspective) if container_matters => Some(focal::LensContainers::new(
                 &scene.geometry,
                 focal::LensContainers::lens_box(fb, camera.location),
             )),
@@ -123,6 +136,7 @@ impl<'a> PixelSampler<'a> {
             height,
             camera_container,
             lens_containers,
+            container_matters,
         }
     }
 
@@ -154,6 +168,7 @@ impl<'a> PixelSampler<'a> {
     ) -> Color {
         crate::stats::bump(crate::stats::ray::CAMERA);
         let c = match (&self.camera_container, from_location) {
+            _ if !self.container_matters => self.tracer.trace_primary_with(ray, &[], points),
             (Some(c), true) => self.tracer.trace_primary_with(ray, c, points),
             _ => self.tracer.trace_primary_with(
                 ray,
