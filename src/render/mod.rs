@@ -124,10 +124,12 @@ impl<'a> PixelSampler<'a> {
                 .any(|fin| fin.reflection.fresnel && fin.reflection.is_active());
         let camera = &scene.camera;
         let lens_containers = match (&camera.focal_blur, camera.projection) {
-            (Some(fb), Projection::Perspective) if container_matters => Some(focal::LensContainers::new(
-                &scene.geometry,
-                focal::LensContainers::lens_box(fb, camera.location),
-            )),
+            (Some(fb), Projection::Perspective) if container_matters => {
+                Some(focal::LensContainers::new(
+                    &scene.geometry,
+                    focal::LensContainers::lens_box(fb, camera.location),
+                ))
+            }
             _ => None,
         };
         PixelSampler {
