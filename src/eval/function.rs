@@ -47,7 +47,10 @@ impl<'a> Interp<'a> {
                 ItemKind::Block(b) if b.keyword == "transform" || b.keyword == "pigment" => {
                     vector = Some(match self.item_value(item)? {
                         Value::Transform(t) => VectorFunction::Transform(t),
-                        Value::Pigment(p) => match crate::lower::probe::PigmentProbe::new(&p) {
+                        Value::Pigment(p) => match crate::lower::probe::PigmentProbe::with_globals(
+                            &p,
+                            &self.scene.desc.global,
+                        ) {
                             Ok(probe) => VectorFunction::Pigment(Arc::new(probe)),
                             // Kept as a function that fails when called from the scene language.
                             Err(_) => return Ok(self.unsupported_function(params, span)),

@@ -104,13 +104,24 @@ pub struct PigmentProbe {
 }
 
 impl PigmentProbe {
-    /// Lowers a pigment; fails with the first part the renderer cannot evaluate.
+    /// Lowers a pigment with the default global settings; fails with the first part the renderer
+    /// cannot evaluate.
     pub fn new(p: &desc::Pigment) -> Result<PigmentProbe, String> {
+        Self::with_globals(p, &desc::GlobalSettings::default())
+    }
+
+    /// Lowers a pigment under `global`'s `noise_generator` and `number_of_waves`.
+    pub fn with_globals(
+        p: &desc::Pigment,
+        global: &desc::GlobalSettings,
+    ) -> Result<PigmentProbe, String> {
         let mut report = Report {
             diags: Vec::new(),
             strict: true,
         };
         let mut mats = Materials::default();
+        mats.noise_generator = global.noise_generator;
+        mats.number_of_waves = global.number_of_waves;
         let pigment = mats.pigment(p, None, &mut report);
         match report.diags.into_iter().find(|d| d.is_error()) {
             Some(d) => Err(d.message),
