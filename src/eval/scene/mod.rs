@@ -324,6 +324,32 @@ pub fn items_value<'a>(
     items: &'a [ast::Item],
     span: ast::Span,
 ) -> Result<Value<'a>, Diag> {
+    // `#if (C) merge { #else union { #end ... }` as a value (the result of a macro such as
+    // shapes.inc's Bevelled_Text used as an argument).
+    if let [
+        item @ ast::Item {
+            kind:
+                ItemKind::CondBlock {
+                    cond,
+                    then_keyword,
+                    else_keyword,
+                    block,
+                },
+            ..
+        },
+    ] = items
+    {
+        let kw = if interp.condition(cond)? {
+            *then_keyword
+        } else {
+            *else_keyword
+        };
+        if object::CSG_KEYWORDS.contains(&kw) {
+            let mut ov = csg_body(interp, kw, Body::of(block, item.span), item.span)?;
+            object::close_object(&mut ov);
+            return Ok(ov.into_value());
+        }
+    }
     // `#declare T = texture {...} texture {...}`: a layered texture (later layers on top).
     if items
         .iter()
