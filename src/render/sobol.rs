@@ -87,13 +87,20 @@ fn encode(v: f64) -> f64 {
 }
 
 /// The per-pixel standard-error threshold (display-encoded) that gives an image FLIP of about
-/// `target` (calibrated on the `bench-sampling` scenes, see the tests).
+/// `target` against a converged reference.
+///
+/// Calibrated on the `bench-sampling` area-light scene at 160x120 (FLIP 0.0081 at a threshold
+/// of 0.01, 0.0063 at 0.005): image FLIP grows only as about the 0.36th power of the threshold,
+/// because converged and smooth pixels add nothing to the mean, so the threshold falls steeply
+/// with the target. Above a FLIP of about 0.01 every pixel stops at its first check (32 samples) and
+/// the error stays below the target.
 pub fn threshold_for(target: f64) -> f64 {
     CALIBRATION_SCALE * target.max(0.0).powf(CALIBRATION_POWER)
 }
 
-const CALIBRATION_SCALE: f64 = 1.0;
-const CALIBRATION_POWER: f64 = 1.0;
+const CALIBRATION_POWER: f64 = 2.76;
+/// `0.01 / 0.0081^2.76`.
+const CALIBRATION_SCALE: f64 = 5917.0;
 
 /// The block statistics of one pixel: sums over [`BLOCKS`] consecutive blocks of `block` samples
 /// each (the last one partly filled while sampling).
@@ -309,6 +316,13 @@ mod tests {
         // σ = 0.1, n = 256: 0.00625 linear; slope of v^(1/2.2) at 0.5 is 0.661.
         let want = 0.1 / 16.0 * (1.0 / 2.2) * 0.5f64.powf(1.0 / 2.2 - 1.0);
         assert!((mean / want - 1.0).abs() < 0.15, "{mean} vs {want}");
+    }
+
+    #[test]
+    fn threshold_calibration() {
+        assert!((threshold_for(0.0081) - 0.01).abs() < 1e-4);
+        assert!(threshold_for(0.005) < threshold_for(0.01));
+        assert_eq!(threshold_for(-1.0), 0.0);
     }
 
     /// Owen-scrambled Sobol beats independent random points by far on a penumbra-like integral
