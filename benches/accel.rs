@@ -1,6 +1,8 @@
 //! Micro-benchmarks of src/accel: BVH build, primary and shadow rays on bumpy spheres, triangle test.
 //!
-//! `cargo bench --bench accel` prints rays/s (items/s) per benchmark. With `ACCEL_MEM=1` it instead
+//! `cargo bench --bench accel` prints rays/s (items/s) per benchmark. `suite_1m_primary` is the
+//! figure of issue 6: the `mesh_1m` suite scene's mesh (`bench_scenes::mesh_sphere_geometry`) seen
+//! from the suite's camera, 1024×768 primary rays on one thread. With `ACCEL_MEM=1` it instead
 //! builds the 1M-triangle mesh, prints its size and the process's peak RSS, and exits (for
 //! comparing with POV-Ray under `/usr/bin/time -v`).
 
@@ -8,6 +10,7 @@ use divan::{Bencher, black_box, counter::ItemsCount};
 use glam::DVec3;
 use std::sync::LazyLock;
 use whitted::accel::{Aabb, Bvh, Ray, RayPre, TriMesh, intersect_triangle};
+use whitted::cli::bench_scenes;
 
 const W: usize = 1024;
 const H: usize = 768;
@@ -46,19 +49,49 @@ struct Scene {
 }
 
 fn scene(rings: u32, segs: u32) -> Scene {
-    let (v, f) = bumpy_sphere(rings, segs);
+    scene_of(bumpy_sphere(rings, segs))
+}
+
+fn scene_of((v, f): (Vec<DVec3>, Vec<[u32; 3]>)) -> Scene {
     let bounds = f
         .iter()
         .map(|t| Aabb::from_points(t.map(|k| v[k as usize])))
         .collect();
     Scene {
+        faces: f.len(),
         mesh: TriMesh::new(v, &f).unwrap(),
         bounds,
-        faces: f.len(),
     }
 }
 
 static S100K: LazyLock<Scene> = LazyLock::new(|| scene(158, 316));
+/// The suite's `mesh_1m` and `mesh_100k` meshes.
+static SUITE1M: LazyLock<Scene> =
+    LazyLock::new(|| scene_of(bench_scenes::mesh_sphere_geometry(1_000_000)));
+static SUITE100K: LazyLock<Scene> =
+    LazyLock::new(|| scene_of(bench_scenes::mesh_sphere_geometry(100_000)));
+
+/// The suite's mesh camera (`location <0, 0.6, -3.2> look_at 0 angle 45`, 4:3), 1024×768 rays in
+/// row order.
+fn suite_rays() -> Vec<Ray> {
+    let eye = DVec3::new(0.0, 0.6, -3.2);
+    let fwd = (-eye).normalize();
+    let right = DVec3::Y.cross(fwd).normalize();
+    let up = fwd.cross(right);
+    let (w, h) = (W as f64, H as f64);
+    let half = (0.5f64 * 45f64.to_radians()).tan();
+    let mut rays = Vec::with_capacity(W * H);
+    for y in 0..H {
+        for x in 0..W {
+            let sx = (2.0 * (x as f64 + 0.5) / w - 1.0) * half;
+            let sy = (1.0 - 2.0 * (y as f64 + 0.5) / h) * half * h / w;
+            rays.push(Ray::new(eye, fwd + right * sx + up * sy));
+        }
+    }
+    rays
+}
+
+static SUITE_PRIMARY: LazyLock<Vec<Ray>> = LazyLock::new(suite_rays);
 static S1M: LazyLock<Scene> = LazyLock::new(|| scene(500, 1000));
 
 /// Pinhole camera at (0, 0.3, -3) looking at the origin, 1024×768: the sphere fills most of the
@@ -121,8 +154,13 @@ fn main() {
         cpu_report();
         return;
     }
-    for (name, s) in [("100k", &*S100K), ("1M", &*S1M)] {
-        let hits = PRIMARY
+    for (name, s, rays) in [
+        ("suite 100k", &*SUITE100K, &*SUITE_PRIMARY),
+        ("suite 1M", &*SUITE1M, &*SUITE_PRIMARY),
+        ("100k", &*S100K, &*PRIMARY),
+        ("1M", &*S1M, &*PRIMARY),
+    ] {
+        let hits = rays
             .iter()
             .filter(|r| {
                 s.mesh
@@ -131,10 +169,12 @@ fn main() {
             })
             .count();
         println!(
-            "{name}: {} triangles, mesh {:.1} B/triangle, {:.0}% of primary rays hit",
+            "{name}: {} triangles, mesh {:.1} B/triangle, {hits} of {} primary rays hit ({:.0}%), {} miss",
             s.faces,
             s.mesh.memory_bytes() as f64 / s.faces as f64,
-            100.0 * hits as f64 / PRIMARY.len() as f64
+            rays.len(),
+            100.0 * hits as f64 / rays.len() as f64,
+            rays.len() - hits
         );
     }
     divan::main();
@@ -157,7 +197,10 @@ fn build_1m(bencher: Bencher) {
 }
 
 fn bench_primary(bencher: Bencher, s: &Scene) {
-    let rays = &*PRIMARY;
+    bench_primary_rays(bencher, s, &PRIMARY);
+}
+
+fn bench_primary_rays(bencher: Bencher, s: &Scene, rays: &[Ray]) {
     bencher.counter(ItemsCount::new(rays.len())).bench(|| {
         let mut n = 0u32;
         for r in rays {
@@ -167,6 +210,17 @@ fn bench_primary(bencher: Bencher, s: &Scene) {
         }
         n
     });
+}
+
+/// Issue 6's figure: primary rays on the suite's 1M-triangle mesh, one thread.
+#[divan::bench(sample_count = 7, sample_size = 1)]
+fn suite_1m_primary(bencher: Bencher) {
+    bench_primary_rays(bencher, &SUITE1M, &SUITE_PRIMARY);
+}
+
+#[divan::bench(sample_count = 7, sample_size = 1)]
+fn suite_100k_primary(bencher: Bencher) {
+    bench_primary_rays(bencher, &SUITE100K, &SUITE_PRIMARY);
 }
 
 #[divan::bench(sample_count = 7, sample_size = 1)]
@@ -311,6 +365,22 @@ fn cpu_median(items: usize, mut f: impl FnMut() -> usize) -> f64 {
 
 /// `ACCEL_CPU=1`: per-ray CPU times (medians of 5), for a machine shared with other jobs.
 fn cpu_report() {
+    let rays = &*SUITE_PRIMARY;
+    for (name, s) in [("suite 100k", &*SUITE100K), ("suite 1M", &*SUITE1M)] {
+        let p = cpu_median(rays.len(), || {
+            rays.iter()
+                .filter(|r| {
+                    s.mesh
+                        .closest(&RayPre::new(r), 0.0, f64::INFINITY)
+                        .is_some()
+                })
+                .count()
+        });
+        println!(
+            "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core)",
+            1e3 / p
+        );
+    }
     for (name, s, shadow) in [("100k", &*S100K, &*SHADOW_100K), ("1M", &*S1M, &*SHADOW_1M)] {
         let rays = &*PRIMARY;
         let p = cpu_median(rays.len(), || {

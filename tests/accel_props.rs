@@ -58,7 +58,10 @@ proptest! {
             let want = brute(&v, &f, &pre, 0.0);
             let got = mesh.closest(&pre, 0.0, f64::INFINITY);
             prop_assert_eq!(want.map(|w| w.0), got.map(|g| g.t), "ray {:?}", r);
+            // The SIMD leaf test (where the CPU has it) and the one-at-a-time loop agree exactly.
+            prop_assert_eq!(got, mesh.closest_portable(&pre, 0.0, f64::INFINITY), "ray {:?}", r);
             prop_assert_eq!(want.is_some(), mesh.any(&pre, 0.0, f64::INFINITY));
+            prop_assert_eq!(want.is_some(), mesh.any_portable(&pre, 0.0, f64::INFINITY));
             if let Some(g) = got {
                 // The reported triangle really has this hit (ties between triangles may differ).
                 let [a, b, c] = f[g.triangle as usize].map(|k| v[k as usize]);
@@ -109,6 +112,7 @@ proptest! {
             let want = brute(&v, &f, &pre, 0.0).map(|w| w.0);
             prop_assert_eq!(want, bvh.closest(r, 0.0, f64::INFINITY, tri).map(|h| h.1));
             prop_assert_eq!(want, bvh.closest_scalar(r, 0.0, f64::INFINITY, tri).map(|h| h.1));
+            prop_assert_eq!(want, bvh.closest_exact(r, 0.0, f64::INFINITY, tri).map(|h| h.1));
             prop_assert_eq!(want.is_some(), bvh.any(r, 0.0, f64::INFINITY, |i, t| tri(i, t).is_some()));
             // A t_max at the hit excludes it; a t_min past it finds only farther ones.
             if let Some(t) = want {
@@ -168,6 +172,67 @@ proptest! {
                     prop_assert!(near_edge, "instance hit {:?} vs world {:?}", g, w);
                 }
             }
+        }
+    }
+}
+
+/// Rays the f32 slab test must not get wrong: direction components of ±0 or of extreme size
+/// (inverse ±∞, beyond f32, subnormal in f32), origins far away, and rays along an axis through
+/// a vertex (lying in the planes of the triangles' boxes).
+fn extreme_ray(v: Vec<DVec3>) -> impl Strategy<Value = Ray> {
+    let comp = prop_oneof![
+        4 => -1.0..1.0f64,
+        1 => Just(0.0),
+        1 => Just(-0.0),
+        1 => prop_oneof![Just(1e-35), Just(-1e-35), Just(1e-300), Just(3e38), Just(-1e35)],
+    ];
+    let n = v.len();
+    (vec3(15.0), comp.clone(), comp.clone(), comp, 0..n, 0..5usize, any::<bool>()).prop_map(
+        move |(o, x, y, z, k, kind, flip)| {
+            let mut d = DVec3::new(x, y, z);
+            if d == DVec3::ZERO {
+                d = DVec3::X;
+            }
+            match kind {
+                // Along an axis through vertex k, from outside the soup.
+                0..=2 => {
+                    let axis = DVec3::AXES[kind];
+                    let s = if flip { 1.0 } else { -1.0 };
+                    Ray::new(v[k] - axis * (30.0 * s), axis * s)
+                }
+                3 => Ray::new(o * 1e31, d),
+                _ => Ray::new(o, d),
+            }
+        },
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn extreme_rays_match_brute_force(
+        ((v, f), rays) in soup().prop_flat_map(|(v, f)| {
+            let rays = prop::collection::vec(extreme_ray(v.clone()), 16);
+            (Just((v, f)), rays)
+        }),
+        leaf in 1usize..9,
+    ) {
+        let mesh = TriMesh::new(v.clone(), &f).unwrap();
+        let bounds: Vec<Aabb> = f.iter().map(|t| Aabb::from_points(t.map(|k| v[k as usize]))).collect();
+        let bvh = Bvh::build_with_leaf(&bounds, leaf);
+        for r in &rays {
+            let pre = RayPre::new(r);
+            let want = brute(&v, &f, &pre, 0.0).map(|w| w.0);
+            prop_assert_eq!(want, mesh.closest(&pre, 0.0, f64::INFINITY).map(|g| g.t), "ray {:?}", r);
+            prop_assert_eq!(want.is_some(), mesh.any(&pre, 0.0, f64::INFINITY), "ray {:?}", r);
+            let tri = |i: u32, t_max: f64| {
+                let [a, b, c] = f[i as usize].map(|k| v[k as usize]);
+                intersect_triangle(&pre, a, b, c, 0.0, t_max).map(|h| h.t)
+            };
+            prop_assert_eq!(want, bvh.closest(r, 0.0, f64::INFINITY, tri).map(|h| h.1), "ray {:?}", r);
+            prop_assert_eq!(want, bvh.closest_scalar(r, 0.0, f64::INFINITY, tri).map(|h| h.1), "ray {:?}", r);
+            prop_assert_eq!(want, bvh.closest_exact(r, 0.0, f64::INFINITY, tri).map(|h| h.1), "ray {:?}", r);
         }
     }
 }

@@ -13,37 +13,55 @@ pub struct BenchScene {
 
 const HEADER: &str = "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n";
 
-/// A closed, bumpy sphere of about `triangles` triangles as a mesh2 (latitude/longitude grid).
-pub fn mesh_sphere(triangles: usize) -> String {
+/// The vertices and index triples of [`mesh_sphere`] (before its 6-decimal printing): a closed,
+/// bumpy latitude/longitude sphere of about `triangles` triangles. The accel micro-benchmark
+/// traces this mesh directly.
+pub fn mesh_sphere_geometry(triangles: usize) -> (Vec<glam::DVec3>, Vec<[u32; 3]>) {
     // A lat/long grid of n×2n quads has 4n² triangles (two per quad, poles included as slivers).
     let n = ((triangles as f64 / 4.0).sqrt().ceil() as usize).max(4);
     let (rows, cols) = (n, 2 * n);
-    let mut s = String::with_capacity(triangles * 60);
-    s.push_str("mesh2 {\n vertex_vectors { ");
-    let _ = write!(s, "{}", (rows + 1) * cols);
+    let mut vertices = Vec::with_capacity((rows + 1) * cols);
     for i in 0..=rows {
         let theta = std::f64::consts::PI * i as f64 / rows as f64;
         for j in 0..cols {
             let phi = 2.0 * std::f64::consts::PI * j as f64 / cols as f64;
             let r = 1.0 + 0.03 * (7.0 * theta).sin() * (9.0 * phi).cos();
-            let _ = write!(
-                s,
-                ",\n<{:.6},{:.6},{:.6}>",
+            vertices.push(glam::DVec3::new(
                 r * theta.sin() * phi.cos(),
                 r * theta.cos(),
-                r * theta.sin() * phi.sin()
-            );
+                r * theta.sin() * phi.sin(),
+            ));
         }
     }
-    s.push_str(" }\n face_indices { ");
-    let _ = write!(s, "{}", rows * cols * 2);
+    let mut faces = Vec::with_capacity(rows * cols * 2);
     for i in 0..rows {
         for j in 0..cols {
-            let a = i * cols + j;
-            let b = i * cols + (j + 1) % cols;
-            let c = a + cols;
-            let d = b + cols;
-            let _ = write!(s, ",\n<{a},{c},{b}>,<{b},{c},{d}>");
+            let a = (i * cols + j) as u32;
+            let b = (i * cols + (j + 1) % cols) as u32;
+            let c = a + cols as u32;
+            let d = b + cols as u32;
+            faces.push([a, c, b]);
+            faces.push([b, c, d]);
+        }
+    }
+    (vertices, faces)
+}
+
+/// A closed, bumpy sphere of about `triangles` triangles as a mesh2 (latitude/longitude grid).
+pub fn mesh_sphere(triangles: usize) -> String {
+    let (vertices, faces) = mesh_sphere_geometry(triangles);
+    let mut s = String::with_capacity(triangles * 60);
+    s.push_str("mesh2 {\n vertex_vectors { ");
+    let _ = write!(s, "{}", vertices.len());
+    for v in &vertices {
+        let _ = write!(s, ",\n<{:.6},{:.6},{:.6}>", v.x, v.y, v.z);
+    }
+    s.push_str(" }\n face_indices { ");
+    let _ = write!(s, "{}", faces.len());
+    for pair in faces.chunks(2) {
+        let _ = write!(s, ",\n<{},{},{}>", pair[0][0], pair[0][1], pair[0][2]);
+        if let Some(f) = pair.get(1) {
+            let _ = write!(s, ",<{},{},{}>", f[0], f[1], f[2]);
         }
     }
     s.push_str(" }\n inside_vector y\n}\n");
