@@ -1,19 +1,40 @@
-//! The 4-wide BVH: f32 node boxes rounded outward, robust slab test, closest- and any-hit traversal.
+//! The 8-wide BVH: f32 node boxes rounded outward, a conservative f32 slab test (AVX2 over the
+//! eight children at once, or a portable loop), an exact f64 test for extreme rays, and closest-
+//! and any-hit traversal.
+
+use std::mem::MaybeUninit;
 
 use super::aabb::{Aabb, Ray, f32_down, f32_up, gamma};
 use super::build::{BNode, build_binary};
 
+/// Children per node.
+pub(crate) const WIDTH: usize = 8;
 /// Largest leaf; a leaf's size is stored in 3 bits of a child reference.
 pub(crate) const MAX_LEAF: usize = 8;
-/// Capacity of the traversal stack. The build bounds the binary depth at 48 SAH levels plus
-/// 28 median levels, and each 4-wide level pushes at most 3 entries: 3 × 76 < 256.
-const STACK: usize = 256;
-/// Ize's factor for the far slab distance. Boxes are stored relative to the BVH's centre, so the
-/// ray origin is moved there first; that rounding, the subtraction, the product and the reciprocal
-/// each round once, and the part of the origin's rounding that is not relative to the slab
-/// distance is covered by padding the boxes ([`box_pad`]). So t_far · (1 + 2γ₅) bounds the
-/// exact t_far of the stored box from above, and no box the ray crosses is missed.
+/// Capacity of the traversal stack. The build bounds the binary depth at 48 SAH levels plus 28
+/// median levels (and one for a 1-versus-rest split), a wide node is never deeper than the binary
+/// node it came from, and each wide level pushes at most 7 entries: 7 × 77 = 539.
+const STACK: usize = 544;
+/// Ize's factor for the far slab distance of the exact (f64) test. Boxes are stored relative to
+/// the BVH's centre, so the ray origin is moved there first; that rounding, the subtraction, the
+/// product and the reciprocal each round once, and the part of the origin's rounding that is not
+/// relative to the slab distance is covered by padding the boxes ([`box_pad`]). So
+/// t_far · (1 + 2γ₅) bounds the exact t_far of the stored box from above.
 const ROBUST_FAR: f64 = 1.0 + 2.0 * gamma(5);
+/// The same factor for the f32 test, generously: its far distance carries at most five f32
+/// roundings relative to the exact one (the reciprocal in f64 and its rounding to f32, the
+/// subtraction, the product, the product with this factor and the sum with [`TINY32`]), so
+/// 2γ₅ ≈ 6·10⁻⁷ would do; 2⁻¹⁹ ≈ 1.9·10⁻⁶ costs nothing measurable in culling.
+const ROBUST_FAR32: f32 = 1.0 + 1.0 / (1u32 << 19) as f32;
+/// Absolute slack added to every f32 far distance: covers products that fall into the subnormal
+/// range, where rounding is absolute (at most 2⁻¹⁴⁹) rather than relative.
+const TINY32: f32 = 1.0e-30;
+/// The f32 test is used for rays whose (framed) origin and inverse direction components lie
+/// within these magnitudes (an inverse of ±∞, a direction component of zero, is fine too); the
+/// rest take the exact f64 test, so that neither overflow nor subnormal rounding can lose a box.
+const FAST_ORIGIN_MAX: f64 = 1.0e30;
+const FAST_INV_MIN: f64 = 1.0e-30;
+const FAST_INV_MAX: f64 = 1.0e30;
 
 const LEAF_BIT: u32 = 1 << 31;
 
@@ -34,30 +55,36 @@ fn leaf_range(r: u32) -> (u32, u32) {
     (r & ((1 << 28) - 1), ((r >> 28) & 7) + 1)
 }
 
-/// Four children: their boxes in structure-of-arrays form (f32, rounded outward) and references.
-/// An unused slot has an empty box, which no ray hits.
+/// Eight children: their boxes in structure-of-arrays form (f32, rounded outward) and references.
+/// An unused slot has an empty box (`lo = +∞`, `hi = −∞`), which no ray hits.
 #[derive(Clone, Copy, Debug)]
-#[repr(C, align(64))]
-pub(crate) struct Node4 {
-    /// `lo[axis][child]`.
-    lo: [[f32; 4]; 3],
-    /// `hi[axis][child]`.
-    hi: [[f32; 4]; 3],
-    child: [u32; 4],
+#[repr(C, align(32))]
+pub(crate) struct Node8 {
+    /// `planes[2·axis]` are the lower bounds on `axis`, `planes[2·axis + 1]` the upper ones, one
+    /// lane per child: a ray picks its near and far plane of an axis by its direction's sign.
+    planes: [[f32; WIDTH]; 6],
+    child: [u32; WIDTH],
 }
 
-impl Node4 {
-    const EMPTY: Node4 = Node4 {
-        lo: [[f32::INFINITY; 4]; 3],
-        hi: [[f32::NEG_INFINITY; 4]; 3],
-        child: [0; 4],
+impl Node8 {
+    const EMPTY: Node8 = Node8 {
+        planes: [
+            [f32::INFINITY; WIDTH],
+            [f32::NEG_INFINITY; WIDTH],
+            [f32::INFINITY; WIDTH],
+            [f32::NEG_INFINITY; WIDTH],
+            [f32::INFINITY; WIDTH],
+            [f32::NEG_INFINITY; WIDTH],
+        ],
+        child: [0; WIDTH],
     };
 
     /// Stores box `b` (relative to `frame`) and reference `child` in `slot`.
     fn set(&mut self, slot: usize, b: &Aabb, child: u32, frame: &Frame) {
         for axis in 0..3 {
-            self.lo[axis][slot] = f32_down(b.min[axis] - frame.centre[axis] - frame.pad);
-            self.hi[axis][slot] = f32_up(b.max[axis] - frame.centre[axis] + frame.pad);
+            self.planes[2 * axis][slot] = f32_down(b.min[axis] - frame.centre[axis] - frame.pad);
+            self.planes[2 * axis + 1][slot] =
+                f32_up(b.max[axis] - frame.centre[axis] + frame.pad);
         }
         self.child[slot] = child;
     }
@@ -101,7 +128,7 @@ fn box_pad(reach: f64) -> f64 {
 /// into the caller to intersect a primitive.
 #[derive(Clone, Debug, Default)]
 pub struct Bvh {
-    nodes: Vec<Node4>,
+    nodes: Vec<Node8>,
     /// Leaves index this: `order[slot]` is the caller's primitive index.
     order: Vec<u32>,
     bounds: Option<Aabb>,
@@ -110,7 +137,7 @@ pub struct Bvh {
     frame: Frame,
 }
 
-/// Per-ray data for the slab test.
+/// Per-ray data for the slab test, in world (or object) space.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct BoxRay {
     org: [f64; 3],
@@ -119,19 +146,6 @@ pub(crate) struct BoxRay {
 }
 
 impl BoxRay {
-    /// The ray with its origin moved into `frame` (see [`ROBUST_FAR`] for why that is safe).
-    #[inline(always)]
-    fn in_frame(&self, frame: &Frame) -> BoxRay {
-        BoxRay {
-            org: [
-                self.org[0] - frame.centre[0],
-                self.org[1] - frame.centre[1],
-                self.org[2] - frame.centre[2],
-            ],
-            ..*self
-        }
-    }
-
     #[inline]
     pub(crate) fn new(ray: &Ray) -> BoxRay {
         let inv = ray.dir.recip();
@@ -146,6 +160,72 @@ impl BoxRay {
             ],
         }
     }
+
+    /// The ray with its origin moved into `frame` (see [`ROBUST_FAR`] for why that is safe), and
+    /// its f32 form when the f32 test is safe for it.
+    #[inline(always)]
+    fn in_frame(&self, frame: &Frame) -> FrameRay {
+        let org = [
+            self.org[0] - frame.centre[0],
+            self.org[1] - frame.centre[1],
+            self.org[2] - frame.centre[2],
+        ];
+        let mut fast = true;
+        let mut o_near = [0.0f32; 3];
+        let mut o_far = [0.0f32; 3];
+        let mut inv32 = [0.0f32; 3];
+        let mut near_plane = [0usize; 3];
+        let mut far_plane = [0usize; 3];
+        for axis in 0..3 {
+            let (o, inv, neg) = (org[axis], self.inv[axis], self.neg[axis]);
+            let a = inv.abs();
+            fast &= o.abs() <= FAST_ORIGIN_MAX
+                && (a == f64::INFINITY || (FAST_INV_MIN..=FAST_INV_MAX).contains(&a));
+            // Near distances must not come out larger than exact, far ones not smaller: the origin
+            // is rounded towards the near plane for the one and away from the far plane for the
+            // other (for either sign of the direction), the rest of the error is relative.
+            let (up, down) = (f32_up(o), f32_down(o));
+            (o_near[axis], o_far[axis]) = if neg { (down, up) } else { (up, down) };
+            inv32[axis] = inv as f32;
+            near_plane[axis] = 2 * axis + neg as usize;
+            far_plane[axis] = 2 * axis + 1 - neg as usize;
+        }
+        FrameRay {
+            org,
+            inv: self.inv,
+            o_near,
+            o_far,
+            inv32,
+            near_plane,
+            far_plane,
+            fast,
+        }
+    }
+}
+
+/// A ray in a BVH's frame, ready for the slab tests.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FrameRay {
+    /// f64 origin relative to the frame, and inverse direction (exact test).
+    org: [f64; 3],
+    inv: [f64; 3],
+    /// f32 test: the origin rounded for near and far distances, and the inverse direction.
+    o_near: [f32; 3],
+    o_far: [f32; 3],
+    inv32: [f32; 3],
+    /// Which of a node's six planes is the near (far) one on each axis.
+    near_plane: [usize; 3],
+    far_plane: [usize; 3],
+    /// Whether the f32 test is safe for this ray.
+    fast: bool,
+}
+
+/// The f32 bound for box entry distances standing for the f64 `t_max`: rounded up, with room for
+/// the relative and absolute error of a computed entry distance, so that a box entered before
+/// `t_max` is never dropped.
+#[inline(always)]
+fn box_t_max(t_max: f64) -> f32 {
+    f32_up(t_max * f64::from(ROBUST_FAR32) + f64::from(TINY32))
 }
 
 impl Bvh {
@@ -156,10 +236,15 @@ impl Bvh {
     }
 
     /// [`Bvh::build`] taking the boxes by value: they are freed before the binary tree is
-    /// collapsed into 4-wide nodes, which lowers the peak memory of building a big mesh.
+    /// collapsed into wide nodes, which lowers the peak memory of building a big mesh.
     pub fn build_owned(bounds: Vec<Aabb>) -> Bvh {
+        Bvh::build_owned_with_leaf(bounds, 4)
+    }
+
+    /// [`Bvh::build_owned`] with leaves of at most `max_leaf` (clamped to 1..=8) primitives.
+    pub fn build_owned_with_leaf(bounds: Vec<Aabb>, max_leaf: usize) -> Bvh {
         let _timer = crate::stats::PhaseTimer::start(crate::stats::Phase::BuildBvh);
-        let built = build_binary(&bounds, 4);
+        let built = build_binary(&bounds, max_leaf.clamp(1, MAX_LEAF));
         drop(bounds);
         Bvh::from_binary(built)
     }
@@ -175,22 +260,24 @@ impl Bvh {
             return Bvh::default();
         };
         let frame = Frame::new(root.bounds());
-        let mut nodes = Vec::with_capacity(built.order.len() / 6 + 1);
+        let mut nodes = Vec::with_capacity(built.order.len() / 12 + 1);
         let top = collapse(&root, &mut nodes, &frame);
         let mut root_ref = 0;
         if is_leaf(top) {
             // Keep the traversal uniform: the root is always an inner node.
-            let mut n = Node4::EMPTY;
+            let mut n = Node8::EMPTY;
             n.set(0, root.bounds(), top, &frame);
             nodes.push(n);
         } else {
             root_ref = top;
         }
+        let bounds = *root.bounds();
+        drop(root);
         nodes.shrink_to_fit();
         Bvh {
             nodes,
             order: built.order,
-            bounds: Some(*root.bounds()),
+            bounds: Some(bounds),
             root: root_ref,
             frame,
         }
@@ -203,7 +290,7 @@ impl Bvh {
 
     /// Whether the BVH holds no primitive.
     pub fn is_empty(&self) -> bool {
-        self.order.is_empty()
+        self.nodes.is_empty()
     }
 
     /// The box of all primitives (`None` when empty).
@@ -213,10 +300,10 @@ impl Bvh {
 
     /// Bytes held by the nodes and the primitive order.
     pub fn memory_bytes(&self) -> usize {
-        self.nodes.capacity() * size_of::<Node4>() + self.order.capacity() * 4
+        self.nodes.capacity() * size_of::<Node8>() + self.order.capacity() * 4
     }
 
-    /// Number of 4-wide nodes.
+    /// Number of 8-wide nodes.
     pub fn node_count(&self) -> usize {
         self.nodes.len()
     }
@@ -237,26 +324,9 @@ impl Bvh {
         ray: &Ray,
         t_min: f64,
         t_max: f64,
-        mut hit: F,
+        hit: F,
     ) -> Option<(u32, f64)> {
-        let mut best = None;
-        let order = &self.order;
-        self.closest_slots(&BoxRay::new(ray), t_min, t_max, |start, count, t_max| {
-            let mut t_max = t_max;
-            let mut found = false;
-            for slot in start..start + count {
-                let prim = order[slot as usize];
-                if let Some(t) = hit(prim, t_max)
-                    && t < t_max
-                {
-                    t_max = t;
-                    best = Some((prim, t));
-                    found = true;
-                }
-            }
-            found.then_some(t_max)
-        });
-        best
+        self.closest_with(ray, t_min, t_max, hit, Path::Dispatch)
     }
 
     /// Whether any primitive is hit in `(t_min, t_max)` (for shadow rays): `hit(prim, t_max)` says
@@ -275,6 +345,36 @@ impl Bvh {
         })
     }
 
+    #[inline(always)]
+    fn closest_with<F: FnMut(u32, f64) -> Option<f64>>(
+        &self,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+        mut hit: F,
+        path: Path,
+    ) -> Option<(u32, f64)> {
+        let mut best = None;
+        let order = &self.order;
+        let leaf = |start: u32, count: u32, t_max: f64| {
+            let mut t_max = t_max;
+            let mut found = false;
+            for slot in start..start + count {
+                let prim = order[slot as usize];
+                if let Some(t) = hit(prim, t_max)
+                    && t < t_max
+                {
+                    t_max = t;
+                    best = Some((prim, t));
+                    found = true;
+                }
+            }
+            found.then_some(t_max)
+        };
+        self.closest_slots_path(&BoxRay::new(ray), t_min, t_max, leaf, path);
+        best
+    }
+
     /// Closest-hit traversal over leaf slot ranges: `leaf(start, count, t_max)` returns the new
     /// `t_max` when something in the leaf is hit closer.
     #[inline]
@@ -285,16 +385,32 @@ impl Bvh {
         t_max: f64,
         leaf: F,
     ) {
+        self.closest_slots_path(ray, t_min, t_max, leaf, Path::Dispatch)
+    }
+
+    #[inline(always)]
+    fn closest_slots_path<F: FnMut(u32, u32, f64) -> Option<f64>>(
+        &self,
+        ray: &BoxRay,
+        t_min: f64,
+        t_max: f64,
+        leaf: F,
+        path: Path,
+    ) {
         if self.nodes.is_empty() {
             return;
         }
         let ray = &ray.in_frame(&self.frame);
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2.
-            return unsafe { closest_avx2(&self.nodes, self.root, ray, t_min, t_max, leaf) };
+        let (nodes, root) = (&self.nodes[..], self.root);
+        if !ray.fast || path == Path::Exact {
+            return closest_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
         }
-        closest_impl::<Scalar, F>(&self.nodes, self.root, ray, t_min, t_max, leaf)
+        #[cfg(target_arch = "x86_64")]
+        if path == Path::Dispatch && has_avx2() {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { closest_avx2(nodes, root, ray, t_min, t_max, leaf) };
+        }
+        closest_impl::<Portable, F>(nodes, root, ray, t_min, t_max, leaf)
     }
 
     /// Any-hit traversal over leaf slot ranges: stops when `leaf(start, count)` returns true.
@@ -310,64 +426,69 @@ impl Bvh {
             return false;
         }
         let ray = &ray.in_frame(&self.frame);
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2.
-            return unsafe { any_avx2(&self.nodes, self.root, ray, t_min, t_max, leaf) };
+        let (nodes, root) = (&self.nodes[..], self.root);
+        if !ray.fast {
+            return any_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
         }
-        any_impl::<Scalar, F>(&self.nodes, self.root, ray, t_min, t_max, leaf)
+        #[cfg(target_arch = "x86_64")]
+        if has_avx2() {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { any_avx2(nodes, root, ray, t_min, t_max, leaf) };
+        }
+        any_impl::<Portable, F>(nodes, root, ray, t_min, t_max, leaf)
     }
 
-    /// Closest-hit traversal forced onto the portable slab test (for tests and measurements).
+    /// Closest-hit traversal forced onto the portable f32 slab test (for tests and measurements).
     #[doc(hidden)]
     pub fn closest_scalar<F: FnMut(u32, f64) -> Option<f64>>(
         &self,
         ray: &Ray,
         t_min: f64,
         t_max: f64,
-        mut hit: F,
+        hit: F,
     ) -> Option<(u32, f64)> {
-        if self.nodes.is_empty() {
-            return None;
-        }
-        let mut best = None;
-        let order = &self.order;
-        closest_impl::<Scalar, _>(
-            &self.nodes,
-            self.root,
-            &BoxRay::new(ray).in_frame(&self.frame),
-            t_min,
-            t_max,
-            |start, count, t_max| {
-                let mut t_max = t_max;
-                let mut found = false;
-                for slot in start..start + count {
-                    let prim = order[slot as usize];
-                    if let Some(t) = hit(prim, t_max)
-                        && t < t_max
-                    {
-                        t_max = t;
-                        best = Some((prim, t));
-                        found = true;
-                    }
-                }
-                found.then_some(t_max)
-            },
-        );
-        best
+        self.closest_with(ray, t_min, t_max, hit, Path::Portable)
+    }
+
+    /// Closest-hit traversal forced onto the exact f64 slab test (for tests and measurements).
+    #[doc(hidden)]
+    pub fn closest_exact<F: FnMut(u32, f64) -> Option<f64>>(
+        &self,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+        hit: F,
+    ) -> Option<(u32, f64)> {
+        self.closest_with(ray, t_min, t_max, hit, Path::Exact)
     }
 }
 
-/// Emits the 4-wide subtree for `node` (pre-order, so a parent precedes its children) and returns
-/// its child reference. Each 4-wide node takes a binary node's children and keeps opening the
-/// largest inner one among them until it has four.
-fn collapse(node: &BNode, nodes: &mut Vec<Node4>, frame: &Frame) -> u32 {
+/// Which slab test a traversal uses.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Path {
+    /// AVX2 when the CPU has it, else the portable f32 loop (and the exact test for extreme rays).
+    Dispatch,
+    Portable,
+    Exact,
+}
+
+/// Whether the CPU has AVX2 (the standard library caches the answer, so this is one load).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn has_avx2() -> bool {
+    std::arch::is_x86_feature_detected!("avx2")
+}
+
+/// Emits the wide subtree for `node` (pre-order, so a parent precedes its children) and returns
+/// its child reference. Each wide node takes a binary node's children and keeps opening the
+/// largest inner one among them until it has eight.
+fn collapse(node: &BNode, nodes: &mut Vec<Node8>, frame: &Frame) -> u32 {
     let kids = match node {
         BNode::Leaf { start, count, .. } => return leaf_ref(*start, *count),
         BNode::Inner { kids, .. } => kids,
     };
     let mut group: Vec<&BNode> = vec![&kids[0], &kids[1]];
-    while group.len() < 4 {
+    while group.len() < WIDTH {
         let widest = group
             .iter()
             .enumerate()
@@ -385,7 +506,7 @@ fn collapse(node: &BNode, nodes: &mut Vec<Node4>, frame: &Frame) -> u32 {
         group.push(&kids[1]);
     }
     let index = nodes.len();
-    nodes.push(Node4::EMPTY);
+    nodes.push(Node8::EMPTY);
     for (slot, kid) in group.into_iter().enumerate() {
         let r = collapse(kid, nodes, frame);
         let b = *kid.bounds();
@@ -394,26 +515,70 @@ fn collapse(node: &BNode, nodes: &mut Vec<Node4>, frame: &Frame) -> u32 {
     index as u32
 }
 
-/// A slab test of one ray against the four boxes of a node: entry distances and a hit mask.
+/// A slab test of one ray against the eight boxes of a node: entry distances (rounded down to
+/// f32) and a hit mask. `prepare` does the per-ray work once per traversal.
 trait SlabTest {
-    fn test(node: &Node4, ray: &BoxRay, t_min: f64, t_max: f64) -> ([f64; 4], u32);
+    type Ray: Copy;
+    fn prepare(ray: &FrameRay, t_min: f64) -> Self::Ray;
+    fn test(node: &Node8, ray: &Self::Ray, t_max32: f32) -> ([f32; WIDTH], u32);
 }
 
-/// The portable slab test.
-struct Scalar;
+/// The portable f32 test: the same operations as the AVX2 one, lane by lane, so both give the
+/// same masks and distances.
+struct Portable;
 
-impl SlabTest for Scalar {
+impl SlabTest for Portable {
+    type Ray = (FrameRay, f32);
+
     #[inline(always)]
-    fn test(node: &Node4, ray: &BoxRay, t_min: f64, t_max: f64) -> ([f64; 4], u32) {
-        let mut near = [t_min; 4];
-        let mut far = [t_max; 4];
+    fn prepare(ray: &FrameRay, t_min: f64) -> (FrameRay, f32) {
+        (*ray, f32_down(t_min))
+    }
+
+    #[inline(always)]
+    fn test(node: &Node8, (ray, t_min32): &(FrameRay, f32), t_max32: f32) -> ([f32; WIDTH], u32) {
+        let mut near = [*t_min32; WIDTH];
+        let mut far = [f32::INFINITY; WIDTH];
         for axis in 0..3 {
-            let (n, f) = if ray.neg[axis] {
-                (&node.hi[axis], &node.lo[axis])
-            } else {
-                (&node.lo[axis], &node.hi[axis])
-            };
-            for c in 0..4 {
+            let n = &node.planes[ray.near_plane[axis]];
+            let f = &node.planes[ray.far_plane[axis]];
+            for c in 0..WIDTH {
+                let tn = (n[c] - ray.o_near[axis]) * ray.inv32[axis];
+                let tf = (f[c] - ray.o_far[axis]) * ray.inv32[axis];
+                // As _mm256_max_ps/_mm256_min_ps: a NaN distance (ray in the slab's plane)
+                // leaves the running interval as it was.
+                near[c] = if tn > near[c] { tn } else { near[c] };
+                far[c] = if tf < far[c] { tf } else { far[c] };
+            }
+        }
+        let mut mask = 0;
+        for c in 0..WIDTH {
+            let f = far[c] * ROBUST_FAR32 + TINY32;
+            let f = if f < t_max32 { f } else { t_max32 };
+            mask |= ((near[c] <= f) as u32) << c;
+        }
+        (near, mask)
+    }
+}
+
+/// The exact test in f64 on the same f32 boxes (Ize's bound), for rays the f32 test cannot take.
+struct Exact;
+
+impl SlabTest for Exact {
+    type Ray = (FrameRay, f64);
+
+    #[inline(always)]
+    fn prepare(ray: &FrameRay, t_min: f64) -> (FrameRay, f64) {
+        (*ray, t_min)
+    }
+
+    fn test(node: &Node8, (ray, t_min): &(FrameRay, f64), t_max32: f32) -> ([f32; WIDTH], u32) {
+        let mut near = [*t_min; WIDTH];
+        let mut far = [f64::from(t_max32); WIDTH];
+        for axis in 0..3 {
+            let n = &node.planes[ray.near_plane[axis]];
+            let f = &node.planes[ray.far_plane[axis]];
+            for c in 0..WIDTH {
                 // f64::max/min drop a NaN operand: a ray in a slab's plane is inside the slab.
                 let tn = (f64::from(n[c]) - ray.org[axis]) * ray.inv[axis];
                 let tf = (f64::from(f[c]) - ray.org[axis]) * ray.inv[axis] * ROBUST_FAR;
@@ -422,10 +587,10 @@ impl SlabTest for Scalar {
             }
         }
         let mut mask = 0;
-        for c in 0..4 {
+        for c in 0..WIDTH {
             mask |= ((near[c] <= far[c]) as u32) << c;
         }
-        (near, mask)
+        (near.map(f32_down), mask)
     }
 }
 
@@ -433,55 +598,86 @@ impl SlabTest for Scalar {
 struct Avx2;
 
 #[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+struct Avx2Ray {
+    o_near: [std::arch::x86_64::__m256; 3],
+    o_far: [std::arch::x86_64::__m256; 3],
+    inv: [std::arch::x86_64::__m256; 3],
+    near_plane: [usize; 3],
+    far_plane: [usize; 3],
+    t_min: std::arch::x86_64::__m256,
+}
+
+#[cfg(target_arch = "x86_64")]
 impl SlabTest for Avx2 {
+    type Ray = Avx2Ray;
+
     #[inline(always)]
-    fn test(node: &Node4, ray: &BoxRay, t_min: f64, t_max: f64) -> ([f64; 4], u32) {
+    fn prepare(ray: &FrameRay, t_min: f64) -> Avx2Ray {
+        use std::arch::x86_64::_mm256_set1_ps as splat;
         // SAFETY: only instantiated inside functions compiled for (and called with) AVX2.
-        unsafe { slab_avx2(node, ray, t_min, t_max) }
+        unsafe {
+            let [a, b, c] = ray.o_near;
+            let [d, e, f] = ray.o_far;
+            let [g, h, i] = ray.inv32;
+            Avx2Ray {
+                o_near: [splat(a), splat(b), splat(c)],
+                o_far: [splat(d), splat(e), splat(f)],
+                inv: [splat(g), splat(h), splat(i)],
+                near_plane: ray.near_plane,
+                far_plane: ray.far_plane,
+                t_min: splat(f32_down(t_min)),
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn test(node: &Node8, ray: &Avx2Ray, t_max32: f32) -> ([f32; WIDTH], u32) {
+        // SAFETY: only instantiated inside functions compiled for (and called with) AVX2.
+        unsafe { slab_avx2(node, ray, t_max32) }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline]
-unsafe fn slab_avx2(node: &Node4, ray: &BoxRay, t_min: f64, t_max: f64) -> ([f64; 4], u32) {
+unsafe fn slab_avx2(node: &Node8, ray: &Avx2Ray, t_max32: f32) -> ([f32; WIDTH], u32) {
     use std::arch::x86_64::*;
-    let mut near = _mm256_set1_pd(t_min);
-    let mut far = _mm256_set1_pd(t_max);
-    let robust = _mm256_set1_pd(ROBUST_FAR);
+    let mut near = ray.t_min;
+    let mut far = _mm256_set1_ps(f32::INFINITY);
     for axis in 0..3 {
-        let (n, f) = if ray.neg[axis] {
-            (&node.hi[axis], &node.lo[axis])
-        } else {
-            (&node.lo[axis], &node.hi[axis])
+        // SAFETY: each plane is 32 aligned readable bytes (Node8 is 32-byte aligned).
+        let (n, f) = unsafe {
+            (
+                _mm256_load_ps(node.planes[ray.near_plane[axis]].as_ptr()),
+                _mm256_load_ps(node.planes[ray.far_plane[axis]].as_ptr()),
+            )
         };
-        let o = _mm256_set1_pd(ray.org[axis]);
-        let inv = _mm256_set1_pd(ray.inv[axis]);
-        // SAFETY: [f32; 4] is 16 readable bytes.
-        let (n, f) = unsafe { (_mm_loadu_ps(n.as_ptr()), _mm_loadu_ps(f.as_ptr())) };
-        let tn = _mm256_mul_pd(_mm256_sub_pd(_mm256_cvtps_pd(n), o), inv);
-        let tf = _mm256_mul_pd(
-            _mm256_mul_pd(_mm256_sub_pd(_mm256_cvtps_pd(f), o), inv),
-            robust,
-        );
+        let tn = _mm256_mul_ps(_mm256_sub_ps(n, ray.o_near[axis]), ray.inv[axis]);
+        let tf = _mm256_mul_ps(_mm256_sub_ps(f, ray.o_far[axis]), ray.inv[axis]);
         // max/min return the second operand when either is NaN: a NaN slab distance (ray in the
         // slab's plane) leaves the running interval as it was.
-        near = _mm256_max_pd(tn, near);
-        far = _mm256_min_pd(tf, far);
+        near = _mm256_max_ps(tn, near);
+        far = _mm256_min_ps(tf, far);
     }
-    let hit = _mm256_cmp_pd::<_CMP_LE_OQ>(near, far);
-    let mut out = [0.0; 4];
+    let far = _mm256_add_ps(
+        _mm256_mul_ps(far, _mm256_set1_ps(ROBUST_FAR32)),
+        _mm256_set1_ps(TINY32),
+    );
+    let far = _mm256_min_ps(far, _mm256_set1_ps(t_max32));
+    let hit = _mm256_cmp_ps::<_CMP_LE_OQ>(near, far);
+    let mut out = [0.0; WIDTH];
     // SAFETY: out is 32 writable bytes.
-    unsafe { _mm256_storeu_pd(out.as_mut_ptr(), near) };
-    (out, _mm256_movemask_pd(hit) as u32)
+    unsafe { _mm256_storeu_ps(out.as_mut_ptr(), near) };
+    (out, _mm256_movemask_ps(hit) as u32)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn closest_avx2<F: FnMut(u32, u32, f64) -> Option<f64>>(
-    nodes: &[Node4],
+    nodes: &[Node8],
     root: u32,
-    ray: &BoxRay,
+    ray: &FrameRay,
     t_min: f64,
     t_max: f64,
     leaf: F,
@@ -492,9 +688,9 @@ unsafe fn closest_avx2<F: FnMut(u32, u32, f64) -> Option<f64>>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn any_avx2<F: FnMut(u32, u32) -> bool>(
-    nodes: &[Node4],
+    nodes: &[Node8],
     root: u32,
-    ray: &BoxRay,
+    ray: &FrameRay,
     t_min: f64,
     t_max: f64,
     leaf: F,
@@ -502,31 +698,74 @@ unsafe fn any_avx2<F: FnMut(u32, u32) -> bool>(
     any_impl::<Avx2, F>(nodes, root, ray, t_min, t_max, leaf)
 }
 
+/// A traversal stack that is not cleared on entry (4 KiB of zeroes per ray would cost more than
+/// the traversal of a small scene).
+struct Stack<T: Copy> {
+    items: [MaybeUninit<T>; STACK],
+    len: usize,
+}
+
+impl<T: Copy> Stack<T> {
+    #[inline(always)]
+    fn new() -> Self {
+        Stack {
+            items: [const { MaybeUninit::uninit() }; STACK],
+            len: 0,
+        }
+    }
+
+    #[inline(always)]
+    fn push(&mut self, x: T) {
+        // The depth bound (see STACK) keeps this in range; the index check stays as a guard.
+        self.items[self.len] = MaybeUninit::new(x);
+        self.len += 1;
+    }
+
+    #[inline(always)]
+    fn pop(&mut self) -> Option<T> {
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        // SAFETY: items below len were written by push.
+        Some(unsafe { self.items[self.len].assume_init() })
+    }
+}
+
 #[inline(always)]
 fn closest_impl<T: SlabTest, F: FnMut(u32, u32, f64) -> Option<f64>>(
-    nodes: &[Node4],
+    nodes: &[Node8],
     root: u32,
-    ray: &BoxRay,
+    ray: &FrameRay,
     t_min: f64,
     mut t_max: f64,
     mut leaf: F,
 ) {
-    let mut stack = [(0u32, 0.0f64); STACK];
-    let mut sp = 0usize;
+    let ray = T::prepare(ray, t_min);
+    let mut t_max32 = box_t_max(t_max);
+    let mut stack = Stack::<(u32, f32)>::new();
     let mut cur = root;
     loop {
         if is_leaf(cur) {
             let (start, count) = leaf_range(cur);
             if let Some(t) = leaf(start, count, t_max) {
                 t_max = t;
+                t_max32 = box_t_max(t);
             }
         } else {
             let node = &nodes[cur as usize];
-            let (near, mut mask) = T::test(node, ray, t_min, t_max);
+            let (near, mut mask) = T::test(node, &ray, t_max32);
             if mask != 0 {
-                // Sort the hit children by entry distance (at most four: insertion sort).
-                let mut hits = [(0u32, 0.0f64); 4];
-                let mut k = 0;
+                let first = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                if mask == 0 {
+                    cur = node.child[first];
+                    continue;
+                }
+                // Two or more children: sort them by entry distance (insertion sort, at most 8).
+                let mut hits = [(0u32, 0.0f32); WIDTH];
+                hits[0] = (node.child[first], near[first]);
+                let mut k = 1;
                 while mask != 0 {
                     let c = mask.trailing_zeros() as usize;
                     mask &= mask - 1;
@@ -541,8 +780,7 @@ fn closest_impl<T: SlabTest, F: FnMut(u32, u32, f64) -> Option<f64>>(
                 }
                 // Farthest first onto the stack; continue with the nearest.
                 for &h in hits[1..k].iter().rev() {
-                    stack[sp] = h;
-                    sp += 1;
+                    stack.push(h);
                 }
                 cur = hits[0].0;
                 continue;
@@ -550,12 +788,10 @@ fn closest_impl<T: SlabTest, F: FnMut(u32, u32, f64) -> Option<f64>>(
         }
         // Pop the next child still in front of the closest hit.
         loop {
-            if sp == 0 {
+            let Some((r, near)) = stack.pop() else {
                 return;
-            }
-            sp -= 1;
-            let (r, near) = stack[sp];
-            if near <= t_max {
+            };
+            if near <= t_max32 {
                 cur = r;
                 break;
             }
@@ -565,15 +801,16 @@ fn closest_impl<T: SlabTest, F: FnMut(u32, u32, f64) -> Option<f64>>(
 
 #[inline(always)]
 fn any_impl<T: SlabTest, F: FnMut(u32, u32) -> bool>(
-    nodes: &[Node4],
+    nodes: &[Node8],
     root: u32,
-    ray: &BoxRay,
+    ray: &FrameRay,
     t_min: f64,
     t_max: f64,
     mut leaf: F,
 ) -> bool {
-    let mut stack = [0u32; STACK];
-    let mut sp = 0usize;
+    let ray = T::prepare(ray, t_min);
+    let t_max32 = box_t_max(t_max);
+    let mut stack = Stack::<u32>::new();
     let mut cur = root;
     loop {
         if is_leaf(cur) {
@@ -583,24 +820,22 @@ fn any_impl<T: SlabTest, F: FnMut(u32, u32) -> bool>(
             }
         } else {
             let node = &nodes[cur as usize];
-            let (_, mut mask) = T::test(node, ray, t_min, t_max);
+            let (_, mut mask) = T::test(node, &ray, t_max32);
             if mask != 0 {
                 let first = mask.trailing_zeros() as usize;
                 mask &= mask - 1;
                 while mask != 0 {
                     let c = mask.trailing_zeros() as usize;
                     mask &= mask - 1;
-                    stack[sp] = node.child[c];
-                    sp += 1;
+                    stack.push(node.child[c]);
                 }
                 cur = node.child[first];
                 continue;
             }
         }
-        if sp == 0 {
-            return false;
+        match stack.pop() {
+            Some(r) => cur = r,
+            None => return false,
         }
-        sp -= 1;
-        cur = stack[sp];
     }
 }

@@ -2,7 +2,9 @@
 
 use super::aabb::Aabb;
 use super::bvh::Bvh;
-use super::triangle::{RayPre, intersect_triangle};
+#[cfg(target_arch = "x86_64")]
+use super::triangle::batch4_avx2;
+use super::triangle::{RayPre, TriHit, intersect_triangle};
 use glam::DVec3;
 
 /// A mesh that cannot be built: an index triple names a vertex that does not exist.
@@ -16,6 +18,9 @@ pub struct MeshError {
     /// Number of vertices.
     pub vertices: usize,
 }
+
+/// Largest leaf of a mesh's BVH (see the measurements in the module docs of `accel`).
+const LEAF: usize = 4;
 
 /// A hit on a mesh, in the mesh's (object) space.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,6 +62,16 @@ impl TriMesh {
         vertices: Vec<DVec3>,
         triangles: Vec<[u32; 3]>,
     ) -> Result<TriMesh, MeshError> {
+        TriMesh::with_leaf(vertices, triangles, LEAF)
+    }
+
+    /// [`TriMesh::from_triangles`] with leaves of at most `max_leaf` triangles (for measuring).
+    #[doc(hidden)]
+    pub fn with_leaf(
+        vertices: Vec<DVec3>,
+        triangles: Vec<[u32; 3]>,
+        max_leaf: usize,
+    ) -> Result<TriMesh, MeshError> {
         let n = vertices.len();
         for (triangle, t) in triangles.iter().enumerate() {
             if let Some(&index) = t.iter().find(|&&i| i as usize >= n) {
@@ -71,7 +86,7 @@ impl TriMesh {
             .iter()
             .map(|t| Aabb::from_points(t.iter().map(|&i| vertices[i as usize])))
             .collect();
-        let mut bvh = Bvh::build_owned(bounds);
+        let mut bvh = Bvh::build_owned_with_leaf(bounds, max_leaf);
         let ids = bvh.take_order();
         let tris = ids.iter().map(|&i| triangles[i as usize]).collect();
         drop(triangles);
@@ -121,6 +136,75 @@ impl TriMesh {
     /// The closest hit of the ray of `pre` in `(t_min, t_max)`. `t_min` must not be negative.
     #[inline]
     pub fn closest(&self, pre: &RayPre, t_min: f64, t_max: f64) -> Option<MeshHit> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { self.closest_avx2(pre, t_min, t_max) };
+        }
+        self.closest_portable(pre, t_min, t_max)
+    }
+
+    /// [`TriMesh::closest`] with the triangles of a leaf tested four at a time. The same hit as
+    /// the portable loop: each lane's test is bit-identical to the scalar one, and lanes are
+    /// taken in slot order with the same strict `t < t_max` rule.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn closest_avx2(&self, pre: &RayPre, t_min: f64, t_max: f64) -> Option<MeshHit> {
+        let mut best = None;
+        self.bvh
+            .closest_slots(&pre.boxes, t_min, t_max, |start, count, t_max| {
+                let mut t_max = t_max;
+                let mut found = false;
+                let end = start + count;
+                let mut first = start;
+                while first < end {
+                    let last = end.min(first + 4);
+                    let tris = &self.tris[first as usize..last as usize];
+                    // SAFETY: AVX2 (this function's feature), 1 to 4 triples whose indices were
+                    // checked against the vertices when the mesh was built.
+                    let b = unsafe { batch4_avx2(pre, &self.vertices, tris, t_min, t_max) };
+                    let mut lanes = b.hit | b.exact;
+                    while lanes != 0 {
+                        let lane = lanes.trailing_zeros();
+                        lanes &= lanes - 1;
+                        let slot = first + lane;
+                        let h = if b.exact & (1 << lane) != 0 {
+                            let [a, b, c] = self.corners(slot);
+                            intersect_triangle(pre, a, b, c, t_min, t_max)
+                        } else {
+                            Some(b.get(lane as usize))
+                        };
+                        if let Some(h) = h
+                            && h.t < t_max
+                        {
+                            t_max = h.t;
+                            best = Some((h, slot));
+                            found = true;
+                        }
+                    }
+                    first = last;
+                }
+                found.then_some(t_max)
+            });
+        best.map(|(h, slot)| self.hit_of(h, slot))
+    }
+
+    #[inline(always)]
+    fn hit_of(&self, h: TriHit, slot: u32) -> MeshHit {
+        let [a, b, c] = self.corners(slot);
+        MeshHit {
+            t: h.t,
+            u: h.u,
+            v: h.v,
+            triangle: self.ids[slot as usize],
+            normal: (b - a).cross(c - a),
+            corners: [a, b, c],
+        }
+    }
+
+    /// [`TriMesh::closest`] one triangle at a time (any CPU).
+    #[doc(hidden)]
+    pub fn closest_portable(&self, pre: &RayPre, t_min: f64, t_max: f64) -> Option<MeshHit> {
         let mut best = None;
         self.bvh
             .closest_slots(&pre.boxes, t_min, t_max, |start, count, t_max| {
@@ -136,22 +220,53 @@ impl TriMesh {
                 }
                 found.then_some(t_max)
             });
-        best.map(|(h, slot)| {
-            let [a, b, c] = self.corners(slot);
-            MeshHit {
-                t: h.t,
-                u: h.u,
-                v: h.v,
-                triangle: self.ids[slot as usize],
-                normal: (b - a).cross(c - a),
-                corners: [a, b, c],
-            }
-        })
+        best.map(|(h, slot)| self.hit_of(h, slot))
     }
 
     /// Whether the ray of `pre` hits any triangle in `(t_min, t_max)` (shadow rays).
     #[inline]
     pub fn any(&self, pre: &RayPre, t_min: f64, t_max: f64) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { self.any_avx2(pre, t_min, t_max) };
+        }
+        self.any_portable(pre, t_min, t_max)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn any_avx2(&self, pre: &RayPre, t_min: f64, t_max: f64) -> bool {
+        self.bvh
+            .any_slots(&pre.boxes, t_min, t_max, |start, count| {
+                let end = start + count;
+                let mut first = start;
+                while first < end {
+                    let last = end.min(first + 4);
+                    let tris = &self.tris[first as usize..last as usize];
+                    // SAFETY: as in closest_avx2.
+                    let b = unsafe { batch4_avx2(pre, &self.vertices, tris, t_min, t_max) };
+                    if b.hit != 0 {
+                        return true;
+                    }
+                    let mut lanes = b.exact;
+                    while lanes != 0 {
+                        let slot = first + lanes.trailing_zeros();
+                        lanes &= lanes - 1;
+                        let [a, b, c] = self.corners(slot);
+                        if intersect_triangle(pre, a, b, c, t_min, t_max).is_some() {
+                            return true;
+                        }
+                    }
+                    first = last;
+                }
+                false
+            })
+    }
+
+    /// [`TriMesh::any`] one triangle at a time (any CPU).
+    #[doc(hidden)]
+    pub fn any_portable(&self, pre: &RayPre, t_min: f64, t_max: f64) -> bool {
         self.bvh
             .any_slots(&pre.boxes, t_min, t_max, |start, count| {
                 (start..start + count).any(|slot| {

@@ -10,12 +10,11 @@ use glam::DVec3;
 pub struct RayPre {
     /// The ray origin.
     pub origin: DVec3,
-    /// Rows of the shear-permute map: `(row_x·p, row_y·p, row_z·p)` are the ray-space coordinates
-    /// of `p - origin`. Each row is a unit vector plus at most one shear term, so the dot products
-    /// round exactly like the paper's `p[kx] - S_x·p[kz]` (the extra terms are exact zeros).
-    row_x: DVec3,
-    row_y: DVec3,
-    row_z: DVec3,
+    /// The axis permutation `(kx, ky, kz)`: `kz` is the dominant axis of the direction.
+    pub(crate) k: [usize; 3],
+    /// The shear `(S_x, S_y, S_z)`: ray-space coordinates of `q = p - origin` are
+    /// `(q[kx] - S_x·q[kz], q[ky] - S_y·q[kz], S_z·q[kz])`.
+    pub(crate) shear: [f64; 3],
     pub(crate) boxes: BoxRay,
 }
 
@@ -40,12 +39,10 @@ impl RayPre {
         let sx = d[kx] / d[kz];
         let sy = d[ky] / d[kz];
         let sz = 1.0 / d[kz];
-        let unit = |k: usize| DVec3::AXES[k];
         RayPre {
             origin: ray.origin,
-            row_x: unit(kx) - unit(kz) * sx,
-            row_y: unit(ky) - unit(kz) * sy,
-            row_z: unit(kz) * sz,
+            k: [kx, ky, kz],
+            shear: [sx, sy, sz],
             boxes: BoxRay::new(ray),
         }
     }
@@ -54,8 +51,10 @@ impl RayPre {
     /// the barycentric combination of z values is the hit distance times the determinant.
     #[inline(always)]
     fn project(&self, p: DVec3) -> DVec3 {
-        let q = p - self.origin;
-        DVec3::new(self.row_x.dot(q), self.row_y.dot(q), self.row_z.dot(q))
+        let q = (p - self.origin).to_array();
+        let [kx, ky, kz] = self.k;
+        let [sx, sy, sz] = self.shear;
+        DVec3::new(q[kx] - sx * q[kz], q[ky] - sy * q[kz], sz * q[kz])
     }
 }
 
@@ -138,4 +137,151 @@ pub fn hits_triangle(
     t_max: f64,
 ) -> bool {
     intersect_triangle(pre, v0, v1, v2, t_min, t_max).is_some()
+}
+
+/// Per-lane results of [`batch4_avx2`]: lanes that hit (in range), lanes whose edge functions
+/// need the exact fallback (one of them rounded to zero), and the values to finish a hit with.
+#[cfg(target_arch = "x86_64")]
+pub(crate) struct Batch4 {
+    pub hit: u32,
+    pub exact: u32,
+    pub t: [f64; 4],
+    e1: [f64; 4],
+    e2: [f64; 4],
+    inv: [f64; 4],
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Batch4 {
+    /// The hit of lane `lane` (which must be in [`Batch4::hit`]).
+    #[inline(always)]
+    pub fn get(&self, lane: usize) -> TriHit {
+        TriHit {
+            t: self.t[lane],
+            u: self.e1[lane] * self.inv[lane],
+            v: self.e2[lane] * self.inv[lane],
+        }
+    }
+}
+
+/// [`intersect_triangle`] on up to four triangles at once (AVX2, four f64 lanes), with the same
+/// operations in the same order, so every lane's result is bit-identical to the scalar test.
+/// Lanes whose edge functions round to zero are reported in [`Batch4::exact`] for the scalar
+/// test (its exact fallback), and lanes past `tris.len()` are neither hit nor exact.
+///
+/// # Safety
+/// The CPU must have AVX2, `tris` must hold 1 to 4 triples, and every index in them must be
+/// below `vertices.len()`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+pub(crate) unsafe fn batch4_avx2(
+    pre: &RayPre,
+    vertices: &[DVec3],
+    tris: &[[u32; 3]],
+    t_min: f64,
+    t_max: f64,
+) -> Batch4 {
+    use std::arch::x86_64::*;
+    let n = tris.len();
+    debug_assert!((1..=4).contains(&n));
+    let [kx, ky, kz] = pre.k;
+    let o = pre.origin.to_array();
+    let (ox, oy, oz) = (
+        _mm256_set1_pd(o[kx]),
+        _mm256_set1_pd(o[ky]),
+        _mm256_set1_pd(o[kz]),
+    );
+    let [sx, sy, sz] = pre.shear.map(|s| _mm256_set1_pd(s));
+    // idx[j][lane]: offset in f64s of vertex j of the lane's triangle (missing lanes repeat the
+    // first triangle and are masked out at the end).
+    let mut idx = [[0i32; 4]; 3];
+    for (lane, slot) in (0..4).map(|l| (l, if l < n { l } else { 0 })) {
+        for (j, row) in idx.iter_mut().enumerate() {
+            row[lane] = (tris[slot][j] * 3) as i32;
+        }
+    }
+    let base = vertices.as_ptr() as *const f64;
+    let project = |j: usize| {
+        // SAFETY: the caller guarantees AVX2 and in-range indices; DVec3 is three f64s.
+        unsafe {
+            let vi = _mm_loadu_si128(idx[j].as_ptr() as *const __m128i);
+            let px = _mm256_i32gather_pd::<8>(base.add(kx), vi);
+            let py = _mm256_i32gather_pd::<8>(base.add(ky), vi);
+            let pz = _mm256_i32gather_pd::<8>(base.add(kz), vi);
+            let (qx, qy, qz) = (
+                _mm256_sub_pd(px, ox),
+                _mm256_sub_pd(py, oy),
+                _mm256_sub_pd(pz, oz),
+            );
+            (
+                _mm256_sub_pd(qx, _mm256_mul_pd(sx, qz)),
+                _mm256_sub_pd(qy, _mm256_mul_pd(sy, qz)),
+                _mm256_mul_pd(sz, qz),
+            )
+        }
+    };
+    let (ax, ay, az) = project(0);
+    let (bx, by, bz) = project(1);
+    let (cx, cy, cz) = project(2);
+    let e0 = _mm256_sub_pd(_mm256_mul_pd(cx, by), _mm256_mul_pd(cy, bx));
+    let e1 = _mm256_sub_pd(_mm256_mul_pd(ax, cy), _mm256_mul_pd(ay, cx));
+    let e2 = _mm256_sub_pd(_mm256_mul_pd(bx, ay), _mm256_mul_pd(by, ax));
+    let zero = _mm256_setzero_pd();
+    let eq0 = _mm256_or_pd(
+        _mm256_or_pd(
+            _mm256_cmp_pd::<_CMP_EQ_OQ>(e0, zero),
+            _mm256_cmp_pd::<_CMP_EQ_OQ>(e1, zero),
+        ),
+        _mm256_cmp_pd::<_CMP_EQ_OQ>(e2, zero),
+    );
+    let neg = _mm256_or_pd(
+        _mm256_or_pd(
+            _mm256_cmp_pd::<_CMP_LT_OQ>(e0, zero),
+            _mm256_cmp_pd::<_CMP_LT_OQ>(e1, zero),
+        ),
+        _mm256_cmp_pd::<_CMP_LT_OQ>(e2, zero),
+    );
+    let pos = _mm256_or_pd(
+        _mm256_or_pd(
+            _mm256_cmp_pd::<_CMP_GT_OQ>(e0, zero),
+            _mm256_cmp_pd::<_CMP_GT_OQ>(e1, zero),
+        ),
+        _mm256_cmp_pd::<_CMP_GT_OQ>(e2, zero),
+    );
+    let det = _mm256_add_pd(_mm256_add_pd(e0, e1), e2);
+    let t_scaled = _mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(e0, az), _mm256_mul_pd(e1, bz)),
+        _mm256_mul_pd(e2, cz),
+    );
+    let inv = _mm256_div_pd(_mm256_set1_pd(1.0), det);
+    let t = _mm256_mul_pd(t_scaled, inv);
+    // NEQ_OQ is false for a NaN determinant, as the scalar test's `det.is_nan()`.
+    let ok = _mm256_and_pd(
+        _mm256_and_pd(
+            _mm256_cmp_pd::<_CMP_NEQ_OQ>(det, zero),
+            _mm256_cmp_pd::<_CMP_GT_OQ>(t, _mm256_set1_pd(t_min)),
+        ),
+        _mm256_cmp_pd::<_CMP_LT_OQ>(t, _mm256_set1_pd(t_max)),
+    );
+    let ok = _mm256_andnot_pd(_mm256_and_pd(neg, pos), ok);
+    let lanes = (1u32 << n) - 1;
+    let exact = _mm256_movemask_pd(eq0) as u32 & lanes;
+    let hit = _mm256_movemask_pd(ok) as u32 & lanes & !exact;
+    let mut out = Batch4 {
+        hit,
+        exact,
+        t: [0.0; 4],
+        e1: [0.0; 4],
+        e2: [0.0; 4],
+        inv: [0.0; 4],
+    };
+    // SAFETY: each array is 32 writable bytes.
+    unsafe {
+        _mm256_storeu_pd(out.t.as_mut_ptr(), t);
+        _mm256_storeu_pd(out.e1.as_mut_ptr(), e1);
+        _mm256_storeu_pd(out.e2.as_mut_ptr(), e2);
+        _mm256_storeu_pd(out.inv.as_mut_ptr(), inv);
+    }
+    out
 }
