@@ -154,6 +154,10 @@ fn main() {
         cpu_report();
         return;
     }
+    if std::env::var_os("ACCEL_VARIANTS").is_some() {
+        variants_report();
+        return;
+    }
     for (name, s, rays) in [
         ("suite 100k", &*SUITE100K, &*SUITE_PRIMARY),
         ("suite 1M", &*SUITE1M, &*SUITE_PRIMARY),
@@ -430,5 +434,64 @@ fn cpu_report() {
             1e3 / ph,
             1e3 / sh
         );
+    }
+}
+
+/// `ACCEL_VARIANTS=1`: the design choices on the suite's 1M mesh and camera, CPU time per ray
+/// (median of 5): leaf sizes, the four-triangle SIMD test against one at a time, and the AVX2 f32
+/// slab test against the portable f32 loop and the exact f64 test.
+fn variants_report() {
+    let (v, f) = bench_scenes::mesh_sphere_geometry(1_000_000);
+    let rays = &*SUITE_PRIMARY;
+    let per_ray = |name: &str, ns: f64| println!("{name:<44} {ns:6.1} ns/ray  {:5.2} M rays/s", 1e3 / ns);
+    for leaf in [1, 2, 3, 4, 6, 8] {
+        let mesh = TriMesh::with_leaf(v.clone(), f.clone(), leaf).unwrap();
+        let ns = cpu_median(rays.len(), || {
+            rays.iter()
+                .filter(|r| mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY).is_some())
+                .count()
+        });
+        per_ray(
+            &format!("leaf {leaf} ({:.1} B/tri)", mesh.memory_bytes() as f64 / f.len() as f64),
+            ns,
+        );
+        if leaf == 4 {
+            let ns = cpu_median(rays.len(), || {
+                rays.iter()
+                    .filter(|r| {
+                        mesh.closest_portable(&RayPre::new(r), 0.0, f64::INFINITY)
+                            .is_some()
+                    })
+                    .count()
+            });
+            per_ray("leaf 4, triangles one at a time", ns);
+        }
+    }
+    let bounds: Vec<Aabb> = f
+        .iter()
+        .map(|t| Aabb::from_points(t.map(|k| v[k as usize])))
+        .collect();
+    let bvh = Bvh::build(&bounds);
+    for (name, which) in [("generic BVH, AVX2 f32 slab", 0), ("generic BVH, portable f32 slab", 1), ("generic BVH, exact f64 slab", 2)] {
+        let mut tests = 0u64;
+        let ns = cpu_median(rays.len(), || {
+            let mut n = 0;
+            for r in rays {
+                let pre = RayPre::new(r);
+                let tri = |i: u32, t_max: f64| {
+                    tests += 1;
+                    let [a, b, c] = f[i as usize].map(|k| v[k as usize]);
+                    intersect_triangle(&pre, a, b, c, 0.0, t_max).map(|h| h.t)
+                };
+                let h = match which {
+                    0 => bvh.closest(r, 0.0, f64::INFINITY, tri),
+                    1 => bvh.closest_scalar(r, 0.0, f64::INFINITY, tri),
+                    _ => bvh.closest_exact(r, 0.0, f64::INFINITY, tri),
+                };
+                n += h.is_some() as usize;
+            }
+            n
+        });
+        per_ray(&format!("{name} ({:.1} tri tests/ray)", tests as f64 / 5.0 / rays.len() as f64), ns);
     }
 }

@@ -83,8 +83,7 @@ impl Node8 {
     fn set(&mut self, slot: usize, b: &Aabb, child: u32, frame: &Frame) {
         for axis in 0..3 {
             self.planes[2 * axis][slot] = f32_down(b.min[axis] - frame.centre[axis] - frame.pad);
-            self.planes[2 * axis + 1][slot] =
-                f32_up(b.max[axis] - frame.centre[axis] + frame.pad);
+            self.planes[2 * axis + 1][slot] = f32_up(b.max[axis] - frame.centre[axis] + frame.pad);
         }
         self.child[slot] = child;
     }
@@ -340,9 +339,14 @@ impl Bvh {
         mut hit: F,
     ) -> bool {
         let order = &self.order;
-        self.any_slots(&BoxRay::new(ray), t_min, t_max, |start, count| {
-            (start..start + count).any(|slot| hit(order[slot as usize], t_max))
-        })
+        self.any_slots(
+            &BoxRay::new(ray),
+            t_min,
+            t_max,
+            Visit(|start: u32, count: u32| {
+                (start..start + count).any(|slot| hit(order[slot as usize], t_max))
+            }),
+        )
     }
 
     #[inline(always)]
@@ -371,14 +375,14 @@ impl Bvh {
             }
             found.then_some(t_max)
         };
-        self.closest_slots_path(&BoxRay::new(ray), t_min, t_max, leaf, path);
+        self.closest_slots_path(&BoxRay::new(ray), t_min, t_max, Visit(leaf), path);
         best
     }
 
     /// Closest-hit traversal over leaf slot ranges: `leaf(start, count, t_max)` returns the new
     /// `t_max` when something in the leaf is hit closer.
     #[inline]
-    pub(crate) fn closest_slots<F: FnMut(u32, u32, f64) -> Option<f64>>(
+    pub(crate) fn closest_slots<F: ClosestLeaf>(
         &self,
         ray: &BoxRay,
         t_min: f64,
@@ -389,7 +393,7 @@ impl Bvh {
     }
 
     #[inline(always)]
-    fn closest_slots_path<F: FnMut(u32, u32, f64) -> Option<f64>>(
+    fn closest_slots_path<F: ClosestLeaf>(
         &self,
         ray: &BoxRay,
         t_min: f64,
@@ -415,7 +419,7 @@ impl Bvh {
 
     /// Any-hit traversal over leaf slot ranges: stops when `leaf(start, count)` returns true.
     #[inline]
-    pub(crate) fn any_slots<F: FnMut(u32, u32) -> bool>(
+    pub(crate) fn any_slots<F: AnyLeaf>(
         &self,
         ray: &BoxRay,
         t_min: f64,
@@ -674,7 +678,7 @@ unsafe fn slab_avx2(node: &Node8, ray: &Avx2Ray, t_max32: f32) -> ([f32; WIDTH],
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn closest_avx2<F: FnMut(u32, u32, f64) -> Option<f64>>(
+unsafe fn closest_avx2<F: ClosestLeaf>(
     nodes: &[Node8],
     root: u32,
     ray: &FrameRay,
@@ -687,7 +691,7 @@ unsafe fn closest_avx2<F: FnMut(u32, u32, f64) -> Option<f64>>(
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn any_avx2<F: FnMut(u32, u32) -> bool>(
+unsafe fn any_avx2<F: AnyLeaf>(
     nodes: &[Node8],
     root: u32,
     ray: &FrameRay,
@@ -696,6 +700,37 @@ unsafe fn any_avx2<F: FnMut(u32, u32) -> bool>(
     leaf: F,
 ) -> bool {
     any_impl::<Avx2, F>(nodes, root, ray, t_min, t_max, leaf)
+}
+
+/// What a closest-hit traversal does at a leaf: test slots `start..start + count` and return the
+/// new `t_max` when something there is hit closer than `t_max`. A trait rather than a closure so
+/// that an implementation can be `#[inline(always)]`: then the whole traversal, leaf tests
+/// included, is compiled into the one AVX2 function.
+pub(crate) trait ClosestLeaf {
+    fn visit(&mut self, start: u32, count: u32, t_max: f64) -> Option<f64>;
+}
+
+/// What an any-hit traversal does at a leaf: whether something in slots `start..start + count`
+/// is hit.
+pub(crate) trait AnyLeaf {
+    fn visit(&mut self, start: u32, count: u32) -> bool;
+}
+
+/// A closure as a leaf visitor.
+pub(crate) struct Visit<F>(pub F);
+
+impl<F: FnMut(u32, u32, f64) -> Option<f64>> ClosestLeaf for Visit<F> {
+    #[inline(always)]
+    fn visit(&mut self, start: u32, count: u32, t_max: f64) -> Option<f64> {
+        (self.0)(start, count, t_max)
+    }
+}
+
+impl<F: FnMut(u32, u32) -> bool> AnyLeaf for Visit<F> {
+    #[inline(always)]
+    fn visit(&mut self, start: u32, count: u32) -> bool {
+        (self.0)(start, count)
+    }
 }
 
 /// A traversal stack that is not cleared on entry (4 KiB of zeroes per ray would cost more than
@@ -733,7 +768,7 @@ impl<T: Copy> Stack<T> {
 }
 
 #[inline(always)]
-fn closest_impl<T: SlabTest, F: FnMut(u32, u32, f64) -> Option<f64>>(
+fn closest_impl<T: SlabTest, F: ClosestLeaf>(
     nodes: &[Node8],
     root: u32,
     ray: &FrameRay,
@@ -748,7 +783,7 @@ fn closest_impl<T: SlabTest, F: FnMut(u32, u32, f64) -> Option<f64>>(
     loop {
         if is_leaf(cur) {
             let (start, count) = leaf_range(cur);
-            if let Some(t) = leaf(start, count, t_max) {
+            if let Some(t) = leaf.visit(start, count, t_max) {
                 t_max = t;
                 t_max32 = box_t_max(t);
             }
@@ -800,7 +835,7 @@ fn closest_impl<T: SlabTest, F: FnMut(u32, u32, f64) -> Option<f64>>(
 }
 
 #[inline(always)]
-fn any_impl<T: SlabTest, F: FnMut(u32, u32) -> bool>(
+fn any_impl<T: SlabTest, F: AnyLeaf>(
     nodes: &[Node8],
     root: u32,
     ray: &FrameRay,
@@ -815,7 +850,7 @@ fn any_impl<T: SlabTest, F: FnMut(u32, u32) -> bool>(
     loop {
         if is_leaf(cur) {
             let (start, count) = leaf_range(cur);
-            if leaf(start, count) {
+            if leaf.visit(start, count) {
                 return true;
             }
         } else {

@@ -1,7 +1,7 @@
 //! Triangle meshes: shared vertices, index triples and their own BVH, with watertight queries.
 
 use super::aabb::Aabb;
-use super::bvh::Bvh;
+use super::bvh::{AnyLeaf, Bvh, ClosestLeaf, Visit};
 #[cfg(target_arch = "x86_64")]
 use super::triangle::batch4_avx2;
 use super::triangle::{RayPre, TriHit, intersect_triangle};
@@ -147,46 +147,19 @@ impl TriMesh {
     /// [`TriMesh::closest`] with the triangles of a leaf tested four at a time. The same hit as
     /// the portable loop: each lane's test is bit-identical to the scalar one, and lanes are
     /// taken in slot order with the same strict `t < t_max` rule.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
     unsafe fn closest_avx2(&self, pre: &RayPre, t_min: f64, t_max: f64) -> Option<MeshHit> {
-        let mut best = None;
-        self.bvh
-            .closest_slots(&pre.boxes, t_min, t_max, |start, count, t_max| {
-                let mut t_max = t_max;
-                let mut found = false;
-                let end = start + count;
-                let mut first = start;
-                while first < end {
-                    let last = end.min(first + 4);
-                    let tris = &self.tris[first as usize..last as usize];
-                    // SAFETY: AVX2 (this function's feature), 1 to 4 triples whose indices were
-                    // checked against the vertices when the mesh was built.
-                    let b = unsafe { batch4_avx2(pre, &self.vertices, tris, t_min, t_max) };
-                    let mut lanes = b.hit | b.exact;
-                    while lanes != 0 {
-                        let lane = lanes.trailing_zeros();
-                        lanes &= lanes - 1;
-                        let slot = first + lane;
-                        let h = if b.exact & (1 << lane) != 0 {
-                            let [a, b, c] = self.corners(slot);
-                            intersect_triangle(pre, a, b, c, t_min, t_max)
-                        } else {
-                            Some(b.get(lane as usize))
-                        };
-                        if let Some(h) = h
-                            && h.t < t_max
-                        {
-                            t_max = h.t;
-                            best = Some((h, slot));
-                            found = true;
-                        }
-                    }
-                    first = last;
-                }
-                found.then_some(t_max)
-            });
-        best.map(|(h, slot)| self.hit_of(h, slot))
+        let mut leaf = ClosestAvx2 {
+            mesh: self,
+            pre,
+            t_min,
+            best: None,
+        };
+        self.bvh.closest_slots(&pre.boxes, t_min, t_max, &mut leaf);
+        leaf.best.map(|(h, slot)| self.hit_of(h, slot))
     }
 
     #[inline(always)]
@@ -206,8 +179,11 @@ impl TriMesh {
     #[doc(hidden)]
     pub fn closest_portable(&self, pre: &RayPre, t_min: f64, t_max: f64) -> Option<MeshHit> {
         let mut best = None;
-        self.bvh
-            .closest_slots(&pre.boxes, t_min, t_max, |start, count, t_max| {
+        self.bvh.closest_slots(
+            &pre.boxes,
+            t_min,
+            t_max,
+            Visit(|start: u32, count: u32, t_max: f64| {
                 let mut t_max = t_max;
                 let mut found = false;
                 for slot in start..start + count {
@@ -219,7 +195,8 @@ impl TriMesh {
                     }
                 }
                 found.then_some(t_max)
-            });
+            }),
+        );
         best.map(|(h, slot)| self.hit_of(h, slot))
     }
 
@@ -234,54 +211,44 @@ impl TriMesh {
         self.any_portable(pre, t_min, t_max)
     }
 
+    /// # Safety
+    /// The CPU must have AVX2.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
     unsafe fn any_avx2(&self, pre: &RayPre, t_min: f64, t_max: f64) -> bool {
-        self.bvh
-            .any_slots(&pre.boxes, t_min, t_max, |start, count| {
-                let end = start + count;
-                let mut first = start;
-                while first < end {
-                    let last = end.min(first + 4);
-                    let tris = &self.tris[first as usize..last as usize];
-                    // SAFETY: as in closest_avx2.
-                    let b = unsafe { batch4_avx2(pre, &self.vertices, tris, t_min, t_max) };
-                    if b.hit != 0 {
-                        return true;
-                    }
-                    let mut lanes = b.exact;
-                    while lanes != 0 {
-                        let slot = first + lanes.trailing_zeros();
-                        lanes &= lanes - 1;
-                        let [a, b, c] = self.corners(slot);
-                        if intersect_triangle(pre, a, b, c, t_min, t_max).is_some() {
-                            return true;
-                        }
-                    }
-                    first = last;
-                }
-                false
-            })
+        let leaf = AnyAvx2 {
+            mesh: self,
+            pre,
+            t_min,
+            t_max,
+        };
+        self.bvh.any_slots(&pre.boxes, t_min, t_max, leaf)
     }
 
     /// [`TriMesh::any`] one triangle at a time (any CPU).
     #[doc(hidden)]
     pub fn any_portable(&self, pre: &RayPre, t_min: f64, t_max: f64) -> bool {
-        self.bvh
-            .any_slots(&pre.boxes, t_min, t_max, |start, count| {
+        self.bvh.any_slots(
+            &pre.boxes,
+            t_min,
+            t_max,
+            Visit(|start: u32, count: u32| {
                 (start..start + count).any(|slot| {
                     let [a, b, c] = self.corners(slot);
                     intersect_triangle(pre, a, b, c, t_min, t_max).is_some()
                 })
-            })
+            }),
+        )
     }
 
     /// How many triangles the ray of `pre` crosses in `(t_min, t_max)`, counting every triangle
     /// (inside tests by crossing parity). `t_min` must not be negative.
     pub fn count_hits(&self, pre: &RayPre, t_min: f64, t_max: f64) -> usize {
         let mut count = 0;
-        self.bvh
-            .closest_slots(&pre.boxes, t_min, t_max, |start, count_in_leaf, _| {
+        self.bvh.closest_slots(
+            &pre.boxes,
+            t_min,
+            t_max,
+            Visit(|start: u32, count_in_leaf: u32, _| {
                 for slot in start..start + count_in_leaf {
                     let [a, b, c] = self.corners(slot);
                     if intersect_triangle(pre, a, b, c, t_min, t_max).is_some() {
@@ -289,7 +256,97 @@ impl TriMesh {
                     }
                 }
                 None
-            });
+            }),
+        );
         count
+    }
+}
+
+/// The AVX2 leaf test of [`TriMesh::closest`]: up to four triangles at a time, the closest hit so
+/// far in `best` as (hit, slot). Only made where the CPU has AVX2.
+#[cfg(target_arch = "x86_64")]
+struct ClosestAvx2<'a> {
+    mesh: &'a TriMesh,
+    pre: &'a RayPre,
+    t_min: f64,
+    best: Option<(TriHit, u32)>,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl ClosestLeaf for &mut ClosestAvx2<'_> {
+    #[inline(always)]
+    fn visit(&mut self, start: u32, count: u32, t_max: f64) -> Option<f64> {
+        let (mesh, pre, t_min) = (self.mesh, self.pre, self.t_min);
+        let mut t_max = t_max;
+        let mut found = false;
+        let end = start + count;
+        let mut first = start;
+        while first < end {
+            let last = end.min(first + 4);
+            let tris = &mesh.tris[first as usize..last as usize];
+            // SAFETY: a ClosestAvx2 exists only where the CPU has AVX2; 1 to 4 triples whose
+            // indices were checked against the vertices when the mesh was built.
+            let b = unsafe { batch4_avx2(pre, &mesh.vertices, tris, t_min, t_max) };
+            let mut lanes = b.hit | b.exact;
+            while lanes != 0 {
+                let lane = lanes.trailing_zeros();
+                lanes &= lanes - 1;
+                let slot = first + lane;
+                let h = if b.exact & (1 << lane) != 0 {
+                    let [a, b, c] = mesh.corners(slot);
+                    intersect_triangle(pre, a, b, c, t_min, t_max)
+                } else {
+                    Some(b.get(lane as usize))
+                };
+                if let Some(h) = h
+                    && h.t < t_max
+                {
+                    t_max = h.t;
+                    self.best = Some((h, slot));
+                    found = true;
+                }
+            }
+            first = last;
+        }
+        found.then_some(t_max)
+    }
+}
+
+/// The AVX2 leaf test of [`TriMesh::any`]. Only made where the CPU has AVX2.
+#[cfg(target_arch = "x86_64")]
+struct AnyAvx2<'a> {
+    mesh: &'a TriMesh,
+    pre: &'a RayPre,
+    t_min: f64,
+    t_max: f64,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl AnyLeaf for AnyAvx2<'_> {
+    #[inline(always)]
+    fn visit(&mut self, start: u32, count: u32) -> bool {
+        let (mesh, pre) = (self.mesh, self.pre);
+        let end = start + count;
+        let mut first = start;
+        while first < end {
+            let last = end.min(first + 4);
+            let tris = &mesh.tris[first as usize..last as usize];
+            // SAFETY: as in ClosestAvx2.
+            let b = unsafe { batch4_avx2(pre, &mesh.vertices, tris, self.t_min, self.t_max) };
+            if b.hit != 0 {
+                return true;
+            }
+            let mut lanes = b.exact;
+            while lanes != 0 {
+                let slot = first + lanes.trailing_zeros();
+                lanes &= lanes - 1;
+                let [a, b, c] = mesh.corners(slot);
+                if intersect_triangle(pre, a, b, c, self.t_min, self.t_max).is_some() {
+                    return true;
+                }
+            }
+            first = last;
+        }
+        false
     }
 }

@@ -169,12 +169,14 @@ impl Batch4 {
 /// Lanes whose edge functions round to zero are reported in [`Batch4::exact`] for the scalar
 /// test (its exact fallback), and lanes past `tris.len()` are neither hit nor exact.
 ///
+/// Not a `#[target_feature]` function, so that it can be `#[inline(always)]`: it is meant to be
+/// inlined into the AVX2 traversal (where the intrinsics are inlined in turn).
+///
 /// # Safety
 /// The CPU must have AVX2, `tris` must hold 1 to 4 triples, and every index in them must be
 /// below `vertices.len()`.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-#[inline]
+#[inline(always)]
 pub(crate) unsafe fn batch4_avx2(
     pre: &RayPre,
     vertices: &[DVec3],
@@ -183,105 +185,110 @@ pub(crate) unsafe fn batch4_avx2(
     t_max: f64,
 ) -> Batch4 {
     use std::arch::x86_64::*;
-    let n = tris.len();
-    debug_assert!((1..=4).contains(&n));
-    let [kx, ky, kz] = pre.k;
-    let o = pre.origin.to_array();
-    let (ox, oy, oz) = (
-        _mm256_set1_pd(o[kx]),
-        _mm256_set1_pd(o[ky]),
-        _mm256_set1_pd(o[kz]),
-    );
-    let [sx, sy, sz] = pre.shear.map(|s| _mm256_set1_pd(s));
-    // idx[j][lane]: offset in f64s of vertex j of the lane's triangle (missing lanes repeat the
-    // first triangle and are masked out at the end).
-    let mut idx = [[0i32; 4]; 3];
-    for (lane, slot) in (0..4).map(|l| (l, if l < n { l } else { 0 })) {
-        for (j, row) in idx.iter_mut().enumerate() {
-            row[lane] = (tris[slot][j] * 3) as i32;
-        }
-    }
-    let base = vertices.as_ptr() as *const f64;
-    let project = |j: usize| {
-        // SAFETY: the caller guarantees AVX2 and in-range indices; DVec3 is three f64s.
-        unsafe {
-            let vi = _mm_loadu_si128(idx[j].as_ptr() as *const __m128i);
-            let px = _mm256_i32gather_pd::<8>(base.add(kx), vi);
-            let py = _mm256_i32gather_pd::<8>(base.add(ky), vi);
-            let pz = _mm256_i32gather_pd::<8>(base.add(kz), vi);
-            let (qx, qy, qz) = (
-                _mm256_sub_pd(px, ox),
-                _mm256_sub_pd(py, oy),
-                _mm256_sub_pd(pz, oz),
-            );
-            (
-                _mm256_sub_pd(qx, _mm256_mul_pd(sx, qz)),
-                _mm256_sub_pd(qy, _mm256_mul_pd(sy, qz)),
-                _mm256_mul_pd(sz, qz),
-            )
-        }
-    };
-    let (ax, ay, az) = project(0);
-    let (bx, by, bz) = project(1);
-    let (cx, cy, cz) = project(2);
-    let e0 = _mm256_sub_pd(_mm256_mul_pd(cx, by), _mm256_mul_pd(cy, bx));
-    let e1 = _mm256_sub_pd(_mm256_mul_pd(ax, cy), _mm256_mul_pd(ay, cx));
-    let e2 = _mm256_sub_pd(_mm256_mul_pd(bx, ay), _mm256_mul_pd(by, ax));
-    let zero = _mm256_setzero_pd();
-    let eq0 = _mm256_or_pd(
-        _mm256_or_pd(
-            _mm256_cmp_pd::<_CMP_EQ_OQ>(e0, zero),
-            _mm256_cmp_pd::<_CMP_EQ_OQ>(e1, zero),
-        ),
-        _mm256_cmp_pd::<_CMP_EQ_OQ>(e2, zero),
-    );
-    let neg = _mm256_or_pd(
-        _mm256_or_pd(
-            _mm256_cmp_pd::<_CMP_LT_OQ>(e0, zero),
-            _mm256_cmp_pd::<_CMP_LT_OQ>(e1, zero),
-        ),
-        _mm256_cmp_pd::<_CMP_LT_OQ>(e2, zero),
-    );
-    let pos = _mm256_or_pd(
-        _mm256_or_pd(
-            _mm256_cmp_pd::<_CMP_GT_OQ>(e0, zero),
-            _mm256_cmp_pd::<_CMP_GT_OQ>(e1, zero),
-        ),
-        _mm256_cmp_pd::<_CMP_GT_OQ>(e2, zero),
-    );
-    let det = _mm256_add_pd(_mm256_add_pd(e0, e1), e2);
-    let t_scaled = _mm256_add_pd(
-        _mm256_add_pd(_mm256_mul_pd(e0, az), _mm256_mul_pd(e1, bz)),
-        _mm256_mul_pd(e2, cz),
-    );
-    let inv = _mm256_div_pd(_mm256_set1_pd(1.0), det);
-    let t = _mm256_mul_pd(t_scaled, inv);
-    // NEQ_OQ is false for a NaN determinant, as the scalar test's `det.is_nan()`.
-    let ok = _mm256_and_pd(
-        _mm256_and_pd(
-            _mm256_cmp_pd::<_CMP_NEQ_OQ>(det, zero),
-            _mm256_cmp_pd::<_CMP_GT_OQ>(t, _mm256_set1_pd(t_min)),
-        ),
-        _mm256_cmp_pd::<_CMP_LT_OQ>(t, _mm256_set1_pd(t_max)),
-    );
-    let ok = _mm256_andnot_pd(_mm256_and_pd(neg, pos), ok);
-    let lanes = (1u32 << n) - 1;
-    let exact = _mm256_movemask_pd(eq0) as u32 & lanes;
-    let hit = _mm256_movemask_pd(ok) as u32 & lanes & !exact;
-    let mut out = Batch4 {
-        hit,
-        exact,
-        t: [0.0; 4],
-        e1: [0.0; 4],
-        e2: [0.0; 4],
-        inv: [0.0; 4],
-    };
-    // SAFETY: each array is 32 writable bytes.
+    // SAFETY: the caller guarantees AVX2 and in-range indices.
     unsafe {
+        let n = tris.len();
+        debug_assert!((1..=4).contains(&n));
+        let [kx, ky, kz] = pre.k;
+        let o = pre.origin.to_array();
+        let (ox, oy, oz) = (
+            _mm256_set1_pd(o[kx]),
+            _mm256_set1_pd(o[ky]),
+            _mm256_set1_pd(o[kz]),
+        );
+        let (sx, sy, sz) = (
+            _mm256_set1_pd(pre.shear[0]),
+            _mm256_set1_pd(pre.shear[1]),
+            _mm256_set1_pd(pre.shear[2]),
+        );
+        // idx[j][lane]: offset in f64s of vertex j of the lane's triangle (missing lanes repeat the
+        // first triangle and are masked out at the end).
+        let mut idx = [[0i32; 4]; 3];
+        for (lane, slot) in (0..4).map(|l| (l, if l < n { l } else { 0 })) {
+            for (j, row) in idx.iter_mut().enumerate() {
+                row[lane] = (tris[slot][j] * 3) as i32;
+            }
+        }
+        // DVec3 is three f64s.
+        let base = vertices.as_ptr() as *const f64;
+        macro_rules! project {
+            ($j:expr) => {{
+                let vi = _mm_loadu_si128(idx[$j].as_ptr() as *const __m128i);
+                let px = _mm256_i32gather_pd::<8>(base.add(kx), vi);
+                let py = _mm256_i32gather_pd::<8>(base.add(ky), vi);
+                let pz = _mm256_i32gather_pd::<8>(base.add(kz), vi);
+                let (qx, qy, qz) = (
+                    _mm256_sub_pd(px, ox),
+                    _mm256_sub_pd(py, oy),
+                    _mm256_sub_pd(pz, oz),
+                );
+                (
+                    _mm256_sub_pd(qx, _mm256_mul_pd(sx, qz)),
+                    _mm256_sub_pd(qy, _mm256_mul_pd(sy, qz)),
+                    _mm256_mul_pd(sz, qz),
+                )
+            }};
+        }
+        let (ax, ay, az) = project!(0);
+        let (bx, by, bz) = project!(1);
+        let (cx, cy, cz) = project!(2);
+        let e0 = _mm256_sub_pd(_mm256_mul_pd(cx, by), _mm256_mul_pd(cy, bx));
+        let e1 = _mm256_sub_pd(_mm256_mul_pd(ax, cy), _mm256_mul_pd(ay, cx));
+        let e2 = _mm256_sub_pd(_mm256_mul_pd(bx, ay), _mm256_mul_pd(by, ax));
+        let zero = _mm256_setzero_pd();
+        let eq0 = _mm256_or_pd(
+            _mm256_or_pd(
+                _mm256_cmp_pd::<_CMP_EQ_OQ>(e0, zero),
+                _mm256_cmp_pd::<_CMP_EQ_OQ>(e1, zero),
+            ),
+            _mm256_cmp_pd::<_CMP_EQ_OQ>(e2, zero),
+        );
+        let neg = _mm256_or_pd(
+            _mm256_or_pd(
+                _mm256_cmp_pd::<_CMP_LT_OQ>(e0, zero),
+                _mm256_cmp_pd::<_CMP_LT_OQ>(e1, zero),
+            ),
+            _mm256_cmp_pd::<_CMP_LT_OQ>(e2, zero),
+        );
+        let pos = _mm256_or_pd(
+            _mm256_or_pd(
+                _mm256_cmp_pd::<_CMP_GT_OQ>(e0, zero),
+                _mm256_cmp_pd::<_CMP_GT_OQ>(e1, zero),
+            ),
+            _mm256_cmp_pd::<_CMP_GT_OQ>(e2, zero),
+        );
+        let det = _mm256_add_pd(_mm256_add_pd(e0, e1), e2);
+        let t_scaled = _mm256_add_pd(
+            _mm256_add_pd(_mm256_mul_pd(e0, az), _mm256_mul_pd(e1, bz)),
+            _mm256_mul_pd(e2, cz),
+        );
+        let inv = _mm256_div_pd(_mm256_set1_pd(1.0), det);
+        let t = _mm256_mul_pd(t_scaled, inv);
+        // NEQ_OQ is false for a NaN determinant, as the scalar test's `det.is_nan()`.
+        let ok = _mm256_and_pd(
+            _mm256_and_pd(
+                _mm256_cmp_pd::<_CMP_NEQ_OQ>(det, zero),
+                _mm256_cmp_pd::<_CMP_GT_OQ>(t, _mm256_set1_pd(t_min)),
+            ),
+            _mm256_cmp_pd::<_CMP_LT_OQ>(t, _mm256_set1_pd(t_max)),
+        );
+        let ok = _mm256_andnot_pd(_mm256_and_pd(neg, pos), ok);
+        let lanes = (1u32 << n) - 1;
+        let exact = _mm256_movemask_pd(eq0) as u32 & lanes;
+        let hit = _mm256_movemask_pd(ok) as u32 & lanes & !exact;
+        let mut out = Batch4 {
+            hit,
+            exact,
+            t: [0.0; 4],
+            e1: [0.0; 4],
+            e2: [0.0; 4],
+            inv: [0.0; 4],
+        };
+        // Each array is 32 writable bytes.
         _mm256_storeu_pd(out.t.as_mut_ptr(), t);
         _mm256_storeu_pd(out.e1.as_mut_ptr(), e1);
         _mm256_storeu_pd(out.e2.as_mut_ptr(), e2);
         _mm256_storeu_pd(out.inv.as_mut_ptr(), inv);
+        out
     }
-    out
 }
