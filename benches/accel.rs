@@ -443,7 +443,8 @@ fn cpu_report() {
 fn variants_report() {
     let (v, f) = bench_scenes::mesh_sphere_geometry(1_000_000);
     let rays = &*SUITE_PRIMARY;
-    let per_ray = |name: &str, ns: f64| println!("{name:<44} {ns:6.1} ns/ray  {:5.2} M rays/s", 1e3 / ns);
+    let per_ray =
+        |name: &str, ns: f64| println!("{name:<44} {ns:6.1} ns/ray  {:5.2} M rays/s", 1e3 / ns);
     for leaf in [1, 2, 3, 4, 6, 8] {
         let mesh = TriMesh::with_leaf(v.clone(), f.clone(), leaf).unwrap();
         let ns = cpu_median(rays.len(), || {
@@ -452,7 +453,10 @@ fn variants_report() {
                 .count()
         });
         per_ray(
-            &format!("leaf {leaf} ({:.1} B/tri)", mesh.memory_bytes() as f64 / f.len() as f64),
+            &format!(
+                "leaf {leaf} ({:.1} B/tri)",
+                mesh.memory_bytes() as f64 / f.len() as f64
+            ),
             ns,
         );
         if leaf == 4 {
@@ -472,7 +476,11 @@ fn variants_report() {
         .map(|t| Aabb::from_points(t.map(|k| v[k as usize])))
         .collect();
     let bvh = Bvh::build(&bounds);
-    for (name, which) in [("generic BVH, AVX2 f32 slab", 0), ("generic BVH, portable f32 slab", 1), ("generic BVH, exact f64 slab", 2)] {
+    for (name, which) in [
+        ("generic BVH, AVX2 f32 slab", 0),
+        ("generic BVH, portable f32 slab", 1),
+        ("generic BVH, exact f64 slab", 2),
+    ] {
         let mut tests = 0u64;
         let ns = cpu_median(rays.len(), || {
             let mut n = 0;
@@ -492,6 +500,12 @@ fn variants_report() {
             }
             n
         });
-        per_ray(&format!("{name} ({:.1} tri tests/ray)", tests as f64 / 5.0 / rays.len() as f64), ns);
+        per_ray(
+            &format!(
+                "{name} ({:.1} tri tests/ray)",
+                tests as f64 / 5.0 / rays.len() as f64
+            ),
+            ns,
+        );
     }
 }

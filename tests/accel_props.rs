@@ -187,8 +187,16 @@ fn extreme_ray(v: Vec<DVec3>) -> impl Strategy<Value = Ray> {
         1 => prop_oneof![Just(1e-35), Just(-1e-35), Just(1e-300), Just(3e38), Just(-1e35)],
     ];
     let n = v.len();
-    (vec3(15.0), comp.clone(), comp.clone(), comp, 0..n, 0..5usize, any::<bool>()).prop_map(
-        move |(o, x, y, z, k, kind, flip)| {
+    (
+        vec3(15.0),
+        comp.clone(),
+        comp.clone(),
+        comp,
+        0..n,
+        0..5usize,
+        any::<bool>(),
+    )
+        .prop_map(move |(o, x, y, z, k, kind, flip)| {
             let mut d = DVec3::new(x, y, z);
             if d == DVec3::ZERO {
                 d = DVec3::X;
@@ -203,8 +211,7 @@ fn extreme_ray(v: Vec<DVec3>) -> impl Strategy<Value = Ray> {
                 3 => Ray::new(o * 1e31, d),
                 _ => Ray::new(o, d),
             }
-        },
-    )
+        })
 }
 
 proptest! {
