@@ -35,6 +35,9 @@ pub enum Command {
     /// Error against time: POV-Ray's quality settings against whitted's Sobol sampling on an
     /// area-light, a focal-blur and a combined scene (Markdown table and SVG plot).
     BenchSampling(super::bench_sampling::BenchSamplingArgs),
+    /// Numerical robustness figures: leaks, acne across scales, far and huge spheres, grazing
+    /// rays, each against POV-Ray where it renders the scene (Markdown report).
+    Stress(crate::stress::StressArgs),
     /// Print a shell completion script.
     Completions {
         /// The shell.

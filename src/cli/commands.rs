@@ -82,7 +82,7 @@ fn evaluate(s: &Settings, frame: &Frame, quiet: bool) -> Result<(SourceMap, Eval
 /// `whitted render` and the POV-Ray-style command line (spread over MPI ranks when started by
 /// `mpirun` and built with the `mpi` feature).
 pub fn render(s: Settings) -> ExitCode {
-    if let Err(e) = s.check_region() {
+    if let Err(e) = s.check_region().and_then(|_| s.check_size()) {
         eprintln!("whitted: {e}");
         return ExitCode::from(2);
     }
@@ -375,6 +375,7 @@ pub fn other(cmd: Command) -> ExitCode {
         },
         Command::Bench(a) => super::bench::run(&a),
         Command::BenchSampling(a) => super::bench_sampling::run(&a),
+        Command::Stress(a) => crate::stress::run(&a),
         Command::Render(_) | Command::Check(_) | Command::Completions { .. } => ExitCode::FAILURE,
     }
 }

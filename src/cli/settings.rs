@@ -160,6 +160,9 @@ impl fmt::Display for SettingsError {
 
 impl std::error::Error for SettingsError {}
 
+/// The largest image rendered (16384², about 6 GiB of pixel buffers).
+pub const MAX_IMAGE_PIXELS: u64 = 1 << 28;
+
 fn err(message: impl Into<String>) -> SettingsError {
     SettingsError {
         message: message.into(),
@@ -201,6 +204,28 @@ impl Settings {
             .map_or(self.height - 1, |b| b.resolve(self.height))
             .max(y0);
         Some((x0, y0, x1, y1))
+    }
+
+    /// The image must fit in memory: a clear error instead of an allocation abort for sizes like
+    /// `+W100000 +H100000` (whose pixels alone would take 149 GiB).
+    pub fn check_size(&self) -> Result<(), SettingsError> {
+        if self.width == 0 || self.height == 0 {
+            return Err(err(format!(
+                "the image must be at least 1x1 pixels, not {}x{}",
+                self.width, self.height
+            )));
+        }
+        let pixels = u64::from(self.width) * u64::from(self.height);
+        if pixels > MAX_IMAGE_PIXELS {
+            // Linear RGBA f32 while rendering, plus the encoded output.
+            let gib = pixels as f64 * 24.0 / f64::from(1u32 << 30);
+            return Err(err(format!(
+                "an image of {}x{} pixels would need about {gib:.0} GiB; at most {MAX_IMAGE_PIXELS} \
+                 pixels (16384x16384) are supported",
+                self.width, self.height
+            )));
+        }
+        Ok(())
     }
 
     /// POV-Ray's check of the region: a start or end beyond the image is an error.

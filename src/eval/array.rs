@@ -8,6 +8,9 @@ use super::value::{Array, Value};
 use crate::diagnostics::Span;
 use crate::syntax::ast::{Block, Body, Item, ItemKind};
 
+/// The most memory one array's elements may take (about 33 million elements).
+pub const MAX_ARRAY_BYTES: usize = 1 << 30;
+
 impl<'a> Interp<'a> {
     /// An array value, with its initialiser if one is written.
     pub fn array_block(&mut self, block: &'a Block, span: Span) -> Result<Value<'a>, Diag> {
@@ -36,6 +39,19 @@ impl<'a> Interp<'a> {
                 ));
             }
             dims.push(n);
+        }
+        // The elements are allocated at once, so the limit that matters is their memory.
+        let element = std::mem::size_of::<Option<Value>>();
+        if total.saturating_mul(element) > MAX_ARRAY_BYTES {
+            let gib = (total as f64) * (element as f64) / f64::from(1u32 << 30);
+            return Err(Diag::error(
+                span,
+                format!(
+                    "an array of {total} elements would need {gib:.1} GiB ({element} bytes each); \
+                     arrays are limited to {} GiB",
+                    MAX_ARRAY_BYTES >> 30
+                ),
+            ));
         }
         let mut array = Array::new(dims, span);
         if let Some(Body::Items(items)) = &block.body {

@@ -169,6 +169,20 @@ impl Decoding {
     }
 }
 
+/// The largest image file read (8192², about 3 GiB once decoded into colours): a bigger size in a
+/// file's header is an error rather than an allocation that aborts the process.
+pub const MAX_IMAGE_MAP_PIXELS: u64 = 1 << 26;
+
+/// Checks a size read from a file's header against [`MAX_IMAGE_MAP_PIXELS`].
+fn check_pixels(w: u32, h: u32) -> Result<(), String> {
+    if u64::from(w) * u64::from(h) > MAX_IMAGE_MAP_PIXELS {
+        return Err(format!(
+            "the image is {w}x{h} pixels; at most {MAX_IMAGE_MAP_PIXELS} (8192x8192) are supported"
+        ));
+    }
+    Ok(())
+}
+
 /// Reads and decodes an image file. The error is a short reason for the diagnostic.
 pub fn load(path: &Path, format: Format, dec: &Decoding) -> Result<ImageData, String> {
     let format = match format {
@@ -227,6 +241,7 @@ fn load_png(path: &Path, dec: &Decoding) -> Result<ImageData, String> {
         .read_info()
         .map_err(|e| format!("not a readable PNG file: {e}"))?;
     let info = reader.info().clone();
+    check_pixels(info.width, info.height)?;
     let file_curve = if info.srgb.is_some() {
         Some(Curve::Srgb)
     } else {
@@ -328,6 +343,7 @@ fn load_gif(path: &Path, dec: &Decoding) -> Result<ImageData, String> {
         .read_info(open(path)?)
         .map_err(|e| format!("not a readable GIF file: {e}"))?;
     let (w, h) = (d.width() as u32, d.height() as u32);
+    check_pixels(w, h)?;
     let global = d.global_palette().map(<[u8]>::to_vec);
     let bg = d.bg_color().unwrap_or(0) as u8;
     let frame = d
@@ -410,6 +426,7 @@ fn load_other(path: &Path, format: Format, dec: &Decoding) -> Result<ImageData, 
     };
     let curve = dec.curve(None, format_default);
     let (w, h) = (img.width(), img.height());
+    check_pixels(w, h)?;
     let wide = matches!(
         img.color(),
         image::ColorType::L16

@@ -19,7 +19,9 @@ impl Disc {
     /// Nearest hit in `(tmin, tmax)`.
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let nd = self.normal.dot(ray.dir);
-        if nd.abs() < 1e-10 {
+        // Only an exactly parallel ray cannot meet the plane: a grazing one (slope below POV-Ray's
+        // 1e-10) still does, and the range check rejects its far-away hits.
+        if nd == 0.0 || !nd.is_finite() {
             return None;
         }
         let t = (self.center - ray.origin).dot(self.normal) / nd;

@@ -99,7 +99,9 @@ impl Shape {
             Shape::Sphere(s) => s.intersect(ray, tmin, tmax),
             Shape::Plane { normal, distance } => {
                 let nd = normal.dot(ray.dir);
-                if nd.abs() < 1e-10 {
+                // Only an exactly parallel ray cannot meet the plane: a grazing one (slope below POV-Ray's
+        // 1e-10) still does, and the range check rejects its far-away hits.
+        if nd == 0.0 || !nd.is_finite() {
                     return None;
                 }
                 let t = (distance - normal.dot(ray.origin)) / nd;

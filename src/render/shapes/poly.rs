@@ -34,11 +34,27 @@ fn derivative(coeffs: &[f64]) -> Vec<f64> {
 }
 
 /// All real roots in `[lo, hi]`, ascending (coefficients highest degree first). Simple roots are found
-/// to full precision; a double root that only touches zero may be missed (a grazing hit).
+/// to full precision; a double root that only touches zero may be missed (a grazing hit): see
+/// [`roots_in_touching`].
 pub fn roots_in(coeffs: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+    roots_in_touching(coeffs, None, lo, hi)
+}
+
+/// [`roots_in`], also counting touching (double) roots: a critical point where the polynomial does
+/// not change sign but its value is within its own rounding error of zero. `magnitudes[i]` bounds
+/// the size of the terms coefficient `i` was computed from (a coefficient that came out small by
+/// cancellation still carries the rounding of its big terms); `None` counts no touching roots.
+pub fn roots_in_touching(
+    coeffs: &[f64],
+    magnitudes: Option<&[f64]>,
+    lo: f64,
+    hi: f64,
+) -> Vec<f64> {
     let mut c = coeffs;
+    let mut m = magnitudes;
     while c.len() > 1 && c[0] == 0.0 {
         c = &c[1..];
+        m = m.map(|m| &m[m.len().saturating_sub(c.len())..]);
     }
     match c.len() {
         0 | 1 => Vec::new(),
@@ -67,17 +83,43 @@ pub fn roots_in(coeffs: &[f64], lo: f64, hi: f64) -> Vec<f64> {
             let mut points = vec![lo];
             points.extend(roots_in(&derivative(c), lo, hi));
             points.push(hi);
-            let mut roots = Vec::new();
-            for w in points.windows(2) {
-                if let Some(r) = bracketed_root(c, w[0], w[1])
+            let windows: Vec<Option<f64>> = points
+                .windows(2)
+                .map(|w| bracketed_root(c, w[0], w[1]))
+                .collect();
+            let mut roots: Vec<f64> = Vec::new();
+            for (i, found) in windows.iter().enumerate() {
+                if let Some(r) = *found
                     && roots.last().is_none_or(|&l| r > l)
                 {
                     roots.push(r);
+                }
+                // `points[i + 1]` is a critical point: a touching root when no sign change is on
+                // either side and the value there is lost in rounding.
+                let touching = i + 1 < windows.len()
+                    && found.is_none()
+                    && windows[i + 1].is_none()
+                    && m.is_some_and(|m| {
+                        let x = points[i + 1];
+                        eval(c, x).abs() <= evaluation_bound(m, x)
+                    });
+                if touching && roots.last().is_none_or(|&l| points[i + 1] > l) {
+                    roots.push(points[i + 1]);
                 }
             }
             roots
         }
     }
+}
+
+/// A bound on the rounding error of a polynomial's value at `x` whose coefficients were computed
+/// from terms of sizes `magnitudes` (a few roundings each) and which is evaluated by Horner's rule.
+fn evaluation_bound(magnitudes: &[f64], x: f64) -> f64 {
+    let n = magnitudes.len() as f64;
+    let size = magnitudes
+        .iter()
+        .fold(0.0, |acc: f64, &m| acc * x.abs() + m.abs());
+    8.0 * (n + 2.0) * f64::EPSILON * size
 }
 
 /// The root in a monotone interval, if the ends have different signs (safeguarded Newton/bisection).

@@ -47,13 +47,30 @@ impl Torus {
             4.0 * e * g - 4.0 * rr * b,
             g * g - 4.0 * rr * c,
         ];
+        // Sizes of the terms each coefficient is made of: a tangent (double) root is only found
+        // when the value at the critical point is compared with the rounding of those terms.
+        let magnitudes = [
+            1.0,
+            4.0 * e.abs(),
+            4.0 * e * e + 2.0 * g.abs() + 4.0 * rr * a,
+            4.0 * (e * g).abs() + 4.0 * rr * b.abs(),
+            g * g + 4.0 * rr * c,
+        ];
         let span = (t1 - start) * len;
-        for u in poly::roots_in(&coeffs, 0.0, span + 1e-9) {
-            // Polish the root on the torus equation itself, in the ray's own parameter.
-            let t = refine(start + u / len, |t| {
+        for u in poly::roots_in_touching(&coeffs, Some(&magnitudes), 0.0, span + 1e-9) {
+            // Polish the root on the torus equation itself, in the ray's own parameter; at a
+            // tangent root the derivative vanishes and a Newton step could jump to another root,
+            // so only a small correction is kept.
+            let t0 = start + u / len;
+            let polished = refine(t0, |t| {
                 let (f, g) = self.eval(ray.at(t));
                 (f, g.dot(ray.dir))
             });
+            let t = if (polished - t0).abs() * len <= 1e-9 * (1.0 + self.major.abs()) {
+                polished
+            } else {
+                t0
+            };
             if t > tmin && t < tmax {
                 let p = ray.at(t);
                 let (f, n) = self.eval(p);
