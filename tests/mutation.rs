@@ -270,6 +270,20 @@ fn huge_array_is_an_error() {
     assert!(m.contains("array"), "{m}");
     let m = must_fail(&d, "#declare A = array[1e300];\n", Duration::from_secs(30));
     assert!(m.contains("array"), "{m}");
+    // Below the element limit but gigabytes of memory: refused before anything is allocated
+    // (it used to allocate 3 GiB and go on), so it ends at once.
+    let m = must_fail(
+        &d,
+        "#declare A = array[99999999];\n",
+        Duration::from_secs(5),
+    );
+    assert!(m.contains("GiB") && m.contains("limited to 1 GiB"), "{m}");
+    let m = must_fail(
+        &d,
+        "#declare A = array[10000][10000];\n",
+        Duration::from_secs(5),
+    );
+    assert!(m.contains("GiB"), "{m}");
 }
 
 #[test]

@@ -115,7 +115,11 @@ fn zero_component_rays(t: &mut Tally, rng: &mut Rng, count: usize, size: f64) {
     let dirs = axis_directions();
     for i in 0..count {
         let d = dirs[i % dirs.len()];
-        let o = DVec3::new(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5) * size
+        let o = DVec3::new(
+            rng.uniform() - 0.5,
+            rng.uniform() - 0.5,
+            rng.uniform() - 0.5,
+        ) * size
             - d * (2.0 * size);
         let ray = Ray::new(o, d);
         let inside = march_finds_inside(t.shape, &ray, 4000);
@@ -354,8 +358,16 @@ fn degenerate_triangles(rng: &mut Rng, per_case: usize) -> GrazingRow {
         [DVec3::ZERO, DVec3::splat(nan), DVec3::Y],
         [DVec3::splat(nan), DVec3::splat(nan), DVec3::splat(nan)],
         [DVec3::ZERO, DVec3::new(inf, 0.0, 0.0), DVec3::Y],
-        [DVec3::new(-inf, 0.0, 0.0), DVec3::new(inf, 0.0, 0.0), DVec3::Y],
-        [DVec3::splat(1e300), DVec3::new(-1e300, 1e300, 0.0), DVec3::Y * 1e300],
+        [
+            DVec3::new(-inf, 0.0, 0.0),
+            DVec3::new(inf, 0.0, 0.0),
+            DVec3::Y,
+        ],
+        [
+            DVec3::splat(1e300),
+            DVec3::new(-1e300, 1e300, 0.0),
+            DVec3::Y * 1e300,
+        ],
         [DVec3::ZERO, DVec3::X * 1e-300, DVec3::Y * 1e-300],
     ];
     let mut row = GrazingRow {

@@ -55,7 +55,12 @@ impl LeakRow {
 }
 
 /// Counts the leaks of `mesh` at each placement, with `random` random rays per placement.
-pub fn measure(name: &str, mesh: &TestMesh, placements: &[Placement], random: usize) -> Vec<LeakRow> {
+pub fn measure(
+    name: &str,
+    mesh: &TestMesh,
+    placements: &[Placement],
+    random: usize,
+) -> Vec<LeakRow> {
     let edges = mesh.edge_midpoints();
     // Random rays: an inside point and a direction, the same for every placement.
     let mut rng = Rng::new(0x1EA4_5EED);
@@ -112,7 +117,10 @@ mod tests {
     #[test]
     fn small_meshes_do_not_leak() {
         let pl = placements();
-        for (name, mesh) in [("sphere", uv_sphere(8, 12)), ("torus", torus(1.0, 0.4, 12, 8))] {
+        for (name, mesh) in [
+            ("sphere", uv_sphere(8, 12)),
+            ("torus", torus(1.0, 0.4, 12, 8)),
+        ] {
             for row in measure(name, &mesh, &pl, 200) {
                 assert_eq!(row.misses(), 0, "{row:?}");
                 assert!(row.vertex_rays > 0 && row.edge_rays > row.vertex_rays);

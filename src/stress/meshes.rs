@@ -61,7 +61,12 @@ pub fn uv_sphere(rings: u32, segs: u32) -> TestMesh {
     }
     for i in 1..rings - 1 {
         for j in 0..segs {
-            let (a, b, c, d) = (ring(i, j), ring(i, j + 1), ring(i + 1, j), ring(i + 1, j + 1));
+            let (a, b, c, d) = (
+                ring(i, j),
+                ring(i, j + 1),
+                ring(i + 1, j),
+                ring(i + 1, j + 1),
+            );
             f.push([a, b, d]);
             f.push([a, d, c]);
         }

@@ -25,7 +25,11 @@ impl Linear {
         crate::compare::Image {
             width: self.width,
             height: self.height,
-            pixels: self.pixels.iter().map(|p| [e(p[0]), e(p[1]), e(p[2])]).collect(),
+            pixels: self
+                .pixels
+                .iter()
+                .map(|p| [e(p[0]), e(p[1]), e(p[2])])
+                .collect(),
         }
     }
 
@@ -110,7 +114,13 @@ pub fn povray(
     let run = run_with_timeout(&mut cmd, Some(Duration::from_secs(600)))
         .map_err(|e| format!("cannot start {}: {e}", program.display()))?;
     if !run.success() {
-        let tail: String = run.stderr.lines().rev().take(3).collect::<Vec<_>>().join(" / ");
+        let tail: String = run
+            .stderr
+            .lines()
+            .rev()
+            .take(3)
+            .collect::<Vec<_>>()
+            .join(" / ");
         return Err(format!("POV-Ray failed on {name}: {tail}"));
     }
     let img = ::image::open(&out).map_err(|e| format!("{}: {e}", out.display()))?;

@@ -121,7 +121,9 @@ pub fn run_suite(size: &Size, povray: Option<&Path>, out: &Path) -> Report {
     ));
     let spheres = spheres::rows(size.sphere_rays);
     let grazing = grazing::rows(size.grazing_rays);
-    let whitted = render_all(size, &mut |_, text, w, h| super::render::whitted(text, w, h))
+    let whitted = render_all(size, &mut |_, text, w, h| {
+        super::render::whitted(text, w, h)
+    })
     .expect("the stress scenes are valid SDL");
     let povray = match povray {
         None => Err("POV-Ray not installed (or --no-povray): its figures are skipped".to_string()),

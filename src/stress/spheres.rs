@@ -210,14 +210,7 @@ mod tests {
 
     #[test]
     fn whitted_beats_the_textbook_far_away() {
-        let r = measure(
-            "far",
-            DVec3::new(0.0, 0.0, 1e4),
-            1.0,
-            DVec3::ZERO,
-            1.2,
-            500,
-        );
+        let r = measure("far", DVec3::new(0.0, 0.0, 1e4), 1.0, DVec3::ZERO, 1.2, 500);
         assert_eq!((r.misses, r.bound_violations), (0, 0), "{r:?}");
         assert!(r.max_error < 1e-11, "{r:?}");
         assert!(r.naive_max_error > 10.0 * r.max_error, "{r:?}");

@@ -100,8 +100,8 @@ impl Shape {
             Shape::Plane { normal, distance } => {
                 let nd = normal.dot(ray.dir);
                 // Only an exactly parallel ray cannot meet the plane: a grazing one (slope below POV-Ray's
-        // 1e-10) still does, and the range check rejects its far-away hits.
-        if nd == 0.0 || !nd.is_finite() {
+                // 1e-10) still does, and the range check rejects its far-away hits.
+                if nd == 0.0 || !nd.is_finite() {
                     return None;
                 }
                 let t = (distance - normal.dot(ray.origin)) / nd;

@@ -1,9 +1,12 @@
 //! Polynomial roots for ray–surface equations: a cancellation-free quadratic and a real-root
 //! isolator for higher degrees (roots of the derivative split the interval into monotone pieces).
 
-/// Real roots of `a t² + b t + c = 0` in ascending order (a linear equation when `a` is ~0).
+/// Real roots of `a t² + b t + c = 0` in ascending order (a linear equation when `a` is 0). A tiny
+/// but non-zero `a` needs no special case: the cancellation-free form gives the near root `c/q` ≈
+/// `−c/b` and a far one. (Comparing `a` with `|b| + |c|` mixed terms of different units and, at a
+/// scale of 1e6, took steep rays past a cylinder for linear ones: false shadows.)
 pub fn quadratic(a: f64, b: f64, c: f64) -> Option<(f64, f64)> {
-    if a == 0.0 || (a.abs() < 1e-14 * (b.abs() + c.abs())) {
+    if a == 0.0 {
         if b == 0.0 {
             return None;
         }
@@ -44,12 +47,7 @@ pub fn roots_in(coeffs: &[f64], lo: f64, hi: f64) -> Vec<f64> {
 /// not change sign but its value is within its own rounding error of zero. `magnitudes[i]` bounds
 /// the size of the terms coefficient `i` was computed from (a coefficient that came out small by
 /// cancellation still carries the rounding of its big terms); `None` counts no touching roots.
-pub fn roots_in_touching(
-    coeffs: &[f64],
-    magnitudes: Option<&[f64]>,
-    lo: f64,
-    hi: f64,
-) -> Vec<f64> {
+pub fn roots_in_touching(coeffs: &[f64], magnitudes: Option<&[f64]>, lo: f64, hi: f64) -> Vec<f64> {
     let mut c = coeffs;
     let mut m = magnitudes;
     while c.len() > 1 && c[0] == 0.0 {

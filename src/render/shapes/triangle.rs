@@ -72,6 +72,14 @@ impl Triangle {
         (self.points[1] - self.points[0]).cross(self.points[2] - self.points[0])
     }
 
+    /// Whether the triangle spans a plane (a usable normal): collinear, coincident and non-finite
+    /// corners are invisible, as POV-Ray drops degenerate triangles, rather than hit with a zero
+    /// normal.
+    pub fn has_plane(&self) -> bool {
+        let n = self.normal();
+        n.length_squared() > 0.0 && n.is_finite()
+    }
+
     /// `t` refined onto the triangle's plane (staying in `range`) and the error bound of `ray.at(t)`.
     pub fn refined(&self, ray: &Ray, t: f64, range: (f64, f64)) -> (f64, f64) {
         let n = self.normal();
@@ -83,6 +91,9 @@ impl Triangle {
     /// Nearest hit in `(tmin, tmax)`.
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let (t, b) = watertight(&self.points, ray, tmin, tmax)?;
+        if !self.has_plane() {
+            return None;
+        }
         let (t, err) = self.refined(ray, t, (tmin, tmax));
         let mut h = ShapeHit::new(t, self.normal()).with_error(err);
         h.uv = DVec2::new(b[1], b[2]);
@@ -94,6 +105,9 @@ impl SmoothTriangle {
     /// Nearest hit in `(tmin, tmax)` with the interpolated shading normal.
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let (t, b) = watertight(&self.tri.points, ray, tmin, tmax)?;
+        if !self.tri.has_plane() {
+            return None;
+        }
         let (t, err) = self.tri.refined(ray, t, (tmin, tmax));
         let mut h = ShapeHit::new(t, self.tri.normal()).with_error(err);
         h.uv = DVec2::new(b[1], b[2]);
