@@ -27,7 +27,7 @@ pub enum MeshKind {
 /// run exactly along them).
 fn turn(k: u32, n: u32) -> (f64, f64) {
     let k = k % n;
-    if (4 * k) % n == 0 {
+    if (4 * k).is_multiple_of(n) {
         return match 4 * k / n {
             0 => (1.0, 0.0),
             1 => (0.0, 1.0),
