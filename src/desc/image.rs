@@ -106,3 +106,24 @@ pub struct ImageMap {
     /// the lookup divides them by it (POV-Ray's `image_colour_at` for pigments).
     pub premultiplied: bool,
 }
+
+impl ImageMap {
+    /// `image` mapped with POV-Ray's defaults: planar, repeated, not interpolated, colours used, no
+    /// filter/transmit, the fixed `<1, -1, 0>` gradient.
+    pub fn with_defaults(image: Arc<ImageData>) -> ImageMap {
+        ImageMap {
+            image,
+            palette: None,
+            map_type: MapType::Planar,
+            once: false,
+            interpolate: Interpolation::None,
+            use_color: true,
+            filter_all: 0.0,
+            transmit_all: 0.0,
+            gradient: DVec3::new(1.0, -1.0, 0.0),
+            use_alpha: false,
+            materials: None,
+            premultiplied: false,
+        }
+    }
+}

@@ -393,25 +393,12 @@ mod tests {
                 Color::rgb(v, v, v)
             })
             .collect();
-        ImageMap {
-            image: Arc::new(ImageData {
-                width: w,
-                height: h,
-                texels: Texels::Direct(texels),
-                has_alpha: false,
-            }),
-            palette: None,
-            map_type: MapType::Planar,
-            once: false,
-            interpolate: Interpolation::None,
-            use_color: true,
-            filter_all: 0.0,
-            transmit_all: 0.0,
-            gradient: DVec3::new(1.0, -1.0, 0.0),
-            use_alpha: false,
-            materials: None,
-            premultiplied: false,
-        }
+        ImageMap::with_defaults(Arc::new(ImageData {
+            width: w,
+            height: h,
+            texels: Texels::Direct(texels),
+            has_alpha: false,
+        }))
     }
 
     #[test]

@@ -3,7 +3,6 @@
 
 use std::sync::Arc;
 
-use glam::DVec3;
 
 use super::args::{Body, unexpected};
 use crate::desc::{ImageData, ImageMap, Interpolation, MapType, Unsupported};
@@ -155,25 +154,12 @@ pub fn image_body<'a>(
         }
     };
 
-    let mut map = ImageMap {
-        image: Arc::new(ImageData {
-            width: 1,
-            height: 1,
-            texels: crate::desc::Texels::Direct(vec![crate::color::Color::BLACK]),
-            has_alpha: false,
-        }),
-        palette: None,
-        map_type: MapType::Planar,
-        once: false,
-        interpolate: Interpolation::None,
-        use_color: true,
-        filter_all: 0.0,
-        transmit_all: 0.0,
-        gradient: DVec3::new(1.0, -1.0, 0.0),
-        use_alpha: false,
-        materials: None,
-        premultiplied: false,
-    };
+    let mut map = ImageMap::with_defaults(Arc::new(ImageData {
+        width: 1,
+        height: 1,
+        texels: crate::desc::Texels::Direct(vec![crate::color::Color::BLACK]),
+        has_alpha: false,
+    }));
     let mut bump_size = None;
     let mut loaded = false;
     let mut unsupported = None;
