@@ -3,7 +3,6 @@
 
 use std::sync::Arc;
 
-
 use super::args::{Body, unexpected};
 use crate::desc::{ImageData, ImageMap, Interpolation, MapType, Unsupported};
 use crate::diagnostics::Span;
