@@ -50,11 +50,11 @@ pub enum Command {
 pub struct RenderArgs {
     /// The scene file. Without one, the built-in Whitted scene is rendered.
     pub scene: Option<PathBuf>,
-    /// Image width in pixels (POV-Ray's +W).
-    #[arg(long, short = 'W')]
+    /// Image width in pixels (POV-Ray's +W); at least 1.
+    #[arg(long, short = 'W', value_parser = clap::value_parser!(u32).range(1..))]
     pub width: Option<u32>,
-    /// Image height in pixels (+H).
-    #[arg(long, short = 'H')]
+    /// Image height in pixels (+H); at least 1.
+    #[arg(long, short = 'H', value_parser = clap::value_parser!(u32).range(1..))]
     pub height: Option<u32>,
     /// Output file (+O). Default: the scene's name with .png (or .exr) in the current folder.
     #[arg(long, short = 'o')]
@@ -162,11 +162,12 @@ impl RenderArgs {
             ..Settings::default()
         };
         let e = |m: String| SettingsError { message: m };
+        // clap rejects 0 already; a RenderArgs built in code gets the same error.
         if let Some(w) = self.width {
-            s.width = w.max(1);
+            s.width = super::settings::image_size("--width", w)?;
         }
         if let Some(h) = self.height {
-            s.height = h.max(1);
+            s.height = super::settings::image_size("--height", h)?;
         }
         if let Some(b) = &self.bit_depth {
             s.bits_per_color = if b == "16" { 16 } else { 8 };
@@ -341,5 +342,14 @@ mod tests {
         ])
         .unwrap();
         assert_eq!(modern, pov);
+    }
+
+    #[test]
+    fn zero_width_or_height_is_refused() {
+        for flag in ["--width", "--height"] {
+            let e = Cli::try_parse_from(["whitted", "render", "a.pov", flag, "0"]).unwrap_err();
+            assert_eq!(e.kind(), clap::error::ErrorKind::ValueValidation, "{flag}");
+        }
+        assert!(Cli::try_parse_from(["whitted", "render", "a.pov", "--width", "1"]).is_ok());
     }
 }

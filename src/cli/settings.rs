@@ -337,6 +337,17 @@ fn num<T: std::str::FromStr>(what: &str, v: &str) -> Result<T, SettingsError> {
         .map_err(|_| err(format!("{what}: `{v}` is not a valid number")))
 }
 
+/// An image width or height: POV-Ray refuses 0 (`+W0` does not parse, `Height=0` fails before
+/// rendering), and so do we, rather than rendering one pixel.
+pub(super) fn image_size(what: &str, n: u32) -> Result<u32, SettingsError> {
+    if n == 0 {
+        return Err(err(format!(
+            "{what}: the image size must be at least 1 pixel, not 0"
+        )));
+    }
+    Ok(n)
+}
+
 /// A region bound as POV-Ray 3.7 reads it: a start in [0, 1) or an end in [0, 1] is a fraction of
 /// the image (so `+EC1` is the last column, `+SC1` the first), anything else a 1-based pixel number
 /// (truncated).
@@ -371,8 +382,8 @@ impl Settings {
         let v = &body[name.len()..];
         let has = !v.is_empty();
         match *name {
-            "W" => self.width = num::<u32>(arg, v)?.max(1),
-            "H" => self.height = num::<u32>(arg, v)?.max(1),
+            "W" => self.width = image_size(arg, num::<u32>(arg, v)?)?,
+            "H" => self.height = image_size(arg, num::<u32>(arg, v)?)?,
             "I" => self.input = Some(PathBuf::from(v)),
             "O" => {
                 if v == "-" {
@@ -472,8 +483,8 @@ impl Settings {
         match k.as_str() {
             "input_file_name" => self.input = Some(PathBuf::from(v)),
             "output_file_name" => self.output = Some(PathBuf::from(v)),
-            "width" => self.width = num::<u32>(what, v)?.max(1),
-            "height" => self.height = num::<u32>(what, v)?.max(1),
+            "width" => self.width = image_size(what, num::<u32>(what, v)?)?,
+            "height" => self.height = image_size(what, num::<u32>(what, v)?)?,
             "antialias" => self.antialias = b(v)?,
             "antialias_threshold" => self.aa_threshold = num::<f64>(what, v)?.clamp(0.0, 1.0),
             "sampling_method" => self.aa_method = num::<u32>(what, v)?.clamp(1, 2),
@@ -660,6 +671,15 @@ mod tests {
     fn later_options_win() {
         let s = Settings::from_povray_args(["+W100", "Width=200", "+W300"]).unwrap();
         assert_eq!(s.width, 300);
+    }
+
+    #[test]
+    fn zero_image_size_is_an_error() {
+        for args in [["+W0"], ["+H0"], ["Width=0"], ["Height=0"]] {
+            let e = Settings::from_povray_args(args).unwrap_err();
+            assert!(e.message.contains("at least 1 pixel"), "{}", e.message);
+        }
+        assert_eq!(Settings::from_povray_args(["+W1"]).unwrap().width, 1);
     }
 
     #[test]
