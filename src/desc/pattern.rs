@@ -178,6 +178,8 @@ pub enum PatternKind {
     Image(Arc<crate::desc::ImageMap>),
     /// `function { ... }` pattern.
     Function(Arc<crate::desc::FunctionRef>),
+    /// `pigment_pattern { P }`: the grey value (`0.297 r + 0.589 g + 0.114 b`) of the pigment.
+    PigmentPattern(Arc<crate::desc::Pigment>),
     /// A pattern we cannot evaluate yet.
     Unsupported(Unsupported),
 }
@@ -210,6 +212,9 @@ pub enum FnExpr {
         [f64; 5],
         Vec<FnExpr>,
     ),
+    /// `function { pattern { ... } }`: the pattern's value (warps, turbulence, frequency, phase and
+    /// wave form included) at the point `<x, y, z>` of the function's three parameters.
+    Pattern(Arc<crate::pattern::Pattern>),
 }
 
 /// A colour map: `(value, colour)` entries in ascending order of value.

@@ -278,6 +278,9 @@ impl<'a> Interp<'a> {
                             Value::Vector(Vector::v3(t.point(p)))
                         }
                         super::value::VectorFunction::Pigment(pig) => Value::Color(pig.eval(p)),
+                        super::value::VectorFunction::Spline(sp) => {
+                            Value::Vector(super::spline::eval(sp, p.x))
+                        }
                     });
                 }
                 super::function::call(&f.func.body, &vals)

@@ -68,6 +68,28 @@ impl<'a> Interp<'a> {
                 ItemKind::Block(b) if b.keyword == "spline" => {
                     return self.spline_block(b, item.span);
                 }
+                // `function { pattern {...} }`: the pattern's value at <x, y, z>.
+                ItemKind::Block(b) if b.keyword == "pattern" => {
+                    if !block.params.is_empty() {
+                        return Err(Diag::error(
+                            span,
+                            "function parameters for pattern functions are not allowed",
+                        )
+                        .with_label("a pattern function always has the parameters x, y, z"));
+                    }
+                    let (pattern, placement) =
+                        super::scene::pattern::pattern_function_block(self, b, item.span)?;
+                    match crate::lower::probe::pattern_function(
+                        &pattern,
+                        &placement,
+                        item.span,
+                        &self.scene.desc.global,
+                    ) {
+                        Ok(p) => FnExpr::Pattern(Arc::new(p)),
+                        // Kept as a function that reports "unsupported" when it is used.
+                        Err(_) => return Ok(self.unsupported_function(params, span)),
+                    }
+                }
                 _ => FnExpr::Builtin(UNSUPPORTED, vec![]),
             },
             [] => return Err(Diag::error(span, "empty function body")),
@@ -199,6 +221,17 @@ impl<'a> Interp<'a> {
                     ));
                 };
                 let vector = match self.lookup(callee) {
+                    // `S(x).y` of a declared spline: POV-Ray's spline functions take one argument.
+                    Some(Value::Spline(sp)) => {
+                        let n = args.iter().filter(|a| !a.items.is_empty()).count();
+                        if n != 1 {
+                            return Err(Diag::error(
+                                e.span,
+                                format!("a spline takes one argument, but {n} were given"),
+                            ));
+                        }
+                        Some(VectorFunction::Spline((**sp).clone()))
+                    }
                     Some(Value::Function(f)) => match &f.vector {
                         Some(v) => Some(v.clone()),
                         // A function the evaluator cannot run (e.g. an unsupported pigment).
@@ -423,10 +456,19 @@ pub fn call(body: &FnExpr, args: &[f64]) -> Result<f64, String> {
                         None
                     }
                 });
-                return Err(format!(
-                    "unsupported: functions.inc internal function {}",
-                    n.map(|n| n.to_string()).unwrap_or_default()
-                ));
+                let arg = |i: usize| args.get(i).copied().unwrap_or(0.0);
+                return match n {
+                    // f_r: the distance from the origin.
+                    Some(57.0) => Ok((arg(0) * arg(0) + arg(1) * arg(1) + arg(2) * arg(2)).sqrt()),
+                    // f_sphere(x, y, z, radius): POV-Ray's `sqrt(x²+y²+z²) - radius`.
+                    Some(61.0) => {
+                        Ok((arg(0) * arg(0) + arg(1) * arg(1) + arg(2) * arg(2)).sqrt() - arg(3))
+                    }
+                    _ => Err(format!(
+                        "unsupported: functions.inc internal function {}",
+                        n.map(|n| n.to_string()).unwrap_or_default()
+                    )),
+                };
             }
             if *name == UNSUPPORTED {
                 return Err(
@@ -462,8 +504,13 @@ pub fn call(body: &FnExpr, args: &[f64]) -> Result<f64, String> {
                     let c = pig.eval(p);
                     [c.r, c.g, c.b, c.f, c.t]
                 }
+                VectorFunction::Spline(sp) => super::spline::eval(sp, p.x).c,
             };
             weights.iter().zip(value).map(|(w, v)| w * v).sum()
+        }
+        FnExpr::Pattern(pattern) => {
+            let p = |i: usize| args.get(i).copied().unwrap_or(0.0);
+            pattern.value(glam::DVec3::new(p(0), p(1), p(2)))
         }
     })
 }

@@ -135,6 +135,8 @@ pub enum VectorFunction {
     Transform(desc::Transform),
     /// `function { pigment { P } }`: `F(x, y, z)` is the colour there.
     Pigment(Arc<crate::lower::probe::PigmentProbe>),
+    /// A spline called inside a function (`S(x).y`): the spline's vector at the first argument.
+    Spline(SplineValue),
 }
 
 /// Spline kinds.

@@ -350,11 +350,20 @@ impl Materials {
             }
             _ => None,
         };
-        let lowered = crate::pattern::lower_with_object(
+        // A pigment_pattern's pigment is evaluated at the outer pattern's point (no placement of
+        // its own beyond its transforms).
+        let pigment = match &p.kind {
+            desc::PatternKind::PigmentPattern(pg) => {
+                Some(std::sync::Arc::new(self.pigment(pg, None, r)))
+            }
+            _ => None,
+        };
+        let lowered = crate::pattern::lower_with_parts(
             p,
             self.noise_generator,
             self.number_of_waves,
             object,
+            pigment,
         );
         let mut pat = match lowered {
             Ok(pat) => pat,

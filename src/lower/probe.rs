@@ -135,6 +135,30 @@ impl PigmentProbe {
     }
 }
 
+/// The pattern of `function { pattern { ... } }`, lowered as a pigment's pattern is (placed by
+/// `transform`, under `global`'s `noise_generator` and `number_of_waves`); fails with the first part
+/// the renderer cannot evaluate.
+pub fn pattern_function(
+    p: &desc::Pattern,
+    transform: &Transform,
+    span: crate::diagnostics::Span,
+    global: &desc::GlobalSettings,
+) -> Result<crate::pattern::Pattern, String> {
+    let mut report = Report {
+        diags: Vec::new(),
+        strict: true,
+    };
+    let mut mats = Materials::default();
+    mats.noise_generator = global.noise_generator;
+    mats.number_of_waves = global.number_of_waves;
+    let pattern = mats.pattern(p, transform, span, &mut report);
+    match (report.diags.into_iter().find(|d| d.is_error()), pattern) {
+        (None, Some(pattern)) => Ok(pattern),
+        (Some(d), _) => Err(d.message),
+        (None, None) => Err("unsupported: this pattern".into()),
+    }
+}
+
 /// Whether an object is a surface without an inside (POV-Ray's patch objects: triangles, polygons,
 /// meshes without `inside_vector`), for which `inside()` is an error.
 pub fn is_patch(obj: &desc::Object) -> bool {

@@ -93,6 +93,8 @@ pub enum Kind {
     Image(Arc<desc::ImageMap>),
     /// `object { O }`: 1 inside the object, 0 outside.
     Object(Arc<object::InsideTest>),
+    /// `pigment_pattern { P }`: the pigment's grey value (POV-Ray's `Colour::greyscale`).
+    PigmentPattern(Arc<crate::render::texture::Pigment>),
 }
 
 /// A lowered pattern, ready for evaluation. Cheap to clone (wave sources are shared).
@@ -163,6 +165,18 @@ pub fn lower_with_object(
     noise_generator: u32,
     number_of_waves: u32,
     object: Option<Arc<object::InsideTest>>,
+) -> Result<Pattern, Unsupported> {
+    lower_with_parts(p, noise_generator, number_of_waves, object, None)
+}
+
+/// [`lower_with_object`], with the lowered pigment of a `pigment_pattern` as well (the caller
+/// lowers pigments).
+pub fn lower_with_parts(
+    p: &desc::Pattern,
+    noise_generator: u32,
+    number_of_waves: u32,
+    object: Option<Arc<object::InsideTest>>,
+    pigment: Option<Arc<crate::render::texture::Pigment>>,
 ) -> Result<Pattern, Unsupported> {
     let unsupported = |what: &str| Unsupported {
         what: what.to_string(),
@@ -280,6 +294,10 @@ pub fn lower_with_object(
             }
             Kind::Function(f.clone())
         }
+        PatternKind::PigmentPattern(_) => match pigment {
+            Some(pg) => Kind::PigmentPattern(pg),
+            None => return Err(unsupported("pigment_pattern")),
+        },
         PatternKind::Unsupported(u) => return Err(u.clone()),
     };
 
@@ -574,6 +592,7 @@ impl Pattern {
                     0.0
                 }
             }
+            Kind::PigmentPattern(pg) => pg.eval(p).gray(),
             Kind::Function(f) => {
                 let v = crate::eval::function::call(&f.body, &[p.x, p.y, p.z]).unwrap_or(0.0);
                 // POV-Ray's function_pattern; NaN (0/0 in the user's function) becomes 0.

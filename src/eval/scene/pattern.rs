@@ -446,12 +446,56 @@ pub fn block_pattern<'a>(
                 Err(u) => PatternKind::Unsupported(u),
             }
         }
-        "pigment_pattern" | "slope" | "tiles" => PatternKind::Unsupported(Unsupported {
+        // POV-Ray reads a whole pigment (starting from a fresh one) and uses its grey value.
+        "pigment_pattern" => {
+            let start = super::pigment::default_pigment(ip);
+            let pg = super::pigment::pigment_block(ip, blk, span, start)?;
+            PatternKind::PigmentPattern(Arc::new(pg))
+        }
+        "slope" | "tiles" => PatternKind::Unsupported(Unsupported {
             what: format!("pattern {}", blk.keyword),
             span,
         }),
         _ => return Ok(None),
     }))
+}
+
+/// The `pattern { ... }` of `function { pattern { ... } }` (POV-Ray's `Parse_PatternFunction`): one
+/// pattern (a keyword with its arguments, or `pigment_pattern {}`, `function {}`, `object {}`,
+/// `image_pattern {}`) and its modifiers; no maps, since the function's value is the pattern's
+/// number. Returns the pattern and the transform written after its last warp.
+pub fn pattern_function_block<'a>(
+    ip: &mut Interp<'a>,
+    blk: &'a ast::Block,
+    span: Span,
+) -> Result<(Pattern, Transform), Diag> {
+    let allowed = || {
+        let mut v: Vec<&str> = PATTERN_KEYWORDS.to_vec();
+        v.extend_from_slice(&["pigment_pattern", "function", "object", "image_pattern"]);
+        v.extend_from_slice(PATTERN_MODIFIERS);
+        v
+    };
+    let mut b = Body::of(blk, span);
+    let mut pb = PatternBuild::new(span);
+    while let Some(item) = b.next(ip)? {
+        if pattern_modifier(ip, &mut b, &mut pb, item)? {
+            continue;
+        }
+        let kind = match &item.kind {
+            ItemKind::Keyword(k) => pattern_kind(ip, &mut b, k, item.span)?,
+            ItemKind::Block(inner) => block_pattern(ip, inner, item.span)?,
+            _ => None,
+        };
+        match kind {
+            Some(kind) => pb.set_kind(kind, item.span),
+            None => return Err(unexpected(ip, item, "a pattern function", &allowed())),
+        }
+    }
+    match pb.finish() {
+        (Some(p), tr) => Ok((p, tr)),
+        (None, _) => Err(Diag::error(span, "a pattern function needs a pattern")
+            .with_label("expected a pattern such as `bozo` or `pigment_pattern { ... }` here")),
+    }
 }
 
 /// If `item` is a pattern modifier, applies it to `pb`.
