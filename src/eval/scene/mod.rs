@@ -380,12 +380,27 @@ pub fn items_value<'a>(
 /// Completes the scene after the last statement.
 pub fn finish<'a>(interp: &mut Interp<'a>) -> Result<SceneDesc, Diag> {
     let version = interp.effective_version();
-    if version >= 3.7 && interp.scene.desc.global.assumed_gamma.is_none() {
-        let span = interp.scene.first_statement.unwrap_or(Span::detached());
+    let span = interp.scene.first_statement.unwrap_or(Span::detached());
+    // POV-Ray's two warnings about the gamma and version rules a scene falls under.
+    if !interp.version_given {
         interp.warn(
             span,
-            "assumed_gamma not specified, so gamma correction is on with assumed_gamma 1.0",
+            "this scene has no #version directive, so it is read as a POV-Ray 3.62 scene \
+             (put `#version 3.7;` first for POV-Ray 3.7's rules)",
         );
+    }
+    if interp.scene.desc.global.assumed_gamma.is_none() {
+        if version >= 3.7 {
+            interp.warn(
+                span,
+                "assumed_gamma not specified, so gamma correction is on with assumed_gamma 1.0",
+            );
+        } else {
+            interp.warn(
+                span,
+                "assumed_gamma not specified, so gamma correction is off for this pre-3.7 scene",
+            );
+        }
     }
     if version < 3.5 && !interp.scene.noise_generator_set {
         interp.scene.desc.global.noise_generator = 1;
