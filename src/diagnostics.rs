@@ -76,29 +76,34 @@ impl Span {
 pub struct SourceFile {
     pub path: PathBuf,
     pub text: Arc<str>,
-    /// Byte offset of the start of every line, for line/column look-ups.
-    line_starts: Vec<usize>,
+    /// Byte offset of the start of every line, for line/column look-ups: built on the first
+    /// look-up, since most files never need one (a 1M-line mesh file would spend 8 MB on it).
+    line_starts: std::sync::OnceLock<Vec<u32>>,
 }
 
 impl SourceFile {
     fn new(path: PathBuf, text: Arc<str>) -> SourceFile {
-        let mut line_starts = vec![0];
-        line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
         SourceFile {
             path,
             text,
-            line_starts,
+            line_starts: std::sync::OnceLock::new(),
         }
     }
 
     /// 1-based line and column (in characters) of a byte offset.
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
         let offset = offset.min(self.text.len());
-        let line = match self.line_starts.binary_search(&offset) {
+        let starts = self.line_starts.get_or_init(|| {
+            // Offsets fit in u32: spans are u32 too.
+            let mut v = vec![0u32];
+            v.extend(self.text.match_indices('\n').map(|(i, _)| (i + 1) as u32));
+            v
+        });
+        let line = match starts.binary_search(&(offset as u32)) {
             Ok(l) => l,
             Err(l) => l - 1,
         };
-        let start = self.line_starts[line];
+        let start = starts[line] as usize;
         let col = self
             .text
             .get(start..offset)

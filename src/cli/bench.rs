@@ -571,33 +571,11 @@ fn parse_markdown(r: &ParseRow) -> String {
     s
 }
 
-/// Reads a file straight into the `Arc<str>` a source map holds: `Arc::from(String)` would copy
-/// it, and for a 60 MB mesh that copy alone is as large as the file.
-pub fn read_source(path: &Path) -> std::io::Result<std::sync::Arc<str>> {
-    use std::io::Read;
-    let mut f = std::fs::File::open(path)?;
-    let len = usize::try_from(f.metadata()?.len()).map_err(std::io::Error::other)?;
-    let bytes = std::sync::Arc::<[u8]>::new_zeroed_slice(len);
-    // SAFETY: zeroed memory is a valid [u8].
-    let mut bytes = unsafe { bytes.assume_init() };
-    let Some(buf) = std::sync::Arc::get_mut(&mut bytes) else {
-        return Err(std::io::Error::other("fresh Arc is not unique"));
-    };
-    f.read_exact(buf)?;
-    if f.read(&mut [0u8])? != 0 {
-        return Err(std::io::Error::other("the file grew while it was read"));
-    }
-    std::str::from_utf8(&bytes)
-        .map_err(|e| std::io::Error::new(std::io::ErrorKind::InvalidData, e))?;
-    // SAFETY: the bytes were just checked to be UTF-8, and str has the layout of [u8].
-    Ok(unsafe { std::sync::Arc::from_raw(std::sync::Arc::into_raw(bytes) as *const str) })
-}
-
 /// `whitted bench --parse-only SCENE`: parses and evaluates the scene (no lowering) and exits;
 /// the process the parse benchmark times.
 fn parse_only(path: &Path) -> ExitCode {
     let t = Instant::now();
-    let text = match read_source(path) {
+    let text = match crate::syntax::read_source(path) {
         Ok(t) => t,
         Err(e) => {
             eprintln!("whitted bench: cannot read {}: {e}", path.display());

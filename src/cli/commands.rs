@@ -33,7 +33,7 @@ fn load(input: Option<&Path>) -> Result<(SourceMap, crate::diagnostics::FileId),
     let mut sources = SourceMap::new();
     let id = match input {
         Some(p) => {
-            let text = std::fs::read_to_string(p)
+            let text = crate::syntax::read_source(p)
                 .map_err(|e| format!("cannot read {}: {e}", p.display()))?;
             sources.add(p.to_path_buf(), text)
         }

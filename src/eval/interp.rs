@@ -1342,10 +1342,9 @@ impl<'a> Interp<'a> {
         if let Some(f) = self.parsed.get(path) {
             return Ok(f);
         }
-        let text = std::fs::read(path).map_err(|err| {
+        let text = crate::syntax::read_source(path).map_err(|err| {
             Diag::error(span, format!("cannot read \"{}\": {err}", path.display()))
         })?;
-        let text = String::from_utf8_lossy(&text).into_owned();
         let id = self.sources.add(path.to_path_buf(), text);
         let (file, diags) = crate::syntax::parse(self.sources, id);
         let mut first_error = None;

@@ -31,6 +31,9 @@ mod errors;
 pub mod keywords;
 pub mod numbers;
 mod parser;
+mod source;
+
+pub use source::read_source;
 
 use crate::diagnostics::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
 
