@@ -283,7 +283,7 @@ impl<'a> Interp<'a> {
                         }
                     });
                 }
-                super::function::call(&f.func.body, &vals)
+                super::function::call(&self.bind_internal(&f.func).body, &vals)
                     .map(Value::Float)
                     .map_err(|m| {
                         if m.starts_with("unsupported") {

@@ -192,7 +192,7 @@ impl<'a> Interp<'a> {
                                 )
                                 .with_note(f.span, "function defined here"));
                             }
-                            FnExpr::Call(f.func.clone(), compiled)
+                            FnExpr::Call(self.bind_internal(&f.func), compiled)
                         }
                         Some(other) => {
                             return Err(Diag::error(
@@ -313,6 +313,27 @@ impl<'a> Interp<'a> {
 }
 
 impl<'a> Interp<'a> {
+    /// A function to call: functions.inc's noise internals (`f_noise3d`, `f_noise_generator`)
+    /// get the scene's current noise generator bound as a second constant, since evaluation has
+    /// no scene at hand; every other function is itself.
+    pub fn bind_internal(&self, f: &Arc<FunctionRef>) -> Arc<FunctionRef> {
+        match &f.body {
+            FnExpr::Builtin(name, a) if *name == INTERNAL => match a.as_slice() {
+                [FnExpr::Const(n)] if *n == 76.0 || *n == 78.0 => Arc::new(FunctionRef {
+                    body: FnExpr::Builtin(
+                        INTERNAL,
+                        vec![
+                            FnExpr::Const(*n),
+                            FnExpr::Const(f64::from(self.scene.desc.global.noise_generator)),
+                        ],
+                    ),
+                }),
+                _ => f.clone(),
+            },
+            _ => f.clone(),
+        }
+    }
+
     /// The arguments of a call inside a function body, compiled (`F()` has none).
     fn compile_args(
         &mut self,
@@ -449,13 +470,11 @@ pub fn call(body: &FnExpr, args: &[f64]) -> Result<f64, String> {
         }
         FnExpr::Builtin(name, a) => {
             if *name == INTERNAL {
-                let n = a.first().and_then(|e| {
-                    if let FnExpr::Const(c) = e {
-                        Some(*c)
-                    } else {
-                        None
-                    }
-                });
+                let constant = |i: usize| match a.get(i) {
+                    Some(FnExpr::Const(c)) => Some(*c),
+                    _ => None,
+                };
+                let n = constant(0);
                 let arg = |i: usize| args.get(i).copied().unwrap_or(0.0);
                 return match n {
                     // f_r: the distance from the origin.
@@ -463,6 +482,18 @@ pub fn call(body: &FnExpr, args: &[f64]) -> Result<f64, String> {
                     // f_sphere(x, y, z, radius): POV-Ray's `sqrt(x²+y²+z²) - radius`.
                     Some(61.0) => {
                         Ok((arg(0) * arg(0) + arg(1) * arg(1) + arg(2) * arg(2)).sqrt() - arg(3))
+                    }
+                    // f_noise3d and f_noise_generator, with the noise generator bound at the call
+                    // (POV-Ray's default 2 if it was not).
+                    Some(n @ (76.0 | 78.0)) => {
+                        let generator = constant(1).unwrap_or(2.0) as u32;
+                        crate::pattern::noise::internal_noise_function(n as u32, args, generator)
+                            .ok_or_else(|| {
+                                format!(
+                                    "this noise function takes {} arguments",
+                                    if n == 76.0 { 3 } else { 4 }
+                                )
+                            })
                     }
                     _ => Err(format!(
                         "unsupported: functions.inc internal function {}",
@@ -472,7 +503,8 @@ pub fn call(body: &FnExpr, args: &[f64]) -> Result<f64, String> {
             }
             if *name == UNSUPPORTED {
                 return Err(
-                    "unsupported: this kind of function (only float expressions can be evaluated)"
+                    "unsupported: a function whose body whitted cannot evaluate yet (a pattern, pigment or \
+                     function kind it does not support)"
                         .into(),
                 );
             }
