@@ -29,6 +29,9 @@ impl<'a> Interp<'a> {
                 _ => None,
             })
             .collect();
+        // Parameters written by the user (not the default x, y, z).
+        let explicit_params =
+            !block.params.is_empty() || dim_names.as_ref().is_some_and(|n| !n.is_empty());
         let params: Vec<Name> = if !block.params.is_empty() {
             block.params.iter().map(|(n, _)| n.clone()).collect()
         } else if let Some(names) = dim_names.filter(|n| !n.is_empty()) {
@@ -45,6 +48,13 @@ impl<'a> Interp<'a> {
             [item] => match &item.kind {
                 ItemKind::Expr(e) => self.compile_fn(e, &params)?,
                 ItemKind::Block(b) if b.keyword == "transform" || b.keyword == "pigment" => {
+                    if b.keyword == "pigment" && explicit_params {
+                        return Err(Diag::error(
+                            span,
+                            "function parameters for pigment functions are not allowed",
+                        )
+                        .with_label("a pigment function always has the parameters x, y, z"));
+                    }
                     vector = Some(match self.item_value(item)? {
                         Value::Transform(t) => VectorFunction::Transform(t),
                         Value::Pigment(p) => match crate::lower::probe::PigmentProbe::with_globals(
@@ -70,7 +80,7 @@ impl<'a> Interp<'a> {
                 }
                 // `function { pattern {...} }`: the pattern's value at <x, y, z>.
                 ItemKind::Block(b) if b.keyword == "pattern" => {
-                    if !block.params.is_empty() {
+                    if explicit_params {
                         return Err(Diag::error(
                             span,
                             "function parameters for pattern functions are not allowed",
