@@ -283,7 +283,12 @@ impl<'a> Interp<'a> {
                         }
                     });
                 }
-                super::function::call(&self.bind_internal(&f.func).body, &vals)
+                // Noise internals see the scene's noise generator as it is now (POV-Ray reads its
+                // scene data at each call), wherever in the function they are.
+                let bound = self.bind_internal(&f.func);
+                let generator = self.scene.desc.global.noise_generator;
+                let rebound = super::function::rebind_noise_generator(&bound.body, generator);
+                super::function::call(rebound.as_ref().unwrap_or(&bound.body), &vals)
                     .map(Value::Float)
                     .map_err(|m| {
                         if m.starts_with("unsupported") {

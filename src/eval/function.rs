@@ -557,6 +557,58 @@ pub fn call(body: &FnExpr, args: &[f64]) -> Result<f64, String> {
     })
 }
 
+/// `body` with the noise generator bound to its `f_noise3d`/`f_noise_generator` calls replaced by
+/// `generator`, or `None` when it has none: the renderer evaluates function patterns under the
+/// scene's final `global_settings`, as POV-Ray does, while the interpreter bound the value current
+/// when each function was compiled.
+pub fn rebind_noise_generator(body: &FnExpr, generator: u32) -> Option<FnExpr> {
+    let many = |v: &[FnExpr]| -> Option<Vec<FnExpr>> {
+        let new: Vec<Option<FnExpr>> = v
+            .iter()
+            .map(|e| rebind_noise_generator(e, generator))
+            .collect();
+        new.iter().any(Option::is_some).then(|| {
+            new.into_iter()
+                .zip(v)
+                .map(|(n, old)| n.unwrap_or_else(|| old.clone()))
+                .collect()
+        })
+    };
+    let one = |e: &FnExpr| rebind_noise_generator(e, generator);
+    let boxed = |n: Option<FnExpr>, old: &FnExpr| Box::new(n.unwrap_or_else(|| old.clone()));
+    match body {
+        FnExpr::Builtin(name, a) if *name == INTERNAL => match a.as_slice() {
+            [FnExpr::Const(n), FnExpr::Const(g)] if *g != f64::from(generator) => {
+                Some(FnExpr::Builtin(
+                    INTERNAL,
+                    vec![FnExpr::Const(*n), FnExpr::Const(f64::from(generator))],
+                ))
+            }
+            _ => None,
+        },
+        FnExpr::Builtin(name, a) => many(a).map(|a| FnExpr::Builtin(name, a)),
+        FnExpr::Unary(op, a) => one(a).map(|a| FnExpr::Unary(*op, Box::new(a))),
+        FnExpr::Binary(op, a, b) => {
+            let (na, nb) = (one(a), one(b));
+            (na.is_some() || nb.is_some()).then(|| FnExpr::Binary(*op, boxed(na, a), boxed(nb, b)))
+        }
+        FnExpr::Ternary(c, a, b) => {
+            let (nc, na, nb) = (one(c), one(a), one(b));
+            (nc.is_some() || na.is_some() || nb.is_some())
+                .then(|| FnExpr::Ternary(boxed(nc, c), boxed(na, a), boxed(nb, b)))
+        }
+        FnExpr::Call(f, a) => {
+            let (nf, na) = (one(&f.body), many(a));
+            (nf.is_some() || na.is_some()).then(|| {
+                let f = nf.map_or_else(|| f.clone(), |body| Arc::new(FunctionRef { body }));
+                FnExpr::Call(f, na.unwrap_or_else(|| a.clone()))
+            })
+        }
+        FnExpr::VectorMember(v, w, a) => many(a).map(|a| FnExpr::VectorMember(v.clone(), *w, a)),
+        FnExpr::Const(_) | FnExpr::Param(_) | FnExpr::Pattern(_) => None,
+    }
+}
+
 fn f(b: bool) -> f64 {
     if b { 1.0 } else { 0.0 }
 }

@@ -292,7 +292,12 @@ pub fn lower_with_parts(
             {
                 return Err(unsupported(&format!("function pattern: {e}")));
             }
-            Kind::Function(f.clone())
+            // Noise functions inside use the scene's final noise generator (POV-Ray's render-time
+            // scene data), not the one current when the function was declared.
+            match crate::eval::function::rebind_noise_generator(&f.body, noise_generator) {
+                Some(body) => Kind::Function(Arc::new(desc::FunctionRef { body })),
+                None => Kind::Function(f.clone()),
+            }
         }
         PatternKind::PigmentPattern(_) => match pigment {
             Some(pg) => Kind::PigmentPattern(pg),
