@@ -15,4 +15,4 @@ if [ -z "${POVRAY:-}" ] && ! command -v povray >/dev/null 2>&1; then
     exit 0
 fi
 names=$(echo "$*" | tr ' ' ',')
-WHITTED_GOLDEN="$names" exec cargo test --test golden make_povray_references -- --ignored --nocapture
+WHITTED_GOLDEN="$names" exec cargo test --release --test golden make_povray_references -- --ignored --nocapture
