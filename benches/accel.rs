@@ -150,6 +150,10 @@ fn main() {
         );
         return;
     }
+    if std::env::var_os("ACCEL_BUILD").is_some() {
+        build_report();
+        return;
+    }
     if std::env::var_os("ACCEL_CPU").is_some() {
         cpu_report();
         return;
@@ -508,4 +512,44 @@ fn variants_report() {
             ns,
         );
     }
+}
+
+/// `ACCEL_BUILD=1`: building the suite's 1M-triangle mesh ([`TriMesh::new`], the renderer's
+/// path): CPU time on one thread (a one-thread rayon pool, median of 3), wall time on all
+/// threads (median of 3), the tree's SAH cost and its nodes.
+fn build_report() {
+    let (v, f) = bench_scenes::mesh_sphere_geometry(1_000_000);
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a one-thread pool");
+    let mut cpu: Vec<f64> = (0..3)
+        .map(|_| {
+            one.install(|| {
+                let c = thread_cpu_ns();
+                black_box(TriMesh::new(v.clone(), &f).unwrap());
+                (thread_cpu_ns() - c) as f64 * 1e-9
+            })
+        })
+        .collect();
+    cpu.sort_by(f64::total_cmp);
+    let mut wall: Vec<f64> = (0..3)
+        .map(|_| {
+            let t = std::time::Instant::now();
+            black_box(TriMesh::new(v.clone(), &f).unwrap());
+            t.elapsed().as_secs_f64()
+        })
+        .collect();
+    wall.sort_by(f64::total_cmp);
+    let mesh = TriMesh::new(v.clone(), &f).unwrap();
+    println!(
+        "suite 1M build (TriMesh::new): {:.3} s CPU on one thread, {:.3} s wall on {} threads; \
+         SAH cost {:.2}, {} nodes, {:.1} B/triangle",
+        cpu[1],
+        wall[1],
+        rayon::current_num_threads(),
+        mesh.bvh().sah_cost(),
+        mesh.bvh().node_count(),
+        mesh.memory_bytes() as f64 / mesh.len() as f64
+    );
 }

@@ -5,7 +5,8 @@
 use std::mem::MaybeUninit;
 
 use super::aabb::{Aabb, Ray, f32_down, f32_up, gamma};
-use super::build::{BNode, build_binary};
+use super::build::{BNode, Box32, build_binary, root_bounds};
+use glam::DVec3;
 
 /// Children per node.
 pub(crate) const WIDTH: usize = 8;
@@ -79,11 +80,12 @@ impl Node8 {
         child: [0; WIDTH],
     };
 
-    /// Stores box `b` (relative to `frame`) and reference `child` in `slot`.
-    fn set(&mut self, slot: usize, b: &Aabb, child: u32, frame: &Frame) {
+    /// Stores box `b` (already relative to the frame centre) padded by the frame's padding, and
+    /// reference `child`, in `slot`.
+    fn set(&mut self, slot: usize, b: &Box32, child: u32, frame: &Frame) {
         for axis in 0..3 {
-            self.planes[2 * axis][slot] = f32_down(b.min[axis] - frame.centre[axis] - frame.pad);
-            self.planes[2 * axis + 1][slot] = f32_up(b.max[axis] - frame.centre[axis] + frame.pad);
+            self.planes[2 * axis][slot] = f32_down(f64::from(b.lo[axis]) - frame.pad);
+            self.planes[2 * axis + 1][slot] = f32_up(f64::from(b.hi[axis]) + frame.pad);
         }
         self.child[slot] = child;
     }
@@ -234,31 +236,45 @@ impl Bvh {
         Bvh::build_with_leaf(bounds, 4)
     }
 
-    /// [`Bvh::build`] taking the boxes by value: they are freed before the binary tree is
-    /// collapsed into wide nodes, which lowers the peak memory of building a big mesh.
+    /// [`Bvh::build`] taking the boxes by value (kept for callers that own them; the build copies
+    /// them into its own compact form either way).
     pub fn build_owned(bounds: Vec<Aabb>) -> Bvh {
-        Bvh::build_owned_with_leaf(bounds, 4)
+        Bvh::build_with_leaf(&bounds, 4)
     }
 
     /// [`Bvh::build_owned`] with leaves of at most `max_leaf` (clamped to 1..=8) primitives.
     pub fn build_owned_with_leaf(bounds: Vec<Aabb>, max_leaf: usize) -> Bvh {
-        let _timer = crate::stats::PhaseTimer::start(crate::stats::Phase::BuildBvh);
-        let built = build_binary(&bounds, max_leaf.clamp(1, MAX_LEAF));
-        drop(bounds);
-        Bvh::from_binary(built)
+        Bvh::build_with_leaf(&bounds, max_leaf)
     }
 
     /// [`Bvh::build`] with leaves of at most `max_leaf` (clamped to 1..=8) primitives.
     pub fn build_with_leaf(bounds: &[Aabb], max_leaf: usize) -> Bvh {
-        let _timer = crate::stats::PhaseTimer::start(crate::stats::Phase::BuildBvh);
-        Bvh::from_binary(build_binary(bounds, max_leaf.clamp(1, MAX_LEAF)))
+        Bvh::build_fn(bounds.len(), &|i| bounds[i], max_leaf)
     }
 
-    fn from_binary(built: super::build::Built) -> Bvh {
+    /// A BVH over `n` primitives whose boxes `bound(i)` are computed on demand (twice each), so
+    /// that no array of f64 boxes needs to exist: a 1M-triangle mesh saves 48 MB at its peak.
+    pub(crate) fn build_fn(
+        n: usize,
+        bound: &(impl Fn(usize) -> Aabb + Sync),
+        max_leaf: usize,
+    ) -> Bvh {
+        let _timer = crate::stats::PhaseTimer::start(crate::stats::Phase::BuildBvh);
+        let root = root_bounds(n, bound);
+        let frame = Frame::new(&root);
+        let built = build_binary(
+            n,
+            bound,
+            DVec3::from_array(frame.centre),
+            max_leaf.clamp(1, MAX_LEAF),
+        );
+        Bvh::from_binary(built, root, frame)
+    }
+
+    fn from_binary(built: super::build::Built, bounds: Aabb, frame: Frame) -> Bvh {
         let Some(root) = built.root else {
             return Bvh::default();
         };
-        let frame = Frame::new(root.bounds());
         let mut nodes = Vec::with_capacity(built.order.len() / 12 + 1);
         let top = collapse(&root, &mut nodes, &frame);
         let mut root_ref = 0;
@@ -270,7 +286,6 @@ impl Bvh {
         } else {
             root_ref = top;
         }
-        let bounds = *root.bounds();
         drop(root);
         nodes.shrink_to_fit();
         Bvh {
@@ -305,6 +320,43 @@ impl Bvh {
     /// Number of 8-wide nodes.
     pub fn node_count(&self) -> usize {
         self.nodes.len()
+    }
+
+    /// The SAH cost of the tree relative to one primitive test, for comparing builds: each
+    /// child box's area over the root's, times 1 for an inner child (one node test) or its count
+    /// for a leaf, summed.
+    #[doc(hidden)]
+    pub fn sah_cost(&self) -> f64 {
+        let area = |n: &Node8, c: usize| {
+            let e = |a: usize| f64::from(n.planes[2 * a + 1][c]) - f64::from(n.planes[2 * a][c]);
+            let (x, y, z) = (e(0), e(1), e(2));
+            if x < 0.0 || y < 0.0 || z < 0.0 {
+                0.0
+            } else {
+                2.0 * (x * y + y * z + z * x)
+            }
+        };
+        let Some(b) = self.bounds else { return 0.0 };
+        let root = b.surface_area();
+        if root <= 0.0 {
+            return 0.0;
+        }
+        let mut sum = 0.0;
+        for n in &self.nodes {
+            for c in 0..WIDTH {
+                let a = area(n, c);
+                if a == 0.0 {
+                    continue;
+                }
+                let r = n.child[c];
+                sum += a * if is_leaf(r) {
+                    leaf_range(r).1 as f64
+                } else {
+                    1.0
+                };
+            }
+        }
+        1.0 + sum / root
     }
 
     /// Takes the primitive order out, for a caller that permutes its primitives into leaf order

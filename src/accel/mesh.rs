@@ -82,11 +82,11 @@ impl TriMesh {
                 });
             }
         }
-        let bounds: Vec<Aabb> = triangles
-            .iter()
-            .map(|t| Aabb::from_points(t.iter().map(|&i| vertices[i as usize])))
-            .collect();
-        let mut bvh = Bvh::build_owned_with_leaf(bounds, max_leaf);
+        let tri_bounds = |i: usize| {
+            let [a, b, c] = triangles[i].map(|k| vertices[k as usize]);
+            Aabb::new(a.min(b).min(c), a.max(b).max(c))
+        };
+        let mut bvh = Bvh::build_fn(triangles.len(), &tri_bounds, max_leaf);
         let ids = bvh.take_order();
         let tris = ids.iter().map(|&i| triangles[i as usize]).collect();
         drop(triangles);
@@ -124,6 +124,12 @@ impl TriMesh {
             + self.tris.capacity() * 12
             + self.ids.capacity() * 4
             + self.bvh.memory_bytes()
+    }
+
+    /// The mesh's BVH (for measurements).
+    #[doc(hidden)]
+    pub fn bvh(&self) -> &Bvh {
+        &self.bvh
     }
 
     #[inline(always)]
