@@ -9,7 +9,7 @@
 use divan::{Bencher, black_box, counter::ItemsCount};
 use glam::DVec3;
 use std::sync::LazyLock;
-use whitted::accel::{Aabb, Bvh, Ray, RayPre, TriMesh, intersect_triangle};
+use whitted::accel::{Aabb, BuildOptions, Bvh, Ray, RayPre, TriMesh, intersect_triangle};
 use whitted::cli::bench_scenes;
 
 const W: usize = 1024;
@@ -148,6 +148,10 @@ fn main() {
             mesh.memory_bytes(),
             mesh.memory_bytes() as f64 / mesh.len() as f64
         );
+        return;
+    }
+    if let Some(which) = std::env::var_os("ACCEL_CALLGRIND") {
+        callgrind_run(&which.to_string_lossy());
         return;
     }
     if std::env::var_os("ACCEL_BUILD").is_some() {
@@ -514,42 +518,132 @@ fn variants_report() {
     }
 }
 
-/// `ACCEL_BUILD=1`: building the suite's 1M-triangle mesh ([`TriMesh::new`], the renderer's
-/// path): CPU time on one thread (a one-thread rayon pool, median of 3), wall time on all
-/// threads (median of 3), the tree's SAH cost and its nodes.
+/// `ACCEL_BUILD=1`: building the suite's 1M-triangle mesh ([`TriMesh::with_options`], the
+/// renderer's path) with several build choices: CPU time on one thread (a one-thread rayon pool,
+/// median of 3), wall time on all threads (median of 3), the tree's SAH cost, and the CPU time
+/// per primary ray of the suite camera (median of 5), which is what the choices trade against.
 fn build_report() {
     let (v, f) = bench_scenes::mesh_sphere_geometry(1_000_000);
     let one = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
         .expect("a one-thread pool");
-    let mut cpu: Vec<f64> = (0..3)
-        .map(|_| {
-            one.install(|| {
-                let c = thread_cpu_ns();
-                black_box(TriMesh::new(v.clone(), &f).unwrap());
-                (thread_cpu_ns() - c) as f64 * 1e-9
+    let rays = &*SUITE_PRIMARY;
+    let default = BuildOptions::default();
+    for options in [
+        default,
+        BuildOptions { bins: 8, ..default },
+        BuildOptions {
+            direct_leaves: false,
+            ..default
+        },
+        BuildOptions {
+            bins: 8,
+            direct_leaves: false,
+            ..default
+        },
+    ] {
+        let make = || TriMesh::with_options(v.clone(), f.clone(), options).unwrap();
+        let mut cpu: Vec<f64> = (0..3)
+            .map(|_| {
+                one.install(|| {
+                    let c = thread_cpu_ns();
+                    black_box(make());
+                    (thread_cpu_ns() - c) as f64 * 1e-9
+                })
             })
+            .collect();
+        cpu.sort_by(f64::total_cmp);
+        let mut wall: Vec<f64> = (0..3)
+            .map(|_| {
+                let t = std::time::Instant::now();
+                black_box(make());
+                t.elapsed().as_secs_f64()
+            })
+            .collect();
+        wall.sort_by(f64::total_cmp);
+        let mesh = make();
+        let ns = cpu_median(rays.len(), || {
+            rays.iter()
+                .filter(|r| mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY).is_some())
+                .count()
+        });
+        println!(
+            "suite 1M build, {} bins{}: {:.3} s CPU on one thread, {:.3} s wall on {} threads; \
+             SAH cost {:.2}, {} nodes, {:.1} B/triangle; primary {ns:.1} ns/ray ({:.2} M rays/s/core)",
+            options.bins,
+            if options.direct_leaves {
+                ", direct leaves"
+            } else {
+                ", SAH leaves"
+            },
+            cpu[1],
+            wall[1],
+            rayon::current_num_threads(),
+            mesh.bvh().sah_cost(),
+            mesh.bvh().node_count(),
+            mesh.memory_bytes() as f64 / mesh.len() as f64,
+            1e3 / ns
+        );
+    }
+}
+
+/// Builds the suite's 1M-triangle mesh (the part `--toggle-collect=*cg_build*` counts).
+#[inline(never)]
+fn cg_build(v: &[DVec3], f: &[[u32; 3]], options: BuildOptions) -> TriMesh {
+    TriMesh::with_options(v.to_vec(), f.to_vec(), options).unwrap()
+}
+
+/// Traces the suite's primary rays on `mesh` (`--toggle-collect=*cg_primary*`).
+#[inline(never)]
+fn cg_primary(mesh: &TriMesh, rays: &[Ray]) -> usize {
+    rays.iter()
+        .filter(|r| mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY).is_some())
+        .count()
+}
+
+/// Shadow rays from the primary hits towards the suite's light (`--toggle-collect=*cg_shadow*`).
+#[inline(never)]
+fn cg_shadow(mesh: &TriMesh, rays: &[(Ray, f64)]) -> usize {
+    rays.iter()
+        .filter(|(r, t)| mesh.any(&RayPre::new(r), 1e-9, *t))
+        .count()
+}
+
+/// `ACCEL_CALLGRIND=1m` (or `100k`; build choices from `ACCEL_BINS=n` and `ACCEL_DIRECT=0|1`): one build of the suite mesh on one thread, one pass of its
+/// primary rays and of shadow rays from their hits, each in its own function, for
+/// `valgrind --tool=callgrind --collect-atstart=no --toggle-collect=*cg_primary*` and the like:
+/// instruction counts do not change with the machine's load.
+fn callgrind_run(which: &str) {
+    let tris = if which == "100k" { 100_000 } else { 1_000_000 };
+    let (v, f) = bench_scenes::mesh_sphere_geometry(tris);
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a one-thread pool");
+    let env = |k: &str| std::env::var(k).ok().and_then(|s| s.parse().ok());
+    let options = BuildOptions {
+        bins: env("ACCEL_BINS").unwrap_or(16),
+        direct_leaves: env("ACCEL_DIRECT").unwrap_or(1) != 0,
+        ..BuildOptions::default()
+    };
+    let mesh = one.install(|| cg_build(&v, &f, options));
+    let rays = &*SUITE_PRIMARY;
+    let hits = cg_primary(&mesh, rays);
+    let light = DVec3::new(-5.0, 8.0, -6.0);
+    let shadow: Vec<(Ray, f64)> = rays
+        .iter()
+        .filter_map(|r| {
+            let h = mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY)?;
+            let p = r.at(h.t);
+            Some((Ray::new(p, light - p), 1.0))
         })
         .collect();
-    cpu.sort_by(f64::total_cmp);
-    let mut wall: Vec<f64> = (0..3)
-        .map(|_| {
-            let t = std::time::Instant::now();
-            black_box(TriMesh::new(v.clone(), &f).unwrap());
-            t.elapsed().as_secs_f64()
-        })
-        .collect();
-    wall.sort_by(f64::total_cmp);
-    let mesh = TriMesh::new(v.clone(), &f).unwrap();
+    let blocked = cg_shadow(&mesh, &shadow);
     println!(
-        "suite 1M build (TriMesh::new): {:.3} s CPU on one thread, {:.3} s wall on {} threads; \
-         SAH cost {:.2}, {} nodes, {:.1} B/triangle",
-        cpu[1],
-        wall[1],
-        rayon::current_num_threads(),
-        mesh.bvh().sah_cost(),
-        mesh.bvh().node_count(),
-        mesh.memory_bytes() as f64 / mesh.len() as f64
+        "suite {which}: {} primary rays, {hits} hit; {} shadow rays, {blocked} blocked; SAH cost {:.2}",
+        rays.len(),
+        shadow.len(),
+        mesh.bvh().sah_cost()
     );
 }

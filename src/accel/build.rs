@@ -12,7 +12,7 @@ use super::aabb::{Aabb, f32_down, f32_up};
 use glam::{DVec3, Vec4};
 use rayon::prelude::*;
 
-/// Bins per axis for the SAH sweep.
+/// Most bins per axis for the SAH sweep (see [`BuildOptions::bins`]).
 const BINS: usize = 16;
 /// Cost of visiting a node relative to intersecting one primitive (measured: see the module docs).
 const TRAVERSAL_COST: f64 = 2.0;
@@ -55,14 +55,13 @@ impl Box32 {
         }
     }
 
-    /// Surface area (0 for an empty box).
+    /// Surface area (0 for an empty box), branch-free: the extent is clamped at zero, so the
+    /// empty box (and a box that is empty on every axis) has none.
     #[inline(always)]
     pub fn surface_area(&self) -> f32 {
-        let e = self.hi - self.lo;
-        if !(e.x >= 0.0 && e.y >= 0.0 && e.z >= 0.0) {
-            return 0.0;
-        }
-        2.0 * (e.x * e.y + e.y * e.z + e.z * e.x)
+        use glam::Vec4Swizzles;
+        let e = (self.hi - self.lo).max(Vec4::ZERO);
+        2.0 * (e * e.yzxw()).element_sum()
     }
 
     /// The box of `b` relative to `centre`, rounded outward to f32. NaN corners become infinite
@@ -128,13 +127,36 @@ pub(crate) fn root_bounds(n: usize, bound: &(impl Fn(usize) -> Aabb + Sync)) -> 
         .reduce(|| Aabb::EMPTY, Aabb::union)
 }
 
-/// Builds a binary BVH over `n` boxes `bound(i)`, stored relative to `centre`, with leaves of at
-/// most `max_leaf` primitives.
+/// Choices of the build (the defaults are what was measured best; see the module docs of
+/// `accel`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BuildOptions {
+    /// Largest leaf (clamped to 1..=8).
+    pub max_leaf: usize,
+    /// Bins per axis for nodes of at least that many primitives (clamped to 4..=16); smaller
+    /// nodes get one bin per primitive (at least 4).
+    pub bins: usize,
+    /// Make every node of at most `max_leaf` primitives a leaf without asking the SAH (fewer
+    /// nodes and sweeps; the same traversal work, measured).
+    pub direct_leaves: bool,
+}
+
+impl Default for BuildOptions {
+    fn default() -> Self {
+        BuildOptions {
+            max_leaf: 4,
+            bins: 16,
+            direct_leaves: true,
+        }
+    }
+}
+
+/// Builds a binary BVH over `n` boxes `bound(i)`, stored relative to `centre`.
 pub(crate) fn build_binary(
     n: usize,
     bound: &(impl Fn(usize) -> Aabb + Sync),
     centre: DVec3,
-    max_leaf: usize,
+    options: BuildOptions,
 ) -> Built {
     assert!(n < (1 << 28), "at most 2^28 primitives in one BVH");
     let mut order: Vec<u32> = (0..n as u32).collect();
@@ -149,7 +171,9 @@ pub(crate) fn build_binary(
         .collect_into_vec(&mut prims);
     let (bounds, cbounds) = bounds_of(&prims);
     let ctx = Ctx {
-        max_leaf: max_leaf.max(1),
+        max_leaf: options.max_leaf.clamp(1, 8),
+        bins: options.bins.clamp(4, BINS),
+        direct_leaves: options.direct_leaves,
     };
     let root = ctx.build(
         Part {
@@ -262,16 +286,36 @@ impl Binning {
     }
 
     fn fill(&self, prims: &[Box32]) -> Bins {
-        let mut bins = EMPTY_BINS;
-        for p in prims {
-            let k = self.bins(p.centroid());
-            for axis in 0..3 {
-                let bin = &mut bins[axis][k[axis] as usize];
-                bin.b = bin.b.union(*p);
-                bin.count += 1;
+        if prims.len() < 64 {
+            let mut bins = EMPTY_BINS;
+            for p in prims {
+                self.add(&mut bins, p);
             }
+            return bins;
         }
-        bins
+        // Neighbouring primitives tend to fall into the same bins: two sets of bins, filled
+        // alternately, halve the chains of dependent loads and stores through one bin.
+        let mut even = EMPTY_BINS;
+        let mut odd = EMPTY_BINS;
+        let mut pairs = prims.chunks_exact(2);
+        for pair in &mut pairs {
+            self.add(&mut even, &pair[0]);
+            self.add(&mut odd, &pair[1]);
+        }
+        for p in pairs.remainder() {
+            self.add(&mut even, p);
+        }
+        merge_bins(even, odd)
+    }
+
+    #[inline(always)]
+    fn add(&self, bins: &mut Bins, p: &Box32) {
+        let k = self.bins(p.centroid());
+        for axis in 0..3 {
+            let bin = &mut bins[axis][k[axis] as usize];
+            bin.b = bin.b.union(*p);
+            bin.count += 1;
+        }
     }
 }
 
@@ -294,6 +338,8 @@ struct Split {
 
 struct Ctx {
     max_leaf: usize,
+    bins: usize,
+    direct_leaves: bool,
 }
 
 impl Ctx {
@@ -311,7 +357,9 @@ impl Ctx {
             start,
             count: n as u32,
         };
-        if n == 1 {
+        // A split costs at least TRAVERSAL_COST, so no split can beat a leaf this small: skipping
+        // the sweep gives the same tree.
+        if n == 1 || (n <= self.max_leaf && (self.direct_leaves || n as f64 <= TRAVERSAL_COST)) {
             return leaf;
         }
         let ext = cbounds.hi - cbounds.lo;
@@ -366,7 +414,7 @@ impl Ctx {
     fn sah_split(&self, part: &mut Part, bounds: &Box32, cbounds: &Box32) -> Option<Split> {
         let n = part.prims.len();
         // Small nodes get fewer bins: the sweep, not the binning, dominates their cost.
-        let nb = n.clamp(4, BINS);
+        let nb = n.clamp(4, self.bins);
         let ext = cbounds.hi - cbounds.lo;
         let scale = Vec4::splat(nb as f32 * (1.0 - f32::EPSILON)) / ext;
         let used = ext.cmpgt(Vec4::ZERO) & scale.cmplt(Vec4::splat(f32::INFINITY));

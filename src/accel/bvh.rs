@@ -5,7 +5,7 @@
 use std::mem::MaybeUninit;
 
 use super::aabb::{Aabb, Ray, f32_down, f32_up, gamma};
-use super::build::{BNode, Box32, build_binary, root_bounds};
+use super::build::{BNode, Box32, BuildOptions, build_binary, root_bounds};
 use glam::DVec3;
 
 /// Children per node.
@@ -249,7 +249,11 @@ impl Bvh {
 
     /// [`Bvh::build`] with leaves of at most `max_leaf` (clamped to 1..=8) primitives.
     pub fn build_with_leaf(bounds: &[Aabb], max_leaf: usize) -> Bvh {
-        Bvh::build_fn(bounds.len(), &|i| bounds[i], max_leaf)
+        let options = BuildOptions {
+            max_leaf,
+            ..BuildOptions::default()
+        };
+        Bvh::build_fn(bounds.len(), &|i| bounds[i], options)
     }
 
     /// A BVH over `n` primitives whose boxes `bound(i)` are computed on demand (twice each), so
@@ -257,17 +261,16 @@ impl Bvh {
     pub(crate) fn build_fn(
         n: usize,
         bound: &(impl Fn(usize) -> Aabb + Sync),
-        max_leaf: usize,
+        options: BuildOptions,
     ) -> Bvh {
         let _timer = crate::stats::PhaseTimer::start(crate::stats::Phase::BuildBvh);
         let root = root_bounds(n, bound);
         let frame = Frame::new(&root);
-        let built = build_binary(
-            n,
-            bound,
-            DVec3::from_array(frame.centre),
-            max_leaf.clamp(1, MAX_LEAF),
-        );
+        let options = BuildOptions {
+            max_leaf: options.max_leaf.clamp(1, MAX_LEAF),
+            ..options
+        };
+        let built = build_binary(n, bound, DVec3::from_array(frame.centre), options);
         Bvh::from_binary(built, root, frame)
     }
 
@@ -849,10 +852,28 @@ fn closest_impl<T: SlabTest, F: ClosestLeaf>(
                     cur = node.child[first];
                     continue;
                 }
-                // Two or more children: sort them by entry distance (insertion sort, at most 8).
+                let second = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                if mask == 0 {
+                    // Two children (the commonest case after one): the nearer first, the first
+                    // of equals first, as the sort below would.
+                    let (a, b) = (
+                        (node.child[first], near[first]),
+                        (node.child[second], near[second]),
+                    );
+                    let (next, later) = if b.1 < a.1 { (b, a) } else { (a, b) };
+                    stack.push(later);
+                    cur = next.0;
+                    continue;
+                }
+                // Three or more children: sort them by entry distance (insertion sort, at most 8).
                 let mut hits = [(0u32, 0.0f32); WIDTH];
                 hits[0] = (node.child[first], near[first]);
-                let mut k = 1;
+                hits[1] = (node.child[second], near[second]);
+                if hits[1].1 < hits[0].1 {
+                    hits.swap(0, 1);
+                }
+                let mut k = 2;
                 while mask != 0 {
                     let c = mask.trailing_zeros() as usize;
                     mask &= mask - 1;

@@ -1,6 +1,7 @@
 //! Triangle meshes: shared vertices, index triples and their own BVH, with watertight queries.
 
 use super::aabb::Aabb;
+use super::build::BuildOptions;
 use super::bvh::{AnyLeaf, Bvh, ClosestLeaf, Visit};
 #[cfg(target_arch = "x86_64")]
 use super::triangle::batch4_avx2;
@@ -18,9 +19,6 @@ pub struct MeshError {
     /// Number of vertices.
     pub vertices: usize,
 }
-
-/// Largest leaf of a mesh's BVH (see the measurements in the module docs of `accel`).
-const LEAF: usize = 4;
 
 /// A hit on a mesh, in the mesh's (object) space.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -62,7 +60,7 @@ impl TriMesh {
         vertices: Vec<DVec3>,
         triangles: Vec<[u32; 3]>,
     ) -> Result<TriMesh, MeshError> {
-        TriMesh::with_leaf(vertices, triangles, LEAF)
+        TriMesh::with_options(vertices, triangles, BuildOptions::default())
     }
 
     /// [`TriMesh::from_triangles`] with leaves of at most `max_leaf` triangles (for measuring).
@@ -71,6 +69,20 @@ impl TriMesh {
         vertices: Vec<DVec3>,
         triangles: Vec<[u32; 3]>,
         max_leaf: usize,
+    ) -> Result<TriMesh, MeshError> {
+        let options = BuildOptions {
+            max_leaf,
+            ..BuildOptions::default()
+        };
+        TriMesh::with_options(vertices, triangles, options)
+    }
+
+    /// [`TriMesh::from_triangles`] with the given build choices (for measuring).
+    #[doc(hidden)]
+    pub fn with_options(
+        vertices: Vec<DVec3>,
+        triangles: Vec<[u32; 3]>,
+        options: BuildOptions,
     ) -> Result<TriMesh, MeshError> {
         let n = vertices.len();
         for (triangle, t) in triangles.iter().enumerate() {
@@ -86,7 +98,7 @@ impl TriMesh {
             let [a, b, c] = triangles[i].map(|k| vertices[k as usize]);
             Aabb::new(a.min(b).min(c), a.max(b).max(c))
         };
-        let mut bvh = Bvh::build_fn(triangles.len(), &tri_bounds, max_leaf);
+        let mut bvh = Bvh::build_fn(triangles.len(), &tri_bounds, options);
         let ids = bvh.take_order();
         let tris = ids.iter().map(|&i| triangles[i as usize]).collect();
         drop(triangles);

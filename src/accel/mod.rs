@@ -64,6 +64,7 @@ mod mesh;
 mod triangle;
 
 pub use aabb::{Aabb, Ray};
+pub use build::BuildOptions;
 pub use bvh::Bvh;
 pub use instance::Instance;
 pub use mesh::{MeshError, MeshHit, TriMesh};

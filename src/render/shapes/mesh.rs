@@ -203,6 +203,14 @@ impl MeshAccel {
         })
     }
 
+    /// Whether [`MeshAccel::intersect`] finds a hit in `(tmin, tmax)`: any-hit traversal, which
+    /// stops at the first triangle hit and skips the refinement (shadow rays).
+    #[inline]
+    pub fn occludes(&self, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+        let pre = RayPre::new(&accel_ray(ray));
+        self.tris.any(&pre, tmin.max(0.0), tmax)
+    }
+
     /// With an `inside_vector`: odd number of crossings along it; without: never inside.
     pub fn inside(&self, p: DVec3) -> bool {
         let Some(v) = self.inside_vector else {

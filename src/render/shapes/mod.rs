@@ -144,6 +144,7 @@ impl Shape {
                 let t = (distance - normal.dot(ray.origin)) / nd;
                 t > tmin && t < tmax && t <= PLANE_MAX_DISTANCE
             }
+            Shape::Mesh { mesh, .. } => mesh.occludes(ray, tmin, tmax),
             _ => self.intersect(ray, tmin, tmax).is_some(),
         }
     }
