@@ -278,8 +278,13 @@ impl Bvh {
         let Some(root) = built.root else {
             return Bvh::default();
         };
-        let mut nodes = Vec::with_capacity(built.order.len() / 12 + 1);
-        let top = collapse(&root, &mut nodes, &frame);
+        let (mut nodes, top) = if built.order.len() >= PARALLEL_COLLAPSE_MIN {
+            collapse_parallel(&root, &frame)
+        } else {
+            let mut nodes = Vec::with_capacity(built.order.len() / 12 + 1);
+            let top = collapse(&root, &mut nodes, &frame);
+            (nodes, top)
+        };
         let mut root_ref = 0;
         if is_leaf(top) {
             // Keep the traversal uniform: the root is always an inner node.
@@ -289,7 +294,7 @@ impl Bvh {
         } else {
             root_ref = top;
         }
-        drop(root);
+        drop_tree(root, 0);
         nodes.shrink_to_fit();
         Bvh {
             nodes,
@@ -542,11 +547,25 @@ fn has_avx2() -> bool {
 /// its child reference. Each wide node takes a binary node's children and keeps opening the
 /// largest inner one among them until it has eight.
 fn collapse(node: &BNode, nodes: &mut Vec<Node8>, frame: &Frame) -> u32 {
-    let kids = match node {
+    let group = match node {
         BNode::Leaf { start, count, .. } => return leaf_ref(*start, *count),
-        BNode::Inner { kids, .. } => kids,
+        BNode::Inner { kids, .. } => wide_group(kids),
     };
-    let mut group: Vec<&BNode> = vec![&kids[0], &kids[1]];
+    let index = nodes.len();
+    nodes.push(Node8::EMPTY);
+    for (slot, kid) in group.into_iter().enumerate() {
+        let r = collapse(kid, nodes, frame);
+        let b = *kid.bounds();
+        nodes[index].set(slot, &b, r, frame);
+    }
+    index as u32
+}
+
+/// The binary descendants that become the children of one wide node: starting from `kids`, the
+/// largest inner one is opened until there are eight.
+fn wide_group(kids: &[BNode; 2]) -> Vec<&BNode> {
+    let mut group: Vec<&BNode> = Vec::with_capacity(WIDTH);
+    group.extend([&kids[0], &kids[1]]);
     while group.len() < WIDTH {
         let widest = group
             .iter()
@@ -564,14 +583,91 @@ fn collapse(node: &BNode, nodes: &mut Vec<Node8>, frame: &Frame) -> u32 {
         group.push(&kids[0]);
         group.push(&kids[1]);
     }
-    let index = nodes.len();
-    nodes.push(Node8::EMPTY);
-    for (slot, kid) in group.into_iter().enumerate() {
-        let r = collapse(kid, nodes, frame);
-        let b = *kid.bounds();
-        nodes[index].set(slot, &b, r, frame);
+    group
+}
+
+/// Trees over at least this many primitives are collapsed in parallel.
+const PARALLEL_COLLAPSE_MIN: usize = 1 << 15;
+
+/// Number of wide nodes [`collapse`] emits for `node`.
+fn wide_count(node: &BNode) -> usize {
+    match node {
+        BNode::Leaf { .. } => 0,
+        BNode::Inner { kids, .. } => {
+            1 + wide_group(kids).into_iter().map(wide_count).sum::<usize>()
+        }
     }
-    index as u32
+}
+
+/// [`collapse`] into a slice of exactly the right length, whose first node has index `base`.
+fn collapse_into(
+    node: &BNode,
+    out: &mut [Node8],
+    len: &mut usize,
+    base: u32,
+    frame: &Frame,
+) -> u32 {
+    let group = match node {
+        BNode::Leaf { start, count, .. } => return leaf_ref(*start, *count),
+        BNode::Inner { kids, .. } => wide_group(kids),
+    };
+    let index = *len;
+    out[index] = Node8::EMPTY;
+    *len += 1;
+    for (slot, kid) in group.into_iter().enumerate() {
+        let r = collapse_into(kid, out, len, base, frame);
+        let b = *kid.bounds();
+        out[index].set(slot, &b, r, frame);
+    }
+    base + index as u32
+}
+
+/// [`collapse`] of the whole tree with the root's children collapsed in parallel, each into
+/// its own part of one array (sized by a counting pass, so the nodes exist once): the same wide
+/// tree (the same children in the same slots) in a different node order, whatever the thread
+/// count. Returns the nodes and the root's reference.
+fn collapse_parallel(root: &BNode, frame: &Frame) -> (Vec<Node8>, u32) {
+    use rayon::prelude::*;
+    let group = match root {
+        BNode::Leaf { start, count, .. } => return (Vec::new(), leaf_ref(*start, *count)),
+        BNode::Inner { kids, .. } => wide_group(kids),
+    };
+    let counts: Vec<usize> = group.par_iter().map(|kid| wide_count(kid)).collect();
+    let total = 1 + counts.iter().sum::<usize>();
+    let mut nodes = vec![Node8::EMPTY; total];
+    let (head, mut rest) = nodes.split_at_mut(1);
+    let mut parts = Vec::with_capacity(group.len());
+    let mut base = 1u32;
+    for (&kid, &count) in group.iter().zip(&counts) {
+        let (part, tail) = rest.split_at_mut(count);
+        parts.push((kid, part, base));
+        base += count as u32;
+        rest = tail;
+    }
+    let refs: Vec<u32> = parts
+        .into_par_iter()
+        .map(|(kid, part, base)| {
+            let mut len = 0;
+            let r = collapse_into(kid, part, &mut len, base, frame);
+            debug_assert_eq!(len, part.len());
+            r
+        })
+        .collect();
+    for (slot, (kid, r)) in group.iter().zip(refs).enumerate() {
+        head[0].set(slot, kid.bounds(), r, frame);
+    }
+    (nodes, 0)
+}
+
+/// Drops the binary tree, its top levels' subtrees in parallel (freeing a 1M-primitive tree is
+/// a few hundred thousand deallocations).
+fn drop_tree(node: BNode, depth: u32) {
+    if depth < 4
+        && let BNode::Inner { kids, .. } = node
+    {
+        let [a, b] = *kids;
+        rayon::join(|| drop_tree(a, depth + 1), || drop_tree(b, depth + 1));
+    }
 }
 
 /// A slab test of one ray against the eight boxes of a node: entry distances (rounded down to

@@ -3,8 +3,15 @@
 //! Independent of the renderer's types: a [`Bvh`] knows its primitives only by their [`Aabb`]s and
 //! calls back into the caller to intersect them; a [`TriMesh`] is vertices plus index triples.
 //!
-//! * [`Bvh::build`] — binned SAH (16 bins on each axis, subtrees built in parallel with rayon),
-//!   then collapsed into 8-wide nodes whose boxes are f32, rounded outward.
+//! * [`Bvh::build`] — binned SAH (16 bins on each axis, one per primitive for smaller nodes;
+//!   nodes of up to 4 primitives become leaves directly), then collapsed into 8-wide nodes whose
+//!   boxes are f32, rounded outward. The build works on its own 32-byte f32 copy of the boxes,
+//!   relative to the BVH's centre and rounded outward, kept in build order so that every pass
+//!   reads memory sequentially; a node's box and centroid box come from its parent's bins and
+//!   partition pass. Subtrees, the binning of big nodes and the box setup run in parallel with
+//!   rayon; everything that is combined across threads is a min, max or count, so the tree is
+//!   the same for any thread count. A [`TriMesh`] computes triangle boxes on demand and never
+//!   holds an f64 box array.
 //! * [`Bvh::closest`] / [`Bvh::any`] — front-to-back closest hit with a shrinking `t_max`, and
 //!   early-out any hit for shadow rays. The slab test runs in f32 on all eight children at once
 //!   (AVX2 when the CPU has it, checked at run time; a portable loop with the same results
@@ -55,6 +62,40 @@
 //!
 //! SAH traversal cost (relative to one primitive test) 1 / 2 / 3, measured on the 4-wide BVH:
 //! 1M primary hitting rays 494 / 490 / 510 ns; 2 is kept.
+//!
+//! ## Session 4: the build (issue 6, mesh_1m whole-process time)
+//!
+//! The machine was loaded all session (load average 7-13 on 2 cores), so the figures that count
+//! are callgrind instruction counts, which the load does not change (bench binary,
+//! `ACCEL_CALLGRIND=100k` or `1m`, `valgrind --tool=callgrind --collect-atstart=no
+//! --toggle-collect='*cg_build*'` or `*cg_primary*` / `*cg_shadow*`; suite mesh and camera).
+//! CPU times are one thread's (median of 3 or 5) and inflated by the load.
+//!
+//! * Before: perf samples (cpu-clock) in the SAH code were 2.3× those in closest-hit traversal
+//!   within one `mesh_1m` render; in the build's phase timer 0.55 s of 1.58 s (quiet machine,
+//!   2 threads). The build re-read every primitive's f64 box through an index (random access to
+//!   48 MB) three times per level and computed each node's box in a pass of its own.
+//! * Compact f32 build boxes in build order, child boxes from the bins: 1.2× traversal in the
+//!   same profile; 1M build 0.66 s CPU on one thread (loaded).
+//! * Fewer bins for small nodes, nodes of 2 made leaves without a sweep (the same tree), two
+//!   sets of bins filled alternately: suite 100k build 388.6 M instructions.
+//! * Leaves of up to 4 made directly instead of asking the SAH (`BuildOptions::direct_leaves`):
+//!   100k build 400.6 M → 344.1 M instructions (−14%, with 32-bin arrays at the time), SAH cost
+//!   19.54 → 20.61, but primary rays 980.7 M → 978.6 M instructions (1244 per ray): the SAH's
+//!   extra splits of 3- and 4-triangle nodes bought nothing in an 8-wide tree. 1M: 87175 instead
+//!   of 99759 nodes, 47.6 instead of 50.4 bytes per triangle. Kept.
+//! * 8 bins instead of 16: build −5%, primary rays +1.7% instructions (997.2 M), SAH cost 19.70;
+//!   32 bins: SAH cost 22.17 against 22.16 on the 1M mesh, slower build. 16 is kept.
+//! * 1M build with direct leaves: 3.66 G instructions (3660 per triangle; 37% binning, most of
+//!   the rest the sweeps and partitions of the ~350k binary nodes).
+//! * Peak memory of `whitted render mesh_1m` (GNU time, max RSS): 202 MB → 177 MB (POV-Ray
+//!   252 MB), from not holding the 48 MB f64 box array.
+//! * Shadow rays on meshes now take [`TriMesh::any`] (render's `Shape::occludes`): 1630
+//!   instructions per shadow ray on the suite 100k mesh; the image is bit-identical.
+//! * Not done (measured to matter less than their cost here, or no time): quantised nodes
+//!   (traversal reads 224-byte nodes, ~12 per primary ray on the 100k mesh, 317 of the 1244
+//!   instructions per ray are the AVX slab tests, ~340 the leaves, ~80 the ray setup), ray
+//!   packets, pre-gathered triangle leaves, a partition pass in parallel at the root.
 
 mod aabb;
 mod build;
