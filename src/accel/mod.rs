@@ -86,12 +86,19 @@
 //!   of 99759 nodes, 47.6 instead of 50.4 bytes per triangle. Kept.
 //! * 8 bins instead of 16: build −5%, primary rays +1.7% instructions (997.2 M), SAH cost 19.70;
 //!   32 bins: SAH cost 22.17 against 22.16 on the 1M mesh, slower build. 16 is kept.
-//! * 1M build with direct leaves: 3.66 G instructions (3660 per triangle; 37% binning, most of
-//!   the rest the sweeps and partitions of the ~350k binary nodes).
-//! * Peak memory of `whitted render mesh_1m` (GNU time, max RSS): 202 MB → 177 MB (POV-Ray
+//! * Final (16-bin arrays again): suite 100k build 321.6 M instructions with direct leaves,
+//!   368.4 M with SAH leaves; 1M build 0.605 s CPU on one thread (loaded; `ACCEL_BUILD=1`,
+//!   which also prints the 8-bin and SAH-leaf variants). The 1M build with direct leaves and
+//!   32-bin arrays was 3.66 G instructions (3660 per triangle; 37% binning, most of the rest the
+//!   sweeps and partitions of the ~350k binary nodes; 6.5% the serial collapse into wide nodes,
+//!   which now runs over the root's subtrees in parallel).
+//! * Traversal, unchanged in kind: suite 100k primary rays 978.6 M instructions (1244 per ray),
+//!   shadow rays from their hits 813.0 M (1611 per ray); suite 1M primary 220 ns/ray, 4.54 M
+//!   rays/s/core (loaded; `ACCEL_CPU=1`).
+//! * Peak memory of `whitted render mesh_1m` (GNU time, max RSS): 202 MB → 172 MB (POV-Ray
 //!   252 MB), from not holding the 48 MB f64 box array.
-//! * Shadow rays on meshes now take [`TriMesh::any`] (render's `Shape::occludes`): 1630
-//!   instructions per shadow ray on the suite 100k mesh; the image is bit-identical.
+//! * Shadow rays on meshes now take [`TriMesh::any`] (render's `Shape::occludes`) instead of
+//!   the closest hit and its refinement; the image is bit-identical.
 //! * Not done (measured to matter less than their cost here, or no time): quantised nodes
 //!   (traversal reads 224-byte nodes, ~12 per primary ray on the 100k mesh, 317 of the 1244
 //!   instructions per ray are the AVX slab tests, ~340 the leaves, ~80 the ray setup), ray
