@@ -5,7 +5,8 @@
 use std::mem::MaybeUninit;
 
 use super::aabb::{Aabb, Ray, f32_down, f32_up, gamma};
-use super::build::{BNode, build_binary};
+use super::build::{BNode, Box32, BuildOptions, build_binary, root_bounds};
+use glam::DVec3;
 
 /// Children per node.
 pub(crate) const WIDTH: usize = 8;
@@ -79,11 +80,12 @@ impl Node8 {
         child: [0; WIDTH],
     };
 
-    /// Stores box `b` (relative to `frame`) and reference `child` in `slot`.
-    fn set(&mut self, slot: usize, b: &Aabb, child: u32, frame: &Frame) {
+    /// Stores box `b` (already relative to the frame centre) padded by the frame's padding, and
+    /// reference `child`, in `slot`.
+    fn set(&mut self, slot: usize, b: &Box32, child: u32, frame: &Frame) {
         for axis in 0..3 {
-            self.planes[2 * axis][slot] = f32_down(b.min[axis] - frame.centre[axis] - frame.pad);
-            self.planes[2 * axis + 1][slot] = f32_up(b.max[axis] - frame.centre[axis] + frame.pad);
+            self.planes[2 * axis][slot] = f32_down(f64::from(b.lo[axis]) - frame.pad);
+            self.planes[2 * axis + 1][slot] = f32_up(f64::from(b.hi[axis]) + frame.pad);
         }
         self.child[slot] = child;
     }
@@ -234,33 +236,55 @@ impl Bvh {
         Bvh::build_with_leaf(bounds, 4)
     }
 
-    /// [`Bvh::build`] taking the boxes by value: they are freed before the binary tree is
-    /// collapsed into wide nodes, which lowers the peak memory of building a big mesh.
+    /// [`Bvh::build`] taking the boxes by value (kept for callers that own them; the build copies
+    /// them into its own compact form either way).
     pub fn build_owned(bounds: Vec<Aabb>) -> Bvh {
-        Bvh::build_owned_with_leaf(bounds, 4)
+        Bvh::build_with_leaf(&bounds, 4)
     }
 
     /// [`Bvh::build_owned`] with leaves of at most `max_leaf` (clamped to 1..=8) primitives.
     pub fn build_owned_with_leaf(bounds: Vec<Aabb>, max_leaf: usize) -> Bvh {
-        let _timer = crate::stats::PhaseTimer::start(crate::stats::Phase::BuildBvh);
-        let built = build_binary(&bounds, max_leaf.clamp(1, MAX_LEAF));
-        drop(bounds);
-        Bvh::from_binary(built)
+        Bvh::build_with_leaf(&bounds, max_leaf)
     }
 
     /// [`Bvh::build`] with leaves of at most `max_leaf` (clamped to 1..=8) primitives.
     pub fn build_with_leaf(bounds: &[Aabb], max_leaf: usize) -> Bvh {
-        let _timer = crate::stats::PhaseTimer::start(crate::stats::Phase::BuildBvh);
-        Bvh::from_binary(build_binary(bounds, max_leaf.clamp(1, MAX_LEAF)))
+        let options = BuildOptions {
+            max_leaf,
+            ..BuildOptions::default()
+        };
+        Bvh::build_fn(bounds.len(), &|i| bounds[i], options)
     }
 
-    fn from_binary(built: super::build::Built) -> Bvh {
+    /// A BVH over `n` primitives whose boxes `bound(i)` are computed on demand (twice each), so
+    /// that no array of f64 boxes needs to exist: a 1M-triangle mesh saves 48 MB at its peak.
+    pub(crate) fn build_fn(
+        n: usize,
+        bound: &(impl Fn(usize) -> Aabb + Sync),
+        options: BuildOptions,
+    ) -> Bvh {
+        let _timer = crate::stats::PhaseTimer::start(crate::stats::Phase::BuildBvh);
+        let root = root_bounds(n, bound);
+        let frame = Frame::new(&root);
+        let options = BuildOptions {
+            max_leaf: options.max_leaf.clamp(1, MAX_LEAF),
+            ..options
+        };
+        let built = build_binary(n, bound, DVec3::from_array(frame.centre), options);
+        Bvh::from_binary(built, root, frame)
+    }
+
+    fn from_binary(built: super::build::Built, bounds: Aabb, frame: Frame) -> Bvh {
         let Some(root) = built.root else {
             return Bvh::default();
         };
-        let frame = Frame::new(root.bounds());
-        let mut nodes = Vec::with_capacity(built.order.len() / 12 + 1);
-        let top = collapse(&root, &mut nodes, &frame);
+        let (mut nodes, top) = if built.order.len() >= PARALLEL_COLLAPSE_MIN {
+            collapse_parallel(&root, &frame)
+        } else {
+            let mut nodes = Vec::with_capacity(built.order.len() / 12 + 1);
+            let top = collapse(&root, &mut nodes, &frame);
+            (nodes, top)
+        };
         let mut root_ref = 0;
         if is_leaf(top) {
             // Keep the traversal uniform: the root is always an inner node.
@@ -270,8 +294,7 @@ impl Bvh {
         } else {
             root_ref = top;
         }
-        let bounds = *root.bounds();
-        drop(root);
+        drop_tree(root, 0);
         nodes.shrink_to_fit();
         Bvh {
             nodes,
@@ -305,6 +328,43 @@ impl Bvh {
     /// Number of 8-wide nodes.
     pub fn node_count(&self) -> usize {
         self.nodes.len()
+    }
+
+    /// The SAH cost of the tree relative to one primitive test, for comparing builds: each
+    /// child box's area over the root's, times 1 for an inner child (one node test) or its count
+    /// for a leaf, summed.
+    #[doc(hidden)]
+    pub fn sah_cost(&self) -> f64 {
+        let area = |n: &Node8, c: usize| {
+            let e = |a: usize| f64::from(n.planes[2 * a + 1][c]) - f64::from(n.planes[2 * a][c]);
+            let (x, y, z) = (e(0), e(1), e(2));
+            if x < 0.0 || y < 0.0 || z < 0.0 {
+                0.0
+            } else {
+                2.0 * (x * y + y * z + z * x)
+            }
+        };
+        let Some(b) = self.bounds else { return 0.0 };
+        let root = b.surface_area();
+        if root <= 0.0 {
+            return 0.0;
+        }
+        let mut sum = 0.0;
+        for n in &self.nodes {
+            for c in 0..WIDTH {
+                let a = area(n, c);
+                if a == 0.0 {
+                    continue;
+                }
+                let r = n.child[c];
+                sum += a * if is_leaf(r) {
+                    leaf_range(r).1 as f64
+                } else {
+                    1.0
+                };
+            }
+        }
+        1.0 + sum / root
     }
 
     /// Takes the primitive order out, for a caller that permutes its primitives into leaf order
@@ -487,11 +547,25 @@ fn has_avx2() -> bool {
 /// its child reference. Each wide node takes a binary node's children and keeps opening the
 /// largest inner one among them until it has eight.
 fn collapse(node: &BNode, nodes: &mut Vec<Node8>, frame: &Frame) -> u32 {
-    let kids = match node {
+    let group = match node {
         BNode::Leaf { start, count, .. } => return leaf_ref(*start, *count),
-        BNode::Inner { kids, .. } => kids,
+        BNode::Inner { kids, .. } => wide_group(kids),
     };
-    let mut group: Vec<&BNode> = vec![&kids[0], &kids[1]];
+    let index = nodes.len();
+    nodes.push(Node8::EMPTY);
+    for (slot, kid) in group.into_iter().enumerate() {
+        let r = collapse(kid, nodes, frame);
+        let b = *kid.bounds();
+        nodes[index].set(slot, &b, r, frame);
+    }
+    index as u32
+}
+
+/// The binary descendants that become the children of one wide node: starting from `kids`, the
+/// largest inner one is opened until there are eight.
+fn wide_group(kids: &[BNode; 2]) -> Vec<&BNode> {
+    let mut group: Vec<&BNode> = Vec::with_capacity(WIDTH);
+    group.extend([&kids[0], &kids[1]]);
     while group.len() < WIDTH {
         let widest = group
             .iter()
@@ -509,14 +583,91 @@ fn collapse(node: &BNode, nodes: &mut Vec<Node8>, frame: &Frame) -> u32 {
         group.push(&kids[0]);
         group.push(&kids[1]);
     }
-    let index = nodes.len();
-    nodes.push(Node8::EMPTY);
-    for (slot, kid) in group.into_iter().enumerate() {
-        let r = collapse(kid, nodes, frame);
-        let b = *kid.bounds();
-        nodes[index].set(slot, &b, r, frame);
+    group
+}
+
+/// Trees over at least this many primitives are collapsed in parallel.
+const PARALLEL_COLLAPSE_MIN: usize = 1 << 15;
+
+/// Number of wide nodes [`collapse`] emits for `node`.
+fn wide_count(node: &BNode) -> usize {
+    match node {
+        BNode::Leaf { .. } => 0,
+        BNode::Inner { kids, .. } => {
+            1 + wide_group(kids).into_iter().map(wide_count).sum::<usize>()
+        }
     }
-    index as u32
+}
+
+/// [`collapse`] into a slice of exactly the right length, whose first node has index `base`.
+fn collapse_into(
+    node: &BNode,
+    out: &mut [Node8],
+    len: &mut usize,
+    base: u32,
+    frame: &Frame,
+) -> u32 {
+    let group = match node {
+        BNode::Leaf { start, count, .. } => return leaf_ref(*start, *count),
+        BNode::Inner { kids, .. } => wide_group(kids),
+    };
+    let index = *len;
+    out[index] = Node8::EMPTY;
+    *len += 1;
+    for (slot, kid) in group.into_iter().enumerate() {
+        let r = collapse_into(kid, out, len, base, frame);
+        let b = *kid.bounds();
+        out[index].set(slot, &b, r, frame);
+    }
+    base + index as u32
+}
+
+/// [`collapse`] of the whole tree with the root's children collapsed in parallel, each into
+/// its own part of one array (sized by a counting pass, so the nodes exist once): the same wide
+/// tree (the same children in the same slots) in a different node order, whatever the thread
+/// count. Returns the nodes and the root's reference.
+fn collapse_parallel(root: &BNode, frame: &Frame) -> (Vec<Node8>, u32) {
+    use rayon::prelude::*;
+    let group = match root {
+        BNode::Leaf { start, count, .. } => return (Vec::new(), leaf_ref(*start, *count)),
+        BNode::Inner { kids, .. } => wide_group(kids),
+    };
+    let counts: Vec<usize> = group.par_iter().map(|kid| wide_count(kid)).collect();
+    let total = 1 + counts.iter().sum::<usize>();
+    let mut nodes = vec![Node8::EMPTY; total];
+    let (head, mut rest) = nodes.split_at_mut(1);
+    let mut parts = Vec::with_capacity(group.len());
+    let mut base = 1u32;
+    for (&kid, &count) in group.iter().zip(&counts) {
+        let (part, tail) = rest.split_at_mut(count);
+        parts.push((kid, part, base));
+        base += count as u32;
+        rest = tail;
+    }
+    let refs: Vec<u32> = parts
+        .into_par_iter()
+        .map(|(kid, part, base)| {
+            let mut len = 0;
+            let r = collapse_into(kid, part, &mut len, base, frame);
+            debug_assert_eq!(len, part.len());
+            r
+        })
+        .collect();
+    for (slot, (kid, r)) in group.iter().zip(refs).enumerate() {
+        head[0].set(slot, kid.bounds(), r, frame);
+    }
+    (nodes, 0)
+}
+
+/// Drops the binary tree, its top levels' subtrees in parallel (freeing a 1M-primitive tree is
+/// a few hundred thousand deallocations).
+fn drop_tree(node: BNode, depth: u32) {
+    if depth < 4
+        && let BNode::Inner { kids, .. } = node
+    {
+        let [a, b] = *kids;
+        rayon::join(|| drop_tree(a, depth + 1), || drop_tree(b, depth + 1));
+    }
 }
 
 /// A slab test of one ray against the eight boxes of a node: entry distances (rounded down to
@@ -797,10 +948,28 @@ fn closest_impl<T: SlabTest, F: ClosestLeaf>(
                     cur = node.child[first];
                     continue;
                 }
-                // Two or more children: sort them by entry distance (insertion sort, at most 8).
+                let second = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                if mask == 0 {
+                    // Two children (the commonest case after one): the nearer first, the first
+                    // of equals first, as the sort below would.
+                    let (a, b) = (
+                        (node.child[first], near[first]),
+                        (node.child[second], near[second]),
+                    );
+                    let (next, later) = if b.1 < a.1 { (b, a) } else { (a, b) };
+                    stack.push(later);
+                    cur = next.0;
+                    continue;
+                }
+                // Three or more children: sort them by entry distance (insertion sort, at most 8).
                 let mut hits = [(0u32, 0.0f32); WIDTH];
                 hits[0] = (node.child[first], near[first]);
-                let mut k = 1;
+                hits[1] = (node.child[second], near[second]);
+                if hits[1].1 < hits[0].1 {
+                    hits.swap(0, 1);
+                }
+                let mut k = 2;
                 while mask != 0 {
                     let c = mask.trailing_zeros() as usize;
                     mask &= mask - 1;
