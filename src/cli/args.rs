@@ -98,8 +98,8 @@ pub struct RenderArgs {
     #[arg(long)]
     pub samples: Option<u32>,
     /// With whitted's sampling: aim at an image FLIP of about E against a converged image; each
-    /// pixel stops once the spread of its sample blocks says it is there, checked after 32, 64,
-    /// 128, ... samples (INI: Target_Error=E). E.g. 0.01.
+    /// pixel stops once the spread of its sample blocks says it is there, checked after 8, 16,
+    /// 32, ... samples (INI: Target_Error=E). E.g. 0.01.
     #[arg(long)]
     pub target_error: Option<f64>,
     /// With whitted's sampling: the scramble seed (INI: Sobol_Seed=S). Images with different seeds

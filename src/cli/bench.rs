@@ -128,7 +128,50 @@ fn povray_args(scene: &Path, out: &Path, w: u32, h: u32) -> Vec<std::ffi::OsStri
     .collect()
 }
 
+/// whitted's sampling mode on a suite scene, when it is not POV-Ray's: the extra `render`
+/// arguments and the note the table gives. On `area_focal` (an 8×8 jittered area light and
+/// 20 blur samples) the Sobol mode at 8 samples per pixel is the least that reaches POV-Ray's
+/// FLIP against a converged image (at 512x384: 6 samples FLIP 0.0258, 8 samples 0.0218,
+/// POV-Ray 0.0223; docs/sampling/README.md).
+fn whitted_mode(scene: &str) -> Option<(&'static [&'static str], &'static str)> {
+    match scene {
+        "area_focal" => Some((
+            &["--samples", "8"],
+            "whitted: Sobol mode, --samples 8 (pixel, lens and light sampled together)",
+        )),
+        _ => None,
+    }
+}
+
+/// The reference of a scene when it is not POV-Ray's 2× render: whitted's `render` arguments.
+///
+/// On `area_focal` POV-Ray's 2× render is not converged, and its error is correlated with
+/// POV-Ray's 1× image: both sample every pixel's lens at the same 20 points of a fixed
+/// hexagonal pattern (jittered little), so both show the same ghosts of in-focus detail. At
+/// 512x384 it lies FLIP 0.0186 from a 128-sample Sobol image, as far as POV-Ray's 1× image lies
+/// from that (0.0223), while POV-Ray's 1× image is only 0.0173 from it. The reference is
+/// therefore whitted's Sobol mode at 64 samples per pixel with a seed of its own (its noise is
+/// independent of the measured images'); POV-Ray's and whitted's own converged references agree
+/// to FLIP 0.011 on the comparable `bench-sampling` scene. The FLIP against POV-Ray's 2×
+/// render is still given in the note.
+fn sobol_reference(scene: &str) -> Option<&'static [&'static str]> {
+    match scene {
+        "area_focal" => Some(&["--samples", "64", "--seed", "7919"]),
+        _ => None,
+    }
+}
+
 fn whitted_args(scene: &Path, out: &Path, w: u32, h: u32) -> Vec<std::ffi::OsString> {
+    let mut v = whitted_base_args(scene, out, w, h);
+    let name = scene.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+    if let Some((extra, _)) = whitted_mode(name) {
+        v.extend(extra.iter().map(Into::into));
+    }
+    v
+}
+
+/// `whitted render` at `w × h` on 2 threads, in POV-Ray's sampling mode.
+fn whitted_base_args(scene: &Path, out: &Path, w: u32, h: u32) -> Vec<std::ffi::OsString> {
     let mut v: Vec<std::ffi::OsString> = vec!["render".into(), scene.into()];
     for a in [
         "--width".to_string(),
@@ -185,6 +228,9 @@ fn bench_scene(
         note: String::new(),
     };
     let mut notes = Vec::new();
+    if let Some((_, note)) = whitted_mode(scene.name) {
+        notes.push(note.to_string());
+    }
 
     // The reference first, so that both renderers are scored against the same image.
     let mut reference = None;
@@ -197,6 +243,26 @@ fn bench_scene(
             },
             Ok(r) => notes.push(format!("POV-Ray reference failed ({:?})", r.code)),
             Err(e) => notes.push(format!("POV-Ray reference: {e}")),
+        }
+    }
+    let mut povray_2x = None;
+    if let Some(extra) = sobol_reference(scene.name) {
+        let png = args.out.join(format!("{}.sobol-reference.png", scene.name));
+        let mut a = whitted_base_args(&pov, &png, w, h);
+        a.extend(extra.iter().map(Into::into));
+        match run_measured(exe, &a) {
+            Ok(RunStats { code: Some(0), .. }) => match load(&png) {
+                Ok(img) => {
+                    notes.push(format!(
+                        "reference: whitted {} (POV-Ray's 2x render is not converged here)",
+                        extra.join(" ")
+                    ));
+                    povray_2x = std::mem::replace(&mut reference, Some(img));
+                }
+                Err(e) => notes.push(format!("Sobol reference unreadable: {e}")),
+            },
+            Ok(r) => notes.push(format!("Sobol reference failed ({:?})", r.code)),
+            Err(e) => notes.push(format!("Sobol reference: {e}")),
         }
     }
 
@@ -232,6 +298,16 @@ fn bench_scene(
             }
             Err(e) => notes.push(format!("POV-Ray: {e}")),
         }
+    }
+    if povray_2x.is_some() {
+        let f = |png: &Path| {
+            flip_against(povray_2x.as_ref(), png).map_or("–".into(), |f| format!("{f:.4}"))
+        };
+        notes.push(format!(
+            "FLIP against POV-Ray's 2x render: whitted {}, POV-Ray {}",
+            f(&whitted_png),
+            f(&povray_png)
+        ));
     }
     row.note = notes.join("; ");
     Ok(row)

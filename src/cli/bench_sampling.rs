@@ -2,11 +2,21 @@
 //! both with anti-aliasing — POV-Ray across its quality settings against whitted's Sobol mode.
 //!
 //! For each of three scenes of our own (written to the output folder), whitted renders a
-//! very-high-sample reference; then every configuration of each renderer runs as a separate
-//! process (wall time of the whole run, 2 threads) writing a 16-bit PNG, and the image is compared
-//! with the reference: FLIP mean (display-encoded) and relMSE on linear values
-//! (`mean((x − ref)² / (ref² + 0.01))`). The report is a Markdown table and an SVG plot of error
-//! against time, with the time whitted needs to reach each POV-Ray configuration's error.
+//! very-high-sample reference, and POV-Ray a second one (at 4× the size with its highest settings,
+//! box-filtered down); the FLIP between the two says whether both renderers converge to the same
+//! image. Then every configuration of each renderer runs as a separate process (wall time of the
+//! whole run, 2 threads) writing a 16-bit PNG, and the image is compared with the references: FLIP
+//! mean (display-encoded) and relMSE on linear values (`mean((x − ref)² / (ref² + 0.01))`). The
+//! report is a Markdown table and an SVG plot of error against time, with the time whitted needs
+//! to reach each POV-Ray configuration's error.
+//!
+//! The area light's axes are written as `2.5·(n−1)/n` for POV-Ray's `n × n` jittered grid (`n` a
+//! power of two): POV-Ray jitters every grid position by up to half a cell, so the corner samples
+//! reach half a cell past the axes and the grid covers `n/(n−1)` of them. Scaled so, every POV-Ray
+//! setting samples the same 2.5 × 2.5 square uniformly and converges to the same image, which is
+//! the image whitted's Sobol mode converges to (it follows POV-Ray's grid limit, see
+//! `AreaLight::grid_limit_offset`). Unscaled, a 2×2 grid would light the scene from a square twice
+//! as wide as an 8×8 grid's.
 
 use std::ffi::OsString;
 use std::fmt::Write as _;
@@ -17,7 +27,7 @@ use std::time::{Duration, Instant};
 use clap::Args;
 
 use crate::compare::flip::flip;
-use crate::compare::image::{Image, load};
+use crate::compare::image::{Image, box_downsample_linear, load};
 use crate::compare::srgb;
 
 /// Options of `whitted bench-sampling`.
@@ -77,7 +87,12 @@ struct Study {
     /// which ignores the grid sizes and blur settings; light and lens are the same).
     scene: fn(&PovSetting) -> String,
     povray: Vec<PovSetting>,
+    /// POV-Ray's reference setting, rendered at [`POVRAY_REFERENCE_SCALE`] times the size.
+    reference: PovSetting,
 }
+
+/// POV-Ray's reference is rendered at this many times the size and box-filtered down.
+const POVRAY_REFERENCE_SCALE: u32 = 4;
 
 /// The reference's scramble seed: different from the measured images' (0), so that its own
 /// remaining noise is independent of theirs.
@@ -93,9 +108,16 @@ fn objects() -> &'static str {
      cylinder { <2.6, 0, -1.8>, <2.6, 2.2, -1.8>, 0.25 pigment { color rgb 0.9 } }\n"
 }
 
+/// Side of the square the area light's samples cover.
+const LIGHT_SIZE: f64 = 2.5;
+
+/// The area light for POV-Ray's `n × n` jittered grid, its axes shortened to `(n−1)/n` of
+/// [`LIGHT_SIZE`] so that the jittered grid covers exactly `LIGHT_SIZE` (module docs).
 fn area_light(n: u32) -> String {
+    let n = n.max(2);
+    let side = LIGHT_SIZE * f64::from(n - 1) / f64::from(n);
     format!(
-        "light_source {{ <-3, 6, -4> color rgb 1 area_light <2.5, 0, 0>, <0, 0, 2.5>, {n}, {n} jitter adaptive 1 }}\n\
+        "light_source {{ <-3, 6, -4> color rgb 1 area_light <{side}, 0, 0>, <0, 0, {side}>, {n}, {n} jitter adaptive 1 }}\n\
          light_source {{ <4, 5, -6> color rgb 0.25 shadowless }}\n"
     )
 }
@@ -144,6 +166,7 @@ fn studies(big: bool) -> Vec<Study> {
         pov(4, 0, None, Some(0.1)),
         pov(8, 0, None, Some(0.1)),
         pov(16, 0, None, Some(0.05)),
+        pov(16, 0, None, Some(0.0)),
     ];
     let mut focal = vec![
         pov(1, 7, None, None),
@@ -154,15 +177,16 @@ fn studies(big: bool) -> Vec<Study> {
         pov(1, 300, Some(1e-4), None),
     ];
     let mut both = vec![
-        pov(3, 7, None, Some(0.3)),
-        pov(5, 19, None, Some(0.3)),
+        pov(2, 7, None, None),
+        pov(4, 7, None, Some(0.3)),
+        pov(4, 19, None, Some(0.3)),
         pov(8, 37, None, Some(0.1)),
         pov(8, 100, Some(1e-3), Some(0.1)),
     ];
     if big {
         area.extend([pov(16, 0, None, None), pov(32, 0, None, Some(0.02))]);
         focal.push(pov(1, 1000, Some(1e-5), None));
-        both.push(pov(12, 300, Some(1e-4), Some(0.05)));
+        both.push(pov(16, 300, Some(1e-4), Some(0.05)));
     }
     vec![
         Study {
@@ -170,18 +194,21 @@ fn studies(big: bool) -> Vec<Study> {
             about: "soft shadows from a 2.5 x 2.5 area light",
             scene: area_scene,
             povray: area,
+            reference: pov(32, 0, None, Some(0.0)),
         },
         Study {
             name: "focal_blur",
             about: "depth of field, aperture 0.5",
             scene: focal_scene,
             povray: focal,
+            reference: pov(1, 1000, Some(1e-5), None),
         },
         Study {
             name: "area_focal_aa",
             about: "area light, focal blur and anti-aliasing together",
             scene: both_scene,
             povray: both,
+            reference: pov(16, 300, Some(1e-4), None),
         },
     ]
 }
@@ -189,17 +216,19 @@ fn studies(big: bool) -> Vec<Study> {
 /// whitted's ladder: fixed sample counts, then target errors (with 4096 samples at most).
 fn whitted_ladder(big: bool) -> Vec<(u32, Option<f64>)> {
     let mut v = vec![
+        (1, None),
+        (2, None),
         (4, None),
+        (8, None),
         (16, None),
         (64, None),
-        (256, None),
-        (4096, Some(0.04)),
+        (4096, Some(0.03)),
         (4096, Some(0.02)),
-        (4096, Some(0.01)),
-        (4096, Some(0.005)),
+        (4096, Some(0.015)),
     ];
     if big {
-        v.push((1024, None));
+        // Low targets cost many samples (see `sobol::threshold_for`).
+        v.extend([(256, None), (1024, None), (4096, Some(0.01))]);
     }
     v
 }
@@ -212,6 +241,8 @@ struct Point {
     wall: f64,
     flip: f64,
     rel_mse: f64,
+    /// FLIP against POV-Ray's reference (`None` without one).
+    flip_povray_ref: Option<f64>,
 }
 
 fn find_povray() -> Option<PathBuf> {
@@ -300,20 +331,50 @@ fn povray_args(scene: &Path, out: &Path, w: u32, h: u32, aa: Option<f64>) -> Vec
         "+FN16".into(),
     ];
     match aa {
-        Some(t) => v.push(format!("+A{t}")),
+        // `{:?}` keeps the decimal point (POV-Ray rejects `+A0`).
+        Some(t) => v.push(format!("+A{t:?}")),
         None => v.push("-A".into()),
     }
     v.into_iter().map(Into::into).collect()
 }
 
-/// FLIP mean and relMSE (linear) of `test` against `reference`.
-fn errors(reference: &Image, test: &Path) -> Result<(f64, f64), String> {
-    let image = load(test).map_err(|e| e.to_string())?;
-    let f = flip(reference, &image)
-        .ok_or_else(|| format!("{}: size differs from the reference", test.display()))?
+/// FLIP mean of `test` against `reference`.
+fn flip_mean(reference: &Image, test: &Image) -> Result<f64, String> {
+    Ok(flip(reference, test)
+        .ok_or("image size differs from the reference")?
         .stats()
-        .mean;
-    Ok((f, rel_mse(reference, &image)))
+        .mean)
+}
+
+/// FLIP mean and relMSE (linear) of `test` against `reference`, and FLIP against POV-Ray's
+/// reference if there is one.
+fn errors(
+    reference: &Image,
+    povray_reference: Option<&Image>,
+    test: &Path,
+) -> Result<(f64, f64, Option<f64>), String> {
+    let image = load(test).map_err(|e| format!("{}: {e}", test.display()))?;
+    let f = flip_mean(reference, &image)?;
+    let fp = povray_reference.map(|r| flip_mean(r, &image)).transpose()?;
+    Ok((f, rel_mse(reference, &image), fp))
+}
+
+/// POV-Ray's reference: `setting` at [`POVRAY_REFERENCE_SCALE`] times the size, box-filtered
+/// down on linear values and written as a 16-bit PNG; its wall time.
+fn povray_reference(
+    povray: &Path,
+    scene: &Path,
+    out: &Path,
+    (w, h): (u32, u32),
+    aa: Option<f64>,
+) -> Result<(Image, f64), String> {
+    let big = out.with_extension("4x.png");
+    let k = POVRAY_REFERENCE_SCALE;
+    let t = timed(povray, &povray_args(scene, &big, w * k, h * k, aa))?;
+    let image = load(&big).map_err(|e| e.to_string())?;
+    let small = box_downsample_linear(&image, k);
+    small.save_rgb16(out).map_err(|e| e.to_string())?;
+    Ok((small, t.as_secs_f64()))
 }
 
 /// `mean((x − r)² / (r² + 0.01))` over pixels and channels, on linear values.
@@ -359,9 +420,9 @@ fn markdown(name: &str, about: &str, points: &[Point], summary: &mut String) -> 
     let _ = writeln!(s, "### {name}: {about}\n");
     let _ = writeln!(
         s,
-        "| renderer | setting | wall s | FLIP | relMSE | whitted s at this FLIP | ratio | whitted s at this relMSE | ratio |"
+        "| renderer | setting | wall s | FLIP | relMSE | FLIP vs POV-Ray's reference | whitted s at this FLIP | ratio | whitted s at this relMSE | ratio |"
     );
-    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     let mut ratios = Vec::new();
     let equal =
         |p: &Point, key: fn(&Point) -> f64, ratios: Option<&mut Vec<f64>>| match whitted_time_for(
@@ -385,9 +446,10 @@ fn markdown(name: &str, about: &str, points: &[Point], summary: &mut String) -> 
         } else {
             " |  |  | ".to_string()
         };
+        let fp = p.flip_povray_ref.map_or("-".into(), |f| format!("{f:.4}"));
         let _ = writeln!(
             s,
-            "| {} | {} | {:.3} | {:.4} | {:.5} | {cols} |",
+            "| {} | {} | {:.3} | {:.4} | {:.5} | {fp} | {cols} |",
             p.renderer, p.setting, p.wall, p.flip, p.rel_mse
         );
     }
@@ -550,6 +612,31 @@ fn svg(panels: &[(String, Vec<Point>)]) -> String {
     s
 }
 
+/// The 1-, 5- and 15-minute load averages (`/proc/loadavg`), or "unknown".
+fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .ok()
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| "unknown".into())
+}
+
+/// A POV-Ray setting as the table shows it.
+fn setting_name(study: &str, c: &PovSetting) -> String {
+    let mut setting = Vec::new();
+    if study != "focal_blur" {
+        setting.push(format!("area {0}x{0}", c.area));
+    }
+    if c.blur > 0 {
+        setting.push(format!("blur_samples {}", c.blur));
+    }
+    if let Some(v) = c.variance {
+        setting.push(format!("variance {v}"));
+    }
+    setting.push(c.aa.map_or("-A".into(), |t| format!("+A{t}")));
+    setting.join(", ")
+}
+
 /// Runs the study.
 pub fn run(args: &BenchSamplingArgs) -> ExitCode {
     let (w, h) = if args.big && args.width == 160 && args.height == 120 {
@@ -598,10 +685,11 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
     };
     let mut report = format!(
         "## Error against time ({w}x{h}, 2 threads, wall time the median of {} runs; reference: whitted, {} Sobol samples per pixel)\n\n\
-         Start-up (an empty scene at 1x1): whitted {whitted_start:.3} s, POV-Ray {}.\n\n",
+         Start-up (an empty scene at 1x1): whitted {whitted_start:.3} s, POV-Ray {}. Load average at the start: {}.\n\n",
         args.repeats.max(1),
         args.reference_samples,
-        povray_start.map_or("not run".to_string(), |t| format!("{t:.3} s"))
+        povray_start.map_or("not run".to_string(), |t| format!("{t:.3} s")),
+        load_average()
     );
     let mut summary = String::from(
         "| scene | best POV-Ray setting | POV-Ray time / whitted time at its FLIP | smallest ratio over POV-Ray settings | median ratio |\n|---|---|---:|---:|---:|\n",
@@ -636,6 +724,25 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
         )?;
         eprintln!("  reference: {:.1} s", t.as_secs_f64());
         let reference = load(&refpath).map_err(|e| e.to_string())?;
+        let mut pov_reference = None;
+        if let Some(pov) = &povray {
+            let scene = out.join(format!("{}-povray-reference.pov", st.name));
+            std::fs::write(&scene, (st.scene)(&st.reference)).map_err(|e| e.to_string())?;
+            let img = out.join(format!("{}-povray-reference.png", st.name));
+            let (image, t) = povray_reference(pov, &scene, &img, (w, h), st.reference.aa)?;
+            let f = flip_mean(&reference, &image)?;
+            let r = rel_mse(&reference, &image);
+            eprintln!("  POV-Ray reference: {t:.1} s, FLIP {f:.4} against whitted's");
+            let _ = writeln!(
+                report,
+                "{}: POV-Ray's reference ({}, {k}x size box-filtered down, {t:.0} s) against whitted's: \
+                 FLIP {f:.4}, relMSE {r:.5}.\n",
+                st.name,
+                setting_name(st.name, &st.reference),
+                k = POVRAY_REFERENCE_SCALE,
+            );
+            pov_reference = Some(image);
+        }
         let mut points = Vec::new();
         if let Some(pov) = &povray {
             for (k, c) in st.povray.iter().enumerate() {
@@ -643,24 +750,14 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
                 std::fs::write(&scene, (st.scene)(c)).map_err(|e| e.to_string())?;
                 let img = out.join(format!("{}-pov{k}.png", st.name));
                 let wall = median_timed(pov, &povray_args(&scene, &img, w, h, c.aa), args.repeats)?;
-                let (f, r) = errors(&reference, &img)?;
-                let mut setting = Vec::new();
-                if st.name != "focal_blur" {
-                    setting.push(format!("area {0}x{0}", c.area));
-                }
-                if c.blur > 0 {
-                    setting.push(format!("blur_samples {}", c.blur));
-                }
-                if let Some(v) = c.variance {
-                    setting.push(format!("variance {v}"));
-                }
-                setting.push(c.aa.map_or("-A".into(), |t| format!("+A{t}")));
+                let (f, r, fp) = errors(&reference, pov_reference.as_ref(), &img)?;
                 let p = Point {
                     renderer: "povray",
-                    setting: setting.join(", "),
+                    setting: setting_name(st.name, c),
                     wall,
                     flip: f,
                     rel_mse: r,
+                    flip_povray_ref: fp,
                 };
                 eprintln!("  povray {}: {:.3} s FLIP {:.4}", p.setting, p.wall, p.flip);
                 points.push(p);
@@ -673,7 +770,7 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
                 &whitted_args(&wscene, &img, (w, h), (samples, target, 0)),
                 args.repeats,
             )?;
-            let (f, r) = errors(&reference, &img)?;
+            let (f, r, fp) = errors(&reference, pov_reference.as_ref(), &img)?;
             let setting = match target {
                 Some(e) => format!("--target-error {e} (max {samples})"),
                 None => format!("--samples {samples}"),
@@ -684,6 +781,7 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
                 wall,
                 flip: f,
                 rel_mse: r,
+                flip_povray_ref: fp,
             };
             eprintln!(
                 "  whitted {}: {:.3} s FLIP {:.4}",
@@ -696,6 +794,7 @@ fn study(args: &BenchSamplingArgs, w: u32, h: u32) -> Result<(), String> {
     }
     report.push_str("### Summary (ratio = POV-Ray's wall time / whitted's at the same FLIP)\n\n");
     report.push_str(&summary);
+    let _ = writeln!(report, "\nLoad average at the end: {}.", load_average());
     print!("{report}");
     std::fs::write(out.join("sampling.md"), &report)
         .and_then(|_| std::fs::write(out.join("sampling.svg"), svg(&panels)))
@@ -719,6 +818,7 @@ mod tests {
             wall,
             flip,
             rel_mse: flip,
+            flip_povray_ref: None,
         }
     }
 

@@ -109,6 +109,21 @@ impl AreaLight {
         self.offset(axes, s.x, s.y)
     }
 
+    /// Offset from the centre of the point `s ∈ [0,1)²` mapped onto the distribution of
+    /// positions that POV-Ray's fully subdivided grid converges to: along each axis, grid position
+    /// `k` carries its subdivision weight (uniform for power-of-two sizes, halved at the seams
+    /// otherwise, see [`adaptive_average`]) and, with `jitter`, spreads uniformly over
+    /// `k ± ½` cells, so a jittered `n`-sample axis covers `n/(n−1)` of its length (the grid's
+    /// corner samples jitter past the ends). Without jitter the positions are the grid points
+    /// themselves. Uniform points `s` therefore converge to the image POV-Ray's grid converges
+    /// to, which is what a sampler replacing the grid must reproduce; the map is monotone within
+    /// each subdivision cell, so stratified `s` stay stratified.
+    pub fn grid_limit_offset(&self, axes: (DVec3, DVec3), s: DVec2) -> DVec3 {
+        let gu = grid_limit_coordinate(self.size1, self.jitter, s.x);
+        let gv = grid_limit_coordinate(self.size2, self.jitter, s.y);
+        self.grid_offset(axes, gu, gv)
+    }
+
     /// Offset for grid coordinates scaled to `[0,1]` along each axis.
     fn offset(&self, (a1, a2): (DVec3, DVec3), tu: f64, tv: f64) -> DVec3 {
         if self.circular {
@@ -133,6 +148,37 @@ impl AreaLight {
     }
 }
 
+/// The grid coordinate (`0..n−1`, fractional when jittered) for `s ∈ [0,1)` along an axis of `n`
+/// positions, following [`adaptive_average`]'s full subdivision: a span wider than one cell
+/// halves (both halves share the middle position when the span is even) and a span of one cell
+/// gives each end half of its weight. Descending that tree with `s` picks a position with
+/// probability equal to its weight in `O(log n)`; the rest of `s` places the jitter.
+fn grid_limit_coordinate(n: u32, jitter: bool, s: f64) -> f64 {
+    if n <= 1 {
+        return 0.0;
+    }
+    let (mut a, mut b) = (0u32, n - 1);
+    let mut s = s.clamp(0.0, 1.0);
+    let half = |s: &mut f64| -> bool {
+        let low = *s < 0.5;
+        *s = if low { *s * 2.0 } else { *s * 2.0 - 1.0 };
+        low
+    };
+    while b - a > 1 {
+        if half(&mut s) {
+            b = (a + b) / 2;
+        } else {
+            a = (a + b).div_ceil(2);
+        }
+    }
+    let k = if a == b || half(&mut s) { a } else { b };
+    if jitter {
+        f64::from(k) + s.min(1.0 - f64::EPSILON) - 0.5
+    } else {
+        f64::from(k)
+    }
+}
+
 /// `|Δr| + |Δg| + |Δb|`.
 fn colour_distance(a: DVec3, b: DVec3) -> f64 {
     (a - b).abs().element_sum()
@@ -153,7 +199,10 @@ pub fn adaptive_average(
     mut sample: impl FnMut(u32, u32) -> DVec3,
 ) -> DVec3 {
     let (n1, n2) = (n1.max(1), n2.max(1));
-    let mut grid = vec![None; n1 as usize * n2 as usize];
+    // On the stack up to 8×8 (the shading point's samples; a heap vector per shading point cost
+    // about 2% of an 8×8 area-light render, callgrind).
+    let mut grid: smallvec::SmallVec<[Option<DVec3>; 64]> =
+        smallvec::smallvec![None; n1 as usize * n2 as usize];
     let mut ctx = Subdivision {
         n2,
         adaptive,
@@ -314,6 +363,49 @@ mod tests {
         // of the level-1 quadrants); the dark corner weighs ¼·¼·¼.
         assert_eq!(avg, DVec3::splat(1.0 - 1.0 / 64.0));
         assert_eq!(calls, 14);
+    }
+
+    /// The limit map picks grid position `k` with exactly its subdivision weight, for power-of-two
+    /// and other sizes, and jitters within `k ± ½`.
+    #[test]
+    fn grid_limit_follows_the_subdivision_weights() {
+        for n in [2u32, 3, 5, 6, 8, 9, 16] {
+            let w = weights(n, 1, 100);
+            let m = 1 << 14;
+            let mut hits = vec![0u32; n as usize];
+            for i in 0..m {
+                let s = (f64::from(i) + 0.5) / f64::from(m);
+                let g = grid_limit_coordinate(n, false, s);
+                assert_eq!(g.fract(), 0.0);
+                hits[g as usize] += 1;
+                let j = grid_limit_coordinate(n, true, s);
+                assert!((j - g).abs() <= 0.5, "{n} {s} {g} {j}");
+            }
+            for k in 0..n as usize {
+                let got = f64::from(hits[k]) / f64::from(m);
+                assert!((got - w[k]).abs() < 1e-3, "n {n} k {k}: {got} vs {}", w[k]);
+            }
+        }
+        assert_eq!(grid_limit_coordinate(1, true, 0.7), 0.0);
+    }
+
+    /// A jittered power-of-two grid converges to a uniform light `n/(n−1)` times the written size.
+    #[test]
+    fn jittered_grid_limit_is_wider_than_the_axes() {
+        let mut a = light(8, 8, false, false);
+        a.jitter = true;
+        let ax = a.axes(DVec3::Y);
+        let lo = a.grid_limit_offset(ax, DVec2::new(0.0, 0.0));
+        let hi = a.grid_limit_offset(ax, DVec2::new(1.0 - 1e-12, 1.0 - 1e-12));
+        // axis1 is 2 long: the samples span 2·8/7.
+        assert!(
+            (lo.x + 8.0 / 7.0).abs() < 1e-9 && (hi.x - 8.0 / 7.0).abs() < 1e-9,
+            "{lo} {hi}"
+        );
+        assert!((lo.z + 16.0 / 7.0).abs() < 1e-9, "{lo}");
+        // Uniform: the mid-point of s is the centre and a quarter of s lies a quarter along.
+        let q = a.grid_limit_offset(ax, DVec2::new(0.25, 0.5));
+        assert!((q.x + 8.0 / 7.0 / 2.0).abs() < 1e-9, "{q}");
     }
 
     #[test]

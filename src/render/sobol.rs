@@ -12,7 +12,7 @@
 //! consecutive blocks of equal power-of-two size (each block is itself a scrambled net), and the
 //! spread of the block means gives the standard error of the pixel's mean. That error is taken
 //! to display space (gamma 2.2, through the slope over ± one standard error) and the pixel stops
-//! once it is below a threshold derived from the target; checks come after 32, 64, 128, …
+//! once it is below a threshold derived from the target; checks come after 8, 16, 32, …
 //! samples. The threshold is calibrated so that the image's FLIP against a converged reference
 //! comes out near the target (see [`threshold_for`]).
 
@@ -34,8 +34,10 @@ pub struct SobolOptions {
     pub seed: u32,
 }
 
-/// Samples before the first stopping test.
-const MIN_ADAPTIVE: u32 = 32;
+/// Samples before the first stopping test. With 8 the blocks hold one sample each, and the
+/// spread of independent-looking samples overestimates a stratified mean's error, which errs on
+/// the side of more samples; flat pixels (every sample alike) stop here.
+const MIN_ADAPTIVE: u32 = 8;
 /// Blocks whose means estimate the error (a power of two).
 pub const BLOCKS: usize = 8;
 /// Largest sample index the Sobol generator supports.
@@ -58,11 +60,9 @@ pub(crate) fn light_seed(seed: u32, k: usize) -> u32 {
 
 /// 2-D light sample `i` for area light `k` of the pixel with `seed`, in [0, 1)².
 pub fn light_point(i: u32, seed: u32, k: usize) -> DVec2 {
-    let s = light_seed(seed, k);
-    DVec2::new(
-        f64::from(sobol_burley::sample(i, 0, s)),
-        f64::from(sobol_burley::sample(i, 1, s)),
-    )
+    // One 4-D evaluation (SIMD) costs about what one dimension does; two dimensions are used.
+    let u = sobol_burley::sample_4d(i, 0, light_seed(seed, k));
+    DVec2::new(f64::from(u[0]), f64::from(u[1]))
 }
 
 /// Uniform point on the unit disc from `u` ∈ [0, 1)² (Shirley–Chiu concentric map, which keeps
@@ -89,18 +89,22 @@ fn encode(v: f64) -> f64 {
 /// The per-pixel standard-error threshold (display-encoded) that gives an image FLIP of about
 /// `target` against a converged reference.
 ///
-/// Calibrated on the `bench-sampling` area-light scene at 160x120 (FLIP 0.0081 at a threshold
-/// of 0.01, 0.0063 at 0.005): image FLIP grows only as about the 0.36th power of the threshold,
-/// because converged and smooth pixels add nothing to the mean, so the threshold falls steeply
-/// with the target. Above a FLIP of about 0.01 every pixel stops at its first check (32 samples) and
-/// the error stays below the target.
+/// Calibrated on the three `bench-sampling` scenes at 160x120 (area light, focal blur, both with
+/// anti-aliasing; first checks after 8 samples), on the worst of them, so that the image FLIP
+/// comes out at or below the target on each: thresholds of 0.0179 and 0.0026 gave FLIP 0.0129
+/// and 0.0088 (area light), 0.0187 and 0.0115 (focal blur), 0.0198 and 0.0126 (both). Image FLIP
+/// grows only as about the 0.24th power of the threshold, because converged and smooth pixels
+/// add nothing to the mean, so the threshold falls steeply with the target (the 4.23th power)
+/// and low targets cost many samples. Above a FLIP of about 0.02 to 0.03 (depending on the
+/// scene) every pixel stops at its first check (8 samples).
 pub fn threshold_for(target: f64) -> f64 {
     CALIBRATION_SCALE * target.max(0.0).powf(CALIBRATION_POWER)
 }
 
-const CALIBRATION_POWER: f64 = 2.76;
-/// `0.01 / 0.0081^2.76`.
-const CALIBRATION_SCALE: f64 = 5917.0;
+/// `ln(0.0198 / 0.0126) / ln(0.0179 / 0.0026)`, inverted (the combined scene's two points).
+const CALIBRATION_POWER: f64 = 4.23;
+/// `0.01787 / 0.0198^4.23`.
+const CALIBRATION_SCALE: f64 = 2.9e5;
 
 /// The block statistics of one pixel: sums over [`BLOCKS`] consecutive blocks of `block` samples
 /// each (the last one partly filled while sampling).
@@ -320,7 +324,7 @@ mod tests {
 
     #[test]
     fn threshold_calibration() {
-        assert!((threshold_for(0.0081) - 0.01).abs() < 1e-4);
+        assert!((threshold_for(0.0198) / 0.01787 - 1.0).abs() < 0.02);
         assert!(threshold_for(0.005) < threshold_for(0.01));
         assert_eq!(threshold_for(-1.0), 0.0);
     }

@@ -47,7 +47,7 @@ impl<'a> Tracer<'a> {
                 sum / pts.len() as f64
             }
             LightPoints::Sobol { index, seed } => {
-                through(a.unit_offset(axes, sobol::light_point(index, seed, light)))
+                through(a.grid_limit_offset(axes, sobol::light_point(index, seed, light)))
             }
             _ => {
                 let seed = a
@@ -122,7 +122,7 @@ impl<'a> Tracer<'a> {
             }
             LightPoints::Sobol { index: i, seed } => {
                 one(
-                    a.unit_offset(axes, sobol::light_point(i, seed, index)),
+                    a.grid_limit_offset(axes, sobol::light_point(i, seed, index)),
                     shadowed,
                 );
             }
