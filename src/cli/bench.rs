@@ -811,6 +811,30 @@ mod tests {
         assert_eq!(median(Vec::new()), None);
     }
 
+    /// area_focal runs in the Sobol mode against a Sobol reference with a seed of its own; other
+    /// scenes in POV-Ray's mode.
+    #[test]
+    fn area_focal_uses_the_sobol_mode() {
+        let args = |name: &str| -> Vec<String> {
+            whitted_args(
+                Path::new(&format!("o/{name}.pov")),
+                Path::new("o/x.png"),
+                8,
+                6,
+            )
+            .into_iter()
+            .map(|a| a.to_string_lossy().into_owned())
+            .collect()
+        };
+        let a = args("area_focal");
+        let i = a.iter().position(|x| x == "--samples").expect("Sobol mode");
+        assert_eq!(a[i + 1], "8");
+        assert!(!args("whitted").contains(&"--samples".to_string()));
+        let r = sobol_reference("area_focal").expect("own reference");
+        assert!(r.contains(&"--seed") && !r.contains(&"0"));
+        assert!(sobol_reference("csg").is_none());
+    }
+
     #[test]
     fn table_and_plot_hold_every_measurement() {
         let rows = vec![

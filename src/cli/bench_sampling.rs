@@ -867,6 +867,22 @@ mod tests {
         assert_eq!(svg.matches("<circle").count(), 3);
     }
 
+    /// POV-Ray's jittered n-grid covers n/(n-1) of its axes: the axes are shortened so that every
+    /// grid covers the same square; `+A0` keeps its decimal point.
+    #[test]
+    fn area_light_axes_and_povray_options() {
+        for n in [2u32, 8, 16] {
+            let s = area_light(n);
+            let side = LIGHT_SIZE * f64::from(n - 1) / f64::from(n);
+            assert!(s.contains(&format!("<{side}, 0, 0>")), "{s}");
+            assert!((side * f64::from(n) / f64::from(n - 1) - LIGHT_SIZE).abs() < 1e-12);
+        }
+        let a = povray_args(Path::new("s.pov"), Path::new("o.png"), 4, 3, Some(0.0));
+        assert!(a.iter().any(|x| x == "+A0.0"), "{a:?}");
+        let a = povray_args(Path::new("s.pov"), Path::new("o.png"), 4, 3, None);
+        assert!(a.iter().any(|x| x == "-A"));
+    }
+
     #[test]
     fn scenes_use_the_settings() {
         assert!(area_scene(&pov(5, 0, None, None)).contains("5, 5 jitter"));

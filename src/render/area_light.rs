@@ -18,8 +18,10 @@
 //! lights without `area_light` ignore the points. The mapping onto the light is
 //! [`AreaLight::unit_offset`]: `s = (0.5, 0.5)` is the centre, the unit square covers the rectangle
 //! spanned by the two axes (the disc with `circular`), so uniformly distributed points converge to
-//! POV-Ray's full-grid image as their number grows (the grid's non-uniform adaptive weights are a
-//! quadrature of the same integral). For one shading point,
+//! the continuous light, which POV-Ray's grid approaches as its sizes grow. At a given size the
+//! grid converges to something else (a jittered `n`-grid reaches half a cell past the axes, and
+//! sizes that are not powers of two weight their seams unevenly); the Sobol mode therefore maps its
+//! points with [`AreaLight::grid_limit_offset`], which reproduces the grid's limit. For one shading point,
 //! [`Tracer::light_visibility`](crate::render::integrator::trace::Tracer::light_visibility)
 //! returns the mean shadow filter of a light over a point list directly.
 //!
@@ -67,8 +69,9 @@ pub enum LightPoints<'p> {
     Explicit(&'p [DVec2]),
     /// One point per light: area light `k` (its index in the scene's lights) takes point `index`
     /// of its own Owen-scrambled Sobol sequence, [`crate::render::sobol::light_point`]`(index,
-    /// seed, k)`, so that two area lights get decorrelated points (and noise). Used for every
-    /// surface the ray tree meets; `adaptive` and `jitter` do not apply.
+    /// seed, k)`, so that two area lights get decorrelated points (and noise), mapped with
+    /// [`AreaLight::grid_limit_offset`] so that the image converges to POV-Ray's for the same
+    /// sizes and `jitter`. Used for every surface the ray tree meets; `adaptive` does not apply.
     Sobol { index: u32, seed: u32 },
 }
 
@@ -103,8 +106,8 @@ impl AreaLight {
 
     /// Offset from the centre of the point `s ∈ [0,1)²` of the light's shape: the limit of the
     /// grid as the sizes grow (a rectangle, or POV-Ray's square-to-disc map with `circular`; an axis
-    /// with `size 1` stays a point along it). Uniform points here give POV-Ray's grid average in
-    /// the limit.
+    /// with `size 1` stays a point along it). Uniform points here give the continuous light; for
+    /// the image of POV-Ray's grid at its own size use [`AreaLight::grid_limit_offset`].
     pub fn unit_offset(&self, axes: (DVec3, DVec3), s: DVec2) -> DVec3 {
         self.offset(axes, s.x, s.y)
     }

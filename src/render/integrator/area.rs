@@ -68,7 +68,8 @@ impl<'a> Tracer<'a> {
     /// points map onto the light as
     /// [`AreaLight::unit_offset`](crate::render::area_light::AreaLight::unit_offset) says
     /// (rectangle spanned by the axes, or POV-Ray's disc with `circular`, oriented with `orient`);
-    /// uniform points converge to POV-Ray's full-grid average. A point light (or an empty slice)
+    /// uniform points converge to the continuous light (POV-Ray's grid limit at large sizes; see
+    /// `AreaLight::grid_limit_offset` for the limit at a given size). A point light (or an empty slice)
     /// gives its single shadow ray's filter. Spot and cylinder profiles and fade are not applied
     /// (this is visibility only). Shadowless lights give 1; `None` for a black light, a light index
     /// out of range, or `p` exactly at the light. To render whole images with such points, use
