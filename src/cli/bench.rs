@@ -257,7 +257,7 @@ fn bench_scene(
                         "reference: whitted {} (POV-Ray's 2x render is not converged here)",
                         extra.join(" ")
                     ));
-                    povray_2x = std::mem::replace(&mut reference, Some(img));
+                    povray_2x = reference.replace(img);
                 }
                 Err(e) => notes.push(format!("Sobol reference unreadable: {e}")),
             },
