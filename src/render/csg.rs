@@ -4,7 +4,7 @@ use glam::DVec3;
 
 use super::ray::Ray;
 use super::scene::{Geometry, Primitive, Solid};
-use super::shapes::ShapeHit;
+use super::shapes::{Probe, ShapeHit};
 
 /// Which surfaces a ray can see.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -30,6 +30,51 @@ pub struct Hit {
 /// degenerate geometry).
 const MAX_SKIPS: usize = 64;
 
+/// Up to this many bounded primitives are tested one after the other, without the BVH.
+///
+/// What we measured (callgrind, the Whitted scene: three spheres and a plane): a BVH walk cost
+/// about 300 instructions per query before the first primitive test (ray set-up for the f32 slab
+/// test, the node test, the leaf), more than testing each sphere, whose miss test is about 65.
+pub const DIRECT_MAX: usize = 4;
+
+/// The nearest probe so far of a closest-hit query, and the full hit of shapes that have no
+/// separate finish.
+struct Nearest {
+    limit: f64,
+    best: Option<(u32, Probe)>,
+    best_full: ShapeHit,
+    scratch: ShapeHit,
+}
+
+impl Nearest {
+    #[inline(always)]
+    fn new(limit: f64) -> Nearest {
+        Nearest {
+            limit,
+            best: None,
+            best_full: ShapeHit::default(),
+            scratch: ShapeHit::default(),
+        }
+    }
+
+    /// Probes primitive `i` below the current limit; whether it is the new nearest.
+    #[inline(always)]
+    fn offer(&mut self, geo: &Geometry, i: u32, ray: &Ray, tmin: f64, kind: RayKind) -> bool {
+        if !Geometry::visible(&geo.prims[i as usize], kind) {
+            return false;
+        }
+        let Some(h) = geo.prim_probe(i, ray, tmin, self.limit, &mut self.scratch) else {
+            return false;
+        };
+        self.limit = h.t;
+        self.best = Some((i, h));
+        if h.part == Probe::FULL {
+            std::mem::swap(&mut self.best_full, &mut self.scratch);
+        }
+        true
+    }
+}
+
 impl Geometry {
     fn visible(p: &Primitive, kind: RayKind) -> bool {
         match kind {
@@ -43,7 +88,47 @@ impl Geometry {
     /// The nearest hit of primitive `i` with `tmin < t < tmax` that passes its conditions.
     #[inline]
     pub fn prim_hit(&self, i: u32, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
+        let mut full = ShapeHit::default();
+        let probe = self.prim_probe(i, ray, tmin, tmax, &mut full)?;
+        Some(self.prim_finish(i, ray, probe, &full))
+    }
+
+    /// The `t` of [`Geometry::prim_hit`]'s hit (see [`Shape::probe`](super::shapes::Shape::probe)):
+    /// CSG conditions are tested on the probed point, normal and error bound are left to
+    /// [`Geometry::prim_finish`].
+    #[inline]
+    pub fn prim_probe(
+        &self,
+        i: u32,
+        ray: &Ray,
+        tmin: f64,
+        tmax: f64,
+        full: &mut ShapeHit,
+    ) -> Option<Probe> {
         let p = &self.prims[i as usize];
+        // A plain primitive is its shape: no loop, no object ray kept across iterations (their
+        // set-up cost a plain sphere test 40 instructions, callgrind).
+        if p.constraint.is_none()
+            && p.cull_box.is_none()
+            && p.bound.is_none()
+            && !crate::stats::enabled()
+        {
+            return p.shape.probe(ray, tmin, tmax, full);
+        }
+        self.prim_probe_constrained(p, ray, tmin, tmax, full)
+    }
+
+    /// [`Geometry::prim_probe`] for a primitive with conditions, a bound or a cull box (or while
+    /// counting): the shape's hits are walked until one passes.
+    #[inline(never)]
+    fn prim_probe_constrained(
+        &self,
+        p: &Primitive,
+        ray: &Ray,
+        tmin: f64,
+        tmax: f64,
+        full: &mut ShapeHit,
+    ) -> Option<Probe> {
         if let Some(c) = p.cull_box
             && self.cull_boxes[c as usize]
                 .hit_interval(ray, 0.0, tmax)
@@ -62,14 +147,19 @@ impl Geometry {
         } else {
             0
         };
+        // The object-space ray once for all the hits walked (what `PlacedShape::probe` computes).
+        let object_ray;
+        let shape_ray = match &p.shape.placement {
+            None => ray,
+            Some(pl) => {
+                object_ray = pl.ray_to_object(ray);
+                &object_ray
+            }
+        };
         let mut t0 = tmin;
         for _ in 0..MAX_SKIPS {
-            let mut h = p.shape.intersect(ray, t0, tmax)?;
+            let h = p.shape.shape.probe(shape_ray, t0, tmax, full)?;
             if p.constraint.is_none_or(|c| self.satisfies(c, ray.at(h.t))) {
-                if p.flags.inverted {
-                    h.normal = -h.normal;
-                    h.shading = h.shading.map(|n| -n);
-                }
                 if counting {
                     crate::stats::hit(kind);
                 }
@@ -83,6 +173,19 @@ impl Geometry {
         None
     }
 
+    /// The hit of primitive `i` at a probe of [`Geometry::prim_probe`] on the same ray (`full`:
+    /// the slot that probe wrote), normals flipped for `inverse`.
+    #[inline]
+    pub fn prim_finish(&self, i: u32, ray: &Ray, probe: Probe, full: &ShapeHit) -> ShapeHit {
+        let p = &self.prims[i as usize];
+        let mut h = p.shape.finish(ray, probe, full);
+        if p.flags.inverted {
+            h.normal = -h.normal;
+            h.shading = h.shading.map(|n| -n);
+        }
+        h
+    }
+
     /// Whether primitive `i` has a hit in `(tmin, tmax)` that passes its conditions: the same
     /// answer as `prim_hit(..).is_some()`, cheaper for a plain primitive (no CSG condition, bound
     /// or cull box), whose shape need not compute the hit itself.
@@ -90,7 +193,8 @@ impl Geometry {
     pub fn prim_occludes(&self, i: u32, ray: &Ray, tmin: f64, tmax: f64) -> bool {
         let p = &self.prims[i as usize];
         if p.constraint.is_some() || p.bound.is_some() || p.cull_box.is_some() {
-            return self.prim_hit(i, ray, tmin, tmax).is_some();
+            let mut full = ShapeHit::default();
+            return self.prim_probe(i, ray, tmin, tmax, &mut full).is_some();
         }
         let hit = p.shape.occludes(ray, tmin, tmax);
         if crate::stats::enabled() {
@@ -104,42 +208,48 @@ impl Geometry {
 
     /// The nearest hit of any primitive visible to `kind` in `(tmin, tmax)`.
     pub fn closest(&self, ray: &Ray, tmin: f64, tmax: f64, kind: RayKind) -> Option<Hit> {
-        let mut best: Option<Hit> = None;
-        let mut limit = tmax;
+        let mut n = Nearest::new(tmax);
         for &i in &self.unbounded {
-            if Self::visible(&self.prims[i as usize], kind)
-                && let Some(h) = self.prim_hit(i, ray, tmin, limit)
-            {
-                limit = h.t;
-                best = Some(Hit { prim: i, shape: h });
-            }
+            n.offer(self, i, ray, tmin, kind);
         }
-        let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
-        self.bvh
-            .closest(&accel_ray, tmin.max(0.0), limit, |item, limit| {
-                let i = self.bounded[item as usize];
-                if !Self::visible(&self.prims[i as usize], kind) {
-                    return None;
-                }
-                let h = self.prim_hit(i, ray, tmin, limit)?;
-                best = Some(Hit { prim: i, shape: h });
-                Some(h.t)
-            });
-        best
+        if self.bounded.len() <= DIRECT_MAX {
+            for &i in &self.bounded {
+                n.offer(self, i, ray, tmin, kind);
+            }
+        } else {
+            let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
+            self.bvh
+                .closest(&accel_ray, tmin.max(0.0), n.limit, |item, _| {
+                    n.offer(self, self.bounded[item as usize], ray, tmin, kind)
+                        .then_some(n.limit)
+                });
+        }
+        let (prim, probe) = n.best?;
+        Some(Hit {
+            prim,
+            shape: self.prim_finish(prim, ray, probe, &n.best_full),
+        })
     }
 
     /// Whether any shadow-casting primitive is hit in `(tmin, tmax)`.
     pub fn any_shadow_hit(&self, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+        let casts = |i: u32| !self.prims[i as usize].flags.no_shadow;
         for &i in &self.unbounded {
-            if !self.prims[i as usize].flags.no_shadow && self.prim_occludes(i, ray, tmin, tmax) {
+            if casts(i) && self.prim_occludes(i, ray, tmin, tmax) {
                 return true;
             }
+        }
+        if self.bounded.len() <= DIRECT_MAX {
+            return self
+                .bounded
+                .iter()
+                .any(|&i| casts(i) && self.prim_occludes(i, ray, tmin, tmax));
         }
         let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
         self.bvh
             .any(&accel_ray, tmin.max(0.0), tmax, |item, limit| {
                 let i = self.bounded[item as usize];
-                !self.prims[i as usize].flags.no_shadow && self.prim_occludes(i, ray, tmin, limit)
+                casts(i) && self.prim_occludes(i, ray, tmin, limit)
             })
     }
 

@@ -16,63 +16,90 @@ pub struct BoxShape {
 impl BoxShape {
     /// Nearest hit in `(tmin, tmax)`: the entry face, or the exit face when the entry is out of range.
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
+        let (t, face) = self.probe(ray, tmin, tmax)?;
+        Some(self.finish(ray, t, face))
+    }
+
+    /// The `t` of [`BoxShape::intersect`]'s hit and its face (`2·axis`, plus 1 for the upper
+    /// face), without normal and error bound.
+    #[inline]
+    pub fn probe(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<(f64, u32)> {
         let mut t0 = f64::NEG_INFINITY;
         let mut t1 = f64::INFINITY;
-        let (mut a0, mut a1) = (0usize, 0usize);
-        let (mut s0, mut s1) = (0.0, 0.0);
+        let (mut f0, mut f1) = (0u32, 0u32);
+        let (o, dir, lo, hi) = (
+            ray.origin.to_array(),
+            ray.dir.to_array(),
+            self.min.to_array(),
+            self.max.to_array(),
+        );
         for a in 0..3 {
-            let d = ray.dir[a];
-            let o = ray.origin[a];
+            let d = dir[a];
+            let o = o[a];
             if d == 0.0 {
-                if o < self.min[a] || o > self.max[a] {
+                if o < lo[a] || o > hi[a] {
                     return None;
                 }
                 continue;
             }
             let inv = 1.0 / d;
-            let (near, far, sn) = if d > 0.0 {
-                ((self.min[a] - o) * inv, (self.max[a] - o) * inv, -1.0)
+            // Entering through the lower face when moving up, leaving through the upper one.
+            let (near, far, up) = if d > 0.0 {
+                ((lo[a] - o) * inv, (hi[a] - o) * inv, 0)
             } else {
-                ((self.max[a] - o) * inv, (self.min[a] - o) * inv, 1.0)
+                ((hi[a] - o) * inv, (lo[a] - o) * inv, 1)
             };
             if near > t0 {
                 t0 = near;
-                a0 = a;
-                s0 = sn;
+                f0 = 2 * a as u32 + up;
             }
             if far < t1 {
                 t1 = far;
-                a1 = a;
-                s1 = -sn;
+                f1 = 2 * a as u32 + 1 - up;
             }
         }
         if t0 > t1 {
             return None;
         }
-        // The hit lies on the plane of one face: refine `t` onto it and bound the rest.
-        let face_hit = |t: f64, axis: usize, sign: f64| {
-            let face = if sign < 0.0 {
-                self.min[axis]
-            } else {
-                self.max[axis]
-            };
-            let d = ray.dir[axis];
-            let tr = refine(t, |t| (ray.at(t)[axis] - face, d));
+        // The hit lies on the plane of one face: refine `t` onto it.
+        let on_face = |t: f64, face: u32| {
+            let (axis, f) = self.face(face);
+            let d = dir[axis];
+            let tr = refine(t, |t| (ray.at(t)[axis] - f, d));
             // Never lose an accepted hit to a last-bit change.
             let t = if tr > tmin && tr < tmax { tr } else { t };
-            let residual = (ray.at(t)[axis] - face).abs();
-            let err = residual + gamma(2) * face.abs() + at_error(ray, t);
-            let mut n = DVec3::ZERO;
-            n[axis] = sign;
-            ShapeHit::new(t, n).with_error(err)
+            (t, face)
         };
         if t0 > tmin && t0 < tmax {
-            return Some(face_hit(t0, a0, s0));
+            return Some(on_face(t0, f0));
         }
         if t1 > tmin && t1 < tmax {
-            return Some(face_hit(t1, a1, s1));
+            return Some(on_face(t1, f1));
         }
         None
+    }
+
+    /// Axis and plane coordinate of a face of [`BoxShape::probe`].
+    #[inline]
+    fn face(&self, face: u32) -> (usize, f64) {
+        let axis = (face / 2) as usize;
+        let f = if face & 1 == 0 {
+            self.min[axis]
+        } else {
+            self.max[axis]
+        };
+        (axis, f)
+    }
+
+    /// The hit at a `t` and face found by [`BoxShape::probe`]: normal and error bound.
+    #[inline]
+    pub fn finish(&self, ray: &Ray, t: f64, face: u32) -> ShapeHit {
+        let (axis, f) = self.face(face);
+        let residual = (ray.at(t)[axis] - f).abs();
+        let err = residual + gamma(2) * f.abs() + at_error(ray, t);
+        let mut n = DVec3::ZERO;
+        n[axis] = if face & 1 == 0 { -1.0 } else { 1.0 };
+        ShapeHit::new(t, n).with_error(err)
     }
 
     /// Inside or on the surface (POV-Ray's box is closed).

@@ -50,13 +50,29 @@ pub fn planar(ray: &Ray, t: f64, normal: DVec3, distance: f64, magnitude: f64) -
     }
     let n = normal / len;
     let d = distance / len;
-    let nd = n.dot(ray.dir);
-    let t = refine(t, |t| (n.dot(ray.at(t)) - d, nd));
+    let t = planar_refine(ray, t, n, d);
     let p = ray.at(t);
     let residual = (n.dot(p) - d).abs();
     // The residual is itself computed with rounding of the size of |p| and |d|.
     let eval = gamma(5) * (max_abs(p) * 3.0 + d.abs() + magnitude);
     (t, residual + eval + at_error(ray, t))
+}
+
+/// The `t` of [`planar`] alone (for probes, which leave the error bound to the winning hit).
+#[inline]
+pub fn planar_t(ray: &Ray, t: f64, normal: DVec3, distance: f64) -> f64 {
+    let len = normal.length();
+    if len.is_nan() || len <= 0.0 || len.is_infinite() {
+        return t;
+    }
+    planar_refine(ray, t, normal / len, distance / len)
+}
+
+/// The Newton step of [`planar`] onto the plane `n·p = d` (`n` a unit vector).
+#[inline]
+fn planar_refine(ray: &Ray, t: f64, n: DVec3, d: f64) -> f64 {
+    let nd = n.dot(ray.dir);
+    refine(t, |t| (n.dot(ray.at(t)) - d, nd))
 }
 
 /// [`planar`] for a hit already accepted in `(tmin, tmax)`: the refined `t` only if it stays there
@@ -74,6 +90,25 @@ pub fn planar_in(
         (tr, err)
     } else {
         (t, err + (tr - t).abs() * normal_speed(ray, normal))
+    }
+}
+
+/// The error bound of [`planar_in`]'s hit from the unrefined `t` and the `t_final` it returned
+/// (for hits whose `t` was found first and whose bound is computed only if they win).
+pub fn planar_in_error(
+    ray: &Ray,
+    t: f64,
+    t_final: f64,
+    normal: DVec3,
+    distance: f64,
+    magnitude: f64,
+) -> f64 {
+    let (tr, err) = planar(ray, t, normal, distance, magnitude);
+    // `planar_in` keeps the refined `t` exactly when it stays in the interval.
+    if t_final == tr {
+        err
+    } else {
+        err + (tr - t).abs() * normal_speed(ray, normal)
     }
 }
 

@@ -29,7 +29,7 @@ pub use self::triangle::{SmoothTriangle, Triangle};
 use super::ray::{Aabb, Ray};
 
 /// A hit on a shape, in the shape's space.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ShapeHit {
     pub t: f64,
     /// Geometric normal pointing out of the solid (for non-solid shapes: a fixed side); not normalized.
@@ -62,6 +62,29 @@ impl ShapeHit {
     fn with_error(mut self, error: f64) -> ShapeHit {
         self.error = error;
         self
+    }
+}
+
+/// A candidate hit found by [`Shape::probe`]: its distance and the part of the shape it lies on,
+/// which is what [`Shape::finish`] needs to compute the rest of the hit.
+///
+/// What we measured (callgrind, the suite's Whitted and CSG scenes): a closest-hit query tests
+/// several candidates and keeps one, and computing normal and error bound for every candidate that
+/// was hit (a cylinder refines and bounds both side roots and both caps) was most of the cost of a
+/// test.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Probe {
+    pub t: f64,
+    /// Shape-specific (face of a box, side or cap of a cone), or [`Probe::FULL`].
+    pub part: u32,
+}
+
+impl Probe {
+    /// The probe wrote its full hit into the caller's slot (shapes without a separate finish).
+    pub const FULL: u32 = u32::MAX;
+
+    fn at(t: f64) -> Probe {
+        Probe { t, part: 0 }
     }
 }
 
@@ -123,6 +146,58 @@ impl Shape {
             Shape::SmoothTriangle(t) => t.intersect(ray, tmin, tmax),
             Shape::Mesh { mesh, .. } => mesh.intersect(ray, tmin, tmax),
             Shape::Polygon(p) => p.intersect(ray, tmin, tmax),
+        }
+    }
+
+    /// The `t` of [`Shape::intersect`]'s hit, without normal and error bound where the shape can
+    /// compute those later ([`Shape::finish`]); other shapes write their whole hit into `full`.
+    #[inline]
+    pub fn probe(&self, ray: &Ray, tmin: f64, tmax: f64, full: &mut ShapeHit) -> Option<Probe> {
+        match self {
+            Shape::Sphere(s) => s.probe(ray, tmin, tmax).map(Probe::at),
+            Shape::Plane { normal, distance } => {
+                let nd = normal.dot(ray.dir);
+                if nd == 0.0 || !nd.is_finite() {
+                    return None;
+                }
+                let t = (distance - normal.dot(ray.origin)) / nd;
+                if !(t > tmin && t < tmax && t <= PLANE_MAX_DISTANCE) {
+                    return None;
+                }
+                // As `planar_in`: the refined `t` only if it stays in the interval.
+                let tr = error::planar_t(ray, t, *normal, *distance);
+                Some(Probe::at(if tr > tmin && tr < tmax { tr } else { t }))
+            }
+            Shape::Box(b) => b.probe(ray, tmin, tmax).map(|(t, part)| Probe { t, part }),
+            Shape::Cone(c) => c.probe(ray, tmin, tmax).map(|(t, part)| Probe { t, part }),
+            _ => {
+                *full = self.intersect(ray, tmin, tmax)?;
+                Some(Probe {
+                    t: full.t,
+                    part: Probe::FULL,
+                })
+            }
+        }
+    }
+
+    /// The hit of a [`Shape::probe`] on the same ray (`full`: the slot that probe wrote, if any):
+    /// the same as [`Shape::intersect`] would have returned.
+    #[inline]
+    pub fn finish(&self, ray: &Ray, probe: Probe, full: &ShapeHit) -> ShapeHit {
+        if probe.part == Probe::FULL {
+            return *full;
+        }
+        match self {
+            Shape::Sphere(s) => s.finish(ray, probe.t),
+            Shape::Plane { normal, distance } => {
+                let t = (distance - normal.dot(ray.origin)) / normal.dot(ray.dir);
+                let err =
+                    error::planar_in_error(ray, t, probe.t, *normal, *distance, distance.abs());
+                ShapeHit::new(probe.t, *normal).with_error(err)
+            }
+            Shape::Box(b) => b.finish(ray, probe.t, probe.part),
+            Shape::Cone(c) => c.finish(ray, probe.t, probe.part),
+            _ => *full,
         }
     }
 
@@ -235,6 +310,36 @@ impl PlacedShape {
                 h.normal = pl.normal_to_render(h.normal);
                 h.shading = h.shading.map(|n| pl.normal_to_render(n));
                 Some(h)
+            }
+        }
+    }
+
+    /// [`Shape::probe`] on the placed shape.
+    #[inline]
+    pub fn probe(&self, ray: &Ray, tmin: f64, tmax: f64, full: &mut ShapeHit) -> Option<Probe> {
+        match &self.placement {
+            None => self.shape.probe(ray, tmin, tmax, full),
+            Some(pl) => self.shape.probe(&pl.ray_to_object(ray), tmin, tmax, full),
+        }
+    }
+
+    /// [`Shape::finish`] on the placed shape: the hit [`PlacedShape::intersect`] would return.
+    #[inline]
+    pub fn finish(&self, ray: &Ray, probe: Probe, full: &ShapeHit) -> ShapeHit {
+        match &self.placement {
+            None => self.shape.finish(ray, probe, full),
+            Some(pl) => {
+                let mut h = self.shape.finish(&pl.ray_to_object(ray), probe, full);
+                h.error = error::to_render(
+                    h.error,
+                    ray,
+                    h.t,
+                    &pl.render_from_object,
+                    &pl.object_from_render,
+                );
+                h.normal = pl.normal_to_render(h.normal);
+                h.shading = h.shading.map(|n| pl.normal_to_render(n));
+                h
             }
         }
     }

@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use super::error::{at_error, gamma, max_abs, planar, refine};
+use super::error::{at_error, gamma, max_abs, planar, planar_t, refine};
 use super::{ShapeHit, poly};
 use crate::render::ray::{Aabb, Ray};
 
@@ -51,6 +51,13 @@ impl Cone {
 
     /// Nearest hit in `(tmin, tmax)` on the side or the caps.
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
+        let (t, part) = self.probe(ray, tmin, tmax)?;
+        Some(self.finish(ray, t, part))
+    }
+
+    /// The ray in the cone's frame: what both the probe and the finish start from.
+    #[inline]
+    fn frame(&self, ray: &Ray) -> ConeRay {
         let k = self.slope();
         let w0 = ray.origin - self.base;
         let s0 = w0.dot(self.axis);
@@ -58,17 +65,51 @@ impl Cone {
         let r0v = w0 - self.axis * s0;
         let rdv = ray.dir - self.axis * sd;
         let rad0 = self.base_radius + k * s0;
+        ConeRay {
+            k,
+            w0,
+            s0,
+            sd,
+            r0v,
+            rdv,
+            rad0,
+        }
+    }
+
+    /// The cap `part` (1 base, 2 top): its axial position, radius and normal sign.
+    #[inline]
+    fn cap(&self, part: u32) -> (f64, f64, f64) {
+        if part == 1 {
+            (0.0, self.base_radius, -1.0)
+        } else {
+            (self.height, self.cap_radius, 1.0)
+        }
+    }
+
+    /// The unrefined `t` of the ray on a cap's plane, and the cap's centre.
+    #[inline]
+    fn cap_plane(&self, f: &ConeRay, s_cap: f64) -> (f64, DVec3) {
+        let t = (s_cap - f.s0) / f.sd;
+        let centre = self.base + self.axis * s_cap;
+        (t, centre)
+    }
+
+    /// The `t` of [`Cone::intersect`]'s hit and the part it lies on (0 side, 1 base cap, 2 top
+    /// cap), without normal and error bound: every candidate is refined as the full test refines
+    /// it, so the same one wins.
+    #[inline]
+    pub fn probe(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<(f64, u32)> {
+        let f = self.frame(ray);
+        let (k, s0, sd, r0v, rdv, rad0) = (f.k, f.s0, f.sd, f.r0v, f.rdv, f.rad0);
         let a = rdv.length_squared() - k * k * sd * sd;
         let b = 2.0 * (rdv.dot(r0v) - k * sd * rad0);
         let c = r0v.length_squared() - rad0 * rad0;
-        let mut best: Option<ShapeHit> = None;
-        let consider = |h: ShapeHit, best: &mut Option<ShapeHit>| {
-            if h.t > tmin && h.t < tmax && best.is_none_or(|b| h.t < b.t) {
-                *best = Some(h);
+        let mut best: Option<(f64, u32)> = None;
+        let consider = |t: f64, part: u32, best: &mut Option<(f64, u32)>| {
+            if t > tmin && t < tmax && best.is_none_or(|b| t < b.0) {
+                *best = Some((t, part));
             }
         };
-        // Size of the numbers the side's equation is built from (for its rounding bound).
-        let scale = max_abs(w0) + self.base_radius.abs() + self.cap_radius.abs() + self.height;
         let side = |t: f64| {
             let radial = r0v + rdv * t;
             let rad = rad0 + k * sd * t;
@@ -82,44 +123,58 @@ impl Cone {
                 let t = refine(t, side);
                 let s = s0 + t * sd;
                 // The radius must be the sheet we meant (a double cone has two).
-                if s >= 0.0 && s <= self.height && self.base_radius + k * s >= 0.0 {
-                    let radial = r0v + rdv * t;
-                    let len = radial.length();
-                    if len > 0.0 {
-                        let n = radial / len - self.axis * k;
-                        let residual =
-                            (len - (self.base_radius + k * s)).abs() / (1.0 + k * k).sqrt();
-                        let err = residual
-                            + gamma(10) * (scale + max_abs(ray.dir * t)) * (1.0 + k.abs())
-                            + gamma(1) * (max_abs(ray.origin) + max_abs(self.base))
-                            + at_error(ray, t);
-                        consider(ShapeHit::new(t, n).with_error(err), &mut best);
-                    }
+                if s >= 0.0
+                    && s <= self.height
+                    && self.base_radius + k * s >= 0.0
+                    && (r0v + rdv * t).length_squared() > 0.0
+                {
+                    consider(t, 0, &mut best);
                 }
             }
         }
         if !self.open && sd != 0.0 {
-            for (s_cap, r, sign) in [
-                (0.0, self.base_radius, -1.0),
-                (self.height, self.cap_radius, 1.0),
-            ] {
+            for part in [1, 2] {
+                let (s_cap, r, _) = self.cap(part);
                 if r <= 0.0 {
                     continue;
                 }
-                let t = (s_cap - s0) / sd;
+                let (t, centre) = self.cap_plane(&f, s_cap);
                 let radial = r0v + rdv * t;
                 if radial.length_squared() <= r * r {
-                    let centre = self.base + self.axis * s_cap;
-                    let (t, err) =
-                        planar(ray, t, self.axis, self.axis.dot(centre), max_abs(centre));
-                    consider(
-                        ShapeHit::new(t, self.axis * sign).with_error(err),
-                        &mut best,
-                    );
+                    let t = planar_t(ray, t, self.axis, self.axis.dot(centre));
+                    consider(t, part, &mut best);
                 }
             }
         }
         best
+    }
+
+    /// The hit at a `t` and part found by [`Cone::probe`]: normal and error bound, computed as
+    /// the full test computes them.
+    #[inline]
+    pub fn finish(&self, ray: &Ray, t: f64, part: u32) -> ShapeHit {
+        let f = self.frame(ray);
+        if part == 0 {
+            let k = f.k;
+            let s = f.s0 + t * f.sd;
+            let radial = f.r0v + f.rdv * t;
+            let len = radial.length();
+            let n = radial / len - self.axis * k;
+            // Size of the numbers the side's equation is built from (for its rounding bound).
+            let scale =
+                max_abs(f.w0) + self.base_radius.abs() + self.cap_radius.abs() + self.height;
+            let residual = (len - (self.base_radius + k * s)).abs() / (1.0 + k * k).sqrt();
+            let err = residual
+                + gamma(10) * (scale + max_abs(ray.dir * t)) * (1.0 + k.abs())
+                + gamma(1) * (max_abs(ray.origin) + max_abs(self.base))
+                + at_error(ray, t);
+            return ShapeHit::new(t, n).with_error(err);
+        }
+        let (s_cap, _, sign) = self.cap(part);
+        let (t0, centre) = self.cap_plane(&f, s_cap);
+        let (tr, err) = planar(ray, t0, self.axis, self.axis.dot(centre), max_abs(centre));
+        debug_assert!(tr == t || tr.is_nan());
+        ShapeHit::new(t, self.axis * sign).with_error(err)
     }
 
     /// Inside the solid, with POV-Ray's tolerance in normalized units: a capped shape shrinks by
@@ -153,4 +208,16 @@ impl Cone {
         let e1 = disc_extent(self.cap_radius.abs());
         Aabb::new(self.base - e0, self.base + e0).union(Aabb::new(cap - e1, cap + e1))
     }
+}
+
+/// A ray in a cone's frame: offsets along and across the axis.
+#[derive(Clone, Copy)]
+struct ConeRay {
+    k: f64,
+    w0: DVec3,
+    s0: f64,
+    sd: f64,
+    r0v: DVec3,
+    rdv: DVec3,
+    rad0: f64,
 }

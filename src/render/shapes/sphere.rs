@@ -27,6 +27,14 @@ impl Sphere {
     /// never lost to a last-bit change); its error bound is computed once.
     #[inline]
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
+        let t = self.probe(ray, tmin, tmax)?;
+        Some(self.finish(ray, t))
+    }
+
+    /// The `t` of [`Sphere::intersect`]'s hit, without its normal and error bound (closest-hit
+    /// traversal asks this of every candidate and finishes only the winner).
+    #[inline]
+    pub fn probe(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
         let t = self.root_in(ray, tmin, tmax)?;
         let oc = ray.origin - self.center;
         let r2 = self.radius * self.radius;
@@ -34,7 +42,13 @@ impl Sphere {
             let p = oc + ray.dir * t;
             (p.length_squared() - r2, 2.0 * p.dot(ray.dir))
         });
-        let t = if tr > tmin && tr < tmax { tr } else { t };
+        Some(if tr > tmin && tr < tmax { tr } else { t })
+    }
+
+    /// The hit at a `t` found by [`Sphere::probe`]: normal and error bound.
+    #[inline]
+    pub fn finish(&self, ray: &Ray, t: f64) -> ShapeHit {
+        let oc = ray.origin - self.center;
         let p = ray.at(t);
         let rel = oc + ray.dir * t;
         let residual = (rel.length() - self.radius).abs();
@@ -42,7 +56,7 @@ impl Sphere {
             + gamma(6) * (max_abs(rel) + self.radius.abs() + max_abs(ray.dir * t))
             + gamma(1) * (max_abs(ray.origin) + max_abs(self.center))
             + at_error(ray, t);
-        Some(ShapeHit::new(t, p - self.center).with_error(err))
+        ShapeHit::new(t, p - self.center).with_error(err)
     }
 
     /// The nearer unrefined root in `(tmin, tmax)`: what [`Sphere::intersect`] accepts, without
