@@ -40,6 +40,28 @@ pub fn refine(t: f64, f: impl Fn(f64) -> (f64, f64)) -> f64 {
     }
 }
 
+/// [`refine`] for a root that is kept only inside `(lo, hi)`: `None` when its refined value
+/// cannot lie there, else exactly what [`refine`] returns. The refined value is `t` or the Newton
+/// step `t1`, so when neither is inside, the second evaluation of `f` is not needed (most roots of
+/// a closest-hit query lie behind the ray or beyond the nearest hit so far).
+#[inline]
+pub fn refine_within(t: f64, f: impl Fn(f64) -> (f64, f64), lo: f64, hi: f64) -> Option<f64> {
+    let inside = |x: f64| x > lo && x < hi;
+    let (v, dv) = f(t);
+    if v == 0.0 || dv == 0.0 || !v.is_finite() || !dv.is_finite() {
+        return Some(t);
+    }
+    let t1 = t - v / dv;
+    if !inside(t) && !inside(t1) {
+        return None;
+    }
+    Some(if t1.is_finite() && f(t1).0.abs() < v.abs() {
+        t1
+    } else {
+        t
+    })
+}
+
 /// A hit on the plane `normal·p = distance` (normal of any length): the refined `t` and the bound on
 /// the distance of `ray.at(t)` from the plane. `magnitude` bounds the size of the numbers that define
 /// the plane (a point on it, or `|distance|`).

@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use super::error::{at_error, gamma, max_abs, planar, planar_t, refine};
+use super::error::{at_error, gamma, max_abs, planar, planar_t, refine_within};
 use super::{ShapeHit, poly};
 use crate::render::ray::{Aabb, Ray};
 
@@ -120,7 +120,11 @@ impl Cone {
         };
         if let Some((ta, tb)) = poly::quadratic(a, b, c) {
             for t in [ta, tb] {
-                let t = refine(t, side);
+                // A root that cannot end up in range (or before the first root) is not refined.
+                let hi = best.map_or(tmax, |b| b.0.min(tmax));
+                let Some(t) = refine_within(t, side, tmin, hi) else {
+                    continue;
+                };
                 let s = s0 + t * sd;
                 // The radius must be the sheet we meant (a double cone has two).
                 if s >= 0.0
