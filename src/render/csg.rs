@@ -4,7 +4,7 @@ use glam::DVec3;
 
 use super::ray::Ray;
 use super::scene::{Geometry, Primitive, Solid};
-use super::shapes::{Probe, ShapeHit};
+use super::shapes::{Probe, Shape, ShapeHit};
 
 /// Which surfaces a ray can see.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -156,10 +156,20 @@ impl Geometry {
                 &object_ray
             }
         };
+        let passes = |t: f64| p.constraint.is_none_or(|c| self.satisfies(c, ray.at(t)));
+        if let Shape::Cone(cone) = &p.shape.shape {
+            // All hits at once: the same sequence as probing again from each rejected hit.
+            let (all, n) = cone.probe_all(shape_ray, tmin, tmax);
+            let &(t, part) = all[..n].iter().take(MAX_SKIPS).find(|h| passes(h.0))?;
+            if counting {
+                crate::stats::hit(kind);
+            }
+            return Some(Probe { t, part });
+        }
         let mut t0 = tmin;
         for _ in 0..MAX_SKIPS {
             let h = p.shape.shape.probe(shape_ray, t0, tmax, full)?;
-            if p.constraint.is_none_or(|c| self.satisfies(c, ray.at(h.t))) {
+            if passes(h.t) {
                 if counting {
                     crate::stats::hit(kind);
                 }

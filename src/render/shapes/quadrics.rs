@@ -97,19 +97,63 @@ impl Cone {
     /// The `t` of [`Cone::intersect`]'s hit and the part it lies on (0 side, 1 base cap, 2 top
     /// cap), without normal and error bound: every candidate is refined as the full test refines
     /// it, so the same one wins.
-    #[inline]
+    // Not inlined: inside `Shape::probe` its register pressure cost every sphere and plane probe
+    // about 10 instructions (callgrind, Whitted scene).
+    #[inline(never)]
     pub fn probe(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<(f64, u32)> {
+        let mut best: Option<(f64, u32)> = None;
+        self.candidates(ray, tmin, tmax, |t, part| {
+            // The hits `consider` keeps: in range and nearer than the one so far (the first of
+            // equal ones).
+            if t > tmin && t < tmax && best.is_none_or(|b| t < b.0) {
+                best = Some((t, part));
+            }
+            best.map_or(tmax, |b| b.0.min(tmax))
+        });
+        best
+    }
+
+    /// All hits of the cone in `(tmin, tmax)` in the order of their `t`, each distinct `t` once
+    /// (the first part found there): what calling [`Cone::probe`] again from each hit's `t`
+    /// returns, computed once (CSG walks the hits of a cylinder until one passes its conditions).
+    #[inline(never)]
+    pub fn probe_all(&self, ray: &Ray, tmin: f64, tmax: f64) -> ([(f64, u32); 4], usize) {
+        let mut all = [(0.0, 0u32); 4];
+        let mut n = 0;
+        self.candidates(ray, tmin, tmax, |t, part| {
+            if t > tmin && t < tmax {
+                all[n] = (t, part);
+                n += 1;
+            }
+            tmax
+        });
+        // Stable insertion sort, then drop repeats of a `t` (the later probe starts above it).
+        for i in 1..n {
+            let mut j = i;
+            while j > 0 && all[j - 1].0 > all[j].0 {
+                all.swap(j - 1, j);
+                j -= 1;
+            }
+        }
+        let mut kept = 0;
+        for i in 0..n {
+            if kept == 0 || all[i].0 > all[kept - 1].0 {
+                all[kept] = all[i];
+                kept += 1;
+            }
+        }
+        (all, kept)
+    }
+
+    /// Feeds the candidate hits, side roots then caps, to `offer(t, part)`, which returns the
+    /// upper end of the range still wanted (side roots beyond it are not refined).
+    #[inline(always)]
+    fn candidates(&self, ray: &Ray, tmin: f64, tmax: f64, mut offer: impl FnMut(f64, u32) -> f64) {
         let f = self.frame(ray);
         let (k, s0, sd, r0v, rdv, rad0) = (f.k, f.s0, f.sd, f.r0v, f.rdv, f.rad0);
         let a = rdv.length_squared() - k * k * sd * sd;
         let b = 2.0 * (rdv.dot(r0v) - k * sd * rad0);
         let c = r0v.length_squared() - rad0 * rad0;
-        let mut best: Option<(f64, u32)> = None;
-        let consider = |t: f64, part: u32, best: &mut Option<(f64, u32)>| {
-            if t > tmin && t < tmax && best.is_none_or(|b| t < b.0) {
-                *best = Some((t, part));
-            }
-        };
         let side = |t: f64| {
             let radial = r0v + rdv * t;
             let rad = rad0 + k * sd * t;
@@ -118,10 +162,10 @@ impl Cone {
                 2.0 * (rdv.dot(radial) - k * sd * rad),
             )
         };
+        let mut hi = tmax;
         if let Some((ta, tb)) = poly::quadratic(a, b, c) {
             for t in [ta, tb] {
-                // A root that cannot end up in range (or before the first root) is not refined.
-                let hi = best.map_or(tmax, |b| b.0.min(tmax));
+                // A root that cannot end up in the wanted range is not refined.
                 let Some(t) = refine_within(t, side, tmin, hi) else {
                     continue;
                 };
@@ -132,7 +176,7 @@ impl Cone {
                     && self.base_radius + k * s >= 0.0
                     && (r0v + rdv * t).length_squared() > 0.0
                 {
-                    consider(t, 0, &mut best);
+                    hi = offer(t, 0);
                 }
             }
         }
@@ -145,12 +189,10 @@ impl Cone {
                 let (t, centre) = self.cap_plane(&f, s_cap);
                 let radial = r0v + rdv * t;
                 if radial.length_squared() <= r * r {
-                    let t = planar_t(ray, t, self.axis, self.axis.dot(centre));
-                    consider(t, part, &mut best);
+                    offer(planar_t(ray, t, self.axis, self.axis.dot(centre)), part);
                 }
             }
         }
-        best
     }
 
     /// The hit at a `t` and part found by [`Cone::probe`]: normal and error bound, computed as
