@@ -40,6 +40,28 @@ pub fn refine(t: f64, f: impl Fn(f64) -> (f64, f64)) -> f64 {
     }
 }
 
+/// [`refine`] for a root that is kept only inside `(lo, hi)`: `None` when its refined value
+/// cannot lie there, else exactly what [`refine`] returns. The refined value is `t` or the Newton
+/// step `t1`, so when neither is inside, the second evaluation of `f` is not needed (most roots of
+/// a closest-hit query lie behind the ray or beyond the nearest hit so far).
+#[inline]
+pub fn refine_within(t: f64, f: impl Fn(f64) -> (f64, f64), lo: f64, hi: f64) -> Option<f64> {
+    let inside = |x: f64| x > lo && x < hi;
+    let (v, dv) = f(t);
+    if v == 0.0 || dv == 0.0 || !v.is_finite() || !dv.is_finite() {
+        return Some(t);
+    }
+    let t1 = t - v / dv;
+    if !inside(t) && !inside(t1) {
+        return None;
+    }
+    Some(if t1.is_finite() && f(t1).0.abs() < v.abs() {
+        t1
+    } else {
+        t
+    })
+}
+
 /// A hit on the plane `normal·p = distance` (normal of any length): the refined `t` and the bound on
 /// the distance of `ray.at(t)` from the plane. `magnitude` bounds the size of the numbers that define
 /// the plane (a point on it, or `|distance|`).
@@ -50,13 +72,29 @@ pub fn planar(ray: &Ray, t: f64, normal: DVec3, distance: f64, magnitude: f64) -
     }
     let n = normal / len;
     let d = distance / len;
-    let nd = n.dot(ray.dir);
-    let t = refine(t, |t| (n.dot(ray.at(t)) - d, nd));
+    let t = planar_refine(ray, t, n, d);
     let p = ray.at(t);
     let residual = (n.dot(p) - d).abs();
     // The residual is itself computed with rounding of the size of |p| and |d|.
     let eval = gamma(5) * (max_abs(p) * 3.0 + d.abs() + magnitude);
     (t, residual + eval + at_error(ray, t))
+}
+
+/// The `t` of [`planar`] alone (for probes, which leave the error bound to the winning hit).
+#[inline]
+pub fn planar_t(ray: &Ray, t: f64, normal: DVec3, distance: f64) -> f64 {
+    let len = normal.length();
+    if len.is_nan() || len <= 0.0 || len.is_infinite() {
+        return t;
+    }
+    planar_refine(ray, t, normal / len, distance / len)
+}
+
+/// The Newton step of [`planar`] onto the plane `n·p = d` (`n` a unit vector).
+#[inline]
+fn planar_refine(ray: &Ray, t: f64, n: DVec3, d: f64) -> f64 {
+    let nd = n.dot(ray.dir);
+    refine(t, |t| (n.dot(ray.at(t)) - d, nd))
 }
 
 /// [`planar`] for a hit already accepted in `(tmin, tmax)`: the refined `t` only if it stays there
@@ -74,6 +112,25 @@ pub fn planar_in(
         (tr, err)
     } else {
         (t, err + (tr - t).abs() * normal_speed(ray, normal))
+    }
+}
+
+/// The error bound of [`planar_in`]'s hit from the unrefined `t` and the `t_final` it returned
+/// (for hits whose `t` was found first and whose bound is computed only if they win).
+pub fn planar_in_error(
+    ray: &Ray,
+    t: f64,
+    t_final: f64,
+    normal: DVec3,
+    distance: f64,
+    magnitude: f64,
+) -> f64 {
+    let (tr, err) = planar(ray, t, normal, distance, magnitude);
+    // `planar_in` keeps the refined `t` exactly when it stays in the interval.
+    if t_final == tr {
+        err
+    } else {
+        err + (tr - t).abs() * normal_speed(ray, normal)
     }
 }
 
