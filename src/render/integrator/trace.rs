@@ -402,6 +402,27 @@ impl<'a> Tracer<'a> {
         }
     }
 
+    /// The relative ior fresnel reflection uses (POV-Ray's `ComputeRelativeIOR`). It is not the
+    /// refraction ratio inverted: for a ray inside several interiors that hits one of them,
+    /// POV-Ray divides the innermost interior's ior by the hit one's, which is 1 when the hit
+    /// interior is the innermost (a glass sphere seen from a camera inside a plane's half-space:
+    /// its inner surface reflects only `reflection`'s minimum).
+    fn fresnel_ior(&self, interiors: &[u32], interior: u32) -> f64 {
+        let ior = |k: u32| self.scene.interiors[k as usize].ior;
+        let atmosphere = 1.0;
+        match interiors.last() {
+            None => ior(interior) / atmosphere,
+            Some(&last) if interiors.contains(&interior) => {
+                if interiors.len() == 1 {
+                    atmosphere / ior(interior)
+                } else {
+                    ior(last) / ior(interior)
+                }
+            }
+            Some(&last) => ior(interior) / ior(last),
+        }
+    }
+
     fn shade_layers(&self, layers: &[(&PlainLayer, DVec3)], sf: &Surface, st: &RayState) -> Color {
         let scene = self.scene;
         let settings = &scene.settings;
@@ -412,7 +433,6 @@ impl<'a> Tracer<'a> {
         // Refraction uses the top layer's normal (POV-Ray's `TopNormal`).
         let mut top_n = None;
 
-        let mut crossing: Option<Crossing> = None;
         let mut lights: SmallVec<[LightState; 8]> =
             smallvec::smallvec![LightState::Unknown; scene.lights.len()];
 
@@ -439,8 +459,7 @@ impl<'a> Tracer<'a> {
             let mut r_l = DVec3::ZERO;
             if features.reflection && settings.quality.reflections && fin.reflection.is_active() {
                 let eta = if fin.reflection.fresnel {
-                    let cr = crossing.get_or_insert_with(|| self.crossing(st.interiors, interior));
-                    1.0 / cr.eta
+                    self.fresnel_ior(st.interiors, interior)
                 } else {
                     1.0
                 };
@@ -569,9 +588,7 @@ impl<'a> Tracer<'a> {
         let mut out_t = 0.0;
         let mut tir = false;
         if features.transparency && settings.quality.refractions && trans > settings.adc_bailout {
-            let cr = crossing
-                .take()
-                .unwrap_or_else(|| self.crossing(st.interiors, interior));
+            let cr = self.crossing(st.interiors, interior);
             let inter = &scene.interiors[interior as usize];
             let fade = if cr.leaving && features.interior_fade {
                 shade::interior_fade(
