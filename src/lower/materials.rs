@@ -432,14 +432,11 @@ impl Materials {
         &mut self,
         i: &desc::Interior,
         hollow: bool,
-        span: crate::diagnostics::Span,
+        _span: crate::diagnostics::Span,
         r: &mut Report,
     ) -> u32 {
         for m in &i.media {
             r.node(m);
-        }
-        if i.dispersion != 1.0 {
-            r.unsupported("dispersion", span);
         }
         self.interiors.push(Interior {
             ior: i.ior,
@@ -447,6 +444,8 @@ impl Materials {
             fade_power: i.fade_power,
             fade_color: i.fade_color,
             hollow,
+            dispersion: i.dispersion,
+            dispersion_samples: i.dispersion_samples,
         });
         (self.interiors.len() - 1) as u32
     }
@@ -511,6 +510,7 @@ impl Materials {
         for i in &self.interiors {
             f.refraction |= i.ior != 1.0;
             f.interior_fade |= i.fade_distance > 0.0 && i.fade_power > 0.0;
+            f.dispersion |= i.dispersion != 1.0;
         }
     }
 }

@@ -85,6 +85,11 @@ pub struct Interior {
     pub fade_color: DVec3,
     /// Fog and media exist inside (`hollow`).
     pub hollow: bool,
+    /// `dispersion`: how much the ior grows from the red end of the spectrum to the violet end
+    /// (a ratio; 1 is none).
+    pub dispersion: f64,
+    /// `dispersion_samples`: the spectral bands a dispersed refraction is split into.
+    pub dispersion_samples: u32,
 }
 
 /// One `sky_sphere` layer.
@@ -231,6 +236,8 @@ pub struct Features {
     pub highlights: bool,
     /// Some texture is uv-mapped: hits compute their surface uv coordinates.
     pub uv_mapping: bool,
+    /// Some interior has `dispersion` ≠ 1: refracted rays may split into spectral bands.
+    pub dispersion: bool,
 }
 
 /// The flat render scene.

@@ -16,6 +16,9 @@ use crate::render::shapes::Shape;
 use crate::render::texture::{Layer, PlainLayer, entry_search};
 use crate::stats;
 
+mod dispersion;
+use dispersion::Band;
+
 /// POV-Ray's `MIN_ISECT_DEPTH`: POV-Ray ignores hits closer than this along every ray. whitted does
 /// not use it: secondary rays start off the surface by the hit point's error bound (see
 /// [`Surface::spawn`]), which works at every scale, where a fixed distance leaks light below it.
@@ -49,6 +52,8 @@ struct RayState<'s> {
     interiors: &'s [u32],
     /// Where area lights are sampled (the same for the whole ray tree).
     light_points: LightPoints<'s>,
+    /// The spectral band of a ray split by dispersion (and of the rays below it).
+    band: Option<Band>,
 }
 
 // Shading buffers live on the stack up to these sizes (a heap allocation per hit and buffer cost
@@ -189,6 +194,7 @@ impl<'a> Tracer<'a> {
             kind: RayKind::Primary,
             interiors,
             light_points,
+            band: None,
         };
         // Only the rounding of the camera position limits how close a visible surface may be.
         let tmin = shade_error_origin(ray.origin);
@@ -614,35 +620,32 @@ impl<'a> Tracer<'a> {
                 interiors: &cr.interiors,
                 ..st.clone()
             };
-            if (cr.eta - 1.0).abs() < EPSILON {
+            // Dispersion (its own file): the ratio of the two sides' `dispersion`s.
+            let disp = features
+                .dispersion
+                .then(|| self.dispersion_crossing(st.interiors, interior))
+                .filter(|d| (d.ratio - 1.0).abs() >= EPSILON);
+            if (cr.eta - 1.0).abs() < EPSILON && disp.is_none() {
                 stats::bump(stats::ray::TRANSMITTED);
                 let (ray, tmin) = sf.spawn(i);
                 let tc = self.trace(&ray, tmin, &tst, true);
                 result += fade * tc.rgb_vec() * fil;
                 out_t = gray(fade) * tc.t * trans;
+            } else if let (Some(d), None) = (disp, st.band) {
+                // Split into spectral bands: no total reflection reported, no transmit kept.
+                let c = self.refract_dispersed(sf, n, cr.eta, d, &tst, st.interiors);
+                result += fade * c * fil;
             } else {
-                let c = -i.dot(n);
-                let eta = cr.eta;
-                let k = 1.0 + eta * eta * (c * c - 1.0);
-                if k < 0.0 {
+                // A band ray refracts with its band's ior.
+                let eta = match (disp, st.band) {
+                    (Some(d), Some(band)) => band.eta(cr.eta, d.ratio),
+                    _ => cr.eta,
+                };
+                let (tc, total) = self.refract(sf, n, eta, st.band, &tst, st.interiors);
+                if total {
                     tir = true;
-                    stats::bump(stats::ray::INTERNAL_REFLECTED);
-                    let dir = mirror(i, n, sf.nraw);
-                    let rst = RayState {
-                        interiors: st.interiors,
-                        kind: RayKind::Reflection,
-                        ..tst
-                    };
-                    let (ray, tmin) = sf.spawn(dir);
-                    let tc = self.trace(&ray, tmin, &rst, false);
                     result += fade * tc.rgb_vec();
                 } else {
-                    let dir = (i * eta + n * (eta * c - k.sqrt()))
-                        .try_normalize()
-                        .unwrap_or(i);
-                    stats::bump(stats::ray::REFRACTED);
-                    let (ray, tmin) = sf.spawn(dir);
-                    let tc = self.trace(&ray, tmin, &tst, false);
                     result += fade * tc.rgb_vec() * fil;
                     out_t = gray(fade) * tc.t * trans;
                 }
@@ -676,6 +679,45 @@ impl<'a> Tracer<'a> {
             DVec3::ZERO
         };
         Color::rgbft(result.x, result.y, result.z, 0.0, out_t)
+    }
+
+    /// The ray refracted at `sf` about the normal `n` with the ratio `eta`, carrying `band`, or the
+    /// totally reflected one (which stays in `outer`, the container before the surface); the
+    /// colour it brings and whether it was totally reflected. `tst` is the transmitted rays' state.
+    fn refract(
+        &self,
+        sf: &Surface,
+        n: DVec3,
+        eta: f64,
+        band: Option<Band>,
+        tst: &RayState,
+        outer: &[u32],
+    ) -> (Color, bool) {
+        let i = sf.i;
+        let c = -i.dot(n);
+        let k = 1.0 + eta * eta * (c * c - 1.0);
+        if k < 0.0 {
+            stats::bump(stats::ray::INTERNAL_REFLECTED);
+            let dir = mirror(i, n, sf.nraw);
+            let rst = RayState {
+                interiors: outer,
+                kind: RayKind::Reflection,
+                ..tst.clone()
+            };
+            let (ray, tmin) = sf.spawn(dir);
+            (self.trace(&ray, tmin, &rst, false), true)
+        } else {
+            let dir = (i * eta + n * (eta * c - k.sqrt()))
+                .try_normalize()
+                .unwrap_or(i);
+            stats::bump(stats::ray::REFRACTED);
+            let rst = RayState {
+                band,
+                ..tst.clone()
+            };
+            let (ray, tmin) = sf.spawn(dir);
+            (self.trace(&ray, tmin, &rst, false), false)
+        }
     }
 
     /// The filter a light's shadow ray accumulates on its way from `p` (§3.9).
