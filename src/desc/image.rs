@@ -2,7 +2,7 @@
 
 use std::sync::Arc;
 
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 use crate::color::Color;
 
@@ -105,6 +105,11 @@ pub struct ImageMap {
     /// `premultiplied on` (image_map): the file's colours are taken as premultiplied by alpha, so
     /// the lookup divides them by it (POV-Ray's `image_colour_at` for pigments).
     pub premultiplied: bool,
+    /// `repeat <u, v>`: the image appears this many times per unit of the map's u and v (POV-Ray
+    /// scales the mapped coordinates by it, then wraps them at the image size); default `<1, 1>`.
+    pub repeat: DVec2,
+    /// `offset <u, v>`: the image is shifted by this fraction of its size in u and v; default 0.
+    pub offset: DVec2,
 }
 
 impl ImageMap {
@@ -124,6 +129,8 @@ impl ImageMap {
             use_alpha: false,
             materials: None,
             premultiplied: false,
+            repeat: DVec2::ONE,
+            offset: DVec2::ZERO,
         }
     }
 }

@@ -44,6 +44,16 @@ fn turn_fraction(x: f64, z: f64, len: f64) -> f64 {
 /// image is not (outside a `once` image, or at a singular point).
 pub fn map_pos(im: &ImageMap, p: DVec3) -> Option<(f64, f64)> {
     let (iw, ih) = (im.image.width as f64, im.image.height as f64);
+    // The repeated size (POV-Ray keeps it in single precision), which the map types scale by;
+    // wrapping below is at the image's own size.
+    let (w, h) = if im.repeat == glam::DVec2::ONE {
+        (iw, ih)
+    } else {
+        (
+            (iw * im.repeat.x) as f32 as f64,
+            (ih * im.repeat.y) as f32 as f64,
+        )
+    };
     let (mut u, mut v) = (0.0, 0.0);
     match im.map_type {
         MapType::Planar => {
@@ -55,9 +65,9 @@ pub fn map_pos(im: &ImageMap, p: DVec3) -> Option<(f64, f64)> {
                     return None;
                 }
                 if g > 0.0 {
-                    u = (c * iw) % iw;
+                    u = (c * w) % w;
                 } else {
-                    v = (c * ih) % ih;
+                    v = (c * h) % h;
                 }
             }
         }
@@ -74,14 +84,14 @@ pub fn map_pos(im: &ImageMap, p: DVec3) -> Option<(f64, f64)> {
             } else {
                 turn_fraction(d.x, d.z, lxz)
             };
-            u = theta * iw;
-            v = phi * ih;
+            u = theta * w;
+            v = phi * h;
         }
         MapType::Cylindrical => {
             if im.once && !(0.0..=1.0).contains(&p.y) {
                 return None;
             }
-            v = (p.y * ih) % ih;
+            v = (p.y * h) % h;
             let len = p.length();
             if len == 0.0 {
                 return None;
@@ -91,7 +101,7 @@ pub fn map_pos(im: &ImageMap, p: DVec3) -> Option<(f64, f64)> {
             if lxz == 0.0 {
                 return None;
             }
-            u = turn_fraction(x, z, lxz) * iw;
+            u = turn_fraction(x, z, lxz) * w;
         }
         MapType::Torus => {
             let major = im.gradient.x;
@@ -106,8 +116,8 @@ pub fn map_pos(im: &ImageMap, p: DVec3) -> Option<(f64, f64)> {
             if p.y > 0.0 {
                 phi = std::f64::consts::TAU - phi;
             }
-            u = -theta * iw;
-            v = phi / std::f64::consts::TAU * ih;
+            u = -theta * w;
+            v = phi / std::f64::consts::TAU * h;
         }
         MapType::Angular => {
             let len = p.length();
@@ -124,8 +134,9 @@ pub fn map_pos(im: &ImageMap, p: DVec3) -> Option<(f64, f64)> {
             v = (d.y * r + 1.0) / 2.0 * ih;
         }
     }
-    let x = u + EPSILON;
-    let y = v + EPSILON;
+    // `offset` moves the image by a fraction of its size (POV-Ray adds `-offset·size + EPSILON`).
+    let x = u + (-im.offset.x * iw + EPSILON);
+    let y = v + (-im.offset.y * ih + EPSILON);
     if !(x.is_finite() && y.is_finite()) {
         return None;
     }

@@ -44,6 +44,8 @@ const IMAGE_KEYWORDS: &[&str] = &[
     "bump_size",
     "gamma",
     "premultiplied",
+    "repeat",
+    "offset",
 ];
 
 /// Reads an image block. `Ok(Err(..))`: a form we cannot render (a function image).
@@ -161,7 +163,6 @@ pub fn image_body<'a>(
     }));
     let mut bump_size = None;
     let mut loaded = false;
-    let mut unsupported = None;
     // `gamma` and `premultiplied` come right after the file name; the file is read after them.
     loop {
         if usage == ImageUse::Material
@@ -245,12 +246,20 @@ pub fn image_body<'a>(
             "use_color" | "use_colour" => map.use_color = true,
             "use_index" => map.use_color = false,
             "use_alpha" if usage == ImageUse::Pattern => map.use_alpha = true,
-            "repeat" | "offset" if usage == ImageUse::Material => {
-                b.expr(ip, &format!("a uv vector after `{kw}`"))?;
-                unsupported = Some(Unsupported {
-                    what: format!("material_map {kw}"),
-                    span: item.span,
-                });
+            "repeat" => {
+                let e = b.expr(ip, "a uv vector after `repeat`")?;
+                let r = ip.expect_vector2(e)?;
+                // Also NaN: the lookup divides by the repeated size.
+                if !(r.x > 0.0 && r.y > 0.0) {
+                    return Err(Diag::error(e.span, "zero or negative image repeat vector")
+                        .with_label(format!("this is <{}, {}>", r.x, r.y))
+                        .with_help("both components must be greater than 0"));
+                }
+                map.repeat = r;
+            }
+            "offset" => {
+                let e = b.expr(ip, "a uv vector after `offset`")?;
+                map.offset = ip.expect_vector2(e)?;
             }
             "bump_size" if usage == ImageUse::Bump => {
                 bump_size = Some(b.float(ip, "a bump size")?);
@@ -318,9 +327,6 @@ pub fn image_body<'a>(
     if map.image.palette().is_some() {
         map.filter_all = 0.0;
         map.transmit_all = 0.0;
-    }
-    if let Some(u) = unsupported {
-        return Ok(Err(u));
     }
     Ok(Ok(ImageBlock { map, bump_size }))
 }
