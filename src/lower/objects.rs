@@ -14,8 +14,8 @@ use crate::desc::{self, CsgOp, SceneDesc, Transform};
 use crate::render::ray::Aabb;
 use crate::render::scene::{Condition, Features, Geometry, PrimFlags, Primitive, Solid};
 use crate::render::shapes::{
-    BoxShape, Cone, Disc, MeshAccel, MeshFace, PlacedShape, Placement, Polygon, Shape,
-    SmoothTriangle, Sphere, Torus, Triangle,
+    BoxShape, Cone, CornerTextures, Disc, MeshAccel, MeshFace, PlacedShape, Placement, Polygon,
+    Shape, SmoothTriangle, Sphere, Torus, Triangle,
 };
 
 /// What CSG children inherit from their parents.
@@ -80,6 +80,11 @@ pub(crate) fn lower_objects(
     }
     features.csg = l.csg;
     features.uv_mapping |= l.geo.prims.iter().any(|p| p.flags.uv_mapping);
+    features.corner_textures = l
+        .geo
+        .prims
+        .iter()
+        .any(|p| matches!(&p.shape.shape, Shape::Mesh { corners, .. } if !corners.is_empty()));
     l.finish()
 }
 
@@ -525,9 +530,13 @@ impl Lowerer<'_> {
                 };
                 let shape = match shape.shape {
                     Shape::Mesh { mesh, .. } => {
-                        let textures = self.mesh_textures(obj);
+                        let (textures, corners) = self.mesh_textures(obj);
                         PlacedShape {
-                            shape: Shape::Mesh { mesh, textures },
+                            shape: Shape::Mesh {
+                                mesh,
+                                textures,
+                                corners,
+                            },
                             placement: shape.placement,
                         }
                     }
@@ -563,16 +572,27 @@ impl Lowerer<'_> {
         }
     }
 
-    fn mesh_textures(&mut self, obj: &desc::Object) -> Arc<[u32]> {
+    /// The scene textures of a mesh's texture slots, and its faces with a texture per corner
+    /// (their slots follow the textures', in face order: see [`mesh_accel`]).
+    fn mesh_textures(&mut self, obj: &desc::Object) -> (Arc<[u32]>, Arc<[CornerTextures]>) {
         let desc::Shape::Mesh(m) = &obj.shape else {
-            return Arc::from(Vec::new());
+            return (Arc::from(Vec::new()), Arc::from(Vec::new()));
         };
         let post = (!obj.transform.is_identity()).then_some(obj.transform);
-        m.textures
+        let textures: Vec<u32> = m
+            .textures
             .iter()
             .map(|t| self.mats.texture(t, post.as_ref(), self.report))
-            .collect::<Vec<_>>()
-            .into()
+            .collect();
+        let corners: Vec<CornerTextures> = (0..m.triangle_count())
+            .filter_map(|i| m.face(i))
+            .filter_map(|f| Some((f.textures.filter(|t| !single(t))?, f.vertices)))
+            .map(|(t, v)| CornerTextures {
+                textures: t.map(|k| textures.get(k as usize).copied().unwrap_or(0)),
+                vertices: v.map(|k| m.vertices.get(k as usize).copied().unwrap_or_default()),
+            })
+            .collect();
+        (textures.into(), corners.into())
     }
 
     /// The render shape of a leaf object, with its placement baked where the shape allows it.
@@ -704,6 +724,7 @@ impl Lowerer<'_> {
                     Shape::Mesh {
                         mesh: accel,
                         textures: Arc::from(Vec::new()),
+                        corners: Arc::from(Vec::new()),
                     },
                     t,
                 ))
@@ -749,15 +770,29 @@ fn unit_or_x(n: DVec3) -> DVec3 {
     n.try_normalize().unwrap_or(DVec3::X)
 }
 
+/// Whether a face's three texture slots are one texture.
+fn single(t: &[u32; 3]) -> bool {
+    t[0] == t[1] && t[1] == t[2]
+}
+
 fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
-    // Streamed: no per-face list is built between the description and the mesh.
+    // Streamed: no per-face list is built between the description and the mesh. Faces with a
+    // texture per corner get slots after the mesh's textures, one each, in face order.
+    let mut next_corner = m.textures.len() as u32;
     let faces = (0..m.triangle_count())
         .filter_map(|i| m.face(i))
-        .map(|f| MeshFace {
+        .map(move |f| MeshFace {
             vertices: f.vertices,
             normals: f.normals,
             uvs: f.uvs,
-            texture: f.textures.map(|t| t[0]),
+            texture: f.textures.map(|t| {
+                if single(&t) {
+                    t[0]
+                } else {
+                    next_corner += 1;
+                    next_corner - 1
+                }
+            }),
         });
     MeshAccel::new(
         m.vertices.clone(),

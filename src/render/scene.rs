@@ -238,6 +238,8 @@ pub struct Features {
     pub uv_mapping: bool,
     /// Some interior has `dispersion` ≠ 1: refracted rays may split into spectral bands.
     pub dispersion: bool,
+    /// Some mesh triangle has a texture per corner.
+    pub corner_textures: bool,
 }
 
 /// The flat render scene.

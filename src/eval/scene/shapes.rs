@@ -249,7 +249,7 @@ fn mesh_triangle<'a>(
         }
     }
     let mut uvs: Option<[DVec2; 3]> = None;
-    let mut texture: Option<Texture> = None;
+    let mut texture: Option<Vec<Texture>> = None;
     while let Some(item) = b.next(ip)? {
         match &item.kind {
             ItemKind::Keyword("uv_vectors") => {
@@ -262,14 +262,35 @@ fn mesh_triangle<'a>(
             }
             ItemKind::Block(t) if t.keyword == "texture" => {
                 let (tex, _) = super::texture::texture_block(ip, t, item.span)?;
-                texture = Some(tex);
+                texture = Some(vec![tex]);
+            }
+            // `texture_list { T1, T2, T3 }`: one texture identifier per corner, blended by the
+            // hit's barycentric weights (POV-Ray's per-vertex textures).
+            ItemKind::Block(t) if t.keyword == "texture_list" => {
+                let mut lb = Body::of(t, item.span);
+                let mut three = Vec::with_capacity(3);
+                for _ in 0..3 {
+                    let e = lb.expr(ip, "a texture identifier (one per corner)")?;
+                    match ip.eval_expr(e)? {
+                        Value::Texture(tex) => three.push(tex),
+                        other => return Err(wrong_type(e.span, "a texture identifier", &other)),
+                    }
+                }
+                if let Some(extra) = lb.next(ip)? {
+                    return Err(Diag::error(
+                        extra.span,
+                        "a mesh triangle's texture_list has three textures",
+                    )
+                    .with_label("a fourth item"));
+                }
+                texture = Some(three);
             }
             _ => {
                 return Err(unexpected(
                     ip,
                     item,
                     blk.keyword,
-                    &["uv_vectors", "texture"],
+                    &["uv_vectors", "texture", "texture_list"],
                 ));
             }
         }
@@ -290,16 +311,23 @@ fn mesh_triangle<'a>(
         mesh.uvs.extend_from_slice(&u);
         [ub, ub + 1, ub + 2]
     });
-    let tex_idx = texture.map(|t| {
-        // Consecutive triangles usually share one texture identifier: store it once.
-        let idx = match mesh.textures.last() {
-            Some(last) if *last == t => mesh.textures.len() - 1,
-            _ => {
-                mesh.textures.push(t);
-                mesh.textures.len() - 1
-            }
-        } as u32;
-        [idx; 3]
+    let tex_idx = texture.map(|list| {
+        let mut idx = list.into_iter().map(|t| {
+            // Consecutive triangles usually share one texture identifier: store it once.
+            (match mesh.textures.iter().rposition(|last| *last == t) {
+                Some(k) if k + 3 >= mesh.textures.len() => k,
+                _ => {
+                    mesh.textures.push(t);
+                    mesh.textures.len() - 1
+                }
+            }) as u32
+        });
+        let first = idx.next().unwrap_or(0);
+        [
+            first,
+            idx.next().unwrap_or(first),
+            idx.next().unwrap_or(first),
+        ]
     });
     mesh.faces.push(MeshFace {
         vertices: [base, base + 1, base + 2],

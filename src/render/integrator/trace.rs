@@ -16,6 +16,7 @@ use crate::render::shapes::Shape;
 use crate::render::texture::{Layer, PlainLayer, entry_search};
 use crate::stats;
 
+mod corners;
 mod dispersion;
 use dispersion::Band;
 
@@ -321,6 +322,12 @@ impl<'a> Tracer<'a> {
             maps: Vec::new(),
             uv,
         };
+        // Mesh triangles with a texture per corner blend three shaded textures (own file).
+        if self.scene.features.corner_textures
+            && let Some(c) = self.shade_corners(&sf, st, back)
+        {
+            return c;
+        }
         let tex = self.texture_of(hit, back);
         // A texture made of one texture map blends the shaded results of its entries.
         self.shade_texture(tex, &sf, st)
@@ -754,12 +761,21 @@ impl<'a> Tracer<'a> {
             };
             let q = ray.at(hit.shape.t);
             let back = hit.shape.shading.unwrap_or(hit.shape.normal).dot(s.dir) > 0.0;
-            layers.clear();
             let (uv, tq) = self.surface_uv(&hit, q);
-            self.collect_layers(self.texture_of(&hit, back), tq, &mut layers);
-            for (layer, tq) in &layers {
-                let c = layer.pigment.eval_uv(*tq, uv);
-                filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+            let corner = if self.scene.features.corner_textures {
+                self.corner_filter(&hit, q, tq, uv, back, &mut layers)
+            } else {
+                None
+            };
+            if let Some(f) = corner {
+                filter *= f;
+            } else {
+                layers.clear();
+                self.collect_layers(self.texture_of(&hit, back), tq, &mut layers);
+                for (layer, tq) in &layers {
+                    let c = layer.pigment.eval_uv(*tq, uv);
+                    filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+                }
             }
             if filter == DVec3::ZERO {
                 return DVec3::ZERO;

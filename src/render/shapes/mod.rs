@@ -85,8 +85,21 @@ pub enum Shape {
     Mesh {
         mesh: Arc<MeshAccel>,
         textures: Arc<[u32]>,
+        /// Faces with a texture per corner: face texture slot `textures.len() + j` is entry `j`.
+        corners: Arc<[CornerTextures]>,
     },
     Polygon(Polygon),
+}
+
+/// A mesh triangle with one texture per corner (mesh2 `face_indices` with three texture indices,
+/// mesh `triangle { ... texture_list { A, B, C } }`): POV-Ray shades each texture and blends the
+/// results by the hit's barycentric weights.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CornerTextures {
+    /// Scene textures of the three corners.
+    pub textures: [u32; 3],
+    /// The corners in the mesh's object space (where POV-Ray computes the weights).
+    pub vertices: [DVec3; 3],
 }
 
 /// POV-Ray discards plane hits farther than this.
