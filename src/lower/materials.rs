@@ -509,7 +509,9 @@ impl Materials {
         }
         for i in &self.interiors {
             f.refraction |= i.ior != 1.0;
-            f.interior_fade |= i.fade_distance > 0.0 && i.fade_power > 0.0;
+            // Rays leaving a surface fade with any non-zero fade_distance (shadow rays need a
+            // positive fade_power as well: `shade::interior_fade`).
+            f.interior_fade |= i.fade_distance.abs() > crate::render::shade::EPSILON;
             f.dispersion |= i.dispersion != 1.0;
         }
     }

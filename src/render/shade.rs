@@ -169,9 +169,25 @@ pub fn light_fade(d: f64, fade_distance: f64, fade_power: f64) -> f64 {
     }
 }
 
-/// Interior fade over `d` units inside (§3.9).
+/// Interior fade over `d` units inside (§3.9), as shadow rays see it: only with a positive
+/// `fade_power` and a non-zero `fade_distance` (POV-Ray's `ComputeShadowTexture`).
 pub fn interior_fade(d: f64, fade_distance: f64, fade_power: f64, fade_color: DVec3) -> DVec3 {
-    if fade_distance <= 0.0 || fade_power <= 0.0 {
+    if fade_power <= 0.0 {
+        return DVec3::ONE;
+    }
+    interior_fade_surface(d, fade_distance, fade_power, fade_color)
+}
+
+/// Interior fade over `d` units inside as rays leaving a surface see it: with any non-zero
+/// `fade_distance`, whatever `fade_power` (POV-Ray's `ComputeLightedTexture`; with the default power
+/// 0 the light is halved towards `fade_color`, as `1 + (d/fd)^0 = 2`).
+pub fn interior_fade_surface(
+    d: f64,
+    fade_distance: f64,
+    fade_power: f64,
+    fade_color: DVec3,
+) -> DVec3 {
+    if fade_distance.abs() <= EPSILON {
         return DVec3::ONE;
     }
     if fade_power >= 1000.0 {
@@ -276,6 +292,24 @@ mod tests {
         assert!(
             close(c.x, 0.5, 1e-9) && close(c.y, 0.25, 1e-3) && close(c.z, 0.0, 1e-2),
             "{c}"
+        );
+    }
+
+    #[test]
+    fn interior_fade_without_power() {
+        // Measured: POV-Ray 3.7 shows a clear sphere with `interior { fade_distance 1 }` (power 0)
+        // over a white background at 0.5 (0.50000763 in a 16-bit render), at any depth.
+        for d in [0.1, 1.8, 7.0] {
+            assert_eq!(
+                interior_fade_surface(d, 1.0, 0.0, DVec3::ZERO),
+                DVec3::splat(0.5)
+            );
+        }
+        // Shadow rays do not fade without a power; nothing fades without a distance.
+        assert_eq!(interior_fade(1.8, 1.0, 0.0, DVec3::ZERO), DVec3::ONE);
+        assert_eq!(
+            interior_fade_surface(1.8, 0.0, 2.0, DVec3::ZERO),
+            DVec3::ONE
         );
     }
 

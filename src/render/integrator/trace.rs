@@ -604,7 +604,7 @@ impl<'a> Tracer<'a> {
             let cr = self.crossing(st.interiors, interior);
             let inter = &scene.interiors[interior as usize];
             let fade = if cr.leaving && features.interior_fade {
-                shade::interior_fade(
+                shade::interior_fade_surface(
                     sf.hit.shape.t,
                     inter.fade_distance,
                     inter.fade_power,
