@@ -16,6 +16,10 @@ use crate::render::shapes::Shape;
 use crate::render::texture::{Layer, PlainLayer, entry_search};
 use crate::stats;
 
+mod corners;
+mod dispersion;
+use dispersion::Band;
+
 /// POV-Ray's `MIN_ISECT_DEPTH`: POV-Ray ignores hits closer than this along every ray. whitted does
 /// not use it: secondary rays start off the surface by the hit point's error bound (see
 /// [`Surface::spawn`]), which works at every scale, where a fixed distance leaks light below it.
@@ -49,6 +53,8 @@ struct RayState<'s> {
     interiors: &'s [u32],
     /// Where area lights are sampled (the same for the whole ray tree).
     light_points: LightPoints<'s>,
+    /// The spectral band of a ray split by dispersion (and of the rays below it).
+    band: Option<Band>,
 }
 
 // Shading buffers live on the stack up to these sizes (a heap allocation per hit and buffer cost
@@ -189,6 +195,7 @@ impl<'a> Tracer<'a> {
             kind: RayKind::Primary,
             interiors,
             light_points,
+            band: None,
         };
         // Only the rounding of the camera position limits how close a visible surface may be.
         let tmin = shade_error_origin(ray.origin);
@@ -315,6 +322,12 @@ impl<'a> Tracer<'a> {
             maps: Vec::new(),
             uv,
         };
+        // Mesh triangles with a texture per corner blend three shaded textures (own file).
+        if self.scene.features.corner_textures
+            && let Some(c) = self.shade_corners(&sf, st, back)
+        {
+            return c;
+        }
         let tex = self.texture_of(hit, back);
         // A texture made of one texture map blends the shaded results of its entries.
         self.shade_texture(tex, &sf, st)
@@ -402,6 +415,27 @@ impl<'a> Tracer<'a> {
         }
     }
 
+    /// The relative ior fresnel reflection uses (POV-Ray's `ComputeRelativeIOR`). It is not the
+    /// refraction ratio inverted: for a ray inside several interiors that hits one of them,
+    /// POV-Ray divides the innermost interior's ior by the hit one's, which is 1 when the hit
+    /// interior is the innermost (a glass sphere seen from a camera inside a plane's half-space:
+    /// its inner surface reflects only `reflection`'s minimum).
+    fn fresnel_ior(&self, interiors: &[u32], interior: u32) -> f64 {
+        let ior = |k: u32| self.scene.interiors[k as usize].ior;
+        let atmosphere = 1.0;
+        match interiors.last() {
+            None => ior(interior) / atmosphere,
+            Some(&last) if interiors.contains(&interior) => {
+                if interiors.len() == 1 {
+                    atmosphere / ior(interior)
+                } else {
+                    ior(last) / ior(interior)
+                }
+            }
+            Some(&last) => ior(interior) / ior(last),
+        }
+    }
+
     fn shade_layers(&self, layers: &[(&PlainLayer, DVec3)], sf: &Surface, st: &RayState) -> Color {
         let scene = self.scene;
         let settings = &scene.settings;
@@ -412,7 +446,6 @@ impl<'a> Tracer<'a> {
         // Refraction uses the top layer's normal (POV-Ray's `TopNormal`).
         let mut top_n = None;
 
-        let mut crossing: Option<Crossing> = None;
         let mut lights: SmallVec<[LightState; 8]> =
             smallvec::smallvec![LightState::Unknown; scene.lights.len()];
 
@@ -439,8 +472,7 @@ impl<'a> Tracer<'a> {
             let mut r_l = DVec3::ZERO;
             if features.reflection && settings.quality.reflections && fin.reflection.is_active() {
                 let eta = if fin.reflection.fresnel {
-                    let cr = crossing.get_or_insert_with(|| self.crossing(st.interiors, interior));
-                    1.0 / cr.eta
+                    self.fresnel_ior(st.interiors, interior)
                 } else {
                     1.0
                 };
@@ -569,12 +601,10 @@ impl<'a> Tracer<'a> {
         let mut out_t = 0.0;
         let mut tir = false;
         if features.transparency && settings.quality.refractions && trans > settings.adc_bailout {
-            let cr = crossing
-                .take()
-                .unwrap_or_else(|| self.crossing(st.interiors, interior));
+            let cr = self.crossing(st.interiors, interior);
             let inter = &scene.interiors[interior as usize];
             let fade = if cr.leaving && features.interior_fade {
-                shade::interior_fade(
+                shade::interior_fade_surface(
                     sf.hit.shape.t,
                     inter.fade_distance,
                     inter.fade_power,
@@ -597,35 +627,32 @@ impl<'a> Tracer<'a> {
                 interiors: &cr.interiors,
                 ..st.clone()
             };
-            if (cr.eta - 1.0).abs() < EPSILON {
+            // Dispersion (its own file): the ratio of the two sides' `dispersion`s.
+            let disp = features
+                .dispersion
+                .then(|| self.dispersion_crossing(st.interiors, interior))
+                .filter(|d| (d.ratio - 1.0).abs() >= EPSILON);
+            if (cr.eta - 1.0).abs() < EPSILON && disp.is_none() {
                 stats::bump(stats::ray::TRANSMITTED);
                 let (ray, tmin) = sf.spawn(i);
                 let tc = self.trace(&ray, tmin, &tst, true);
                 result += fade * tc.rgb_vec() * fil;
                 out_t = gray(fade) * tc.t * trans;
+            } else if let (Some(d), None) = (disp, st.band) {
+                // Split into spectral bands: no total reflection reported, no transmit kept.
+                let c = self.refract_dispersed(sf, n, cr.eta, d, &tst, st.interiors);
+                result += fade * c * fil;
             } else {
-                let c = -i.dot(n);
-                let eta = cr.eta;
-                let k = 1.0 + eta * eta * (c * c - 1.0);
-                if k < 0.0 {
+                // A band ray refracts with its band's ior.
+                let eta = match (disp, st.band) {
+                    (Some(d), Some(band)) => band.eta(cr.eta, d.ratio),
+                    _ => cr.eta,
+                };
+                let (tc, total) = self.refract(sf, n, eta, st.band, &tst, st.interiors);
+                if total {
                     tir = true;
-                    stats::bump(stats::ray::INTERNAL_REFLECTED);
-                    let dir = mirror(i, n, sf.nraw);
-                    let rst = RayState {
-                        interiors: st.interiors,
-                        kind: RayKind::Reflection,
-                        ..tst
-                    };
-                    let (ray, tmin) = sf.spawn(dir);
-                    let tc = self.trace(&ray, tmin, &rst, false);
                     result += fade * tc.rgb_vec();
                 } else {
-                    let dir = (i * eta + n * (eta * c - k.sqrt()))
-                        .try_normalize()
-                        .unwrap_or(i);
-                    stats::bump(stats::ray::REFRACTED);
-                    let (ray, tmin) = sf.spawn(dir);
-                    let tc = self.trace(&ray, tmin, &tst, false);
                     result += fade * tc.rgb_vec() * fil;
                     out_t = gray(fade) * tc.t * trans;
                 }
@@ -659,6 +686,45 @@ impl<'a> Tracer<'a> {
             DVec3::ZERO
         };
         Color::rgbft(result.x, result.y, result.z, 0.0, out_t)
+    }
+
+    /// The ray refracted at `sf` about the normal `n` with the ratio `eta`, carrying `band`, or the
+    /// totally reflected one (which stays in `outer`, the container before the surface); the
+    /// colour it brings and whether it was totally reflected. `tst` is the transmitted rays' state.
+    fn refract(
+        &self,
+        sf: &Surface,
+        n: DVec3,
+        eta: f64,
+        band: Option<Band>,
+        tst: &RayState,
+        outer: &[u32],
+    ) -> (Color, bool) {
+        let i = sf.i;
+        let c = -i.dot(n);
+        let k = 1.0 + eta * eta * (c * c - 1.0);
+        if k < 0.0 {
+            stats::bump(stats::ray::INTERNAL_REFLECTED);
+            let dir = mirror(i, n, sf.nraw);
+            let rst = RayState {
+                interiors: outer,
+                kind: RayKind::Reflection,
+                ..tst.clone()
+            };
+            let (ray, tmin) = sf.spawn(dir);
+            (self.trace(&ray, tmin, &rst, false), true)
+        } else {
+            let dir = (i * eta + n * (eta * c - k.sqrt()))
+                .try_normalize()
+                .unwrap_or(i);
+            stats::bump(stats::ray::REFRACTED);
+            let rst = RayState {
+                band,
+                ..tst.clone()
+            };
+            let (ray, tmin) = sf.spawn(dir);
+            (self.trace(&ray, tmin, &rst, false), false)
+        }
     }
 
     /// The filter a light's shadow ray accumulates on its way from `p` (§3.9).
@@ -695,12 +761,21 @@ impl<'a> Tracer<'a> {
             };
             let q = ray.at(hit.shape.t);
             let back = hit.shape.shading.unwrap_or(hit.shape.normal).dot(s.dir) > 0.0;
-            layers.clear();
             let (uv, tq) = self.surface_uv(&hit, q);
-            self.collect_layers(self.texture_of(&hit, back), tq, &mut layers);
-            for (layer, tq) in &layers {
-                let c = layer.pigment.eval_uv(*tq, uv);
-                filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+            let corner = if self.scene.features.corner_textures {
+                self.corner_filter(&hit, q, tq, uv, back, &mut layers)
+            } else {
+                None
+            };
+            if let Some(f) = corner {
+                filter *= f;
+            } else {
+                layers.clear();
+                self.collect_layers(self.texture_of(&hit, back), tq, &mut layers);
+                for (layer, tq) in &layers {
+                    let c = layer.pigment.eval_uv(*tq, uv);
+                    filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+                }
             }
             if filter == DVec3::ZERO {
                 return DVec3::ZERO;
