@@ -472,12 +472,18 @@ fn svg(rows: &[Row]) -> String {
     for (name, is_whitted, t, f) in &points {
         let colour = if *is_whitted { "#d62728" } else { "#1f77b4" };
         let (px, py) = (x(*t), y(*f));
+        // Labels of points near the right edge go to the left of the point, so they are not cut off.
+        let (label_x, anchor) = if px > w - right - 90.0 {
+            (px - 6.0, "end")
+        } else {
+            (px + 6.0, "start")
+        };
         let _ = writeln!(
             s,
-            r#"<circle cx="{px:.1}" cy="{py:.1}" r="4" fill="{colour}"><title>{} {}: {t:.3} s, FLIP {f:.4}</title></circle><text x="{:.1}" y="{:.1}" fill="{colour}">{}</text>"#,
+            r#"<circle cx="{px:.1}" cy="{py:.1}" r="4" fill="{colour}"><title>{} {}: {t:.3} s, FLIP {f:.4}</title></circle><text x="{:.1}" y="{:.1}" fill="{colour}" text-anchor="{anchor}">{}</text>"#,
             if *is_whitted { "whitted" } else { "POV-Ray" },
             xml_escape(name),
-            px + 6.0,
+            label_x,
             py - 6.0,
             xml_escape(name)
         );
