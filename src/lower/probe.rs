@@ -119,9 +119,7 @@ impl PigmentProbe {
             diags: Vec::new(),
             strict: true,
         };
-        let mut mats = Materials::default();
-        mats.noise_generator = global.noise_generator;
-        mats.number_of_waves = global.number_of_waves;
+        let mut mats = materials_under(global);
         let pigment = mats.pigment(p, None, &mut report);
         match report.diags.into_iter().find(|d| d.is_error()) {
             Some(d) => Err(d.message),
@@ -148,9 +146,7 @@ pub fn pattern_function(
         diags: Vec::new(),
         strict: true,
     };
-    let mut mats = Materials::default();
-    mats.noise_generator = global.noise_generator;
-    mats.number_of_waves = global.number_of_waves;
+    let mut mats = materials_under(global);
     let pattern = mats.pattern(p, transform, span, &mut report);
     match (report.diags.into_iter().find(|d| d.is_error()), pattern) {
         (None, Some(pattern)) => Ok(pattern),
@@ -583,6 +579,14 @@ fn shape_box(
         desc::Shape::Unsupported(u) => return Err(u.clone()),
         desc::Shape::Csg { .. } => BBox::huge(),
     })
+}
+
+/// An empty material table lowering under `global`'s `noise_generator` and `number_of_waves`.
+fn materials_under(global: &desc::GlobalSettings) -> Materials {
+    let mut mats = Materials::default();
+    mats.noise_generator = global.noise_generator;
+    mats.number_of_waves = global.number_of_waves;
+    mats
 }
 
 #[cfg(test)]

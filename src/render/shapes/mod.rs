@@ -297,6 +297,22 @@ impl Placement {
     pub fn normal_to_render(&self, n: DVec3) -> DVec3 {
         self.object_from_render.matrix3.transpose() * n
     }
+
+    /// An object-space hit of `ray` (given in render space) mapped to render space: its error
+    /// bound, geometric and shading normals.
+    #[inline]
+    pub fn hit_to_render(&self, ray: &Ray, mut h: ShapeHit) -> ShapeHit {
+        h.error = error::to_render(
+            h.error,
+            ray,
+            h.t,
+            &self.render_from_object,
+            &self.object_from_render,
+        );
+        h.normal = self.normal_to_render(h.normal);
+        h.shading = h.shading.map(|n| self.normal_to_render(n));
+        h
+    }
 }
 
 /// A shape with an optional placement (identity placements are baked into the shape at lowering).
@@ -313,17 +329,8 @@ impl PlacedShape {
         match &self.placement {
             None => self.shape.intersect(ray, tmin, tmax),
             Some(pl) => {
-                let mut h = self.shape.intersect(&pl.ray_to_object(ray), tmin, tmax)?;
-                h.error = error::to_render(
-                    h.error,
-                    ray,
-                    h.t,
-                    &pl.render_from_object,
-                    &pl.object_from_render,
-                );
-                h.normal = pl.normal_to_render(h.normal);
-                h.shading = h.shading.map(|n| pl.normal_to_render(n));
-                Some(h)
+                let h = self.shape.intersect(&pl.ray_to_object(ray), tmin, tmax)?;
+                Some(pl.hit_to_render(ray, h))
             }
         }
     }
@@ -343,17 +350,7 @@ impl PlacedShape {
         match &self.placement {
             None => self.shape.finish(ray, probe, full),
             Some(pl) => {
-                let mut h = self.shape.finish(&pl.ray_to_object(ray), probe, full);
-                h.error = error::to_render(
-                    h.error,
-                    ray,
-                    h.t,
-                    &pl.render_from_object,
-                    &pl.object_from_render,
-                );
-                h.normal = pl.normal_to_render(h.normal);
-                h.shading = h.shading.map(|n| pl.normal_to_render(n));
-                h
+                pl.hit_to_render(ray, self.shape.finish(&pl.ray_to_object(ray), probe, full))
             }
         }
     }
