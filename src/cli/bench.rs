@@ -33,6 +33,9 @@ struct Measured {
     wall: Duration,
     max_rss: u64,
     flip: Option<f64>,
+    /// Rays traced, from a separate run with the renderer's statistics on (camera, reflected,
+    /// refracted and shadow rays, as each renderer counts them).
+    rays: Option<u64>,
 }
 
 /// One row of the report.
@@ -271,10 +274,16 @@ fn bench_scene(
         Ok(RunStats { code: Some(0), .. }) => {
             match repeat(exe, &whitted_args(&pov, &whitted_png, w, h)) {
                 Ok(r) => {
+                    let mut a = whitted_args(&pov, &whitted_png, w, h);
+                    a.push("--stats".into());
+                    let rays = run_with_stderr(exe, &a)
+                        .ok()
+                        .and_then(|(_, err)| whitted_rays(&err));
                     row.whitted = Some(Measured {
                         wall: r.wall,
                         max_rss: r.max_rss,
                         flip: flip_against(reference.as_ref(), &whitted_png),
+                        rays,
                     })
                 }
                 Err(e) => notes.push(format!("whitted: {e}")),
@@ -290,10 +299,19 @@ fn bench_scene(
     if let Some(p) = povray {
         match repeat(p, &povray_args(&pov, &povray_png, w, h)) {
             Ok(r) => {
+                // The timed runs are silent (-GA); this one keeps the statistics stream.
+                let a: Vec<std::ffi::OsString> = povray_args(&pov, &povray_png, w, h)
+                    .into_iter()
+                    .filter(|a| a != "-GA")
+                    .collect();
+                let rays = run_with_stderr(p, &a)
+                    .ok()
+                    .and_then(|(_, err)| povray_rays(&err));
                 row.povray = Some(Measured {
                     wall: r.wall,
                     max_rss: r.max_rss,
                     flip: flip_against(reference.as_ref(), &povray_png),
+                    rays,
                 })
             }
             Err(e) => notes.push(format!("POV-Ray: {e}")),
@@ -329,6 +347,41 @@ fn mpix(m: Option<&Measured>, pixels: f64) -> String {
     })
 }
 
+/// The first number after `label` at the start of a line of a statistics report.
+fn stat_count(report: &str, label: &str) -> Option<u64> {
+    report.lines().find_map(|l| {
+        l.trim_start()
+            .strip_prefix(label)?
+            .split_whitespace()
+            .next()?
+            .parse()
+            .ok()
+    })
+}
+
+/// Rays in whitted's `--stats` report: its `Rays:` line counts camera, reflected, refracted and
+/// shadow rays.
+fn whitted_rays(report: &str) -> Option<u64> {
+    stat_count(report, "Rays:")
+}
+
+/// Rays in POV-Ray's render statistics: its `Rays:` line counts camera, reflected and refracted
+/// rays (total internal reflections among the reflected), so its shadow ray tests are added.
+fn povray_rays(report: &str) -> Option<u64> {
+    Some(stat_count(report, "Rays:")? + stat_count(report, "Shadow Ray Tests:")?)
+}
+
+fn mrays(m: Option<&Measured>) -> String {
+    match m {
+        Some(Measured {
+            wall,
+            rays: Some(n),
+            ..
+        }) => format!("{:.2}", *n as f64 / wall.as_secs_f64() / 1e6),
+        _ => "–".into(),
+    }
+}
+
 fn flip_cell(m: Option<&Measured>) -> String {
     match m.and_then(|m| m.flip) {
         Some(f) => format!("{f:.4}"),
@@ -343,10 +396,13 @@ fn markdown(rows: &[Row], width: u32, height: u32) -> String {
     let _ = writeln!(
         s,
         "# whitted bench, {width}×{height}\n\nWhole-process wall time (median of {RUNS}), peak RSS, \
-         megapixels per second, and mean FLIP against POV-Ray at {REFERENCE_SCALE}× size box-filtered down.\n"
+         megapixels per second, million rays per second (rays as each renderer counts them in its \
+         statistics: camera, reflected, refracted and shadow rays; POV-Ray counts a shadow test per \
+         light, shadowless ones included), and mean FLIP against POV-Ray at {REFERENCE_SCALE}× size \
+         box-filtered down.\n"
     );
-    s.push_str("| scene | whitted s | POV-Ray s | speed-up | whitted MiB | POV-Ray MiB | whitted Mpx/s | POV-Ray Mpx/s | FLIP whitted | FLIP POV-Ray | note |\n");
-    s.push_str("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+    s.push_str("| scene | whitted s | POV-Ray s | speed-up | whitted MiB | POV-Ray MiB | whitted Mpx/s | POV-Ray Mpx/s | whitted Mrays/s | POV-Ray Mrays/s | FLIP whitted | FLIP POV-Ray | note |\n");
+    s.push_str("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
     for r in rows {
         let (w, p) = (r.whitted.as_ref(), r.povray.as_ref());
         let ratio = match (w, p) {
@@ -355,7 +411,7 @@ fn markdown(rows: &[Row], width: u32, height: u32) -> String {
         };
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             r.name,
             secs(w),
             secs(p),
@@ -364,6 +420,8 @@ fn markdown(rows: &[Row], width: u32, height: u32) -> String {
             mib(p),
             mpix(w, pixels),
             mpix(p, pixels),
+            mrays(w),
+            mrays(p),
             flip_cell(w),
             flip_cell(p),
             r.note
@@ -764,6 +822,7 @@ mod tests {
             wall: Duration::from_secs_f64(secs),
             max_rss: 64 << 20,
             flip,
+            rays: Some(3_000_000),
         }
     }
 
@@ -837,12 +896,23 @@ mod tests {
         ];
         let md = markdown(&rows, 100, 100);
         assert!(md.contains("| a | 0.500 | 2.000 | 4.00× |"), "{md}");
-        assert!(md.contains("| 0.0100 | 0.0050 |"), "{md}");
+        assert!(md.contains("| 6.00 | 1.50 | 0.0100 | 0.0050 |"), "{md}");
         assert!(md.contains("| b<c | – | 1.000 | – |"), "{md}");
         let plot = svg(&rows);
         // Points only where a FLIP exists: a's two.
         assert_eq!(plot.matches("<circle").count(), 2 + 2, "{plot}");
         assert!(!plot.contains("b<c"));
+    }
+
+    #[test]
+    fn ray_counts_from_both_reports() {
+        let ours = "Pixels:  19200   Samples: 19200\nRays:            126782   Max Level: 10\n\
+                    Rays per second: 6876397 (1.04 Mpx/s)\n";
+        assert_eq!(whitted_rays(ours), Some(126782));
+        let theirs = "Rays:              84837   Saved:   18640   Max Level: 10/10\n\
+                      Shadow Ray Tests:             87643   Succeeded:   46262\n";
+        assert_eq!(povray_rays(theirs), Some(84837 + 87643));
+        assert_eq!(povray_rays("Rays: 5\n"), None);
     }
 
     /// Writes the suite's scenes to `$WHITTED_BENCH_SCENES` (for timing renders by hand).
