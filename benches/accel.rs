@@ -71,24 +71,34 @@ static SUITE1M: LazyLock<Scene> =
 static SUITE100K: LazyLock<Scene> =
     LazyLock::new(|| scene_of(bench_scenes::mesh_sphere_geometry(100_000)));
 
-/// The suite's mesh camera (`location <0, 0.6, -3.2> look_at 0 angle 45`, 4:3), 1024×768 rays in
-/// row order.
-fn suite_rays() -> Vec<Ray> {
-    let eye = DVec3::new(0.0, 0.6, -3.2);
+/// Rays of a pinhole camera at `eye` looking at the origin, `W`×`H` in row order, through pixel
+/// centres; `angle` (degrees) spans the image width when `horizontal`, else its height.
+fn pinhole_rays(eye: DVec3, angle: f64, horizontal: bool) -> Vec<Ray> {
     let fwd = (-eye).normalize();
     let right = DVec3::Y.cross(fwd).normalize();
     let up = fwd.cross(right);
     let (w, h) = (W as f64, H as f64);
-    let half = (0.5f64 * 45f64.to_radians()).tan();
+    let half = (0.5 * angle.to_radians()).tan();
+    let (half_x, half_y) = if horizontal {
+        (half, half * h / w)
+    } else {
+        (half * w / h, half)
+    };
     let mut rays = Vec::with_capacity(W * H);
     for y in 0..H {
         for x in 0..W {
-            let sx = (2.0 * (x as f64 + 0.5) / w - 1.0) * half;
-            let sy = (1.0 - 2.0 * (y as f64 + 0.5) / h) * half * h / w;
+            let sx = (2.0 * (x as f64 + 0.5) / w - 1.0) * half_x;
+            let sy = (1.0 - 2.0 * (y as f64 + 0.5) / h) * half_y;
             rays.push(Ray::new(eye, fwd + right * sx + up * sy));
         }
     }
     rays
+}
+
+/// The suite's mesh camera (`location <0, 0.6, -3.2> look_at 0 angle 45`, 4:3), 1024×768 rays in
+/// row order.
+fn suite_rays() -> Vec<Ray> {
+    pinhole_rays(DVec3::new(0.0, 0.6, -3.2), 45.0, true)
 }
 
 static SUITE_PRIMARY: LazyLock<Vec<Ray>> = LazyLock::new(suite_rays);
@@ -97,21 +107,7 @@ static S1M: LazyLock<Scene> = LazyLock::new(|| scene(500, 1000));
 /// Pinhole camera at (0, 0.3, -3) looking at the origin, 1024×768: the sphere fills most of the
 /// middle of the image, the rest of the rays miss (as in a real primary pass).
 fn primary_rays() -> Vec<Ray> {
-    let eye = DVec3::new(0.0, 0.3, -3.0);
-    let fwd = (-eye).normalize();
-    let right = DVec3::Y.cross(fwd).normalize();
-    let up = fwd.cross(right);
-    let (w, h) = (W as f64, H as f64);
-    let half = (0.5f64 * 60f64.to_radians()).tan();
-    let mut rays = Vec::with_capacity(W * H);
-    for y in 0..H {
-        for x in 0..W {
-            let sx = (2.0 * (x as f64 + 0.5) / w - 1.0) * half * w / h;
-            let sy = (1.0 - 2.0 * (y as f64 + 0.5) / h) * half;
-            rays.push(Ray::new(eye, fwd + right * sx + up * sy));
-        }
-    }
-    rays
+    pinhole_rays(DVec3::new(0.0, 0.3, -3.0), 60.0, false)
 }
 
 static PRIMARY: LazyLock<Vec<Ray>> = LazyLock::new(primary_rays);

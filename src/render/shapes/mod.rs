@@ -128,6 +128,20 @@ pub struct CornerTextures {
 /// POV-Ray discards plane hits farther than this.
 const PLANE_MAX_DISTANCE: f64 = 1e7;
 
+/// The unrefined `t` where `ray` meets the plane `normal · p = distance`, if it lies in
+/// `(tmin, tmax)` and within [`PLANE_MAX_DISTANCE`].
+#[inline]
+fn plane_t(ray: &Ray, tmin: f64, tmax: f64, normal: DVec3, distance: f64) -> Option<f64> {
+    let nd = normal.dot(ray.dir);
+    // Only an exactly parallel ray cannot meet the plane: a grazing one (slope below POV-Ray's
+    // 1e-10) still does, and the range check rejects its far-away hits.
+    if nd == 0.0 || !nd.is_finite() {
+        return None;
+    }
+    let t = (distance - normal.dot(ray.origin)) / nd;
+    (t > tmin && t < tmax && t <= PLANE_MAX_DISTANCE).then_some(t)
+}
+
 impl Shape {
     /// The nearest hit with `tmin < t < tmax`.
     // Inlined into the BVH leaf loop: the call chain leaf → prim_hit → PlacedShape → Shape moved a
@@ -137,16 +151,7 @@ impl Shape {
         match self {
             Shape::Sphere(s) => s.intersect(ray, tmin, tmax),
             Shape::Plane { normal, distance } => {
-                let nd = normal.dot(ray.dir);
-                // Only an exactly parallel ray cannot meet the plane: a grazing one (slope below POV-Ray's
-                // 1e-10) still does, and the range check rejects its far-away hits.
-                if nd == 0.0 || !nd.is_finite() {
-                    return None;
-                }
-                let t = (distance - normal.dot(ray.origin)) / nd;
-                if !(t > tmin && t < tmax && t <= PLANE_MAX_DISTANCE) {
-                    return None;
-                }
+                let t = plane_t(ray, tmin, tmax, *normal, *distance)?;
                 let (t, err) =
                     error::planar_in(ray, t, (tmin, tmax), *normal, *distance, distance.abs());
                 Some(ShapeHit::new(t, *normal).with_error(err))
@@ -169,14 +174,7 @@ impl Shape {
         match self {
             Shape::Sphere(s) => s.probe(ray, tmin, tmax).map(Probe::at),
             Shape::Plane { normal, distance } => {
-                let nd = normal.dot(ray.dir);
-                if nd == 0.0 || !nd.is_finite() {
-                    return None;
-                }
-                let t = (distance - normal.dot(ray.origin)) / nd;
-                if !(t > tmin && t < tmax && t <= PLANE_MAX_DISTANCE) {
-                    return None;
-                }
+                let t = plane_t(ray, tmin, tmax, *normal, *distance)?;
                 // As `planar_in`: the refined `t` only if it stays in the interval.
                 let tr = error::planar_t(ray, t, *normal, *distance);
                 Some(Probe::at(if tr > tmin && tr < tmax { tr } else { t }))
