@@ -33,8 +33,10 @@ pub struct FocalBlur {
     pub grid: Vec<DVec2>,
     /// Half-width of the square jitter added to each lens point (in grid units).
     pub max_jitter: f64,
-    /// Variance threshold after `k + 1` samples.
-    pub thresholds: Vec<f64>,
+    /// Variance thresholds after `k + 1` samples, computed on the first stopping test (only
+    /// POV-Ray's focal blur loop reads them; for 300 samples they cost 21M instructions, more than
+    /// a 40x30 render at one sample per pixel, callgrind).
+    thresholds: Thresholds,
     /// Samples per group before the first stopping tests (later groups have 4).
     pub groups: &'static [u32],
     /// `blur_samples` minimum (the test is skipped below it).
@@ -47,6 +49,24 @@ pub struct FocalBlur {
     /// `focal distance / |direction|`: the unnormalised camera direction scaled by it reaches the
     /// focal plane.
     pub focal_scale: f64,
+}
+
+/// POV-Ray's variance thresholds from `variance` and `confidence` (chi-square quantiles), made
+/// when first needed.
+#[derive(Debug, Clone)]
+struct Thresholds {
+    samples: usize,
+    confidence: f64,
+    variance: f64,
+    values: std::sync::OnceLock<Vec<f64>>,
+}
+
+impl PartialEq for Thresholds {
+    /// Equal settings give equal thresholds, whether computed yet or not.
+    fn eq(&self, other: &Self) -> bool {
+        (self.samples, self.confidence, self.variance)
+            == (other.samples, other.confidence, other.variance)
+    }
 }
 
 /// Samples per group (stopping tests after each) for the 7-, 19- and 37-point hexagonal grids.
@@ -67,14 +87,6 @@ impl FocalBlur {
         focal_distance: f64,
     ) -> FocalBlur {
         let n = max_samples.max(1) as usize;
-        let thresholds = if n > 1 {
-            let t1 = variance / chdtri((n - 1) as f64, confidence);
-            (0..n)
-                .map(|i| t1 * chdtri((i + 1) as f64, confidence))
-                .collect()
-        } else {
-            vec![0.0]
-        };
         let (standard, groups, hex_spacing) = if n >= 37 {
             (hex_grid(3), HEX_GROUPS_37, Some(hex_step(3)))
         } else if n >= 19 {
@@ -109,7 +121,12 @@ impl FocalBlur {
         FocalBlur {
             grid,
             max_jitter,
-            thresholds,
+            thresholds: Thresholds {
+                samples: n,
+                confidence,
+                variance,
+                values: std::sync::OnceLock::new(),
+            },
             groups,
             min_samples,
             radius: aperture * 0.5,
@@ -161,8 +178,24 @@ impl FocalBlur {
         if n < self.min_samples || n == 0 {
             return false;
         }
-        let t = self.thresholds[(n as usize - 1).min(self.thresholds.len() - 1)];
+        let t = self.thresholds()[(n as usize - 1).min(self.thresholds().len() - 1)];
         v.iter().all(|c| c.abs() < t)
+    }
+
+    /// The variance threshold after `k + 1` samples, for `k` below [`FocalBlur::max_samples`].
+    pub fn thresholds(&self) -> &[f64] {
+        let t = &self.thresholds;
+        t.values.get_or_init(|| {
+            let n = t.samples;
+            if n > 1 {
+                let t1 = t.variance / chdtri((n - 1) as f64, t.confidence);
+                (0..n)
+                    .map(|i| t1 * chdtri((i + 1) as f64, t.confidence))
+                    .collect()
+            } else {
+                vec![0.0]
+            }
+        })
     }
 
     /// The size of stopping group `level` (4 after the listed ones).
@@ -591,8 +624,9 @@ mod tests {
     #[test]
     fn thresholds_grow_with_samples() {
         let f = FocalBlur::new(1.0, (0, 37), 0.9, 1e-4, DVec3::Z, DVec3::Y, 5.0);
-        assert!((f.thresholds[36] - 1e-4 * chdtri(37.0, 0.9) / chdtri(36.0, 0.9)).abs() < 1e-12);
-        assert!(f.thresholds.windows(2).all(|w| w[0] < w[1]));
+        let t = f.thresholds();
+        assert!((t[36] - 1e-4 * chdtri(37.0, 0.9) / chdtri(36.0, 0.9)).abs() < 1e-12);
+        assert!(t.windows(2).all(|w| w[0] < w[1]));
         assert!(!f.converged(36, [0.0; 4]) || f.min_samples <= 36);
         let g = FocalBlur::new(1.0, (20, 37), 0.9, 1e-4, DVec3::Z, DVec3::Y, 5.0);
         assert!(!g.converged(19, [0.0; 4]));
