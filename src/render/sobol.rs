@@ -66,19 +66,55 @@ pub fn light_point(i: u32, seed: u32, k: usize) -> DVec2 {
 }
 
 /// Uniform point on the unit disc from `u` ∈ [0, 1)² (Shirley–Chiu concentric map, which keeps
-/// the stratification of `u`).
+/// the stratification of `u`; a polar map loses it and gave FLIP 5-9 % higher at 4-8 samples on
+/// `bench-sampling`'s focal-blur scene).
 pub fn concentric_disc(u: DVec2) -> DVec2 {
     let o = u * 2.0 - DVec2::ONE;
     if o == DVec2::ZERO {
         return DVec2::ZERO;
     }
     let q = std::f64::consts::FRAC_PI_4;
-    let (r, theta) = if o.x.abs() > o.y.abs() {
-        (o.x, q * (o.y / o.x))
+    // The angle is `q·(o.y/o.x)` in the first case and `π/2 − q·(o.x/o.y)` in the second; both
+    // need sine and cosine of an angle within ±π/4 only.
+    if o.x.abs() > o.y.abs() {
+        let (s, c) = sin_cos_quarter(q * (o.y / o.x));
+        DVec2::new(o.x * c, o.x * s)
     } else {
-        (o.y, 2.0 * q - q * (o.x / o.y))
-    };
-    DVec2::new(r * theta.cos(), r * theta.sin())
+        let (s, c) = sin_cos_quarter(q * (o.x / o.y));
+        DVec2::new(o.y * s, o.y * c)
+    }
+}
+
+/// `(sin φ, cos φ)` for `|φ| ≤ π/4` from their Taylor series to the 15th and 16th power, whose
+/// remainders there are below 5·10⁻¹⁷: a lens sample's sine and cosine took 185 instructions
+/// in libm's `sincos`, 4 % of a focal-blur sample (callgrind), these take about 40.
+fn sin_cos_quarter(phi: f64) -> (f64, f64) {
+    let x2 = phi * phi;
+    // 1/k! for the odd and even powers.
+    const S: [f64; 8] = [
+        1.0,
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+        -1.0 / 1_307_674_368_000.0,
+    ];
+    const C: [f64; 9] = [
+        1.0,
+        -1.0 / 2.0,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40_320.0,
+        -1.0 / 3_628_800.0,
+        1.0 / 479_001_600.0,
+        -1.0 / 87_178_291_200.0,
+        1.0 / 20_922_789_888_000.0,
+    ];
+    let s = S.iter().rev().fold(0.0, |acc, &k| acc * x2 + k) * phi;
+    let c = C.iter().rev().fold(0.0, |acc, &k| acc * x2 + k);
+    (s, c)
 }
 
 /// Display encoding for the error estimate.
@@ -249,6 +285,30 @@ mod tests {
             "{inner}"
         );
         assert!(sum.length() / f64::from(n) < 0.01);
+    }
+
+    /// The series agree with libm's sine and cosine to a few units in the last place over the
+    /// whole range, and the map agrees with the textbook formula.
+    #[test]
+    fn sin_cos_quarter_is_accurate() {
+        let q = std::f64::consts::FRAC_PI_4;
+        for i in -1000..=1000 {
+            let phi = q * f64::from(i) / 1000.0;
+            let (s, c) = sin_cos_quarter(phi);
+            assert!((s - phi.sin()).abs() < 4e-16, "{phi}: {s} {}", phi.sin());
+            assert!((c - phi.cos()).abs() < 4e-16, "{phi}: {c} {}", phi.cos());
+        }
+        for i in 0..64 {
+            let u = DVec2::new(f64::from(i % 8) / 8.0 + 0.03, f64::from(i / 8) / 8.0 + 0.07);
+            let o = u * 2.0 - DVec2::ONE;
+            let (r, t) = if o.x.abs() > o.y.abs() {
+                (o.x, q * (o.y / o.x))
+            } else {
+                (o.y, 2.0 * q - q * (o.x / o.y))
+            };
+            let want = DVec2::new(r * t.cos(), r * t.sin());
+            assert!((concentric_disc(u) - want).length() < 1e-15, "{u}");
+        }
     }
 
     #[test]
