@@ -12,9 +12,19 @@
 //! consecutive blocks of equal power-of-two size (each block is itself a scrambled net), and the
 //! spread of the block means gives the standard error of the pixel's mean. That error is taken
 //! to display space (gamma 2.2, through the slope over ± one standard error) and the pixel stops
-//! once it is below a threshold derived from the target; checks come after 8, 16, 32, …
-//! samples. The threshold is calibrated so that the image's FLIP against a converged reference
-//! comes out near the target (see [`threshold_for`]).
+//! once that error divided by its sample count is below a threshold derived from the target;
+//! checks come after 8, 16, 32, … samples. The threshold is calibrated so that the image's FLIP
+//! against a converged reference comes out near the target (see [`threshold_for`]).
+//!
+//! Why error over samples: the image error is a mean over pixels, and a pixel's error `e(n)`
+//! falls as a power of `n` (`σ/√n` for independent samples, faster for stratified ones), so one
+//! more sample there gains about `e/n`. Stopping every pixel at the same `e/n` spends the budget
+//! where a sample gains most (`n ∝ σ^(2/3)` for independent samples). Stopping every pixel at the
+//! same `e`, as before, gives `n ∝ σ²` and spends it on the noisiest pixels: on `bench-sampling`'s
+//! focal_blur scene a target of 0.015 then took 157 samples per pixel for FLIP 0.0130, where 64
+//! fixed samples give 0.0119 and the `e/n` rule 56 give 0.0134; at 15-28 samples per pixel the
+//! `e/n` rule gives FLIP 0-9 % below fixed counts on the three scenes, the old rule 5 % below
+//! to 11 % above.
 
 use glam::DVec2;
 
@@ -122,25 +132,27 @@ fn encode(v: f64) -> f64 {
     v.clamp(0.0, 1.0).powf(1.0 / 2.2)
 }
 
-/// The per-pixel standard-error threshold (display-encoded) that gives an image FLIP of about
-/// `target` against a converged reference.
+/// The per-pixel threshold on the display-encoded standard error divided by the sample count
+/// that gives an image FLIP of about `target` against a converged reference.
 ///
 /// Calibrated on the three `bench-sampling` scenes at 160x120 (area light, focal blur, both with
-/// anti-aliasing; first checks after 8 samples), on the worst of them, so that the image FLIP
-/// comes out at or below the target on each: thresholds of 0.0179 and 0.0026 gave FLIP 0.0129
-/// and 0.0088 (area light), 0.0187 and 0.0115 (focal blur), 0.0198 and 0.0126 (both). Image FLIP
-/// grows only as about the 0.24th power of the threshold, because converged and smooth pixels
-/// add nothing to the mean, so the threshold falls steeply with the target (the 4.23th power)
-/// and low targets cost many samples. Above a FLIP of about 0.02 to 0.03 (depending on the
-/// scene) every pixel stops at its first check (8 samples).
+/// anti-aliasing; first checks after 8 samples; FLIP the mean over seeds 0-5), on the worst of
+/// them (the combined scene), so that the image FLIP comes out at or below the target on each:
+/// thresholds of 0.002, 0.001, 0.0005, 0.00025 and 0.000125 gave FLIP 0.0142, 0.0125, 0.0116,
+/// 0.0107, 0.0101 (area light, 11-35 samples per pixel on average), 0.0217, 0.0190, 0.0169,
+/// 0.0150, 0.0134 (focal blur, 13-56) and 0.0229, 0.0201, 0.0181, 0.0162, 0.0145 (both, 14-60).
+/// Image FLIP grows only as about the 0.16th power of the threshold, because converged and
+/// smooth pixels add nothing to the mean, so the threshold falls steeply with the target (the
+/// 6.4th power) and low targets cost many samples. Above a FLIP of about 0.03 every pixel stops
+/// at its first check (8 samples).
 pub fn threshold_for(target: f64) -> f64 {
     CALIBRATION_SCALE * target.max(0.0).powf(CALIBRATION_POWER)
 }
 
-/// `ln(0.0198 / 0.0126) / ln(0.0179 / 0.0026)`, inverted (the combined scene's two points).
-const CALIBRATION_POWER: f64 = 4.23;
-/// `0.01787 / 0.0198^4.23`.
-const CALIBRATION_SCALE: f64 = 2.9e5;
+/// `ln(0.001 / 0.000125) / ln(0.02012 / 0.01453)` (the combined scene's points).
+const CALIBRATION_POWER: f64 = 6.39;
+/// `0.001 / 0.02012^6.39`.
+const CALIBRATION_SCALE: f64 = 6.87e7;
 
 /// The block statistics of one pixel: sums over [`BLOCKS`] consecutive blocks of `block` samples
 /// each (the last one partly filled while sampling).
@@ -249,7 +261,7 @@ pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) 
         if let Some(t) = threshold {
             stop.add(n, c);
             n += 1;
-            if stop.is_check(n) && stop.error_and_advance() < t {
+            if stop.is_check(n) && stop.error_and_advance() < t * f64::from(n) {
                 break;
             }
         } else {
@@ -384,7 +396,8 @@ mod tests {
 
     #[test]
     fn threshold_calibration() {
-        assert!((threshold_for(0.0198) / 0.01787 - 1.0).abs() < 0.02);
+        assert!((threshold_for(0.02012) / 0.001 - 1.0).abs() < 0.02);
+        assert!((threshold_for(0.01453) / 0.000125 - 1.0).abs() < 0.02);
         assert!(threshold_for(0.005) < threshold_for(0.01));
         assert_eq!(threshold_for(-1.0), 0.0);
     }
