@@ -24,7 +24,8 @@
 //! focal_blur scene a target of 0.015 then took 157 samples per pixel for FLIP 0.0130, where 64
 //! fixed samples give 0.0119 and the `e/n` rule 56 give 0.0134; at 15-28 samples per pixel the
 //! `e/n` rule gives FLIP 0-9 % below fixed counts on the three scenes, the old rule 5 % below
-//! to 11 % above.
+//! to 11 % above; at 35-60 the `e/n` rule is 4-10 % above fixed counts (probably pixels whose
+//! first 8 samples all agree and that stop there for good).
 
 use glam::DVec2;
 
