@@ -18,7 +18,9 @@ use crate::stats;
 
 mod corners;
 mod dispersion;
+mod shadow_hits;
 use dispersion::Band;
+use shadow_hits::ShadowHits;
 
 /// POV-Ray's `MIN_ISECT_DEPTH`: POV-Ray ignores hits closer than this along every ray. whitted does
 /// not use it: secondary rays start off the surface by the hit point's error bound (see
@@ -659,7 +661,8 @@ impl<'a> Tracer<'a> {
             }
         }
 
-        for (r, w, nl, inv_exp) in reflections {
+        // By reference: moving the buffer into its iterator copied it (70 instructions a hit).
+        for &(r, w, nl, inv_exp) in &reflections {
             if tir && nl == n {
                 continue;
             }
@@ -755,8 +758,10 @@ impl<'a> Tracer<'a> {
         let mut t0 = tmin;
         let mut entered: SmallVec<[(u32, f64); 8]> = SmallVec::new();
         let mut layers = Layers::new();
+        let mut hits = ShadowHits::new(geo);
+        hits.start(&ray, t0, tmax);
         for _ in 0..MAX_SHADOW_SURFACES {
-            let Some(hit) = geo.closest(&ray, t0, tmax, RayKind::Shadow) else {
+            let Some(hit) = hits.next(&ray, t0, tmax) else {
                 break;
             };
             let q = ray.at(hit.shape.t);

@@ -1,0 +1,99 @@
+//! The surfaces along a shadow segment, nearest first, for the filtered-shadow walk.
+//!
+//! The walk asks for the nearest surface beyond `t0`, steps past it and asks again. In a scene
+//! tested without the BVH (at most [`DIRECT_MAX`] bounded primitives) each primitive's answer
+//! stays valid until the walk steps past it: a primitive whose next hit lies beyond the new `t0`
+//! would give the same hit again, so only the primitive just stepped past (or any other the step
+//! jumped over) is probed again. The surfaces met and their order are those of a nearest-hit query
+//! per step (ties go to the first primitive in the same order), at a fraction of the probes.
+//!
+//! What we measured (callgrind, the Whitted scene at 240x180): a shadow ray through the glass
+//! shell made five nearest-hit queries of four primitives each (1,019 instructions a query).
+
+use smallvec::SmallVec;
+
+use crate::render::csg::{DIRECT_MAX, Hit, RayKind};
+use crate::render::ray::Ray;
+use crate::render::scene::Geometry;
+use crate::render::shapes::{Probe, ShapeHit};
+
+/// One primitive's next hit beyond the walk's position.
+pub(super) struct Candidate {
+    prim: u32,
+    /// Its nearest passing hit in `(from, tmax)` for the last `from` it was probed at; `None`
+    /// once it has none.
+    next: Option<Probe>,
+    /// The full hit of a shape without a separate finish (see [`Probe::FULL`]).
+    full: ShapeHit,
+}
+
+/// The surfaces shadow-casting primitives have along one shadow segment. Filled in place by
+/// [`ShadowHits::start`] (returning it moved a kilobyte of candidates, 120 instructions a ray).
+pub(super) struct ShadowHits<'g> {
+    geo: &'g Geometry,
+    /// Whether every primitive is a candidate (else a nearest-hit query through the BVH per step).
+    direct: bool,
+    candidates: SmallVec<[Candidate; 6]>,
+}
+
+impl<'g> ShadowHits<'g> {
+    /// An empty walk over `geo`.
+    #[inline]
+    pub(super) fn new(geo: &'g Geometry) -> ShadowHits<'g> {
+        ShadowHits {
+            geo,
+            direct: geo.bounded.len() <= DIRECT_MAX,
+            candidates: SmallVec::new(),
+        }
+    }
+
+    /// Starts the walk along `ray` for hits in `(tmin, tmax)`.
+    pub(super) fn start(&mut self, ray: &Ray, tmin: f64, tmax: f64) {
+        if !self.direct {
+            return;
+        }
+        let geo = self.geo;
+        for &prim in geo.unbounded.iter().chain(&geo.bounded) {
+            if geo.prims[prim as usize].flags.no_shadow {
+                continue;
+            }
+            let mut full = ShapeHit::default();
+            let next = geo.prim_probe(prim, ray, tmin, tmax, &mut full);
+            if next.is_some() {
+                self.candidates.push(Candidate { prim, next, full });
+            }
+        }
+    }
+
+    /// The nearest surface in `(t0, tmax)`; `t0` never decreases from call to call.
+    pub(super) fn next(&mut self, ray: &Ray, t0: f64, tmax: f64) -> Option<Hit> {
+        let geo = self.geo;
+        if !self.direct {
+            return geo.closest(ray, t0, tmax, RayKind::Shadow);
+        }
+        let mut best: Option<(usize, f64)> = None;
+        for (k, c) in self.candidates.iter_mut().enumerate() {
+            let Some(p) = c.next else { continue };
+            let t = if p.t > t0 {
+                p.t
+            } else {
+                // Stepped past: what a query from `t0` would find.
+                c.next = geo.prim_probe(c.prim, ray, t0, tmax, &mut c.full);
+                match c.next {
+                    Some(p) => p.t,
+                    None => continue,
+                }
+            };
+            if best.is_none_or(|(_, bt)| t < bt) {
+                best = Some((k, t));
+            }
+        }
+        let (k, _) = best?;
+        let c = &self.candidates[k];
+        let probe = c.next?;
+        Some(Hit {
+            prim: c.prim,
+            shape: geo.prim_finish(c.prim, ray, probe, &c.full),
+        })
+    }
+}
