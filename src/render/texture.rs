@@ -45,14 +45,14 @@ impl Pigment {
         match self {
             Pigment::Solid(c) => *c,
             Pigment::ColorMapped { pattern, map } => {
-                if pattern.kind == Kind::Average {
+                if matches!(pattern.kind, Kind::Average) {
                     return average(map.entries.iter().map(|(v, c)| (*v, *c)));
                 }
                 color_map_lookup(map, pattern.value(p))
             }
             Pigment::PigmentMapped { pattern, map } => {
                 let tp = pattern.warp_point(p);
-                if pattern.kind == Kind::Average {
+                if matches!(pattern.kind, Kind::Average) {
                     return average(map.iter().map(|(v, pig)| (*v, pig.eval_uv(tp, uv))));
                 }
                 let v = pattern.value_at_warped(tp);

@@ -448,8 +448,11 @@ impl<'a> Tracer<'a> {
         // Refraction uses the top layer's normal (POV-Ray's `TopNormal`).
         let mut top_n = None;
 
-        let mut lights: SmallVec<[LightState; 8]> =
+        let mut light_states: SmallVec<[LightState; 8]> =
             smallvec::smallvec![LightState::Unknown; scene.lights.len()];
+        // One slice for the whole hit: each access through the buffer tested where it lives, and
+        // each state was copied out and back (about 60 instructions a hit, callgrind).
+        let lights = light_states.as_mut_slice();
 
         let mut fil = DVec3::ONE;
         let mut trans = 1.0f64;
@@ -493,20 +496,20 @@ impl<'a> Tracer<'a> {
             } else {
                 &scene.lights[..]
             };
-            for (j, light) in lit.iter().enumerate() {
+            for ((j, light), state) in lit.iter().enumerate().zip(lights.iter_mut()) {
                 // `area_illumination` shades per sample, each attenuated on its own.
                 let full_area = match &light.area {
                     Some(a) if a.full_area && settings.quality.area_lights => Some(&**a),
                     _ => None,
                 };
-                if let LightState::Unknown = lights[j] {
+                if let LightState::Unknown = *state {
                     let s = match full_area {
                         None => light.sample(p),
                         Some(_) => light.sample_unattenuated(p),
                     };
-                    lights[j] = s.map_or(LightState::Dark, LightState::Lit);
+                    *state = s.map_or(LightState::Dark, LightState::Lit);
                 }
-                let sample = match lights[j] {
+                let sample = match *state {
                     LightState::Lit(s) | LightState::Shadowed(s) => s,
                     LightState::Unknown | LightState::Dark => continue,
                 };
@@ -521,7 +524,7 @@ impl<'a> Tracer<'a> {
                     }
                 }
                 // Shadow rays are traced once per hit and light, and only when some layer needs them.
-                if let LightState::Lit(s) = lights[j] {
+                if let LightState::Lit(s) = *state {
                     let color = if light.shadowless || !settings.quality.shadows {
                         s.color
                     } else {
@@ -533,9 +536,9 @@ impl<'a> Tracer<'a> {
                             _ => s.color * self.shadow_filter(sf.shadow_start(), &s),
                         }
                     };
-                    lights[j] = LightState::Shadowed(LightSample { color, ..s });
+                    *state = LightState::Shadowed(LightSample { color, ..s });
                 }
-                let lc = sample_color(&lights[j]);
+                let lc = sample_color(state);
                 if lc == DVec3::ZERO {
                     continue;
                 }
