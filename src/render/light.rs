@@ -132,6 +132,7 @@ impl Light {
 
     /// Spot/cylinder profile times distance fade for light arriving at `p` along `dir` (unit, from `p`
     /// toward the light) from `distance` away (POV-Ray's `Attenuate_Light`); `None` outside the beam.
+    #[inline]
     pub fn attenuation(&self, p: DVec3, dir: DVec3, distance: f64) -> Option<f64> {
         let mut att = 1.0;
         match self.kind {

@@ -41,7 +41,17 @@ impl Pigment {
     }
 
     /// The colour at a point of a surface whose uv coordinates there are `uv`.
+    #[inline]
     pub fn eval_uv(&self, p: DVec3, uv: DVec2) -> Color {
+        // A plain colour without a call (most pigments of most scenes).
+        match self {
+            Pigment::Solid(c) => *c,
+            _ => self.eval_varying(p, uv),
+        }
+    }
+
+    /// [`Pigment::eval_uv`] for pigments that are not a single colour.
+    fn eval_varying(&self, p: DVec3, uv: DVec2) -> Color {
         match self {
             Pigment::Solid(c) => *c,
             Pigment::ColorMapped { pattern, map } => {
