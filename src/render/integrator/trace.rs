@@ -11,7 +11,7 @@ use crate::render::light::LightSample;
 use crate::render::pattern::{Normal, Pattern};
 use crate::render::ray::Ray;
 use crate::render::scene::Scene;
-use crate::render::shade::{self, EPSILON};
+use crate::render::shade::{self, EPSILON, Finish};
 use crate::render::shapes::Shape;
 use crate::render::texture::{Layer, PlainLayer, entry_search};
 use crate::stats;
@@ -376,6 +376,10 @@ impl<'a> Tracer<'a> {
             let ca = self.shade_texture(map[a].1, &inner, st);
             return ca + (cb - ca) * s;
         }
+        // One plain layer (most textures) without the layer list.
+        if let [Layer::Plain(pl)] = layers.as_slice() {
+            return self.shade_layers(&[(pl, sf.tp)], sf, st);
+        }
         let mut plain = Layers::new();
         self.collect_layers(tex, sf.tp, &mut plain);
         self.shade_layers(&plain, sf, st)
@@ -542,39 +546,18 @@ impl<'a> Tracer<'a> {
                 if lc == DVec3::ZERO {
                     continue;
                 }
-                // Diffuse and highlights of light `lc` arriving along `dir`.
-                let term = |local: &mut DVec3, dir: DVec3, lc: DVec3, cos: f64, backside: bool| {
-                    let dk = if backside {
-                        fin.diffuse_back
-                    } else {
-                        fin.diffuse
-                    };
-                    if dk > 0.0 {
-                        let mut intensity =
-                            dk * att * shade::diffuse_intensity(cos, fin.brilliance);
-                        if fin.crand > 0.0 {
-                            intensity -= shade::hash_random(p, j) * fin.crand;
-                        }
-                        *local += lc * rgb * intensity;
-                    }
-                    if !backside
-                        && !light.shadowless
-                        && cos > 0.0
-                        && (fin.phong > 0.0 || fin.specular > 0.0)
-                    {
-                        let tint = shade::metallic_tint(rgb, fin.metallic, cos);
-                        let mut h = 0.0;
-                        if fin.phong > 0.0 {
-                            h += shade::phong(i, n, dir, fin.phong, fin.phong_size);
-                        }
-                        if fin.specular > 0.0 {
-                            h += shade::specular(i, n, dir, fin.specular, fin.specular_exponent);
-                        }
-                        *local += lc * tint * h;
-                    }
+                let term = LightTerm {
+                    fin,
+                    att,
+                    rgb,
+                    p,
+                    i,
+                    n,
+                    light: j,
+                    shadowless: light.shadowless,
                 };
                 match full_area {
-                    None => term(&mut local, sample.dir, lc, cos, backside),
+                    None => term.add(&mut local, sample.dir, lc, cos, backside),
                     Some(_) => {
                         let double = prim.flags.double_illuminate;
                         let back = fin.diffuse_back != 0.0;
@@ -583,7 +566,7 @@ impl<'a> Tracer<'a> {
                             let backside = !double && cos < EPSILON;
                             if !backside || back {
                                 let mut t = DVec3::ZERO;
-                                term(&mut t, dir, c, cos, backside);
+                                term.add(&mut t, dir, c, cos, backside);
                                 local += t;
                             }
                         });
@@ -778,11 +761,18 @@ impl<'a> Tracer<'a> {
             if let Some(f) = corner {
                 filter *= f;
             } else {
-                layers.clear();
-                self.collect_layers(self.texture_of(&hit, back), tq, &mut layers);
-                for (layer, tq) in &layers {
-                    let c = layer.pigment.eval_uv(*tq, uv);
+                let tex = self.texture_of(&hit, back);
+                if let [Layer::Plain(pl)] = self.scene.textures[tex as usize].layers.as_slice() {
+                    // One plain layer (most textures) without the layer list.
+                    let c = pl.pigment.eval_uv(tq, uv);
                     filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+                } else {
+                    layers.clear();
+                    self.collect_layers(tex, tq, &mut layers);
+                    for (layer, tq) in &layers {
+                        let c = layer.pigment.eval_uv(*tq, uv);
+                        filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+                    }
                 }
             }
             if filter == DVec3::ZERO {
@@ -962,6 +952,53 @@ fn ground_density(fog: &crate::render::scene::Fog, ray: &Ray, dist: f64) -> f64 
     }
     let (a, b) = if h0 < h1 { (h0, h1) } else { (h1, h0) };
     integral(a, b) / (b - a)
+}
+
+/// What one light's diffuse and highlight terms need of the layer being shaded.
+struct LightTerm<'f> {
+    fin: &'f Finish,
+    /// The layer's opacity (weights diffuse).
+    att: f64,
+    rgb: DVec3,
+    p: DVec3,
+    i: DVec3,
+    /// The layer's shading normal.
+    n: DVec3,
+    /// The light's index (salts `crand`).
+    light: usize,
+    shadowless: bool,
+}
+
+impl LightTerm<'_> {
+    /// Adds the diffuse and highlights of light `lc` arriving along `dir` to `local`.
+    // Always inlined: as a closure called from two places it stayed out of line (callgrind).
+    #[inline(always)]
+    fn add(&self, local: &mut DVec3, dir: DVec3, lc: DVec3, cos: f64, backside: bool) {
+        let fin = self.fin;
+        let dk = if backside {
+            fin.diffuse_back
+        } else {
+            fin.diffuse
+        };
+        if dk > 0.0 {
+            let mut intensity = dk * self.att * shade::diffuse_intensity(cos, fin.brilliance);
+            if fin.crand > 0.0 {
+                intensity -= shade::hash_random(self.p, self.light) * fin.crand;
+            }
+            *local += lc * self.rgb * intensity;
+        }
+        if !backside && !self.shadowless && cos > 0.0 && (fin.phong > 0.0 || fin.specular > 0.0) {
+            let tint = shade::metallic_tint(self.rgb, fin.metallic, cos);
+            let mut h = 0.0;
+            if fin.phong > 0.0 {
+                h += shade::phong(self.i, self.n, dir, fin.phong, fin.phong_size);
+            }
+            if fin.specular > 0.0 {
+                h += shade::specular(self.i, self.n, dir, fin.specular, fin.specular_exponent);
+            }
+            *local += lc * tint * h;
+        }
+    }
 }
 
 /// The mirror direction of `i` about `n`; if it points into the surface (perturbed normals),
