@@ -983,7 +983,7 @@ impl LightTerm<'_> {
         if dk > 0.0 {
             let mut intensity = dk * self.att * shade::diffuse_intensity(cos, fin.brilliance);
             if fin.crand > 0.0 {
-                intensity -= shade::hash_random(self.p, self.light) * fin.crand;
+                intensity -= crand_loss(self.p, self.light, fin.crand);
             }
             *local += lc * self.rgb * intensity;
         }
@@ -999,6 +999,15 @@ impl LightTerm<'_> {
             *local += lc * tint * h;
         }
     }
+}
+
+/// How much intensity `crand` takes from light `light` at `p`.
+// Out of line: inlined, the compiler computed the point's hash ahead of the `crand` test for every
+// layer, crand or not (about 50 instructions a layer, callgrind).
+#[cold]
+#[inline(never)]
+fn crand_loss(p: DVec3, light: usize, crand: f64) -> f64 {
+    shade::hash_random(p, light) * crand
 }
 
 /// The mirror direction of `i` about `n`; if it points into the surface (perturbed normals),
