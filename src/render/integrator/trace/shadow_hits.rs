@@ -97,3 +97,80 @@ impl<'g> ShadowHits<'g> {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec3;
+
+    use super::ShadowHits;
+    use crate::diagnostics::SourceMap;
+    use crate::eval::{EvalOptions, evaluate};
+    use crate::lower::{LowerOptions, lower};
+    use crate::render::Scene;
+    use crate::render::csg::{DIRECT_MAX, RayKind};
+    use crate::render::ray::Ray;
+
+    fn scene(src: &str) -> Scene {
+        let mut sources = SourceMap::new();
+        let main = sources.add("test.pov", src);
+        let options = EvalOptions {
+            debug_to_stderr: false,
+            ..EvalOptions::default()
+        };
+        let desc = evaluate(&mut sources, main, &options)
+            .scene
+            .expect("scene evaluates");
+        lower(&desc, &LowerOptions::default())
+            .0
+            .expect("scene lowers")
+    }
+
+    /// The walk meets the same surfaces, in the same order and with the same hits, as a
+    /// nearest-hit query per step: a glass shell (difference of spheres, hits rejected by CSG
+    /// conditions), a sphere that casts no shadow, a transparent plane and coincident surfaces.
+    #[test]
+    fn same_surfaces_as_a_query_per_step() {
+        let geo = scene(
+            "camera { location <0, 1, -5> look_at 0 }
+             plane { y, 0 pigment { rgbf <1, 1, 1, 0.5> } }
+             plane { y, 0 pigment { rgbt <1, 0, 0, 0.5> } }
+             difference { sphere { 0, 0.9 } sphere { 0, 0.84 } translate <-0.7, 1, 0>
+                          pigment { rgbf <1, 1, 1, 0.96> } interior { ior 1.5 } }
+             sphere { <1.3, 1.35, 2.4>, 1.1 pigment { rgbt 0.5 } no_shadow }
+             sphere { <1.3, 0.5, -1>, 0.5 pigment { rgbt 0.5 } }",
+        )
+        .geometry;
+        assert!(
+            geo.bounded.len() <= DIRECT_MAX,
+            "the scene is tested without the BVH"
+        );
+        let mut surfaces = 0;
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for _ in 0..4000 {
+            let origin = DVec3::new(next() * 3.0, next() * 2.0 + 1.0, next() * 3.0);
+            let Some(dir) = DVec3::new(next(), next(), next()).try_normalize() else {
+                continue;
+            };
+            let ray = Ray::new(origin, dir);
+            let (tmin, tmax) = (1e-9, 20.0);
+            let mut hits = ShadowHits::new(&geo);
+            hits.start(&ray, tmin, tmax);
+            let mut t0 = tmin;
+            for _ in 0..64 {
+                let walked = hits.next(&ray, t0, tmax);
+                let queried = geo.closest(&ray, t0, tmax, RayKind::Shadow);
+                assert_eq!(walked, queried, "ray {ray:?} from {t0}");
+                let Some(h) = walked else { break };
+                surfaces += 1;
+                t0 = h.shape.t + 4.0 * h.shape.error;
+            }
+        }
+        assert!(surfaces > 2000, "the rays meet surfaces ({surfaces})");
+    }
+}
