@@ -41,18 +41,28 @@ impl Pigment {
     }
 
     /// The colour at a point of a surface whose uv coordinates there are `uv`.
+    #[inline]
     pub fn eval_uv(&self, p: DVec3, uv: DVec2) -> Color {
+        // A plain colour without a call (most pigments of most scenes).
+        match self {
+            Pigment::Solid(c) => *c,
+            _ => self.eval_varying(p, uv),
+        }
+    }
+
+    /// [`Pigment::eval_uv`] for pigments that are not a single colour.
+    fn eval_varying(&self, p: DVec3, uv: DVec2) -> Color {
         match self {
             Pigment::Solid(c) => *c,
             Pigment::ColorMapped { pattern, map } => {
-                if pattern.kind == Kind::Average {
+                if matches!(pattern.kind, Kind::Average) {
                     return average(map.entries.iter().map(|(v, c)| (*v, *c)));
                 }
                 color_map_lookup(map, pattern.value(p))
             }
             Pigment::PigmentMapped { pattern, map } => {
                 let tp = pattern.warp_point(p);
-                if pattern.kind == Kind::Average {
+                if matches!(pattern.kind, Kind::Average) {
                     return average(map.iter().map(|(v, pig)| (*v, pig.eval_uv(tp, uv))));
                 }
                 let v = pattern.value_at_warped(tp);

@@ -11,14 +11,16 @@ use crate::render::light::LightSample;
 use crate::render::pattern::{Normal, Pattern};
 use crate::render::ray::Ray;
 use crate::render::scene::Scene;
-use crate::render::shade::{self, EPSILON};
+use crate::render::shade::{self, EPSILON, Finish};
 use crate::render::shapes::Shape;
 use crate::render::texture::{Layer, PlainLayer, entry_search};
 use crate::stats;
 
 mod corners;
 mod dispersion;
+mod shadow_hits;
 use dispersion::Band;
+use shadow_hits::ShadowHits;
 
 /// POV-Ray's `MIN_ISECT_DEPTH`: POV-Ray ignores hits closer than this along every ray. whitted does
 /// not use it: secondary rays start off the surface by the hit point's error bound (see
@@ -374,6 +376,10 @@ impl<'a> Tracer<'a> {
             let ca = self.shade_texture(map[a].1, &inner, st);
             return ca + (cb - ca) * s;
         }
+        // One plain layer (most textures) without the layer list.
+        if let [Layer::Plain(pl)] = layers.as_slice() {
+            return self.shade_layers(&[(pl, sf.tp)], sf, st);
+        }
         let mut plain = Layers::new();
         self.collect_layers(tex, sf.tp, &mut plain);
         self.shade_layers(&plain, sf, st)
@@ -446,8 +452,11 @@ impl<'a> Tracer<'a> {
         // Refraction uses the top layer's normal (POV-Ray's `TopNormal`).
         let mut top_n = None;
 
-        let mut lights: SmallVec<[LightState; 8]> =
+        let mut light_states: SmallVec<[LightState; 8]> =
             smallvec::smallvec![LightState::Unknown; scene.lights.len()];
+        // One slice for the whole hit: each access through the buffer tested where it lives, and
+        // each state was copied out and back (about 60 instructions a hit, callgrind).
+        let lights = light_states.as_mut_slice();
 
         let mut fil = DVec3::ONE;
         let mut trans = 1.0f64;
@@ -491,20 +500,20 @@ impl<'a> Tracer<'a> {
             } else {
                 &scene.lights[..]
             };
-            for (j, light) in lit.iter().enumerate() {
+            for ((j, light), state) in lit.iter().enumerate().zip(lights.iter_mut()) {
                 // `area_illumination` shades per sample, each attenuated on its own.
                 let full_area = match &light.area {
                     Some(a) if a.full_area && settings.quality.area_lights => Some(&**a),
                     _ => None,
                 };
-                if let LightState::Unknown = lights[j] {
+                if let LightState::Unknown = *state {
                     let s = match full_area {
                         None => light.sample(p),
                         Some(_) => light.sample_unattenuated(p),
                     };
-                    lights[j] = s.map_or(LightState::Dark, LightState::Lit);
+                    *state = s.map_or(LightState::Dark, LightState::Lit);
                 }
-                let sample = match lights[j] {
+                let sample = match *state {
                     LightState::Lit(s) | LightState::Shadowed(s) => s,
                     LightState::Unknown | LightState::Dark => continue,
                 };
@@ -519,7 +528,7 @@ impl<'a> Tracer<'a> {
                     }
                 }
                 // Shadow rays are traced once per hit and light, and only when some layer needs them.
-                if let LightState::Lit(s) = lights[j] {
+                if let LightState::Lit(s) = *state {
                     let color = if light.shadowless || !settings.quality.shadows {
                         s.color
                     } else {
@@ -531,45 +540,24 @@ impl<'a> Tracer<'a> {
                             _ => s.color * self.shadow_filter(sf.shadow_start(), &s),
                         }
                     };
-                    lights[j] = LightState::Shadowed(LightSample { color, ..s });
+                    *state = LightState::Shadowed(LightSample { color, ..s });
                 }
-                let lc = sample_color(&lights[j]);
+                let lc = sample_color(state);
                 if lc == DVec3::ZERO {
                     continue;
                 }
-                // Diffuse and highlights of light `lc` arriving along `dir`.
-                let term = |local: &mut DVec3, dir: DVec3, lc: DVec3, cos: f64, backside: bool| {
-                    let dk = if backside {
-                        fin.diffuse_back
-                    } else {
-                        fin.diffuse
-                    };
-                    if dk > 0.0 {
-                        let mut intensity =
-                            dk * att * shade::diffuse_intensity(cos, fin.brilliance);
-                        if fin.crand > 0.0 {
-                            intensity -= shade::hash_random(p, j) * fin.crand;
-                        }
-                        *local += lc * rgb * intensity;
-                    }
-                    if !backside
-                        && !light.shadowless
-                        && cos > 0.0
-                        && (fin.phong > 0.0 || fin.specular > 0.0)
-                    {
-                        let tint = shade::metallic_tint(rgb, fin.metallic, cos);
-                        let mut h = 0.0;
-                        if fin.phong > 0.0 {
-                            h += shade::phong(i, n, dir, fin.phong, fin.phong_size);
-                        }
-                        if fin.specular > 0.0 {
-                            h += shade::specular(i, n, dir, fin.specular, fin.specular_exponent);
-                        }
-                        *local += lc * tint * h;
-                    }
+                let term = LightTerm {
+                    fin,
+                    att,
+                    rgb,
+                    p,
+                    i,
+                    n,
+                    light: j,
+                    shadowless: light.shadowless,
                 };
                 match full_area {
-                    None => term(&mut local, sample.dir, lc, cos, backside),
+                    None => term.add(&mut local, sample.dir, lc, cos, backside),
                     Some(_) => {
                         let double = prim.flags.double_illuminate;
                         let back = fin.diffuse_back != 0.0;
@@ -578,7 +566,7 @@ impl<'a> Tracer<'a> {
                             let backside = !double && cos < EPSILON;
                             if !backside || back {
                                 let mut t = DVec3::ZERO;
-                                term(&mut t, dir, c, cos, backside);
+                                term.add(&mut t, dir, c, cos, backside);
                                 local += t;
                             }
                         });
@@ -659,7 +647,8 @@ impl<'a> Tracer<'a> {
             }
         }
 
-        for (r, w, nl, inv_exp) in reflections {
+        // By reference: moving the buffer into its iterator copied it (70 instructions a hit).
+        for &(r, w, nl, inv_exp) in &reflections {
             if tir && nl == n {
                 continue;
             }
@@ -755,8 +744,10 @@ impl<'a> Tracer<'a> {
         let mut t0 = tmin;
         let mut entered: SmallVec<[(u32, f64); 8]> = SmallVec::new();
         let mut layers = Layers::new();
+        let mut hits = ShadowHits::new(geo);
+        hits.start(&ray, t0, tmax);
         for _ in 0..MAX_SHADOW_SURFACES {
-            let Some(hit) = geo.closest(&ray, t0, tmax, RayKind::Shadow) else {
+            let Some(hit) = hits.next(&ray, t0, tmax) else {
                 break;
             };
             let q = ray.at(hit.shape.t);
@@ -770,11 +761,18 @@ impl<'a> Tracer<'a> {
             if let Some(f) = corner {
                 filter *= f;
             } else {
-                layers.clear();
-                self.collect_layers(self.texture_of(&hit, back), tq, &mut layers);
-                for (layer, tq) in &layers {
-                    let c = layer.pigment.eval_uv(*tq, uv);
+                let tex = self.texture_of(&hit, back);
+                if let [Layer::Plain(pl)] = self.scene.textures[tex as usize].layers.as_slice() {
+                    // One plain layer (most textures) without the layer list.
+                    let c = pl.pigment.eval_uv(tq, uv);
                     filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+                } else {
+                    layers.clear();
+                    self.collect_layers(tex, tq, &mut layers);
+                    for (layer, tq) in &layers {
+                        let c = layer.pigment.eval_uv(*tq, uv);
+                        filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+                    }
                 }
             }
             if filter == DVec3::ZERO {
@@ -954,6 +952,62 @@ fn ground_density(fog: &crate::render::scene::Fog, ray: &Ray, dist: f64) -> f64 
     }
     let (a, b) = if h0 < h1 { (h0, h1) } else { (h1, h0) };
     integral(a, b) / (b - a)
+}
+
+/// What one light's diffuse and highlight terms need of the layer being shaded.
+struct LightTerm<'f> {
+    fin: &'f Finish,
+    /// The layer's opacity (weights diffuse).
+    att: f64,
+    rgb: DVec3,
+    p: DVec3,
+    i: DVec3,
+    /// The layer's shading normal.
+    n: DVec3,
+    /// The light's index (salts `crand`).
+    light: usize,
+    shadowless: bool,
+}
+
+impl LightTerm<'_> {
+    /// Adds the diffuse and highlights of light `lc` arriving along `dir` to `local`.
+    // Always inlined: as a closure called from two places it stayed out of line (callgrind).
+    #[inline(always)]
+    fn add(&self, local: &mut DVec3, dir: DVec3, lc: DVec3, cos: f64, backside: bool) {
+        let fin = self.fin;
+        let dk = if backside {
+            fin.diffuse_back
+        } else {
+            fin.diffuse
+        };
+        if dk > 0.0 {
+            let mut intensity = dk * self.att * shade::diffuse_intensity(cos, fin.brilliance);
+            if fin.crand > 0.0 {
+                intensity -= crand_loss(self.p, self.light, fin.crand);
+            }
+            *local += lc * self.rgb * intensity;
+        }
+        if !backside && !self.shadowless && cos > 0.0 && (fin.phong > 0.0 || fin.specular > 0.0) {
+            let tint = shade::metallic_tint(self.rgb, fin.metallic, cos);
+            let mut h = 0.0;
+            if fin.phong > 0.0 {
+                h += shade::phong(self.i, self.n, dir, fin.phong, fin.phong_size);
+            }
+            if fin.specular > 0.0 {
+                h += shade::specular(self.i, self.n, dir, fin.specular, fin.specular_exponent);
+            }
+            *local += lc * tint * h;
+        }
+    }
+}
+
+/// How much intensity `crand` takes from light `light` at `p`.
+// Out of line: inlined, the compiler computed the point's hash ahead of the `crand` test for every
+// layer, crand or not (about 50 instructions a layer, callgrind).
+#[cold]
+#[inline(never)]
+fn crand_loss(p: DVec3, light: usize, crand: f64) -> f64 {
+    shade::hash_random(p, light) * crand
 }
 
 /// The mirror direction of `i` about `n`; if it points into the surface (perturbed normals),
