@@ -14,6 +14,7 @@ pub mod corpus;
 pub mod desc;
 pub mod diagnostics;
 pub mod eval;
+pub mod hash;
 pub mod lower;
 pub mod pattern;
 pub mod render;

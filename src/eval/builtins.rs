@@ -83,6 +83,17 @@ pub const FLOAT_FUNCTIONS: &[(&str, Option<usize>)] = &[
     ("bitwise_xor", None),
 ];
 
+/// The arity of a built-in float function (`Some(None)` for variadic ones), `None` if `name` is not
+/// one. A table lookup: calls like `rand(R)` in a loop body ask this for every call.
+pub fn float_function_arity(name: &str) -> Option<Option<usize>> {
+    static TABLE: std::sync::OnceLock<crate::hash::FxHashMap<&'static str, Option<usize>>> =
+        std::sync::OnceLock::new();
+    TABLE
+        .get_or_init(|| FLOAT_FUNCTIONS.iter().copied().collect())
+        .get(name)
+        .copied()
+}
+
 /// C's `(int)` conversion as POV-Ray uses it (truncation toward zero, saturating instead of UB).
 pub fn c_int(v: f64) -> f64 {
     if v.is_nan() { 0.0 } else { (v as i32) as f64 }
@@ -377,9 +388,9 @@ impl<'a> Interp<'a> {
         };
         let fl = |v: f64| Ok(Some(Value::Float(v)));
         let vec3 = |v: DVec3| Ok(Some(Value::Vector(Vector::v3(v))));
-        if let Some((_, arity)) = FLOAT_FUNCTIONS.iter().find(|(n, _)| *n == name) {
+        if let Some(arity) = float_function_arity(name) {
             match arity {
-                Some(n) => count(*n)?,
+                Some(n) => count(n)?,
                 None => {
                     let min = if name == "select" { 3 } else { 1 };
                     let max = if name == "select" { 4 } else { usize::MAX };

@@ -56,7 +56,7 @@ impl<'a> Interp<'a> {
                         .with_label("a pigment function always has the parameters x, y, z"));
                     }
                     vector = Some(match self.item_value(item)? {
-                        Value::Transform(t) => VectorFunction::Transform(t),
+                        Value::Transform(t) => VectorFunction::Transform(*t),
                         Value::Pigment(p) => match crate::lower::probe::PigmentProbe::with_globals(
                             &p,
                             &self.scene.desc.global,

@@ -11,6 +11,7 @@ use super::EvalOptions;
 use super::scene::SceneState;
 use super::value::Value;
 use crate::diagnostics::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
+use crate::hash::FxHashMap;
 use crate::syntax::ast::{self, Directive, Expr, ExprKind, Item, ItemKind, Name, SwitchLabel};
 
 /// The most nested macro calls (expression or item level) before evaluation stops.
@@ -81,7 +82,7 @@ enum Entry<'a> {
 /// One symbol table (the global one, or one per active macro call or include file).
 #[derive(Debug, Default)]
 struct Scope<'a> {
-    table: HashMap<Name, Entry<'a>>,
+    table: FxHashMap<Name, Entry<'a>>,
 }
 
 /// An evaluated macro argument (`None`: left empty) and where it was written.
@@ -337,12 +338,16 @@ impl<'a> Interp<'a> {
         false
     }
 
-    /// Names visible now (for "did you mean" help).
+    /// Names visible now (for "did you mean" help), sorted so that the suggestion among equally
+    /// close names does not depend on the tables' order.
     pub fn visible_names(&self) -> Vec<Name> {
-        self.scopes
+        let mut names: Vec<Name> = self
+            .scopes
             .iter()
             .flat_map(|s| s.table.keys().cloned())
-            .collect()
+            .collect();
+        names.sort_unstable();
+        names
     }
 
     fn push_scope(&mut self) -> usize {

@@ -157,6 +157,11 @@ pub struct SplineValue {
 }
 
 /// Any value of the scene language.
+///
+/// Kept at 56 bytes (a vector or colour and the tag): every expression returns one, and a loop body
+/// evaluates thousands, so the large descriptions (pigments, normals, transforms, interiors) are
+/// boxed. Unboxed, a `Value` was 600 bytes and copying it was a fifth of evaluating the 10,000-sphere
+/// bench scene.
 #[derive(Debug, Clone)]
 pub enum Value<'a> {
     Float(f64),
@@ -172,13 +177,13 @@ pub enum Value<'a> {
     /// are global but move with the object when it is placed with `object { Id transforms }`.
     ObjectWithLights(Box<desc::Object>, Vec<desc::Light>),
     Texture(desc::Texture),
-    Pigment(desc::Pigment),
-    Normal(desc::Normal),
+    Pigment(Box<desc::Pigment>),
+    Normal(Box<desc::Normal>),
     Finish(Arc<desc::Finish>),
-    Interior(desc::Interior),
+    Interior(Box<desc::Interior>),
     /// `material { texture {...} interior {...} }`.
-    Material(Option<desc::Texture>, Option<desc::Interior>),
-    Transform(desc::Transform),
+    Material(Option<desc::Texture>, Option<Box<desc::Interior>>),
+    Transform(Box<desc::Transform>),
     ColorMap(desc::ColorMap),
     PigmentMap(Vec<(f64, desc::Pigment)>),
     NormalMap(Vec<(f64, desc::Normal)>),
@@ -190,6 +195,8 @@ pub enum Value<'a> {
     SkySphere(Box<desc::SkySphere>),
     Rainbow(Box<desc::Rainbow>),
 }
+
+const _: () = assert!(std::mem::size_of::<Value<'static>>() <= 56);
 
 impl<'a> Value<'a> {
     /// The type's name as used in messages ("float", "vector", "texture", ...).

@@ -36,7 +36,7 @@ pub fn interior_block<'a>(
             ItemKind::Expr(e) if was_first => {
                 check_ident(ip, item, "interior", INTERIOR_KEYWORDS)?;
                 match ip.eval_expr(e)? {
-                    Value::Interior(x) => i = x,
+                    Value::Interior(x) => i = *x,
                     other => return Err(wrong_type(e.span, "an interior identifier", &other)),
                 }
             }
@@ -122,7 +122,7 @@ pub fn material_block<'a>(
                 match ip.eval_expr(e)? {
                     Value::Material(t, i) => {
                         tex = t;
-                        int = i;
+                        int = i.map(|i| *i);
                     }
                     other => return Err(wrong_type(e.span, "a material identifier", &other)),
                 }

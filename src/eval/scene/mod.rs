@@ -251,11 +251,11 @@ pub fn block_value<'a>(
         k if is_object_keyword(k) => object_block(interp, block, span)?.into_value(),
         "light_source" => Value::Light(Box::new(light::light_block(interp, block, span)?)),
         "texture" => Value::Texture(texture::texture_block(interp, block, span)?.0),
-        "pigment" => Value::Pigment(texture::declared_pigment(interp, block, span)?),
+        "pigment" => Value::Pigment(Box::new(texture::declared_pigment(interp, block, span)?)),
         "normal" => {
             let start = interp.scene.default_texture.normal.clone();
             let n = texture::normal_block(interp, block, span, start)?;
-            Value::Normal(n.unwrap_or_else(|| texture::flat_normal(span)))
+            Value::Normal(Box::new(n.unwrap_or_else(|| texture::flat_normal(span))))
         }
         "finish" => {
             let start = (*interp.scene.default_texture.finish).clone();
@@ -265,17 +265,17 @@ pub fn block_value<'a>(
             }
             Value::Finish(Arc::new(f))
         }
-        "interior" => Value::Interior(interior::interior_block(
+        "interior" => Value::Interior(Box::new(interior::interior_block(
             interp,
             block,
             span,
             desc::Interior::default(),
-        )?),
+        )?)),
         "material" => {
             let (t, i) = interior::material_block(interp, block, span)?;
-            Value::Material(t, i)
+            Value::Material(t, i.map(Box::new))
         }
-        "transform" => Value::Transform(xform::transform_block(interp, block, span)?),
+        "transform" => Value::Transform(Box::new(xform::transform_block(interp, block, span)?)),
         "color_map" | "colour_map" => {
             Value::ColorMap(pattern::color_map_block(interp, block, span)?)
         }
@@ -291,14 +291,14 @@ pub fn block_value<'a>(
         // the scene still evaluates (they are only ever used inside media, which is skipped).
         "density" => {
             pigment::skip_block(interp, block)?;
-            Value::Pigment(Pigment {
+            Value::Pigment(Box::new(Pigment {
                 kind: desc::PigmentKind::Unsupported(desc::Unsupported {
                     what: "density".into(),
                     span,
                 }),
                 transform: desc::Transform::IDENTITY,
                 span,
-            })
+            }))
         }
         "media" => {
             pigment::skip_block(interp, block)?;
@@ -307,7 +307,7 @@ pub fn block_value<'a>(
                 what: "media".into(),
                 span,
             });
-            Value::Interior(i)
+            Value::Interior(Box::new(i))
         }
         other => {
             return Err(

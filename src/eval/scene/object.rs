@@ -380,13 +380,17 @@ pub fn object_modifier<'a>(
                 link_textures(&mut ov.obj.texture, t, item.span)?;
             }
             "pigment" | "normal" | "finish" => {
-                let default = default_texture(ip, item.span);
-                let tex = ov.obj.texture.get_or_insert_with(|| default.clone());
+                // The default texture is copied only where it is used: an object's first
+                // pigment/finish starts from it, later ones edit the layer already there.
+                let tex = match &mut ov.obj.texture {
+                    Some(t) => t,
+                    none => none.insert(default_texture(ip, item.span)),
+                };
                 // On a patterned top layer POV-Ray layers a copy of the default texture over it,
                 // which is the "cannot layer over a patterned texture" error.
                 if top_plain(tex).is_none() {
                     check_layerable(tex, item.span)?;
-                    tex.layers.extend(default.layers);
+                    tex.layers.extend(default_texture(ip, item.span).layers);
                 }
                 let Some(plain) = top_plain(tex) else {
                     unreachable!("a plain layer was just added")

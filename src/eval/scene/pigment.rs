@@ -72,7 +72,7 @@ pub fn pigment_body<'a>(
         }
         match &item.kind {
             ItemKind::Expr(_) | ItemKind::Keyword("color" | "colour") => {
-                check_ident(ip, item, "pigment", &pigment_keywords())?;
+                check_ident(ip, item, "pigment", pigment_keywords())?;
                 st.check_not_object_list(item)?;
                 let c = b.color_from(ip, item)?;
                 st.color(c);
@@ -97,7 +97,7 @@ pub fn pigment_body<'a>(
             }
             ItemKind::Keyword(k) => match pattern_kind(ip, &mut b, k, item.span)? {
                 Some(kind) => st.set_pattern(kind, item.span),
-                None => return Err(unexpected(ip, item, "pigment", &pigment_keywords())),
+                None => return Err(unexpected(ip, item, "pigment", pigment_keywords())),
             },
             ItemKind::Block(inner) => match inner.keyword {
                 "color_map" | "colour_map" => {
@@ -144,10 +144,10 @@ pub fn pigment_body<'a>(
                 }
                 _ => match block_pattern(ip, inner, item.span)? {
                     Some(kind) => st.set_pattern(kind, item.span),
-                    None => return Err(unexpected(ip, item, "pigment", &pigment_keywords())),
+                    None => return Err(unexpected(ip, item, "pigment", pigment_keywords())),
                 },
             },
-            _ => return Err(unexpected(ip, item, "pigment", &pigment_keywords())),
+            _ => return Err(unexpected(ip, item, "pigment", pigment_keywords())),
         }
     }
     let quick = st.quick;
@@ -165,26 +165,31 @@ pub fn pigment_body<'a>(
     })
 }
 
-fn pigment_keywords() -> Vec<&'static str> {
-    let mut v = vec![
-        "color",
-        "colour",
-        "red",
-        "green",
-        "blue",
-        "filter",
-        "transmit",
-        "color_map",
-        "colour_map",
-        "pigment_map",
-        "image_map",
-        "quick_color",
-        "object",
-        "function",
-    ];
-    v.extend_from_slice(PATTERN_KEYWORDS);
-    v.extend_from_slice(PATTERN_MODIFIERS);
-    v
+/// The keywords of this block (for did-you-mean help); built once, since the unknown-identifier
+/// check asks for them on every item.
+fn pigment_keywords() -> &'static [&'static str] {
+    static LIST: std::sync::OnceLock<Vec<&'static str>> = std::sync::OnceLock::new();
+    LIST.get_or_init(|| {
+        let mut v = vec![
+            "color",
+            "colour",
+            "red",
+            "green",
+            "blue",
+            "filter",
+            "transmit",
+            "color_map",
+            "colour_map",
+            "pigment_map",
+            "image_map",
+            "quick_color",
+            "object",
+            "function",
+        ];
+        v.extend_from_slice(PATTERN_KEYWORDS);
+        v.extend_from_slice(PATTERN_MODIFIERS);
+        v
+    })
 }
 
 /// A pigment named by an identifier or an array element (`P`, `Pigs[i]`) at the start of a body;
@@ -197,7 +202,7 @@ fn pigment_identifier<'a>(ip: &mut Interp<'a>, e: &'a ast::Expr) -> Result<Optio
         _ => return Ok(None),
     }
     match ip.eval_expr(e)? {
-        Value::Pigment(p) => Ok(Some(p)),
+        Value::Pigment(p) => Ok(Some(*p)),
         _ => Ok(None),
     }
 }

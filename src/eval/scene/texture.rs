@@ -60,18 +60,23 @@ pub fn default_texture(ip: &Interp<'_>, span: Span) -> Texture {
     }
 }
 
-fn texture_keywords() -> Vec<&'static str> {
-    let mut v = vec![
-        "pigment",
-        "normal",
-        "finish",
-        "texture_map",
-        "material_map",
-        "texture",
-    ];
-    v.extend_from_slice(PATTERN_KEYWORDS);
-    v.extend_from_slice(PATTERN_MODIFIERS);
-    v
+/// The keywords of this block (for did-you-mean help); built once, since the unknown-identifier
+/// check asks for them on every item.
+fn texture_keywords() -> &'static [&'static str] {
+    static LIST: std::sync::OnceLock<Vec<&'static str>> = std::sync::OnceLock::new();
+    LIST.get_or_init(|| {
+        let mut v = vec![
+            "pigment",
+            "normal",
+            "finish",
+            "texture_map",
+            "material_map",
+            "texture",
+        ];
+        v.extend_from_slice(PATTERN_KEYWORDS);
+        v.extend_from_slice(PATTERN_MODIFIERS);
+        v
+    })
 }
 
 /// The top layer if it is plain (where `pigment`/`normal`/`finish` written directly go).
@@ -120,7 +125,7 @@ pub fn texture_body<'a>(
         }
         match &item.kind {
             ItemKind::Expr(e) if in_ids => {
-                check_ident(ip, item, "texture", &texture_keywords())?;
+                check_ident(ip, item, "texture", texture_keywords())?;
                 let v = ip.eval_expr(e)?;
                 let part = match v {
                     Value::Texture(t) if was_first => {
@@ -149,8 +154,8 @@ pub fn texture_body<'a>(
                     .with_label("the texture identifier before it is a texture_map"));
                 };
                 match part {
-                    Value::Pigment(p) => plain.pigment = p,
-                    Value::Normal(n) => plain.normal = Some(n),
+                    Value::Pigment(p) => plain.pigment = *p,
+                    Value::Normal(n) => plain.normal = Some(*n),
                     Value::Finish(f) => plain.finish = f,
                     _ => {}
                 }
@@ -209,7 +214,7 @@ pub fn texture_body<'a>(
                 }
                 _ => match block_pattern(ip, inner, item.span)? {
                     Some(kind) => pb.set_kind(kind, item.span),
-                    None => return Err(unexpected(ip, item, "texture", &texture_keywords())),
+                    None => return Err(unexpected(ip, item, "texture", texture_keywords())),
                 },
             },
             ItemKind::Keyword(k) => match pattern_kind(ip, &mut b, k, item.span)? {
@@ -222,11 +227,11 @@ pub fn texture_body<'a>(
                     let (inner, e) = texture_body(ip, b, span)?;
                     return Ok((uv_mapped(inner, item.span), e));
                 }
-                None => return Err(unexpected(ip, item, "texture", &texture_keywords())),
+                None => return Err(unexpected(ip, item, "texture", texture_keywords())),
             },
             _ => {
-                check_ident(ip, item, "texture", &texture_keywords())?;
-                return Err(unexpected(ip, item, "texture", &texture_keywords()));
+                check_ident(ip, item, "texture", texture_keywords())?;
+                return Err(unexpected(ip, item, "texture", texture_keywords()));
             }
         }
     }
@@ -320,9 +325,14 @@ pub fn edit_plain<'a>(
     span: Span,
     extras: &mut FinishExtras,
 ) -> Result<(), Diag> {
+    // The block starts from what the layer has (pigment and normal taken, not copied: the result
+    // replaces them, and an error ends the evaluation).
     match blk.keyword {
-        "pigment" => plain.pigment = pigment_block(ip, blk, span, plain.pigment.clone())?,
-        "normal" => plain.normal = normal_block(ip, blk, span, plain.normal.clone())?,
+        "pigment" => {
+            let start = std::mem::replace(&mut plain.pigment, Pigment::solid(Default::default()));
+            plain.pigment = pigment_block(ip, blk, span, start)?
+        }
+        "normal" => plain.normal = normal_block(ip, blk, span, plain.normal.take())?,
         _ => {
             let (f, e) = finish_block(ip, blk, span, (*plain.finish).clone())?;
             if !e.is_empty() {
@@ -334,18 +344,23 @@ pub fn edit_plain<'a>(
     Ok(())
 }
 
-fn normal_keywords() -> Vec<&'static str> {
-    let mut v = vec![
-        "bump_size",
-        "accuracy",
-        "slope_map",
-        "normal_map",
-        "bump_map",
-        "normal",
-    ];
-    v.extend_from_slice(PATTERN_KEYWORDS);
-    v.extend_from_slice(PATTERN_MODIFIERS);
-    v
+/// The keywords of this block (for did-you-mean help); built once, since the unknown-identifier
+/// check asks for them on every item.
+fn normal_keywords() -> &'static [&'static str] {
+    static LIST: std::sync::OnceLock<Vec<&'static str>> = std::sync::OnceLock::new();
+    LIST.get_or_init(|| {
+        let mut v = vec![
+            "bump_size",
+            "accuracy",
+            "slope_map",
+            "normal_map",
+            "bump_map",
+            "normal",
+        ];
+        v.extend_from_slice(PATTERN_KEYWORDS);
+        v.extend_from_slice(PATTERN_MODIFIERS);
+        v
+    })
 }
 
 /// `normal { ... }` starting from `start`; `None` when no pattern was given (no perturbation).
@@ -434,9 +449,9 @@ pub fn normal_body<'a>(
             && let ItemKind::Expr(e) = &item.kind
             && matches!(&e.kind, ast::ExprKind::Ident(_) | ast::ExprKind::Index(..))
         {
-            check_ident(ip, item, "normal", &normal_keywords())?;
+            check_ident(ip, item, "normal", normal_keywords())?;
             let s = match ip.eval_expr(e)? {
-                Value::Normal(s) => s,
+                Value::Normal(s) => *s,
                 other => return Err(wrong_type(e.span, "a normal identifier", &other)),
             };
             apply_start(
@@ -482,7 +497,7 @@ pub fn normal_body<'a>(
                     bump = false;
                     uv_whole = None;
                 }
-                None => return Err(unexpected(ip, item, "normal", &normal_keywords())),
+                None => return Err(unexpected(ip, item, "normal", normal_keywords())),
             },
             ItemKind::Block(inner) => match inner.keyword {
                 "slope_map" => slope_map = Some(slope_map_block(ip, inner, item.span)?),
@@ -536,12 +551,12 @@ pub fn normal_body<'a>(
                         bump = false;
                         uv_whole = None;
                     }
-                    None => return Err(unexpected(ip, item, "normal", &normal_keywords())),
+                    None => return Err(unexpected(ip, item, "normal", normal_keywords())),
                 },
             },
             _ => {
-                check_ident(ip, item, "normal", &normal_keywords())?;
-                return Err(unexpected(ip, item, "normal", &normal_keywords()));
+                check_ident(ip, item, "normal", normal_keywords())?;
+                return Err(unexpected(ip, item, "normal", normal_keywords()));
             }
         }
     }

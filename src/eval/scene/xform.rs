@@ -40,7 +40,7 @@ pub fn transform_item<'a>(
                     let e = b.expr(ip, "a transform after `transform`")?;
                     let v = ip.eval_expr(e)?;
                     match v {
-                        Value::Transform(t) => t,
+                        Value::Transform(t) => *t,
                         other => return Err(wrong_type(e.span, "a transform", &other)),
                     }
                 }
