@@ -213,6 +213,14 @@ impl<'a> Interp<'a> {
         span: Span,
     ) -> Result<Value<'a>, Diag> {
         let (l, r) = (Spanned { span: lspan }, Spanned { span: rspan });
+        // Two floats, by far the most common case (loop bodies), without the vector machinery.
+        if let (Value::Float(x), Value::Float(y)) = (&lv, &rv) {
+            let (v, div_zero) = float_op(op, *x, *y);
+            if div_zero {
+                self.warn(r.span, "divide by zero");
+            }
+            return Ok(Value::Float(v));
+        }
         if let (Value::String(a), Value::String(b)) = (&lv, &rv) {
             let ord = a.as_bytes().cmp(b.as_bytes());
             use std::cmp::Ordering::*;
@@ -262,28 +270,9 @@ impl<'a> Interp<'a> {
         };
         let mut div_zero = false;
         for i in 0..terms {
-            let (x, y) = (a.c[i], b.c[i]);
-            out.c[i] = match op {
-                BinOp::Add => x + y,
-                BinOp::Sub => x - y,
-                BinOp::Mul => x * y,
-                BinOp::Div => {
-                    if y == 0.0 {
-                        div_zero = true;
-                        f64::INFINITY
-                    } else {
-                        x / y
-                    }
-                }
-                BinOp::Lt => b2f(x < y),
-                BinOp::Le => b2f(x <= y || !truth(x - y)),
-                BinOp::Eq => b2f(!truth(x - y)),
-                BinOp::Ne => b2f(truth(x - y)),
-                BinOp::Ge => b2f(x >= y || !truth(x - y)),
-                BinOp::Gt => b2f(x > y),
-                BinOp::And => b2f(truth(x) && truth(y)),
-                BinOp::Or => b2f(truth(x) || truth(y)),
-            };
+            let (v, dz) = float_op(op, a.c[i], b.c[i]);
+            out.c[i] = v;
+            div_zero |= dz;
         }
         if div_zero {
             self.warn(r.span, "divide by zero");
@@ -572,6 +561,31 @@ impl<'a> Interp<'a> {
         }
         Ok(Value::String(Arc::from(s)))
     }
+}
+
+/// A binary operator on two numbers (one component of a vector operation), and whether it divided
+/// by zero (the result is then infinite, with a warning, as in POV-Ray).
+fn float_op(op: BinOp, x: f64, y: f64) -> (f64, bool) {
+    let v = match op {
+        BinOp::Add => x + y,
+        BinOp::Sub => x - y,
+        BinOp::Mul => x * y,
+        BinOp::Div => {
+            if y == 0.0 {
+                return (f64::INFINITY, true);
+            }
+            x / y
+        }
+        BinOp::Lt => b2f(x < y),
+        BinOp::Le => b2f(x <= y || !truth(x - y)),
+        BinOp::Eq => b2f(!truth(x - y)),
+        BinOp::Ne => b2f(truth(x - y)),
+        BinOp::Ge => b2f(x >= y || !truth(x - y)),
+        BinOp::Gt => b2f(x > y),
+        BinOp::And => b2f(truth(x) && truth(y)),
+        BinOp::Or => b2f(truth(x) || truth(y)),
+    };
+    (v, false)
 }
 
 /// Just a span, so that messages can point at operands that were evaluated already.

@@ -1,10 +1,9 @@
 //! Textures, pigments, normals, patterns, finishes and interiors: lowered once and shared by index.
 
-use std::collections::HashMap;
-
 use super::Report;
 use crate::color::Color;
 use crate::desc::{self, Transform};
+use crate::hash::FxHashMap;
 use crate::pattern::WarpOp;
 use crate::pattern::object::InsideTest;
 use crate::render::pattern::{Normal, Pattern};
@@ -16,9 +15,9 @@ use crate::render::texture::{Layer, Pigment, PlainLayer, Texture};
 #[derive(Default)]
 pub(crate) struct Materials {
     pub textures: Vec<Texture>,
-    texture_keys: HashMap<TextureKey, u32>,
+    texture_keys: FxHashMap<TextureKey, u32>,
     pub finishes: Vec<Finish>,
-    finish_keys: HashMap<FinishKey, u32>,
+    finish_keys: FxHashMap<FinishKey, u32>,
     pub interiors: Vec<Interior>,
     /// Global `noise_generator` (patterns may override it).
     pub noise_generator: u32,
@@ -30,7 +29,8 @@ pub(crate) struct Materials {
 
 // Sharing keys. What we measured: on the 10,000-sphere bench scene the Debug strings that keyed
 // textures and finishes took 320M of the process's 741M instructions at 160x120 (callgrind), more
-// than parsing, evaluating and rendering; bit patterns cost a few hundred.
+// than parsing, evaluating and rendering; bit patterns cost a few hundred. Hashed with FxHash: SipHash
+// of the 208-byte finish key and the texture key was 17M of the 49M instructions lowering took.
 
 /// A finish's sharing key: the bits of every field (so `-0` and `0` stay apart, as the Debug
 /// strings kept them).
