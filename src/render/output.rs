@@ -104,11 +104,13 @@ fn to_io(e: image::ImageError) -> io::Error {
 
 /// `quantize(encode(c))` for 8-bit output through a table of the 255 linear values where the
 /// file value steps up, found once per image by bisection over the f32 bit patterns; a pixel
-/// then costs a binary search instead of two `pow` calls.
+/// then costs a table look-up instead of two `pow` calls.
 ///
 /// What we measured: on the Whitted scene at 160x120 `write_png` took 650 instructions per pixel
 /// (callgrind), nearly all in `powf`; at 1024x768 that was ~0.1 s of one core, most of the
-/// whole-process budget of issue 6's 10x target.
+/// whole-process budget of issue 6's 10x target. A binary search over the steps still took 75
+/// instructions per component (178M of the 200M `write_png` took at 1024x768); the buckets below
+/// bring that to about 10.
 ///
 /// The table assumes the encoding is monotone in `c` (it is: clamp, powers and the sRGB curve all
 /// are); the tests compare it with [`encode`] around every step and across the range.
@@ -117,7 +119,22 @@ pub struct Encoder8 {
     file: FileGamma,
     /// `steps[k]`: the bits of the smallest positive finite f32 whose file value is above `k`.
     steps: [u32; 255],
+    /// For each bucket of bit patterns of positive f32 below 1.0: the file values at the bucket's
+    /// first and last bit pattern. Most buckets hold one value; the others search only
+    /// the steps between the two.
+    buckets: Box<[[u8; 2]; BUCKETS]>,
+    /// The file value of 1.0 and everything above (the encoding clamps first).
+    one: u8,
 }
+
+/// The bit pattern of 1.0f32: [`Encoder8`]'s buckets cover the positive floats below it.
+const ONE_BITS: u32 = 0x3F80_0000;
+/// The low bits a bucket spans: buckets of 2^14 bit patterns (130 KB in all) leave few of them
+/// holding a step, where a search is needed (2^16 left a quarter of a smooth gradient's pixels
+/// searching).
+const BUCKET_SHIFT: u32 = 14;
+/// One bucket per value of the bits above [`BUCKET_SHIFT`], below [`ONE_BITS`].
+const BUCKETS: usize = (ONE_BITS >> BUCKET_SHIFT) as usize;
 
 impl Encoder8 {
     /// The table for one gamma mode and file curve.
@@ -144,14 +161,45 @@ impl Encoder8 {
             }
             *step = lo;
         }
-        Encoder8 { mode, file, steps }
+        // The level of a bit pattern is the number of steps at or below it; buckets go up, so one
+        // walk over the steps serves them all.
+        let mut buckets = Box::new([[0u8; 2]; BUCKETS]);
+        let mut k = 0usize;
+        for (i, bucket) in (0u32..).zip(buckets.iter_mut()) {
+            let first = i << BUCKET_SHIFT;
+            let last = first | ((1 << BUCKET_SHIFT) - 1);
+            while k < steps.len() && steps[k] <= first {
+                k += 1;
+            }
+            let mut k2 = k;
+            while k2 < steps.len() && steps[k2] <= last {
+                k2 += 1;
+            }
+            *bucket = [k as u8, k2 as u8];
+        }
+        let one = steps.partition_point(|&s| s <= ONE_BITS) as u8;
+        Encoder8 {
+            mode,
+            file,
+            steps,
+            buckets,
+            one,
+        }
     }
 
     /// The 8-bit file value of a computed component.
-    #[inline]
+    #[inline(always)]
     pub fn encode(&self, c: f32) -> u8 {
-        if c > 0.0 && c.is_finite() {
-            self.steps.partition_point(|&s| s <= c.to_bits()) as u8
+        let bits = c.to_bits();
+        if c > 0.0 && bits < ONE_BITS {
+            let [lo, hi] = self.buckets[(bits >> BUCKET_SHIFT) as usize];
+            if lo == hi {
+                return lo;
+            }
+            let (lo, hi) = (lo as usize, hi as usize);
+            (lo + self.steps[lo..hi].partition_point(|&s| s <= bits)) as u8
+        } else if c >= 1.0 && c.is_finite() {
+            self.one
         } else {
             // Zero, negative, NaN and infinity: as rare as they are cheap to compute directly.
             quantize(encode(c as f64, self.mode, self.file), 8) as u8
@@ -165,11 +213,13 @@ pub fn write_png(path: &Path, img: &Image, opts: &OutputOptions) -> io::Result<(
     let channels = if opts.alpha { 4 } else { 3 };
     if bits == 8 {
         let enc = Encoder8::new(img.gamma, opts.gamma);
-        let mut bytes: Vec<u8> = Vec::with_capacity(img.pixels.len() * channels);
-        for px in &img.pixels {
-            bytes.extend(px[..3].iter().map(|&c| enc.encode(c)));
+        let mut bytes = vec![0u8; img.pixels.len() * channels];
+        for (out, px) in bytes.chunks_exact_mut(channels).zip(&img.pixels) {
+            out[0] = enc.encode(px[0]);
+            out[1] = enc.encode(px[1]);
+            out[2] = enc.encode(px[2]);
             if opts.alpha {
-                bytes.push(quantize(px[3] as f64, 8) as u8);
+                out[3] = quantize(px[3] as f64, 8) as u8;
             }
         }
         let color = if opts.alpha {
@@ -178,10 +228,7 @@ pub fn write_png(path: &Path, img: &Image, opts: &OutputOptions) -> io::Result<(
             image::ExtendedColorType::Rgb8
         };
         let (w, h) = (img.width, img.height);
-        return write_atomic(path, |tmp| {
-            image::save_buffer_with_format(tmp, &bytes, w, h, color, image::ImageFormat::Png)
-                .map_err(to_io)
-        });
+        return write_atomic(path, |tmp| write_png8(tmp, &bytes, w, h, color));
     }
     let mut values: Vec<u32> = Vec::with_capacity(img.pixels.len() * channels);
     for px in &img.pixels {
@@ -211,6 +258,25 @@ pub fn write_png(path: &Path, img: &Image, opts: &OutputOptions) -> io::Result<(
         image::save_buffer_with_format(tmp, &bytes, w, h, color, image::ImageFormat::Png)
             .map_err(to_io)
     })
+}
+
+/// Encodes 8-bit samples as a PNG file.
+fn write_png8(
+    path: &Path,
+    bytes: &[u8],
+    w: u32,
+    h: u32,
+    color: image::ExtendedColorType,
+) -> io::Result<()> {
+    use image::ImageEncoder;
+    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
+    let file = io::BufWriter::new(std::fs::File::create(path)?);
+    // image's defaults, written out: fdeflate's fast mode, and the adaptive filter (per row, the
+    // filter with the smallest sum). Measured at 1024x768: the adaptive filter costs 16M of the
+    // encoder's 22M instructions; Sub or Paeth alone would save up to 15M (5 ms) but make the
+    // spheres_10k image 12% (Sub) larger or a smooth background 22% (Paeth) larger.
+    let enc = PngEncoder::new_with_quality(file, CompressionType::Fast, FilterType::Adaptive);
+    enc.write_image(bytes, w, h, color).map_err(to_io)
 }
 
 /// Writes linear float RGBA (unclipped) as OpenEXR.
