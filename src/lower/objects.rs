@@ -70,6 +70,10 @@ pub(crate) fn lower_objects(
         default_texture: None,
         csg: false,
     };
+    // At least one primitive and one solid per object: reserved, not grown by doubling (which left
+    // up to half of each vector unused at the peak of a 10,000-object scene).
+    l.geo.prims.reserve(d.objects.len());
+    l.geo.solids.reserve(d.objects.len());
     for obj in &d.objects {
         l.top_level(obj, options, false);
     }
