@@ -316,6 +316,15 @@ impl<'a> Interp<'a> {
 
     /// `#declare name = value` (`local == false`) or `#local name = value`.
     pub fn assign(&mut self, name: &Name, value: Value<'a>, local: bool) {
+        // A local that exists already (a `#for` variable on every iteration) is replaced in place:
+        // what the insert below would do, with one look-up instead of two and no key copy.
+        if local
+            && let Some(top) = self.scopes.last_mut()
+            && let Some(Entry::Value(v)) = top.table.get_mut(&**name)
+        {
+            *v = value;
+            return;
+        }
         let (scope, key) = if local {
             let top = self.scopes.len() - 1;
             match self.scopes[top].table.get(name) {
