@@ -160,8 +160,8 @@ pub struct SplineValue {
 ///
 /// Kept at 56 bytes (a vector or colour and the tag): every expression returns one, and a loop body
 /// evaluates thousands, so the large descriptions (pigments, normals, transforms, interiors) are
-/// boxed. Unboxed, a `Value` was 600 bytes and copying it was a fifth of evaluating the 10,000-sphere
-/// bench scene.
+/// boxed. Unboxed, moving values (`memcpy`) was 63M of the 292M instructions of the 10,000-sphere
+/// bench scene at 32x24 (callgrind).
 #[derive(Debug, Clone)]
 pub enum Value<'a> {
     Float(f64),
