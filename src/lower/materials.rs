@@ -1,10 +1,9 @@
 //! Textures, pigments, normals, patterns, finishes and interiors: lowered once and shared by index.
 
-use std::collections::HashMap;
-
 use super::Report;
 use crate::color::Color;
 use crate::desc::{self, Transform};
+use crate::hash::FxHashMap;
 use crate::pattern::WarpOp;
 use crate::pattern::object::InsideTest;
 use crate::render::pattern::{Normal, Pattern};
@@ -16,9 +15,9 @@ use crate::render::texture::{Layer, Pigment, PlainLayer, Texture};
 #[derive(Default)]
 pub(crate) struct Materials {
     pub textures: Vec<Texture>,
-    texture_keys: HashMap<TextureKey, u32>,
+    texture_keys: FxHashMap<TextureKey, u32>,
     pub finishes: Vec<Finish>,
-    finish_keys: HashMap<FinishKey, u32>,
+    finish_keys: FxHashMap<FinishKey, u32>,
     pub interiors: Vec<Interior>,
     /// Global `noise_generator` (patterns may override it).
     pub noise_generator: u32,
@@ -30,7 +29,8 @@ pub(crate) struct Materials {
 
 // Sharing keys. What we measured: on the 10,000-sphere bench scene the Debug strings that keyed
 // textures and finishes took 320M of the process's 741M instructions at 160x120 (callgrind), more
-// than parsing, evaluating and rendering; bit patterns cost a few hundred.
+// than parsing, evaluating and rendering; bit patterns cost a few hundred. Hashed with FxHash: SipHash
+// of the 208-byte finish key and the texture key was 17M of the 49M instructions lowering took.
 
 /// A finish's sharing key: the bits of every field (so `-0` and `0` stay apart, as the Debug
 /// strings kept them).
@@ -131,7 +131,9 @@ impl Materials {
     /// Lowers a texture (with an extra placement applied after its own, for mesh face textures).
     /// Textures inside a texture map are evaluated at the map pattern's point, so they get no `post`.
     pub fn texture(&mut self, t: &desc::Texture, post: Option<&Transform>, r: &mut Report) -> u32 {
-        let mut layers = Vec::new();
+        // Sized exactly: a growing Vec starts at 4 layers of 432 bytes, which was a third of the
+        // 10,000-sphere scene's peak memory (17 of 51 MB, massif).
+        let mut layers = Vec::with_capacity(t.layers.len().max(1));
         for layer in t.layers.iter().rev() {
             match layer {
                 desc::TextureLayer::Plain(p) => {
