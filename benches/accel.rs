@@ -154,8 +154,12 @@ fn main() {
         build_report();
         return;
     }
-    if std::env::var_os("ACCEL_CPU").is_some() {
-        cpu_report();
+    if let Some(which) = std::env::var_os("ACCEL_CPU") {
+        cpu_report(which != "suite");
+        return;
+    }
+    if std::env::var_os("ACCEL_CHECK").is_some() {
+        check_report();
         return;
     }
     if std::env::var_os("ACCEL_VARIANTS").is_some() {
@@ -371,8 +375,38 @@ fn cpu_median(items: usize, mut f: impl FnMut() -> usize) -> f64 {
     v[2]
 }
 
-/// `ACCEL_CPU=1`: per-ray CPU times (medians of 5), for a machine shared with other jobs.
-fn cpu_report() {
+/// `ACCEL_CHECK=1`: a digest of every primary hit on the suite meshes (distance, barycentrics,
+/// triangle, normal and corners, bit for bit), for checking that a change to the traversal or the
+/// leaf layout finds the same hits.
+fn check_report() {
+    use std::hash::{DefaultHasher, Hash, Hasher};
+    let rays = &*SUITE_PRIMARY;
+    for (name, s) in [("suite 100k", &*SUITE100K), ("suite 1M", &*SUITE1M)] {
+        let mut h = DefaultHasher::new();
+        let mut hits = 0;
+        for r in rays {
+            if let Some(m) = s.mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY) {
+                hits += 1;
+                (m.t.to_bits(), m.u.to_bits(), m.v.to_bits(), m.triangle).hash(&mut h);
+                for p in std::iter::once(m.normal).chain(m.corners) {
+                    p.to_array().map(f64::to_bits).hash(&mut h);
+                }
+            } else {
+                u64::MAX.hash(&mut h);
+            }
+        }
+        println!(
+            "{name}: {hits} hits, digest {:016x}, {:.1} B/triangle, {} nodes",
+            h.finish(),
+            s.mesh.memory_bytes() as f64 / s.faces as f64,
+            s.mesh.bvh().node_count()
+        );
+    }
+}
+
+/// `ACCEL_CPU=1`: per-ray CPU times (medians of 5), for a machine shared with other jobs;
+/// `ACCEL_CPU=suite` only the suite meshes' primary rays.
+fn cpu_report(all: bool) {
     let rays = &*SUITE_PRIMARY;
     for (name, s) in [("suite 100k", &*SUITE100K), ("suite 1M", &*SUITE1M)] {
         let p = cpu_median(rays.len(), || {
@@ -388,6 +422,9 @@ fn cpu_report() {
             "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core)",
             1e3 / p
         );
+    }
+    if !all {
+        return;
     }
     for (name, s, shadow) in [("100k", &*S100K, &*SHADOW_100K), ("1M", &*S1M, &*SHADOW_1M)] {
         let rays = &*PRIMARY;

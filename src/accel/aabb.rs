@@ -119,15 +119,41 @@ impl Ray {
 }
 
 /// The largest f32 not above `x` (so a box lower bound only grows outward).
+#[inline(always)]
 pub(crate) fn f32_down(x: f64) -> f32 {
     let r = x as f32;
-    if f64::from(r) > x { r.next_down() } else { r }
+    if f64::from(r) > x {
+        // r is above x, so neither −∞ nor NaN: its predecessor by bits (negative ones count up).
+        let b = r.to_bits();
+        f32::from_bits(if r == 0.0 {
+            0x8000_0001
+        } else if b >> 31 == 0 {
+            b - 1
+        } else {
+            b + 1
+        })
+    } else {
+        r
+    }
 }
 
 /// The smallest f32 not below `x`.
+#[inline(always)]
 pub(crate) fn f32_up(x: f64) -> f32 {
     let r = x as f32;
-    if f64::from(r) < x { r.next_up() } else { r }
+    if f64::from(r) < x {
+        // r is below x, so neither +∞ nor NaN: its successor by bits (negative ones count down).
+        let b = r.to_bits();
+        f32::from_bits(if r == 0.0 {
+            1
+        } else if b >> 31 == 0 {
+            b + 1
+        } else {
+            b - 1
+        })
+    } else {
+        r
+    }
 }
 
 /// γ(n) = n·u / (1 − n·u) for f64 (u = 2⁻⁵³): the relative error bound of n roundings.
@@ -153,6 +179,44 @@ mod tests {
         assert_eq!(f32_up(0.5), 0.5);
         assert_eq!(f32_down(f64::INFINITY), f32::INFINITY);
         assert_eq!(f32_up(f64::NEG_INFINITY), f32::NEG_INFINITY);
+    }
+
+    #[test]
+    fn f32_rounding_is_the_neighbouring_f32() {
+        // The bit-twiddled steps agree with the standard library's next_up / next_down.
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            1e-50,
+            -1e-50,
+            1e-45,
+            -1e-45,
+            1e-39,
+            -1e-39,
+            1e39,
+            -1e39,
+            1e300,
+            -1e300,
+            f64::from(f32::MAX) * (1.0 + 1e-12),
+            -f64::from(f32::MAX) * (1.0 + 1e-12),
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..10_000 {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            xs.push(f64::from_bits(state));
+        }
+        for x in xs {
+            let r = x as f32;
+            let down = if f64::from(r) > x { r.next_down() } else { r };
+            let up = if f64::from(r) < x { r.next_up() } else { r };
+            assert_eq!(f32_down(x).to_bits(), down.to_bits(), "{x:e}");
+            assert_eq!(f32_up(x).to_bits(), up.to_bits(), "{x:e}");
+        }
     }
 
     #[test]

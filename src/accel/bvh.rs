@@ -367,6 +367,33 @@ impl Bvh {
         1.0 + sum / root
     }
 
+    /// Every leaf's `(start, count)` slot range, in slot order (the leaves partition the slots).
+    pub(crate) fn leaf_ranges(&self) -> Vec<(u32, u32)> {
+        let mut leaves: Vec<(u32, u32)> = self
+            .nodes
+            .iter()
+            .flat_map(|n| n.child)
+            // An unused child slot holds reference 0, an inner node's.
+            .filter(|&r| is_leaf(r))
+            .map(leaf_range)
+            .collect();
+        leaves.sort_unstable();
+        leaves
+    }
+
+    /// Moves every leaf to new slots: a leaf at `start` starts at `new_start(start)` after this
+    /// (for a caller that lays its primitives out with gaps; the order must not be used after).
+    pub(crate) fn move_leaves(&mut self, new_start: impl Fn(u32) -> u32) {
+        for n in &mut self.nodes {
+            for r in &mut n.child {
+                if is_leaf(*r) {
+                    let (start, count) = leaf_range(*r);
+                    *r = leaf_ref(new_start(start), count);
+                }
+            }
+        }
+    }
+
     /// Takes the primitive order out, for a caller that permutes its primitives into leaf order
     /// and then only uses the slot-based traversals (which do not read the order).
     pub(crate) fn take_order(&mut self) -> Vec<u32> {

@@ -1,11 +1,11 @@
-//! Triangle meshes: shared vertices, index triples and their own BVH, with watertight queries.
+//! Triangle meshes: their corners in leaf order, four to a block, and their own BVH, with watertight queries.
 
 use super::aabb::Aabb;
 use super::build::BuildOptions;
 use super::bvh::{AnyLeaf, Bvh, ClosestLeaf, Visit};
 #[cfg(target_arch = "x86_64")]
-use super::triangle::batch4_avx2;
-use super::triangle::{RayPre, TriHit, intersect_triangle};
+use super::triangle::block4_avx2;
+use super::triangle::{RayPre, TriBlock, TriHit, intersect_triangle};
 use glam::DVec3;
 
 /// A mesh that cannot be built: an index triple names a vertex that does not exist.
@@ -39,14 +39,61 @@ pub struct MeshHit {
 
 /// A triangle mesh in object space with its own BVH. Instances share one mesh; see
 /// [`super::Instance`].
+///
+/// The triangles' corners are stored in leaf order, four to a [`TriBlock`], and no leaf of up
+/// to four triangles straddles two blocks (see [`block_layout`]): a leaf's test is one block's
+/// loads, with no index triples to follow.
 #[derive(Clone, Debug)]
 pub struct TriMesh {
-    vertices: Vec<DVec3>,
-    /// Index triples in BVH leaf order, so leaves index them directly.
-    tris: Vec<[u32; 3]>,
-    /// `ids[slot]`: the input index of the triangle at leaf slot `slot`.
+    /// Slot `s` is lane `s % 4` of block `s / 4`.
+    blocks: Vec<TriBlock>,
+    /// `ids[slot]`: the input index of the triangle at slot `slot` ([`GAP`] for a gap).
     ids: Vec<u32>,
+    /// Number of triangles.
+    len: usize,
     bvh: Bvh,
+}
+
+/// The id of a slot no triangle uses.
+const GAP: u32 = u32::MAX;
+
+/// Blocks that a leaf may still join in [`block_layout`]: the last few opened, so that leaves
+/// sharing a block are near each other in the tree.
+const OPEN_BLOCKS: usize = 8;
+
+/// Where each leaf starts once leaves are laid out in blocks of four, none of up to four
+/// triangles straddling two blocks: taken in slot order, each leaf goes into the fullest of the
+/// last [`OPEN_BLOCKS`] blocks it fits in, or starts a new one (a leaf of more than four starts
+/// whole blocks of its own). Returns the new starts and the number of slots, a multiple of four.
+fn block_layout(leaves: &[(u32, u32)]) -> (Vec<u32>, usize) {
+    let mut starts = Vec::with_capacity(leaves.len());
+    // (block, lanes used) of the open blocks, oldest first.
+    let mut open: Vec<(u32, u32)> = Vec::with_capacity(OPEN_BLOCKS + 1);
+    let mut blocks = 0u32;
+    for &(_, count) in leaves {
+        if count > 4 {
+            starts.push(4 * blocks);
+            blocks += count.div_ceil(4);
+            continue;
+        }
+        let fit = open
+            .iter_mut()
+            .filter(|o| o.1 + count <= 4)
+            .max_by_key(|o| o.1);
+        if let Some(o) = fit {
+            starts.push(4 * o.0 + o.1);
+            o.1 += count;
+        } else {
+            starts.push(4 * blocks);
+            open.push((blocks, count));
+            blocks += 1;
+            if open.len() > OPEN_BLOCKS {
+                open.remove(0);
+            }
+        }
+        open.retain(|o| o.1 < 4);
+    }
+    (starts, 4 * blocks as usize)
 }
 
 impl TriMesh {
@@ -99,30 +146,38 @@ impl TriMesh {
             Aabb::new(a.min(b).min(c), a.max(b).max(c))
         };
         let mut bvh = Bvh::build_fn(triangles.len(), &tri_bounds, options);
-        let ids = bvh.take_order();
-        let tris = ids.iter().map(|&i| triangles[i as usize]).collect();
-        drop(triangles);
+        let order = bvh.take_order();
+        let leaves = bvh.leaf_ranges();
+        let (starts, slots) = block_layout(&leaves);
+        let mut blocks = vec![TriBlock::default(); slots / 4];
+        let mut ids = vec![GAP; slots];
+        let mut new_start = vec![0u32; order.len()];
+        for (&(start, count), &to) in leaves.iter().zip(&starts) {
+            new_start[start as usize] = to;
+            for i in 0..count {
+                let (id, slot) = (order[(start + i) as usize], (to + i) as usize);
+                ids[slot] = id;
+                let corners = triangles[id as usize].map(|k| vertices[k as usize]);
+                blocks[slot / 4].set(slot % 4, corners);
+            }
+        }
+        bvh.move_leaves(|start| new_start[start as usize]);
         Ok(TriMesh {
-            vertices,
-            tris,
+            blocks,
             ids,
+            len: triangles.len(),
             bvh,
         })
     }
 
     /// Number of triangles.
     pub fn len(&self) -> usize {
-        self.tris.len()
+        self.len
     }
 
     /// Whether the mesh has no triangle.
     pub fn is_empty(&self) -> bool {
-        self.tris.is_empty()
-    }
-
-    /// The vertices, as given.
-    pub fn vertices(&self) -> &[DVec3] {
-        &self.vertices
+        self.len == 0
     }
 
     /// Object-space box of all triangles (`None` for an empty mesh).
@@ -130,10 +185,9 @@ impl TriMesh {
         self.bvh.bounds()
     }
 
-    /// Bytes held by the mesh: vertices, triangles, the triangle order and the BVH.
+    /// Bytes held by the mesh: the triangles' corners, their ids and the BVH.
     pub fn memory_bytes(&self) -> usize {
-        self.vertices.capacity() * size_of::<DVec3>()
-            + self.tris.capacity() * 12
+        self.blocks.capacity() * size_of::<TriBlock>()
             + self.ids.capacity() * 4
             + self.bvh.memory_bytes()
     }
@@ -146,9 +200,7 @@ impl TriMesh {
 
     #[inline(always)]
     fn corners(&self, slot: u32) -> [DVec3; 3] {
-        let [a, b, c] = self.tris[slot as usize];
-        let v = &self.vertices;
-        [v[a as usize], v[b as usize], v[c as usize]]
+        self.blocks[slot as usize / 4].corners(slot as usize % 4)
     }
 
     /// The closest hit of the ray of `pre` in `(t_min, t_max)`. `t_min` must not be negative.
@@ -300,16 +352,16 @@ impl ClosestLeaf for &mut ClosestAvx2<'_> {
         let end = start + count;
         let mut first = start;
         while first < end {
-            let last = end.min(first + 4);
-            let tris = &mesh.tris[first as usize..last as usize];
-            // SAFETY: a ClosestAvx2 exists only where the CPU has AVX2; 1 to 4 triples whose
-            // indices were checked against the vertices when the mesh was built.
-            let b = unsafe { batch4_avx2(pre, &mesh.vertices, tris, t_min, t_max) };
+            let (block, lane0) = (first / 4, first % 4);
+            let last = end.min(4 * block + 4);
+            let lanes = ((1 << (last - first)) - 1) << lane0;
+            // SAFETY: a ClosestAvx2 exists only where the CPU has AVX2.
+            let b = unsafe { block4_avx2(pre, &mesh.blocks[block as usize], lanes, t_min, t_max) };
             let mut lanes = b.hit | b.exact;
             while lanes != 0 {
                 let lane = lanes.trailing_zeros();
                 lanes &= lanes - 1;
-                let slot = first + lane;
+                let slot = 4 * block + lane;
                 let h = if b.exact & (1 << lane) != 0 {
                     let [a, b, c] = mesh.corners(slot);
                     intersect_triangle(pre, a, b, c, t_min, t_max)
@@ -347,16 +399,25 @@ impl AnyLeaf for AnyAvx2<'_> {
         let end = start + count;
         let mut first = start;
         while first < end {
-            let last = end.min(first + 4);
-            let tris = &mesh.tris[first as usize..last as usize];
+            let (block, lane0) = (first / 4, first % 4);
+            let last = end.min(4 * block + 4);
+            let lanes = ((1 << (last - first)) - 1) << lane0;
             // SAFETY: as in ClosestAvx2.
-            let b = unsafe { batch4_avx2(pre, &mesh.vertices, tris, self.t_min, self.t_max) };
+            let b = unsafe {
+                block4_avx2(
+                    pre,
+                    &mesh.blocks[block as usize],
+                    lanes,
+                    self.t_min,
+                    self.t_max,
+                )
+            };
             if b.hit != 0 {
                 return true;
             }
             let mut lanes = b.exact;
             while lanes != 0 {
-                let slot = first + lanes.trailing_zeros();
+                let slot = 4 * block + lanes.trailing_zeros();
                 lanes &= lanes - 1;
                 let [a, b, c] = mesh.corners(slot);
                 if intersect_triangle(pre, a, b, c, self.t_min, self.t_max).is_some() {

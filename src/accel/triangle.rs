@@ -139,7 +139,7 @@ pub fn hits_triangle(
     intersect_triangle(pre, v0, v1, v2, t_min, t_max).is_some()
 }
 
-/// Per-lane results of [`batch4_avx2`]: lanes that hit (in range), lanes whose edge functions
+/// Per-lane results of [`block4_avx2`]: lanes that hit (in range), lanes whose edge functions
 /// need the exact fallback (one of them rounded to zero), and the values to finish a hit with.
 #[cfg(target_arch = "x86_64")]
 pub(crate) struct Batch4 {
@@ -164,31 +164,60 @@ impl Batch4 {
     }
 }
 
-/// [`intersect_triangle`] on up to four triangles at once (AVX2, four f64 lanes), with the same
-/// operations in the same order, so every lane's result is bit-identical to the scalar test.
-/// Lanes whose edge functions round to zero are reported in [`Batch4::exact`] for the scalar
-/// test (its exact fallback), and lanes past `tris.len()` are neither hit nor exact.
+/// Four triangles' corners in structure-of-arrays form, as the four-lane test reads them:
+/// `c[3·corner + axis][lane]`. A mesh stores its triangles in these blocks in leaf order, so a
+/// leaf's test loads its corners directly (no index triples, no gathers); lanes no triangle
+/// uses hold zeros and are masked out.
+#[derive(Clone, Copy, Debug, Default)]
+#[repr(C, align(32))]
+pub(crate) struct TriBlock {
+    pub(crate) c: [[f64; 4]; 9],
+}
+
+impl TriBlock {
+    /// The corners of the triangle in `lane`.
+    #[inline(always)]
+    pub(crate) fn corners(&self, lane: usize) -> [DVec3; 3] {
+        let c = &self.c;
+        [
+            DVec3::new(c[0][lane], c[1][lane], c[2][lane]),
+            DVec3::new(c[3][lane], c[4][lane], c[5][lane]),
+            DVec3::new(c[6][lane], c[7][lane], c[8][lane]),
+        ]
+    }
+
+    /// Stores triangle `(a, b, c)` in `lane`.
+    pub(crate) fn set(&mut self, lane: usize, corners: [DVec3; 3]) {
+        for (j, p) in corners.into_iter().enumerate() {
+            for (axis, x) in p.to_array().into_iter().enumerate() {
+                self.c[3 * j + axis][lane] = x;
+            }
+        }
+    }
+}
+
+/// [`intersect_triangle`] on the four triangles of a block at once (AVX2, four f64 lanes), with
+/// the same operations in the same order, so every lane's result is bit-identical to the scalar
+/// test. Only lanes in `lanes` (a bit mask) are reported: lanes whose edge functions round to
+/// zero in [`Batch4::exact`] for the scalar test (its exact fallback), hits in [`Batch4::hit`].
 ///
 /// Not a `#[target_feature]` function, so that it can be `#[inline(always)]`: it is meant to be
 /// inlined into the AVX2 traversal (where the intrinsics are inlined in turn).
 ///
 /// # Safety
-/// The CPU must have AVX2, `tris` must hold 1 to 4 triples, and every index in them must be
-/// below `vertices.len()`.
+/// The CPU must have AVX2.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-pub(crate) unsafe fn batch4_avx2(
+pub(crate) unsafe fn block4_avx2(
     pre: &RayPre,
-    vertices: &[DVec3],
-    tris: &[[u32; 3]],
+    block: &TriBlock,
+    lanes: u32,
     t_min: f64,
     t_max: f64,
 ) -> Batch4 {
     use std::arch::x86_64::*;
-    // SAFETY: the caller guarantees AVX2 and in-range indices.
+    // SAFETY: the caller guarantees AVX2; every row of the block is 32 aligned bytes.
     unsafe {
-        let n = tris.len();
-        debug_assert!((1..=4).contains(&n));
         let [kx, ky, kz] = pre.k;
         let o = pre.origin.to_array();
         let (ox, oy, oz) = (
@@ -201,22 +230,12 @@ pub(crate) unsafe fn batch4_avx2(
             _mm256_set1_pd(pre.shear[1]),
             _mm256_set1_pd(pre.shear[2]),
         );
-        // idx[j][lane]: offset in f64s of vertex j of the lane's triangle (missing lanes repeat the
-        // first triangle and are masked out at the end).
-        let mut idx = [[0i32; 4]; 3];
-        for (lane, slot) in (0..4).map(|l| (l, if l < n { l } else { 0 })) {
-            for (j, row) in idx.iter_mut().enumerate() {
-                row[lane] = (tris[slot][j] * 3) as i32;
-            }
-        }
-        // DVec3 is three f64s.
-        let base = vertices.as_ptr() as *const f64;
+        let rows = &block.c;
         macro_rules! project {
             ($j:expr) => {{
-                let vi = _mm_loadu_si128(idx[$j].as_ptr() as *const __m128i);
-                let px = _mm256_i32gather_pd::<8>(base.add(kx), vi);
-                let py = _mm256_i32gather_pd::<8>(base.add(ky), vi);
-                let pz = _mm256_i32gather_pd::<8>(base.add(kz), vi);
+                let px = _mm256_load_pd(rows[3 * $j + kx].as_ptr());
+                let py = _mm256_load_pd(rows[3 * $j + ky].as_ptr());
+                let pz = _mm256_load_pd(rows[3 * $j + kz].as_ptr());
                 let (qx, qy, qz) = (
                     _mm256_sub_pd(px, ox),
                     _mm256_sub_pd(py, oy),
@@ -273,7 +292,6 @@ pub(crate) unsafe fn batch4_avx2(
             _mm256_cmp_pd::<_CMP_LT_OQ>(t, _mm256_set1_pd(t_max)),
         );
         let ok = _mm256_andnot_pd(_mm256_and_pd(neg, pos), ok);
-        let lanes = (1u32 << n) - 1;
         let exact = _mm256_movemask_pd(eq0) as u32 & lanes;
         let hit = _mm256_movemask_pd(ok) as u32 & lanes & !exact;
         let mut out = Batch4 {
