@@ -149,10 +149,15 @@ pub(crate) struct BoxRay {
 impl BoxRay {
     #[inline]
     pub(crate) fn new(ray: &Ray) -> BoxRay {
-        let inv = ray.dir.recip();
+        BoxRay::with_inv(ray, ray.dir.recip().to_array())
+    }
+
+    /// [`BoxRay::new`] with the inverse direction `inv` (`1 / ray.dir`, per component) given.
+    #[inline(always)]
+    pub(crate) fn with_inv(ray: &Ray, inv: [f64; 3]) -> BoxRay {
         BoxRay {
             org: ray.origin.to_array(),
-            inv: inv.to_array(),
+            inv,
             // Decided on the sign bit so that -0 (inverse -∞) takes the mirrored slab order.
             neg: [
                 ray.dir.x.is_sign_negative(),

@@ -21,8 +21,8 @@ pub struct RayPre {
 impl RayPre {
     /// The setup for `ray` (its direction must not be zero).
     pub fn new(ray: &Ray) -> RayPre {
-        let d = ray.dir;
-        let a = d.abs();
+        let d = ray.dir.to_array();
+        let a = ray.dir.abs();
         let kz = if a.x >= a.y && a.x >= a.z {
             0
         } else if a.y >= a.z {
@@ -36,14 +36,16 @@ impl RayPre {
         if d[kz] < 0.0 {
             std::mem::swap(&mut kx, &mut ky);
         }
-        let sx = d[kx] / d[kz];
-        let sy = d[ky] / d[kz];
-        let sz = 1.0 / d[kz];
+        // Five quotients in three divisions (each lane rounds as its own division would): the
+        // slab test's inverse direction, and the shear, whose S_z is the inverse's kz part.
+        let [ix, iy] = div2([1.0, 1.0], [d[0], d[1]]);
+        let [sx, sy] = div2([d[kx], d[ky]], [d[kz], d[kz]]);
+        let inv = [ix, iy, 1.0 / d[2]];
         RayPre {
             origin: ray.origin,
             k: [kx, ky, kz],
-            shear: [sx, sy, sz],
-            boxes: BoxRay::new(ray),
+            shear: [sx, sy, inv[kz]],
+            boxes: BoxRay::with_inv(ray, inv),
         }
     }
 
@@ -55,6 +57,26 @@ impl RayPre {
         let [kx, ky, kz] = self.k;
         let [sx, sy, sz] = self.shear;
         DVec3::new(q[kx] - sx * q[kz], q[ky] - sy * q[kz], sz * q[kz])
+    }
+}
+
+/// `[a₀ / b₀, a₁ / b₁]`, in one SSE2 division on x86-64.
+#[inline(always)]
+fn div2(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE2 is part of x86-64; the arrays are 16 readable (writable) bytes.
+        unsafe {
+            let q = _mm_div_pd(_mm_loadu_pd(a.as_ptr()), _mm_loadu_pd(b.as_ptr()));
+            let mut out = [0.0; 2];
+            _mm_storeu_pd(out.as_mut_ptr(), q);
+            out
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        [a[0] / b[0], a[1] / b[1]]
     }
 }
 
@@ -145,10 +167,10 @@ pub fn hits_triangle(
 pub(crate) struct Batch4 {
     pub hit: u32,
     pub exact: u32,
-    pub t: [f64; 4],
-    e1: [f64; 4],
-    e2: [f64; 4],
-    inv: [f64; 4],
+    t: std::arch::x86_64::__m256d,
+    e1: std::arch::x86_64::__m256d,
+    e2: std::arch::x86_64::__m256d,
+    inv: std::arch::x86_64::__m256d,
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -156,10 +178,17 @@ impl Batch4 {
     /// The hit of lane `lane` (which must be in [`Batch4::hit`]).
     #[inline(always)]
     pub fn get(&self, lane: usize) -> TriHit {
+        let lanes = |v| {
+            let mut a = [0.0f64; 4];
+            // SAFETY: a is 32 writable bytes; Batch4 exists only where the CPU has AVX2.
+            unsafe { std::arch::x86_64::_mm256_storeu_pd(a.as_mut_ptr(), v) };
+            a[lane]
+        };
+        let inv = lanes(self.inv);
         TriHit {
-            t: self.t[lane],
-            u: self.e1[lane] * self.inv[lane],
-            v: self.e2[lane] * self.inv[lane],
+            t: lanes(self.t),
+            u: lanes(self.e1) * inv,
+            v: lanes(self.e2) * inv,
         }
     }
 }
@@ -276,6 +305,19 @@ pub(crate) unsafe fn block4_avx2(
             ),
             _mm256_cmp_pd::<_CMP_GT_OQ>(e2, zero),
         );
+        let exact = _mm256_movemask_pd(eq0) as u32 & lanes;
+        let sided = _mm256_and_pd(neg, pos);
+        if (exact | !(_mm256_movemask_pd(sided) as u32)) & lanes == 0 {
+            // No lane inside its edges (most blocks a ray reaches): skip the division.
+            return Batch4 {
+                hit: 0,
+                exact: 0,
+                t: zero,
+                e1: zero,
+                e2: zero,
+                inv: zero,
+            };
+        }
         let det = _mm256_add_pd(_mm256_add_pd(e0, e1), e2);
         let t_scaled = _mm256_add_pd(
             _mm256_add_pd(_mm256_mul_pd(e0, az), _mm256_mul_pd(e1, bz)),
@@ -291,22 +333,15 @@ pub(crate) unsafe fn block4_avx2(
             ),
             _mm256_cmp_pd::<_CMP_LT_OQ>(t, _mm256_set1_pd(t_max)),
         );
-        let ok = _mm256_andnot_pd(_mm256_and_pd(neg, pos), ok);
-        let exact = _mm256_movemask_pd(eq0) as u32 & lanes;
+        let ok = _mm256_andnot_pd(sided, ok);
         let hit = _mm256_movemask_pd(ok) as u32 & lanes & !exact;
-        let mut out = Batch4 {
+        Batch4 {
             hit,
             exact,
-            t: [0.0; 4],
-            e1: [0.0; 4],
-            e2: [0.0; 4],
-            inv: [0.0; 4],
-        };
-        // Each array is 32 writable bytes.
-        _mm256_storeu_pd(out.t.as_mut_ptr(), t);
-        _mm256_storeu_pd(out.e1.as_mut_ptr(), e1);
-        _mm256_storeu_pd(out.e2.as_mut_ptr(), e2);
-        _mm256_storeu_pd(out.inv.as_mut_ptr(), inv);
-        out
+            t,
+            e1,
+            e2,
+            inv,
+        }
     }
 }
