@@ -22,7 +22,10 @@
 //!   origins beyond 10³⁰) take an exact f64 test on the same boxes.
 //! * [`TriMesh`] — the watertight test of Woop, Benthin and Wald in f64 with a per-ray
 //!   [`RayPre`], four triangles of a leaf at a time with AVX2 (bit-identical to the scalar
-//!   test); hits carry `t`, barycentrics and the input triangle index.
+//!   test); hits carry `t`, barycentrics and the input triangle index. The corners are stored
+//!   in leaf order, four triangles to a 288-byte structure-of-arrays block, and no leaf
+//!   straddles two blocks, so a leaf's test is nine aligned loads (no index triples, no
+//!   gathers).
 //! * [`Instance`] — transforms for sharing one mesh between many placements.
 //!
 //! Node boxes are stored relative to the centre of all primitives of their BVH (with an absolute
@@ -103,6 +106,51 @@
 //!   (traversal reads 224-byte nodes, ~12 per primary ray on the 100k mesh, 317 of the 1244
 //!   instructions per ray are the AVX slab tests, ~340 the leaves, ~80 the ray setup), ray
 //!   packets, pre-gathered triangle leaves, a partition pass in parallel at the root.
+//!
+//! ## Session 5: primary rays on the 1M mesh (issue 6)
+//!
+//! Load average 7-9 on the 2 cores all session, so CPU times (`ACCEL_CPU=suite`: the suite
+//! meshes' primary rays, CPU time of the tracing thread, median of 5) were taken as A/B pairs of
+//! saved bench binaries run back to back; instruction counts are callgrind's (`ACCEL_CALLGRIND=100k`,
+//! `--toggle-collect='*cg_primary*'`). `ACCEL_CHECK=1` prints a digest of every primary hit of
+//! both suite meshes (t, barycentrics, triangle, normal, corners, bit for bit): unchanged by
+//! every change below, and the `mesh_1m` bench image is byte-identical to main's.
+//!
+//! * Start (main at dc68e5b): suite 100k 171-176 ns/ray, suite 1M 213-238 ns/ray (4.2-4.7 M
+//!   rays/s/core); 1243 instructions per 100k primary ray, 1317 per 1M ray. The 1M mesh runs
+//!   at a lower IPC than the 100k one (+6% instructions, +30% time): cachegrind with a 4 MiB
+//!   last level (the L2 here) sees 5.3 L1 and 1.1 L2 misses per 1M primary ray in the slab and
+//!   triangle loads.
+//! * Triangle corners pre-gathered in leaf order, four to a 288-byte SoA block, no leaf of up to
+//!   four straddling two blocks (leaves placed best-fit into the last 8 open blocks: 7% empty
+//!   lanes; placing each after the previous one left 20%): the leaf test is nine aligned loads
+//!   instead of an index load and nine gathers. Suite 1M 227/213 → 211/209 ns, 100k 171/175 →
+//!   162/160 ns (A/B pairs). Memory: 47.6 → 102 bytes per triangle (blocks 77, ids 4, nodes and
+//!   the rest 21; no vertex array or index triples are kept); `whitted render mesh_1m` peak RSS
+//!   160 → 232 MiB (POV-Ray 252 MiB).
+//! * f32 outward rounding by bit steps instead of `next_up`/`next_down`, a hit's corners read
+//!   without `array::map` (not inlined): 1243 → 1158 instructions per ray.
+//! * The four-triangle test returns before the division when no lane is inside its edges (most
+//!   blocks a ray reaches), and `RayPre` makes its five quotients in three divisions (SSE2
+//!   pairs; the shear's S_z is the slab inverse's kz lane): 1158 → 1124 instructions.
+//! * End: suite 100k 156-158 ns/ray (6.3-6.4 M rays/s/core), suite 1M 204-207 ns/ray (4.8-4.9
+//!   M rays/s/core), loaded; 1124 instructions per 100k primary ray. The issue's 8 M on the 1M
+//!   mesh is not reached.
+//! * Tried and rejected: the AVX2 ray setup vectorised (origin rounding, fast-path bounds and
+//!   broadcasts in SIMD from the `BoxRay`, bit-identical to `in_frame` + `prepare`): 1124 →
+//!   1075 instructions, but 156-158 → 160 ns on 100k in three A/B pairs (a serial chain of
+//!   permutes before the first slab test, where the scalar setup overlaps). Leaf sizes with
+//!   the blocks (`ACCEL_VARIANTS=1`, suite 1M, one loaded run): 1 / 2 / 3 / 4 / 6 / 8 →
+//!   271 / 251 / 236 / 205 / 232 / 231 ns at 160 / 117 / 115 / 102 / 108 / 105 bytes per
+//!   triangle: 4 stays.
+//! * Not done, with the estimate that decided it: quantised (8-bit, parent-relative) nodes.
+//!   A visited node costs ~45 instructions now (slab test plus traversal); decoding six planes
+//!   (zero-extend, convert, multiply-add each) adds ~18, about +200 per ray (+19%), against
+//!   the memory stall they could remove: the 1M mesh's whole penalty over the 100k mesh is
+//!   ~50 ns/ray, nodes part of it, and a 96- or 128-byte node still spans two cache lines.
+//!   Embree and CWBVH quantise for footprint and bandwidth; here the traversal is mostly
+//!   instruction-bound. Also not done: ray packets (the renderer traces single rays), a
+//!   cheaper ordered traversal (octant-presorted children instead of the insertion sort).
 
 mod aabb;
 mod build;
