@@ -4,7 +4,9 @@
 //! figure of issue 6: the `mesh_1m` suite scene's mesh (`bench_scenes::mesh_sphere_geometry`) seen
 //! from the suite's camera, 1024×768 primary rays on one thread. With `ACCEL_MEM=1` it instead
 //! builds the 1M-triangle mesh, prints its size and the process's peak RSS, and exits (for
-//! comparing with POV-Ray under `/usr/bin/time -v`).
+//! comparing with POV-Ray under `/usr/bin/time -v`). `ACCEL_CPU=1` (or `suite`: only the suite
+//! meshes' primary rays) prints CPU time per ray; `ACCEL_CHECK=1` a digest of every suite hit, to
+//! check that a change to the BVH or the leaves finds the same hits bit for bit.
 
 use divan::{Bencher, black_box, counter::ItemsCount};
 use glam::DVec3;

@@ -1,4 +1,4 @@
-//! Triangle meshes: their corners in leaf order, four to a block, and their own BVH, with watertight queries.
+//! Triangle meshes: corners in leaf order, four to a block, their own BVH, watertight queries.
 
 use super::aabb::Aabb;
 use super::build::BuildOptions;

@@ -111,8 +111,8 @@
 //!
 //! Load average 7-9 on the 2 cores all session, so CPU times (`ACCEL_CPU=suite`: the suite
 //! meshes' primary rays, CPU time of the tracing thread, median of 5) were taken as A/B pairs of
-//! saved bench binaries run back to back; instruction counts are callgrind's (`ACCEL_CALLGRIND=100k`,
-//! `--toggle-collect='*cg_primary*'`). `ACCEL_CHECK=1` prints a digest of every primary hit of
+//! saved bench binaries run back to back; instruction counts are callgrind's
+//! (`ACCEL_CALLGRIND=100k`, `--toggle-collect='*cg_primary*'`). `ACCEL_CHECK=1` prints a digest of every primary hit of
 //! both suite meshes (t, barycentrics, triangle, normal, corners, bit for bit): unchanged by
 //! every change below, and the `mesh_1m` bench image is byte-identical to main's.
 //!
@@ -122,11 +122,11 @@
 //!   last level (the L2 here) sees 5.3 L1 and 1.1 L2 misses per 1M primary ray in the slab and
 //!   triangle loads.
 //! * Triangle corners pre-gathered in leaf order, four to a 288-byte SoA block, no leaf of up to
-//!   four straddling two blocks (leaves placed best-fit into the last 8 open blocks: 7% empty
+//!   four straddling two blocks (leaves placed best-fit into the last 8 open blocks: 9% empty
 //!   lanes; placing each after the previous one left 20%): the leaf test is nine aligned loads
 //!   instead of an index load and nine gathers. Suite 1M 227/213 → 211/209 ns, 100k 171/175 →
-//!   162/160 ns (A/B pairs). Memory: 47.6 → 102 bytes per triangle (blocks 77, ids 4, nodes and
-//!   the rest 21; no vertex array or index triples are kept); `whitted render mesh_1m` peak RSS
+//!   162/160 ns (A/B pairs). Memory: 47.6 → 102 bytes per triangle (blocks 78, ids 4, BVH
+//!   nodes 20; no vertex array or index triples are kept); `whitted render mesh_1m` peak RSS
 //!   160 → 232 MiB (POV-Ray 252 MiB).
 //! * f32 outward rounding by bit steps instead of `next_up`/`next_down`, a hit's corners read
 //!   without `array::map` (not inlined): 1243 → 1158 instructions per ray.
@@ -134,8 +134,9 @@
 //!   blocks a ray reaches), and `RayPre` makes its five quotients in three divisions (SSE2
 //!   pairs; the shear's S_z is the slab inverse's kz lane): 1158 → 1124 instructions.
 //! * End: suite 100k 156-158 ns/ray (6.3-6.4 M rays/s/core), suite 1M 204-207 ns/ray (4.8-4.9
-//!   M rays/s/core), loaded; 1124 instructions per 100k primary ray. The 8 M on the 1M
-//!   mesh is not reached.
+//!   M rays/s/core), loaded (the best of the A/B runs; later runs at load 5 scattered from 165
+//!   to 209 and 214 to 264 ns); 1124 instructions per 100k primary ray, 1201 per 1M ray. The
+//!   issue's 8 M on the 1M mesh is not reached.
 //! * Tried and rejected: the AVX2 ray setup vectorised (origin rounding, fast-path bounds and
 //!   broadcasts in SIMD from the `BoxRay`, bit-identical to `in_frame` + `prepare`): 1124 →
 //!   1075 instructions, but 156-158 → 160 ns on 100k in three A/B pairs (a serial chain of
