@@ -12,7 +12,9 @@ use super::materials::Materials;
 use crate::accel;
 use crate::desc::{self, CsgOp, SceneDesc, Transform};
 use crate::render::ray::Aabb;
-use crate::render::scene::{Condition, Features, Geometry, PrimFlags, Primitive, Solid};
+use crate::render::scene::{
+    Condition, CsgGroup, Features, Geometry, GroupMember, PrimFlags, Primitive, Solid,
+};
 use crate::render::shapes::{
     BoxShape, Cone, CornerTextures, Disc, MeshAccel, MeshFace, PlacedShape, Placement, Polygon,
     Shape, SmoothTriangle, Sphere, Torus, Triangle,
@@ -53,6 +55,9 @@ struct Lowerer<'r> {
     meshes: HashMap<*const desc::Mesh, Arc<MeshAccel>>,
     default_texture: Option<u32>,
     csg: bool,
+    /// The space leaf shapes are built in: `None` for render space, else the object space of the
+    /// top-level CSG object whose group is being lowered.
+    space: Option<Transform>,
 }
 
 pub(crate) fn lower_objects(
@@ -69,6 +74,7 @@ pub(crate) fn lower_objects(
         meshes: HashMap::new(),
         default_texture: None,
         csg: false,
+        space: None,
     };
     for obj in &d.objects {
         l.top_level(obj, options, false);
@@ -102,6 +108,7 @@ pub(crate) fn lower_inside(
         meshes: HashMap::new(),
         default_texture: None,
         csg: false,
+        space: None,
     };
     let built = l.build(obj, false)?;
     Some((std::mem::take(&mut l.geo.solids), built.solid))
@@ -149,17 +156,92 @@ pub(super) fn placed(shape: Shape, t: &Transform) -> PlacedShape {
     }
 }
 
+/// A shape in group space placed in render space by the group's placement.
+fn in_render(group: &Placement, s: &PlacedShape) -> PlacedShape {
+    let placement = match &s.placement {
+        None => *group,
+        Some(m) => Placement {
+            render_from_object: group.render_from_object * m.render_from_object,
+            object_from_render: m.object_from_render * group.object_from_render,
+        },
+    };
+    PlacedShape {
+        shape: s.shape.clone(),
+        placement: Some(Box::new(placement)),
+    }
+}
+
+/// Whether `lower` bakes the shape of a leaf with this transform into render space (no placement).
+fn bakes(shape: &desc::Shape, m: &DAffine3) -> bool {
+    match shape {
+        desc::Shape::Sphere { .. }
+        | desc::Shape::Cylinder { .. }
+        | desc::Shape::Cone { .. }
+        | desc::Shape::Disc { .. } => similarity_scale(m).is_some(),
+        desc::Shape::Box { .. } => is_axis_scale(m),
+        desc::Shape::Plane { .. }
+        | desc::Shape::Triangle { .. }
+        | desc::Shape::SmoothTriangle { .. }
+        | desc::Shape::Polygon { .. }
+        | desc::Shape::Unsupported(_) => true,
+        desc::Shape::Torus { .. } | desc::Shape::Mesh(_) => false,
+        desc::Shape::Csg { .. } => true,
+    }
+}
+
+/// Whether an object, its CSG children and clip objects all bake into render space.
+fn all_bake(o: &desc::Object) -> bool {
+    let own = match &o.shape {
+        desc::Shape::Csg { children, .. } => children.iter().all(all_bake),
+        s => bakes(s, &o.transform.forward),
+    };
+    own && o.clipped_by.iter().all(all_bake)
+}
+
+/// Whether the leaves of a top-level CSG object can be tested as one [`CsgGroup`]: no bounds
+/// anywhere in it (a kept bound is per leaf), and leaves whose probes leave the hit's normal to
+/// the primitive's finish (so that probe and finish may run in different spaces).
+fn groupable(obj: &desc::Object) -> bool {
+    fn tree(o: &desc::Object) -> bool {
+        o.bounded_by.is_empty()
+            && match &o.shape {
+                desc::Shape::Csg { children, .. } => children.iter().all(tree),
+                desc::Shape::Sphere { .. }
+                | desc::Shape::Box { .. }
+                | desc::Shape::Cylinder { .. }
+                | desc::Shape::Cone { .. }
+                | desc::Shape::Plane { .. } => true,
+                _ => false,
+            }
+    }
+    matches!(obj.shape, desc::Shape::Csg { .. }) && tree(obj)
+}
+
 impl Lowerer<'_> {
     fn finish(mut self) -> Geometry {
         let mut boxes = Vec::new();
+        let mut grouped = vec![None; self.geo.prims.len()];
+        for (k, g) in self.geo.groups.iter().enumerate() {
+            for m in &g.members {
+                grouped[m.prim as usize] = Some(k);
+            }
+        }
         for i in 0..self.geo.prims.len() {
-            match self.prim_bounds(i) {
+            let (item, bounds) = match grouped[i] {
+                None => (i as u32, self.prim_bounds(i)),
+                // A group takes the place of its first leaf.
+                Some(k) if self.geo.groups[k].members[0].prim == i as u32 => {
+                    (k as u32 | Geometry::GROUP, self.group_bounds(k))
+                }
+                Some(_) => continue,
+            };
+            match bounds {
                 Some(b) if b.is_empty() => {}
                 Some(b) if b.is_finite() => {
-                    self.geo.bounded.push(i as u32);
+                    self.geo.bounded.push(item);
                     boxes.push(b);
                 }
-                _ => self.geo.unbounded.push(i as u32),
+                _ => self.geo.unbounded.push(item),
             }
         }
         let boxes: Vec<accel::Aabb> = boxes
@@ -173,8 +255,29 @@ impl Lowerer<'_> {
     /// World bounds of a primitive, tightened by the solids its hits must lie inside.
     fn prim_bounds(&self, i: usize) -> Option<Aabb> {
         let p = &self.geo.prims[i];
-        let mut b = p.shape.bounds();
-        if let Some(c) = p.constraint {
+        self.leaf_bounds(&p.shape, p.constraint)
+    }
+
+    /// Render-space bounds of group `k`: its leaves' bounds in group space, placed.
+    fn group_bounds(&self, k: usize) -> Option<Aabb> {
+        let g = &self.geo.groups[k];
+        let mut acc = Aabb::EMPTY;
+        for m in &g.members {
+            let b = self.leaf_bounds(&m.shape, m.constraint)?;
+            if !b.is_empty() {
+                acc = acc.union(b);
+            }
+        }
+        Some(match &g.placement {
+            Some(pl) if !acc.is_empty() => acc.transformed(&pl.render_from_object),
+            _ => acc,
+        })
+    }
+
+    /// Bounds of a shape, tightened by the solids (in the same space) its hits must lie inside.
+    fn leaf_bounds(&self, shape: &PlacedShape, constraint: Option<u32>) -> Option<Aabb> {
+        let mut b = shape.bounds();
+        if let Some(c) = constraint {
             for &(s, want) in &self.geo.constraints[c as usize] {
                 if want && let Some(sb) = self.solid_bounds(s) {
                     b = Some(b.map_or(sb, |b| b.intersection(sb)));
@@ -234,16 +337,91 @@ impl Lowerer<'_> {
         let interior = self.interior_of(obj, &inherited);
         self.geo.containers.push((built.solid, interior));
         let first_prim = self.geo.prims.len();
-        self.emit(
-            obj,
-            &built,
-            &[],
-            false,
-            &inherited,
-            drop_bounds,
-            Some(interior),
-        );
-        self.cull_by_bounds(obj, first_prim);
+        if !groupable(obj) {
+            self.emit(
+                obj,
+                &built,
+                &[],
+                false,
+                &inherited,
+                drop_bounds,
+                Some(interior),
+            );
+            self.cull_by_bounds(obj, first_prim);
+            return;
+        }
+        // Render space when every leaf bakes there (nothing to map), else the object's own space,
+        // where its leaves share one placement.
+        let space = (!all_bake(obj) && !obj.transform.is_identity()).then_some(obj.transform);
+        self.space = space;
+        let built = match space {
+            Some(_) => self.build(obj, false),
+            None => Some(built),
+        };
+        if let Some(built) = built {
+            self.emit(obj, &built, &[], false, &inherited, false, Some(interior));
+        }
+        self.space = None;
+        self.group(first_prim, space);
+    }
+
+    /// Makes the primitives from `first` on (the leaves of one top-level object, lowered in
+    /// `space`) a [`CsgGroup`]: their shapes and conditions move to the group's members, and
+    /// each primitive keeps its shape placed in render space for the hit's normal.
+    fn group(&mut self, first: usize, space: Option<Transform>) {
+        if first == self.geo.prims.len() {
+            return;
+        }
+        let placement = space.map(|t| Placement {
+            render_from_object: t.forward,
+            object_from_render: t.inverse,
+        });
+        let mut members = Vec::new();
+        for i in first..self.geo.prims.len() {
+            let p = &self.geo.prims[i];
+            // Padded far beyond the rounding of a hit point (the BVH's f32 boxes, which culled
+            // these leaves before, are padded by about 1e-7 too).
+            let bounds = self
+                .leaf_bounds(&p.shape, p.constraint)
+                .and_then(|b| {
+                    if b.is_empty() {
+                        Some(Aabb::EMPTY)
+                    } else if b.is_finite() {
+                        let pad = 1e-7 * (1.0 + b.min.abs().max(b.max.abs()).max_element());
+                        Some(Aabb::new(b.min - DVec3::splat(pad), b.max + DVec3::splat(pad)))
+                    } else {
+                        None
+                    }
+                });
+            let p = &mut self.geo.prims[i];
+            members.push(GroupMember {
+                prim: i as u32,
+                shape: p.shape.clone(),
+                constraint: p.constraint.take(),
+                bounds,
+            });
+            if let Some(g) = &placement {
+                p.shape = in_render(g, &p.shape);
+            }
+        }
+        let bounds = members
+            .iter()
+            .map(|m| m.bounds)
+            .try_fold(Aabb::EMPTY, |acc, b| Some(acc.union(b?)));
+        self.geo.groups.push(CsgGroup {
+            placement,
+            members,
+            bounds,
+        });
+    }
+
+    /// An object's transform relative to the space leaves are built in.
+    fn local(&self, t: &Transform) -> Transform {
+        match &self.space {
+            None => *t,
+            Some(g) if t == g => Transform::IDENTITY,
+            Some(g) => t.then(&g.inverted()),
+        }
     }
 
     /// POV-Ray gives a top-level object the box of its `bounded_by` objects when that box has the
@@ -524,7 +702,7 @@ impl Lowerer<'_> {
                     || self.mats.texture_uses_uv(texture)
                     || interior_texture.is_some_and(|t| self.mats.texture_uses_uv(t));
                 let shape = if uv && shape.placement.is_none() {
-                    super::uv::unbaked(obj).unwrap_or(shape)
+                    super::uv::unbaked(obj, &self.local(&obj.transform)).unwrap_or(shape)
                 } else {
                     shape
                 };
@@ -597,7 +775,7 @@ impl Lowerer<'_> {
 
     /// The render shape of a leaf object, with its placement baked where the shape allows it.
     fn shape(&mut self, obj: &desc::Object) -> Option<PlacedShape> {
-        let t = &obj.transform;
+        let t = &self.local(&obj.transform);
         let m = &t.forward;
         let sim = similarity_scale(m);
         let bake = |s: Shape| {
@@ -651,14 +829,14 @@ impl Lowerer<'_> {
                 cap,
                 radius,
                 open,
-            } => self.cone(obj, *base, *radius, *cap, *radius, *open, sim),
+            } => Self::cone(t, *base, *radius, *cap, *radius, *open, sim),
             desc::Shape::Cone {
                 base,
                 base_radius,
                 cap,
                 cap_radius,
                 open,
-            } => self.cone(obj, *base, *base_radius, *cap, *cap_radius, *open, sim),
+            } => Self::cone(t, *base, *base_radius, *cap, *cap_radius, *open, sim),
             desc::Shape::Torus { major, minor } => Some(placed(
                 Shape::Torus(Torus {
                     major: *major,
@@ -739,8 +917,7 @@ impl Lowerer<'_> {
 
     #[allow(clippy::too_many_arguments)]
     fn cone(
-        &mut self,
-        obj: &desc::Object,
+        t: &Transform,
         base: DVec3,
         r0: f64,
         cap: DVec3,
@@ -748,7 +925,6 @@ impl Lowerer<'_> {
         open: bool,
         sim: Option<f64>,
     ) -> Option<PlacedShape> {
-        let t = &obj.transform;
         match sim {
             Some(k) => Some(PlacedShape {
                 shape: Shape::Cone(Cone::new(

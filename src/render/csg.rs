@@ -2,9 +2,9 @@
 
 use glam::DVec3;
 
-use super::ray::Ray;
-use super::scene::{Geometry, Primitive, Solid};
-use super::shapes::{Probe, Shape, ShapeHit};
+use super::ray::{Aabb, Ray};
+use super::scene::{CsgGroup, Geometry, GroupMember, Primitive, Solid};
+use super::shapes::{PlacedShape, Probe, Shape, ShapeHit};
 
 /// Which surfaces a ray can see.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -73,6 +73,85 @@ impl Nearest {
         }
         true
     }
+
+    /// [`Nearest::offer`] for an entry of [`Geometry::bounded`] or [`Geometry::unbounded`].
+    #[inline(always)]
+    fn offer_item(&mut self, geo: &Geometry, item: u32, ray: &Ray, tmin: f64, kind: RayKind) -> bool {
+        if item & Geometry::GROUP == 0 {
+            return self.offer(geo, item, ray, tmin, kind);
+        }
+        self.offer_group(geo, &geo.groups[(item & !Geometry::GROUP) as usize], ray, tmin, kind)
+    }
+
+    /// Probes the leaves of group `g` below the current limit, the ray mapped into the group's
+    /// space once for all of them; whether one is the new nearest.
+    #[inline(never)]
+    fn offer_group(
+        &mut self,
+        geo: &Geometry,
+        g: &CsgGroup,
+        ray: &Ray,
+        tmin: f64,
+        kind: RayKind,
+    ) -> bool {
+        let group_ray;
+        let ray = match &g.placement {
+            None => ray,
+            Some(pl) => {
+                group_ray = pl.ray_to_object(ray);
+                &group_ray
+            }
+        };
+        let inv_dir = ray.dir.recip();
+        if !meets(&g.bounds, ray, inv_dir, tmin, self.limit) {
+            return false;
+        }
+        let mut found = false;
+        for m in &g.members {
+            if !Geometry::visible(&geo.prims[m.prim as usize], kind)
+                || !meets(&m.bounds, ray, inv_dir, tmin, self.limit)
+            {
+                continue;
+            }
+            let Some(h) = geo.member_probe(m, ray, tmin, self.limit, &mut self.scratch) else {
+                continue;
+            };
+            self.limit = h.t;
+            self.best = Some((m.prim, h));
+            if h.part == Probe::FULL {
+                std::mem::swap(&mut self.best_full, &mut self.scratch);
+            }
+            found = true;
+        }
+        found
+    }
+}
+
+/// Whether the ray (in group space, `inv_dir` the reciprocal of its direction) meets `bounds`
+/// (`None`: everywhere) somewhere in `[tmin, tmax]`. An empty box is never met.
+#[inline(always)]
+fn meets(bounds: &Option<Aabb>, ray: &Ray, inv_dir: DVec3, tmin: f64, tmax: f64) -> bool {
+    let Some(b) = bounds else {
+        return true;
+    };
+    let (mut t0, mut t1) = (tmin, tmax);
+    let mut slab = |o: f64, i: f64, min: f64, max: f64| {
+        // Which slab is entered by the direction's sign, so that an empty box stays empty.
+        let (lo, hi) = if i >= 0.0 { (min, max) } else { (max, min) };
+        let near = (lo - o) * i;
+        let far = (hi - o) * i;
+        // NaN (0·inf on a slab boundary) must not narrow the interval.
+        if near > t0 {
+            t0 = near;
+        }
+        if far < t1 {
+            t1 = far;
+        }
+    };
+    slab(ray.origin.x, inv_dir.x, b.min.x, b.max.x);
+    slab(ray.origin.y, inv_dir.y, b.min.y, b.max.y);
+    slab(ray.origin.z, inv_dir.z, b.min.z, b.max.z);
+    t0 <= t1
 }
 
 impl Geometry {
@@ -141,23 +220,51 @@ impl Geometry {
         {
             return None;
         }
+        self.walk(&p.shape, ray, p.constraint, tmin, tmax, full)
+    }
+
+    /// The probe of group member `m` on `ray` (in the group's space), its conditions tested there.
+    #[inline]
+    fn member_probe(
+        &self,
+        m: &GroupMember,
+        ray: &Ray,
+        tmin: f64,
+        tmax: f64,
+        full: &mut ShapeHit,
+    ) -> Option<Probe> {
+        self.walk(&m.shape, ray, m.constraint, tmin, tmax, full)
+    }
+
+    /// The first hit of `shape` on `ray` in `(tmin, tmax)` whose point satisfies `constraint`
+    /// (both in the space of `ray`): the shape's hits are walked until one passes.
+    #[inline(always)]
+    fn walk(
+        &self,
+        shape: &PlacedShape,
+        ray: &Ray,
+        constraint: Option<u32>,
+        tmin: f64,
+        tmax: f64,
+        full: &mut ShapeHit,
+    ) -> Option<Probe> {
         let counting = crate::stats::enabled();
         let kind = if counting {
-            crate::stats::test(&p.shape.shape)
+            crate::stats::test(&shape.shape)
         } else {
             0
         };
         // The object-space ray once for all the hits walked (what `PlacedShape::probe` computes).
         let object_ray;
-        let shape_ray = match &p.shape.placement {
+        let shape_ray = match &shape.placement {
             None => ray,
             Some(pl) => {
                 object_ray = pl.ray_to_object(ray);
                 &object_ray
             }
         };
-        let passes = |t: f64| p.constraint.is_none_or(|c| self.satisfies(c, ray.at(t)));
-        if let Shape::Cone(cone) = &p.shape.shape {
+        let passes = |t: f64| constraint.is_none_or(|c| self.satisfies(c, ray.at(t)));
+        if let Shape::Cone(cone) = &shape.shape {
             // All hits at once: the same sequence as probing again from each rejected hit.
             let (all, n) = cone.probe_all(shape_ray, tmin, tmax);
             let &(t, part) = all[..n].iter().take(MAX_SKIPS).find(|h| passes(h.0))?;
@@ -168,7 +275,7 @@ impl Geometry {
         }
         let mut t0 = tmin;
         for _ in 0..MAX_SKIPS {
-            let h = p.shape.shape.probe(shape_ray, t0, tmax, full)?;
+            let h = shape.shape.probe(shape_ray, t0, tmax, full)?;
             if passes(h.t) {
                 if counting {
                     crate::stats::hit(kind);
@@ -216,21 +323,59 @@ impl Geometry {
         hit
     }
 
+    /// [`Geometry::prim_occludes`] for an entry of [`Geometry::bounded`] or
+    /// [`Geometry::unbounded`]: a shadow-casting primitive, or any shadow-casting leaf of a group.
+    #[inline]
+    fn item_occludes(&self, item: u32, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+        if item & Geometry::GROUP == 0 {
+            return !self.prims[item as usize].flags.no_shadow
+                && self.prim_occludes(item, ray, tmin, tmax);
+        }
+        self.group_occludes(
+            &self.groups[(item & !Geometry::GROUP) as usize],
+            ray,
+            tmin,
+            tmax,
+        )
+    }
+
+    #[inline(never)]
+    fn group_occludes(&self, g: &CsgGroup, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+        let group_ray;
+        let ray = match &g.placement {
+            None => ray,
+            Some(pl) => {
+                group_ray = pl.ray_to_object(ray);
+                &group_ray
+            }
+        };
+        let inv_dir = ray.dir.recip();
+        if !meets(&g.bounds, ray, inv_dir, tmin, tmax) {
+            return false;
+        }
+        let mut full = ShapeHit::default();
+        g.members.iter().any(|m| {
+            !self.prims[m.prim as usize].flags.no_shadow
+                && meets(&m.bounds, ray, inv_dir, tmin, tmax)
+                && self.member_probe(m, ray, tmin, tmax, &mut full).is_some()
+        })
+    }
+
     /// The nearest hit of any primitive visible to `kind` in `(tmin, tmax)`.
     pub fn closest(&self, ray: &Ray, tmin: f64, tmax: f64, kind: RayKind) -> Option<Hit> {
         let mut n = Nearest::new(tmax);
         for &i in &self.unbounded {
-            n.offer(self, i, ray, tmin, kind);
+            n.offer_item(self, i, ray, tmin, kind);
         }
         if self.bounded.len() <= DIRECT_MAX {
             for &i in &self.bounded {
-                n.offer(self, i, ray, tmin, kind);
+                n.offer_item(self, i, ray, tmin, kind);
             }
         } else {
             let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
             self.bvh
                 .closest(&accel_ray, tmin.max(0.0), n.limit, |item, _| {
-                    n.offer(self, self.bounded[item as usize], ray, tmin, kind)
+                    n.offer_item(self, self.bounded[item as usize], ray, tmin, kind)
                         .then_some(n.limit)
                 });
         }
@@ -243,9 +388,8 @@ impl Geometry {
 
     /// Whether any shadow-casting primitive is hit in `(tmin, tmax)`.
     pub fn any_shadow_hit(&self, ray: &Ray, tmin: f64, tmax: f64) -> bool {
-        let casts = |i: u32| !self.prims[i as usize].flags.no_shadow;
         for &i in &self.unbounded {
-            if casts(i) && self.prim_occludes(i, ray, tmin, tmax) {
+            if self.item_occludes(i, ray, tmin, tmax) {
                 return true;
             }
         }
@@ -253,13 +397,12 @@ impl Geometry {
             return self
                 .bounded
                 .iter()
-                .any(|&i| casts(i) && self.prim_occludes(i, ray, tmin, tmax));
+                .any(|&i| self.item_occludes(i, ray, tmin, tmax));
         }
         let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
         self.bvh
             .any(&accel_ray, tmin.max(0.0), tmax, |item, limit| {
-                let i = self.bounded[item as usize];
-                casts(i) && self.prim_occludes(i, ray, tmin, limit)
+                self.item_occludes(self.bounded[item as usize], ray, tmin, limit)
             })
     }
 

@@ -6,7 +6,7 @@ use glam::DVec3;
 use super::camera::Camera;
 use super::light::Light;
 use super::shade::Finish;
-use super::shapes::PlacedShape;
+use super::shapes::{PlacedShape, Placement};
 use super::texture::{Pigment, Texture};
 use crate::accel::Bvh;
 use crate::color::Color;
@@ -56,6 +56,36 @@ pub enum Solid {
     Any(Vec<u32>),
 }
 
+/// The leaves of one top-level CSG object, tested together in one space (the object's own when
+/// some leaf needs a placement in render space): the ray is mapped there once for all of them, and
+/// their conditions are evaluated there on solids stored in that space.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CsgGroup {
+    /// Group space to render space; `None` when the group's space is render space.
+    pub placement: Option<Placement>,
+    /// The leaves, in scene order.
+    pub members: Vec<GroupMember>,
+    /// The union of the members' bounds in group space (`None`: unbounded), tested first: in
+    /// its own space a rotated object's box is much tighter than its render-space box.
+    pub bounds: Option<super::ray::Aabb>,
+}
+
+/// A leaf of a [`CsgGroup`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct GroupMember {
+    /// Its primitive (texture, flags, and the shape in render space for the hit's normal).
+    pub prim: u32,
+    /// The shape in group space.
+    pub shape: PlacedShape,
+    /// The conditions its hits must satisfy, on solids in group space (index into
+    /// [`Geometry::constraints`]).
+    pub constraint: Option<u32>,
+    /// A box in group space around every hit that can pass the conditions, slightly enlarged
+    /// (`None`: unbounded): rays that miss it, or meet it only beyond the nearest hit so far, skip
+    /// the leaf.
+    pub bounds: Option<super::ray::Aabb>,
+}
+
 /// One condition: the point must be inside (`true`) or outside (`false`) the solid.
 pub type Condition = (u32, bool);
 
@@ -63,17 +93,25 @@ pub type Condition = (u32, bool);
 #[derive(Debug, Clone, Default)]
 pub struct Geometry {
     pub prims: Vec<Primitive>,
-    /// BVH over `bounded` (item `i` is primitive `bounded[i]`).
+    /// BVH over `bounded` (item `i` is primitive `bounded[i]`, or group `bounded[i] & !GROUP` when
+    /// [`Geometry::GROUP`] is set).
     pub bvh: Bvh,
     pub bounded: Vec<u32>,
-    /// Infinite primitives (planes, unbounded CSG leaves), tested for every ray.
+    /// Infinite primitives (planes, unbounded CSG leaves) and groups, tested for every ray.
     pub unbounded: Vec<u32>,
+    /// CSG objects whose leaves are tested together (their primitives are in no list above).
+    pub groups: Vec<CsgGroup>,
     pub solids: Vec<Solid>,
     pub constraints: Vec<Vec<Condition>>,
     /// Boxes of [`Primitive::cull_box`].
     pub cull_boxes: Vec<super::ray::Aabb>,
     /// Top-level objects for the initial ray container: `(solid, interior)`.
     pub containers: Vec<(u32, u32)>,
+}
+
+impl Geometry {
+    /// Marks an entry of [`Geometry::bounded`] or [`Geometry::unbounded`] as a group.
+    pub const GROUP: u32 = 1 << 31;
 }
 
 /// An interior.
