@@ -393,11 +393,19 @@ impl Lowerer<'_> {
                         None
                     }
                 });
+            let flat = p.constraint.and_then(|c| {
+                let mut out = Vec::new();
+                self.geo.constraints[c as usize]
+                    .iter()
+                    .all(|&(s, want)| self.flatten(s, want, &mut out))
+                    .then_some(out)
+            });
             let p = &mut self.geo.prims[i];
             members.push(GroupMember {
                 prim: i as u32,
                 shape: p.shape.clone(),
                 constraint: p.constraint.take(),
+                flat,
                 bounds,
             });
             if let Some(g) = &placement {
@@ -413,6 +421,20 @@ impl Lowerer<'_> {
             members,
             bounds,
         });
+    }
+
+    /// Appends to `out` the shapes whose inside tests say whether `inside(s, p) == want`, when
+    /// that is a conjunction of them; `false` when it is not.
+    fn flatten(&self, s: u32, want: bool, out: &mut Vec<(PlacedShape, bool)>) -> bool {
+        match &self.geo.solids[s as usize] {
+            Solid::Shape { shape, inverted } => {
+                out.push((shape.clone(), want != *inverted));
+                true
+            }
+            Solid::All(v) if want => v.iter().all(|&c| self.flatten(c, true, out)),
+            Solid::Any(v) if !want => v.iter().all(|&c| self.flatten(c, false, out)),
+            _ => false,
+        }
     }
 
     /// An object's transform relative to the space leaves are built in.

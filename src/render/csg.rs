@@ -220,7 +220,8 @@ impl Geometry {
         {
             return None;
         }
-        self.walk(&p.shape, ray, p.constraint, tmin, tmax, full)
+        let passes = |t: f64| p.constraint.is_none_or(|c| self.satisfies(c, ray.at(t)));
+        self.walk(&p.shape, ray, passes, tmin, tmax, full)
     }
 
     /// The probe of group member `m` on `ray` (in the group's space), its conditions tested there.
@@ -233,17 +234,30 @@ impl Geometry {
         tmax: f64,
         full: &mut ShapeHit,
     ) -> Option<Probe> {
-        self.walk(&m.shape, ray, m.constraint, tmin, tmax, full)
+        match &m.flat {
+            // One inside test per shape, without walking the solid tree.
+            Some(flat) => {
+                let passes = |t: f64| {
+                    let p = ray.at(t);
+                    flat.iter().all(|(s, want)| s.inside(p) == *want)
+                };
+                self.walk(&m.shape, ray, passes, tmin, tmax, full)
+            }
+            None => {
+                let passes = |t: f64| m.constraint.is_none_or(|c| self.satisfies(c, ray.at(t)));
+                self.walk(&m.shape, ray, passes, tmin, tmax, full)
+            }
+        }
     }
 
-    /// The first hit of `shape` on `ray` in `(tmin, tmax)` whose point satisfies `constraint`
-    /// (both in the space of `ray`): the shape's hits are walked until one passes.
+    /// The first hit of `shape` on `ray` in `(tmin, tmax)` that `passes` (given its `t`; shape
+    /// and conditions in the space of `ray`): the shape's hits are walked until one passes.
     #[inline(always)]
     fn walk(
         &self,
         shape: &PlacedShape,
         ray: &Ray,
-        constraint: Option<u32>,
+        passes: impl Fn(f64) -> bool,
         tmin: f64,
         tmax: f64,
         full: &mut ShapeHit,
@@ -263,7 +277,6 @@ impl Geometry {
                 &object_ray
             }
         };
-        let passes = |t: f64| constraint.is_none_or(|c| self.satisfies(c, ray.at(t)));
         if let Shape::Cone(cone) = &shape.shape {
             // All hits at once: the same sequence as probing again from each rejected hit.
             let (all, n) = cone.probe_all(shape_ray, tmin, tmax);

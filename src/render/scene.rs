@@ -80,6 +80,9 @@ pub struct GroupMember {
     /// The conditions its hits must satisfy, on solids in group space (index into
     /// [`Geometry::constraints`]).
     pub constraint: Option<u32>,
+    /// The same conditions as one list of shapes (in group space) the point must be inside
+    /// (`true`) or outside, where they reduce to that (`None`: test `constraint`).
+    pub flat: Option<Vec<(PlacedShape, bool)>>,
     /// A box in group space around every hit that can pass the conditions, slightly enlarged
     /// (`None`: unbounded): rays that miss it, or meet it only beyond the nearest hit so far, skip
     /// the leaf.

@@ -103,6 +103,7 @@ impl BoxShape {
     }
 
     /// Inside or on the surface (POV-Ray's box is closed).
+    #[inline]
     pub fn inside(&self, p: DVec3) -> bool {
         p.cmpge(self.min).all() && p.cmple(self.max).all()
     }

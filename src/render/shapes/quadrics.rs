@@ -225,6 +225,7 @@ impl Cone {
 
     /// Inside the solid, with POV-Ray's tolerance in normalized units: a capped shape shrinks by
     /// 1e-10, an open one grows by it.
+    #[inline]
     pub fn inside(&self, p: DVec3) -> bool {
         let eps = if self.open { 1e-10 } else { -1e-10 };
         let w = p - self.base;
