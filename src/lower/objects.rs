@@ -381,18 +381,16 @@ impl Lowerer<'_> {
             let p = &self.geo.prims[i];
             // Padded far beyond the rounding of a hit point (the BVH's f32 boxes, which culled
             // these leaves before, are padded by about 1e-7 too).
-            let bounds = self
-                .leaf_bounds(&p.shape, p.constraint)
-                .and_then(|b| {
-                    if b.is_empty() {
-                        Some(Aabb::EMPTY)
-                    } else if b.is_finite() {
-                        let pad = 1e-7 * (1.0 + b.min.abs().max(b.max.abs()).max_element());
-                        Some(Aabb::new(b.min - DVec3::splat(pad), b.max + DVec3::splat(pad)))
-                    } else {
-                        None
-                    }
-                });
+            let bounds = self.leaf_bounds(&p.shape, p.constraint);
+            if bounds.is_some_and(|b| b.is_empty()) {
+                // Never hit: left out of the group, the primitive is dropped with the others
+                // whose bounds are empty.
+                continue;
+            }
+            let bounds = bounds.filter(|b| b.is_finite()).map(|b| {
+                let pad = 1e-7 * (1.0 + b.min.abs().max(b.max.abs()).max_element());
+                Aabb::new(b.min - DVec3::splat(pad), b.max + DVec3::splat(pad))
+            });
             let flat = p.constraint.and_then(|c| {
                 let mut out = Vec::new();
                 self.geo.constraints[c as usize]
@@ -412,10 +410,19 @@ impl Lowerer<'_> {
                 p.shape = in_render(g, &p.shape);
             }
         }
+        if members.is_empty() {
+            return;
+        }
         let bounds = members
             .iter()
             .map(|m| m.bounds)
             .try_fold(Aabb::EMPTY, |acc, b| Some(acc.union(b?)));
+        // A leaf whose box is the group's needs no test of its own.
+        for m in &mut members {
+            if m.bounds == bounds {
+                m.bounds = None;
+            }
+        }
         self.geo.groups.push(CsgGroup {
             placement,
             members,

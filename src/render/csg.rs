@@ -128,30 +128,19 @@ impl Nearest {
 }
 
 /// Whether the ray (in group space, `inv_dir` the reciprocal of its direction) meets `bounds`
-/// (`None`: everywhere) somewhere in `[tmin, tmax]`. An empty box is never met.
+/// (`None`: everywhere) somewhere in `[tmin, tmax]` (`bounds` is never empty).
 #[inline(always)]
 fn meets(bounds: &Option<Aabb>, ray: &Ray, inv_dir: DVec3, tmin: f64, tmax: f64) -> bool {
     let Some(b) = bounds else {
         return true;
     };
-    let (mut t0, mut t1) = (tmin, tmax);
-    let mut slab = |o: f64, i: f64, min: f64, max: f64| {
-        // Which slab is entered by the direction's sign, so that an empty box stays empty.
-        let (lo, hi) = if i >= 0.0 { (min, max) } else { (max, min) };
-        let near = (lo - o) * i;
-        let far = (hi - o) * i;
-        // NaN (0·inf on a slab boundary) must not narrow the interval.
-        if near > t0 {
-            t0 = near;
-        }
-        if far < t1 {
-            t1 = far;
-        }
-    };
-    slab(ray.origin.x, inv_dir.x, b.min.x, b.max.x);
-    slab(ray.origin.y, inv_dir.y, b.min.y, b.max.y);
-    slab(ray.origin.z, inv_dir.z, b.min.z, b.max.z);
-    t0 <= t1
+    let lo = (b.min - ray.origin) * inv_dir;
+    let hi = (b.max - ray.origin) * inv_dir;
+    // A NaN (0·inf: a ray in a slab's plane) is dropped by `f64::min`/`max`; such a ray may be
+    // rejected, which is safe because the boxes are padded beyond the geometry they bound.
+    let near = lo.min(hi).max_element().max(tmin);
+    let far = lo.max(hi).min_element().min(tmax);
+    near <= far
 }
 
 impl Geometry {
@@ -277,6 +266,25 @@ impl Geometry {
                 &object_ray
             }
         };
+        if let Shape::Box(b) = &shape.shape {
+            // The box's slabs once for all the hits walked.
+            let span = b.span(shape_ray)?;
+            let mut t0 = tmin;
+            for _ in 0..MAX_SKIPS {
+                let (t, part) = b.pick(shape_ray, &span, t0, tmax)?;
+                if passes(t) {
+                    if counting {
+                        crate::stats::hit(kind);
+                    }
+                    return Some(Probe { t, part });
+                }
+                if t.partial_cmp(&t0) != Some(std::cmp::Ordering::Greater) {
+                    return None;
+                }
+                t0 = t;
+            }
+            return None;
+        }
         if let Shape::Cone(cone) = &shape.shape {
             // All hits at once: the same sequence as probing again from each rejected hit.
             let (all, n) = cone.probe_all(shape_ray, tmin, tmax);

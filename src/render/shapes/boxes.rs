@@ -6,6 +6,15 @@ use super::ShapeHit;
 use super::error::{at_error, gamma, refine};
 use crate::render::ray::Ray;
 
+/// The unrefined entry and exit of a ray's line through a box, and their faces.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoxSpan {
+    pub t0: f64,
+    pub f0: u32,
+    pub t1: f64,
+    pub f1: u32,
+}
+
 /// A box with sorted corners.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BoxShape {
@@ -24,6 +33,15 @@ impl BoxShape {
     /// face), without normal and error bound.
     #[inline]
     pub fn probe(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<(f64, u32)> {
+        let span = self.span(ray)?;
+        self.pick(ray, &span, tmin, tmax)
+    }
+
+    /// Where the ray's line enters and leaves the box, unrefined, with the faces (`None` when it
+    /// misses): what [`BoxShape::probe`] computes before choosing a hit in its interval, so that
+    /// CSG can walk both hits from one computation.
+    #[inline]
+    pub fn span(&self, ray: &Ray) -> Option<BoxSpan> {
         let mut t0 = f64::NEG_INFINITY;
         let mut t1 = f64::INFINITY;
         let (mut f0, mut f1) = (0u32, 0u32);
@@ -61,20 +79,27 @@ impl BoxShape {
         if t0 > t1 {
             return None;
         }
+        Some(BoxSpan { t0, f0, t1, f1 })
+    }
+
+    /// [`BoxShape::probe`]'s hit in `(tmin, tmax)` from the ray's [`BoxShape::span`].
+    #[inline]
+    pub fn pick(&self, ray: &Ray, span: &BoxSpan, tmin: f64, tmax: f64) -> Option<(f64, u32)> {
         // The hit lies on the plane of one face: refine `t` onto it.
         let on_face = |t: f64, face: u32| {
             let (axis, f) = self.face(face);
-            let d = dir[axis];
-            let tr = refine(t, |t| (ray.at(t)[axis] - f, d));
+            let (o, d) = (ray.origin[axis], ray.dir[axis]);
+            // `ray.at(t)[axis]`, one component of it.
+            let tr = refine(t, |t| (o + d * t - f, d));
             // Never lose an accepted hit to a last-bit change.
             let t = if tr > tmin && tr < tmax { tr } else { t };
             (t, face)
         };
-        if t0 > tmin && t0 < tmax {
-            return Some(on_face(t0, f0));
+        if span.t0 > tmin && span.t0 < tmax {
+            return Some(on_face(span.t0, span.f0));
         }
-        if t1 > tmin && t1 < tmax {
-            return Some(on_face(t1, f1));
+        if span.t1 > tmin && span.t1 < tmax {
+            return Some(on_face(span.t1, span.f1));
         }
         None
     }

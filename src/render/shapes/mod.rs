@@ -236,6 +236,7 @@ impl Shape {
     }
 
     /// Whether `p` is inside the solid (before any `inverse`).
+    #[inline]
     pub fn inside(&self, p: DVec3) -> bool {
         match self {
             Shape::Sphere(s) => (p - s.center).length_squared() < s.radius * s.radius,
