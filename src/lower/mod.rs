@@ -100,3 +100,6 @@ pub fn lower(desc: &SceneDesc, options: &LowerOptions) -> (Option<Scene>, Diagno
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod group_tests;

@@ -76,11 +76,24 @@ impl Nearest {
 
     /// [`Nearest::offer`] for an entry of [`Geometry::bounded`] or [`Geometry::unbounded`].
     #[inline(always)]
-    fn offer_item(&mut self, geo: &Geometry, item: u32, ray: &Ray, tmin: f64, kind: RayKind) -> bool {
+    fn offer_item(
+        &mut self,
+        geo: &Geometry,
+        item: u32,
+        ray: &Ray,
+        tmin: f64,
+        kind: RayKind,
+    ) -> bool {
         if item & Geometry::GROUP == 0 {
             return self.offer(geo, item, ray, tmin, kind);
         }
-        self.offer_group(geo, &geo.groups[(item & !Geometry::GROUP) as usize], ray, tmin, kind)
+        self.offer_group(
+            geo,
+            &geo.groups[(item & !Geometry::GROUP) as usize],
+            ray,
+            tmin,
+            kind,
+        )
     }
 
     /// Probes the leaves of group `g` below the current limit, the ray mapped into the group's
