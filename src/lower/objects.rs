@@ -226,8 +226,8 @@ impl Lowerer<'_> {
                 grouped[m.prim as usize] = Some(k);
             }
         }
-        for i in 0..self.geo.prims.len() {
-            let (item, bounds) = match grouped[i] {
+        for (i, group) in grouped.into_iter().enumerate() {
+            let (item, bounds) = match group {
                 None => (i as u32, self.prim_bounds(i)),
                 // A group takes the place of its first leaf.
                 Some(k) if self.geo.groups[k].members[0].prim == i as u32 => {
