@@ -12,7 +12,9 @@ use super::materials::Materials;
 use crate::accel;
 use crate::desc::{self, CsgOp, SceneDesc, Transform};
 use crate::render::ray::Aabb;
-use crate::render::scene::{Condition, Features, Geometry, PrimFlags, Primitive, Solid};
+use crate::render::scene::{
+    Condition, CsgGroup, Features, Geometry, GroupMember, PrimFlags, Primitive, Solid,
+};
 use crate::render::shapes::{
     BoxShape, Cone, CornerTextures, Disc, MeshAccel, MeshFace, PlacedShape, Placement, Polygon,
     Shape, SmoothTriangle, Sphere, Torus, Triangle,
@@ -53,6 +55,9 @@ struct Lowerer<'r> {
     meshes: HashMap<*const desc::Mesh, Arc<MeshAccel>>,
     default_texture: Option<u32>,
     csg: bool,
+    /// The space leaf shapes are built in: `None` for render space, else the object space of the
+    /// top-level CSG object whose group is being lowered.
+    space: Option<Transform>,
 }
 
 pub(crate) fn lower_objects(
@@ -69,6 +74,7 @@ pub(crate) fn lower_objects(
         meshes: HashMap::new(),
         default_texture: None,
         csg: false,
+        space: None,
     };
     // At least one primitive and one solid per object: reserved, not grown by doubling (which left
     // up to half of each vector unused at the peak of a 10,000-object scene).
@@ -106,6 +112,7 @@ pub(crate) fn lower_inside(
         meshes: HashMap::new(),
         default_texture: None,
         csg: false,
+        space: None,
     };
     let built = l.build(obj, false)?;
     Some((std::mem::take(&mut l.geo.solids), built.solid))
@@ -153,17 +160,92 @@ pub(super) fn placed(shape: Shape, t: &Transform) -> PlacedShape {
     }
 }
 
+/// A shape in group space placed in render space by the group's placement.
+fn in_render(group: &Placement, s: &PlacedShape) -> PlacedShape {
+    let placement = match &s.placement {
+        None => *group,
+        Some(m) => Placement {
+            render_from_object: group.render_from_object * m.render_from_object,
+            object_from_render: m.object_from_render * group.object_from_render,
+        },
+    };
+    PlacedShape {
+        shape: s.shape.clone(),
+        placement: Some(Box::new(placement)),
+    }
+}
+
+/// Whether `lower` bakes the shape of a leaf with this transform into render space (no placement).
+fn bakes(shape: &desc::Shape, m: &DAffine3) -> bool {
+    match shape {
+        desc::Shape::Sphere { .. }
+        | desc::Shape::Cylinder { .. }
+        | desc::Shape::Cone { .. }
+        | desc::Shape::Disc { .. } => similarity_scale(m).is_some(),
+        desc::Shape::Box { .. } => is_axis_scale(m),
+        desc::Shape::Plane { .. }
+        | desc::Shape::Triangle { .. }
+        | desc::Shape::SmoothTriangle { .. }
+        | desc::Shape::Polygon { .. }
+        | desc::Shape::Unsupported(_) => true,
+        desc::Shape::Torus { .. } | desc::Shape::Mesh(_) => false,
+        desc::Shape::Csg { .. } => true,
+    }
+}
+
+/// Whether an object, its CSG children and clip objects all bake into render space.
+fn all_bake(o: &desc::Object) -> bool {
+    let own = match &o.shape {
+        desc::Shape::Csg { children, .. } => children.iter().all(all_bake),
+        s => bakes(s, &o.transform.forward),
+    };
+    own && o.clipped_by.iter().all(all_bake)
+}
+
+/// Whether the leaves of a top-level CSG object can be tested as one [`CsgGroup`]: no bounds
+/// anywhere in it (a kept bound is per leaf), and leaves whose probes leave the hit's normal to
+/// the primitive's finish (so that probe and finish may run in different spaces).
+fn groupable(obj: &desc::Object) -> bool {
+    fn tree(o: &desc::Object) -> bool {
+        o.bounded_by.is_empty()
+            && match &o.shape {
+                desc::Shape::Csg { children, .. } => children.iter().all(tree),
+                desc::Shape::Sphere { .. }
+                | desc::Shape::Box { .. }
+                | desc::Shape::Cylinder { .. }
+                | desc::Shape::Cone { .. }
+                | desc::Shape::Plane { .. } => true,
+                _ => false,
+            }
+    }
+    matches!(obj.shape, desc::Shape::Csg { .. }) && tree(obj)
+}
+
 impl Lowerer<'_> {
     fn finish(mut self) -> Geometry {
         let mut boxes = Vec::new();
-        for i in 0..self.geo.prims.len() {
-            match self.prim_bounds(i) {
+        let mut grouped = vec![None; self.geo.prims.len()];
+        for (k, g) in self.geo.groups.iter().enumerate() {
+            for m in &g.members {
+                grouped[m.prim as usize] = Some(k);
+            }
+        }
+        for (i, group) in grouped.into_iter().enumerate() {
+            let (item, bounds) = match group {
+                None => (i as u32, self.prim_bounds(i)),
+                // A group takes the place of its first leaf.
+                Some(k) if self.geo.groups[k].members[0].prim == i as u32 => {
+                    (k as u32 | Geometry::GROUP, self.group_bounds(k))
+                }
+                Some(_) => continue,
+            };
+            match bounds {
                 Some(b) if b.is_empty() => {}
                 Some(b) if b.is_finite() => {
-                    self.geo.bounded.push(i as u32);
+                    self.geo.bounded.push(item);
                     boxes.push(b);
                 }
-                _ => self.geo.unbounded.push(i as u32),
+                _ => self.geo.unbounded.push(item),
             }
         }
         let boxes: Vec<accel::Aabb> = boxes
@@ -177,8 +259,29 @@ impl Lowerer<'_> {
     /// World bounds of a primitive, tightened by the solids its hits must lie inside.
     fn prim_bounds(&self, i: usize) -> Option<Aabb> {
         let p = &self.geo.prims[i];
-        let mut b = p.shape.bounds();
-        if let Some(c) = p.constraint {
+        self.leaf_bounds(&p.shape, p.constraint)
+    }
+
+    /// Render-space bounds of group `k`: its leaves' bounds in group space, placed.
+    fn group_bounds(&self, k: usize) -> Option<Aabb> {
+        let g = &self.geo.groups[k];
+        let mut acc = Aabb::EMPTY;
+        for m in &g.members {
+            let b = self.leaf_bounds(&m.shape, m.constraint)?;
+            if !b.is_empty() {
+                acc = acc.union(b);
+            }
+        }
+        Some(match &g.placement {
+            Some(pl) if !acc.is_empty() => acc.transformed(&pl.render_from_object),
+            _ => acc,
+        })
+    }
+
+    /// Bounds of a shape, tightened by the solids (in the same space) its hits must lie inside.
+    fn leaf_bounds(&self, shape: &PlacedShape, constraint: Option<u32>) -> Option<Aabb> {
+        let mut b = shape.bounds();
+        if let Some(c) = constraint {
             for &(s, want) in &self.geo.constraints[c as usize] {
                 if want && let Some(sb) = self.solid_bounds(s) {
                     b = Some(b.map_or(sb, |b| b.intersection(sb)));
@@ -238,16 +341,120 @@ impl Lowerer<'_> {
         let interior = self.interior_of(obj, &inherited);
         self.geo.containers.push((built.solid, interior));
         let first_prim = self.geo.prims.len();
-        self.emit(
-            obj,
-            &built,
-            &[],
-            false,
-            &inherited,
-            drop_bounds,
-            Some(interior),
-        );
-        self.cull_by_bounds(obj, first_prim);
+        if !groupable(obj) {
+            self.emit(
+                obj,
+                &built,
+                &[],
+                false,
+                &inherited,
+                drop_bounds,
+                Some(interior),
+            );
+            self.cull_by_bounds(obj, first_prim);
+            return;
+        }
+        // Render space when every leaf bakes there (nothing to map), else the object's own space,
+        // where its leaves share one placement.
+        let space = (!all_bake(obj) && !obj.transform.is_identity()).then_some(obj.transform);
+        self.space = space;
+        let built = match space {
+            Some(_) => self.build(obj, false),
+            None => Some(built),
+        };
+        if let Some(built) = built {
+            self.emit(obj, &built, &[], false, &inherited, false, Some(interior));
+        }
+        self.space = None;
+        self.group(first_prim, space);
+    }
+
+    /// Makes the primitives from `first` on (the leaves of one top-level object, lowered in
+    /// `space`) a [`CsgGroup`]: their shapes and conditions move to the group's members, and
+    /// each primitive keeps its shape placed in render space for the hit's normal.
+    fn group(&mut self, first: usize, space: Option<Transform>) {
+        if first == self.geo.prims.len() {
+            return;
+        }
+        let placement = space.map(|t| Placement {
+            render_from_object: t.forward,
+            object_from_render: t.inverse,
+        });
+        let mut members = Vec::new();
+        for i in first..self.geo.prims.len() {
+            let p = &self.geo.prims[i];
+            // Padded far beyond the rounding of a hit point (the BVH's f32 boxes, which culled
+            // these leaves before, are padded by about 1e-7 too).
+            let bounds = self.leaf_bounds(&p.shape, p.constraint);
+            if bounds.is_some_and(|b| b.is_empty()) {
+                // Never hit: left out of the group, the primitive is dropped with the others
+                // whose bounds are empty.
+                continue;
+            }
+            let bounds = bounds.filter(|b| b.is_finite()).map(|b| {
+                let pad = 1e-7 * (1.0 + b.min.abs().max(b.max.abs()).max_element());
+                Aabb::new(b.min - DVec3::splat(pad), b.max + DVec3::splat(pad))
+            });
+            let flat = p.constraint.and_then(|c| {
+                let mut out = Vec::new();
+                self.geo.constraints[c as usize]
+                    .iter()
+                    .all(|&(s, want)| self.flatten(s, want, &mut out))
+                    .then_some(out)
+            });
+            let p = &mut self.geo.prims[i];
+            members.push(GroupMember {
+                prim: i as u32,
+                shape: p.shape.clone(),
+                constraint: p.constraint.take(),
+                flat,
+                bounds,
+            });
+            if let Some(g) = &placement {
+                p.shape = in_render(g, &p.shape);
+            }
+        }
+        if members.is_empty() {
+            return;
+        }
+        let bounds = members
+            .iter()
+            .map(|m| m.bounds)
+            .try_fold(Aabb::EMPTY, |acc, b| Some(acc.union(b?)));
+        // A leaf whose box is the group's needs no test of its own.
+        for m in &mut members {
+            if m.bounds == bounds {
+                m.bounds = None;
+            }
+        }
+        self.geo.groups.push(CsgGroup {
+            placement,
+            members,
+            bounds,
+        });
+    }
+
+    /// Appends to `out` the shapes whose inside tests say whether `inside(s, p) == want`, when
+    /// that is a conjunction of them; `false` when it is not.
+    fn flatten(&self, s: u32, want: bool, out: &mut Vec<(PlacedShape, bool)>) -> bool {
+        match &self.geo.solids[s as usize] {
+            Solid::Shape { shape, inverted } => {
+                out.push((shape.clone(), want != *inverted));
+                true
+            }
+            Solid::All(v) if want => v.iter().all(|&c| self.flatten(c, true, out)),
+            Solid::Any(v) if !want => v.iter().all(|&c| self.flatten(c, false, out)),
+            _ => false,
+        }
+    }
+
+    /// An object's transform relative to the space leaves are built in.
+    fn local(&self, t: &Transform) -> Transform {
+        match &self.space {
+            None => *t,
+            Some(g) if t == g => Transform::IDENTITY,
+            Some(g) => t.then(&g.inverted()),
+        }
     }
 
     /// POV-Ray gives a top-level object the box of its `bounded_by` objects when that box has the
@@ -528,7 +735,7 @@ impl Lowerer<'_> {
                     || self.mats.texture_uses_uv(texture)
                     || interior_texture.is_some_and(|t| self.mats.texture_uses_uv(t));
                 let shape = if uv && shape.placement.is_none() {
-                    super::uv::unbaked(obj).unwrap_or(shape)
+                    super::uv::unbaked(obj, &self.local(&obj.transform)).unwrap_or(shape)
                 } else {
                     shape
                 };
@@ -601,7 +808,7 @@ impl Lowerer<'_> {
 
     /// The render shape of a leaf object, with its placement baked where the shape allows it.
     fn shape(&mut self, obj: &desc::Object) -> Option<PlacedShape> {
-        let t = &obj.transform;
+        let t = &self.local(&obj.transform);
         let m = &t.forward;
         let sim = similarity_scale(m);
         let bake = |s: Shape| {
@@ -655,14 +862,14 @@ impl Lowerer<'_> {
                 cap,
                 radius,
                 open,
-            } => self.cone(obj, *base, *radius, *cap, *radius, *open, sim),
+            } => Self::cone(t, *base, *radius, *cap, *radius, *open, sim),
             desc::Shape::Cone {
                 base,
                 base_radius,
                 cap,
                 cap_radius,
                 open,
-            } => self.cone(obj, *base, *base_radius, *cap, *cap_radius, *open, sim),
+            } => Self::cone(t, *base, *base_radius, *cap, *cap_radius, *open, sim),
             desc::Shape::Torus { major, minor } => Some(placed(
                 Shape::Torus(Torus {
                     major: *major,
@@ -743,8 +950,7 @@ impl Lowerer<'_> {
 
     #[allow(clippy::too_many_arguments)]
     fn cone(
-        &mut self,
-        obj: &desc::Object,
+        t: &Transform,
         base: DVec3,
         r0: f64,
         cap: DVec3,
@@ -752,7 +958,6 @@ impl Lowerer<'_> {
         open: bool,
         sim: Option<f64>,
     ) -> Option<PlacedShape> {
-        let t = &obj.transform;
         match sim {
             Some(k) => Some(PlacedShape {
                 shape: Shape::Cone(Cone::new(
