@@ -374,14 +374,16 @@ impl Bvh {
 
     /// Every leaf's `(start, count)` slot range, in slot order (the leaves partition the slots).
     pub(crate) fn leaf_ranges(&self) -> Vec<(u32, u32)> {
-        let mut leaves: Vec<(u32, u32)> = self
-            .nodes
-            .iter()
-            .flat_map(|n| n.child)
-            // An unused child slot holds reference 0, an inner node's.
-            .filter(|&r| is_leaf(r))
-            .map(leaf_range)
-            .collect();
+        // An unused child slot holds reference 0, an inner node's.
+        let refs = || {
+            self.nodes
+                .iter()
+                .flat_map(|n| n.child)
+                .filter(|&r| is_leaf(r))
+        };
+        // Sized exactly: this list lives through the mesh build's peak.
+        let mut leaves = Vec::with_capacity(refs().count());
+        leaves.extend(refs().map(leaf_range));
         leaves.sort_unstable();
         leaves
     }

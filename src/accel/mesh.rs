@@ -97,23 +97,37 @@ fn block_layout(leaves: &[(u32, u32)]) -> (Vec<u32>, usize) {
 }
 
 impl TriMesh {
-    /// Builds a mesh from vertices and index triples (object space).
-    pub fn new(vertices: Vec<DVec3>, triangles: &[[u32; 3]]) -> Result<TriMesh, MeshError> {
-        TriMesh::from_triangles(vertices, triangles.to_vec())
+    /// Builds a mesh from vertices and index triples (object space). Neither is kept: the mesh
+    /// holds its own copy of the corners, so both may be borrowed.
+    pub fn new(
+        vertices: impl AsRef<[DVec3]>,
+        triangles: &[[u32; 3]],
+    ) -> Result<TriMesh, MeshError> {
+        TriMesh::build(vertices.as_ref(), triangles, BuildOptions::default())
     }
 
-    /// [`TriMesh::new`] taking the triples by value, so that no copy of them outlives the build.
+    /// [`TriMesh::new`] on the triples `0..count` that `triple` returns, with no list of them
+    /// made (for a caller whose triples are computed, or a subset of a bigger list).
+    pub fn from_fn(
+        vertices: &[DVec3],
+        count: usize,
+        triple: &(impl Fn(usize) -> [u32; 3] + Sync),
+    ) -> Result<TriMesh, MeshError> {
+        TriMesh::build_fn(vertices, count, triple, BuildOptions::default())
+    }
+
+    /// [`TriMesh::new`] taking the triples by value (they are freed when the build ends).
     pub fn from_triangles(
-        vertices: Vec<DVec3>,
+        vertices: impl AsRef<[DVec3]>,
         triangles: Vec<[u32; 3]>,
     ) -> Result<TriMesh, MeshError> {
-        TriMesh::with_options(vertices, triangles, BuildOptions::default())
+        TriMesh::build(vertices.as_ref(), &triangles, BuildOptions::default())
     }
 
     /// [`TriMesh::from_triangles`] with leaves of at most `max_leaf` triangles (for measuring).
     #[doc(hidden)]
     pub fn with_leaf(
-        vertices: Vec<DVec3>,
+        vertices: impl AsRef<[DVec3]>,
         triangles: Vec<[u32; 3]>,
         max_leaf: usize,
     ) -> Result<TriMesh, MeshError> {
@@ -121,18 +135,40 @@ impl TriMesh {
             max_leaf,
             ..BuildOptions::default()
         };
-        TriMesh::with_options(vertices, triangles, options)
+        TriMesh::build(vertices.as_ref(), &triangles, options)
     }
 
     /// [`TriMesh::from_triangles`] with the given build choices (for measuring).
     #[doc(hidden)]
     pub fn with_options(
-        vertices: Vec<DVec3>,
-        triangles: Vec<[u32; 3]>,
+        vertices: impl AsRef<[DVec3]>,
+        triangles: impl AsRef<[[u32; 3]]>,
+        options: BuildOptions,
+    ) -> Result<TriMesh, MeshError> {
+        TriMesh::build(vertices.as_ref(), triangles.as_ref(), options)
+    }
+
+    /// The build. Memory matters here (the peak of a big mesh's render is this function's): the
+    /// ids are filled from the BVH's order, which is freed before the blocks are allocated,
+    /// and the leaves' new starts are looked up in the sorted leaf list rather than in a table
+    /// over all slots.
+    fn build(
+        vertices: &[DVec3],
+        triangles: &[[u32; 3]],
+        options: BuildOptions,
+    ) -> Result<TriMesh, MeshError> {
+        TriMesh::build_fn(vertices, triangles.len(), &|i| triangles[i], options)
+    }
+
+    /// [`TriMesh::build`] on the triples `triple(0..count)`.
+    fn build_fn(
+        vertices: &[DVec3],
+        count: usize,
+        triple: &(impl Fn(usize) -> [u32; 3] + Sync),
         options: BuildOptions,
     ) -> Result<TriMesh, MeshError> {
         let n = vertices.len();
-        for (triangle, t) in triangles.iter().enumerate() {
+        for (triangle, t) in (0..count).map(triple).enumerate() {
             if let Some(&index) = t.iter().find(|&&i| i as usize >= n) {
                 return Err(MeshError {
                     triangle,
@@ -142,30 +178,36 @@ impl TriMesh {
             }
         }
         let tri_bounds = |i: usize| {
-            let [a, b, c] = triangles[i].map(|k| vertices[k as usize]);
+            let [a, b, c] = triple(i).map(|k| vertices[k as usize]);
             Aabb::new(a.min(b).min(c), a.max(b).max(c))
         };
-        let mut bvh = Bvh::build_fn(triangles.len(), &tri_bounds, options);
+        let mut bvh = Bvh::build_fn(count, &tri_bounds, options);
         let order = bvh.take_order();
         let leaves = bvh.leaf_ranges();
         let (starts, slots) = block_layout(&leaves);
-        let mut blocks = vec![TriBlock::default(); slots / 4];
         let mut ids = vec![GAP; slots];
-        let mut new_start = vec![0u32; order.len()];
         for (&(start, count), &to) in leaves.iter().zip(&starts) {
-            new_start[start as usize] = to;
-            for i in 0..count {
-                let (id, slot) = (order[(start + i) as usize], (to + i) as usize);
-                ids[slot] = id;
-                let corners = triangles[id as usize].map(|k| vertices[k as usize]);
-                blocks[slot / 4].set(slot % 4, corners);
+            let (start, to, count) = (start as usize, to as usize, count as usize);
+            ids[to..to + count].copy_from_slice(&order[start..start + count]);
+        }
+        drop(order);
+        let mut blocks = vec![TriBlock::default(); slots / 4];
+        for (block, lanes) in blocks.iter_mut().zip(ids.chunks_exact(4)) {
+            for (lane, &id) in lanes.iter().enumerate() {
+                if id != GAP {
+                    block.set(lane, triple(id as usize).map(|k| vertices[k as usize]));
+                }
             }
         }
-        bvh.move_leaves(|start| new_start[start as usize]);
+        // Leaves are sorted by start and no two share one.
+        bvh.move_leaves(|start| {
+            let i = leaves.partition_point(|l| l.0 < start);
+            starts[i]
+        });
         Ok(TriMesh {
             blocks,
             ids,
-            len: triangles.len(),
+            len: count,
             bvh,
         })
     }

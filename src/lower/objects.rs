@@ -780,6 +780,22 @@ fn single(t: &[u32; 3]) -> bool {
 }
 
 fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
+    let normals = || m.normals.iter().map(|&n| unit_or_x(n)).collect();
+    // A bare mesh2 (the common big mesh) is built from the description's arrays, not a copy.
+    let ix = &m.indexed;
+    if m.faces.is_empty()
+        && ix.normals == desc::IndexTriples::None
+        && ix.uvs == desc::IndexTriples::None
+        && ix.textures.is_empty()
+    {
+        return MeshAccel::from_triples(
+            &m.vertices,
+            &ix.vertices,
+            normals(),
+            m.uvs.clone(),
+            m.inside_vector,
+        );
+    }
     // Streamed: no per-face list is built between the description and the mesh. Faces with a
     // texture per corner get slots after the mesh's textures, one each, in face order.
     let mut next_corner = m.textures.len() as u32;
@@ -799,8 +815,8 @@ fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
             }),
         });
     MeshAccel::new(
-        m.vertices.clone(),
-        m.normals.iter().map(|&n| unit_or_x(n)).collect(),
+        &m.vertices,
+        normals(),
         m.uvs.clone(),
         faces,
         m.inside_vector,

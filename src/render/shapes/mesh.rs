@@ -44,6 +44,14 @@ fn get_sparse(list: &[[u32; 3]], face: usize) -> Option<[u32; 3]> {
     list.get(face).copied().filter(|ix| ix[0] != NONE)
 }
 
+/// Whether the triangle on these (in-range) vertex indices has a nonzero, finite normal: the
+/// faces a mesh keeps.
+fn non_degenerate(vertices: &[DVec3], triple: [u32; 3]) -> bool {
+    let p = triple.map(|i| vertices[i as usize]);
+    let n = (p[1] - p[0]).cross(p[2] - p[0]);
+    n.length_squared() > 0.0 && n.is_finite()
+}
+
 /// A mesh ready for tracing.
 #[derive(Debug, Clone)]
 pub struct MeshAccel {
@@ -69,12 +77,13 @@ impl MeshAccel {
     /// (POV-Ray drops degenerate mesh triangles too). `normals` must be unit vectors. The faces
     /// are streamed: only the kept index triples and the shading data some face uses are stored.
     pub fn new(
-        vertices: Vec<DVec3>,
+        vertices: impl AsRef<[DVec3]>,
         normals: Vec<DVec3>,
         uvs: Vec<DVec2>,
         faces: impl IntoIterator<Item = MeshFace>,
         inside_vector: Option<DVec3>,
     ) -> MeshAccel {
+        let vertices = vertices.as_ref();
         let nv = vertices.len();
         let in_range =
             |ix: Option<[u32; 3]>, n: usize| ix.is_none_or(|i| i.iter().all(|&k| (k as usize) < n));
@@ -85,9 +94,7 @@ impl MeshAccel {
             if !in_range(Some(f.vertices), nv) {
                 continue;
             }
-            let p = f.vertices.map(|i| vertices[i as usize]);
-            let n = (p[1] - p[0]).cross(p[2] - p[0]);
-            if !(n.length_squared() > 0.0 && n.is_finite()) {
+            if !non_degenerate(vertices, f.vertices) {
                 continue;
             }
             let k = triples.len();
@@ -113,11 +120,48 @@ impl MeshAccel {
         }
         // Every index was checked above, so the build cannot fail.
         let tris = TriMesh::from_triangles(vertices, triples).unwrap_or_else(|_| {
-            TriMesh::new(Vec::new(), &[]).expect("an empty mesh is always valid")
+            TriMesh::new(<&[DVec3]>::default(), &[]).expect("an empty mesh is always valid")
         });
         MeshAccel {
             tris,
             faces: data,
+            normals,
+            uvs,
+            inside_vector: inside_vector.filter(|v| v.length_squared() > 0.0),
+        }
+    }
+
+    /// [`MeshAccel::new`] for faces that are bare vertex index triples (mesh2 without normal or
+    /// uv indices or textures), read from the caller's list rather than copied: the faces
+    /// [`MeshAccel::new`] would drop (out of range or degenerate) are skipped through a sorted
+    /// list of their indices, and the same triangles are built in the same order.
+    pub fn from_triples(
+        vertices: &[DVec3],
+        triples: &[[u32; 3]],
+        normals: Vec<DVec3>,
+        uvs: Vec<DVec2>,
+        inside_vector: Option<DVec3>,
+    ) -> MeshAccel {
+        let nv = vertices.len();
+        let kept =
+            |t: [u32; 3]| t.iter().all(|&k| (k as usize) < nv) && non_degenerate(vertices, t);
+        // For each dropped face, the number of kept faces before it (ascending): kept face `k`
+        // is face `k + j`, `j` the number of those numbers not above `k`.
+        let mut kept_before = Vec::new();
+        for (i, &t) in triples.iter().enumerate() {
+            if !kept(t) {
+                kept_before.push((i - kept_before.len()) as u32);
+            }
+        }
+        let triple = |k: usize| triples[k + kept_before.partition_point(|&b| b as usize <= k)];
+        let count = triples.len() - kept_before.len();
+        // Every kept index is in range, so the build cannot fail.
+        let tris = TriMesh::from_fn(vertices, count, &triple).unwrap_or_else(|_| {
+            TriMesh::new(<&[DVec3]>::default(), &[]).expect("an empty mesh is always valid")
+        });
+        MeshAccel {
+            tris,
+            faces: FaceData::default(),
             normals,
             uvs,
             inside_vector: inside_vector.filter(|v| v.length_squared() > 0.0),
@@ -305,5 +349,42 @@ mod tests {
             None,
         );
         assert_eq!(m.len(), 1);
+    }
+
+    #[test]
+    fn triples_skip_the_faces_new_drops() {
+        // A fan of triangles in z = 0 at growing x, with a degenerate and an out-of-range face
+        // between them: both builds keep the same faces and find the same hits.
+        let mut v = Vec::new();
+        let mut faces = Vec::new();
+        for i in 0..6u32 {
+            let x = f64::from(i);
+            v.extend([
+                DVec3::new(x, 0.0, 0.0),
+                DVec3::new(x + 0.9, 0.0, 0.0),
+                DVec3::new(x, 0.9, 0.0),
+            ]);
+            faces.push([3 * i, 3 * i + 1, 3 * i + 2]);
+            faces.push([3 * i, 3 * i, 3 * i + 1]);
+        }
+        faces.insert(3, [0, 1, 99]);
+        let all = faces.iter().map(|&vertices| MeshFace {
+            vertices,
+            ..MeshFace::default()
+        });
+        let a = MeshAccel::new(&v, Vec::new(), Vec::new(), all, None);
+        let b = MeshAccel::from_triples(&v, &faces, Vec::new(), Vec::new(), None);
+        assert_eq!((a.len(), b.len()), (6, 6));
+        for i in 0..24 {
+            let o = DVec3::new(0.25 * f64::from(i), 0.2, -1.0);
+            let ray = Ray::new(o, DVec3::Z);
+            let (ha, hb) = (a.intersect(&ray, 0.0, 10.0), b.intersect(&ray, 0.0, 10.0));
+            assert_eq!(
+                ha.map(|h| h.t.to_bits()),
+                hb.map(|h| h.t.to_bits()),
+                "ray {i}"
+            );
+            assert_eq!(ha.is_some(), (0.25 * f64::from(i)) % 1.0 < 0.7, "ray {i}");
+        }
     }
 }
