@@ -128,6 +128,17 @@
 //!   162/160 ns (A/B pairs). Memory: 47.6 → 102 bytes per triangle (blocks 78, ids 4, BVH
 //!   nodes 20; no vertex array or index triples are kept); `whitted render mesh_1m` peak RSS
 //!   160 → 232 MiB (POV-Ray 252 MiB).
+//! * Peak memory of the mesh build (massif, `--pages-as-heap=no`, at 64×48; GNU time's max RSS
+//!   at 1024×768, load average 5): the peak is the block fill at the end of [`TriMesh`]'s build,
+//!   when the source text (38.6 MB), the description's mesh (vertices 12 MB, triples 12 MB),
+//!   the BVH nodes (19.5 MB) and the new blocks (78 MB) and ids (4.3 MB) are all alive. The
+//!   build no longer takes a copy of the vertices (they are borrowed), a bare mesh2 is built
+//!   from the description's triples (dropped faces skipped through a list of their positions)
+//!   instead of a 12.6 MB copy, the BVH order (4 MB) is freed before the blocks are made, and
+//!   the leaves' new starts are found in the sorted leaf list instead of a 4 MB table: heap
+//!   peak 202.7 → 160.5 MB, `whitted render mesh_1m` peak RSS 238 → 211 MB (232 → 206 MiB;
+//!   27 MB of it is the process's own baseline, a one-sphere scene's). The images and the
+//!   `ACCEL_CHECK=1` digests are unchanged.
 //! * f32 outward rounding by bit steps instead of `next_up`/`next_down`, a hit's corners read
 //!   without `array::map` (not inlined): 1243 → 1158 instructions per ray.
 //! * The four-triangle test returns before the division when no lane is inside its edges (most
