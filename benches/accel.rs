@@ -626,7 +626,7 @@ fn build_report() {
 /// Builds the suite's 1M-triangle mesh (the part `--toggle-collect=*cg_build*` counts).
 #[inline(never)]
 fn cg_build(v: &[DVec3], f: &[[u32; 3]], options: BuildOptions) -> TriMesh {
-    TriMesh::with_options(v.to_vec(), f.to_vec(), options).unwrap()
+    TriMesh::with_options(v, f, options).unwrap()
 }
 
 /// Traces the suite's primary rays on `mesh` (`--toggle-collect=*cg_primary*`).
