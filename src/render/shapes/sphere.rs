@@ -61,16 +61,63 @@ impl Sphere {
 
     /// The nearer unrefined root in `(tmin, tmax)`: what [`Sphere::intersect`] accepts, without
     /// its refinement and error bound (shadow rays only ask whether there is one).
+    ///
+    /// The tests are written for the cost of the common miss: one comparison pair rejects a
+    /// NaN, zero or infinite `|dir|²`; a NaN `b` always makes `disc` NaN, so past the `disc` test
+    /// `b` is a number and `copysign` gives what `signum` would; the roots are tested in order
+    /// by branches rather than sorted into a pair first. None of this changes a returned bit
+    /// (the tests module compares it with the straightforward form on random rays).
     #[inline]
     pub fn root_in(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
         let oc = ray.origin - self.center;
+        let a = ray.dir.length_squared();
+        if !(a > 0.0 && a < f64::INFINITY) {
+            return None;
+        }
+        let b = oc.dot(ray.dir);
+        let l = oc - ray.dir * (b / a);
+        let r2 = self.radius * self.radius;
+        let disc = a * (r2 - l.length_squared());
+        if !(disc >= 0.0) {
+            return None;
+        }
+        // `signum(b) · √disc` up to the sign of a zero, which only matters when `b` is a zero too,
+        // and then `q` is a zero of either sign and takes the `q == 0` branch.
+        let q = -(b + disc.sqrt().copysign(b));
+        if q == 0.0 {
+            return (0.0 > tmin && 0.0 < tmax).then_some(0.0);
+        }
+        let c = oc.length_squared() - r2;
+        let (x, y) = (c / q, q / a);
+        let first = |t0: f64, t1: f64| {
+            if t0 > tmin && t0 < tmax {
+                Some(t0)
+            } else if t1 > tmin && t1 < tmax {
+                Some(t1)
+            } else {
+                None
+            }
+        };
+        // The nearer root first; with a NaN root, `y` first (as the sorted pair would be).
+        if x <= y { first(x, y) } else { first(y, x) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `root_in` as it was written before its tests were reordered for the miss path: the
+    /// reference the fast form must match bit for bit.
+    fn reference_root_in(s: &Sphere, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
+        let oc = ray.origin - s.center;
         let a = ray.dir.length_squared();
         if a.is_nan() || a <= 0.0 || a.is_infinite() {
             return None;
         }
         let b = oc.dot(ray.dir);
         let l = oc - ray.dir * (b / a);
-        let r2 = self.radius * self.radius;
+        let r2 = s.radius * s.radius;
         let disc = a * (r2 - l.length_squared());
         if disc.is_nan() || disc < 0.0 {
             return None;
@@ -90,5 +137,155 @@ impl Sphere {
         } else {
             None
         }
+    }
+
+    /// `probe` as it was, on the reference roots.
+    fn reference_probe(s: &Sphere, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
+        let t = reference_root_in(s, ray, tmin, tmax)?;
+        let oc = ray.origin - s.center;
+        let r2 = s.radius * s.radius;
+        let tr = refine(t, |t: f64| {
+            let p = oc + ray.dir * t;
+            (p.length_squared() - r2, 2.0 * p.dot(ray.dir))
+        });
+        Some(if tr > tmin && tr < tmax { tr } else { t })
+    }
+
+    /// SplitMix64: a small deterministic generator for the test's rays.
+    struct Gen(u64);
+
+    impl Gen {
+        fn u64(&mut self) -> u64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        }
+
+        fn uniform(&mut self) -> f64 {
+            (self.u64() >> 11) as f64 / (1u64 << 53) as f64
+        }
+
+        fn below(&mut self, n: u64) -> u64 {
+            self.u64() % n
+        }
+
+        /// `10^e` for `e` uniform in `[lo, hi]`.
+        fn scale(&mut self, lo: f64, hi: f64) -> f64 {
+            10f64.powf(lo + (hi - lo) * self.uniform())
+        }
+
+        fn unit(&mut self) -> DVec3 {
+            loop {
+                let v = DVec3::new(self.uniform(), self.uniform(), self.uniform()) * 2.0 - 1.0;
+                let l2 = v.length_squared();
+                if l2 > 1e-6 && l2 <= 1.0 {
+                    return v / l2.sqrt();
+                }
+            }
+        }
+
+        /// A number that is now and then a special value.
+        fn special(&mut self, x: f64) -> f64 {
+            match self.below(200) {
+                0 => f64::NAN,
+                1 => f64::INFINITY,
+                2 => f64::NEG_INFINITY,
+                3 => 0.0,
+                4 => -0.0,
+                5 => f64::MIN_POSITIVE,
+                _ => x,
+            }
+        }
+    }
+
+    /// A sphere and a ray in one of the configurations that matter: origin far away, near, on
+    /// the surface or inside; aimed at the sphere, past it, grazing it; radii and directions of
+    /// any scale; and now and then a degenerate number.
+    fn case(g: &mut Gen) -> (Sphere, Ray, f64, f64) {
+        let radius = match g.below(10) {
+            0 => g.scale(-300.0, -100.0),
+            1 => g.scale(100.0, 160.0),
+            2 => g.scale(160.0, 300.0),
+            _ => g.scale(-4.0, 7.0),
+        } * if g.below(20) == 0 { -1.0 } else { 1.0 };
+        let center = g.unit() * g.scale(-3.0, 8.0) * (g.below(4) as f64);
+        let r = radius.abs();
+        let origin = match g.below(5) {
+            0 => center + g.unit() * r * g.scale(0.0, 10.0),
+            1 => center + g.unit() * r,
+            2 => center + g.unit() * r * g.uniform(),
+            3 => center + g.unit() * r * (1.0 + (g.uniform() - 0.5) * 1e-12),
+            _ => center + g.unit() * r * (1.0 + g.scale(-6.0, 1.0)),
+        };
+        // Aim at a point around the sphere: inside it, on its rim (grazing) or beyond.
+        let target = match g.below(4) {
+            0 => center + g.unit() * r * g.uniform(),
+            1 => {
+                let to = (center - origin).normalize_or_zero();
+                let side = g.unit().reject_from(to).normalize_or_zero();
+                center + side * r * (1.0 + (g.uniform() - 0.5) * g.scale(-16.0, -2.0))
+            }
+            2 => center + g.unit() * r * g.scale(0.0, 3.0),
+            _ => origin + g.unit(),
+        };
+        let mut dir = (target - origin).normalize_or_zero();
+        if g.below(3) == 0 {
+            dir *= g.scale(-150.0, 150.0);
+        }
+        if g.below(50) == 0 {
+            dir = g.unit() * g.special(1.0);
+        }
+        let (tmin, tmax) = match g.below(5) {
+            0 => (0.0, f64::INFINITY),
+            1 => (1e-6, g.scale(-3.0, 8.0)),
+            2 => (-g.scale(-3.0, 3.0), g.scale(-3.0, 3.0)),
+            3 => (g.special(1e-9), g.special(1e9)),
+            _ => (g.scale(-12.0, -3.0), f64::INFINITY),
+        };
+        let sphere = Sphere {
+            center: if g.below(100) == 0 {
+                center * g.special(1.0)
+            } else {
+                center
+            },
+            radius: g.special(radius),
+        };
+        (sphere, Ray::new(origin, dir), tmin, tmax)
+    }
+
+    fn bits(t: Option<f64>) -> Option<u64> {
+        t.map(f64::to_bits)
+    }
+
+    #[test]
+    fn fast_probe_matches_the_reference_bit_for_bit() {
+        let mut g = Gen(0x5EED_5EED);
+        let (mut hits, mut misses) = (0, 0);
+        for i in 0..400_000 {
+            let (s, ray, tmin, tmax) = case(&mut g);
+            let want = reference_root_in(&s, &ray, tmin, tmax);
+            assert_eq!(
+                bits(s.root_in(&ray, tmin, tmax)),
+                bits(want),
+                "root_in, case {i}: {s:?} {ray:?} ({tmin}, {tmax})"
+            );
+            assert_eq!(
+                bits(s.probe(&ray, tmin, tmax)),
+                bits(reference_probe(&s, &ray, tmin, tmax)),
+                "probe, case {i}: {s:?} {ray:?} ({tmin}, {tmax})"
+            );
+            if want.is_some() {
+                hits += 1
+            } else {
+                misses += 1
+            }
+        }
+        // The cases must exercise both outcomes in bulk, or the comparison proves little.
+        assert!(
+            hits > 100_000 && misses > 100_000,
+            "{hits} hits, {misses} misses"
+        );
     }
 }
