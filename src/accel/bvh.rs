@@ -149,10 +149,15 @@ pub(crate) struct BoxRay {
 impl BoxRay {
     #[inline]
     pub(crate) fn new(ray: &Ray) -> BoxRay {
-        let inv = ray.dir.recip();
+        BoxRay::with_inv(ray, ray.dir.recip().to_array())
+    }
+
+    /// [`BoxRay::new`] with the inverse direction `inv` (`1 / ray.dir`, per component) given.
+    #[inline(always)]
+    pub(crate) fn with_inv(ray: &Ray, inv: [f64; 3]) -> BoxRay {
         BoxRay {
             org: ray.origin.to_array(),
-            inv: inv.to_array(),
+            inv,
             // Decided on the sign bit so that -0 (inverse -∞) takes the mirrored slab order.
             neg: [
                 ray.dir.x.is_sign_negative(),
@@ -365,6 +370,33 @@ impl Bvh {
             }
         }
         1.0 + sum / root
+    }
+
+    /// Every leaf's `(start, count)` slot range, in slot order (the leaves partition the slots).
+    pub(crate) fn leaf_ranges(&self) -> Vec<(u32, u32)> {
+        let mut leaves: Vec<(u32, u32)> = self
+            .nodes
+            .iter()
+            .flat_map(|n| n.child)
+            // An unused child slot holds reference 0, an inner node's.
+            .filter(|&r| is_leaf(r))
+            .map(leaf_range)
+            .collect();
+        leaves.sort_unstable();
+        leaves
+    }
+
+    /// Moves every leaf to new slots: a leaf at `start` starts at `new_start(start)` after this
+    /// (for a caller that lays its primitives out with gaps; the order must not be used after).
+    pub(crate) fn move_leaves(&mut self, new_start: impl Fn(u32) -> u32) {
+        for n in &mut self.nodes {
+            for r in &mut n.child {
+                if is_leaf(*r) {
+                    let (start, count) = leaf_range(*r);
+                    *r = leaf_ref(new_start(start), count);
+                }
+            }
+        }
     }
 
     /// Takes the primitive order out, for a caller that permutes its primitives into leaf order
