@@ -62,23 +62,24 @@ impl Sphere {
     /// The nearer unrefined root in `(tmin, tmax)`: what [`Sphere::intersect`] accepts, without
     /// its refinement and error bound (shadow rays only ask whether there is one).
     ///
-    /// The tests are written for the cost of the common miss: one comparison pair rejects a
-    /// NaN, zero or infinite `|dir|²`; a NaN `b` always makes `disc` NaN, so past the `disc` test
+    /// The tests are written for the cost of the common miss: the discriminant's sign test also
+    /// rejects a NaN or zero `|dir|²`; a NaN `b` always makes `disc` NaN, so past the `disc` test
     /// `b` is a number and `copysign` gives what `signum` would; the roots are tested in order
     /// by branches rather than sorted into a pair first. None of this changes a returned bit
     /// (the tests module compares it with the straightforward form on random rays).
-    #[inline]
+    #[inline(always)]
     pub fn root_in(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
         let oc = ray.origin - self.center;
         let a = ray.dir.length_squared();
-        if !(a > 0.0 && a < f64::INFINITY) {
-            return None;
-        }
         let b = oc.dot(ray.dir);
         let l = oc - ray.dir * (b / a);
         let r2 = self.radius * self.radius;
         let disc = a * (r2 - l.length_squared());
-        if !(disc >= 0.0) {
+        // A NaN or zero `a` (the only values below the normal range a sum of squares can take
+        // apart from subnormals, which work) makes `disc` NaN: `b / a` is NaN or infinite, so
+        // `l` has a NaN or infinite component and `disc` is `0 · −∞`, `NaN · x` or NaN. So this
+        // one test rejects them, and only an infinite `a` needs its own test, off the miss path.
+        if !(disc >= 0.0) || a == f64::INFINITY {
             return None;
         }
         // `signum(b) · √disc` up to the sign of a zero, which only matters when `b` is a zero too,
@@ -232,7 +233,7 @@ mod tests {
         };
         let mut dir = (target - origin).normalize_or_zero();
         if g.below(3) == 0 {
-            dir *= g.scale(-150.0, 150.0);
+            dir *= g.scale(-200.0, 200.0);
         }
         if g.below(50) == 0 {
             dir = g.unit() * g.special(1.0);
