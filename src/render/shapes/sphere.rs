@@ -79,7 +79,7 @@ impl Sphere {
         // apart from subnormals, which work) makes `disc` NaN: `b / a` is NaN or infinite, so
         // `l` has a NaN or infinite component and `disc` is `0 · −∞`, `NaN · x` or NaN. So this
         // one test rejects them, and only an infinite `a` needs its own test, off the miss path.
-        if !(disc >= 0.0) || a == f64::INFINITY {
+        if disc.is_nan() || disc < 0.0 || a == f64::INFINITY {
             return None;
         }
         // `signum(b) · √disc` up to the sign of a zero, which only matters when `b` is a zero too,
