@@ -226,6 +226,27 @@ impl Geometry {
         self.walk(&p.shape, ray, passes, tmin, tmax, full)
     }
 
+    /// The probe of leaf `member` of group `group` on `ray` in render space: what the group's
+    /// nearest-hit query finds for that leaf (ray mapped into the group's space, its conditions
+    /// tested there), for walks that follow each leaf on its own.
+    #[inline]
+    pub fn group_member_probe(
+        &self,
+        group: u32,
+        member: u32,
+        ray: &Ray,
+        tmin: f64,
+        tmax: f64,
+        full: &mut ShapeHit,
+    ) -> Option<Probe> {
+        let g = &self.groups[group as usize];
+        let m = &g.members[member as usize];
+        match &g.placement {
+            None => self.member_probe(m, ray, tmin, tmax, full),
+            Some(pl) => self.member_probe(m, &pl.ray_to_object(ray), tmin, tmax, full),
+        }
+    }
+
     /// The probe of group member `m` on `ray` (in the group's space), its conditions tested there.
     #[inline]
     fn member_probe(

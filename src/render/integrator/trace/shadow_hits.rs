@@ -14,12 +14,43 @@ use smallvec::SmallVec;
 
 use crate::render::csg::{DIRECT_MAX, Hit, RayKind};
 use crate::render::ray::Ray;
-use crate::render::scene::Geometry;
+use crate::render::scene::{Geometry, GroupMember};
 use crate::render::shapes::{Probe, ShapeHit};
+
+/// The most primitives the walk keeps candidates for (beyond it, a query per step).
+const CANDIDATES_MAX: usize = 6;
+
+/// The primitives of one geometry entry.
+enum Leaves<'g> {
+    One(u32),
+    Group(u32, &'g [GroupMember]),
+}
+
+impl Leaves<'_> {
+    #[inline]
+    fn len(&self) -> usize {
+        match self {
+            Leaves::One(_) => 1,
+            Leaves::Group(_, m) => m.len(),
+        }
+    }
+
+    /// Leaf `k`: its primitive, and its group and place there (a grouped leaf's conditions live
+    /// in the group, so it is probed through it).
+    #[inline]
+    fn get(&self, k: usize) -> (u32, Option<(u32, u32)>) {
+        match self {
+            Leaves::One(p) => (*p, None),
+            Leaves::Group(g, m) => (m[k].prim, Some((*g, k as u32))),
+        }
+    }
+}
 
 /// One primitive's next hit beyond the walk's position.
 pub(super) struct Candidate {
     prim: u32,
+    /// Its group and its place there, for a leaf of a CSG group.
+    member: Option<(u32, u32)>,
     /// Its nearest passing hit in `(from, tmax)` for the last `from` it was probed at; `None`
     /// once it has none.
     next: Option<Probe>,
@@ -40,10 +71,50 @@ impl<'g> ShadowHits<'g> {
     /// An empty walk over `geo`.
     #[inline]
     pub(super) fn new(geo: &'g Geometry) -> ShadowHits<'g> {
+        // A CSG group stands for its leaves, which the walk probes one by one as primitives
+        // (each keeps its render-space shape and conditions): worth it only while they are few.
+        let direct = geo.bounded.len() <= DIRECT_MAX
+            && geo
+                .unbounded
+                .iter()
+                .chain(&geo.bounded)
+                .map(|&item| Self::leaves(geo, item).len())
+                .sum::<usize>()
+                <= CANDIDATES_MAX;
         ShadowHits {
             geo,
-            direct: geo.bounded.len() <= DIRECT_MAX,
+            direct,
             candidates: SmallVec::new(),
+        }
+    }
+
+    /// The primitives an entry of [`Geometry::bounded`] or [`Geometry::unbounded`] stands for,
+    /// in scene order: itself, or a group's leaves (a group takes its first leaf's place, so the
+    /// order, and with it the tie-break, is that of the primitives).
+    #[inline]
+    fn leaves(geo: &Geometry, item: u32) -> Leaves<'_> {
+        if item & Geometry::GROUP == 0 {
+            Leaves::One(item)
+        } else {
+            let g = item & !Geometry::GROUP;
+            Leaves::Group(g, &geo.groups[g as usize].members)
+        }
+    }
+
+    /// One leaf's nearest passing hit in `(tmin, tmax)`.
+    #[inline]
+    fn probe(
+        geo: &Geometry,
+        prim: u32,
+        member: Option<(u32, u32)>,
+        ray: &Ray,
+        tmin: f64,
+        tmax: f64,
+        full: &mut ShapeHit,
+    ) -> Option<Probe> {
+        match member {
+            None => geo.prim_probe(prim, ray, tmin, tmax, full),
+            Some((g, m)) => geo.group_member_probe(g, m, ray, tmin, tmax, full),
         }
     }
 
@@ -53,14 +124,23 @@ impl<'g> ShadowHits<'g> {
             return;
         }
         let geo = self.geo;
-        for &prim in geo.unbounded.iter().chain(&geo.bounded) {
-            if geo.prims[prim as usize].flags.no_shadow {
-                continue;
-            }
-            let mut full = ShapeHit::default();
-            let next = geo.prim_probe(prim, ray, tmin, tmax, &mut full);
-            if next.is_some() {
-                self.candidates.push(Candidate { prim, next, full });
+        for &item in geo.unbounded.iter().chain(&geo.bounded) {
+            let leaves = Self::leaves(geo, item);
+            for k in 0..leaves.len() {
+                let (prim, member) = leaves.get(k);
+                if geo.prims[prim as usize].flags.no_shadow {
+                    continue;
+                }
+                let mut full = ShapeHit::default();
+                let next = Self::probe(geo, prim, member, ray, tmin, tmax, &mut full);
+                if next.is_some() {
+                    self.candidates.push(Candidate {
+                        prim,
+                        member,
+                        next,
+                        full,
+                    });
+                }
             }
         }
     }
@@ -78,7 +158,7 @@ impl<'g> ShadowHits<'g> {
                 p.t
             } else {
                 // Stepped past: what a query from `t0` would find.
-                c.next = geo.prim_probe(c.prim, ray, t0, tmax, &mut c.full);
+                c.next = Self::probe(geo, c.prim, c.member, ray, t0, tmax, &mut c.full);
                 match c.next {
                     Some(p) => p.t,
                     None => continue,
@@ -130,7 +210,7 @@ mod tests {
     /// conditions), a sphere that casts no shadow, a transparent plane and coincident surfaces.
     #[test]
     fn same_surfaces_as_a_query_per_step() {
-        let geo = scene(
+        walk_matches_queries(
             "camera { location <0, 1, -5> look_at 0 }
              plane { y, 0 pigment { rgbf <1, 1, 1, 0.5> } }
              plane { y, 0 pigment { rgbt <1, 0, 0, 0.5> } }
@@ -138,11 +218,32 @@ mod tests {
                           pigment { rgbf <1, 1, 1, 0.96> } interior { ior 1.5 } }
              sphere { <1.3, 1.35, 2.4>, 1.1 pigment { rgbt 0.5 } no_shadow }
              sphere { <1.3, 0.5, -1>, 0.5 pigment { rgbt 0.5 } }",
-        )
-        .geometry;
+        );
+    }
+
+    /// The same for leaves of CSG groups, whose conditions live in the group: a lens (two
+    /// spheres, tested in render space) and a rotated rounded box (tested in its own space).
+    #[test]
+    fn grouped_leaves_give_the_same_surfaces_as_a_query_per_step() {
+        walk_matches_queries(
+            "camera { location <0, 1, -5> look_at 0 }
+             plane { y, 0 pigment { rgbf <1, 1, 1, 0.5> } }
+             intersection { sphere { <0, 0, -1.2>, 1.5 } sphere { <0, 0, 1.2>, 1.5 }
+                            pigment { rgbf <0.95, 1, 0.95, 0.95> } translate <1.1, 1, 0> }
+             intersection { box { -0.6, 0.6 } sphere { 0, 0.8 }
+                            pigment { rgbt 0.5 } rotate <20, 35, 10> translate <-1, 1, 0.5> }",
+        );
+    }
+
+    fn walk_matches_queries(src: &str) {
+        let geo = scene(src).geometry;
         assert!(
             geo.bounded.len() <= DIRECT_MAX,
             "the scene is tested without the BVH"
+        );
+        assert!(
+            ShadowHits::new(&geo).direct,
+            "the walk keeps a candidate per primitive"
         );
         let mut surfaces = 0;
         let mut seed = 0x2545_f491_4f6c_dd1du64;
