@@ -743,24 +743,11 @@ mod lens_container_tests {
     use glam::{DVec2, DVec3};
 
     use super::{FocalBlur, LensContainers};
-    use crate::diagnostics::SourceMap;
-    use crate::eval::{EvalOptions, evaluate};
-    use crate::lower::{LowerOptions, lower};
+    use crate::lower::LowerOptions;
     use crate::render::Scene;
 
     fn scene(src: &str) -> Scene {
-        let mut sources = SourceMap::new();
-        let main = sources.add("test.pov", src);
-        let options = EvalOptions {
-            debug_to_stderr: false,
-            ..EvalOptions::default()
-        };
-        let desc = evaluate(&mut sources, main, &options)
-            .scene
-            .expect("scene evaluates");
-        lower(&desc, &LowerOptions::default())
-            .0
-            .expect("scene lowers")
+        crate::render::tests::from_text(src, &LowerOptions::default())
     }
 
     /// The per-render classification gives, at every lens point, exactly the list a full inside

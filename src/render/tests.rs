@@ -78,6 +78,20 @@ pub(crate) fn scene37() -> SceneDesc {
     d
 }
 
+/// Front end and lowering of scene text with `options` (test scenes must evaluate and lower).
+pub(crate) fn from_text(src: &str, options: &LowerOptions) -> Scene {
+    let mut sources = crate::diagnostics::SourceMap::new();
+    let main = sources.add("test.pov", src);
+    let eval_options = crate::eval::EvalOptions {
+        debug_to_stderr: false,
+        ..crate::eval::EvalOptions::default()
+    };
+    let desc = crate::eval::evaluate(&mut sources, main, &eval_options)
+        .scene
+        .expect("scene evaluates");
+    lower(&desc, options).0.expect("scene lowers")
+}
+
 pub(crate) fn lowered(d: &SceneDesc) -> Scene {
     let (s, diags) = lower(d, &LowerOptions::default());
     assert!(diags.iter().all(|d| !d.is_error()), "{diags:?}");

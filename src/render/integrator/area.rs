@@ -159,9 +159,7 @@ fn grid_point(seed: Option<u64>, u: u32, v: u32) -> (f64, f64) {
 mod tests {
     use glam::{DVec2, DVec3};
 
-    use crate::diagnostics::SourceMap;
-    use crate::eval::{EvalOptions, evaluate};
-    use crate::lower::{LowerOptions, lower};
+    use crate::lower::LowerOptions;
     use crate::render::area_light::LightPoints;
     use crate::render::integrator::trace::Tracer;
     use crate::render::ray::Ray;
@@ -169,19 +167,11 @@ mod tests {
 
     /// Front end and lowering of scene text (strict: nothing unsupported).
     fn scene(src: &str) -> Scene {
-        let mut sources = SourceMap::new();
-        let main = sources.add("test.pov", src);
-        let options = EvalOptions {
-            debug_to_stderr: false,
-            ..EvalOptions::default()
-        };
-        let out = evaluate(&mut sources, main, &options);
-        let desc = out.scene.expect("scene evaluates");
         let strict = LowerOptions {
             strict: true,
             ..LowerOptions::default()
         };
-        lower(&desc, &strict).0.expect("scene lowers")
+        crate::render::tests::from_text(src, &strict)
     }
 
     /// A 1×5 line light straight above the point seen by a 1-pixel orthographic camera; `blocked`

@@ -183,26 +183,13 @@ mod tests {
     use glam::DVec3;
 
     use super::ShadowHits;
-    use crate::diagnostics::SourceMap;
-    use crate::eval::{EvalOptions, evaluate};
-    use crate::lower::{LowerOptions, lower};
+    use crate::lower::LowerOptions;
     use crate::render::Scene;
     use crate::render::csg::{DIRECT_MAX, RayKind};
     use crate::render::ray::Ray;
 
     fn scene(src: &str) -> Scene {
-        let mut sources = SourceMap::new();
-        let main = sources.add("test.pov", src);
-        let options = EvalOptions {
-            debug_to_stderr: false,
-            ..EvalOptions::default()
-        };
-        let desc = evaluate(&mut sources, main, &options)
-            .scene
-            .expect("scene evaluates");
-        lower(&desc, &LowerOptions::default())
-            .0
-            .expect("scene lowers")
+        crate::render::tests::from_text(src, &LowerOptions::default())
     }
 
     /// The walk meets the same surfaces, in the same order and with the same hits, as a
