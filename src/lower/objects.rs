@@ -11,6 +11,8 @@ use super::Report;
 use super::materials::Materials;
 use crate::accel;
 use crate::desc::{self, CsgOp, SceneDesc, Transform};
+use crate::render::csg::DIRECT_MAX;
+use crate::render::flat::{Flat, SphereLeaf};
 use crate::render::ray::Aabb;
 use crate::render::scene::{
     Condition, CsgGroup, Features, Geometry, GroupMember, PrimFlags, Primitive, Solid,
@@ -175,6 +177,29 @@ fn in_render(group: &Placement, s: &PlacedShape) -> PlacedShape {
     }
 }
 
+/// A group leaf as a [`SphereLeaf`]: a sphere with no placement, with no conditions
+/// (`unconstrained`) or conditions that are all inside tests of such spheres (`flat`).
+fn sphere_leaf(
+    shape: &PlacedShape,
+    unconstrained: bool,
+    flat: Option<&[(PlacedShape, bool)]>,
+) -> Option<SphereLeaf> {
+    let plain_sphere = |s: &PlacedShape| match (&s.shape, &s.placement) {
+        (Shape::Sphere(s), None) => Some(s.prepared()),
+        _ => None,
+    };
+    let sphere = plain_sphere(shape)?;
+    let conditions = match flat {
+        None if unconstrained => Vec::new(),
+        None => return None,
+        Some(list) => list
+            .iter()
+            .map(|(s, want)| Some((plain_sphere(s)?, *want)))
+            .collect::<Option<Vec<_>>>()?,
+    };
+    Some(SphereLeaf { sphere, conditions })
+}
+
 /// Whether `lower` bakes the shape of a leaf with this transform into render space (no placement).
 fn bakes(shape: &desc::Shape, m: &DAffine3) -> bool {
     match shape {
@@ -247,6 +272,9 @@ impl Lowerer<'_> {
                 }
                 _ => self.geo.unbounded.push(item),
             }
+        }
+        if self.geo.bounded.len() <= DIRECT_MAX {
+            self.geo.flat = Some(Flat::new(&self.geo, &boxes));
         }
         let boxes: Vec<accel::Aabb> = boxes
             .iter()
@@ -402,6 +430,7 @@ impl Lowerer<'_> {
                     .all(|&(s, want)| self.flatten(s, want, &mut out))
                     .then_some(out)
             });
+            let sphere = sphere_leaf(&p.shape, p.constraint.is_none(), flat.as_deref());
             let p = &mut self.geo.prims[i];
             members.push(GroupMember {
                 prim: i as u32,
@@ -409,6 +438,7 @@ impl Lowerer<'_> {
                 constraint: p.constraint.take(),
                 flat,
                 bounds,
+                sphere,
             });
             if let Some(g) = &placement {
                 p.shape = in_render(g, &p.shape);

@@ -28,7 +28,7 @@ pub struct Hit {
 
 /// How many rejected hits a constrained leaf may skip before giving up (guards endless loops on
 /// degenerate geometry).
-const MAX_SKIPS: usize = 64;
+pub(super) const MAX_SKIPS: usize = 64;
 
 /// Up to this many bounded primitives are tested one after the other, without the BVH.
 ///
@@ -39,9 +39,9 @@ pub const DIRECT_MAX: usize = 4;
 
 /// The nearest probe so far of a closest-hit query, and the full hit of shapes that have no
 /// separate finish.
-struct Nearest {
-    limit: f64,
-    best: Option<(u32, Probe)>,
+pub(super) struct Nearest {
+    pub(super) limit: f64,
+    pub(super) best: Option<(u32, Probe)>,
     best_full: ShapeHit,
     scratch: ShapeHit,
 }
@@ -76,7 +76,7 @@ impl Nearest {
 
     /// [`Nearest::offer`] for an entry of [`Geometry::bounded`] or [`Geometry::unbounded`].
     #[inline(always)]
-    fn offer_item(
+    pub(super) fn offer_item(
         &mut self,
         geo: &Geometry,
         item: u32,
@@ -143,7 +143,13 @@ impl Nearest {
 /// Whether the ray (in group space, `inv_dir` the reciprocal of its direction) meets `bounds`
 /// (`None`: everywhere) somewhere in `[tmin, tmax]` (`bounds` is never empty).
 #[inline(always)]
-fn meets(bounds: &Option<Aabb>, ray: &Ray, inv_dir: DVec3, tmin: f64, tmax: f64) -> bool {
+pub(super) fn meets(
+    bounds: &Option<Aabb>,
+    ray: &Ray,
+    inv_dir: DVec3,
+    tmin: f64,
+    tmax: f64,
+) -> bool {
     let Some(b) = bounds else {
         return true;
     };
@@ -257,6 +263,11 @@ impl Geometry {
         tmax: f64,
         full: &mut ShapeHit,
     ) -> Option<Probe> {
+        if let Some(leaf) = &m.sphere
+            && !crate::stats::enabled()
+        {
+            return leaf.probe(ray, tmin, tmax).map(Probe::at);
+        }
         match &m.flat {
             // One inside test per shape, without walking the solid tree.
             Some(flat) => {
@@ -419,14 +430,21 @@ impl Geometry {
     /// The nearest hit of any primitive visible to `kind` in `(tmin, tmax)`.
     pub fn closest(&self, ray: &Ray, tmin: f64, tmax: f64, kind: RayKind) -> Option<Hit> {
         let mut n = Nearest::new(tmax);
-        for &i in &self.unbounded {
-            n.offer_item(self, i, ray, tmin, kind);
-        }
-        if self.bounded.len() <= DIRECT_MAX {
+        if let Some(flat) = &self.flat
+            && !crate::stats::enabled()
+        {
+            self.closest_flat(flat, &mut n, ray, tmin, kind);
+        } else if self.bounded.len() <= DIRECT_MAX {
+            for &i in &self.unbounded {
+                n.offer_item(self, i, ray, tmin, kind);
+            }
             for &i in &self.bounded {
                 n.offer_item(self, i, ray, tmin, kind);
             }
         } else {
+            for &i in &self.unbounded {
+                n.offer_item(self, i, ray, tmin, kind);
+            }
             let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
             self.bvh
                 .closest(&accel_ray, tmin.max(0.0), n.limit, |item, _| {

@@ -6,6 +6,7 @@
 pub mod area_light;
 pub mod camera;
 pub mod csg;
+pub mod flat;
 pub mod focal;
 pub mod image;
 pub mod image_map;

@@ -87,6 +87,9 @@ pub struct GroupMember {
     /// (`None`: unbounded): rays that miss it, or meet it only beyond the nearest hit so far, skip
     /// the leaf.
     pub bounds: Option<super::ray::Aabb>,
+    /// The leaf as a sphere with sphere conditions, where it is one (no placements): walked
+    /// from its two roots, computed once (see [`super::flat::SphereLeaf`]).
+    pub sphere: Option<super::flat::SphereLeaf>,
 }
 
 /// One condition: the point must be inside (`true`) or outside (`false`) the solid.
@@ -110,6 +113,9 @@ pub struct Geometry {
     pub cull_boxes: Vec<super::ray::Aabb>,
     /// Top-level objects for the initial ray container: `(solid, interior)`.
     pub containers: Vec<(u32, u32)>,
+    /// The entries of `unbounded` and `bounded` as one prepared list, when they are few enough to
+    /// be tested without the BVH (see [`super::flat`]).
+    pub flat: Option<super::flat::Flat>,
 }
 
 impl Geometry {

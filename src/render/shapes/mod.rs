@@ -23,7 +23,7 @@ pub use self::mesh::{MeshAccel, MeshFace};
 pub use self::polygon::Polygon;
 pub use self::quadrics::{Cone, Cylinder};
 
-pub use self::sphere::Sphere;
+pub use self::sphere::{PreparedSphere, Sphere, SphereRoots};
 pub use self::torus::Torus;
 pub use self::triangle::{SmoothTriangle, Triangle};
 use super::ray::{Aabb, Ray};
@@ -83,7 +83,7 @@ impl Probe {
     /// The probe wrote its full hit into the caller's slot (shapes without a separate finish).
     pub const FULL: u32 = u32::MAX;
 
-    fn at(t: f64) -> Probe {
+    pub fn at(t: f64) -> Probe {
         Probe { t, part: 0 }
     }
 }
@@ -142,6 +142,15 @@ fn plane_t(ray: &Ray, tmin: f64, tmax: f64, normal: DVec3, distance: f64) -> Opt
     (t > tmin && t < tmax && t <= PLANE_MAX_DISTANCE).then_some(t)
 }
 
+/// The `t` of a plane's [`Shape::probe`]: [`plane_t`], refined as `planar_in` refines it (the
+/// refined `t` only if it stays in the interval).
+#[inline(always)]
+pub fn plane_probe(ray: &Ray, tmin: f64, tmax: f64, normal: DVec3, distance: f64) -> Option<f64> {
+    let t = plane_t(ray, tmin, tmax, normal, distance)?;
+    let tr = error::planar_t(ray, t, normal, distance);
+    Some(if tr > tmin && tr < tmax { tr } else { t })
+}
+
 impl Shape {
     /// The nearest hit with `tmin < t < tmax`.
     // Inlined into the BVH leaf loop: the call chain leaf → prim_hit → PlacedShape → Shape moved a
@@ -174,10 +183,7 @@ impl Shape {
         match self {
             Shape::Sphere(s) => s.probe(ray, tmin, tmax).map(Probe::at),
             Shape::Plane { normal, distance } => {
-                let t = plane_t(ray, tmin, tmax, *normal, *distance)?;
-                // As `planar_in`: the refined `t` only if it stays in the interval.
-                let tr = error::planar_t(ray, t, *normal, *distance);
-                Some(Probe::at(if tr > tmin && tr < tmax { tr } else { t }))
+                plane_probe(ray, tmin, tmax, *normal, *distance).map(Probe::at)
             }
             Shape::Box(b) => b.probe(ray, tmin, tmax).map(|(t, part)| Probe { t, part }),
             Shape::Cone(c) => c.probe(ray, tmin, tmax).map(|(t, part)| Probe { t, part }),

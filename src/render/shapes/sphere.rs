@@ -35,14 +35,17 @@ impl Sphere {
     /// traversal asks this of every candidate and finishes only the winner).
     #[inline]
     pub fn probe(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
-        let t = self.root_in(ray, tmin, tmax)?;
-        let oc = ray.origin - self.center;
-        let r2 = self.radius * self.radius;
-        let tr = refine(t, |t: f64| {
-            let p = oc + ray.dir * t;
-            (p.length_squared() - r2, 2.0 * p.dot(ray.dir))
-        });
-        Some(if tr > tmin && tr < tmax { tr } else { t })
+        self.prepared()
+            .probe(ray, ray.dir.length_squared(), tmin, tmax)
+    }
+
+    /// The sphere with its squared radius, for queries that test it often.
+    #[inline(always)]
+    pub fn prepared(&self) -> PreparedSphere {
+        PreparedSphere {
+            center: self.center,
+            r2: self.radius * self.radius,
+        }
     }
 
     /// The hit at a `t` found by [`Sphere::probe`]: normal and error bound.
@@ -61,20 +64,60 @@ impl Sphere {
 
     /// The nearer unrefined root in `(tmin, tmax)`: what [`Sphere::intersect`] accepts, without
     /// its refinement and error bound (shadow rays only ask whether there is one).
+    #[inline(always)]
+    pub fn root_in(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
+        let roots = self.prepared().roots(ray, ray.dir.length_squared())?;
+        roots.first_in(tmin, tmax)
+    }
+}
+
+/// A sphere as queries test it: its centre and squared radius (`radius * radius`, the value
+/// [`Sphere`]'s tests compute each time). Every test below gives the bits [`Sphere`]'s do.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PreparedSphere {
+    pub center: DVec3,
+    pub r2: f64,
+}
+
+/// The two unrefined roots of a ray's line through a sphere, in the order its tests try them
+/// (the nearer first; with a NaN root, the quotient `q / a` first).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SphereRoots {
+    pub first: f64,
+    pub second: f64,
+}
+
+impl SphereRoots {
+    /// The first root in `(tmin, tmax)`.
+    #[inline(always)]
+    pub fn first_in(&self, tmin: f64, tmax: f64) -> Option<f64> {
+        if self.first > tmin && self.first < tmax {
+            Some(self.first)
+        } else if self.second > tmin && self.second < tmax {
+            Some(self.second)
+        } else {
+            None
+        }
+    }
+}
+
+impl PreparedSphere {
+    /// The roots of the ray's line (`a`: `ray.dir.length_squared()`), `None` when it misses,
+    /// in the numerically stable form of Ray Tracing Gems ch. 7: the discriminant from the
+    /// distance of closest approach (no cancellation for distant or large spheres), the roots by
+    /// the cancellation-free quadratic formula.
     ///
     /// The tests are written for the cost of the common miss: the discriminant's sign test also
     /// rejects a NaN or zero `|dir|²`; a NaN `b` always makes `disc` NaN, so past the `disc` test
-    /// `b` is a number and `copysign` gives what `signum` would; the roots are tested in order
-    /// by branches rather than sorted into a pair first. None of this changes a returned bit
-    /// (the tests module compares it with the straightforward form on random rays).
+    /// `b` is a number and `copysign` gives what `signum` would; the roots are ordered by one
+    /// comparison. None of this changes a returned bit (the tests module compares it with the
+    /// straightforward form on random rays).
     #[inline(always)]
-    pub fn root_in(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
+    pub fn roots(&self, ray: &Ray, a: f64) -> Option<SphereRoots> {
         let oc = ray.origin - self.center;
-        let a = ray.dir.length_squared();
         let b = oc.dot(ray.dir);
         let l = oc - ray.dir * (b / a);
-        let r2 = self.radius * self.radius;
-        let disc = a * (r2 - l.length_squared());
+        let disc = a * (self.r2 - l.length_squared());
         // A NaN or zero `a` (the only values below the normal range a sum of squares can take
         // apart from subnormals, which work) makes `disc` NaN: `b / a` is NaN or infinite, so
         // `l` has a NaN or infinite component and `disc` is `0 · −∞`, `NaN · x` or NaN. So this
@@ -83,24 +126,55 @@ impl Sphere {
             return None;
         }
         // `signum(b) · √disc` up to the sign of a zero, which only matters when `b` is a zero too,
-        // and then `q` is a zero of either sign and takes the `q == 0` branch.
+        // and then `q` is a zero of either sign: both roots are 0.
         let q = -(b + disc.sqrt().copysign(b));
         if q == 0.0 {
-            return (0.0 > tmin && 0.0 < tmax).then_some(0.0);
+            return Some(SphereRoots {
+                first: 0.0,
+                second: 0.0,
+            });
         }
-        let c = oc.length_squared() - r2;
+        let c = oc.length_squared() - self.r2;
         let (x, y) = (c / q, q / a);
-        let first = |t0: f64, t1: f64| {
-            if t0 > tmin && t0 < tmax {
-                Some(t0)
-            } else if t1 > tmin && t1 < tmax {
-                Some(t1)
-            } else {
-                None
-            }
-        };
         // The nearer root first; with a NaN root, `y` first (as the sorted pair would be).
-        if x <= y { first(x, y) } else { first(y, x) }
+        Some(if x <= y {
+            SphereRoots {
+                first: x,
+                second: y,
+            }
+        } else {
+            SphereRoots {
+                first: y,
+                second: x,
+            }
+        })
+    }
+
+    /// [`Sphere::probe`] (`a`: `ray.dir.length_squared()`): the nearer root in `(tmin, tmax)`,
+    /// refined onto the sphere (see [`Sphere::intersect`]).
+    #[inline(always)]
+    pub fn probe(&self, ray: &Ray, a: f64, tmin: f64, tmax: f64) -> Option<f64> {
+        let t = self.roots(ray, a)?.first_in(tmin, tmax)?;
+        Some(self.refined(ray, t, tmin, tmax))
+    }
+
+    /// The root `t` (in `(tmin, tmax)`) after one Newton step onto the sphere, if the step
+    /// stays in the interval.
+    #[inline(always)]
+    pub fn refined(&self, ray: &Ray, t: f64, tmin: f64, tmax: f64) -> f64 {
+        let oc = ray.origin - self.center;
+        let r2 = self.r2;
+        let tr = refine(t, |t: f64| {
+            let p = oc + ray.dir * t;
+            (p.length_squared() - r2, 2.0 * p.dot(ray.dir))
+        });
+        if tr > tmin && tr < tmax { tr } else { t }
+    }
+
+    /// Whether `p` is inside ([`Shape::inside`](super::Shape::inside) of the sphere).
+    #[inline(always)]
+    pub fn inside(&self, p: DVec3) -> bool {
+        (p - self.center).length_squared() < self.r2
     }
 }
 

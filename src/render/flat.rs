@@ -1,0 +1,351 @@
+//! The closest-hit query of scenes tested without the BVH: one pass over a prepared list.
+//!
+//! A scene with at most [`DIRECT_MAX`] bounded entries tests every entry for every ray. The
+//! generic path pays for each test a visibility match, a look at the primitive's conditions, the
+//! shape dispatch and two calls, and recomputes `|dir|²` and `radius²` per sphere. The list made
+//! at lowering has plain spheres and planes with those constants prepared, a visibility mask, and
+//! a padded render-space box for the other bounded primitives (rays that miss it, or meet it only
+//! beyond the nearest hit so far, skip the primitive, as the BVH would skip it). Every test
+//! computes the bits the generic path computes, in the same order, so the same hit wins.
+
+use glam::DVec3;
+
+use super::csg::{MAX_SKIPS, Nearest, RayKind, meets};
+use super::ray::{Aabb, Ray};
+use super::scene::{Geometry, Primitive};
+use super::shapes::{PreparedSphere, Probe, Shape, plane_probe};
+
+/// The prepared entries of [`Geometry::unbounded`] then [`Geometry::bounded`], in that order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Flat {
+    pub items: Vec<FlatItem>,
+}
+
+/// One entry of [`Flat`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum FlatItem {
+    /// A plain sphere primitive (no placement, conditions, bound or cull box).
+    Sphere {
+        sphere: PreparedSphere,
+        prim: u32,
+        /// [`hidden_mask`] of the primitive.
+        hidden: u8,
+    },
+    /// A plain plane primitive.
+    Plane {
+        normal: DVec3,
+        distance: f64,
+        prim: u32,
+        hidden: u8,
+    },
+    /// Any other entry of `unbounded` or `bounded` (a primitive or [`Geometry::GROUP`] group),
+    /// tested as the generic path tests it, after its padded render-space box when it has one.
+    Item { item: u32, bounds: Option<Aabb> },
+}
+
+/// The ray kinds that do not see primitive `p`, one bit each ([`kind_bit`]).
+pub fn hidden_mask(p: &Primitive) -> u8 {
+    u8::from(p.flags.no_image)
+        | (u8::from(p.flags.no_reflection) << 1)
+        | (u8::from(p.flags.no_shadow) << 2)
+}
+
+/// The bit of `kind` in a [`hidden_mask`] (none for rays that see everything).
+#[inline(always)]
+fn kind_bit(kind: RayKind) -> u8 {
+    match kind {
+        RayKind::Primary => 1,
+        RayKind::Reflection => 2,
+        RayKind::Any => 0,
+        RayKind::Shadow => 4,
+    }
+}
+
+impl Flat {
+    /// The list for `geo` (whose `unbounded`, `bounded` and `prims` are final), with `boxes[i]`
+    /// the render-space box of `bounded[i]`.
+    pub fn new(geo: &Geometry, boxes: &[Aabb]) -> Flat {
+        let entry = |item: u32, bounds: Option<Aabb>| {
+            if item & Geometry::GROUP != 0 {
+                // A group tests its own, tighter box in its own space.
+                return FlatItem::Item { item, bounds: None };
+            }
+            let p = &geo.prims[item as usize];
+            let plain = p.constraint.is_none()
+                && p.cull_box.is_none()
+                && p.bound.is_none()
+                && p.shape.placement.is_none();
+            match &p.shape.shape {
+                Shape::Sphere(s) if plain => FlatItem::Sphere {
+                    sphere: s.prepared(),
+                    prim: item,
+                    hidden: hidden_mask(p),
+                },
+                Shape::Plane { normal, distance } if plain => FlatItem::Plane {
+                    normal: *normal,
+                    distance: *distance,
+                    prim: item,
+                    hidden: hidden_mask(p),
+                },
+                // An unplaced box or a mesh starts with a box test of its own.
+                Shape::Box(_) | Shape::Mesh { .. } if p.shape.placement.is_none() => {
+                    FlatItem::Item { item, bounds: None }
+                }
+                _ => FlatItem::Item {
+                    item,
+                    bounds: bounds.map(pad),
+                },
+            }
+        };
+        let mut items: Vec<FlatItem> = geo.unbounded.iter().map(|&i| entry(i, None)).collect();
+        items.extend(
+            geo.bounded
+                .iter()
+                .zip(boxes)
+                .map(|(&i, b)| entry(i, Some(*b))),
+        );
+        Flat { items }
+    }
+}
+
+/// A box padded far beyond the rounding of a hit point (as the BVH's f32 boxes and the boxes of
+/// CSG group leaves are).
+pub fn pad(b: Aabb) -> Aabb {
+    let pad = 1e-7 * (1.0 + b.min.abs().max(b.max.abs()).max_element());
+    Aabb::new(b.min - DVec3::splat(pad), b.max + DVec3::splat(pad))
+}
+
+impl Geometry {
+    /// [`Geometry::closest`]'s nearest probe over `flat` (the same probe, primitive and full
+    /// hit the generic direct loop finds).
+    #[inline(always)]
+    pub(super) fn closest_flat(
+        &self,
+        flat: &Flat,
+        n: &mut Nearest,
+        ray: &Ray,
+        tmin: f64,
+        kind: RayKind,
+    ) {
+        let a = ray.dir.length_squared();
+        let bit = kind_bit(kind);
+        let mut inv_dir = None;
+        for item in &flat.items {
+            match item {
+                FlatItem::Sphere {
+                    sphere,
+                    prim,
+                    hidden,
+                } => {
+                    if hidden & bit != 0 {
+                        continue;
+                    }
+                    if let Some(t) = sphere.probe(ray, a, tmin, n.limit) {
+                        n.limit = t;
+                        n.best = Some((*prim, Probe::at(t)));
+                    }
+                }
+                FlatItem::Plane {
+                    normal,
+                    distance,
+                    prim,
+                    hidden,
+                } => {
+                    if hidden & bit != 0 {
+                        continue;
+                    }
+                    if let Some(t) = plane_probe(ray, tmin, n.limit, *normal, *distance) {
+                        n.limit = t;
+                        n.best = Some((*prim, Probe::at(t)));
+                    }
+                }
+                FlatItem::Item { item, bounds } => {
+                    if bounds.is_some() {
+                        let inv = *inv_dir.get_or_insert_with(|| ray.dir.recip());
+                        if !meets(bounds, ray, inv, tmin, n.limit) {
+                            continue;
+                        }
+                    }
+                    n.offer_item(self, *item, ray, tmin, kind);
+                }
+            }
+        }
+    }
+}
+
+/// A CSG group leaf that is a sphere whose conditions are all inside tests of spheres, in the
+/// group's space with no placement: its two roots are computed once, and the walk along its hits
+/// takes them from there instead of solving the sphere again from each rejected hit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SphereLeaf {
+    pub sphere: PreparedSphere,
+    /// The point must be inside (`true`) or outside each sphere.
+    pub conditions: Vec<(PreparedSphere, bool)>,
+}
+
+impl SphereLeaf {
+    /// The first hit in `(tmin, tmax)` that passes the conditions: what the generic walk finds
+    /// (the same candidates, each refined as a probe from the last rejected hit refines it).
+    #[inline]
+    pub fn probe(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
+        let roots = self.sphere.roots(ray, ray.dir.length_squared())?;
+        let mut t0 = tmin;
+        for _ in 0..MAX_SKIPS {
+            let t = roots.first_in(t0, tmax)?;
+            let t = self.sphere.refined(ray, t, t0, tmax);
+            let p = ray.at(t);
+            if self.conditions.iter().all(|(s, want)| s.inside(p) == *want) {
+                return Some(t);
+            }
+            if t.partial_cmp(&t0) != Some(std::cmp::Ordering::Greater) {
+                return None;
+            }
+            t0 = t;
+        }
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec3;
+
+    use crate::lower::LowerOptions;
+    use crate::render::csg::{Hit, RayKind};
+    use crate::render::ray::Ray;
+    use crate::render::scene::Geometry;
+
+    /// SplitMix64: a small deterministic generator for the test's rays.
+    struct Gen(u64);
+
+    impl Gen {
+        fn u64(&mut self) -> u64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        }
+
+        fn uniform(&mut self) -> f64 {
+            (self.u64() >> 11) as f64 / (1u64 << 53) as f64
+        }
+
+        fn point(&mut self, half: f64) -> DVec3 {
+            DVec3::new(self.uniform(), self.uniform(), self.uniform()) * (2.0 * half) - half
+        }
+    }
+
+    /// The geometry of `src` with its prepared paths (flat list, sphere leaves) and without.
+    fn both(src: &str) -> (Geometry, Geometry) {
+        let scene = crate::render::tests::from_text(src, &LowerOptions::default());
+        let fast = scene.geometry;
+        assert!(fast.flat.is_some(), "no flat list: {src}");
+        let mut plain = fast.clone();
+        plain.flat = None;
+        for g in &mut plain.groups {
+            for m in &mut g.members {
+                m.sphere = None;
+            }
+        }
+        (fast, plain)
+    }
+
+    fn same(a: &Option<Hit>, b: &Option<Hit>) -> bool {
+        match (a, b) {
+            (None, None) => true,
+            (Some(a), Some(b)) => {
+                a.prim == b.prim
+                    && a.shape.t.to_bits() == b.shape.t.to_bits()
+                    && a.shape.normal.to_array().map(f64::to_bits)
+                        == b.shape.normal.to_array().map(f64::to_bits)
+                    && a.shape.error.to_bits() == b.shape.error.to_bits()
+            }
+            _ => false,
+        }
+    }
+
+    /// Random rays from around and inside the objects, and rays leaving the surfaces they hit
+    /// (as reflected and refracted rays do), for every ray kind: the prepared paths find the same
+    /// primitive, `t`, normal and error bound, bit for bit, as the generic ones.
+    fn check(src: &str, rays: usize) {
+        let (fast, plain) = both(src);
+        let kinds = [
+            RayKind::Primary,
+            RayKind::Reflection,
+            RayKind::Any,
+            RayKind::Shadow,
+        ];
+        let mut g = Gen(0xF1A7);
+        let mut hits = 0;
+        for i in 0..rays {
+            let kind = kinds[i % 4];
+            let origin = if i % 3 == 0 {
+                g.point(10.0)
+            } else {
+                g.point(3.0)
+            };
+            let mut dir = (g.point(2.5) + DVec3::Y - origin).normalize();
+            if i % 7 == 0 {
+                dir *= 0.37;
+            }
+            let (tmin, tmax) = match i % 5 {
+                0 => (0.0, f64::INFINITY),
+                1 => (1e-6, 1e9),
+                2 => (g.uniform() * 4.0, 4.0 + g.uniform() * 8.0),
+                _ => (1e-9, 1e7),
+            };
+            let ray = Ray::new(origin, dir);
+            let want = plain.closest(&ray, tmin, tmax, kind);
+            let got = fast.closest(&ray, tmin, tmax, kind);
+            assert!(
+                same(&got, &want),
+                "ray {i}: {ray:?} ({tmin}, {tmax}) {kind:?}: {got:?} against {want:?}"
+            );
+            let Some(h) = want else { continue };
+            hits += 1;
+            // A secondary ray from the hit point, in any direction.
+            let from = Ray::new(ray.at(h.shape.t), g.point(1.0).normalize());
+            let tmin = h.shape.error * 4.0;
+            let want = plain.closest(&from, tmin, 1e9, kind);
+            let got = fast.closest(&from, tmin, 1e9, kind);
+            assert!(
+                same(&got, &want),
+                "secondary {i}: {from:?} {tmin} {kind:?}: {got:?} against {want:?}"
+            );
+        }
+        assert!(hits > rays / 4, "too few hits ({hits} of {rays}): {src}");
+    }
+
+    #[test]
+    fn flat_list_and_sphere_leaves_find_the_generic_hits() {
+        let head = "#version 3.7;\ncamera { location <0, 2, -8> look_at 0 }\n";
+        let scenes = [
+            // The Whitted scene: a plane, a sphere and a glass shell (difference of spheres),
+            // with visibility flags on a second sphere.
+            "plane { y, 0 pigment { rgb 1 } }\n\
+             sphere { <1.3, 1.35, 2.4>, 1.1 pigment { rgb 1 } }\n\
+             difference { sphere { 0, 0.9 } sphere { 0, 0.84 } translate <-0.7, 1, 0> \
+             pigment { rgbf <1, 1, 1, 0.9> } }\n\
+             sphere { <-2, 0.5, -1>, 0.5 no_image no_shadow pigment { rgb 1 } }",
+            // The focal-blur scene: a rotated box and a cylinder tested after their boxes.
+            "plane { y, 0 pigment { rgb 1 } }\n\
+             sphere { <-1.3, 0.8, -0.6>, 0.8 pigment { rgb 1 } }\n\
+             sphere { <1.2, 0.6, 1.2>, 0.6 no_reflection pigment { rgb 1 } }\n\
+             box { <-0.3, 0, -2.2>, <0.3, 1.6, -1.6> rotate y*30 pigment { rgb 1 } }\n\
+             cylinder { <2.6, 0, -1.8>, <2.6, 2.2, -1.8>, 0.25 pigment { rgb 1 } }",
+            // Sphere groups in a placed space, with inverse, intersection and an unplaced
+            // sphere in a group with a plane condition (not a sphere leaf); a scaled sphere.
+            "intersection { sphere { 0, 1.2 } sphere { x*0.8, 1 } inverse \
+             rotate <20, 30, 0> scale <1, 1.5, 0.7> translate <1, 1, 0> pigment { rgb 1 } }\n\
+             difference { sphere { 0, 1 } plane { y, 0.2 } sphere { y, 0.5 } \
+             translate <-1.5, 0.5, 1> pigment { rgb 1 } }\n\
+             merge { sphere { 0, 0.7 } sphere { x*0.6, 0.6 } translate <0, -1, -1> \
+             pigment { rgb 1 } }\n\
+             sphere { 0, 1 scale <0.5, 1, 2> translate <2, -1, 1> pigment { rgb 1 } }",
+        ];
+        for s in scenes {
+            check(&format!("{head}{s}\n"), 40_000);
+        }
+    }
+}
