@@ -12,7 +12,7 @@ use super::materials::Materials;
 use crate::accel;
 use crate::desc::{self, CsgOp, SceneDesc, Transform};
 use crate::render::csg::DIRECT_MAX;
-use crate::render::flat::{Flat, SphereLeaf};
+use crate::render::flat::{Flat, InsideTest, SphereLeaf};
 use crate::render::ray::Aabb;
 use crate::render::scene::{
     Condition, CsgGroup, Features, Geometry, GroupMember, PrimFlags, Primitive, Solid,
@@ -182,21 +182,23 @@ fn in_render(group: &Placement, s: &PlacedShape) -> PlacedShape {
 fn sphere_leaf(
     shape: &PlacedShape,
     unconstrained: bool,
-    flat: Option<&[(PlacedShape, bool)]>,
+    flat: Option<&[(InsideTest, bool)]>,
 ) -> Option<SphereLeaf> {
-    let plain_sphere = |s: &PlacedShape| match (&s.shape, &s.placement) {
-        (Shape::Sphere(s), None) => Some(s.prepared()),
-        _ => None,
+    let Shape::Sphere(sphere) = (shape.placement.is_none()).then_some(&shape.shape)? else {
+        return None;
     };
-    let sphere = plain_sphere(shape)?;
     let conditions = match flat {
         None if unconstrained => Vec::new(),
         None => return None,
         Some(list) => list
             .iter()
-            .map(|(s, want)| Some((plain_sphere(s)?, *want)))
+            .map(|(s, want)| match s {
+                InsideTest::Sphere(s) => Some((*s, *want)),
+                _ => None,
+            })
             .collect::<Option<Vec<_>>>()?,
     };
+    let sphere = sphere.prepared();
     Some(SphereLeaf { sphere, conditions })
 }
 
@@ -429,6 +431,14 @@ impl Lowerer<'_> {
                     .iter()
                     .all(|&(s, want)| self.flatten(s, want, &mut out))
                     .then_some(out)
+            });
+            let flat = flat.map(|list| {
+                let mut tests: Vec<(InsideTest, bool)> = list
+                    .iter()
+                    .map(|(s, want)| (InsideTest::new(s), *want))
+                    .collect();
+                tests.sort_by_key(|(t, _)| t.cost());
+                tests
             });
             let sphere = sphere_leaf(&p.shape, p.constraint.is_none(), flat.as_deref());
             let p = &mut self.geo.prims[i];

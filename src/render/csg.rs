@@ -254,7 +254,7 @@ impl Geometry {
     }
 
     /// The probe of group member `m` on `ray` (in the group's space), its conditions tested there.
-    #[inline]
+    #[inline(always)]
     fn member_probe(
         &self,
         m: &GroupMember,

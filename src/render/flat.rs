@@ -13,7 +13,7 @@ use glam::DVec3;
 use super::csg::{MAX_SKIPS, Nearest, RayKind, meets};
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
-use super::shapes::{PreparedSphere, Probe, Shape, plane_probe};
+use super::shapes::{BoxShape, Cone, PlacedShape, PreparedSphere, Probe, Shape, plane_probe};
 
 /// The prepared entries of [`Geometry::unbounded`] then [`Geometry::bounded`], in that order.
 #[derive(Debug, Clone, PartialEq)]
@@ -169,6 +169,64 @@ impl Geometry {
                     n.offer_item(self, *item, ray, tmin, kind);
                 }
             }
+        }
+    }
+}
+
+/// An inside test of a CSG condition (in a group's space) with the shape dispatch resolved and
+/// a sphere's squared radius prepared: the answer of [`PlacedShape::inside`], bit for bit.
+#[derive(Debug, Clone, PartialEq)]
+pub enum InsideTest {
+    Sphere(PreparedSphere),
+    Plane {
+        normal: DVec3,
+        distance: f64,
+    },
+    Box(BoxShape),
+    Cone(Cone),
+    /// Any other shape, or one with a placement.
+    Shape(PlacedShape),
+}
+
+impl InsideTest {
+    /// The test of `s`.
+    pub fn new(s: &PlacedShape) -> InsideTest {
+        if s.placement.is_some() {
+            return InsideTest::Shape(s.clone());
+        }
+        match &s.shape {
+            Shape::Sphere(sp) => InsideTest::Sphere(sp.prepared()),
+            Shape::Plane { normal, distance } => InsideTest::Plane {
+                normal: *normal,
+                distance: *distance,
+            },
+            Shape::Box(b) => InsideTest::Box(*b),
+            Shape::Cone(c) => InsideTest::Cone(*c),
+            _ => InsideTest::Shape(s.clone()),
+        }
+    }
+
+    /// A rough cost, for testing the cheap conditions of a conjunction first (the order of pure
+    /// tests joined by `and` does not change its answer).
+    pub fn cost(&self) -> u32 {
+        match self {
+            InsideTest::Sphere(_) | InsideTest::Plane { .. } => 0,
+            InsideTest::Box(_) => 1,
+            InsideTest::Cone(_) => 2,
+            InsideTest::Shape(_) => 3,
+        }
+    }
+
+    /// Whether `p` is inside (as [`Shape::inside`] answers, before any `inverse`).
+    #[inline(always)]
+    pub fn inside(&self, p: DVec3) -> bool {
+        match self {
+            InsideTest::Sphere(s) => s.inside(p),
+            // POV-Ray counts the plane itself (within 1e-10) as inside.
+            InsideTest::Plane { normal, distance } => normal.dot(p) - *distance < 1e-10,
+            InsideTest::Box(b) => b.inside(p),
+            InsideTest::Cone(c) => c.inside(p),
+            InsideTest::Shape(s) => s.inside(p),
         }
     }
 }

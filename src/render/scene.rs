@@ -82,7 +82,8 @@ pub struct GroupMember {
     pub constraint: Option<u32>,
     /// The same conditions as one list of shapes (in group space) the point must be inside
     /// (`true`) or outside, where they reduce to that (`None`: test `constraint`).
-    pub flat: Option<Vec<(PlacedShape, bool)>>,
+    /// Cheapest tests first.
+    pub flat: Option<Vec<(super::flat::InsideTest, bool)>>,
     /// A box in group space around every hit that can pass the conditions, slightly enlarged
     /// (`None`: unbounded): rays that miss it, or meet it only beyond the nearest hit so far, skip
     /// the leaf.
