@@ -178,7 +178,7 @@ fn in_render(group: &Placement, s: &PlacedShape) -> PlacedShape {
 }
 
 /// A group leaf as a [`SphereLeaf`]: a sphere with no placement, with no conditions
-/// (`unconstrained`) or conditions that are all inside tests of such spheres (`flat`).
+/// (`unconstrained`) or conditions that are one list of inside tests (`flat`).
 fn sphere_leaf(
     shape: &PlacedShape,
     unconstrained: bool,
@@ -187,19 +187,25 @@ fn sphere_leaf(
     let Shape::Sphere(sphere) = (shape.placement.is_none()).then_some(&shape.shape)? else {
         return None;
     };
-    let conditions = match flat {
-        None if unconstrained => Vec::new(),
+    let (mut spheres, mut others) = (Vec::new(), Vec::new());
+    match flat {
+        None if unconstrained => {}
         None => return None,
-        Some(list) => list
-            .iter()
-            .map(|(s, want)| match s {
-                InsideTest::Sphere(s) => Some((*s, *want)),
-                _ => None,
-            })
-            .collect::<Option<Vec<_>>>()?,
-    };
+        Some(list) => {
+            for (test, want) in list {
+                match test {
+                    InsideTest::Sphere(s) => spheres.push((*s, *want)),
+                    _ => others.push((test.clone(), *want)),
+                }
+            }
+        }
+    }
     let sphere = sphere.prepared();
-    Some(SphereLeaf { sphere, conditions })
+    Some(SphereLeaf {
+        sphere,
+        spheres,
+        others,
+    })
 }
 
 /// Whether `lower` bakes the shape of a leaf with this transform into render space (no placement).

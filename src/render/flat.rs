@@ -231,14 +231,17 @@ impl InsideTest {
     }
 }
 
-/// A CSG group leaf that is a sphere whose conditions are all inside tests of spheres, in the
-/// group's space with no placement: its two roots are computed once, and the walk along its hits
+/// A CSG group leaf that is a sphere with no placement in the group's space, whose conditions are
+/// one list of inside tests: its two roots are computed once, and the walk along its hits
 /// takes them from there instead of solving the sphere again from each rejected hit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SphereLeaf {
     pub sphere: PreparedSphere,
-    /// The point must be inside (`true`) or outside each sphere.
-    pub conditions: Vec<(PreparedSphere, bool)>,
+    /// The point must be inside (`true`) or outside each of these spheres (tested first, in a
+    /// loop of their own: through [`InsideTest`] the Whitted scene's shell cost 3% more)...
+    pub spheres: Vec<(PreparedSphere, bool)>,
+    /// ... and each of these shapes.
+    pub others: Vec<(InsideTest, bool)>,
 }
 
 impl SphereLeaf {
@@ -246,13 +249,30 @@ impl SphereLeaf {
     /// (the same candidates, each refined as a probe from the last rejected hit refines it).
     #[inline]
     pub fn probe(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
+        if self.others.is_empty() {
+            // The Whitted scene's shell: its loop alone, without the other list's (8 M more
+            // instructions at 240x180 with it, callgrind).
+            self.walk(ray, tmin, tmax, |p| {
+                self.spheres.iter().all(|(s, want)| s.inside(p) == *want)
+            })
+        } else {
+            self.walk(ray, tmin, tmax, |p| {
+                self.spheres.iter().all(|(s, want)| s.inside(p) == *want)
+                    && self.others.iter().all(|(s, want)| s.inside(p) == *want)
+            })
+        }
+    }
+
+    /// The walk of [`SphereLeaf::probe`], with `passes` the conditions at a point.
+    #[inline(always)]
+    fn walk(&self, ray: &Ray, tmin: f64, tmax: f64, passes: impl Fn(DVec3) -> bool) -> Option<f64> {
         let roots = self.sphere.roots(ray, ray.dir.length_squared())?;
         let mut t0 = tmin;
         for _ in 0..MAX_SKIPS {
             let t = roots.first_in(t0, tmax)?;
             let t = self.sphere.refined(ray, t, t0, tmax);
             let p = ray.at(t);
-            if self.conditions.iter().all(|(s, want)| s.inside(p) == *want) {
+            if passes(p) {
                 return Some(t);
             }
             if t.partial_cmp(&t0) != Some(std::cmp::Ordering::Greater) {
