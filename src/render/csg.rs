@@ -392,7 +392,7 @@ impl Geometry {
     /// [`Geometry::prim_occludes`] for an entry of [`Geometry::bounded`] or
     /// [`Geometry::unbounded`]: a shadow-casting primitive, or any shadow-casting leaf of a group.
     #[inline]
-    fn item_occludes(&self, item: u32, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+    pub(super) fn item_occludes(&self, item: u32, ray: &Ray, tmin: f64, tmax: f64) -> bool {
         if item & Geometry::GROUP == 0 {
             return !self.prims[item as usize].flags.no_shadow
                 && self.prim_occludes(item, ray, tmin, tmax);
@@ -461,6 +461,11 @@ impl Geometry {
 
     /// Whether any shadow-casting primitive is hit in `(tmin, tmax)`.
     pub fn any_shadow_hit(&self, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+        if let Some(flat) = &self.flat
+            && !crate::stats::enabled()
+        {
+            return self.any_shadow_hit_flat(flat, ray, tmin, tmax);
+        }
         for &i in &self.unbounded {
             if self.item_occludes(i, ray, tmin, tmax) {
                 return true;

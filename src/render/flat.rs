@@ -13,7 +13,9 @@ use glam::DVec3;
 use super::csg::{MAX_SKIPS, Nearest, RayKind, meets};
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
-use super::shapes::{BoxShape, Cone, PlacedShape, PreparedSphere, Probe, Shape, plane_probe};
+use super::shapes::{
+    BoxShape, Cone, PlacedShape, PreparedSphere, Probe, Shape, plane_occludes, plane_probe,
+};
 
 /// The prepared entries of [`Geometry::unbounded`] then [`Geometry::bounded`], in that order.
 #[derive(Debug, Clone, PartialEq)]
@@ -231,6 +233,38 @@ impl InsideTest {
     }
 }
 
+impl Geometry {
+    /// [`Geometry::any_shadow_hit`] over `flat`: the same answer.
+    #[inline(always)]
+    pub(super) fn any_shadow_hit_flat(&self, flat: &Flat, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+        let a = ray.dir.length_squared();
+        let mut inv_dir = None;
+        flat.items.iter().any(|item| match item {
+            FlatItem::Sphere { sphere, hidden, .. } => {
+                hidden & 4 == 0
+                    && sphere
+                        .roots(ray, a)
+                        .is_some_and(|r| r.first_in(tmin, tmax).is_some())
+            }
+            FlatItem::Plane {
+                normal,
+                distance,
+                hidden,
+                ..
+            } => hidden & 4 == 0 && plane_occludes(ray, tmin, tmax, *normal, *distance),
+            FlatItem::Item { item, bounds } => {
+                if bounds.is_some() {
+                    let inv = *inv_dir.get_or_insert_with(|| ray.dir.recip());
+                    if !meets(bounds, ray, inv, tmin, tmax) {
+                        return false;
+                    }
+                }
+                self.item_occludes(*item, ray, tmin, tmax)
+            }
+        })
+    }
+}
+
 /// A CSG group leaf that is a sphere with no placement in the group's space, whose conditions are
 /// one list of inside tests: its two roots are computed once, and the walk along its hits
 /// takes them from there instead of solving the sphere again from each rejected hit.
@@ -345,7 +379,8 @@ mod tests {
 
     /// Random rays from around and inside the objects, and rays leaving the surfaces they hit
     /// (as reflected and refracted rays do), for every ray kind: the prepared paths find the same
-    /// primitive, `t`, normal and error bound, bit for bit, as the generic ones.
+    /// primitive, `t`, normal and error bound, bit for bit, as the generic ones, and the same
+    /// shadow answer.
     fn check(src: &str, rays: usize) {
         let (fast, plain) = both(src);
         let kinds = [
@@ -374,6 +409,11 @@ mod tests {
                 _ => (1e-9, 1e7),
             };
             let ray = Ray::new(origin, dir);
+            assert_eq!(
+                fast.any_shadow_hit(&ray, tmin, tmax),
+                plain.any_shadow_hit(&ray, tmin, tmax),
+                "shadow {i}: {ray:?} ({tmin}, {tmax})"
+            );
             let want = plain.closest(&ray, tmin, tmax, kind);
             let got = fast.closest(&ray, tmin, tmax, kind);
             assert!(
@@ -385,6 +425,11 @@ mod tests {
             // A secondary ray from the hit point, in any direction.
             let from = Ray::new(ray.at(h.shape.t), g.point(1.0).normalize());
             let tmin = h.shape.error * 4.0;
+            assert_eq!(
+                fast.any_shadow_hit(&from, tmin, 5.0),
+                plain.any_shadow_hit(&from, tmin, 5.0),
+                "secondary shadow {i}: {from:?} {tmin}"
+            );
             let want = plain.closest(&from, tmin, 1e9, kind);
             let got = fast.closest(&from, tmin, 1e9, kind);
             assert!(
@@ -421,6 +466,12 @@ mod tests {
              merge { sphere { 0, 0.7 } sphere { x*0.6, 0.6 } translate <0, -1, -1> \
              pigment { rgb 1 } }\n\
              sphere { 0, 1 scale <0.5, 1, 2> translate <2, -1, 1> pigment { rgb 1 } }",
+            // The csg bench object (a sphere leaf with box and cylinder conditions), a torus.
+            "plane { y, -1 pigment { rgb 1 } }\n\
+             difference { intersection { box { -0.8, 0.8 } sphere { 0, 1.05 } } \
+             cylinder { -x*2, x*2, 0.4 } cylinder { -y*2, y*2, 0.4 } cylinder { -z*2, z*2, 0.4 } \
+             rotate <10, 20, 0> translate <0, 1, 0> pigment { rgb 1 } }\n\
+             torus { 1, 0.2 translate <2, 0, 2> pigment { rgb 1 } }",
         ];
         for s in scenes {
             check(&format!("{head}{s}\n"), 40_000);

@@ -151,6 +151,18 @@ pub fn plane_probe(ray: &Ray, tmin: f64, tmax: f64, normal: DVec3, distance: f64
     Some(if tr > tmin && tr < tmax { tr } else { t })
 }
 
+/// A plane's [`Shape::occludes`]: the unrefined hit in `(tmin, tmax)`, for a ray not parallel
+/// to the plane within POV-Ray's 1e-10.
+#[inline(always)]
+pub fn plane_occludes(ray: &Ray, tmin: f64, tmax: f64, normal: DVec3, distance: f64) -> bool {
+    let nd = normal.dot(ray.dir);
+    if nd.abs() < 1e-10 {
+        return false;
+    }
+    let t = (distance - normal.dot(ray.origin)) / nd;
+    t > tmin && t < tmax && t <= PLANE_MAX_DISTANCE
+}
+
 impl Shape {
     /// The nearest hit with `tmin < t < tmax`.
     // Inlined into the BVH leaf loop: the call chain leaf → prim_hit → PlacedShape → Shape moved a
@@ -229,14 +241,12 @@ impl Shape {
         match self {
             Shape::Sphere(s) => s.root_in(ray, tmin, tmax).is_some(),
             Shape::Plane { normal, distance } => {
-                let nd = normal.dot(ray.dir);
-                if nd.abs() < 1e-10 {
-                    return false;
-                }
-                let t = (distance - normal.dot(ray.origin)) / nd;
-                t > tmin && t < tmax && t <= PLANE_MAX_DISTANCE
+                plane_occludes(ray, tmin, tmax, *normal, *distance)
             }
             Shape::Mesh { mesh, .. } => mesh.occludes(ray, tmin, tmax),
+            // The probe finds the hit `intersect` finishes.
+            Shape::Box(b) => b.probe(ray, tmin, tmax).is_some(),
+            Shape::Cone(c) => c.probe(ray, tmin, tmax).is_some(),
             _ => self.intersect(ray, tmin, tmax).is_some(),
         }
     }
