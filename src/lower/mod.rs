@@ -81,6 +81,7 @@ pub fn lower(desc: &SceneDesc, options: &LowerOptions) -> (Option<Scene>, Diagno
     let geometry = objects::lower_objects(desc, options, &mut report, &mut mats, &mut features);
     mats.record_features(&mut features);
     features.fog = !env.fogs.is_empty();
+    let shadow_casters = crate::render::shadow_casters::ShadowCasters::new(&geometry);
     let scene = Scene {
         camera: env.camera,
         geometry,
@@ -93,6 +94,7 @@ pub fn lower(desc: &SceneDesc, options: &LowerOptions) -> (Option<Scene>, Diagno
         settings: env.settings,
         gamma: env.gamma,
         features,
+        shadow_casters,
     };
     let failed = report.diags.iter().any(|d| d.is_error());
     (if failed { None } else { Some(scene) }, report.diags)

@@ -381,7 +381,7 @@ impl Geometry {
     /// [`Geometry::prim_occludes`] for an entry of [`Geometry::bounded`] or
     /// [`Geometry::unbounded`]: a shadow-casting primitive, or any shadow-casting leaf of a group.
     #[inline]
-    fn item_occludes(&self, item: u32, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+    pub(crate) fn item_occludes(&self, item: u32, ray: &Ray, tmin: f64, tmax: f64) -> bool {
         if item & Geometry::GROUP == 0 {
             return !self.prims[item as usize].flags.no_shadow
                 && self.prim_occludes(item, ray, tmin, tmax);

@@ -17,6 +17,7 @@ pub mod ray;
 pub mod sampling;
 pub mod scene;
 pub mod shade;
+pub mod shadow_casters;
 pub mod shapes;
 pub mod sobol;
 pub mod texture;

@@ -297,4 +297,6 @@ pub struct Scene {
     pub settings: Settings,
     pub gamma: GammaMode,
     pub features: Features,
+    /// Boxes around the shadow casters, for shadow rays of scenes tested without the BVH.
+    pub shadow_casters: super::shadow_casters::ShadowCasters,
 }

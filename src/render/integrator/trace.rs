@@ -18,6 +18,7 @@ use crate::stats;
 
 mod corners;
 mod dispersion;
+mod one_layer;
 mod shadow_hits;
 use dispersion::Band;
 use shadow_hits::ShadowHits;
@@ -65,6 +66,9 @@ struct RayState<'s> {
 type Interiors = SmallVec<[u32; 8]>;
 /// Plain layers of a texture at a point, top first.
 type Layers<'a> = SmallVec<[(&'a PlainLayer, DVec3); 4]>;
+
+/// A reflecting layer's reflectivity, reflected-ray weight, normal and `1/exponent`.
+type Reflected = (DVec3, f64, DVec3, f64);
 
 /// The outcome of crossing a surface with an interior.
 struct Crossing {
@@ -300,6 +304,20 @@ impl<'a> Tracer<'a> {
     }
 
     fn shade(&self, ray: &Ray, hit: &Hit, st: &RayState) -> Color {
+        let (sf, back) = self.surface(ray, hit);
+        // Mesh triangles with a texture per corner blend three shaded textures (own file).
+        if self.scene.features.corner_textures
+            && let Some(c) = self.shade_corners(&sf, st, back)
+        {
+            return c;
+        }
+        let tex = self.texture_of(hit, back);
+        // A texture made of one texture map blends the shaded results of its entries.
+        self.shade_texture(tex, &sf, st)
+    }
+
+    /// The surface point a ray's hit shades, and whether the ray meets its back.
+    fn surface<'h>(&self, ray: &Ray, hit: &'h Hit) -> (Surface<'h>, bool) {
         let i = ray.dir;
         let p = ray.at(hit.shape.t);
         // Like POV-Ray, smooth shapes have only their interpolated normal: it decides the side too.
@@ -324,15 +342,7 @@ impl<'a> Tracer<'a> {
             maps: Vec::new(),
             uv,
         };
-        // Mesh triangles with a texture per corner blend three shaded textures (own file).
-        if self.scene.features.corner_textures
-            && let Some(c) = self.shade_corners(&sf, st, back)
-        {
-            return c;
-        }
-        let tex = self.texture_of(hit, back);
-        // A texture made of one texture map blends the shaded results of its entries.
-        self.shade_texture(tex, &sf, st)
+        (sf, back)
     }
 
     /// The hit's uv coordinates and the point its texture is evaluated at: `<u, v, 0>` for objects
@@ -378,7 +388,7 @@ impl<'a> Tracer<'a> {
         }
         // One plain layer (most textures) without the layer list.
         if let [Layer::Plain(pl)] = layers.as_slice() {
-            return self.shade_layers(&[(pl, sf.tp)], sf, st);
+            return self.shade_one_layer(pl, sf.tp, sf, st);
         }
         let mut plain = Layers::new();
         self.collect_layers(tex, sf.tp, &mut plain);
@@ -461,8 +471,7 @@ impl<'a> Tracer<'a> {
         let mut fil = DVec3::ONE;
         let mut trans = 1.0f64;
         let mut result = DVec3::ZERO;
-        // (reflectivity, ray weight, normal, 1/exponent) per reflecting layer.
-        let mut reflections: SmallVec<[(DVec3, f64, DVec3, f64); 2]> = SmallVec::new();
+        let mut reflections: SmallVec<[Reflected; 2]> = SmallVec::new();
 
         for &(layer, tp) in layers {
             if trans <= settings.adc_bailout {
@@ -586,6 +595,28 @@ impl<'a> Tracer<'a> {
         }
 
         let n = top_n.unwrap_or(sf.n);
+        self.transmit_and_reflect(sf, st, n, fil, trans, result, &reflections)
+    }
+
+    /// The rest of shading once the layers are lit: the transmitted (or refracted) ray through
+    /// the layers' filter `fil` (with `trans` its grey value), the reflected rays, and the
+    /// clean-up of the colour. `n` is the top layer's normal.
+    #[allow(clippy::too_many_arguments)]
+    fn transmit_and_reflect(
+        &self,
+        sf: &Surface,
+        st: &RayState,
+        n: DVec3,
+        fil: DVec3,
+        trans: f64,
+        mut result: DVec3,
+        reflections: &[Reflected],
+    ) -> Color {
+        let scene = self.scene;
+        let settings = &scene.settings;
+        let features = &scene.features;
+        let interior = scene.geometry.prims[sf.hit.prim as usize].interior;
+        let i = sf.i;
         let mut out_t = 0.0;
         let mut tir = false;
         if features.transparency && settings.quality.refractions && trans > settings.adc_bailout {
@@ -647,8 +678,7 @@ impl<'a> Tracer<'a> {
             }
         }
 
-        // By reference: moving the buffer into its iterator copied it (70 instructions a hit).
-        for &(r, w, nl, inv_exp) in &reflections {
+        for &(r, w, nl, inv_exp) in reflections {
             if tir && nl == n {
                 continue;
             }
@@ -734,17 +764,19 @@ impl<'a> Tracer<'a> {
         }
         let geo = &self.scene.geometry;
         if !self.scene.features.transparency {
-            return if geo.any_shadow_hit(&ray, tmin, tmax) {
-                DVec3::ZERO
+            let casters = &self.scene.shadow_casters;
+            let blocked = if casters.applies_to(geo) {
+                casters.any_hit(geo, &ray, tmin, tmax)
             } else {
-                DVec3::ONE
+                geo.any_shadow_hit(&ray, tmin, tmax)
             };
+            return if blocked { DVec3::ZERO } else { DVec3::ONE };
         }
         let mut filter = DVec3::ONE;
         let mut t0 = tmin;
         let mut entered: SmallVec<[(u32, f64); 8]> = SmallVec::new();
         let mut layers = Layers::new();
-        let mut hits = ShadowHits::new(geo);
+        let mut hits = ShadowHits::new(geo, &self.scene.shadow_casters);
         hits.start(&ray, t0, tmax);
         for _ in 0..MAX_SHADOW_SURFACES {
             let Some(hit) = hits.next(&ray, t0, tmax) else {

@@ -15,6 +15,7 @@ use smallvec::SmallVec;
 use crate::render::csg::{DIRECT_MAX, Hit, RayKind};
 use crate::render::ray::Ray;
 use crate::render::scene::{Geometry, GroupMember};
+use crate::render::shadow_casters::{ShadowCasters, meets};
 use crate::render::shapes::{Probe, ShapeHit};
 
 /// The most primitives the walk keeps candidates for (beyond it, a query per step).
@@ -62,6 +63,8 @@ pub(super) struct Candidate {
 /// [`ShadowHits::start`] (returning it moved a kilobyte of candidates, 120 instructions a ray).
 pub(super) struct ShadowHits<'g> {
     geo: &'g Geometry,
+    /// Boxes around the leaves, when they were made for `geo`.
+    casters: Option<&'g ShadowCasters>,
     /// Whether every primitive is a candidate (else a nearest-hit query through the BVH per step).
     direct: bool,
     candidates: SmallVec<[Candidate; 6]>,
@@ -70,7 +73,7 @@ pub(super) struct ShadowHits<'g> {
 impl<'g> ShadowHits<'g> {
     /// An empty walk over `geo`.
     #[inline]
-    pub(super) fn new(geo: &'g Geometry) -> ShadowHits<'g> {
+    pub(super) fn new(geo: &'g Geometry, casters: &'g ShadowCasters) -> ShadowHits<'g> {
         // A CSG group stands for its leaves, which the walk probes one by one as primitives
         // (each keeps its render-space shape and conditions): worth it only while they are few.
         let direct = geo.bounded.len() <= DIRECT_MAX
@@ -83,6 +86,7 @@ impl<'g> ShadowHits<'g> {
                 <= CANDIDATES_MAX;
         ShadowHits {
             geo,
+            casters: casters.applies_to(geo).then_some(casters),
             direct,
             candidates: SmallVec::new(),
         }
@@ -124,6 +128,27 @@ impl<'g> ShadowHits<'g> {
             return;
         }
         let geo = self.geo;
+        if let Some(casters) = self.casters {
+            // The same leaves in the same order, without those whose box the segment misses
+            // (they have no hit in it).
+            let inv_dir = ray.dir.recip();
+            for leaf in &casters.leaves {
+                if !meets(&leaf.bounds, ray, inv_dir, tmin, tmax) {
+                    continue;
+                }
+                let mut full = ShapeHit::default();
+                let next = Self::probe(geo, leaf.prim, leaf.member, ray, tmin, tmax, &mut full);
+                if next.is_some() {
+                    self.candidates.push(Candidate {
+                        prim: leaf.prim,
+                        member: leaf.member,
+                        next,
+                        full,
+                    });
+                }
+            }
+            return;
+        }
         for &item in geo.unbounded.iter().chain(&geo.bounded) {
             let leaves = Self::leaves(geo, item);
             for k in 0..leaves.len() {
@@ -223,13 +248,14 @@ mod tests {
     }
 
     fn walk_matches_queries(src: &str) {
-        let geo = scene(src).geometry;
+        let scene = scene(src);
+        let geo = &scene.geometry;
         assert!(
             geo.bounded.len() <= DIRECT_MAX,
             "the scene is tested without the BVH"
         );
         assert!(
-            ShadowHits::new(&geo).direct,
+            ShadowHits::new(geo, &scene.shadow_casters).direct,
             "the walk keeps a candidate per primitive"
         );
         let mut surfaces = 0;
@@ -247,7 +273,7 @@ mod tests {
             };
             let ray = Ray::new(origin, dir);
             let (tmin, tmax) = (1e-9, 20.0);
-            let mut hits = ShadowHits::new(&geo);
+            let mut hits = ShadowHits::new(geo, &scene.shadow_casters);
             hits.start(&ray, tmin, tmax);
             let mut t0 = tmin;
             for _ in 0..64 {

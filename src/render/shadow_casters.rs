@@ -1,0 +1,211 @@
+//! Render-space boxes around the shadow casters of scenes tested without the BVH, so that a
+//! shadow segment skips the objects whose box it misses before any shape test.
+//!
+//! Without the BVH (at most [`DIRECT_MAX`] bounded objects) a shadow query tested every object,
+//! and a box, a cylinder or a rotated object costs a ray transform and a full intersection even
+//! when the segment passes far from it. Every hit of an object lies inside its shape's bounds,
+//! padded here far beyond the rounding of a hit point, so skipping an object whose box the segment
+//! misses changes no answer.
+//!
+//! What we measured (callgrind, the focal-blur scene of `bench-sampling`: a plane, two spheres, a
+//! rotated box and a cylinder): a shadow query cost about 1,000 instructions.
+
+use glam::DVec3;
+
+use super::csg::DIRECT_MAX;
+use super::ray::{Aabb, Ray};
+use super::scene::Geometry;
+
+/// The shadow casters of a scene tested without the BVH (empty for other scenes).
+#[derive(Debug, Clone, Default)]
+pub struct ShadowCasters {
+    /// How many primitives the geometry had when the list was made (a list made for other
+    /// geometry is not used).
+    prims: usize,
+    /// Whether the list stands for the scene (a scene tested without the BVH).
+    direct: bool,
+    /// The entries of [`Geometry::unbounded`] and [`Geometry::bounded`], in that order, with a box
+    /// around their hits (`None`: unbounded); primitives that cast no shadow are left out.
+    pub items: Vec<(u32, Option<Aabb>)>,
+    /// The same objects leaf by leaf for the filtered-shadow walk, in scene order: primitive,
+    /// its group and place there (leaves of CSG groups), box around its hits.
+    pub leaves: Vec<CasterLeaf>,
+}
+
+/// One shadow-casting leaf.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CasterLeaf {
+    pub prim: u32,
+    pub member: Option<(u32, u32)>,
+    pub bounds: Option<Aabb>,
+}
+
+impl ShadowCasters {
+    /// The casters of `geo` (an empty list when the scene is tested through the BVH).
+    pub fn new(geo: &Geometry) -> ShadowCasters {
+        let mut out = ShadowCasters {
+            prims: geo.prims.len(),
+            ..ShadowCasters::default()
+        };
+        if geo.bounded.len() > DIRECT_MAX {
+            return out;
+        }
+        out.direct = true;
+        let leaf_box = |prim: u32| geo.prims[prim as usize].shape.bounds().and_then(padded);
+        for &item in geo.unbounded.iter().chain(&geo.bounded) {
+            if item & Geometry::GROUP == 0 {
+                if geo.prims[item as usize].flags.no_shadow {
+                    continue;
+                }
+                let bounds = leaf_box(item);
+                out.items.push((item, bounds));
+                out.leaves.push(CasterLeaf {
+                    prim: item,
+                    member: None,
+                    bounds,
+                });
+                continue;
+            }
+            let g = item & !Geometry::GROUP;
+            let group = &geo.groups[g as usize];
+            let mut union: Option<Option<Aabb>> = None;
+            for (k, m) in group.members.iter().enumerate() {
+                if geo.prims[m.prim as usize].flags.no_shadow {
+                    continue;
+                }
+                let bounds = leaf_box(m.prim);
+                union = Some(match (union, bounds) {
+                    (None, b) => b,
+                    (Some(Some(a)), Some(b)) => Some(a.union(b)),
+                    _ => None,
+                });
+                out.leaves.push(CasterLeaf {
+                    prim: m.prim,
+                    member: Some((g, k as u32)),
+                    bounds,
+                });
+            }
+            if let Some(bounds) = union {
+                out.items.push((item, bounds));
+            }
+        }
+        out
+    }
+
+    /// Whether this list stands for `geo`'s shadow casters.
+    #[inline]
+    pub fn applies_to(&self, geo: &Geometry) -> bool {
+        self.direct && self.prims == geo.prims.len()
+    }
+
+    /// Whether some shadow caster has a hit in `(tmin, tmax)` along `ray` (the answer of
+    /// [`Geometry::any_shadow_hit`]); the list must apply to `geo`.
+    #[inline]
+    pub fn any_hit(&self, geo: &Geometry, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+        let inv_dir = ray.dir.recip();
+        self.items.iter().any(|(item, bounds)| {
+            meets(bounds, ray, inv_dir, tmin, tmax) && geo.item_occludes(*item, ray, tmin, tmax)
+        })
+    }
+}
+
+/// The box enlarged far beyond the rounding of hit points in it (as CSG group boxes are);
+/// `None` for infinite boxes.
+fn padded(b: Aabb) -> Option<Aabb> {
+    if !b.is_finite() {
+        return None;
+    }
+    let pad = 1e-7 * (1.0 + b.min.abs().max(b.max.abs()).max_element());
+    Some(Aabb::new(
+        b.min - DVec3::splat(pad),
+        b.max + DVec3::splat(pad),
+    ))
+}
+
+/// Whether the segment `(tmin, tmax)` of `ray` meets the box (`None`: always).
+#[inline]
+pub fn meets(bounds: &Option<Aabb>, ray: &Ray, inv_dir: DVec3, tmin: f64, tmax: f64) -> bool {
+    let Some(b) = bounds else {
+        return true;
+    };
+    let lo = (b.min - ray.origin) * inv_dir;
+    let hi = (b.max - ray.origin) * inv_dir;
+    // A NaN (0·inf: a ray in a slab's plane) is dropped by `f64::min`/`max`; such a ray lies in a
+    // face plane of the padded box, outside the geometry, so rejecting it is safe.
+    let near = lo.min(hi).max_element().max(tmin);
+    let far = lo.max(hi).min_element().min(tmax);
+    near <= far
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec3;
+
+    use super::ShadowCasters;
+    use crate::lower::LowerOptions;
+    use crate::render::ray::Ray;
+
+    /// The boxed query answers as [`Geometry::any_shadow_hit`](crate::render::scene::Geometry)
+    /// on random segments, some from surfaces and many grazing the objects.
+    #[test]
+    fn same_answers_as_the_plain_query() {
+        let scene = crate::render::tests::from_text(
+            "camera { location <0, 2, -6> look_at 0 }
+             plane { y, 0 pigment { color rgb 1 } }
+             sphere { <-1.3, 0.8, -0.6>, 0.8 pigment { color rgb 1 } }
+             box { <-0.3, 0, -2.2>, <0.3, 1.6, -1.6> rotate y*30 pigment { color rgb 1 } }
+             cylinder { <2.6, 0, -1.8>, <2.6, 2.2, -1.8>, 0.25 pigment { color rgb 1 } }
+             difference { sphere { 0, 0.9 } sphere { 0, 0.84 } translate <1, 1, 1> scale <1, 2, 1>
+                          pigment { color rgb 1 } }
+             sphere { <0, 3, 0>, 0.5 pigment { color rgb 1 } no_shadow }",
+            &LowerOptions::default(),
+        );
+        let geo = &scene.geometry;
+        let casters = ShadowCasters::new(geo);
+        assert!(
+            casters.applies_to(geo),
+            "the scene is tested without the BVH"
+        );
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let (mut blocked, mut clear) = (0, 0);
+        for k in 0..20000 {
+            let origin = DVec3::new(next() * 3.0, next() * 2.0 + 1.5, next() * 3.0);
+            // Every fourth ray aims at a point on an object's box, to graze its edges.
+            let target = if k % 4 == 0 {
+                DVec3::new(
+                    2.6 + 0.25 * next().signum(),
+                    next() + 1.1,
+                    -1.8 + 0.25 * next(),
+                )
+            } else {
+                DVec3::new(next() * 4.0, next() * 3.0 + 1.0, next() * 4.0)
+            };
+            let Some(dir) = (target - origin).try_normalize() else {
+                continue;
+            };
+            let ray = Ray::new(origin, dir);
+            let (tmin, tmax) = (1e-6, (target - origin).length() * (1.0 + next() * 0.1));
+            let plain = geo.any_shadow_hit(&ray, tmin, tmax);
+            assert_eq!(
+                casters.any_hit(geo, &ray, tmin, tmax),
+                plain,
+                "{ray:?} to {tmax}"
+            );
+            if plain {
+                blocked += 1;
+            } else {
+                clear += 1;
+            }
+        }
+        assert!(
+            blocked > 3000 && clear > 3000,
+            "{blocked} blocked, {clear} clear"
+        );
+    }
+}
