@@ -52,7 +52,31 @@ pub struct LightSample {
 impl Light {
     /// Direction, distance and attenuated colour at `p` (before shadows); `None` when no light arrives.
     /// For an area light this is the light as seen at its centre.
+    #[inline]
     pub fn sample(&self, p: DVec3) -> Option<LightSample> {
+        // A point light without fade (most lights): its attenuation is exactly 1, so its colour
+        // arrives unchanged (the general code multiplies by 1.0: the same numbers).
+        if self.parallel.is_none()
+            && matches!(self.kind, LightKind::Point)
+            && !(self.fade_power > 0.0 && self.fade_distance != 0.0)
+        {
+            let to_light = self.location - p;
+            let d = to_light.length();
+            if d.is_nan() || d <= 0.0 || self.color.abs().max_element() < 1e-10 {
+                return None;
+            }
+            return Some(LightSample {
+                dir: to_light / d,
+                distance: d,
+                color: self.color,
+            });
+        }
+        self.sample_attenuated(p)
+    }
+
+    /// [`Light::sample`] for spot, cylinder, parallel and fading lights.
+    #[inline(never)]
+    fn sample_attenuated(&self, p: DVec3) -> Option<LightSample> {
         let to_light = self.location - p;
         let (dir, distance) = match (self.parallel, self.kind) {
             (Some(d), _) | (None, LightKind::Cylinder { axis: d, .. }) => {

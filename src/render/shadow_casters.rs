@@ -157,7 +157,7 @@ mod tests {
              cylinder { <2.6, 0, -1.8>, <2.6, 2.2, -1.8>, 0.25 pigment { color rgb 1 } }
              difference { sphere { 0, 0.9 } sphere { 0, 0.84 } translate <1, 1, 1> scale <1, 2, 1>
                           pigment { color rgb 1 } }
-             sphere { <0, 3, 0>, 0.5 pigment { color rgb 1 } no_shadow }",
+             plane { x, 1.5 pigment { color rgb 1 } no_shadow }",
             &LowerOptions::default(),
         );
         let geo = &scene.geometry;

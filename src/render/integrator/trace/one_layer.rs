@@ -10,7 +10,6 @@
 //! state buffer (initialised for every hit, read and written back per light and layer).
 
 use glam::DVec3;
-use smallvec::SmallVec;
 
 use super::{LightTerm, RayState, Reflected, Surface, Tracer};
 use crate::color::{Color, gray};
@@ -44,7 +43,7 @@ impl Tracer<'_> {
         let fin = &scene.finishes[layer.finish as usize];
         let rgb = c.rgb_vec();
 
-        let mut reflections: SmallVec<[Reflected; 2]> = SmallVec::new();
+        let mut reflection: Option<Reflected> = None;
         let mut r_l = DVec3::ZERO;
         if features.reflection && settings.quality.reflections && fin.reflection.is_active() {
             let cos_view = -i.dot(n);
@@ -56,12 +55,23 @@ impl Tracer<'_> {
             r_l = shade::reflectivity(&fin.reflection, cos_view, eta, rgb);
             if r_l != DVec3::ZERO {
                 // The layer list weighs this by the transmission above the layer: 1 here.
-                reflections.push((r_l, st.weight * 1.0, n, fin.reflection.inv_exponent));
+                reflection = Some((r_l, st.weight * 1.0, n, fin.reflection.inv_exponent));
             }
         }
 
         let att = shade::opacity(rgb, c.f, c.t, settings.legacy);
         let mut local = rgb * fin.ambient * settings.ambient_light * att + rgb * fin.emission * att;
+        // One term for all lights (built per light, it cost about 30 instructions a light).
+        let mut term = LightTerm {
+            fin,
+            att,
+            rgb,
+            p,
+            i,
+            n,
+            light: 0,
+            shadowless: false,
+        };
         for (j, light) in scene.lights.iter().enumerate() {
             let full_area = match &light.area {
                 Some(a) if a.full_area && settings.quality.area_lights => Some(&**a),
@@ -94,16 +104,8 @@ impl Tracer<'_> {
             if lc == DVec3::ZERO {
                 continue;
             }
-            let term = LightTerm {
-                fin,
-                att,
-                rgb,
-                p,
-                i,
-                n,
-                light: j,
-                shadowless: light.shadowless,
-            };
+            term.light = j;
+            term.shadowless = light.shadowless;
             match full_area {
                 None => term.add(&mut local, sample.dir, lc, cos, backside),
                 Some(_) => {
@@ -128,7 +130,7 @@ impl Tracer<'_> {
             fil *= (DVec3::ONE - r_l).min(DVec3::ONE);
         }
         let trans = gray(fil).abs().min(1.0);
-        self.transmit_and_reflect(sf, st, n, fil, trans, result, &reflections)
+        self.transmit_and_reflect(sf, st, n, fil, trans, result, reflection.as_slice())
     }
 }
 
@@ -210,7 +212,7 @@ mod tests {
                       finish { phong 0.8 reflection { 0.1, 0.7 fresnel } conserve_energy }
                       interior { ior 1.4 } }
              box { <-0.3, 0, -2.2>, <0.3, 1.6, -1.6> rotate y*30 pigment { color rgbt <0.9, 0.8, 0.3, 0.3> }
-                   finish { diffuse 0.6 diffuse_back 0.3 brilliance 2 } double_illuminate }
+                   finish { diffuse 0.6, 0.3 brilliance 2 } double_illuminate }
              cylinder { <2.6, 0, -1.8>, <2.6, 2.2, -1.8>, 0.25 pigment { bozo scale 0.2 }
                         normal { bumps 0.5 scale 0.1 } finish { ambient 0.3 emission 0.1 } }",
         );
