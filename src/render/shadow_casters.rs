@@ -22,8 +22,12 @@ pub struct ShadowCasters {
     /// How many primitives the geometry had when the list was made (a list made for other
     /// geometry is not used).
     prims: usize,
+
     /// Whether the list stands for the scene (a scene tested without the BVH).
     direct: bool,
+    /// How many leaves the entries have, shadow casters or not (primitives, and the leaves of
+    /// CSG groups).
+    pub all_leaves: usize,
     /// The entries of [`Geometry::unbounded`] and [`Geometry::bounded`], in that order, with a box
     /// around their hits (`None`: unbounded); primitives that cast no shadow are left out.
     pub items: Vec<(u32, Option<Aabb>)>,
@@ -51,6 +55,18 @@ impl ShadowCasters {
             return out;
         }
         out.direct = true;
+        out.all_leaves = geo
+            .unbounded
+            .iter()
+            .chain(&geo.bounded)
+            .map(|&item| {
+                if item & Geometry::GROUP == 0 {
+                    1
+                } else {
+                    geo.groups[(item & !Geometry::GROUP) as usize].members.len()
+                }
+            })
+            .sum();
         let leaf_box = |prim: u32| geo.prims[prim as usize].shape.bounds().and_then(padded);
         for &item in geo.unbounded.iter().chain(&geo.bounded) {
             if item & Geometry::GROUP == 0 {
