@@ -8,7 +8,7 @@
 //! misses changes no answer.
 //!
 //! What we measured (callgrind, the focal-blur scene of `bench-sampling`: a plane, two spheres, a
-//! rotated box and a cylinder): a shadow query cost about 1,000 instructions.
+//! rotated box and a cylinder): a shadow query cost about 1,020 instructions, 370 with the boxes.
 
 use glam::DVec3;
 

@@ -5,9 +5,10 @@
 //! shadow traced on the spot, with no per-light state kept for the layers below; the filter
 //! starts at one. A test renders scenes both ways and compares the colours bit for bit.
 //!
-//! What we measured (callgrind, focal-blur scene of `bench-sampling`): shading a hit without its
-//! shadow ray cost about 1,000 instructions through the layer list, most of it the per-light
-//! state buffer (initialised for every hit, read and written back per light and layer).
+//! What we measured (callgrind, focal-blur scene of `bench-sampling`, 17,112 hits): shading a hit
+//! without its shadow ray cost about 1,000 instructions through the layer list; this path saves
+//! about 135 of them (the per-light state buffer, initialised for every hit and read and written
+//! back per light), one light term per hit instead of one per light about 30 more a light.
 
 use glam::DVec3;
 
