@@ -182,11 +182,13 @@ impl BoxRay {
         let mut inv32 = [0.0f32; 3];
         let mut near_plane = [0usize; 3];
         let mut far_plane = [0usize; 3];
+        let mut fused = true;
         for axis in 0..3 {
             let (o, inv, neg) = (org[axis], self.inv[axis], self.neg[axis]);
             let a = inv.abs();
-            fast &= o.abs() <= FAST_ORIGIN_MAX
-                && (a == f64::INFINITY || (FAST_INV_MIN..=FAST_INV_MAX).contains(&a));
+            let finite = (FAST_INV_MIN..=FAST_INV_MAX).contains(&a);
+            fast &= o.abs() <= FAST_ORIGIN_MAX && (a == f64::INFINITY || finite);
+            fused &= finite && (o * inv).abs() <= FAST_ORIGIN_MAX;
             // Near distances must not come out larger than exact, far ones not smaller: the origin
             // is rounded towards the near plane for the one and away from the far plane for the
             // other (for either sign of the direction), the rest of the error is relative.
@@ -205,6 +207,7 @@ impl BoxRay {
             near_plane,
             far_plane,
             fast,
+            fused: fast && fused,
         }
     }
 }
@@ -224,6 +227,9 @@ pub(crate) struct FrameRay {
     far_plane: [usize; 3],
     /// Whether the f32 test is safe for this ray.
     fast: bool,
+    /// Whether the fused f32 test ([`Fused`]) is: `fast`, no direction component is zero, and
+    /// no `origin · inverse` product exceeds 10³⁰.
+    fused: bool,
 }
 
 /// The f32 bound for box entry distances standing for the f64 `t_max`: rounded up, with room for
@@ -505,6 +511,10 @@ impl Bvh {
         }
         #[cfg(target_arch = "x86_64")]
         if path == Path::Dispatch && has_avx2() {
+            if ray.fused && has_fma() {
+                // SAFETY: the CPU has AVX2 and FMA.
+                return unsafe { closest_fused(nodes, root, ray, t_min, t_max, leaf) };
+            }
             // SAFETY: the CPU has AVX2.
             return unsafe { closest_avx2(nodes, root, ray, t_min, t_max, leaf) };
         }
@@ -530,6 +540,10 @@ impl Bvh {
         }
         #[cfg(target_arch = "x86_64")]
         if has_avx2() {
+            if ray.fused && has_fma() {
+                // SAFETY: the CPU has AVX2 and FMA.
+                return unsafe { any_fused(nodes, root, ray, t_min, t_max, leaf) };
+            }
             // SAFETY: the CPU has AVX2.
             return unsafe { any_avx2(nodes, root, ray, t_min, t_max, leaf) };
         }
@@ -575,6 +589,13 @@ enum Path {
 #[inline(always)]
 fn has_avx2() -> bool {
     std::arch::is_x86_feature_detected!("avx2")
+}
+
+/// Whether the CPU has FMA (for [`Fused`]).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn has_fma() -> bool {
+    std::arch::is_x86_feature_detected!("fma")
 }
 
 /// Emits the wide subtree for `node` (pre-order, so a parent precedes its children) and returns
@@ -861,6 +882,170 @@ unsafe fn slab_avx2(node: &Node8, ray: &Avx2Ray, t_max32: f32) -> ([f32; WIDTH],
     (out, _mm256_movemask_ps(hit) as u32)
 }
 
+/// The f32 slab test with one fused multiply-add per plane, `t = plane · inv + c` (AVX2 and
+/// FMA): a shorter dependency chain per node than [`Avx2`]'s subtract, multiply and final
+/// widening, which matters because traversal is one long chain of node loads and tests. Only
+/// for `fused` rays: every inverse direction component finite with 10⁻³⁰ ≤ |inv| ≤ 10³⁰,
+/// |origin| ≤ 10³⁰ and |origin · inv| ≤ 10³⁰ (so `c` is a finite f32 and no operation
+/// can produce a NaN: the planes are finite or, in empty slots, ±∞).
+///
+/// Why it is conservative (no box the ray crosses within `(t_min, t_max)` is dropped). Let
+/// `o` be the framed origin (its own rounding is covered by the box padding and a relative
+/// 2⁻⁵³ in `T`, see [`ROBUST_FAR`], far inside the margin below), `d` the direction, and on
+/// one axis `T = (p − o)/d` the exact distance to plane `p` (an f32). Write u = 2⁻²⁴.
+/// * `inv` is the f32 rounding of the f64 reciprocal: `inv = (1/d)(1 + δ)`, |δ| ≤ 1.01·u.
+/// * Near planes: `c_n ≤ −o·inv − 2⁻¹⁴¹` ([`fused_constants`]), so the fused sum's exact value
+///   is below `X_n = (p − o)·inv = T(1 + δ)` by at least 2⁻¹⁴¹; its one rounding adds at most
+///   u·|X_n|, or 2⁻¹⁵⁰ for a subnormal result. So `tn ≤ T(1 + 2.03u)` for T ≥ 0, and
+///   `tn < 0` for T < 0.
+/// * Far planes use `inv_f`, of the sign of `inv` and magnitude at least |inv|·[`FUSED_FAR`]
+///   (= 1 + 2⁻¹⁹), and `c_f ≥ −o·inv_f + 2⁻¹⁴¹`: by the same argument
+///   `tf ≥ T(1 + δ)(1 + 2⁻¹⁹)(1 − u) ≥ T(1 + 2⁻¹⁹ − 2.03u)` and `tf > 0` for T ≥ 0.
+/// * A box crossed at some `t` in `(t_min, t_max)` has `T_n ≤ t ≤ T_f` for the near plane
+///   of every axis and the far plane of every axis, so `T_f > t_min ≥ 0`. If `T_n ≥ 0`:
+///   `tn ≤ T_n(1 + 2.03u) ≤ T_f(1 + 2.03u) ≤ tf`, because 2⁻¹⁹ = 32u > 4.06u; if `T_n < 0`,
+///   `tn < 0 ≤ tf`. `t_min`'s f32 form is at most `t_min`, and [`box_t_max`] rounds `t_max`
+///   up by more than 2.03u, so the comparisons with them keep the box too. Overflow rounds towards ±∞ monotonically and keeps every inequality.
+#[cfg(target_arch = "x86_64")]
+struct Fused;
+
+/// The far-plane factor of [`Fused`].
+const FUSED_FAR: f64 = 1.0 + 1.0 / (1u64 << 19) as f64;
+
+/// Per-ray data of the [`Fused`] test, on each axis: the inverse for near and for far planes
+/// and the matching constants `c`.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+struct FusedRay {
+    inv: [std::arch::x86_64::__m256; 3],
+    inv_far: [std::arch::x86_64::__m256; 3],
+    c_near: [std::arch::x86_64::__m256; 3],
+    c_far: [std::arch::x86_64::__m256; 3],
+    near_plane: [usize; 3],
+    far_plane: [usize; 3],
+    t_min: std::arch::x86_64::__m256,
+}
+
+/// Relative margin of [`Fused`]'s per-ray constants: a few f32 roundings (2⁻²⁴ each) and far
+/// more than the f64 ones.
+const FUSED_MARGIN: f64 = 1.0 / (1u64 << 22) as f64;
+/// Absolute margin of [`Fused`]'s constants, 2⁻¹⁴⁰: more than a subnormal f32 rounding (2⁻¹⁵⁰).
+const FUSED_TINY: f64 = f64::from_bits((1023 - 140) << 52);
+
+/// `(c_n, c_f)` with `c_n ≤ −o·i_n − 2⁻¹⁴¹` and `c_f ≥ −o·i_f + 2⁻¹⁴¹`, without branches: the f64
+/// products (relative error 2⁻⁵³) pushed outward by [`FUSED_MARGIN`] and [`FUSED_TINY`] before
+/// their rounding to f32 (relative error 2⁻²⁴, absolute 2⁻¹⁵⁰ when subnormal). In space this
+/// moves the origin by about 2⁻²²·|o| on each axis, which costs nothing measurable in culling.
+#[inline(always)]
+fn fused_constants(o: f64, i_n: f32, i_f: f32) -> (f32, f32) {
+    let p = o * f64::from(i_n);
+    let q = o * f64::from(i_f);
+    (
+        (-p - p.abs() * FUSED_MARGIN - FUSED_TINY) as f32,
+        (-q + q.abs() * FUSED_MARGIN + FUSED_TINY) as f32,
+    )
+}
+
+#[cfg(target_arch = "x86_64")]
+impl SlabTest for Fused {
+    type Ray = FusedRay;
+
+    #[inline(always)]
+    fn prepare(ray: &FrameRay, t_min: f64) -> FusedRay {
+        use std::arch::x86_64::_mm256_set1_ps as splat;
+        let mut inv = [0.0f32; 3];
+        let mut inv_far = [0.0f32; 3];
+        let mut c_near = [0.0f32; 3];
+        let mut c_far = [0.0f32; 3];
+        for axis in 0..3 {
+            let i = ray.inv[axis] as f32;
+            // Magnitude at least |i|·(1 + 2⁻¹⁹): 2⁻¹⁸ more than the f64 inverse, less two f32
+            // roundings of 2⁻²⁴.
+            let f = (ray.inv[axis] * (2.0 * FUSED_FAR - 1.0)) as f32;
+            inv[axis] = i;
+            inv_far[axis] = f;
+            (c_near[axis], c_far[axis]) = fused_constants(ray.org[axis], i, f);
+        }
+        // SAFETY: only instantiated inside functions compiled for (and called with) AVX2.
+        unsafe {
+            FusedRay {
+                inv: inv.map(|x| splat(x)),
+                inv_far: inv_far.map(|x| splat(x)),
+                c_near: c_near.map(|x| splat(x)),
+                c_far: c_far.map(|x| splat(x)),
+                near_plane: ray.near_plane,
+                far_plane: ray.far_plane,
+                // At most t_min (t_min ≥ 0), without a branch.
+                t_min: splat((t_min * (1.0 - FUSED_MARGIN) - FUSED_TINY) as f32),
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn test(node: &Node8, ray: &FusedRay, t_max32: f32) -> ([f32; WIDTH], u32) {
+        // SAFETY: only instantiated inside functions compiled for (and called with) AVX2 and FMA.
+        unsafe { slab_fused(node, ray, t_max32) }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn slab_fused(node: &Node8, ray: &FusedRay, t_max32: f32) -> ([f32; WIDTH], u32) {
+    use std::arch::x86_64::*;
+    // SAFETY: each plane is 32 aligned readable bytes (Node8 is 32-byte aligned).
+    let plane = |k: usize| unsafe { _mm256_load_ps(node.planes[k].as_ptr()) };
+    let t = |axis: usize| {
+        (
+            _mm256_fmadd_ps(plane(ray.near_plane[axis]), ray.inv[axis], ray.c_near[axis]),
+            _mm256_fmadd_ps(
+                plane(ray.far_plane[axis]),
+                ray.inv_far[axis],
+                ray.c_far[axis],
+            ),
+        )
+    };
+    let ((nx, fx), (ny, fy), (nz, fz)) = (t(0), t(1), t(2));
+    // No NaN can occur (see Fused), so the order of the operands does not matter; pairs keep
+    // the chain short.
+    let near = _mm256_max_ps(_mm256_max_ps(nx, ny), _mm256_max_ps(nz, ray.t_min));
+    let far = _mm256_min_ps(
+        _mm256_min_ps(fx, fy),
+        _mm256_min_ps(fz, _mm256_set1_ps(t_max32)),
+    );
+    let hit = _mm256_cmp_ps::<_CMP_LE_OQ>(near, far);
+    let mut out = [0.0; WIDTH];
+    // SAFETY: out is 32 writable bytes.
+    unsafe { _mm256_storeu_ps(out.as_mut_ptr(), near) };
+    (out, _mm256_movemask_ps(hit) as u32)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn closest_fused<F: ClosestLeaf>(
+    nodes: &[Node8],
+    root: u32,
+    ray: &FrameRay,
+    t_min: f64,
+    t_max: f64,
+    leaf: F,
+) {
+    closest_impl::<Fused, F>(nodes, root, ray, t_min, t_max, leaf)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn any_fused<F: AnyLeaf>(
+    nodes: &[Node8],
+    root: u32,
+    ray: &FrameRay,
+    t_min: f64,
+    t_max: f64,
+    leaf: F,
+) -> bool {
+    any_impl::<Fused, F>(nodes, root, ray, t_min, t_max, leaf)
+}
+
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn closest_avx2<F: ClosestLeaf>(
@@ -1075,5 +1260,118 @@ fn any_impl<T: SlabTest, F: AnyLeaf>(
             Some(r) => cur = r,
             None => return false,
         }
+    }
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::*;
+
+    /// A small deterministic generator (xorshift*), so the test needs no dependency.
+    struct Rng(u64);
+
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+        }
+
+        /// A dyadic number `k / 2⁸` with |k| < 2¹⁰, times `scale`: few enough bits that the
+        /// points below are exact in f64 and in f32.
+        fn dyadic(&mut self, scale: f64) -> f64 {
+            let k = (self.next() % 2047) as f64 - 1023.0;
+            k / 256.0 * scale
+        }
+    }
+
+    /// The fused f32 slab test keeps every box that a ray touches at some `t` in
+    /// `(t_min, t_max)`, also when it only grazes a face, an edge or a corner; and it drops
+    /// boxes the ray clearly misses. Rays and boxes are dyadic, so the touching point
+    /// `o + t·d` is exact and lies on the faces exactly.
+    #[test]
+    fn fused_slab_test_keeps_every_touched_box() {
+        if !(has_avx2() && has_fma()) {
+            eprintln!("skipped: the CPU has no AVX2 and FMA");
+            return;
+        }
+        let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+        let (mut kept, mut dropped) = (0, 0);
+        for round in 0..20_000 {
+            // Scales from 2⁻²⁰ to 2²⁰ (powers of two keep everything exact).
+            let scale = f64::from_bits((1023 + (round % 41) as u64 - 20) << 52);
+            let o = DVec3::new(rng.dyadic(scale), rng.dyadic(scale), rng.dyadic(scale));
+            let mut d = DVec3::new(rng.dyadic(1.0), rng.dyadic(1.0), rng.dyadic(1.0));
+            if d.abs().min_element() == 0.0 {
+                d += DVec3::splat(1.0 / 256.0);
+            }
+            let ray = Ray::new(o, d);
+            let framed = BoxRay::new(&ray).in_frame(&Frame::default());
+            if !framed.fused {
+                continue;
+            }
+            // A touching parameter t0 = j/16 in (t_min, t_max), exact with the dyadics above.
+            let t0 = (1 + rng.next() % 64) as f64 / 16.0 * scale;
+            let (t_min, t_max) = if round % 3 == 0 {
+                (0.0, f64::INFINITY)
+            } else {
+                (t0 * 0.5, t0 * 2.0)
+            };
+            let p = o + d * t0;
+            let mut node = Node8::EMPTY;
+            for slot in 0..WIDTH {
+                // Each axis: the point on the lower face, the upper face, or inside.
+                let mut b = Box32 {
+                    lo: glam::Vec4::ZERO,
+                    hi: glam::Vec4::ZERO,
+                };
+                for axis in 0..3 {
+                    let x = p[axis] as f32;
+                    assert_eq!(f64::from(x), p[axis], "the point must be exact in f32");
+                    let w = (1 + rng.next() % 8) as f32 * scale as f32;
+                    (b.lo[axis], b.hi[axis]) = match rng.next() % 3 {
+                        0 => (x, x + w),
+                        1 => (x - w, x),
+                        _ => (x - w, x + w),
+                    };
+                }
+                if slot >= 6 {
+                    // Clearly missed: moved by s = 40·scale along an axis a with
+                    // |d_a| ≤ |d_m|/4 (m the dominant axis). Inside the moved slab the ray is
+                    // at least s − w from p on axis a, so |t − t0| ≥ (s − w)/|d_a|, while
+                    // the box keeps it within w of p on axis m, |t − t0| ≤ w/|d_m|: both
+                    // hold only if s ≤ w(1 + |d_a|/|d_m|) ≤ 1.25·w, and w ≤ 8·scale.
+                    let axis = (rng.next() % 3) as usize;
+                    if d[axis].abs() > d.abs().max_element() * 0.25 {
+                        continue;
+                    }
+                    let shift = 40.0 * scale as f32;
+                    b.lo[axis] += shift;
+                    b.hi[axis] += shift;
+                }
+                node.set(slot, &b, 0, &Frame::default());
+            }
+            let fused = Fused::prepare(&framed, t_min);
+            // SAFETY: the CPU has AVX2 and FMA (checked above).
+            let (_, mask) = unsafe { slab_fused(&node, &fused, box_t_max(t_max)) };
+            for slot in 0..WIDTH {
+                let empty = node.planes[0][slot] == f32::INFINITY;
+                let hit = mask & (1 << slot) != 0;
+                if slot < 6 {
+                    assert!(hit, "touched box {slot} dropped: o {o} d {d} t0 {t0}");
+                    kept += 1;
+                } else if !empty {
+                    assert!(!hit, "missed box {slot} kept: o {o} d {d} t0 {t0}");
+                    dropped += 1;
+                } else {
+                    assert!(!hit, "empty slot {slot} kept");
+                }
+            }
+        }
+        assert!(
+            kept > 50_000 && dropped > 1_000,
+            "{kept} kept, {dropped} dropped"
+        );
     }
 }
