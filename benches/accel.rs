@@ -164,6 +164,10 @@ fn main() {
         check_report();
         return;
     }
+    if std::env::var_os("ACCEL_VISITS").is_some() {
+        visits_report();
+        return;
+    }
     if std::env::var_os("ACCEL_VARIANTS").is_some() {
         variants_report();
         return;
@@ -402,6 +406,28 @@ fn check_report() {
             h.finish(),
             s.mesh.memory_bytes() as f64 / s.faces as f64,
             s.mesh.bvh().node_count()
+        );
+    }
+}
+
+/// `ACCEL_VISITS=1`: what a suite primary ray visits on average (leaves, triangles in them, the
+/// blocks of four they span).
+fn visits_report() {
+    let rays = &*SUITE_PRIMARY;
+    for (name, s) in [("suite 100k", &*SUITE100K), ("suite 1M", &*SUITE1M)] {
+        let mut sum = [0u64; 3];
+        for r in rays {
+            let n = s.mesh.closest_visits(&RayPre::new(r), 0.0, f64::INFINITY);
+            for (a, b) in sum.iter_mut().zip(n) {
+                *a += u64::from(b);
+            }
+        }
+        let per = |x: u64| x as f64 / rays.len() as f64;
+        println!(
+            "{name}: per primary ray {:.2} leaves, {:.2} triangles, {:.2} blocks",
+            per(sum[0]),
+            per(sum[1]),
+            per(sum[2])
         );
     }
 }

@@ -352,6 +352,34 @@ impl TriMesh {
         )
     }
 
+    /// What the closest-hit query of the ray of `pre` visits, for measurements: the leaves, the
+    /// triangles in them, and the blocks of four they span.
+    #[doc(hidden)]
+    pub fn closest_visits(&self, pre: &RayPre, t_min: f64, t_max: f64) -> [u32; 3] {
+        let mut n = [0u32; 3];
+        self.bvh.closest_slots(
+            &pre.boxes,
+            t_min,
+            t_max,
+            Visit(|start: u32, count: u32, t_max: f64| {
+                n[0] += 1;
+                n[1] += count;
+                n[2] += (start + count - 1) / 4 - start / 4 + 1;
+                let mut t_max = t_max;
+                let mut found = false;
+                for slot in start..start + count {
+                    let [a, b, c] = self.corners(slot);
+                    if let Some(h) = intersect_triangle(pre, a, b, c, t_min, t_max) {
+                        t_max = h.t;
+                        found = true;
+                    }
+                }
+                found.then_some(t_max)
+            }),
+        );
+        n
+    }
+
     /// How many triangles the ray of `pre` crosses in `(t_min, t_max)`, counting every triangle
     /// (inside tests by crossing parity). `t_min` must not be negative.
     pub fn count_hits(&self, pre: &RayPre, t_min: f64, t_max: f64) -> usize {
