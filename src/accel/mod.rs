@@ -163,6 +163,36 @@
 //!   Embree and CWBVH quantise for footprint and bandwidth; here the traversal is mostly
 //!   instruction-bound. Also not done: ray packets (the renderer traces single rays), a
 //!   cheaper ordered traversal (octant-presorted children instead of the insertion sort).
+//!
+//! ## Session 6: primary rays (issue 6)
+//!
+//! Load average 3-10 on the 2 cores; CPU times are A/B pairs of saved bench binaries run back
+//! to back (`ACCEL_CPU=suite`), instruction counts callgrind's as in session 5. The
+//! `ACCEL_CHECK=1` digests (100k `a3d2c77dd9989751`, 1M `96fe341820c6011b`) and the
+//! `mesh_1m` bench image are unchanged.
+//!
+//! * A profile (`perf record -e cpu-clock`) of the start: in the traversal function, 54% of
+//!   the samples in the node test, 24% in the leaves, 11% in ordering and pushing children,
+//!   6% in the ray setup; the hottest instructions are the first uses of a node's planes and
+//!   of a child reference (a chain of dependent loads and tests, not throughput).
+//! * The fused slab test (`bvh::Fused`: one FMA per plane, the far planes' widening folded into
+//!   their own inverse, max/min in pairs): a node's chain is load, FMA, two max or min, compare,
+//!   instead of load, subtract, multiply, three max or min, multiply, add, min, compare. Suite
+//!   100k 157-159 → 134-140 ns/ray, 1M 203-208 → 178-180 ns/ray (two A/B pairs at load 9:
+//!   7.2-7.5 and 5.5-5.6 M rays/s/core), although instructions rose from 1124 to 1181 per 100k
+//!   ray and from 1201 to 1248 per 1M ray (the setup of 12 per-ray vectors). A first version
+//!   whose per-ray constants were rounded with `f32_up`/`next_up` (branches) cost 1339 per
+//!   100k ray and was slower than the start; the constants are now pushed outward by a relative
+//!   2⁻²² before a plain rounding (no branch). Rays with a zero direction component keep the
+//!   subtract-and-multiply test (an FMA would make ∞ − ∞ there).
+//! * `ACCEL_VISITS=1`: a suite primary ray visits 1.19 leaves (100k) / 1.16 (1M), 4.1 triangles,
+//!   1.2 blocks of four. So a conservative f32 prefilter of a leaf's triangles could save at
+//!   most about one four-lane f64 block test (~60 instructions, ~5%) per ray: not the largest
+//!   gain left, and not built. What is left is the chain of node loads: the 1M mesh's
+//!   ~45 ns/ray over the 100k mesh are about one last-level miss per ray, close to the
+//!   compulsory traffic (each pixel sees about one new triangle: ~0.7 cache lines of blocks
+//!   and ~0.2 of nodes per ray), so smaller nodes and blocks (quantised nodes, f32 blocks with
+//!   the exact test on f64 data only for survivors) are what could still pay on the 1M mesh.
 
 mod aabb;
 mod build;
