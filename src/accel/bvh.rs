@@ -401,6 +401,12 @@ impl Bvh {
         }
     }
 
+    /// The primitive order: slot `s` of a leaf holds primitive `order()[s]` (for callers that keep
+    /// data per slot and traverse with the slot-based queries).
+    pub(crate) fn order(&self) -> &[u32] {
+        &self.order
+    }
+
     /// Takes the primitive order out, for a caller that permutes its primitives into leaf order
     /// and then only uses the slot-based traversals (which do not read the order).
     pub(crate) fn take_order(&mut self) -> Vec<u32> {

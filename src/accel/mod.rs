@@ -174,6 +174,7 @@ mod triangle;
 pub use aabb::{Aabb, Ray};
 pub use build::BuildOptions;
 pub use bvh::Bvh;
+pub(crate) use bvh::{AnyLeaf, BoxRay, ClosestLeaf};
 pub use instance::Instance;
 pub use mesh::{MeshError, MeshHit, TriMesh};
 pub use triangle::{RayPre, TriHit, hits_triangle, intersect_triangle};

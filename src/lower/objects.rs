@@ -253,6 +253,7 @@ impl Lowerer<'_> {
             .map(|b| accel::Aabb::new(b.min, b.max))
             .collect();
         self.geo.bvh = accel::Bvh::build(&boxes);
+        self.geo.sphere_leaves = crate::render::sphere_block::SphereLeaves::build(&self.geo);
         self.geo
     }
 

@@ -157,7 +157,8 @@ fn meets(bounds: &Option<Aabb>, ray: &Ray, inv_dir: DVec3, tmin: f64, tmax: f64)
 }
 
 impl Geometry {
-    fn visible(p: &Primitive, kind: RayKind) -> bool {
+    /// Whether rays of `kind` see primitive `p`.
+    pub(crate) fn visible(p: &Primitive, kind: RayKind) -> bool {
         match kind {
             RayKind::Primary => !p.flags.no_image,
             RayKind::Reflection => !p.flags.no_reflection,
@@ -426,6 +427,19 @@ impl Geometry {
             for &i in &self.bounded {
                 n.offer_item(self, i, ray, tmin, kind);
             }
+        } else if !self.sphere_leaves.is_empty() && !crate::stats::enabled() {
+            // Leaves of plain spheres are tested four at a time there, the rest here.
+            let limit = n.limit;
+            let sphere = self
+                .sphere_leaves
+                .closest(self, ray, tmin, limit, kind, |item, limit| {
+                    n.limit = limit;
+                    n.offer_item(self, self.bounded[item as usize], ray, tmin, kind)
+                        .then_some(n.limit)
+                });
+            if let Some((prim, t)) = sphere {
+                n.best = Some((prim, Probe { t, part: 0 }));
+            }
         } else {
             let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
             self.bvh
@@ -453,6 +467,11 @@ impl Geometry {
                 .bounded
                 .iter()
                 .any(|&i| self.item_occludes(i, ray, tmin, tmax));
+        }
+        if !self.sphere_leaves.is_empty() && !crate::stats::enabled() {
+            return self.sphere_leaves.any_shadow(self, ray, tmin, tmax, |item| {
+                self.item_occludes(self.bounded[item as usize], ray, tmin, tmax)
+            });
         }
         let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
         self.bvh

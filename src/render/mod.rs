@@ -19,6 +19,7 @@ pub mod scene;
 pub mod shade;
 pub mod shapes;
 pub mod sobol;
+pub mod sphere_block;
 pub mod texture;
 
 #[cfg(test)]

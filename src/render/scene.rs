@@ -100,6 +100,8 @@ pub struct Geometry {
     /// [`Geometry::GROUP`] is set).
     pub bvh: Bvh,
     pub bounded: Vec<u32>,
+    /// The BVH's leaves of plain spheres, gathered for testing four at a time.
+    pub sphere_leaves: super::sphere_block::SphereLeaves,
     /// Infinite primitives (planes, unbounded CSG leaves) and groups, tested for every ray.
     pub unbounded: Vec<u32>,
     /// CSG objects whose leaves are tested together (their primitives are in no list above).
