@@ -469,9 +469,11 @@ impl Geometry {
                 .any(|&i| self.item_occludes(i, ray, tmin, tmax));
         }
         if !self.sphere_leaves.is_empty() && !crate::stats::enabled() {
-            return self.sphere_leaves.any_shadow(self, ray, tmin, tmax, |item| {
-                self.item_occludes(self.bounded[item as usize], ray, tmin, tmax)
-            });
+            return self
+                .sphere_leaves
+                .any_shadow(self, ray, tmin, tmax, |item| {
+                    self.item_occludes(self.bounded[item as usize], ray, tmin, tmax)
+                });
         }
         let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
         self.bvh
