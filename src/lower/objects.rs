@@ -252,7 +252,9 @@ impl Lowerer<'_> {
             .iter()
             .map(|b| accel::Aabb::new(b.min, b.max))
             .collect();
-        self.geo.bvh = accel::Bvh::build(&boxes);
+        // Leaves of plain spheres are tested in blocks of four: bigger leaves cost little there.
+        let leaf = crate::render::sphere_block::SphereLeaves::leaf_size(&self.geo);
+        self.geo.bvh = accel::Bvh::build_with_leaf(&boxes, leaf);
         self.geo.sphere_leaves = crate::render::sphere_block::SphereLeaves::build(&self.geo);
         self.geo
     }

@@ -212,16 +212,25 @@ pub fn write_png(path: &Path, img: &Image, opts: &OutputOptions) -> io::Result<(
     let bits = if opts.bit_depth == 16 { 16 } else { 8 };
     let channels = if opts.alpha { 4 } else { 3 };
     if bits == 8 {
+        use rayon::prelude::*;
         let enc = Encoder8::new(img.gamma, opts.gamma);
         let mut bytes = vec![0u8; img.pixels.len() * channels];
-        for (out, px) in bytes.chunks_exact_mut(channels).zip(&img.pixels) {
-            out[0] = enc.encode(px[0]);
-            out[1] = enc.encode(px[1]);
-            out[2] = enc.encode(px[2]);
-            if opts.alpha {
-                out[3] = quantize(px[3] as f64, 8) as u8;
-            }
-        }
+        // Rows in parallel: at 1024x768 (spheres_10k, callgrind) the encoding was 46 M of the
+        // write's 100 M instructions; the PNG encoder's 48 M stay serial.
+        let row = (img.width as usize).max(1);
+        bytes
+            .par_chunks_mut(row * channels)
+            .zip(img.pixels.par_chunks(row))
+            .for_each(|(out, pixels)| {
+                for (out, px) in out.chunks_exact_mut(channels).zip(pixels) {
+                    out[0] = enc.encode(px[0]);
+                    out[1] = enc.encode(px[1]);
+                    out[2] = enc.encode(px[2]);
+                    if opts.alpha {
+                        out[3] = quantize(px[3] as f64, 8) as u8;
+                    }
+                }
+            });
         let color = if opts.alpha {
             image::ExtendedColorType::Rgba8
         } else {

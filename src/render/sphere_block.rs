@@ -90,7 +90,42 @@ pub struct SphereLeaves {
     blocks: Vec<SphereBlock>,
 }
 
+/// The sphere of entry `entry` of [`Geometry::bounded`] when it is a plain sphere: a primitive
+/// whose probe is its untransformed sphere's (no condition, bound, cull box or placement).
+fn plain_sphere(geo: &Geometry, entry: u32) -> Option<&Sphere> {
+    if entry & Geometry::GROUP != 0 {
+        return None;
+    }
+    let p = &geo.prims[entry as usize];
+    if p.constraint.is_some()
+        || p.bound.is_some()
+        || p.cull_box.is_some()
+        || p.shape.placement.is_some()
+    {
+        return None;
+    }
+    match &p.shape.shape {
+        Shape::Sphere(s) => Some(s),
+        _ => None,
+    }
+}
+
 impl SphereLeaves {
+    /// The leaf size for the BVH over `geo.bounded`: 8 (two blocks) when at least half of the
+    /// entries are plain spheres, else the BVH's default of 4.
+    ///
+    /// What we measured (callgrind, `spheres_10k` at 240x180, one thread): leaves of 4 / 6 / 8
+    /// ran 351.8 / 350.4 / 350.3 M instructions for the whole process, the same image; a
+    /// camera ray made 4.1 node tests and 1.5 leaf visits with leaves of 8.
+    pub fn leaf_size(geo: &Geometry) -> usize {
+        let plain = geo
+            .bounded
+            .iter()
+            .filter(|&&e| plain_sphere(geo, e).is_some())
+            .count();
+        if plain * 2 >= geo.bounded.len() { 8 } else { 4 }
+    }
+
     /// The blocks for `geo`'s BVH (none when `geo` has no BVH or no leaf of plain spheres).
     pub fn build(geo: &Geometry) -> SphereLeaves {
         if geo.bounded.len() <= super::csg::DIRECT_MAX {
@@ -99,21 +134,7 @@ impl SphereLeaves {
         let order = geo.bvh.order();
         let plain = |slot: usize| -> Option<(u32, &Sphere)> {
             let entry = geo.bounded[order[slot] as usize];
-            if entry & Geometry::GROUP != 0 {
-                return None;
-            }
-            let p = &geo.prims[entry as usize];
-            if p.constraint.is_some()
-                || p.bound.is_some()
-                || p.cull_box.is_some()
-                || p.shape.placement.is_some()
-            {
-                return None;
-            }
-            match &p.shape.shape {
-                Shape::Sphere(s) => Some((entry, s)),
-                _ => None,
-            }
+            plain_sphere(geo, entry).map(|s| (entry, s))
         };
         let mut first = vec![NONE; order.len()];
         let mut blocks = Vec::new();
