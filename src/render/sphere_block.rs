@@ -8,7 +8,13 @@
 //!
 //! What we measured (callgrind, the `spheres_10k` bench scene at 240x180, one thread): a probe of a
 //! plain sphere through the leaf loop (visibility test, `prim_probe`, `Shape::probe`, the probe)
-//! cost about 170 instructions, and a camera ray made four of them.
+//! cost about 170 instructions, and a camera ray made four of them. With the blocks (and leaves
+//! of 8, see [`SphereLeaves::leaf_size`]) a camera ray makes 4.1 node tests, 1.5 leaf visits and
+//! 2.6 block tests, of which 0.65 pass the discriminant test; at 1024x768 the closest-hit queries
+//! went from 1502 M to 1148 M instructions and the shadow queries from 793 M to 679 M. Tried and
+//! not kept: skipping the divisions and the product by `|dir|²` when it is exactly 1 (exact, and
+//! shorter latency on the miss path, but +0.2% instructions and no time difference measurable on
+//! the loaded machine).
 
 use glam::DVec3;
 
