@@ -21,6 +21,7 @@ pub mod shade;
 pub mod shadow_casters;
 pub mod shapes;
 pub mod sobol;
+pub mod sphere_block;
 pub mod texture;
 
 #[cfg(test)]
