@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 use crate::render::shapes::Shape;
 
 /// Shape kinds as the statistics name them, in the order they are printed.
-pub const SHAPE_KINDS: [&str; 11] = [
+pub const SHAPE_KINDS: [&str; 13] = [
     "Sphere",
     "Plane",
     "Box",
@@ -26,6 +26,8 @@ pub const SHAPE_KINDS: [&str; 11] = [
     "Smooth Triangle",
     "Mesh",
     "Polygon",
+    "Quadric",
+    "Poly",
 ];
 
 /// The statistics index of a shape's kind (into [`SHAPE_KINDS`]).
@@ -43,6 +45,8 @@ pub fn shape_kind(s: &Shape) -> usize {
         Shape::SmoothTriangle(_) => 8,
         Shape::Mesh { .. } => 9,
         Shape::Polygon(_) => 10,
+        Shape::Quadric(_) => 11,
+        Shape::Poly(_) => 12,
     }
 }
 

@@ -223,6 +223,21 @@ pub enum Shape {
     Polygon {
         points: Vec<DVec3>,
     },
+    /// `quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }`: `A x² + B y² + C z² + D xy + E xz + F yz + G x +
+    /// H y + I z + J = 0`, inside where the left side is `<= 0`.
+    Quadric {
+        /// `<A, B, C>`: the x², y², z² coefficients.
+        square: DVec3,
+        /// `<D, E, F>`: the xy, xz, yz coefficients.
+        mixed: DVec3,
+        /// `<G, H, I>`: the x, y, z coefficients.
+        linear: DVec3,
+        /// `J`.
+        constant: f64,
+    },
+    /// `poly`, `cubic` (order 3) and `quartic` (order 4): `Σ c·xⁱyʲzᵏ = 0` over `i + j + k <=
+    /// order`, inside where the sum is below POV-Ray's tolerance.
+    Poly(Arc<Polynomial>),
     /// union, merge, intersection, difference.
     Csg {
         op: CsgOp,
@@ -230,6 +245,38 @@ pub enum Shape {
     },
     /// A shape we cannot render yet (blob, isosurface, text, ...).
     Unsupported(Unsupported),
+}
+
+/// The polynomial of a `poly`, `cubic` or `quartic`, in POV-Ray's term order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Polynomial {
+    /// The total degree (2..=[`Polynomial::MAX_ORDER`]).
+    pub order: u32,
+    /// One coefficient per term, `(order+1)(order+2)(order+3)/6` of them, in POV-Ray's order: the
+    /// power of x falls from `order` to 0, within it the power of y, within that the power of z
+    /// (for order 2: x², xy, xz, x, y², yz, y, z², z, 1).
+    pub coeffs: Vec<f64>,
+}
+
+impl Polynomial {
+    /// The highest order whitted solves (POV-Ray 3.7 accepts up to 35 but is only reliable with
+    /// `sturm` at high orders; our root isolation works in f64 without it).
+    pub const MAX_ORDER: u32 = 15;
+
+    /// The number of terms of a polynomial of this order in three variables.
+    pub fn term_count(order: u32) -> usize {
+        let n = order as usize;
+        (n + 1) * (n + 2) * (n + 3) / 6
+    }
+
+    /// The powers `(i, j, k)` of x, y, z of each term, in coefficient order.
+    pub fn powers(order: u32) -> impl Iterator<Item = (u32, u32, u32)> {
+        (0..=order).rev().flat_map(move |i| {
+            (0..=order - i)
+                .rev()
+                .flat_map(move |j| (0..=order - i - j).rev().map(move |k| (i, j, k)))
+        })
+    }
 }
 
 /// CSG operations.

@@ -16,8 +16,8 @@ use crate::render::scene::{
     Condition, CsgGroup, Features, Geometry, GroupMember, PrimFlags, Primitive, Solid,
 };
 use crate::render::shapes::{
-    BoxShape, Cone, CornerTextures, Disc, MeshAccel, MeshFace, PlacedShape, Placement, Polygon,
-    Shape, SmoothTriangle, Sphere, Torus, Triangle,
+    BoxShape, Cone, CornerTextures, Disc, MeshAccel, MeshFace, PlacedShape, Placement, Poly,
+    Polygon, Quadric, Shape, SmoothTriangle, Sphere, Torus, Triangle,
 };
 
 /// What CSG children inherit from their parents.
@@ -187,8 +187,9 @@ fn bakes(shape: &desc::Shape, m: &DAffine3) -> bool {
         | desc::Shape::Triangle { .. }
         | desc::Shape::SmoothTriangle { .. }
         | desc::Shape::Polygon { .. }
+        | desc::Shape::Quadric { .. }
         | desc::Shape::Unsupported(_) => true,
-        desc::Shape::Torus { .. } | desc::Shape::Mesh(_) => false,
+        desc::Shape::Torus { .. } | desc::Shape::Mesh(_) | desc::Shape::Poly(_) => false,
         desc::Shape::Csg { .. } => true,
     }
 }
@@ -327,7 +328,11 @@ impl Lowerer<'_> {
             bound: None,
             uv_mapping: false,
         };
-        let simple = !matches!(obj.shape, desc::Shape::Csg { .. });
+        // POV-Ray never removes the bound of a poly or quadric (they have no box of their own).
+        let simple = !matches!(
+            obj.shape,
+            desc::Shape::Csg { .. } | desc::Shape::Poly(_) | desc::Shape::Quadric { .. }
+        );
         let drop_bounds = simple && options.remove_bounds;
         if drop_bounds && !obj.bounded_by.is_empty() {
             self.report.warn(
@@ -940,6 +945,22 @@ impl Lowerer<'_> {
                     t,
                 ))
             }
+            desc::Shape::Quadric {
+                square,
+                mixed,
+                linear,
+                constant,
+            } => {
+                let q = Quadric::new(*square, *mixed, *linear, *constant);
+                // POV-Ray transforms the coefficients themselves; so do we.
+                let q = if t.is_identity() {
+                    q
+                } else {
+                    q.transformed(&t.inverse)
+                };
+                bake(Shape::Quadric(Arc::new(q)))
+            }
+            desc::Shape::Poly(p) => Some(placed(Shape::Poly(Arc::new(Poly::new(p)?)), t)),
             desc::Shape::Unsupported(u) => {
                 self.report.node(u);
                 None

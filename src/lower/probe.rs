@@ -576,6 +576,23 @@ fn shape_box(
             }
             b
         }
+        // POV-Ray gives a poly no box of its own; a quadric's box of an untransformed ellipsoid
+        // is exact (its other cases are left at the huge box).
+        desc::Shape::Poly(_) => BBox::huge(),
+        desc::Shape::Quadric {
+            square,
+            mixed,
+            linear,
+            constant,
+        } => {
+            match crate::render::shapes::Quadric::new(*square, *mixed, *linear, *constant).bounds()
+            {
+                Some(b) if !b.is_empty() && *mixed == DVec3::ZERO => {
+                    BBox::from_min_max(b.min, b.max).transformed(m)
+                }
+                _ => BBox::huge(),
+            }
+        }
         desc::Shape::Unsupported(u) => return Err(u.clone()),
         desc::Shape::Csg { .. } => BBox::huge(),
     })

@@ -28,6 +28,10 @@ pub const SHAPE_KEYWORDS: &[&str] = &[
     "mesh",
     "mesh2",
     "polygon",
+    "quadric",
+    "poly",
+    "cubic",
+    "quartic",
 ];
 
 /// CSG keywords.
@@ -46,10 +50,6 @@ pub const UNSUPPORTED_SHAPES: &[&str] = &[
     "julia_fractal",
     "sphere_sweep",
     "bicubic_patch",
-    "quadric",
-    "poly",
-    "cubic",
-    "quartic",
     "ovus",
     "lemon",
     "parametric",

@@ -7,11 +7,62 @@ use glam::{DVec2, DVec3};
 use super::args::{Body, check_ident, unexpected, wrong_type};
 use super::meshdata::{Mesh2Sections, NumItem, NumSource, Section, build_mesh2, close_polygon};
 use super::object::{ObjectValue, object_modifier};
-use crate::desc::{Mesh, MeshFace, Shape, Texture};
+use crate::desc::{Mesh, MeshFace, Polynomial, Shape, Texture, Unsupported};
 use crate::diagnostics::Span;
 use crate::eval::interp::{Diag, Interp};
 use crate::eval::value::Value;
 use crate::syntax::ast::{self, Item, ItemKind};
+
+/// The coefficient vector `<c1, ..., cn>` of a `poly` (`order_span`: where its order was written),
+/// `cubic` or `quartic`. Orders above [`Polynomial::MAX_ORDER`] are read and kept as unsupported.
+fn poly_shape<'a>(
+    ip: &mut Interp<'a>,
+    b: &mut Body<'a>,
+    kw: &str,
+    order: u32,
+    order_span: Option<Span>,
+) -> Result<Shape, Diag> {
+    let want = Polynomial::term_count(order);
+    let e = b.expr(
+        ip,
+        &format!("the {want} coefficients <c1, ..., c{want}> of the {kw}"),
+    )?;
+    // POV-Ray reads the coefficients between angle brackets itself: a vector-valued identifier
+    // is not accepted (and none could hold 10 or more components).
+    let ast::ExprKind::Vector(comps) = &e.kind else {
+        return Err(Diag::error(e.span, format!("{kw} coefficients expected"))
+            .with_label(format!("expected the {want} coefficients as <c1, c2, ...>")));
+    };
+    if comps.len() != want {
+        let what = match kw {
+            "poly" => format!("a poly of order {order}"),
+            _ => format!("a {kw}"),
+        };
+        let mut d = Diag::error(
+            e.span,
+            format!("{what} has {want} coefficients, found {}", comps.len()),
+        )
+        .with_label(format!("{} coefficients here", comps.len()));
+        if let Some(os) = order_span {
+            d = d.with_note(os, format!("order {order} has {want} terms"));
+        }
+        return Err(d);
+    }
+    let mut coeffs = Vec::with_capacity(want);
+    for c in comps {
+        coeffs.push(ip.expect_float(c)?);
+    }
+    if order > Polynomial::MAX_ORDER {
+        return Ok(Shape::Unsupported(Unsupported {
+            what: format!(
+                "poly of order {order} (whitted solves up to {})",
+                Polynomial::MAX_ORDER
+            ),
+            span: order_span.unwrap_or(e.span),
+        }));
+    }
+    Ok(Shape::Poly(Arc::new(Polynomial { order, coeffs })))
+}
 
 /// Reads the positional arguments of a simple shape.
 pub fn shape_args<'a>(
@@ -141,6 +192,30 @@ pub fn shape_args<'a>(
                 ip.warn(d.span, d.message);
             }
             Shape::Polygon { points }
+        }
+        "quadric" => {
+            let square = b.vec3(ip, "the x², y², z² coefficients <A, B, C> of the quadric")?;
+            let mixed = b.vec3(ip, "the xy, xz, yz coefficients <D, E, F> of the quadric")?;
+            let linear = b.vec3(ip, "the x, y, z coefficients <G, H, I> of the quadric")?;
+            let constant = b.float(ip, "the constant J of the quadric")?;
+            Shape::Quadric {
+                square,
+                mixed,
+                linear,
+                constant,
+            }
+        }
+        "cubic" => poly_shape(ip, b, kw, 3, None)?,
+        "quartic" => poly_shape(ip, b, kw, 4, None)?,
+        "poly" => {
+            let (order, os) = b.float_span(ip, "the order of the poly")?;
+            // POV-Ray truncates the order to an integer and accepts 2 to 35.
+            let n = order.trunc();
+            if !(2.0..=35.0).contains(&n) {
+                return Err(Diag::error(os, "order of poly is out of range")
+                    .with_label(format!("{order} is not an order from 2 to 35")));
+            }
+            poly_shape(ip, b, kw, n as u32, Some(os))?
         }
         _ => {
             return Err(Diag::error(span, format!("`{kw}` is not a shape"))

@@ -7,6 +7,7 @@ pub mod error;
 mod mesh;
 pub mod poly;
 mod polygon;
+mod polynomial;
 mod quadrics;
 mod sphere;
 mod torus;
@@ -21,6 +22,7 @@ pub use self::boxes::BoxShape;
 pub use self::disc::Disc;
 pub use self::mesh::{MeshAccel, MeshFace};
 pub use self::polygon::Polygon;
+pub use self::polynomial::{Poly, Quadric};
 pub use self::quadrics::{Cone, Cylinder};
 
 pub use self::sphere::Sphere;
@@ -112,6 +114,10 @@ pub enum Shape {
         corners: Arc<[CornerTextures]>,
     },
     Polygon(Polygon),
+    /// A quadric in the space it is stored in (lowering bakes placements into its coefficients).
+    Quadric(Arc<Quadric>),
+    /// `poly`, `cubic`, `quartic`.
+    Poly(Arc<Poly>),
 }
 
 /// A mesh triangle with one texture per corner (mesh2 `face_indices` with three texture indices,
@@ -164,6 +170,8 @@ impl Shape {
             Shape::SmoothTriangle(t) => t.intersect(ray, tmin, tmax),
             Shape::Mesh { mesh, .. } => mesh.intersect(ray, tmin, tmax),
             Shape::Polygon(p) => p.intersect(ray, tmin, tmax),
+            Shape::Quadric(q) => q.intersect(ray, tmin, tmax),
+            Shape::Poly(p) => p.intersect(ray, tmin, tmax),
         }
     }
 
@@ -248,6 +256,8 @@ impl Shape {
             Shape::Disc(d) => d.inside(p),
             Shape::Triangle(_) | Shape::SmoothTriangle(_) | Shape::Polygon(_) => false,
             Shape::Mesh { mesh, .. } => mesh.inside(p),
+            Shape::Quadric(q) => q.inside(p),
+            Shape::Poly(q) => q.inside(p),
         }
     }
 
@@ -267,12 +277,18 @@ impl Shape {
             Shape::SmoothTriangle(t) => Some(Aabb::from_points(t.tri.points)),
             Shape::Mesh { mesh, .. } => Some(mesh.bounds()),
             Shape::Polygon(p) => Some(p.bounds()),
+            Shape::Quadric(q) => q.bounds(),
+            Shape::Poly(_) => None,
         }
     }
 
     /// Whether the shape is bounded.
     pub fn is_finite(&self) -> bool {
-        !matches!(self, Shape::Plane { .. })
+        match self {
+            Shape::Plane { .. } | Shape::Poly(_) => false,
+            Shape::Quadric(q) => q.bounds().is_some(),
+            _ => true,
+        }
     }
 }
 

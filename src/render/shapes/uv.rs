@@ -29,7 +29,9 @@ impl PlacedShape {
             | Shape::Disc(_)
             | Shape::Triangle(_)
             | Shape::SmoothTriangle(_)
-            | Shape::Polygon(_) => DVec2::new(p.x, p.y),
+            | Shape::Polygon(_)
+            | Shape::Quadric(_)
+            | Shape::Poly(_) => DVec2::new(p.x, p.y),
         }
     }
 }
