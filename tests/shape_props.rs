@@ -7,15 +7,17 @@
 //! - no hit is missed and none is found too late against a brute-force reference (a dense march
 //!   of the shape's own inside test for solids, an independent plane crossing and area test for
 //!   flat shapes, Möller–Trumbore over every triangle for meshes);
-//! - grazing rays over the top of a torus (double roots of the quartic) are hit.
+//! - grazing rays over the top of a torus (double roots of the quartic) are hit;
+//! - a sphere written as a quadric and a torus written as a quartic `poly` behave as those shapes.
 
 use glam::DVec3;
 use proptest::prelude::*;
 use whitted::render::ray::Ray;
 use whitted::render::shapes::{
-    BoxShape, Cone, Disc, MeshAccel, MeshFace, Polygon, Shape, ShapeHit, SmoothTriangle, Sphere,
-    Torus, Triangle, poly,
+    BoxShape, Cone, Disc, MeshAccel, MeshFace, Poly, Polygon, Quadric, Shape, ShapeHit,
+    SmoothTriangle, Sphere, Torus, Triangle, poly,
 };
+use whitted::render::ray::Aabb;
 
 fn vec3(r: f64) -> impl Strategy<Value = DVec3> {
     (-r..r, -r..r, -r..r).prop_map(|(x, y, z)| DVec3::new(x, y, z))
@@ -68,6 +70,18 @@ fn check_solid(
     distance: impl Fn(DVec3) -> f64,
     outward: impl Fn(DVec3) -> DVec3,
 ) -> Result<(), TestCaseError> {
+    check_solid_in(shape, shape.bounds(), ray, size, distance, outward)
+}
+
+/// [`check_solid`] marching through `bounds` (for shapes that report none of their own).
+fn check_solid_in(
+    shape: &Shape,
+    bounds: Option<Aabb>,
+    ray: &Ray,
+    size: f64,
+    distance: impl Fn(DVec3) -> f64,
+    outward: impl Fn(DVec3) -> DVec3,
+) -> Result<(), TestCaseError> {
     let hit = shape.intersect(ray, 0.0, f64::INFINITY);
     if let Some(h) = &hit {
         let p = ray.at(h.t);
@@ -81,9 +95,7 @@ fn check_solid(
     }
     // March through the bounds; the first sample inside must come after the hit (the origin itself
     // may be inside: then the hit is the way out and only its existence is checked).
-    let Some((t0, t1)) = shape
-        .bounds()
-        .and_then(|b| b.hit_interval(ray, 0.0, f64::INFINITY))
+    let Some((t0, t1)) = bounds.and_then(|b| b.hit_interval(ray, 0.0, f64::INFINITY))
     else {
         return Ok(());
     };
@@ -193,6 +205,42 @@ proptest! {
             p - ring
         };
         check_solid(&shape, &r, major + minor, dist, outward)?;
+    }
+
+    #[test]
+    fn sphere_as_quadric(center in vec3(1.0), radius in 0.05f64..2.0, r in ray(4.0)) {
+        // |p − c|² − r² = x² + y² + z² − 2c·p + |c|² − r².
+        let q = Quadric::new(DVec3::ONE, DVec3::ZERO, -2.0 * center, center.length_squared() - radius * radius);
+        let shape = Shape::Quadric(q.into());
+        let dist = |p: DVec3| ((p - center).length() - radius).abs();
+        check_solid(&shape, &r, radius + center.abs().max_element(), dist, |p| p - center)?;
+    }
+
+    #[test]
+    fn torus_as_quartic(major in 0.5f64..1.5, minor_frac in 0.05f64..0.9, r in ray(3.5)) {
+        let minor = major * minor_frac;
+        // (x²+y²+z²+R²−r²)² − 4R²(x²+z²), term by term in POV-Ray's order.
+        let (rr, k) = (major * major, major * major - minor * minor);
+        let mut coeffs = vec![0.0; 35];
+        for (n, (i, j, l)) in whitted::desc::Polynomial::powers(4).enumerate() {
+            coeffs[n] = match (i, j, l) {
+                (4, 0, 0) | (0, 4, 0) | (0, 0, 4) => 1.0,
+                (2, 2, 0) | (2, 0, 2) | (0, 2, 2) => 2.0,
+                (2, 0, 0) | (0, 0, 2) => 2.0 * k - 4.0 * rr,
+                (0, 2, 0) => 2.0 * k,
+                (0, 0, 0) => k * k,
+                _ => 0.0,
+            };
+        }
+        let p = Poly::new(&whitted::desc::Polynomial { order: 4, coeffs }).unwrap();
+        let shape = Shape::Poly(p.into());
+        let dist = |p: DVec3| {
+            let q = (p.x * p.x + p.z * p.z).sqrt() - major;
+            ((q * q + p.y * p.y).sqrt() - minor).abs()
+        };
+        let outward = |p: DVec3| p - DVec3::new(p.x, 0.0, p.z).normalize_or_zero() * major;
+        let bounds = Torus { major, minor }.bounds();
+        check_solid_in(&shape, Some(bounds), &r, major + minor, dist, outward)?;
     }
 
     /// Horizontal rays just below the top of the tube (a relative 1e-15 … 1e-4 of the minor radius)

@@ -278,9 +278,18 @@ impl Poly {
     /// The polynomial in `u` of the surface along `o + u·d`, highest degree first
     /// (`out[..=order]`).
     pub fn along(&self, o: DVec3, d: DVec3, out: &mut [f64; MAX_COEFFS]) {
+        // Tables sized for quartics where they suffice (the full size is 6 KiB to clear).
+        if self.order <= 4 {
+            self.along_in::<5>(o, d, out)
+        } else {
+            self.along_in::<MAX_COEFFS>(o, d, out)
+        }
+    }
+
+    fn along_in<const N: usize>(&self, o: DVec3, d: DVec3, out: &mut [f64; MAX_COEFFS]) {
         let n = self.order as usize;
         // lin[a][p][m]: the coefficient of uᵐ in (o_a + d_a·u)ᵖ, lowest degree first.
-        let mut lin = [[[0.0; MAX_COEFFS]; MAX_COEFFS]; 3];
+        let mut lin = [[[0.0; N]; N]; 3];
         for a in 0..3 {
             lin[a][0][0] = 1.0;
             for p in 1..=n {
@@ -295,10 +304,10 @@ impl Poly {
                 }
             }
         }
-        let mut acc = [0.0; MAX_COEFFS];
+        let mut acc = [0.0; N];
         for t in &self.terms {
             let [i, j, k] = t.powers.map(usize::from);
-            let mut xy = [0.0; MAX_COEFFS];
+            let mut xy = [0.0; N];
             for a in 0..=i {
                 for b in 0..=j {
                     xy[a + b] += lin[0][i][a] * lin[1][j][b];
@@ -352,7 +361,9 @@ impl Poly {
             let p = ray.at(t);
             (self.value(p).0, self.gradient(p).dot(ray.dir))
         };
-        for u in poly::roots_in(c, lo, hi) {
+        let mut found = [0.0; MAX_COEFFS];
+        let count = roots(c, lo, hi, &mut found);
+        for &u in &found[..count] {
             let t0 = (u + shift) / len;
             // Polish on the surface's own function (free of the expansion's rounding); near a
             // double root a Newton step could jump to the other root, so only a small correction
@@ -373,6 +384,92 @@ impl Poly {
         }
         None
     }
+}
+
+/// The real roots of `c` (highest degree first, degree below [`MAX_COEFFS`]) in `[lo, hi]`,
+/// ascending, written to `out`; returns how many. The same isolation as [`poly::roots_in`] (the
+/// derivative's roots split the interval into monotone pieces, each bracketed root is found by
+/// safeguarded Newton steps), on the stack: a quartic's test made a dozen allocations there.
+fn roots(c: &[f64], lo: f64, hi: f64, out: &mut [f64; MAX_COEFFS]) -> usize {
+    let mut c = c;
+    while c.len() > 1 && c[0] == 0.0 {
+        c = &c[1..];
+    }
+    let mut count = 0;
+    let mut push = |r: f64, count: &mut usize| {
+        if r >= lo && r <= hi && (*count == 0 || r > out[*count - 1]) {
+            out[*count] = r;
+            *count += 1;
+        }
+    };
+    match c.len() {
+        0 | 1 => {}
+        2 => push(-c[1] / c[0], &mut count),
+        3 => {
+            if let Some((a, b)) = poly::quadratic(c[0], c[1], c[2]) {
+                push(a, &mut count);
+                push(b, &mut count);
+            }
+        }
+        len => {
+            let n = len - 1;
+            let mut d = [0.0; MAX_COEFFS];
+            for (i, &x) in c[..n].iter().enumerate() {
+                d[i] = x * (n - i) as f64;
+            }
+            let d = &d[..n];
+            let mut crit = [0.0; MAX_COEFFS];
+            let k = roots(d, lo, hi, &mut crit);
+            let mut a = lo;
+            for &b in crit[..k].iter().chain(std::iter::once(&hi)) {
+                if let Some(r) = bracketed(c, d, a, b) {
+                    push(r, &mut count);
+                }
+                a = b;
+            }
+        }
+    }
+    count
+}
+
+/// The root of `c` (derivative `d`) in `[a, b]`, where it is monotone, if its ends differ in sign.
+fn bracketed(c: &[f64], d: &[f64], mut a: f64, mut b: f64) -> Option<f64> {
+    let mut fa = poly::eval(c, a);
+    let fb = poly::eval(c, b);
+    if fa == 0.0 {
+        return Some(a);
+    }
+    if fb == 0.0 {
+        return Some(b);
+    }
+    if (fa > 0.0) == (fb > 0.0) {
+        return None;
+    }
+    let mut x = 0.5 * (a + b);
+    for _ in 0..100 {
+        let fx = poly::eval(c, x);
+        if fx == 0.0 {
+            return Some(x);
+        }
+        if (fx > 0.0) == (fa > 0.0) {
+            a = x;
+            fa = fx;
+        } else {
+            b = x;
+        }
+        let dx = poly::eval(d, x);
+        let newton = x - fx / dx;
+        let next = if dx != 0.0 && newton > a && newton < b {
+            newton
+        } else {
+            0.5 * (a + b)
+        };
+        if (next - x).abs() <= 1e-15 * x.abs().max(1.0) || b - a <= 1e-15 * a.abs().max(1.0) {
+            return Some(next);
+        }
+        x = next;
+    }
+    Some(x)
 }
 
 #[cfg(test)]
@@ -496,6 +593,31 @@ mod tests {
         assert_eq!(hits.len(), 4, "{hits:?}");
         for (h, w) in hits.iter().zip(want) {
             assert!((h - w).abs() < 1e-12, "{h} {w}");
+        }
+    }
+
+    #[test]
+    fn stack_roots_agree_with_the_shared_solver() {
+        // (t−1)(t−2)(t−3)(t−4)(t+0.5)(t−7.25): six simple roots, and a window that cuts two off.
+        let mut c = vec![1.0];
+        for r in [1.0, 2.0, 3.0, 4.0, -0.5, 7.25] {
+            let mut next = c.clone();
+            next.push(0.0);
+            for (i, x) in c.iter().enumerate() {
+                next[i + 1] -= r * x;
+            }
+            c = next;
+        }
+        for (lo, hi) in [(-10.0, 10.0), (1.5, 5.0)] {
+            let mut out = [0.0; MAX_COEFFS];
+            let n = roots(&c, lo, hi, &mut out);
+            let shared = poly::roots_in(&c, lo, hi);
+            assert_eq!(&out[..n], &shared[..]);
+        }
+        let mut out = [0.0; MAX_COEFFS];
+        assert_eq!(roots(&c, -10.0, 10.0, &mut out), 6);
+        for (x, e) in out.iter().zip([-0.5, 1.0, 2.0, 3.0, 4.0, 7.25]) {
+            assert!((x - e).abs() < 1e-10, "{x} {e}");
         }
     }
 
