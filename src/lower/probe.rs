@@ -576,8 +576,9 @@ fn shape_box(
             }
             b
         }
-        // POV-Ray gives a poly no box of its own; a quadric's box of an untransformed ellipsoid
-        // is exact (its other cases are left at the huge box).
+        // POV-Ray gives a poly no box of its own, and a quadric one only in its normal form (no
+        // mixed terms): of its cases, the ellipsoid's is computed here (the others, cylinders,
+        // cones and hyperboloids cut by clip boxes, are left at the huge box).
         desc::Shape::Poly(_) => BBox::huge(),
         desc::Shape::Quadric {
             square,
@@ -585,12 +586,15 @@ fn shape_box(
             linear,
             constant,
         } => {
-            match crate::render::shapes::Quadric::new(*square, *mixed, *linear, *constant).bounds()
-            {
-                Some(b) if !b.is_empty() && *mixed == DVec3::ZERO => {
-                    BBox::from_min_max(b.min, b.max).transformed(m)
-                }
-                _ => BBox::huge(),
+            // Completing the squares: A(x − cx)² + ... = k.
+            let center = -*linear / (2.0 * *square);
+            let k = (*square * center * center).element_sum() - constant;
+            if *mixed == DVec3::ZERO && square.cmpgt(DVec3::ZERO).all() && k > 0.0 {
+                let h = DVec3::splat(k) / *square;
+                let half = DVec3::new(h.x.sqrt(), h.y.sqrt(), h.z.sqrt());
+                BBox::from_min_max(center - half, center + half).transformed(m)
+            } else {
+                BBox::huge()
             }
         }
         desc::Shape::Unsupported(u) => return Err(u.clone()),

@@ -108,9 +108,14 @@ impl Quadric {
     /// box is exact. Other quadrics are unbounded (or bound an unbounded inside).
     pub fn bounds(&self) -> Option<Aabb> {
         let [r0, r1, r2] = self.a;
+        // Sylvester's test, with a margin: a rotated cylinder's singular matrix comes out with a
+        // determinant of rounding size and either sign, and an ellipsoid too thin to pass (axes
+        // beyond 1:30000) is merely left unbounded.
+        let size = max_abs(r0).max(max_abs(r1)).max(max_abs(r2));
         let m2 = r0.x * r1.y - r0.y * r1.x;
         let det = r0.dot(r1.cross(r2));
-        if !(r0.x > 0.0 && m2 > 0.0 && det > 0.0) {
+        const MARGIN: f64 = 1e-9;
+        if !(r0.x > MARGIN * size && m2 > MARGIN * size * size && det > MARGIN * size.powi(3)) {
             return None;
         }
         let inv = glam::DMat3::from_cols(r0, r1, r2).inverse();
@@ -122,9 +127,10 @@ impl Quadric {
         }
         let half = DVec3::new(inv.x_axis.x, inv.y_axis.y, inv.z_axis.z) * k;
         let half = DVec3::new(half.x.sqrt(), half.y.sqrt(), half.z.sqrt());
-        // Widened by the rounding of the centre and radii.
-        let pad = 1e-9 * (max_abs(center) + max_abs(half));
-        Some(Aabb::new(center - half - pad, center + half + pad))
+        // Widened by the rounding of the inverse (relative 1e-7 at the margin's condition).
+        let pad = 1e-6 * (max_abs(center) + max_abs(half));
+        let b = Aabb::new(center - half - pad, center + half + pad);
+        b.is_finite().then_some(b)
     }
 
     /// The nearest hit in `(tmin, tmax)`, with POV-Ray's depth limits.
@@ -185,6 +191,10 @@ fn surface_error(f: f64, magnitude: f64, grad: DVec3, ops: u32, p: DVec3) -> f64
         gamma(ops) * (1.0 + max_abs(p))
     }
 }
+
+/// A root whose residual is above this fraction of the size of the polynomial's terms there is no
+/// zero of the surface (a true root's residual is of rounding size, about 1e-15 of the terms).
+const SPURIOUS_RESIDUAL: f64 = 1e-6;
 
 /// The most coefficients of the polynomial along a ray (order + 1).
 const MAX_COEFFS: usize = crate::desc::Polynomial::MAX_ORDER as usize + 1;
@@ -377,6 +387,12 @@ impl Poly {
             if t > tmin && t < tmax && t * len > POLY_DEPTH_TOLERANCE {
                 let p = ray.at(t);
                 let (v, m) = self.value(p);
+                // A root of the polynomial along the ray that is no zero of the surface's own:
+                // where a tiny leading coefficient was dropped, the lower-degree rest can have a
+                // far root the true polynomial lacks (its value there is of the size of its terms).
+                if !(v.abs() <= SPURIOUS_RESIDUAL * m) {
+                    continue;
+                }
                 let g = self.gradient(p);
                 let err = surface_error(v, m, g, 3 * self.order + 8, p) + at_error(ray, t);
                 return Some(ShapeHit::new(t, g).with_error(err));
