@@ -480,7 +480,13 @@ impl Geometry {
     /// Whether the ray meets the surface of solid `s` ahead of its origin, or starts inside it
     /// (POV-Ray's `bounded_by` test).
     pub fn ray_meets(&self, s: u32, ray: &Ray) -> bool {
-        self.inside(s, ray.origin) || self.surface_ahead(s, ray)
+        match &self.solids[s as usize] {
+            // A ray that meets an intersection meets each of its parts (and POV-Ray tests each
+            // object of a `bounded_by` list on its own): a tighter test that still never culls
+            // a ray that meets the whole.
+            Solid::All(v) => v.iter().all(|&c| self.ray_meets(c, ray)),
+            _ => self.inside(s, ray.origin) || self.surface_ahead(s, ray),
+        }
     }
 
     fn surface_ahead(&self, s: u32, ray: &Ray) -> bool {

@@ -359,8 +359,21 @@ impl Poly {
         if c.len() < 2 || !c.iter().all(|x| x.is_finite()) {
             return None;
         }
-        // Cauchy's bound on the roots' size.
-        let bound = 1.0 + c[1..].iter().fold(0.0f64, |m, x| m.max((x / c[0]).abs()));
+        // Fujiwara's bound on the roots' size (far tighter than Cauchy's when the leading
+        // coefficient is small, which keeps the isolation's intervals short).
+        let deg = c.len() - 1;
+        let bound = 2.0
+            * c[1..].iter().enumerate().fold(0.0f64, |m, (i, x)| {
+                let r = (x / c[0]).abs() / if i + 1 == deg { 2.0 } else { 1.0 };
+                m.max(match i {
+                    0 => r,
+                    1 => r.sqrt(),
+                    2 => r.cbrt(),
+                    3 => r.sqrt().sqrt(),
+                    _ => r.powf(1.0 / (i + 1) as f64),
+                })
+            });
+        let bound = bound * (1.0 + 1e-12) + f64::MIN_POSITIVE;
         let lo = (tmin * len).max(POLY_DEPTH_TOLERANCE) - shift;
         let hi = (tmax * len - shift).min(bound);
         let lo = lo.max(-bound);
@@ -405,7 +418,8 @@ impl Poly {
 /// The real roots of `c` (highest degree first, degree below [`MAX_COEFFS`]) in `[lo, hi]`,
 /// ascending, written to `out`; returns how many. The same isolation as [`poly::roots_in`] (the
 /// derivative's roots split the interval into monotone pieces, each bracketed root is found by
-/// safeguarded Newton steps), on the stack: a quartic's test made a dozen allocations there.
+/// safeguarded Newton steps, here from a false-position first guess), on the stack: a quartic's
+/// test made a dozen allocations there.
 fn roots(c: &[f64], lo: f64, hi: f64, out: &mut [f64; MAX_COEFFS]) -> usize {
     let mut c = c;
     while c.len() > 1 && c[0] == 0.0 {
@@ -461,7 +475,12 @@ fn bracketed(c: &[f64], d: &[f64], mut a: f64, mut b: f64) -> Option<f64> {
     if (fa > 0.0) == (fb > 0.0) {
         return None;
     }
-    let mut x = 0.5 * (a + b);
+    // The first guess by false position (inside the bracket, and far closer than its middle
+    // when the bracket is long and the polynomial smooth over it).
+    let mut x = a - fa * (b - a) / (fb - fa);
+    if !(x > a && x < b) {
+        x = 0.5 * (a + b);
+    }
     for _ in 0..100 {
         let fx = poly::eval(c, x);
         if fx == 0.0 {
@@ -628,7 +647,10 @@ mod tests {
             let mut out = [0.0; MAX_COEFFS];
             let n = roots(&c, lo, hi, &mut out);
             let shared = poly::roots_in(&c, lo, hi);
-            assert_eq!(&out[..n], &shared[..]);
+            assert_eq!(n, shared.len());
+            for (a, b) in out[..n].iter().zip(&shared) {
+                assert!((a - b).abs() < 1e-13, "{a} {b}");
+            }
         }
         let mut out = [0.0; MAX_COEFFS];
         assert_eq!(roots(&c, -10.0, 10.0, &mut out), 6);
