@@ -12,12 +12,12 @@
 
 use glam::DVec3;
 use proptest::prelude::*;
+use whitted::render::ray::Aabb;
 use whitted::render::ray::Ray;
 use whitted::render::shapes::{
     BoxShape, Cone, Disc, MeshAccel, MeshFace, Poly, Polygon, Quadric, Shape, ShapeHit,
     SmoothTriangle, Sphere, Torus, Triangle, poly,
 };
-use whitted::render::ray::Aabb;
 
 fn vec3(r: f64) -> impl Strategy<Value = DVec3> {
     (-r..r, -r..r, -r..r).prop_map(|(x, y, z)| DVec3::new(x, y, z))
@@ -70,13 +70,23 @@ fn check_solid(
     distance: impl Fn(DVec3) -> f64,
     outward: impl Fn(DVec3) -> DVec3,
 ) -> Result<(), TestCaseError> {
-    check_solid_in(shape, shape.bounds(), ray, size, distance, outward)
+    check_solid_in(
+        shape,
+        shape.bounds(),
+        |p| shape.inside(p),
+        ray,
+        size,
+        distance,
+        outward,
+    )
 }
 
-/// [`check_solid`] marching through `bounds` (for shapes that report none of their own).
+/// [`check_solid`] marching through `bounds` (for shapes that report none of their own) with the
+/// exact inside test `inside` (a poly's own counts a thin layer outside the surface as inside).
 fn check_solid_in(
     shape: &Shape,
     bounds: Option<Aabb>,
+    inside: impl Fn(DVec3) -> bool,
     ray: &Ray,
     size: f64,
     distance: impl Fn(DVec3) -> f64,
@@ -95,16 +105,14 @@ fn check_solid_in(
     }
     // March through the bounds; the first sample inside must come after the hit (the origin itself
     // may be inside: then the hit is the way out and only its existence is checked).
-    let Some((t0, t1)) = bounds.and_then(|b| b.hit_interval(ray, 0.0, f64::INFINITY))
-    else {
+    let Some((t0, t1)) = bounds.and_then(|b| b.hit_interval(ray, 0.0, f64::INFINITY)) else {
         return Ok(());
     };
     let n = 3000;
-    let start_inside = shape.inside(ray.origin);
+    let start_inside = inside(ray.origin);
     for i in 1..n {
         let t = t0 + (t1 - t0) * i as f64 / n as f64;
-        let inside = shape.inside(ray.at(t));
-        if inside != start_inside {
+        if inside(ray.at(t)) != start_inside {
             let h = hit.as_ref();
             prop_assert!(
                 h.is_some(),
@@ -239,8 +247,9 @@ proptest! {
             ((q * q + p.y * p.y).sqrt() - minor).abs()
         };
         let outward = |p: DVec3| p - DVec3::new(p.x, 0.0, p.z).normalize_or_zero() * major;
-        let bounds = Torus { major, minor }.bounds();
-        check_solid_in(&shape, Some(bounds), &r, major + minor, dist, outward)?;
+        let torus = Torus { major, minor };
+        let exact = |p: DVec3| torus.inside(p);
+        check_solid_in(&shape, Some(torus.bounds()), exact, &r, major + minor, dist, outward)?;
     }
 
     /// Horizontal rays just below the top of the tube (a relative 1e-15 … 1e-4 of the minor radius)

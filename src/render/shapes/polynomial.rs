@@ -677,8 +677,10 @@ mod tests {
             assert!(w.value(p).abs() < 1e-14, "{p}");
         }
         let b = w.bounds().unwrap();
-        assert!((b.min - DVec3::new(-1.0, 1.0, 2.0)).abs().max_element() < 1e-8);
-        assert!((b.max - DVec3::new(3.0, 3.0, 4.0)).abs().max_element() < 1e-8);
+        // Exact up to the 1e-6 relative padding.
+        assert!((b.min - DVec3::new(-1.0, 1.0, 2.0)).abs().max_element() < 1e-5);
+        assert!((b.max - DVec3::new(3.0, 3.0, 4.0)).abs().max_element() < 1e-5);
+        assert!(b.min.cmple(DVec3::new(-1.0, 1.0, 2.0)).all());
         // A hyperboloid is unbounded.
         let h = Quadric::new(DVec3::new(1.0, -1.0, 1.0), DVec3::ZERO, DVec3::ZERO, -1.0);
         assert!(h.bounds().is_none());
