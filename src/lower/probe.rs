@@ -576,6 +576,27 @@ fn shape_box(
             }
             b
         }
+        // POV-Ray gives a poly no box of its own, and a quadric one only in its normal form (no
+        // mixed terms): of its cases, the ellipsoid's is computed here (the others, cylinders,
+        // cones and hyperboloids cut by clip boxes, are left at the huge box).
+        desc::Shape::Poly(_) => BBox::huge(),
+        desc::Shape::Quadric {
+            square,
+            mixed,
+            linear,
+            constant,
+        } => {
+            // Completing the squares: A(x − cx)² + ... = k.
+            let center = -*linear / (2.0 * *square);
+            let k = (*square * center * center).element_sum() - constant;
+            if *mixed == DVec3::ZERO && square.cmpgt(DVec3::ZERO).all() && k > 0.0 {
+                let h = DVec3::splat(k) / *square;
+                let half = DVec3::new(h.x.sqrt(), h.y.sqrt(), h.z.sqrt());
+                BBox::from_min_max(center - half, center + half).transformed(m)
+            } else {
+                BBox::huge()
+            }
+        }
         desc::Shape::Unsupported(u) => return Err(u.clone()),
         desc::Shape::Csg { .. } => BBox::huge(),
     })
