@@ -443,6 +443,9 @@ impl Geometry {
                 n.offer_item(self, i, ray, tmin, kind);
             }
         } else if !self.sphere_leaves.is_empty() && !crate::stats::enabled() {
+            for &i in &self.unbounded {
+                n.offer_item(self, i, ray, tmin, kind);
+            }
             // Leaves of plain spheres are tested four at a time there, the rest here.
             let limit = n.limit;
             let sphere = self
