@@ -3,6 +3,7 @@
 //! space by real-root isolation in f64).
 
 use glam::{DAffine3, DMat4, DVec3};
+use std::cmp::Ordering;
 
 use super::error::{at_error, gamma, max_abs, refine};
 use super::{ShapeHit, poly};
@@ -122,7 +123,7 @@ impl Quadric {
         let center = -(inv * self.b);
         // (p − centre)·A·(p − centre) = k on the surface.
         let k = self.b.dot(inv * self.b) - self.c;
-        if !(k > 0.0) {
+        if k.partial_cmp(&0.0) != Some(Ordering::Greater) {
             return Some(Aabb::EMPTY);
         }
         let half = DVec3::new(inv.x_axis.x, inv.y_axis.y, inv.z_axis.z) * k;
@@ -149,7 +150,7 @@ impl Quadric {
         let (r0, r1) = if qa != 0.0 {
             let disc = qb * qb - qa * qc;
             // POV-Ray: a tangent ray (zero discriminant) misses.
-            if !(disc > 0.0) {
+            if disc.partial_cmp(&0.0) != Some(Ordering::Greater) {
                 return None;
             }
             let q = -(qb + qb.signum() * disc.sqrt());
@@ -377,7 +378,7 @@ impl Poly {
         let lo = (tmin * len).max(POLY_DEPTH_TOLERANCE) - shift;
         let hi = (tmax * len - shift).min(bound);
         let lo = lo.max(-bound);
-        if !(lo <= hi) {
+        if !matches!(lo.partial_cmp(&hi), Some(Ordering::Less | Ordering::Equal)) {
             return None;
         }
         let f = |t: f64| {
@@ -403,7 +404,10 @@ impl Poly {
                 // A root of the polynomial along the ray that is no zero of the surface's own:
                 // where a tiny leading coefficient was dropped, the lower-degree rest can have a
                 // far root the true polynomial lacks (its value there is of the size of its terms).
-                if !(v.abs() <= SPURIOUS_RESIDUAL * m) {
+                if !matches!(
+                    v.abs().partial_cmp(&(SPURIOUS_RESIDUAL * m)),
+                    Some(Ordering::Less | Ordering::Equal)
+                ) {
                     continue;
                 }
                 let g = self.gradient(p);
