@@ -136,6 +136,8 @@ pub struct Bvh {
     /// The root node (always an inner node).
     root: u32,
     frame: Frame,
+    /// Whether traversal may take the fused slab test ([`Fused`]); see [`Bvh::allow_fused`].
+    fused: bool,
 }
 
 /// Per-ray data for the slab test, in world (or object) space.
@@ -313,7 +315,16 @@ impl Bvh {
             bounds: Some(bounds),
             root: root_ref,
             frame,
+            fused: false,
         }
+    }
+
+    /// Lets traversal use the fused slab test ([`Fused`]) for rays it suits. Measured in
+    /// session 6 (hyperfine, 1024x768, 2 threads): it makes mesh BVHs faster (mesh_100k 1.16x)
+    /// but the top-level BVH slower (spheres_10k and csg 1.3x, with the same instruction
+    /// count), so only triangle meshes turn it on.
+    pub(crate) fn allow_fused(&mut self) {
+        self.fused = true;
     }
 
     /// Number of primitives.
@@ -517,7 +528,7 @@ impl Bvh {
         }
         #[cfg(target_arch = "x86_64")]
         if path == Path::Dispatch && has_avx2() {
-            if ray.fused && has_fma() {
+            if self.fused && ray.fused && has_fma() {
                 // SAFETY: the CPU has AVX2 and FMA.
                 return unsafe { closest_fused(nodes, root, ray, t_min, t_max, leaf) };
             }
@@ -546,7 +557,7 @@ impl Bvh {
         }
         #[cfg(target_arch = "x86_64")]
         if has_avx2() {
-            if ray.fused && has_fma() {
+            if self.fused && ray.fused && has_fma() {
                 // SAFETY: the CPU has AVX2 and FMA.
                 return unsafe { any_fused(nodes, root, ray, t_min, t_max, leaf) };
             }

@@ -182,6 +182,7 @@ impl TriMesh {
             Aabb::new(a.min(b).min(c), a.max(b).max(c))
         };
         let mut bvh = Bvh::build_fn(count, &tri_bounds, options);
+        bvh.allow_fused();
         let order = bvh.take_order();
         let leaves = bvh.leaf_ranges();
         let (starts, slots) = block_layout(&leaves);

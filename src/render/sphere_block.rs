@@ -281,13 +281,17 @@ struct Roots {
 /// same order per lane, so each lane's root is bit-identical to the scalar one. Lanes outside
 /// `lanes` are reported in neither mask.
 ///
-/// Not a `#[target_feature]` function, so that it can be `#[inline(always)]` into the AVX2 BVH
-/// traversal, where its intrinsics are inlined in turn.
+/// A `#[target_feature]` function: inlined into the AVX2 BVH traversal, which has the feature,
+/// and called as a whole from any caller without it. (Written as a plain `#[inline(always)]`
+/// function, its intrinsics became one call each wherever LLVM kept a caller out of line, as it
+/// did for the shadow leaf's iterator once the BVH had a second AVX2 traversal: spheres_10k took
+/// 1.6x the CPU time at 10% more instructions.)
 ///
 /// # Safety
 /// The CPU must have AVX2.
 #[cfg(target_arch = "x86_64")]
-#[inline(always)]
+#[target_feature(enable = "avx2")]
+#[inline]
 unsafe fn roots_avx2(b: &SphereBlock, ray: &RayLanes, lanes: u32, tmin: f64, tmax: f64) -> Roots {
     use std::arch::x86_64::*;
     // SAFETY: the caller guarantees AVX2; the block's rows are 32 aligned bytes each.
@@ -578,11 +582,15 @@ impl<F: FnMut(u32) -> bool, const AVX2: bool> AnyLeaf for Any<'_, F, AVX2> {
             return (start..start + count).any(|slot| (self.other)(self.order[slot as usize]));
         };
         let shadow = kind_index(RayKind::Shadow);
-        blocks.iter().any(|b| {
+        for b in blocks {
             let lanes = u32::from(b.visible[shadow]) & self.lanes.enabled;
-            lanes != 0
+            if lanes != 0
                 && any_in_block::<AVX2>(b, self.ray, &self.lanes, lanes, self.tmin, self.tmax)
-        })
+            {
+                return true;
+            }
+        }
+        false
     }
 }
 
