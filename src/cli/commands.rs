@@ -91,6 +91,15 @@ pub fn render(s: Settings) -> ExitCode {
         eprintln!("whitted: the frame subset selects no frames");
         return ExitCode::from(2);
     }
+    if let Some(n) = s.threads {
+        // The render has its own pool of `n` threads, but the BVH build and the PNG encoding run
+        // on rayon's global pool, which would otherwise take every core: `--threads` bounds all
+        // of the work. An error means the global pool exists already (a second call), which is
+        // harmless.
+        let _ = rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build_global();
+    }
     #[cfg(feature = "mpi")]
     if super::mpi::launched_by_mpirun() {
         return super::mpi::render(&s, &frames);
