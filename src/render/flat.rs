@@ -327,26 +327,7 @@ mod tests {
     use crate::render::ray::Ray;
     use crate::render::scene::Geometry;
 
-    /// SplitMix64: a small deterministic generator for the test's rays.
-    struct Gen(u64);
-
-    impl Gen {
-        fn u64(&mut self) -> u64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^ (z >> 31)
-        }
-
-        fn uniform(&mut self) -> f64 {
-            (self.u64() >> 11) as f64 / (1u64 << 53) as f64
-        }
-
-        fn point(&mut self, half: f64) -> DVec3 {
-            DVec3::new(self.uniform(), self.uniform(), self.uniform()) * (2.0 * half) - half
-        }
-    }
+    use crate::render::tests::Gen;
 
     /// The geometry of `src` with its prepared paths (flat list, sphere leaves) and without.
     fn both(src: &str) -> (Geometry, Geometry) {

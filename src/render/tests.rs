@@ -78,6 +78,63 @@ pub(crate) fn scene37() -> SceneDesc {
     d
 }
 
+/// SplitMix64: a small deterministic generator for the property tests' rays and shapes (one copy
+/// for the sphere, sphere-block and flat-list tests).
+pub(crate) struct Gen(pub(crate) u64);
+
+impl Gen {
+    pub(crate) fn u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `[0, 1)`.
+    pub(crate) fn uniform(&mut self) -> f64 {
+        (self.u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    pub(crate) fn below(&mut self, n: u64) -> u64 {
+        self.u64() % n
+    }
+
+    /// `10^e` for `e` uniform in `[lo, hi]`.
+    pub(crate) fn scale(&mut self, lo: f64, hi: f64) -> f64 {
+        10f64.powf(lo + (hi - lo) * self.uniform())
+    }
+
+    /// A uniform unit vector.
+    pub(crate) fn unit(&mut self) -> DVec3 {
+        loop {
+            let v = DVec3::new(self.uniform(), self.uniform(), self.uniform()) * 2.0 - 1.0;
+            let l2 = v.length_squared();
+            if l2 > 1e-6 && l2 <= 1.0 {
+                return v / l2.sqrt();
+            }
+        }
+    }
+
+    /// `x`, now and then replaced by a special value.
+    pub(crate) fn special(&mut self, x: f64) -> f64 {
+        match self.below(200) {
+            0 => f64::NAN,
+            1 => f64::INFINITY,
+            2 => f64::NEG_INFINITY,
+            3 => 0.0,
+            4 => -0.0,
+            5 => f64::MIN_POSITIVE,
+            _ => x,
+        }
+    }
+
+    /// A uniform point in the cube of half-side `half` around the origin.
+    pub(crate) fn point(&mut self, half: f64) -> DVec3 {
+        DVec3::new(self.uniform(), self.uniform(), self.uniform()) * (2.0 * half) - half
+    }
+}
+
 /// Front end and lowering of scene text with `options` (test scenes must evaluate and lower).
 pub(crate) fn from_text(src: &str, options: &LowerOptions) -> Scene {
     let mut sources = crate::diagnostics::SourceMap::new();

@@ -6,54 +6,7 @@ use glam::DVec3;
 use super::*;
 use crate::lower::LowerOptions;
 
-/// SplitMix64: a small deterministic generator.
-struct Gen(u64);
-
-impl Gen {
-    fn u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn uniform(&mut self) -> f64 {
-        (self.u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn below(&mut self, n: u64) -> u64 {
-        self.u64() % n
-    }
-
-    /// `10^e` for `e` uniform in `[lo, hi]`.
-    fn scale(&mut self, lo: f64, hi: f64) -> f64 {
-        10f64.powf(lo + (hi - lo) * self.uniform())
-    }
-
-    fn unit(&mut self) -> DVec3 {
-        loop {
-            let v = DVec3::new(self.uniform(), self.uniform(), self.uniform()) * 2.0 - 1.0;
-            let l2 = v.length_squared();
-            if l2 > 1e-6 && l2 <= 1.0 {
-                return v / l2.sqrt();
-            }
-        }
-    }
-
-    /// `x`, now and then replaced by a special value.
-    fn special(&mut self, x: f64) -> f64 {
-        match self.below(200) {
-            0 => f64::NAN,
-            1 => f64::INFINITY,
-            2 => f64::NEG_INFINITY,
-            3 => 0.0,
-            4 => -0.0,
-            5 => f64::MIN_POSITIVE,
-            _ => x,
-        }
-    }
-}
+use crate::render::tests::Gen;
 
 /// A ray with its interval: unit or scaled directions, now and then a degenerate one.
 fn ray_case(g: &mut Gen) -> (Ray, f64, f64) {
