@@ -435,10 +435,9 @@ impl Lowerer<'_> {
                 // whose bounds are empty.
                 continue;
             }
-            let bounds = bounds.filter(|b| b.is_finite()).map(|b| {
-                let pad = 1e-7 * (1.0 + b.min.abs().max(b.max.abs()).max_element());
-                Aabb::new(b.min - DVec3::splat(pad), b.max + DVec3::splat(pad))
-            });
+            let bounds = bounds
+                .filter(|b| b.is_finite())
+                .map(crate::render::flat::pad);
             let flat = p.constraint.and_then(|c| {
                 let mut out = Vec::new();
                 self.geo.constraints[c as usize]

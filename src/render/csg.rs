@@ -143,7 +143,7 @@ impl Nearest {
 /// Whether the ray (in group space, `inv_dir` the reciprocal of its direction) meets `bounds`
 /// (`None`: everywhere) somewhere in `[tmin, tmax]` (`bounds` is never empty).
 #[inline(always)]
-pub(super) fn meets(
+pub(crate) fn meets(
     bounds: &Option<Aabb>,
     ray: &Ray,
     inv_dir: DVec3,

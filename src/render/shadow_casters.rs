@@ -10,9 +10,8 @@
 //! What we measured (callgrind, the focal-blur scene of `bench-sampling`: a plane, two spheres, a
 //! rotated box and a cylinder): a shadow query cost about 1,020 instructions, 370 with the boxes.
 
-use glam::DVec3;
-
-use super::csg::DIRECT_MAX;
+use super::csg::{DIRECT_MAX, meets};
+use super::flat::pad;
 use super::ray::{Aabb, Ray};
 use super::scene::Geometry;
 
@@ -125,32 +124,9 @@ impl ShadowCasters {
     }
 }
 
-/// The box enlarged far beyond the rounding of hit points in it (as CSG group boxes are);
-/// `None` for infinite boxes.
+/// The box padded as CSG group leaves' are ([`pad`]); `None` for infinite boxes.
 fn padded(b: Aabb) -> Option<Aabb> {
-    if !b.is_finite() {
-        return None;
-    }
-    let pad = 1e-7 * (1.0 + b.min.abs().max(b.max.abs()).max_element());
-    Some(Aabb::new(
-        b.min - DVec3::splat(pad),
-        b.max + DVec3::splat(pad),
-    ))
-}
-
-/// Whether the segment `(tmin, tmax)` of `ray` meets the box (`None`: always).
-#[inline]
-pub fn meets(bounds: &Option<Aabb>, ray: &Ray, inv_dir: DVec3, tmin: f64, tmax: f64) -> bool {
-    let Some(b) = bounds else {
-        return true;
-    };
-    let lo = (b.min - ray.origin) * inv_dir;
-    let hi = (b.max - ray.origin) * inv_dir;
-    // A NaN (0·inf: a ray in a slab's plane) is dropped by `f64::min`/`max`; such a ray lies in a
-    // face plane of the padded box, outside the geometry, so rejecting it is safe.
-    let near = lo.min(hi).max_element().max(tmin);
-    let far = lo.max(hi).min_element().min(tmax);
-    near <= far
+    b.is_finite().then(|| pad(b))
 }
 
 #[cfg(test)]

@@ -12,10 +12,11 @@
 
 use smallvec::SmallVec;
 
+use crate::render::csg::meets;
 use crate::render::csg::{DIRECT_MAX, Hit, RayKind};
 use crate::render::ray::Ray;
 use crate::render::scene::{Geometry, GroupMember};
-use crate::render::shadow_casters::{ShadowCasters, meets};
+use crate::render::shadow_casters::ShadowCasters;
 use crate::render::shapes::{Probe, ShapeHit};
 
 /// The most primitives the walk keeps candidates for (beyond it, a query per step).
