@@ -388,8 +388,17 @@ proptest! {
         for &x in &r {
             prop_assert!(found.iter().any(|f| (f - x).abs() < 1e-5), "root {x} not in {found:?} ({r:?})");
         }
-        for f in &found {
-            prop_assert!(r.iter().any(|x| (f - x).abs() < 1e-5), "{f} is no root of {r:?}");
+        // Inside a cluster of close roots the polynomial is flat: a value between them can be as
+        // much a root in f64 as the true ones (CI found 1.50826 between 1.508249 (double) and
+        // 1.508324, where |p| is 3e-15 and its rounding bound 1e-13). So a found value counts as a
+        // root when it is near a true one or when |p| there, computed from the factors, is within
+        // the rounding error bound of evaluating the expanded coefficients there.
+        for &f in &found {
+            let near = r.iter().any(|x| (f - x).abs() < 1e-5);
+            let value: f64 = r.iter().map(|x| f - x).product::<f64>().abs();
+            let size = c.iter().fold(0.0, |acc: f64, ci| acc * f.abs() + ci.abs());
+            let bound = 4.0 * c.len() as f64 * f64::EPSILON * size;
+            prop_assert!(near || value <= bound, "{f} is no root of {r:?} (|p| {value:e}, bound {bound:e})");
         }
     }
 }
