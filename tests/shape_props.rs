@@ -390,14 +390,15 @@ proptest! {
         }
         // Inside a cluster of close roots the polynomial is flat: a value between them can be as
         // much a root in f64 as the true ones (CI found 1.50826 between 1.508249 (double) and
-        // 1.508324, where |p| is 3e-15 and its rounding bound 1e-13). So a found value counts as a
-        // root when it is near a true one or when |p| there, computed from the factors, is within
-        // the rounding error bound of evaluating the expanded coefficients there.
+        // 1.508324, where |p| is 3e-15). So a found value counts as a root when it is near a true
+        // one or when |p| there, computed from the factors, is within the rounding bound the
+        // solver is allowed to call zero: 8 (n + 2) ε Σ magnitudes_i |x|^i (poly.rs's contract
+        // for touching roots, written out here on its own).
         for &f in &found {
             let near = r.iter().any(|x| (f - x).abs() < 1e-5);
             let value: f64 = r.iter().map(|x| f - x).product::<f64>().abs();
-            let size = c.iter().fold(0.0, |acc: f64, ci| acc * f.abs() + ci.abs());
-            let bound = 4.0 * c.len() as f64 * f64::EPSILON * size;
+            let size = magnitudes.iter().fold(0.0, |acc: f64, m| acc * f.abs() + m);
+            let bound = 8.0 * (magnitudes.len() as f64 + 2.0) * f64::EPSILON * size;
             prop_assert!(near || value <= bound, "{f} is no root of {r:?} (|p| {value:e}, bound {bound:e})");
         }
     }
