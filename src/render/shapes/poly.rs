@@ -78,12 +78,13 @@ pub fn roots_in_touching(coeffs: &[f64], magnitudes: Option<&[f64]>, lo: f64, hi
             }
         },
         _ => {
+            let d = derivative(c);
             let mut points = vec![lo];
-            points.extend(roots_in(&derivative(c), lo, hi));
+            points.extend(roots_in(&d, lo, hi));
             points.push(hi);
             let windows: Vec<Option<f64>> = points
                 .windows(2)
-                .map(|w| bracketed_root(c, w[0], w[1]))
+                .map(|w| bracketed(c, &d, w[0], w[1]))
                 .collect();
             let mut roots: Vec<f64> = Vec::new();
             for (i, found) in windows.iter().enumerate() {
@@ -120,8 +121,9 @@ fn evaluation_bound(magnitudes: &[f64], x: f64) -> f64 {
     8.0 * (n + 2.0) * f64::EPSILON * size
 }
 
-/// The root in a monotone interval, if the ends have different signs (safeguarded Newton/bisection).
-fn bracketed_root(c: &[f64], mut a: f64, mut b: f64) -> Option<f64> {
+/// The root of `c` (derivative `d`) in `[a, b]`, where it is monotone, if its ends differ in sign
+/// (safeguarded Newton/bisection from a false-position first guess).
+pub(crate) fn bracketed(c: &[f64], d: &[f64], mut a: f64, mut b: f64) -> Option<f64> {
     let mut fa = eval(c, a);
     let fb = eval(c, b);
     if fa == 0.0 {
@@ -133,8 +135,12 @@ fn bracketed_root(c: &[f64], mut a: f64, mut b: f64) -> Option<f64> {
     if (fa > 0.0) == (fb > 0.0) {
         return None;
     }
-    let d = derivative(c);
-    let mut x = 0.5 * (a + b);
+    // The first guess by false position (inside the bracket, and far closer than its middle
+    // when the bracket is long and the polynomial smooth over it).
+    let mut x = a - fa * (b - a) / (fb - fa);
+    if !(x > a && x < b) {
+        x = 0.5 * (a + b);
+    }
     for _ in 0..100 {
         let fx = eval(c, x);
         if fx == 0.0 {
@@ -146,7 +152,7 @@ fn bracketed_root(c: &[f64], mut a: f64, mut b: f64) -> Option<f64> {
         } else {
             b = x;
         }
-        let dx = eval(&d, x);
+        let dx = eval(d, x);
         let newton = x - fx / dx;
         let next = if dx != 0.0 && newton > a && newton < b {
             newton

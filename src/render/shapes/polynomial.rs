@@ -456,7 +456,7 @@ fn roots(c: &[f64], lo: f64, hi: f64, out: &mut [f64; MAX_COEFFS]) -> usize {
             let k = roots(d, lo, hi, &mut crit);
             let mut a = lo;
             for &b in crit[..k].iter().chain(std::iter::once(&hi)) {
-                if let Some(r) = bracketed(c, d, a, b) {
+                if let Some(r) = poly::bracketed(c, d, a, b) {
                     push(r, &mut count);
                 }
                 a = b;
@@ -464,51 +464,6 @@ fn roots(c: &[f64], lo: f64, hi: f64, out: &mut [f64; MAX_COEFFS]) -> usize {
         }
     }
     count
-}
-
-/// The root of `c` (derivative `d`) in `[a, b]`, where it is monotone, if its ends differ in sign.
-fn bracketed(c: &[f64], d: &[f64], mut a: f64, mut b: f64) -> Option<f64> {
-    let mut fa = poly::eval(c, a);
-    let fb = poly::eval(c, b);
-    if fa == 0.0 {
-        return Some(a);
-    }
-    if fb == 0.0 {
-        return Some(b);
-    }
-    if (fa > 0.0) == (fb > 0.0) {
-        return None;
-    }
-    // The first guess by false position (inside the bracket, and far closer than its middle
-    // when the bracket is long and the polynomial smooth over it).
-    let mut x = a - fa * (b - a) / (fb - fa);
-    if !(x > a && x < b) {
-        x = 0.5 * (a + b);
-    }
-    for _ in 0..100 {
-        let fx = poly::eval(c, x);
-        if fx == 0.0 {
-            return Some(x);
-        }
-        if (fx > 0.0) == (fa > 0.0) {
-            a = x;
-            fa = fx;
-        } else {
-            b = x;
-        }
-        let dx = poly::eval(d, x);
-        let newton = x - fx / dx;
-        let next = if dx != 0.0 && newton > a && newton < b {
-            newton
-        } else {
-            0.5 * (a + b)
-        };
-        if (next - x).abs() <= 1e-15 * x.abs().max(1.0) || b - a <= 1e-15 * a.abs().max(1.0) {
-            return Some(next);
-        }
-        x = next;
-    }
-    Some(x)
 }
 
 #[cfg(test)]
