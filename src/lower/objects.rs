@@ -290,7 +290,8 @@ impl Lowerer<'_> {
             .map(|b| accel::Aabb::new(b.min, b.max))
             .collect();
         // Leaves of plain spheres are tested in blocks of four: bigger leaves cost little there.
-        let leaf = crate::render::sphere_block::SphereLeaves::leaf_size(&self.geo);
+        let leaf = crate::render::csg::leaf_size(&self.geo)
+            .unwrap_or_else(|| crate::render::sphere_block::SphereLeaves::leaf_size(&self.geo));
         self.geo.bvh = accel::Bvh::build_with_leaf(&boxes, leaf);
         self.geo.sphere_leaves = crate::render::sphere_block::SphereLeaves::build(&self.geo);
         self.geo

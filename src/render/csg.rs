@@ -37,6 +37,21 @@ pub(super) const MAX_SKIPS: usize = 64;
 /// test, the node test, the leaf), more than testing each sphere, whose miss test is about 65.
 pub const DIRECT_MAX: usize = 4;
 
+/// The top-level BVH's leaf size for scenes whose bounded entries are mostly CSG groups: one, so
+/// that the BVH's own box test culls each group before its (costlier) group-space test.
+///
+/// What we measured (callgrind, the csg bench scene at 240x180, one thread, 45 groups): leaves of
+/// 4 / 2 / 1 ran 494.2 / 463.5 / 438.8 M instructions for the whole process, the same image; with
+/// leaves of 4 the group box rejected 80% of the visits (246k visits, 85k with leaves of 1).
+pub fn leaf_size(geo: &Geometry) -> Option<usize> {
+    let groups = geo
+        .bounded
+        .iter()
+        .filter(|&&e| e & Geometry::GROUP != 0)
+        .count();
+    (groups > 0 && groups * 2 >= geo.bounded.len()).then_some(1)
+}
+
 /// The nearest probe so far of a closest-hit query, and the full hit of shapes that have no
 /// separate finish.
 pub(super) struct Nearest {
