@@ -200,6 +200,46 @@ proptest! {
         check_solid(&shape, &r, 4.0, dist, outward)?;
     }
 
+    /// The prepared inside test of a cylinder (or cone) answers exactly as `Cone::inside`, also
+    /// for points within 1e-17..1e-6 (relative) of its side, its cap planes and the bands of the
+    /// inside tolerance, at scales from 1e-3 to 1e3.
+    #[test]
+    fn prepared_cone_inside(
+        base in vec3(1.0), axis in unit(), height in 0.01f64..20.0, r0 in 0.01f64..3.0,
+        r1 in 0.0f64..3.0, cylinder in any::<bool>(), open in any::<bool>(), scale in -3i32..4,
+        points in prop::collection::vec(
+            (0.0f64..1.0, 0u8..5, 0u8..4, -17i32..-5, -1.0f64..1.0, unit()), 64
+        )
+    ) {
+        let f = 10f64.powi(scale);
+        let r1 = if cylinder { r0 } else { r1 };
+        let cone = Cone::new(base * f, r0 * f, (base + axis * height) * f, r1 * f, open)
+            .expect("valid");
+        let prepared = cone.prepared();
+        for (z, zk, rk, e, sign, dir) in points {
+            let tiny = sign * 10f64.powi(e);
+            // Axial position: anywhere, near a cap plane, or near the tolerance band around it.
+            let z = match zk {
+                0 => z * 1.2 - 0.1,
+                1 => tiny,
+                2 => 1.0 + tiny,
+                3 => 1e-10 * sign.signum() + tiny * 1e-10,
+                _ => 1.0 + 1e-10 * sign.signum() + tiny * 1e-10,
+            };
+            let rad = r0 + (r1 - r0) * z;
+            // Radial distance: anywhere, near the side, or near its tolerance band.
+            let rho = match rk {
+                0 => z * 1.5,
+                1 => 1.0 + tiny,
+                2 => (1.0 + 1e-10 * sign.signum()).sqrt() * (1.0 + tiny * 1e-10),
+                _ => (1.0 - 1e-10).sqrt() * (1.0 + tiny),
+            };
+            let perp = (dir - axis * dir.dot(axis)).normalize_or_zero();
+            let p = (base + axis * (z * height) + perp * (rho * rad)) * f;
+            prop_assert_eq!(prepared.inside(p), cone.inside(p), "{:?} at {}", cone, p);
+        }
+    }
+
     #[test]
     fn torus(major in 0.5f64..1.5, minor_frac in 0.05f64..0.9, r in ray(3.5)) {
         let minor = major * minor_frac;

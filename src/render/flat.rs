@@ -14,7 +14,7 @@ use super::csg::{MAX_SKIPS, Nearest, RayKind, meets};
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
 use super::shapes::{
-    BoxShape, Cone, PlacedShape, PreparedSphere, Probe, Shape, plane_occludes, plane_probe,
+    BoxShape, PlacedShape, PreparedCone, PreparedSphere, Probe, Shape, plane_occludes, plane_probe,
 };
 
 /// The prepared entries of [`Geometry::unbounded`] then [`Geometry::bounded`], in that order.
@@ -185,7 +185,7 @@ pub enum InsideTest {
         distance: f64,
     },
     Box(BoxShape),
-    Cone(Cone),
+    Cone(PreparedCone),
     /// Any other shape, or one with a placement.
     Shape(PlacedShape),
 }
@@ -203,7 +203,7 @@ impl InsideTest {
                 distance: *distance,
             },
             Shape::Box(b) => InsideTest::Box(*b),
-            Shape::Cone(c) => InsideTest::Cone(*c),
+            Shape::Cone(c) => InsideTest::Cone(c.prepared()),
             _ => InsideTest::Shape(s.clone()),
         }
     }

@@ -23,7 +23,7 @@ pub use self::disc::Disc;
 pub use self::mesh::{MeshAccel, MeshFace};
 pub use self::polygon::Polygon;
 pub use self::polynomial::{Poly, Quadric};
-pub use self::quadrics::{Cone, Cylinder};
+pub use self::quadrics::{Cone, Cylinder, PreparedCone};
 
 pub use self::sphere::{PreparedSphere, Sphere, SphereRoots};
 pub use self::torus::Torus;

@@ -240,6 +240,35 @@ impl Cone {
         (w - self.axis * (z * self.height)).length_squared() / (r * r) <= 1.0 + eps
     }
 
+    /// [`Cone::inside`] with its constants prepared (see [`PreparedCone`]).
+    pub fn prepared(&self) -> PreparedCone {
+        let eps = if self.open { 1e-10 } else { -1e-10 };
+        let (h, r) = (self.height, self.base_radius);
+        // `inside` compares `z = s / h` with these two and `len² / r²` with the upper one.
+        let (lo, hi) = (-eps, 1.0 + eps);
+        // Relative margins far beyond the rounding the fast test differs by (see `inside`).
+        let axial = 1e-13;
+        let radial = 1e-12 * (1.0 + h / r);
+        let t = hi * (r * r);
+        let cylinder = self.cap_radius == r
+            && r > 0.0
+            && r.is_finite()
+            && h.is_finite()
+            && t.is_finite()
+            && t > 0.0
+            && radial.is_finite();
+        PreparedCone {
+            cone: *self,
+            cylinder,
+            s_lo_pass: h * (lo + axial),
+            s_lo_fail: h * (lo - axial),
+            s_hi_pass: (hi * h) * (1.0 - axial),
+            s_hi_fail: (hi * h) * (1.0 + axial),
+            len2_in: t * (1.0 - radial),
+            len2_out: t * (1.0 + radial),
+        }
+    }
+
     /// Bounds: the box around both end discs.
     pub fn bounds(&self) -> Aabb {
         let cap = self.base + self.axis * self.height;
@@ -267,4 +296,59 @@ struct ConeRay {
     r0v: DVec3,
     rdv: DVec3,
     rad0: f64,
+}
+
+/// A cone's inside test with its constants ready: for a cylinder (equal radii), the same answer as
+/// [`Cone::inside`] without its two divisions in all but a band of about 1e-12 (relative) around
+/// the surface, where it asks [`Cone::inside`].
+///
+/// Why the answers agree: `inside` compares `z = fl(s / h)` with the doubles `lo` and `hi`;
+/// division rounds monotonically, so `s ≥ h·lo` gives `z ≥ lo` and `s ≤ h·hi` gives `z ≤ hi`,
+/// and a margin of 1e-13 relative on `s` (against the few ulps of the thresholds' own rounding)
+/// makes the other side certain too. For a cylinder the radius at `z` is exactly `base_radius`
+/// (`(cap − base)·z` is ±0), so `inside` then compares `fl(len² / r²)` with `hi`: certain when
+/// `len²` is below `hi·r²` or above `hi·r²·(1 + 4u)`. The fast test computes `len²` from
+/// `w − axis·s` instead of `w − axis·fl(fl(s / h)·h)`: the two radial vectors differ by at most
+/// `4u·|s|` along the axis plus a rounding of each component, so the two `len²` by at most about
+/// `8u·|s|·|v| + 10u·|v|²`, which the relative margin `1e-12·(1 + h/r)` covers wherever `|s| ≤ h`
+/// (the axial test passed) and `|v|` is near `r`; far from the surface the margin is relative
+/// to `|v|²` and covers it too.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PreparedCone {
+    pub cone: Cone,
+    /// Equal radii, positive and finite: the fast test applies.
+    cylinder: bool,
+    s_lo_pass: f64,
+    s_lo_fail: f64,
+    s_hi_pass: f64,
+    s_hi_fail: f64,
+    len2_in: f64,
+    len2_out: f64,
+}
+
+impl PreparedCone {
+    /// Whether `p` is inside: exactly [`Cone::inside`]'s answer.
+    #[inline(always)]
+    pub fn inside(&self, p: DVec3) -> bool {
+        if !self.cylinder {
+            return self.cone.inside(p);
+        }
+        let c = &self.cone;
+        let w = p - c.base;
+        let s = w.dot(c.axis);
+        if !(s >= self.s_lo_pass && s <= self.s_hi_pass) {
+            if s < self.s_lo_fail || s > self.s_hi_fail {
+                return false;
+            }
+            return c.inside(p);
+        }
+        let len2 = (w - c.axis * s).length_squared();
+        if len2 <= self.len2_in {
+            return true;
+        }
+        if len2 > self.len2_out {
+            return false;
+        }
+        c.inside(p)
+    }
 }
