@@ -232,7 +232,7 @@ proptest! {
                 0 => z * 1.5,
                 1 => 1.0 + tiny,
                 2 => (1.0 + 1e-10 * sign.signum()).sqrt() * (1.0 + tiny * 1e-10),
-                _ => (1.0 - 1e-10).sqrt() * (1.0 + tiny),
+                _ => (1.0f64 - 1e-10).sqrt() * (1.0 + tiny),
             };
             let perp = (dir - axis * dir.dot(axis)).normalize_or_zero();
             let p = (base + axis * (z * height) + perp * (rho * rad)) * f;
