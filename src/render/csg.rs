@@ -121,8 +121,10 @@ impl Nearest {
         }
         let mut found = false;
         for m in &g.members {
+            // A sphere leaf's own root test rejects a ray as cheaply as its box and about as
+            // often (the box only bounds hits the test would find): its box is skipped.
             if !Geometry::visible(&geo.prims[m.prim as usize], kind)
-                || !meets(&m.bounds, ray, inv_dir, tmin, self.limit)
+                || (m.sphere.is_none() && !meets(&m.bounds, ray, inv_dir, tmin, self.limit))
             {
                 continue;
             }

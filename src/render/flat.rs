@@ -14,7 +14,8 @@ use super::csg::{MAX_SKIPS, Nearest, RayKind, meets};
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
 use super::shapes::{
-    BoxShape, Cone, PlacedShape, PreparedSphere, Probe, Shape, plane_occludes, plane_probe,
+    BoxShape, Cone, PlacedShape, PreparedSphere, Probe, Shape, SphereRoots, plane_occludes,
+    plane_probe_unit, plane_unit,
 };
 
 /// The prepared entries of [`Geometry::unbounded`] then [`Geometry::bounded`], in that order.
@@ -37,6 +38,8 @@ pub enum FlatItem {
     Plane {
         normal: DVec3,
         distance: f64,
+        /// [`plane_unit`] of the plane, for its refinement.
+        unit: Option<(DVec3, f64)>,
         prim: u32,
         hidden: u8,
     },
@@ -86,6 +89,7 @@ impl Flat {
                 Shape::Plane { normal, distance } if plain => FlatItem::Plane {
                     normal: *normal,
                     distance: *distance,
+                    unit: plane_unit(*normal, *distance),
                     prim: item,
                     hidden: hidden_mask(p),
                 },
@@ -150,13 +154,15 @@ impl Geometry {
                 FlatItem::Plane {
                     normal,
                     distance,
+                    unit,
                     prim,
                     hidden,
                 } => {
                     if hidden & bit != 0 {
                         continue;
                     }
-                    if let Some(t) = plane_probe(ray, tmin, n.limit, *normal, *distance) {
+                    if let Some(t) = plane_probe_unit(ray, tmin, n.limit, *normal, *distance, *unit)
+                    {
                         n.limit = t;
                         n.best = Some((*prim, Probe::at(t)));
                     }
@@ -297,6 +303,75 @@ impl SphereLeaf {
         }
     }
 
+    /// Whether the conditions hold at `p`.
+    #[inline(always)]
+    fn passes(&self, p: DVec3) -> bool {
+        self.spheres.iter().all(|(s, want)| s.inside(p) == *want)
+            && (self.others.is_empty() || self.others.iter().all(|(s, want)| s.inside(p) == *want))
+    }
+
+    /// The leaf's candidates along `ray` for walks that probe it again and again (`None`: the
+    /// ray's line misses the sphere, so every probe finds nothing).
+    #[inline(always)]
+    pub fn candidates(&self, ray: &Ray) -> Option<LeafCandidates> {
+        let roots = self.sphere.roots(ray, ray.dir.length_squared())?;
+        Some(LeafCandidates {
+            roots,
+            refined: [None; 2],
+        })
+    }
+
+    /// [`SphereLeaf::probe`] on the candidates `c` of the same ray: the same answer, with each
+    /// root refined and tested at most once however often the leaf is probed.
+    #[inline]
+    pub fn probe_candidates(
+        &self,
+        c: &mut LeafCandidates,
+        ray: &Ray,
+        tmin: f64,
+        tmax: f64,
+    ) -> Option<f64> {
+        let mut t0 = tmin;
+        for _ in 0..MAX_SKIPS {
+            // `SphereRoots::first_in`, knowing which root it took.
+            let k = if c.roots.first > t0 && c.roots.first < tmax {
+                0
+            } else if c.roots.second > t0 && c.roots.second < tmax {
+                1
+            } else {
+                return None;
+            };
+            let t = if k == 0 {
+                c.roots.first
+            } else {
+                c.roots.second
+            };
+            let (tr, tr_passes) = match c.refined[k] {
+                Some(v) => v,
+                None => {
+                    let tr = self.sphere.newton(ray, t);
+                    let v = (tr, self.passes(ray.at(tr)));
+                    c.refined[k] = Some(v);
+                    v
+                }
+            };
+            // `PreparedSphere::refined`'s interval test, then the conditions at that point.
+            let (t, ok) = if tr > t0 && tr < tmax {
+                (tr, tr_passes)
+            } else {
+                (t, self.passes(ray.at(t)))
+            };
+            if ok {
+                return Some(t);
+            }
+            if t.partial_cmp(&t0) != Some(std::cmp::Ordering::Greater) {
+                return None;
+            }
+            t0 = t;
+        }
+        None
+    }
+
     /// The walk of [`SphereLeaf::probe`], with `passes` the conditions at a point.
     #[inline(always)]
     fn walk(&self, ray: &Ray, tmin: f64, tmax: f64, passes: impl Fn(DVec3) -> bool) -> Option<f64> {
@@ -316,6 +391,14 @@ impl SphereLeaf {
         }
         None
     }
+}
+
+/// A [`SphereLeaf`]'s two roots along one ray, each with its refined value and whether the
+/// leaf's conditions hold there once a probe needed them (see [`SphereLeaf::probe_candidates`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LeafCandidates {
+    roots: SphereRoots,
+    refined: [Option<(f64, bool)>; 2],
 }
 
 #[cfg(test)]

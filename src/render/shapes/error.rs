@@ -92,7 +92,7 @@ pub fn planar_t(ray: &Ray, t: f64, normal: DVec3, distance: f64) -> f64 {
 
 /// The Newton step of [`planar`] onto the plane `n·p = d` (`n` a unit vector).
 #[inline]
-fn planar_refine(ray: &Ray, t: f64, n: DVec3, d: f64) -> f64 {
+pub(crate) fn planar_refine(ray: &Ray, t: f64, n: DVec3, d: f64) -> f64 {
     let nd = n.dot(ray.dir);
     refine(t, |t| (n.dot(ray.at(t)) - d, nd))
 }

@@ -157,6 +157,35 @@ pub fn plane_probe(ray: &Ray, tmin: f64, tmax: f64, normal: DVec3, distance: f64
     Some(if tr > tmin && tr < tmax { tr } else { t })
 }
 
+/// The unit normal and distance [`error::planar_t`] divides the plane by (`None` when the normal's
+/// length is not a positive number, where it refines nothing), for planes probed often.
+pub fn plane_unit(normal: DVec3, distance: f64) -> Option<(DVec3, f64)> {
+    let len = normal.length();
+    if len.is_nan() || len <= 0.0 || len.is_infinite() {
+        return None;
+    }
+    Some((normal / len, distance / len))
+}
+
+/// [`plane_probe`] with the plane's [`plane_unit`] computed beforehand: the same bits, without a
+/// square root and four divisions per probe.
+#[inline(always)]
+pub fn plane_probe_unit(
+    ray: &Ray,
+    tmin: f64,
+    tmax: f64,
+    normal: DVec3,
+    distance: f64,
+    unit: Option<(DVec3, f64)>,
+) -> Option<f64> {
+    let t = plane_t(ray, tmin, tmax, normal, distance)?;
+    let tr = match unit {
+        Some((n, d)) => error::planar_refine(ray, t, n, d),
+        None => t,
+    };
+    Some(if tr > tmin && tr < tmax { tr } else { t })
+}
+
 /// A plane's [`Shape::occludes`]: the unrefined hit in `(tmin, tmax)`, for a ray not parallel
 /// to the plane within POV-Ray's 1e-10.
 #[inline(always)]

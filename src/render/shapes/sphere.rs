@@ -162,13 +162,20 @@ impl PreparedSphere {
     /// stays in the interval.
     #[inline(always)]
     pub fn refined(&self, ray: &Ray, t: f64, tmin: f64, tmax: f64) -> f64 {
+        let tr = self.newton(ray, t);
+        if tr > tmin && tr < tmax { tr } else { t }
+    }
+
+    /// The root `t` after one Newton step onto the sphere, before [`PreparedSphere::refined`]'s
+    /// interval test (which walks along a ray's hits can then repeat for each interval).
+    #[inline(always)]
+    pub fn newton(&self, ray: &Ray, t: f64) -> f64 {
         let oc = ray.origin - self.center;
         let r2 = self.r2;
-        let tr = refine(t, |t: f64| {
+        refine(t, |t: f64| {
             let p = oc + ray.dir * t;
             (p.length_squared() - r2, 2.0 * p.dot(ray.dir))
-        });
-        if tr > tmin && tr < tmax { tr } else { t }
+        })
     }
 
     /// Whether `p` is inside ([`Shape::inside`](super::Shape::inside) of the sphere).

@@ -14,6 +14,7 @@ use smallvec::SmallVec;
 
 use crate::render::csg::meets;
 use crate::render::csg::{DIRECT_MAX, Hit, RayKind};
+use crate::render::flat::{LeafCandidates, SphereLeaf};
 use crate::render::ray::Ray;
 use crate::render::scene::{Geometry, GroupMember};
 use crate::render::shadow_casters::ShadowCasters;
@@ -49,8 +50,11 @@ impl Leaves<'_> {
 }
 
 /// One primitive's next hit beyond the walk's position.
-pub(super) struct Candidate {
+pub(super) struct Candidate<'g> {
     prim: u32,
+    /// A grouped sphere leaf in render space, with its roots along the ray: probed again from
+    /// them (a shadow ray through a glass shell probes each of its two spheres three times).
+    leaf: Option<(&'g SphereLeaf, LeafCandidates)>,
     /// Its group and its place there, for a leaf of a CSG group.
     member: Option<(u32, u32)>,
     /// Its nearest passing hit in `(from, tmax)` for the last `from` it was probed at; `None`
@@ -68,7 +72,7 @@ pub(super) struct ShadowHits<'g> {
     casters: Option<&'g ShadowCasters>,
     /// Whether every primitive is a candidate (else a nearest-hit query through the BVH per step).
     direct: bool,
-    candidates: SmallVec<[Candidate; 6]>,
+    candidates: SmallVec<[Candidate<'g>; 6]>,
 }
 
 impl<'g> ShadowHits<'g> {
@@ -130,6 +134,51 @@ impl<'g> ShadowHits<'g> {
         }
     }
 
+    /// The sphere leaf a grouped leaf is probed as, when its group is in render space (the
+    /// shadow ray is then the leaf's ray).
+    #[inline]
+    fn sphere_leaf(geo: &Geometry, member: Option<(u32, u32)>) -> Option<&SphereLeaf> {
+        let (g, m) = member?;
+        let group = &geo.groups[g as usize];
+        if group.placement.is_some() || crate::stats::enabled() {
+            return None;
+        }
+        group.members[m as usize].sphere.as_ref()
+    }
+
+    /// Adds leaf `prim` (of `member`) as a candidate if it has a hit in `(tmin, tmax)`.
+    #[inline]
+    fn add(&mut self, prim: u32, member: Option<(u32, u32)>, ray: &Ray, tmin: f64, tmax: f64) {
+        let geo = self.geo;
+        if let Some(leaf) = Self::sphere_leaf(geo, member) {
+            // What `group_member_probe` finds, from roots kept for the later probes.
+            let Some(mut c) = leaf.candidates(ray) else {
+                return;
+            };
+            if let Some(t) = leaf.probe_candidates(&mut c, ray, tmin, tmax) {
+                self.candidates.push(Candidate {
+                    prim,
+                    leaf: Some((leaf, c)),
+                    member,
+                    next: Some(Probe::at(t)),
+                    full: ShapeHit::default(),
+                });
+            }
+            return;
+        }
+        let mut full = ShapeHit::default();
+        let next = Self::probe(geo, prim, member, ray, tmin, tmax, &mut full);
+        if next.is_some() {
+            self.candidates.push(Candidate {
+                prim,
+                leaf: None,
+                member,
+                next,
+                full,
+            });
+        }
+    }
+
     /// Starts the walk along `ray` for hits in `(tmin, tmax)`.
     pub(super) fn start(&mut self, ray: &Ray, tmin: f64, tmax: f64) {
         if !self.direct {
@@ -144,16 +193,7 @@ impl<'g> ShadowHits<'g> {
                 if !meets(&leaf.bounds, ray, inv_dir, tmin, tmax) {
                     continue;
                 }
-                let mut full = ShapeHit::default();
-                let next = Self::probe(geo, leaf.prim, leaf.member, ray, tmin, tmax, &mut full);
-                if next.is_some() {
-                    self.candidates.push(Candidate {
-                        prim: leaf.prim,
-                        member: leaf.member,
-                        next,
-                        full,
-                    });
-                }
+                self.add(leaf.prim, leaf.member, ray, tmin, tmax);
             }
             return;
         }
@@ -164,16 +204,7 @@ impl<'g> ShadowHits<'g> {
                 if geo.prims[prim as usize].flags.no_shadow {
                     continue;
                 }
-                let mut full = ShapeHit::default();
-                let next = Self::probe(geo, prim, member, ray, tmin, tmax, &mut full);
-                if next.is_some() {
-                    self.candidates.push(Candidate {
-                        prim,
-                        member,
-                        next,
-                        full,
-                    });
-                }
+                self.add(prim, member, ray, tmin, tmax);
             }
         }
     }
@@ -191,7 +222,10 @@ impl<'g> ShadowHits<'g> {
                 p.t
             } else {
                 // Stepped past: what a query from `t0` would find.
-                c.next = Self::probe(geo, c.prim, c.member, ray, t0, tmax, &mut c.full);
+                c.next = match &mut c.leaf {
+                    Some((leaf, lc)) => leaf.probe_candidates(lc, ray, t0, tmax).map(Probe::at),
+                    None => Self::probe(geo, c.prim, c.member, ray, t0, tmax, &mut c.full),
+                };
                 match c.next {
                     Some(p) => p.t,
                     None => continue,
