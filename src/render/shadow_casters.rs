@@ -13,7 +13,9 @@
 use super::csg::{DIRECT_MAX, meets};
 use super::flat::pad;
 use super::ray::{Aabb, Ray};
-use super::scene::Geometry;
+use super::scene::{Geometry, Primitive};
+use super::shapes::{PreparedSphere, Shape, plane_probe_unit, plane_unit};
+use glam::DVec3;
 
 /// The shadow casters of a scene tested without the BVH (empty for other scenes).
 #[derive(Debug, Clone, Default)]
@@ -41,6 +43,55 @@ pub struct CasterLeaf {
     pub prim: u32,
     pub member: Option<(u32, u32)>,
     pub bounds: Option<Aabb>,
+    /// The leaf as a plain sphere or plane, prepared (`None`: probed as its primitive).
+    pub plain: Option<PlainLeaf>,
+}
+
+/// A plain primitive (no conditions, bound, cull box or placement) whose probe is prepared: the
+/// probe [`Geometry::prim_probe`] makes, without the shape dispatch and the per-probe constants.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PlainLeaf {
+    Sphere(PreparedSphere),
+    Plane {
+        normal: DVec3,
+        distance: f64,
+        unit: Option<(DVec3, f64)>,
+    },
+}
+
+impl PlainLeaf {
+    /// The leaf for primitive `p`, if it is a plain sphere or plane.
+    fn new(p: &Primitive) -> Option<PlainLeaf> {
+        if p.constraint.is_some()
+            || p.cull_box.is_some()
+            || p.bound.is_some()
+            || p.shape.placement.is_some()
+        {
+            return None;
+        }
+        match &p.shape.shape {
+            Shape::Sphere(s) => Some(PlainLeaf::Sphere(s.prepared())),
+            Shape::Plane { normal, distance } => Some(PlainLeaf::Plane {
+                normal: *normal,
+                distance: *distance,
+                unit: plane_unit(*normal, *distance),
+            }),
+            _ => None,
+        }
+    }
+
+    /// The `t` of the primitive's probe in `(tmin, tmax)` (what [`Shape::probe`] finds).
+    #[inline(always)]
+    pub fn probe(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<f64> {
+        match self {
+            PlainLeaf::Sphere(s) => s.probe(ray, ray.dir.length_squared(), tmin, tmax),
+            PlainLeaf::Plane {
+                normal,
+                distance,
+                unit,
+            } => plane_probe_unit(ray, tmin, tmax, *normal, *distance, *unit),
+        }
+    }
 }
 
 impl ShadowCasters {
@@ -78,6 +129,7 @@ impl ShadowCasters {
                     prim: item,
                     member: None,
                     bounds,
+                    plain: PlainLeaf::new(&geo.prims[item as usize]),
                 });
                 continue;
             }
@@ -98,6 +150,7 @@ impl ShadowCasters {
                     prim: m.prim,
                     member: Some((g, k as u32)),
                     bounds,
+                    plain: None,
                 });
             }
             if let Some(bounds) = union {

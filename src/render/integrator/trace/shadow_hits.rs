@@ -17,7 +17,7 @@ use crate::render::csg::{DIRECT_MAX, Hit, RayKind};
 use crate::render::flat::{LeafCandidates, SphereLeaf};
 use crate::render::ray::Ray;
 use crate::render::scene::{Geometry, GroupMember};
-use crate::render::shadow_casters::ShadowCasters;
+use crate::render::shadow_casters::{PlainLeaf, ShadowCasters};
 use crate::render::shapes::{Probe, ShapeHit};
 
 /// The most primitives the walk keeps candidates for (beyond it, a query per step).
@@ -55,6 +55,8 @@ pub(super) struct Candidate<'g> {
     /// A grouped sphere leaf in render space, with its roots along the ray: probed again from
     /// them (a shadow ray through a glass shell probes each of its two spheres three times).
     leaf: Option<(&'g SphereLeaf, LeafCandidates)>,
+    /// A plain sphere or plane, probed as prepared.
+    plain: Option<&'g PlainLeaf>,
     /// Its group and its place there, for a leaf of a CSG group.
     member: Option<(u32, u32)>,
     /// Its nearest passing hit in `(from, tmax)` for the last `from` it was probed at; `None`
@@ -146,10 +148,33 @@ impl<'g> ShadowHits<'g> {
         group.members[m as usize].sphere.as_ref()
     }
 
-    /// Adds leaf `prim` (of `member`) as a candidate if it has a hit in `(tmin, tmax)`.
+    /// Adds leaf `prim` (of `member`; `plain` its prepared probe) as a candidate if it has a
+    /// hit in `(tmin, tmax)`.
     #[inline]
-    fn add(&mut self, prim: u32, member: Option<(u32, u32)>, ray: &Ray, tmin: f64, tmax: f64) {
+    fn add(
+        &mut self,
+        prim: u32,
+        member: Option<(u32, u32)>,
+        plain: Option<&'g PlainLeaf>,
+        ray: &Ray,
+        tmin: f64,
+        tmax: f64,
+    ) {
         let geo = self.geo;
+        // The prepared probe is the plain primitive's (which counting bypasses).
+        if let Some(pl) = plain.filter(|_| !crate::stats::enabled()) {
+            if let Some(t) = pl.probe(ray, tmin, tmax) {
+                self.candidates.push(Candidate {
+                    prim,
+                    leaf: None,
+                    plain: Some(pl),
+                    member,
+                    next: Some(Probe::at(t)),
+                    full: ShapeHit::default(),
+                });
+            }
+            return;
+        }
         if let Some(leaf) = Self::sphere_leaf(geo, member) {
             // What `group_member_probe` finds, from roots kept for the later probes.
             let Some(mut c) = leaf.candidates(ray) else {
@@ -159,6 +184,7 @@ impl<'g> ShadowHits<'g> {
                 self.candidates.push(Candidate {
                     prim,
                     leaf: Some((leaf, c)),
+                    plain: None,
                     member,
                     next: Some(Probe::at(t)),
                     full: ShapeHit::default(),
@@ -172,6 +198,7 @@ impl<'g> ShadowHits<'g> {
             self.candidates.push(Candidate {
                 prim,
                 leaf: None,
+                plain: None,
                 member,
                 next,
                 full,
@@ -193,7 +220,7 @@ impl<'g> ShadowHits<'g> {
                 if !meets(&leaf.bounds, ray, inv_dir, tmin, tmax) {
                     continue;
                 }
-                self.add(leaf.prim, leaf.member, ray, tmin, tmax);
+                self.add(leaf.prim, leaf.member, leaf.plain.as_ref(), ray, tmin, tmax);
             }
             return;
         }
@@ -204,7 +231,7 @@ impl<'g> ShadowHits<'g> {
                 if geo.prims[prim as usize].flags.no_shadow {
                     continue;
                 }
-                self.add(prim, member, ray, tmin, tmax);
+                self.add(prim, member, None, ray, tmin, tmax);
             }
         }
     }
@@ -222,9 +249,12 @@ impl<'g> ShadowHits<'g> {
                 p.t
             } else {
                 // Stepped past: what a query from `t0` would find.
-                c.next = match &mut c.leaf {
-                    Some((leaf, lc)) => leaf.probe_candidates(lc, ray, t0, tmax).map(Probe::at),
-                    None => Self::probe(geo, c.prim, c.member, ray, t0, tmax, &mut c.full),
+                c.next = match (&mut c.leaf, c.plain) {
+                    (Some((leaf, lc)), _) => {
+                        leaf.probe_candidates(lc, ray, t0, tmax).map(Probe::at)
+                    }
+                    (None, Some(pl)) => pl.probe(ray, t0, tmax).map(Probe::at),
+                    (None, None) => Self::probe(geo, c.prim, c.member, ray, t0, tmax, &mut c.full),
                 };
                 match c.next {
                     Some(p) => p.t,
