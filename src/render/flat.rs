@@ -504,6 +504,68 @@ mod tests {
         assert!(hits > rays / 4, "too few hits ({hits} of {rays}): {src}");
     }
 
+    /// A sphere leaf probed again and again along one ray from its kept candidates finds what
+    /// probing it afresh finds, bit for bit, for any increasing sequence of interval starts
+    /// (stepping past each hit by nothing, by a rounding-sized amount or by a lot).
+    #[test]
+    fn kept_candidates_probe_as_fresh_probes() {
+        let scene = crate::render::tests::from_text(
+            "#version 3.7;\ncamera { location <0, 2, -8> look_at 0 }\n\
+             difference { sphere { 0, 0.9 } sphere { 0, 0.84 } translate <-0.7, 1, 0> \
+             pigment { rgb 1 } }\n\
+             intersection { sphere { <0, 0, -1.2>, 1.5 } sphere { <0, 0, 1.2>, 1.5 } \
+             translate <1.1, 1, 0> pigment { rgb 1 } }\n",
+            &LowerOptions::default(),
+        );
+        let leaves: Vec<_> = scene
+            .geometry
+            .groups
+            .iter()
+            .flat_map(|g| &g.members)
+            .filter_map(|m| m.sphere.as_ref())
+            .collect();
+        assert_eq!(leaves.len(), 4, "both objects are sphere leaves");
+        let mut g = Gen(0xCA7E);
+        let mut probes = 0;
+        for i in 0..20_000 {
+            let leaf = leaves[i % leaves.len()];
+            let centre = leaf.sphere.center;
+            let origin = centre + g.unit() * g.scale(-1.0, 1.0) * 2.0;
+            // Aim through the sphere, at its rim or anywhere.
+            let target = match i % 3 {
+                0 => centre + g.unit() * g.uniform(),
+                1 => centre + g.unit() * leaf.sphere.r2.sqrt(),
+                _ => origin + g.unit(),
+            };
+            let Some(dir) = (target - origin).try_normalize() else {
+                continue;
+            };
+            let ray = Ray::new(origin, dir * if i % 5 == 0 { 0.3 } else { 1.0 });
+            let tmax = if i % 2 == 0 { 1e9 } else { g.uniform() * 6.0 };
+            let mut kept = leaf.candidates(&ray);
+            let mut t0 = if i % 4 == 0 { 0.0 } else { 1e-9 };
+            for _ in 0..6 {
+                let fresh = leaf.probe(&ray, t0, tmax);
+                let again = kept
+                    .as_mut()
+                    .and_then(|c| leaf.probe_candidates(c, &ray, t0, tmax));
+                assert_eq!(
+                    fresh.map(f64::to_bits),
+                    again.map(f64::to_bits),
+                    "case {i}: {ray:?} from {t0} to {tmax}"
+                );
+                probes += 1;
+                let Some(t) = fresh else { break };
+                t0 = match g.below(3) {
+                    0 => t,
+                    1 => t + 4.0 * f64::EPSILON * t.abs(),
+                    _ => t + g.uniform() * 0.5,
+                };
+            }
+        }
+        assert!(probes > 25_000, "the rays walk along the leaves ({probes})");
+    }
+
     #[test]
     fn flat_list_and_sphere_leaves_find_the_generic_hits() {
         let head = "#version 3.7;\ncamera { location <0, 2, -8> look_at 0 }\n";
