@@ -14,7 +14,8 @@ use super::csg::{MAX_SKIPS, Nearest, RayKind, meets};
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
 use super::shapes::{
-    BoxShape, PlacedShape, PreparedCone, PreparedSphere, Probe, Shape, plane_occludes, plane_probe,
+    BoxShape, PlacedShape, PreparedCone, PreparedSphere, Probe, Shape, SphereRoots, plane_occludes,
+    plane_probe_unit, plane_unit,
 };
 
 /// The prepared entries of [`Geometry::unbounded`] then [`Geometry::bounded`], in that order.
@@ -37,6 +38,8 @@ pub enum FlatItem {
     Plane {
         normal: DVec3,
         distance: f64,
+        /// [`plane_unit`] of the plane, for its refinement.
+        unit: Option<(DVec3, f64)>,
         prim: u32,
         hidden: u8,
     },
@@ -86,6 +89,7 @@ impl Flat {
                 Shape::Plane { normal, distance } if plain => FlatItem::Plane {
                     normal: *normal,
                     distance: *distance,
+                    unit: plane_unit(*normal, *distance),
                     prim: item,
                     hidden: hidden_mask(p),
                 },
@@ -150,13 +154,15 @@ impl Geometry {
                 FlatItem::Plane {
                     normal,
                     distance,
+                    unit,
                     prim,
                     hidden,
                 } => {
                     if hidden & bit != 0 {
                         continue;
                     }
-                    if let Some(t) = plane_probe(ray, tmin, n.limit, *normal, *distance) {
+                    if let Some(t) = plane_probe_unit(ray, tmin, n.limit, *normal, *distance, *unit)
+                    {
                         n.limit = t;
                         n.best = Some((*prim, Probe::at(t)));
                     }
@@ -297,6 +303,75 @@ impl SphereLeaf {
         }
     }
 
+    /// Whether the conditions hold at `p`.
+    #[inline(always)]
+    fn passes(&self, p: DVec3) -> bool {
+        self.spheres.iter().all(|(s, want)| s.inside(p) == *want)
+            && (self.others.is_empty() || self.others.iter().all(|(s, want)| s.inside(p) == *want))
+    }
+
+    /// The leaf's candidates along `ray` for walks that probe it again and again (`None`: the
+    /// ray's line misses the sphere, so every probe finds nothing).
+    #[inline(always)]
+    pub fn candidates(&self, ray: &Ray) -> Option<LeafCandidates> {
+        let roots = self.sphere.roots(ray, ray.dir.length_squared())?;
+        Some(LeafCandidates {
+            roots,
+            refined: [None; 2],
+        })
+    }
+
+    /// [`SphereLeaf::probe`] on the candidates `c` of the same ray: the same answer, with each
+    /// root refined and tested at most once however often the leaf is probed.
+    #[inline]
+    pub fn probe_candidates(
+        &self,
+        c: &mut LeafCandidates,
+        ray: &Ray,
+        tmin: f64,
+        tmax: f64,
+    ) -> Option<f64> {
+        let mut t0 = tmin;
+        for _ in 0..MAX_SKIPS {
+            // `SphereRoots::first_in`, knowing which root it took.
+            let k = if c.roots.first > t0 && c.roots.first < tmax {
+                0
+            } else if c.roots.second > t0 && c.roots.second < tmax {
+                1
+            } else {
+                return None;
+            };
+            let t = if k == 0 {
+                c.roots.first
+            } else {
+                c.roots.second
+            };
+            let (tr, tr_passes) = match c.refined[k] {
+                Some(v) => v,
+                None => {
+                    let tr = self.sphere.newton(ray, t);
+                    let v = (tr, self.passes(ray.at(tr)));
+                    c.refined[k] = Some(v);
+                    v
+                }
+            };
+            // `PreparedSphere::refined`'s interval test, then the conditions at that point.
+            let (t, ok) = if tr > t0 && tr < tmax {
+                (tr, tr_passes)
+            } else {
+                (t, self.passes(ray.at(t)))
+            };
+            if ok {
+                return Some(t);
+            }
+            if t.partial_cmp(&t0) != Some(std::cmp::Ordering::Greater) {
+                return None;
+            }
+            t0 = t;
+        }
+        None
+    }
+
     /// The walk of [`SphereLeaf::probe`], with `passes` the conditions at a point.
     #[inline(always)]
     fn walk(&self, ray: &Ray, tmin: f64, tmax: f64, passes: impl Fn(DVec3) -> bool) -> Option<f64> {
@@ -316,6 +391,14 @@ impl SphereLeaf {
         }
         None
     }
+}
+
+/// A [`SphereLeaf`]'s two roots along one ray, each with its refined value and whether the
+/// leaf's conditions hold there once a probe needed them (see [`SphereLeaf::probe_candidates`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LeafCandidates {
+    roots: SphereRoots,
+    refined: [Option<(f64, bool)>; 2],
 }
 
 #[cfg(test)]
@@ -419,6 +502,68 @@ mod tests {
             );
         }
         assert!(hits > rays / 4, "too few hits ({hits} of {rays}): {src}");
+    }
+
+    /// A sphere leaf probed again and again along one ray from its kept candidates finds what
+    /// probing it afresh finds, bit for bit, for any increasing sequence of interval starts
+    /// (stepping past each hit by nothing, by a rounding-sized amount or by a lot).
+    #[test]
+    fn kept_candidates_probe_as_fresh_probes() {
+        let scene = crate::render::tests::from_text(
+            "#version 3.7;\ncamera { location <0, 2, -8> look_at 0 }\n\
+             difference { sphere { 0, 0.9 } sphere { 0, 0.84 } translate <-0.7, 1, 0> \
+             pigment { rgb 1 } }\n\
+             intersection { sphere { <0, 0, -1.2>, 1.5 } sphere { <0, 0, 1.2>, 1.5 } \
+             translate <1.1, 1, 0> pigment { rgb 1 } }\n",
+            &LowerOptions::default(),
+        );
+        let leaves: Vec<_> = scene
+            .geometry
+            .groups
+            .iter()
+            .flat_map(|g| &g.members)
+            .filter_map(|m| m.sphere.as_ref())
+            .collect();
+        assert_eq!(leaves.len(), 4, "both objects are sphere leaves");
+        let mut g = Gen(0xCA7E);
+        let mut probes = 0;
+        for i in 0..20_000 {
+            let leaf = leaves[i % leaves.len()];
+            let centre = leaf.sphere.center;
+            let origin = centre + g.unit() * g.scale(-1.0, 1.0) * 2.0;
+            // Aim through the sphere, at its rim or anywhere.
+            let target = match i % 3 {
+                0 => centre + g.unit() * g.uniform(),
+                1 => centre + g.unit() * leaf.sphere.r2.sqrt(),
+                _ => origin + g.unit(),
+            };
+            let Some(dir) = (target - origin).try_normalize() else {
+                continue;
+            };
+            let ray = Ray::new(origin, dir * if i % 5 == 0 { 0.3 } else { 1.0 });
+            let tmax = if i % 2 == 0 { 1e9 } else { g.uniform() * 6.0 };
+            let mut kept = leaf.candidates(&ray);
+            let mut t0 = if i % 4 == 0 { 0.0 } else { 1e-9 };
+            for _ in 0..6 {
+                let fresh = leaf.probe(&ray, t0, tmax);
+                let again = kept
+                    .as_mut()
+                    .and_then(|c| leaf.probe_candidates(c, &ray, t0, tmax));
+                assert_eq!(
+                    fresh.map(f64::to_bits),
+                    again.map(f64::to_bits),
+                    "case {i}: {ray:?} from {t0} to {tmax}"
+                );
+                probes += 1;
+                let Some(t) = fresh else { break };
+                t0 = match g.below(3) {
+                    0 => t,
+                    1 => t + 4.0 * f64::EPSILON * t.abs(),
+                    _ => t + g.uniform() * 0.5,
+                };
+            }
+        }
+        assert!(probes > 25_000, "the rays walk along the leaves ({probes})");
     }
 
     #[test]
