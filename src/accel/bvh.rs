@@ -169,6 +169,44 @@ impl BoxRay {
         }
     }
 
+    /// [`BoxRay::in_frame`] for a ray the fused test ([`Fused`]) takes, or `None`: only what that
+    /// test reads (the framed origin, the inverse and the plane choice), without the rounded f32
+    /// origins of the other tests (about 90 instructions a ray on a mesh).
+    #[inline(always)]
+    fn in_frame_fused(&self, frame: &Frame) -> Option<FrameRay> {
+        let org = [
+            self.org[0] - frame.centre[0],
+            self.org[1] - frame.centre[1],
+            self.org[2] - frame.centre[2],
+        ];
+        let mut fused = true;
+        let mut near_plane = [0usize; 3];
+        let mut far_plane = [0usize; 3];
+        for axis in 0..3 {
+            let (o, inv, neg) = (org[axis], self.inv[axis], self.neg[axis]);
+            let a = inv.abs();
+            // The conditions of `in_frame`'s `fast && fused`: with a finite inverse, `fast`
+            // only asks for |o| ≤ 10³⁰. `&` rather than `&&`: no branch per condition.
+            fused &= (FAST_INV_MIN <= a)
+                & (a <= FAST_INV_MAX)
+                & (o.abs() <= FAST_ORIGIN_MAX)
+                & ((o * inv).abs() <= FAST_ORIGIN_MAX);
+            near_plane[axis] = 2 * axis + neg as usize;
+            far_plane[axis] = 2 * axis + 1 - neg as usize;
+        }
+        fused.then_some(FrameRay {
+            org,
+            inv: self.inv,
+            o_near: [0.0; 3],
+            o_far: [0.0; 3],
+            inv32: [0.0; 3],
+            near_plane,
+            far_plane,
+            fast: true,
+            fused: true,
+        })
+    }
+
     /// The ray with its origin moved into `frame` (see [`ROBUST_FAR`] for why that is safe), and
     /// its f32 form when the f32 test is safe for it.
     #[inline(always)]
@@ -521,8 +559,18 @@ impl Bvh {
         if self.nodes.is_empty() {
             return;
         }
-        let ray = &ray.in_frame(&self.frame);
         let (nodes, root) = (&self.nodes[..], self.root);
+        #[cfg(target_arch = "x86_64")]
+        if self.fused
+            && path == Path::Dispatch
+            && let Some(ray) = ray.in_frame_fused(&self.frame)
+            && has_avx2()
+            && has_fma()
+        {
+            // SAFETY: the CPU has AVX2 and FMA.
+            return unsafe { closest_fused(nodes, root, &ray, t_min, t_max, leaf) };
+        }
+        let ray = &ray.in_frame(&self.frame);
         if !ray.fast || path == Path::Exact {
             return closest_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
         }
@@ -550,8 +598,17 @@ impl Bvh {
         if self.nodes.is_empty() {
             return false;
         }
-        let ray = &ray.in_frame(&self.frame);
         let (nodes, root) = (&self.nodes[..], self.root);
+        #[cfg(target_arch = "x86_64")]
+        if self.fused
+            && let Some(ray) = ray.in_frame_fused(&self.frame)
+            && has_avx2()
+            && has_fma()
+        {
+            // SAFETY: the CPU has AVX2 and FMA.
+            return unsafe { any_fused(nodes, root, &ray, t_min, t_max, leaf) };
+        }
+        let ray = &ray.in_frame(&self.frame);
         if !ray.fast {
             return any_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
         }
