@@ -567,19 +567,27 @@ impl Bvh {
             && has_avx2()
             && has_fma()
         {
-            // SAFETY: the CPU has AVX2 and FMA.
-            return unsafe { closest_fused(nodes, root, &ray, t_min, t_max, leaf) };
+            let wide = has_avx512vl();
+            // SAFETY: the CPU has AVX2 and FMA, and AVX-512F and VL where `wide`.
+            return unsafe {
+                by_octant!(
+                    octant(&ray),
+                    if wide {
+                        closest_fused512
+                    } else {
+                        closest_fused
+                    },
+                    (nodes, root, &ray, t_min, t_max, leaf)
+                )
+            };
         }
+        // Rays the fused test suits took it above (`in_frame_fused` asks what `fused` says).
         let ray = &ray.in_frame(&self.frame);
         if !ray.fast || path == Path::Exact {
             return closest_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
         }
         #[cfg(target_arch = "x86_64")]
         if path == Path::Dispatch && has_avx2() {
-            if self.fused && ray.fused && has_fma() {
-                // SAFETY: the CPU has AVX2 and FMA.
-                return unsafe { closest_fused(nodes, root, ray, t_min, t_max, leaf) };
-            }
             // SAFETY: the CPU has AVX2.
             return unsafe { closest_avx2(nodes, root, ray, t_min, t_max, leaf) };
         }
@@ -605,8 +613,15 @@ impl Bvh {
             && has_avx2()
             && has_fma()
         {
-            // SAFETY: the CPU has AVX2 and FMA.
-            return unsafe { any_fused(nodes, root, &ray, t_min, t_max, leaf) };
+            let wide = has_avx512vl();
+            // SAFETY: the CPU has AVX2 and FMA, and AVX-512F and VL where `wide`.
+            return unsafe {
+                by_octant!(
+                    octant(&ray),
+                    if wide { any_fused512 } else { any_fused },
+                    (nodes, root, &ray, t_min, t_max, leaf)
+                )
+            };
         }
         let ray = &ray.in_frame(&self.frame);
         if !ray.fast {
@@ -614,10 +629,6 @@ impl Bvh {
         }
         #[cfg(target_arch = "x86_64")]
         if has_avx2() {
-            if self.fused && ray.fused && has_fma() {
-                // SAFETY: the CPU has AVX2 and FMA.
-                return unsafe { any_fused(nodes, root, ray, t_min, t_max, leaf) };
-            }
             // SAFETY: the CPU has AVX2.
             return unsafe { any_avx2(nodes, root, ray, t_min, t_max, leaf) };
         }
@@ -663,6 +674,14 @@ enum Path {
 #[inline(always)]
 fn has_avx2() -> bool {
     std::arch::is_x86_feature_detected!("avx2")
+}
+
+/// Whether the CPU has AVX-512F and AVX-512VL (32 vector registers for the 256-bit code).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn has_avx512vl() -> bool {
+    std::arch::is_x86_feature_detected!("avx512f")
+        && std::arch::is_x86_feature_detected!("avx512vl")
 }
 
 /// Whether the CPU has FMA (for [`Fused`]).
@@ -980,8 +999,50 @@ unsafe fn slab_avx2(node: &Node8, ray: &Avx2Ray, t_max32: f32) -> ([f32; WIDTH],
 ///   `tn ≤ T_n(1 + 2.03u) ≤ T_f(1 + 2.03u) ≤ tf`, because 2⁻¹⁹ = 32u > 4.06u; if `T_n < 0`,
 ///   `tn < 0 ≤ tf`. `t_min`'s f32 form is at most `t_min`, and [`box_t_max`] rounds `t_max`
 ///   up by more than 2.03u, so the comparisons with them keep the box too. Overflow rounds towards ±∞ monotonically and keeps every inequality.
+///
+/// `OCT` is the ray's octant (bit `axis` set where the direction is negative, see [`octant`]):
+/// each octant has its own copy of the traversal, so that the near and far planes of a node
+/// are fixed offsets rather than per-ray indices (which took registers and a load each).
 #[cfg(target_arch = "x86_64")]
-struct Fused;
+struct Fused<const OCT: usize>;
+
+/// The octant of a framed ray: bit `axis` is set where its direction is negative (its near
+/// plane on that axis is the upper one).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn octant(ray: &FrameRay) -> usize {
+    (ray.near_plane[0] & 1) | (ray.near_plane[1] & 1) << 1 | (ray.near_plane[2] & 1) << 2
+}
+
+/// Calls `$f::<OCT, _>$args` for the octant `$oct` (0 to 7).
+#[cfg(target_arch = "x86_64")]
+macro_rules! by_octant {
+    ($oct:expr, if $c:ident { $a:ident } else { $b:ident }, $args:tt) => {
+        match ($oct, $c) {
+            (0, true) => by_octant!(@call $a, 0, $args),
+            (1, true) => by_octant!(@call $a, 1, $args),
+            (2, true) => by_octant!(@call $a, 2, $args),
+            (3, true) => by_octant!(@call $a, 3, $args),
+            (4, true) => by_octant!(@call $a, 4, $args),
+            (5, true) => by_octant!(@call $a, 5, $args),
+            (6, true) => by_octant!(@call $a, 6, $args),
+            (_, true) => by_octant!(@call $a, 7, $args),
+            (0, false) => by_octant!(@call $b, 0, $args),
+            (1, false) => by_octant!(@call $b, 1, $args),
+            (2, false) => by_octant!(@call $b, 2, $args),
+            (3, false) => by_octant!(@call $b, 3, $args),
+            (4, false) => by_octant!(@call $b, 4, $args),
+            (5, false) => by_octant!(@call $b, 5, $args),
+            (6, false) => by_octant!(@call $b, 6, $args),
+            (_, false) => by_octant!(@call $b, 7, $args),
+        }
+    };
+    (@call $f:ident, $k:literal, ($($arg:expr),*)) => {
+        $f::<$k, _>($($arg),*)
+    };
+}
+#[cfg(target_arch = "x86_64")]
+use by_octant;
 
 /// The far-plane factor of [`Fused`].
 const FUSED_FAR: f64 = 1.0 + 1.0 / (1u64 << 19) as f64;
@@ -995,8 +1056,6 @@ struct FusedRay {
     inv_far: [std::arch::x86_64::__m256; 3],
     c_near: [std::arch::x86_64::__m256; 3],
     c_far: [std::arch::x86_64::__m256; 3],
-    near_plane: [usize; 3],
-    far_plane: [usize; 3],
     t_min: std::arch::x86_64::__m256,
 }
 
@@ -1021,7 +1080,7 @@ fn fused_constants(o: f64, i_n: f32, i_f: f32) -> (f32, f32) {
 }
 
 #[cfg(target_arch = "x86_64")]
-impl SlabTest for Fused {
+impl<const OCT: usize> SlabTest for Fused<OCT> {
     type Ray = FusedRay;
 
     #[inline(always)]
@@ -1047,8 +1106,6 @@ impl SlabTest for Fused {
                 inv_far: inv_far.map(|x| splat(x)),
                 c_near: c_near.map(|x| splat(x)),
                 c_far: c_far.map(|x| splat(x)),
-                near_plane: ray.near_plane,
-                far_plane: ray.far_plane,
                 // At most t_min (t_min ≥ 0), without a branch.
                 t_min: splat((t_min * (1.0 - FUSED_MARGIN) - FUSED_TINY) as f32),
             }
@@ -1058,22 +1115,27 @@ impl SlabTest for Fused {
     #[inline(always)]
     fn test(node: &Node8, ray: &FusedRay, t_max32: f32) -> ([f32; WIDTH], u32) {
         // SAFETY: only instantiated inside functions compiled for (and called with) AVX2 and FMA.
-        unsafe { slab_fused(node, ray, t_max32) }
+        unsafe { slab_fused::<OCT>(node, ray, t_max32) }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 #[inline]
-unsafe fn slab_fused(node: &Node8, ray: &FusedRay, t_max32: f32) -> ([f32; WIDTH], u32) {
+unsafe fn slab_fused<const OCT: usize>(
+    node: &Node8,
+    ray: &FusedRay,
+    t_max32: f32,
+) -> ([f32; WIDTH], u32) {
     use std::arch::x86_64::*;
     // SAFETY: each plane is 32 aligned readable bytes (Node8 is 32-byte aligned).
     let plane = |k: usize| unsafe { _mm256_load_ps(node.planes[k].as_ptr()) };
+    let neg = |axis: usize| (OCT >> axis) & 1;
     let t = |axis: usize| {
         (
-            _mm256_fmadd_ps(plane(ray.near_plane[axis]), ray.inv[axis], ray.c_near[axis]),
+            _mm256_fmadd_ps(plane(2 * axis + neg(axis)), ray.inv[axis], ray.c_near[axis]),
             _mm256_fmadd_ps(
-                plane(ray.far_plane[axis]),
+                plane(2 * axis + 1 - neg(axis)),
                 ray.inv_far[axis],
                 ray.c_far[axis],
             ),
@@ -1096,7 +1158,7 @@ unsafe fn slab_fused(node: &Node8, ray: &FusedRay, t_max32: f32) -> ([f32; WIDTH
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn closest_fused<F: ClosestLeaf>(
+unsafe fn closest_fused<const OCT: usize, F: ClosestLeaf>(
     nodes: &[Node8],
     root: u32,
     ray: &FrameRay,
@@ -1104,12 +1166,27 @@ unsafe fn closest_fused<F: ClosestLeaf>(
     t_max: f64,
     leaf: F,
 ) {
-    closest_impl::<Fused, F>(nodes, root, ray, t_min, t_max, leaf)
+    closest_impl::<Fused<OCT>, F>(nodes, root, ray, t_min, t_max, leaf)
+}
+
+/// [`closest_fused`] compiled with AVX-512F and VL as well: the same 256-bit operations, but
+/// with 32 vector registers the per-ray constants of the slab test are not spilled.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
+unsafe fn closest_fused512<const OCT: usize, F: ClosestLeaf>(
+    nodes: &[Node8],
+    root: u32,
+    ray: &FrameRay,
+    t_min: f64,
+    t_max: f64,
+    leaf: F,
+) {
+    closest_impl::<Fused<OCT>, F>(nodes, root, ray, t_min, t_max, leaf)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn any_fused<F: AnyLeaf>(
+unsafe fn any_fused<const OCT: usize, F: AnyLeaf>(
     nodes: &[Node8],
     root: u32,
     ray: &FrameRay,
@@ -1117,7 +1194,21 @@ unsafe fn any_fused<F: AnyLeaf>(
     t_max: f64,
     leaf: F,
 ) -> bool {
-    any_impl::<Fused, F>(nodes, root, ray, t_min, t_max, leaf)
+    any_impl::<Fused<OCT>, F>(nodes, root, ray, t_min, t_max, leaf)
+}
+
+/// [`any_fused`] with AVX-512F and VL (see [`closest_fused512`]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
+unsafe fn any_fused512<const OCT: usize, F: AnyLeaf>(
+    nodes: &[Node8],
+    root: u32,
+    ray: &FrameRay,
+    t_min: f64,
+    t_max: f64,
+    leaf: F,
+) -> bool {
+    any_impl::<Fused<OCT>, F>(nodes, root, ray, t_min, t_max, leaf)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -1426,9 +1517,26 @@ mod tests {
                 }
                 node.set(slot, &b, 0, &Frame::default());
             }
-            let fused = Fused::prepare(&framed, t_min);
-            // SAFETY: the CPU has AVX2 and FMA (checked above).
-            let (_, mask) = unsafe { slab_fused(&node, &fused, box_t_max(t_max)) };
+            let test = |node: &Node8| -> u32 {
+                macro_rules! with {
+                    ($k:literal) => {{
+                        let fused = Fused::<$k>::prepare(&framed, t_min);
+                        // SAFETY: the CPU has AVX2 and FMA (checked above).
+                        unsafe { slab_fused::<$k>(node, &fused, box_t_max(t_max)) }.1
+                    }};
+                }
+                match octant(&framed) {
+                    0 => with!(0),
+                    1 => with!(1),
+                    2 => with!(2),
+                    3 => with!(3),
+                    4 => with!(4),
+                    5 => with!(5),
+                    6 => with!(6),
+                    _ => with!(7),
+                }
+            };
+            let mask = test(&node);
             for slot in 0..WIDTH {
                 let empty = node.planes[0][slot] == f32::INFINITY;
                 let hit = mask & (1 << slot) != 0;
