@@ -564,10 +564,10 @@ impl Bvh {
         if self.fused
             && path == Path::Dispatch
             && let Some(ray) = ray.in_frame_fused(&self.frame)
-            && has_avx2()
-            && has_fma()
+            && let level = fused_level()
+            && level != FUSED_NONE
         {
-            let wide = has_avx512vl();
+            let wide = level == FUSED_AVX512;
             // SAFETY: the CPU has AVX2 and FMA, and AVX-512F and VL where `wide`.
             return unsafe {
                 by_octant!(
@@ -610,10 +610,10 @@ impl Bvh {
         #[cfg(target_arch = "x86_64")]
         if self.fused
             && let Some(ray) = ray.in_frame_fused(&self.frame)
-            && has_avx2()
-            && has_fma()
+            && let level = fused_level()
+            && level != FUSED_NONE
         {
-            let wide = has_avx512vl();
+            let wide = level == FUSED_AVX512;
             // SAFETY: the CPU has AVX2 and FMA, and AVX-512F and VL where `wide`.
             return unsafe {
                 by_octant!(
@@ -676,13 +676,37 @@ fn has_avx2() -> bool {
     std::arch::is_x86_feature_detected!("avx2")
 }
 
-/// Whether the CPU has AVX-512F and AVX-512VL (32 vector registers for the 256-bit code).
+/// Which fused traversal the CPU can run: [`FUSED_NONE`], [`FUSED_AVX2`] (AVX2 and FMA) or
+/// [`FUSED_AVX512`] (also AVX-512F and VL: 32 vector registers for the same 256-bit code).
+/// Detected once: four feature tests per ray cost about 10 instructions.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn has_avx512vl() -> bool {
-    std::arch::is_x86_feature_detected!("avx512f")
+fn fused_level() -> u8 {
+    use std::sync::atomic::{AtomicU8, Ordering};
+    static LEVEL: AtomicU8 = AtomicU8::new(0);
+    let level = LEVEL.load(Ordering::Relaxed);
+    if level != 0 {
+        return level;
+    }
+    let level = if !(has_avx2() && has_fma()) {
+        FUSED_NONE
+    } else if std::arch::is_x86_feature_detected!("avx512f")
         && std::arch::is_x86_feature_detected!("avx512vl")
+    {
+        FUSED_AVX512
+    } else {
+        FUSED_AVX2
+    };
+    LEVEL.store(level, Ordering::Relaxed);
+    level
 }
+
+#[cfg(target_arch = "x86_64")]
+const FUSED_NONE: u8 = 1;
+#[cfg(target_arch = "x86_64")]
+const FUSED_AVX2: u8 = 2;
+#[cfg(target_arch = "x86_64")]
+const FUSED_AVX512: u8 = 3;
 
 /// Whether the CPU has FMA (for [`Fused`]).
 #[cfg(target_arch = "x86_64")]
