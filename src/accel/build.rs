@@ -12,8 +12,9 @@ use super::aabb::{Aabb, f32_down, f32_up};
 use glam::{DVec3, Vec4};
 use rayon::prelude::*;
 
-/// Most bins per axis for the SAH sweep (see [`BuildOptions::bins`]).
+/// Most bins per axis for the SAH sweep (see [`BuildOptions::bins`]); a power of two.
 const BINS: usize = 16;
+const _: () = assert!(BINS.is_power_of_two());
 /// Cost of visiting a node relative to intersecting one primitive (measured: see the module docs).
 const TRAVERSAL_COST: f64 = 2.0;
 /// Past this depth, nodes are split at the object median: bounds the depth of any tree (and so the
@@ -312,7 +313,9 @@ impl Binning {
     fn add(&self, bins: &mut Bins, p: &Box32) {
         let k = self.bins(p.centroid());
         for axis in 0..3 {
-            let bin = &mut bins[axis][k[axis] as usize];
+            // The clamp in `bins` keeps k below BINS (a power of two): the mask changes nothing
+            // but lets the compiler drop the bounds check.
+            let bin = &mut bins[axis][k[axis] as usize & (BINS - 1)];
             bin.b = bin.b.union(*p);
             bin.count += 1;
         }
@@ -486,13 +489,17 @@ impl Ctx {
                         (l, r.union(bin.b))
                     }
                 });
-        // Partition in place (left bins first), collecting each side's centroid box.
+        // Partition in place (left bins first), collecting each side's centroid box. A centroid
+        // is in a bin before k when its unclamped bin coordinate is below k: the clamp to
+        // [0, last] with 1 ≤ k ≤ last does not change that comparison, and truncation of a
+        // value x ≥ 0 is below the integer k exactly when x is.
         let (mut lc, mut rc) = (Box32::EMPTY, Box32::EMPTY);
+        let (origin, scale_axis, kf) = (binning.origin[axis], binning.scale[axis], k as f32);
         let mut i = 0;
         let mut j = n;
         while i < j {
             let c = part.prims[i].centroid();
-            if (binning.bins(c)[axis] as usize) < k {
+            if (c[axis] - origin) * scale_axis < kf {
                 lc = lc.grow(c);
                 i += 1;
             } else {

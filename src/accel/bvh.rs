@@ -439,21 +439,24 @@ impl Bvh {
         // Sized exactly: this list lives through the mesh build's peak.
         let mut leaves = Vec::with_capacity(refs().count());
         leaves.extend(refs().map(leaf_range));
-        leaves.sort_unstable();
+        // Starts are unique, so the order does not depend on the sort.
+        rayon::slice::ParallelSliceMut::par_sort_unstable(&mut leaves[..]);
         leaves
     }
 
     /// Moves every leaf to new slots: a leaf at `start` starts at `new_start(start)` after this
     /// (for a caller that lays its primitives out with gaps; the order must not be used after).
-    pub(crate) fn move_leaves(&mut self, new_start: impl Fn(u32) -> u32) {
-        for n in &mut self.nodes {
+    pub(crate) fn move_leaves(&mut self, new_start: impl Fn(u32) -> u32 + Sync) {
+        use rayon::prelude::*;
+        // Each node on its own: the same result in any order.
+        self.nodes.par_iter_mut().with_min_len(1024).for_each(|n| {
             for r in &mut n.child {
                 if is_leaf(*r) {
                     let (start, count) = leaf_range(*r);
                     *r = leaf_ref(new_start(start), count);
                 }
             }
-        }
+        });
     }
 
     /// The primitive order: slot `s` of a leaf holds primitive `order()[s]` (for callers that keep

@@ -7,6 +7,7 @@ use super::bvh::{AnyLeaf, Bvh, ClosestLeaf, Visit};
 use super::triangle::block4_avx2;
 use super::triangle::{RayPre, TriBlock, TriHit, intersect_triangle};
 use glam::DVec3;
+use rayon::prelude::*;
 
 /// A mesh that cannot be built: an index triple names a vertex that does not exist.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
@@ -192,14 +193,20 @@ impl TriMesh {
             ids[to..to + count].copy_from_slice(&order[start..start + count]);
         }
         drop(order);
-        let mut blocks = vec![TriBlock::default(); slots / 4];
-        for (block, lanes) in blocks.iter_mut().zip(ids.chunks_exact(4)) {
-            for (lane, &id) in lanes.iter().enumerate() {
-                if id != GAP {
-                    block.set(lane, triple(id as usize).map(|k| vertices[k as usize]));
+        // In parallel (each block depends only on its own ids), into an exactly sized vector.
+        let mut blocks = Vec::new();
+        ids.par_chunks_exact(4)
+            .with_min_len(4096)
+            .map(|lanes| {
+                let mut block = TriBlock::default();
+                for (lane, &id) in lanes.iter().enumerate() {
+                    if id != GAP {
+                        block.set(lane, triple(id as usize).map(|k| vertices[k as usize]));
+                    }
                 }
-            }
-        }
+                block
+            })
+            .collect_into_vec(&mut blocks);
         // Leaves are sorted by start and no two share one.
         bvh.move_leaves(|start| {
             let i = leaves.partition_point(|l| l.0 < start);
