@@ -494,12 +494,14 @@ impl Ctx {
         // [0, last] with 1 ≤ k ≤ last does not change that comparison, and truncation of a
         // value x ≥ 0 is below the integer k exactly when x is.
         let (mut lc, mut rc) = (Box32::EMPTY, Box32::EMPTY);
-        let (origin, scale_axis, kf) = (binning.origin[axis], binning.scale[axis], k as f32);
+        // (Computed on all lanes and read on `axis`'s: indexing a Vec4 by a run-time axis is a
+        // match per primitive.)
+        let (kf, bit) = (Vec4::splat(k as f32), 1 << axis);
         let mut i = 0;
         let mut j = n;
         while i < j {
             let c = part.prims[i].centroid();
-            if (c[axis] - origin) * scale_axis < kf {
+            if ((c - binning.origin) * binning.scale).cmplt(kf).bitmask() & bit != 0 {
                 lc = lc.grow(c);
                 i += 1;
             } else {
