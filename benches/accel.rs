@@ -5,7 +5,7 @@
 //! from the suite's camera, 1024×768 primary rays on one thread. With `ACCEL_MEM=1` it instead
 //! builds the 1M-triangle mesh, prints its size and the process's peak RSS, and exits (for
 //! comparing with POV-Ray under `/usr/bin/time -v`). `ACCEL_CPU=1` (or `suite`: only the suite
-//! meshes' primary rays) prints CPU time per ray; `ACCEL_CHECK=1` a digest of every suite hit, to
+//! meshes' primary rays, in row order and in the renderer's 32×32 tiles) prints CPU time per ray; `ACCEL_CHECK=1` a digest of every suite hit, to
 //! check that a change to the BVH or the leaves finds the same hits bit for bit.
 
 use divan::{Bencher, black_box, counter::ItemsCount};
@@ -104,6 +104,26 @@ fn suite_rays() -> Vec<Ray> {
 }
 
 static SUITE_PRIMARY: LazyLock<Vec<Ray>> = LazyLock::new(suite_rays);
+
+/// Side of the square tiles the renderer traces in (`render::TILE`).
+const TILE: usize = 32;
+
+/// [`suite_rays`] in the order the renderer traces them: 32×32 tiles in row order, each tile's
+/// pixels in row order.
+fn suite_rays_tiled() -> Vec<Ray> {
+    let rows = suite_rays();
+    let mut rays = Vec::with_capacity(rows.len());
+    for ty in (0..H).step_by(TILE) {
+        for tx in (0..W).step_by(TILE) {
+            for y in ty..(ty + TILE).min(H) {
+                rays.extend_from_slice(&rows[y * W + tx..y * W + (tx + TILE).min(W)]);
+            }
+        }
+    }
+    rays
+}
+
+static SUITE_TILED: LazyLock<Vec<Ray>> = LazyLock::new(suite_rays_tiled);
 static S1M: LazyLock<Scene> = LazyLock::new(|| scene(500, 1000));
 
 /// Pinhole camera at (0, 0.3, -3) looking at the origin, 1024×768: the sphere fills most of the
@@ -234,6 +254,12 @@ fn bench_primary_rays(bencher: Bencher, s: &Scene, rays: &[Ray]) {
 #[divan::bench(sample_count = 7, sample_size = 1)]
 fn suite_1m_primary(bencher: Bencher) {
     bench_primary_rays(bencher, &SUITE1M, &SUITE_PRIMARY);
+}
+
+/// [`suite_1m_primary`] with the rays in the renderer's order (32×32 tiles).
+#[divan::bench(sample_count = 7, sample_size = 1)]
+fn suite_1m_primary_tiles(bencher: Bencher) {
+    bench_primary_rays(bencher, &SUITE1M, &SUITE_TILED);
 }
 
 #[divan::bench(sample_count = 7, sample_size = 1)]
@@ -435,21 +461,25 @@ fn visits_report() {
 /// `ACCEL_CPU=1`: per-ray CPU times (medians of 5), for a machine shared with other jobs;
 /// `ACCEL_CPU=suite` only the suite meshes' primary rays.
 fn cpu_report(all: bool) {
-    let rays = &*SUITE_PRIMARY;
     for (name, s) in [("suite 100k", &*SUITE100K), ("suite 1M", &*SUITE1M)] {
-        let p = cpu_median(rays.len(), || {
-            rays.iter()
-                .filter(|r| {
-                    s.mesh
-                        .closest(&RayPre::new(r), 0.0, f64::INFINITY)
-                        .is_some()
-                })
-                .count()
-        });
-        println!(
-            "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core)",
-            1e3 / p
-        );
+        for (order, rays) in [
+            ("rows", &*SUITE_PRIMARY),
+            ("32x32 tiles, the renderer's order", &*SUITE_TILED),
+        ] {
+            let p = cpu_median(rays.len(), || {
+                rays.iter()
+                    .filter(|r| {
+                        s.mesh
+                            .closest(&RayPre::new(r), 0.0, f64::INFINITY)
+                            .is_some()
+                    })
+                    .count()
+            });
+            println!(
+                "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core), rays in {order}",
+                1e3 / p
+            );
+        }
     }
     if !all {
         return;
