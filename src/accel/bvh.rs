@@ -169,7 +169,9 @@ impl BoxRay {
         }
     }
 
-    /// [`BoxRay::in_frame`] for a ray the fused test ([`Fused`]) takes, or `None`: only what that
+    /// [`BoxRay::in_frame`] for a ray the fused test ([`Fused`]) takes, or `None`: every inverse
+    /// direction component finite with 10⁻³⁰ ≤ |inv| ≤ 10³⁰ (no zero direction component),
+    /// |origin| ≤ 10³⁰ and |origin · inv| ≤ 10³⁰ on each axis. Only what that
     /// test reads (the framed origin, the inverse and the plane choice), without the rounded f32
     /// origins of the other tests (about 90 instructions a ray on a mesh).
     #[inline(always)]
@@ -185,8 +187,8 @@ impl BoxRay {
         for axis in 0..3 {
             let (o, inv, neg) = (org[axis], self.inv[axis], self.neg[axis]);
             let a = inv.abs();
-            // The conditions of `in_frame`'s `fast && fused`: with a finite inverse, `fast`
-            // only asks for |o| ≤ 10³⁰. `&` rather than `&&`: no branch per condition.
+            // With a finite inverse, `in_frame`'s `fast` only asks for |o| ≤ 10³⁰ in addition.
+            // `&` rather than `&&`: no branch per condition.
             fused &= (FAST_INV_MIN <= a)
                 & (a <= FAST_INV_MAX)
                 & (o.abs() <= FAST_ORIGIN_MAX)
@@ -203,7 +205,6 @@ impl BoxRay {
             near_plane,
             far_plane,
             fast: true,
-            fused: true,
         })
     }
 
@@ -222,13 +223,11 @@ impl BoxRay {
         let mut inv32 = [0.0f32; 3];
         let mut near_plane = [0usize; 3];
         let mut far_plane = [0usize; 3];
-        let mut fused = true;
         for axis in 0..3 {
             let (o, inv, neg) = (org[axis], self.inv[axis], self.neg[axis]);
             let a = inv.abs();
             let finite = (FAST_INV_MIN..=FAST_INV_MAX).contains(&a);
             fast &= o.abs() <= FAST_ORIGIN_MAX && (a == f64::INFINITY || finite);
-            fused &= finite && (o * inv).abs() <= FAST_ORIGIN_MAX;
             // Near distances must not come out larger than exact, far ones not smaller: the origin
             // is rounded towards the near plane for the one and away from the far plane for the
             // other (for either sign of the direction), the rest of the error is relative.
@@ -247,7 +246,6 @@ impl BoxRay {
             near_plane,
             far_plane,
             fast,
-            fused: fast && fused,
         }
     }
 }
@@ -265,11 +263,9 @@ pub(crate) struct FrameRay {
     /// Which of a node's six planes is the near (far) one on each axis.
     near_plane: [usize; 3],
     far_plane: [usize; 3],
-    /// Whether the f32 test is safe for this ray.
+    /// Whether the f32 test is safe for this ray. (Whether the fused test is, is
+    /// [`BoxRay::in_frame_fused`]'s answer.)
     fast: bool,
-    /// Whether the fused f32 test ([`Fused`]) is: `fast`, no direction component is zero, and
-    /// no `origin · inverse` product exceeds 10³⁰.
-    fused: bool,
 }
 
 /// The f32 bound for box entry distances standing for the f64 `t_max`: rounded up, with room for
@@ -584,7 +580,7 @@ impl Bvh {
                 )
             };
         }
-        // Rays the fused test suits took it above (`in_frame_fused` asks what `fused` says).
+        // Rays the fused test suits took it above.
         let ray = &ray.in_frame(&self.frame);
         if !ray.fast || path == Path::Exact {
             return closest_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
@@ -1350,7 +1346,11 @@ fn closest_impl<T: SlabTest, F: ClosestLeaf>(
                 t_max32 = box_t_max(t);
             }
         } else {
-            let node = &nodes[cur as usize];
+            debug_assert!((cur as usize) < nodes.len());
+            // SAFETY: inner references are indices of nodes the build emitted into `nodes`
+            // (`collapse`, `collapse_parallel`), and the root is one; the bounds check per
+            // visit sat on the chain from a child reference to its node's loads.
+            let node = unsafe { nodes.get_unchecked(cur as usize) };
             let (near, mut mask) = T::test(node, &ray, t_max32);
             if mask != 0 {
                 let first = mask.trailing_zeros() as usize;
@@ -1434,7 +1434,11 @@ fn any_impl<T: SlabTest, F: AnyLeaf>(
                 return true;
             }
         } else {
-            let node = &nodes[cur as usize];
+            debug_assert!((cur as usize) < nodes.len());
+            // SAFETY: inner references are indices of nodes the build emitted into `nodes`
+            // (`collapse`, `collapse_parallel`), and the root is one; the bounds check per
+            // visit sat on the chain from a child reference to its node's loads.
+            let node = unsafe { nodes.get_unchecked(cur as usize) };
             let (_, mut mask) = T::test(node, &ray, t_max32);
             if mask != 0 {
                 let first = mask.trailing_zeros() as usize;
@@ -1499,10 +1503,9 @@ mod tests {
                 d += DVec3::splat(1.0 / 256.0);
             }
             let ray = Ray::new(o, d);
-            let framed = BoxRay::new(&ray).in_frame(&Frame::default());
-            if !framed.fused {
+            let Some(framed) = BoxRay::new(&ray).in_frame_fused(&Frame::default()) else {
                 continue;
-            }
+            };
             // A touching parameter t0 = j/16 in (t_min, t_max), exact with the dyadics above.
             let t0 = (1 + rng.next() % 64) as f64 / 16.0 * scale;
             let (t_min, t_max) = if round % 3 == 0 {

@@ -52,6 +52,37 @@ fn non_degenerate(vertices: &[DVec3], triple: [u32; 3]) -> bool {
     n.length_squared() > 0.0 && n.is_finite()
 }
 
+/// How many faces a face list drops before each kept face, from the sorted list `kept_before`
+/// of [`MeshAccel::from_triples`], in a few instructions rather than a binary search over the
+/// whole list: the build asks this four times per triangle (a sphere's poles drop a thousand
+/// faces, which cost about 400 M instructions on a 1M-triangle mesh as a binary search).
+struct Skips<'a> {
+    kept_before: &'a [u32],
+    /// `first[b]`: how many entries of `kept_before` are below `b << SKIP_SHIFT`.
+    first: Vec<u32>,
+}
+
+/// Kept faces per entry of [`Skips::first`].
+const SKIP_SHIFT: u32 = 12;
+
+impl<'a> Skips<'a> {
+    fn new(kept_before: &'a [u32], count: usize) -> Skips<'a> {
+        let first = (0..=(count >> SKIP_SHIFT) + 1)
+            .map(|b| kept_before.partition_point(|&x| (x as usize) < b << SKIP_SHIFT) as u32)
+            .collect();
+        Skips { kept_before, first }
+    }
+
+    /// The number of entries of `kept_before` not above `k` (`k < count`): those below `k`'s
+    /// block, plus those in it up to `k` (the entries are sorted).
+    #[inline(always)]
+    fn before(&self, k: usize) -> usize {
+        let b = k >> SKIP_SHIFT;
+        let (lo, hi) = (self.first[b] as usize, self.first[b + 1] as usize);
+        lo + self.kept_before[lo..hi].partition_point(|&x| x as usize <= k)
+    }
+}
+
 /// A mesh ready for tracing.
 #[derive(Debug, Clone)]
 pub struct MeshAccel {
@@ -153,8 +184,9 @@ impl MeshAccel {
                 kept_before.push((i - kept_before.len()) as u32);
             }
         }
-        let triple = |k: usize| triples[k + kept_before.partition_point(|&b| b as usize <= k)];
         let count = triples.len() - kept_before.len();
+        let skips = Skips::new(&kept_before, count);
+        let triple = |k: usize| triples[k + skips.before(k)];
         // Every kept index is in range, so the build cannot fail.
         let tris = TriMesh::from_fn(vertices, count, &triple).unwrap_or_else(|_| {
             TriMesh::new(<&[DVec3]>::default(), &[]).expect("an empty mesh is always valid")
@@ -268,6 +300,41 @@ impl MeshAccel {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `Skips::before` agrees with a binary search over the whole list, for lists with runs of
+    /// equal entries (consecutive dropped faces) on and across block boundaries.
+    #[test]
+    fn skips_match_a_search_of_the_whole_list() {
+        let s = 1usize << SKIP_SHIFT;
+        let count = 3 * s + 17;
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = |m: usize| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state % m as u64) as usize
+        };
+        for round in 0..40 {
+            let mut list: Vec<u32> = match round % 4 {
+                0 => Vec::new(),
+                1 => vec![0; 1 + next(50)],
+                2 => vec![(s - 1) as u32; 1000]
+                    .into_iter()
+                    .chain(std::iter::repeat_n(s as u32, 7))
+                    .collect(),
+                _ => (0..next(300)).map(|_| next(count + 1) as u32).collect(),
+            };
+            list.sort_unstable();
+            let skips = Skips::new(&list, count);
+            for k in (0..count)
+                .step_by(1 + next(7))
+                .chain([0, s - 1, s, count - 1])
+            {
+                let want = list.partition_point(|&b| b as usize <= k);
+                assert_eq!(skips.before(k), want, "k {k}, round {round}");
+            }
+        }
+    }
 
     /// A closed octahedron of unit radius.
     fn octahedron() -> MeshAccel {
