@@ -193,6 +193,41 @@
 //!   compulsory traffic (each pixel sees about one new triangle: ~0.7 cache lines of blocks
 //!   and ~0.2 of nodes per ray), so smaller nodes and blocks (quantised nodes, f32 blocks with
 //!   the exact test on f64 data only for survivors) are what could still pay on the 1M mesh.
+//!
+//! ## Session 7: primary rays and the build (issue 6)
+//!
+//! Load average 4-10 on the 2 cores all session (four helpers building), so the figures that
+//! count are callgrind's (a small stand-alone harness over this module, the suite meshes and
+//! camera, `--toggle-collect` on the primary pass or the build). The `ACCEL_CHECK=1` digests
+//! (100k `a3d2c77dd9989751`, 1M `96fe341820c6011b`) and the `mesh_1m` and `mesh_100k` bench
+//! images are unchanged.
+//!
+//! * A ray traced twice in a row (the second time from a warm cache) costs 127 ns (100k) and
+//!   ~145 ns (1M) against 132 and 167 ns cold: even on the 1M mesh most of the time is
+//!   instructions and branch mispredictions (callgrind's model: 7 a ray, most in the
+//!   leaf / one-child / two-child decisions of the traversal), not cache misses. Prefetching
+//!   the children pushed on the stack (nodes and triangle blocks) made no difference.
+//! * Rays the fused test takes skip the f32 origin rounding of the other tests
+//!   (`BoxRay::in_frame_fused`): 1182 → 1061 instructions per 100k ray.
+//! * The fused traversal is compiled once per ray octant (`Fused<OCT>`: the near and far
+//!   planes at fixed offsets, no per-ray plane indices to load) and, where the CPU has
+//!   AVX-512F/VL, with 32 vector registers (the same 256-bit operations, so the same results;
+//!   the 12 per-ray vectors no longer spill); the CPU features are detected once; node loads
+//!   skip the bounds check. 1M: 1249 → 1031 instructions per primary ray, 100k 1182 → 976.
+//! * CPU time (loaded, best of two A/B pairs of bench binaries, `ACCEL_CPU=suite`): 100k
+//!   137.5 → 127.7 ns/ray (7.8 M rays/s/core), 1M 178.8 → 166.5 ns/ray (6.0 M); in the
+//!   renderer's order (32×32 tiles, now also printed) 124.7 and 161.3 ns (8.0 and 6.2 M).
+//! * Build (1M suite mesh, one thread): 4.05 → 3.80 G instructions (the partition reads the
+//!   split axis from a lane compare instead of a match per primitive, bin lookups without
+//!   bounds checks); the serial tail of [`TriMesh`]'s build (block fill, moving the leaves,
+//!   sorting them) runs in parallel. Tried: bin arrays sized to the node's bin count (0.2%).
+//!   In the renderer, `MeshAccel::from_triples` looked up every triangle through a binary
+//!   search over the dropped faces (the suite sphere's poles drop 2000): about 400 M of the
+//!   whole process's 8.1 G instructions, now a block table.
+//! * Left: the 1M mesh is at 6 M rays/s/core, not 8. Per ray: ~7 node visits of ~35
+//!   instructions, 1.2 leaf blocks of ~90, ~200 of setup (`RayPre`, framing, fused
+//!   constants) and the hit; what would still pay is fewer mispredicted branches (the
+//!   traversal's child-count cases) and a cheaper setup.
 
 mod aabb;
 mod build;
