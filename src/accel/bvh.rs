@@ -189,8 +189,7 @@ impl BoxRay {
             let a = inv.abs();
             // With a finite inverse, `in_frame`'s `fast` only asks for |o| ≤ 10³⁰ in addition.
             // `&` rather than `&&`: no branch per condition.
-            fused &= (FAST_INV_MIN <= a)
-                & (a <= FAST_INV_MAX)
+            fused &= (FAST_INV_MIN..=FAST_INV_MAX).contains(&a)
                 & (o.abs() <= FAST_ORIGIN_MAX)
                 & ((o * inv).abs() <= FAST_ORIGIN_MAX);
             near_plane[axis] = 2 * axis + neg as usize;
