@@ -169,6 +169,44 @@ impl BoxRay {
         }
     }
 
+    /// [`BoxRay::in_frame`] for a ray the fused test ([`Fused`]) takes, or `None`: every inverse
+    /// direction component finite with 10⁻³⁰ ≤ |inv| ≤ 10³⁰ (no zero direction component),
+    /// |origin| ≤ 10³⁰ and |origin · inv| ≤ 10³⁰ on each axis. Only what that
+    /// test reads (the framed origin, the inverse and the plane choice), without the rounded f32
+    /// origins of the other tests (about 90 instructions a ray on a mesh).
+    #[inline(always)]
+    fn in_frame_fused(&self, frame: &Frame) -> Option<FrameRay> {
+        let org = [
+            self.org[0] - frame.centre[0],
+            self.org[1] - frame.centre[1],
+            self.org[2] - frame.centre[2],
+        ];
+        let mut fused = true;
+        let mut near_plane = [0usize; 3];
+        let mut far_plane = [0usize; 3];
+        for axis in 0..3 {
+            let (o, inv, neg) = (org[axis], self.inv[axis], self.neg[axis]);
+            let a = inv.abs();
+            // With a finite inverse, `in_frame`'s `fast` only asks for |o| ≤ 10³⁰ in addition.
+            // `&` rather than `&&`: no branch per condition.
+            fused &= (FAST_INV_MIN..=FAST_INV_MAX).contains(&a)
+                & (o.abs() <= FAST_ORIGIN_MAX)
+                & ((o * inv).abs() <= FAST_ORIGIN_MAX);
+            near_plane[axis] = 2 * axis + neg as usize;
+            far_plane[axis] = 2 * axis + 1 - neg as usize;
+        }
+        fused.then_some(FrameRay {
+            org,
+            inv: self.inv,
+            o_near: [0.0; 3],
+            o_far: [0.0; 3],
+            inv32: [0.0; 3],
+            near_plane,
+            far_plane,
+            fast: true,
+        })
+    }
+
     /// The ray with its origin moved into `frame` (see [`ROBUST_FAR`] for why that is safe), and
     /// its f32 form when the f32 test is safe for it.
     #[inline(always)]
@@ -184,13 +222,11 @@ impl BoxRay {
         let mut inv32 = [0.0f32; 3];
         let mut near_plane = [0usize; 3];
         let mut far_plane = [0usize; 3];
-        let mut fused = true;
         for axis in 0..3 {
             let (o, inv, neg) = (org[axis], self.inv[axis], self.neg[axis]);
             let a = inv.abs();
             let finite = (FAST_INV_MIN..=FAST_INV_MAX).contains(&a);
             fast &= o.abs() <= FAST_ORIGIN_MAX && (a == f64::INFINITY || finite);
-            fused &= finite && (o * inv).abs() <= FAST_ORIGIN_MAX;
             // Near distances must not come out larger than exact, far ones not smaller: the origin
             // is rounded towards the near plane for the one and away from the far plane for the
             // other (for either sign of the direction), the rest of the error is relative.
@@ -209,7 +245,6 @@ impl BoxRay {
             near_plane,
             far_plane,
             fast,
-            fused: fast && fused,
         }
     }
 }
@@ -227,11 +262,9 @@ pub(crate) struct FrameRay {
     /// Which of a node's six planes is the near (far) one on each axis.
     near_plane: [usize; 3],
     far_plane: [usize; 3],
-    /// Whether the f32 test is safe for this ray.
+    /// Whether the f32 test is safe for this ray. (Whether the fused test is, is
+    /// [`BoxRay::in_frame_fused`]'s answer.)
     fast: bool,
-    /// Whether the fused f32 test ([`Fused`]) is: `fast`, no direction component is zero, and
-    /// no `origin · inverse` product exceeds 10³⁰.
-    fused: bool,
 }
 
 /// The f32 bound for box entry distances standing for the f64 `t_max`: rounded up, with room for
@@ -401,21 +434,24 @@ impl Bvh {
         // Sized exactly: this list lives through the mesh build's peak.
         let mut leaves = Vec::with_capacity(refs().count());
         leaves.extend(refs().map(leaf_range));
-        leaves.sort_unstable();
+        // Starts are unique, so the order does not depend on the sort.
+        rayon::slice::ParallelSliceMut::par_sort_unstable(&mut leaves[..]);
         leaves
     }
 
     /// Moves every leaf to new slots: a leaf at `start` starts at `new_start(start)` after this
     /// (for a caller that lays its primitives out with gaps; the order must not be used after).
-    pub(crate) fn move_leaves(&mut self, new_start: impl Fn(u32) -> u32) {
-        for n in &mut self.nodes {
+    pub(crate) fn move_leaves(&mut self, new_start: impl Fn(u32) -> u32 + Sync) {
+        use rayon::prelude::*;
+        // Each node on its own: the same result in any order.
+        self.nodes.par_iter_mut().with_min_len(1024).for_each(|n| {
             for r in &mut n.child {
                 if is_leaf(*r) {
                     let (start, count) = leaf_range(*r);
                     *r = leaf_ref(new_start(start), count);
                 }
             }
-        }
+        });
     }
 
     /// The primitive order: slot `s` of a leaf holds primitive `order()[s]` (for callers that keep
@@ -521,17 +557,35 @@ impl Bvh {
         if self.nodes.is_empty() {
             return;
         }
-        let ray = &ray.in_frame(&self.frame);
         let (nodes, root) = (&self.nodes[..], self.root);
+        #[cfg(target_arch = "x86_64")]
+        if self.fused
+            && path == Path::Dispatch
+            && let Some(ray) = ray.in_frame_fused(&self.frame)
+            && let level = fused_level()
+            && level != FUSED_NONE
+        {
+            let wide = level == FUSED_AVX512;
+            // SAFETY: the CPU has AVX2 and FMA, and AVX-512F and VL where `wide`.
+            return unsafe {
+                by_octant!(
+                    octant(&ray),
+                    if wide {
+                        closest_fused512
+                    } else {
+                        closest_fused
+                    },
+                    (nodes, root, &ray, t_min, t_max, leaf)
+                )
+            };
+        }
+        // Rays the fused test suits took it above.
+        let ray = &ray.in_frame(&self.frame);
         if !ray.fast || path == Path::Exact {
             return closest_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
         }
         #[cfg(target_arch = "x86_64")]
         if path == Path::Dispatch && has_avx2() {
-            if self.fused && ray.fused && has_fma() {
-                // SAFETY: the CPU has AVX2 and FMA.
-                return unsafe { closest_fused(nodes, root, ray, t_min, t_max, leaf) };
-            }
             // SAFETY: the CPU has AVX2.
             return unsafe { closest_avx2(nodes, root, ray, t_min, t_max, leaf) };
         }
@@ -550,17 +604,29 @@ impl Bvh {
         if self.nodes.is_empty() {
             return false;
         }
-        let ray = &ray.in_frame(&self.frame);
         let (nodes, root) = (&self.nodes[..], self.root);
+        #[cfg(target_arch = "x86_64")]
+        if self.fused
+            && let Some(ray) = ray.in_frame_fused(&self.frame)
+            && let level = fused_level()
+            && level != FUSED_NONE
+        {
+            let wide = level == FUSED_AVX512;
+            // SAFETY: the CPU has AVX2 and FMA, and AVX-512F and VL where `wide`.
+            return unsafe {
+                by_octant!(
+                    octant(&ray),
+                    if wide { any_fused512 } else { any_fused },
+                    (nodes, root, &ray, t_min, t_max, leaf)
+                )
+            };
+        }
+        let ray = &ray.in_frame(&self.frame);
         if !ray.fast {
             return any_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
         }
         #[cfg(target_arch = "x86_64")]
         if has_avx2() {
-            if self.fused && ray.fused && has_fma() {
-                // SAFETY: the CPU has AVX2 and FMA.
-                return unsafe { any_fused(nodes, root, ray, t_min, t_max, leaf) };
-            }
             // SAFETY: the CPU has AVX2.
             return unsafe { any_avx2(nodes, root, ray, t_min, t_max, leaf) };
         }
@@ -607,6 +673,38 @@ enum Path {
 fn has_avx2() -> bool {
     std::arch::is_x86_feature_detected!("avx2")
 }
+
+/// Which fused traversal the CPU can run: [`FUSED_NONE`], [`FUSED_AVX2`] (AVX2 and FMA) or
+/// [`FUSED_AVX512`] (also AVX-512F and VL: 32 vector registers for the same 256-bit code).
+/// Detected once: four feature tests per ray cost about 10 instructions.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn fused_level() -> u8 {
+    use std::sync::atomic::{AtomicU8, Ordering};
+    static LEVEL: AtomicU8 = AtomicU8::new(0);
+    let level = LEVEL.load(Ordering::Relaxed);
+    if level != 0 {
+        return level;
+    }
+    let level = if !(has_avx2() && has_fma()) {
+        FUSED_NONE
+    } else if std::arch::is_x86_feature_detected!("avx512f")
+        && std::arch::is_x86_feature_detected!("avx512vl")
+    {
+        FUSED_AVX512
+    } else {
+        FUSED_AVX2
+    };
+    LEVEL.store(level, Ordering::Relaxed);
+    level
+}
+
+#[cfg(target_arch = "x86_64")]
+const FUSED_NONE: u8 = 1;
+#[cfg(target_arch = "x86_64")]
+const FUSED_AVX2: u8 = 2;
+#[cfg(target_arch = "x86_64")]
+const FUSED_AVX512: u8 = 3;
 
 /// Whether the CPU has FMA (for [`Fused`]).
 #[cfg(target_arch = "x86_64")]
@@ -923,8 +1021,50 @@ unsafe fn slab_avx2(node: &Node8, ray: &Avx2Ray, t_max32: f32) -> ([f32; WIDTH],
 ///   `tn ≤ T_n(1 + 2.03u) ≤ T_f(1 + 2.03u) ≤ tf`, because 2⁻¹⁹ = 32u > 4.06u; if `T_n < 0`,
 ///   `tn < 0 ≤ tf`. `t_min`'s f32 form is at most `t_min`, and [`box_t_max`] rounds `t_max`
 ///   up by more than 2.03u, so the comparisons with them keep the box too. Overflow rounds towards ±∞ monotonically and keeps every inequality.
+///
+/// `OCT` is the ray's octant (bit `axis` set where the direction is negative, see [`octant`]):
+/// each octant has its own copy of the traversal, so that the near and far planes of a node
+/// are fixed offsets rather than per-ray indices (which took registers and a load each).
 #[cfg(target_arch = "x86_64")]
-struct Fused;
+struct Fused<const OCT: usize>;
+
+/// The octant of a framed ray: bit `axis` is set where its direction is negative (its near
+/// plane on that axis is the upper one).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn octant(ray: &FrameRay) -> usize {
+    (ray.near_plane[0] & 1) | (ray.near_plane[1] & 1) << 1 | (ray.near_plane[2] & 1) << 2
+}
+
+/// Calls `$f::<OCT, _>$args` for the octant `$oct` (0 to 7).
+#[cfg(target_arch = "x86_64")]
+macro_rules! by_octant {
+    ($oct:expr, if $c:ident { $a:ident } else { $b:ident }, $args:tt) => {
+        match ($oct, $c) {
+            (0, true) => by_octant!(@call $a, 0, $args),
+            (1, true) => by_octant!(@call $a, 1, $args),
+            (2, true) => by_octant!(@call $a, 2, $args),
+            (3, true) => by_octant!(@call $a, 3, $args),
+            (4, true) => by_octant!(@call $a, 4, $args),
+            (5, true) => by_octant!(@call $a, 5, $args),
+            (6, true) => by_octant!(@call $a, 6, $args),
+            (_, true) => by_octant!(@call $a, 7, $args),
+            (0, false) => by_octant!(@call $b, 0, $args),
+            (1, false) => by_octant!(@call $b, 1, $args),
+            (2, false) => by_octant!(@call $b, 2, $args),
+            (3, false) => by_octant!(@call $b, 3, $args),
+            (4, false) => by_octant!(@call $b, 4, $args),
+            (5, false) => by_octant!(@call $b, 5, $args),
+            (6, false) => by_octant!(@call $b, 6, $args),
+            (_, false) => by_octant!(@call $b, 7, $args),
+        }
+    };
+    (@call $f:ident, $k:literal, ($($arg:expr),*)) => {
+        $f::<$k, _>($($arg),*)
+    };
+}
+#[cfg(target_arch = "x86_64")]
+use by_octant;
 
 /// The far-plane factor of [`Fused`].
 const FUSED_FAR: f64 = 1.0 + 1.0 / (1u64 << 19) as f64;
@@ -938,8 +1078,6 @@ struct FusedRay {
     inv_far: [std::arch::x86_64::__m256; 3],
     c_near: [std::arch::x86_64::__m256; 3],
     c_far: [std::arch::x86_64::__m256; 3],
-    near_plane: [usize; 3],
-    far_plane: [usize; 3],
     t_min: std::arch::x86_64::__m256,
 }
 
@@ -964,7 +1102,7 @@ fn fused_constants(o: f64, i_n: f32, i_f: f32) -> (f32, f32) {
 }
 
 #[cfg(target_arch = "x86_64")]
-impl SlabTest for Fused {
+impl<const OCT: usize> SlabTest for Fused<OCT> {
     type Ray = FusedRay;
 
     #[inline(always)]
@@ -990,8 +1128,6 @@ impl SlabTest for Fused {
                 inv_far: inv_far.map(|x| splat(x)),
                 c_near: c_near.map(|x| splat(x)),
                 c_far: c_far.map(|x| splat(x)),
-                near_plane: ray.near_plane,
-                far_plane: ray.far_plane,
                 // At most t_min (t_min ≥ 0), without a branch.
                 t_min: splat((t_min * (1.0 - FUSED_MARGIN) - FUSED_TINY) as f32),
             }
@@ -1001,22 +1137,27 @@ impl SlabTest for Fused {
     #[inline(always)]
     fn test(node: &Node8, ray: &FusedRay, t_max32: f32) -> ([f32; WIDTH], u32) {
         // SAFETY: only instantiated inside functions compiled for (and called with) AVX2 and FMA.
-        unsafe { slab_fused(node, ray, t_max32) }
+        unsafe { slab_fused::<OCT>(node, ray, t_max32) }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 #[inline]
-unsafe fn slab_fused(node: &Node8, ray: &FusedRay, t_max32: f32) -> ([f32; WIDTH], u32) {
+unsafe fn slab_fused<const OCT: usize>(
+    node: &Node8,
+    ray: &FusedRay,
+    t_max32: f32,
+) -> ([f32; WIDTH], u32) {
     use std::arch::x86_64::*;
     // SAFETY: each plane is 32 aligned readable bytes (Node8 is 32-byte aligned).
     let plane = |k: usize| unsafe { _mm256_load_ps(node.planes[k].as_ptr()) };
+    let neg = |axis: usize| (OCT >> axis) & 1;
     let t = |axis: usize| {
         (
-            _mm256_fmadd_ps(plane(ray.near_plane[axis]), ray.inv[axis], ray.c_near[axis]),
+            _mm256_fmadd_ps(plane(2 * axis + neg(axis)), ray.inv[axis], ray.c_near[axis]),
             _mm256_fmadd_ps(
-                plane(ray.far_plane[axis]),
+                plane(2 * axis + 1 - neg(axis)),
                 ray.inv_far[axis],
                 ray.c_far[axis],
             ),
@@ -1039,7 +1180,7 @@ unsafe fn slab_fused(node: &Node8, ray: &FusedRay, t_max32: f32) -> ([f32; WIDTH
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn closest_fused<F: ClosestLeaf>(
+unsafe fn closest_fused<const OCT: usize, F: ClosestLeaf>(
     nodes: &[Node8],
     root: u32,
     ray: &FrameRay,
@@ -1047,12 +1188,27 @@ unsafe fn closest_fused<F: ClosestLeaf>(
     t_max: f64,
     leaf: F,
 ) {
-    closest_impl::<Fused, F>(nodes, root, ray, t_min, t_max, leaf)
+    closest_impl::<Fused<OCT>, F>(nodes, root, ray, t_min, t_max, leaf)
+}
+
+/// [`closest_fused`] compiled with AVX-512F and VL as well: the same 256-bit operations, but
+/// with 32 vector registers the per-ray constants of the slab test are not spilled.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
+unsafe fn closest_fused512<const OCT: usize, F: ClosestLeaf>(
+    nodes: &[Node8],
+    root: u32,
+    ray: &FrameRay,
+    t_min: f64,
+    t_max: f64,
+    leaf: F,
+) {
+    closest_impl::<Fused<OCT>, F>(nodes, root, ray, t_min, t_max, leaf)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn any_fused<F: AnyLeaf>(
+unsafe fn any_fused<const OCT: usize, F: AnyLeaf>(
     nodes: &[Node8],
     root: u32,
     ray: &FrameRay,
@@ -1060,7 +1216,21 @@ unsafe fn any_fused<F: AnyLeaf>(
     t_max: f64,
     leaf: F,
 ) -> bool {
-    any_impl::<Fused, F>(nodes, root, ray, t_min, t_max, leaf)
+    any_impl::<Fused<OCT>, F>(nodes, root, ray, t_min, t_max, leaf)
+}
+
+/// [`any_fused`] with AVX-512F and VL (see [`closest_fused512`]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
+unsafe fn any_fused512<const OCT: usize, F: AnyLeaf>(
+    nodes: &[Node8],
+    root: u32,
+    ray: &FrameRay,
+    t_min: f64,
+    t_max: f64,
+    leaf: F,
+) -> bool {
+    any_impl::<Fused<OCT>, F>(nodes, root, ray, t_min, t_max, leaf)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -1175,7 +1345,11 @@ fn closest_impl<T: SlabTest, F: ClosestLeaf>(
                 t_max32 = box_t_max(t);
             }
         } else {
-            let node = &nodes[cur as usize];
+            debug_assert!((cur as usize) < nodes.len());
+            // SAFETY: inner references are indices of nodes the build emitted into `nodes`
+            // (`collapse`, `collapse_parallel`), and the root is one; the bounds check per
+            // visit sat on the chain from a child reference to its node's loads.
+            let node = unsafe { nodes.get_unchecked(cur as usize) };
             let (near, mut mask) = T::test(node, &ray, t_max32);
             if mask != 0 {
                 let first = mask.trailing_zeros() as usize;
@@ -1259,7 +1433,11 @@ fn any_impl<T: SlabTest, F: AnyLeaf>(
                 return true;
             }
         } else {
-            let node = &nodes[cur as usize];
+            debug_assert!((cur as usize) < nodes.len());
+            // SAFETY: inner references are indices of nodes the build emitted into `nodes`
+            // (`collapse`, `collapse_parallel`), and the root is one; the bounds check per
+            // visit sat on the chain from a child reference to its node's loads.
+            let node = unsafe { nodes.get_unchecked(cur as usize) };
             let (_, mut mask) = T::test(node, &ray, t_max32);
             if mask != 0 {
                 let first = mask.trailing_zeros() as usize;
@@ -1324,10 +1502,9 @@ mod tests {
                 d += DVec3::splat(1.0 / 256.0);
             }
             let ray = Ray::new(o, d);
-            let framed = BoxRay::new(&ray).in_frame(&Frame::default());
-            if !framed.fused {
+            let Some(framed) = BoxRay::new(&ray).in_frame_fused(&Frame::default()) else {
                 continue;
-            }
+            };
             // A touching parameter t0 = j/16 in (t_min, t_max), exact with the dyadics above.
             let t0 = (1 + rng.next() % 64) as f64 / 16.0 * scale;
             let (t_min, t_max) = if round % 3 == 0 {
@@ -1369,9 +1546,26 @@ mod tests {
                 }
                 node.set(slot, &b, 0, &Frame::default());
             }
-            let fused = Fused::prepare(&framed, t_min);
-            // SAFETY: the CPU has AVX2 and FMA (checked above).
-            let (_, mask) = unsafe { slab_fused(&node, &fused, box_t_max(t_max)) };
+            let test = |node: &Node8| -> u32 {
+                macro_rules! with {
+                    ($k:literal) => {{
+                        let fused = Fused::<$k>::prepare(&framed, t_min);
+                        // SAFETY: the CPU has AVX2 and FMA (checked above).
+                        unsafe { slab_fused::<$k>(node, &fused, box_t_max(t_max)) }.1
+                    }};
+                }
+                match octant(&framed) {
+                    0 => with!(0),
+                    1 => with!(1),
+                    2 => with!(2),
+                    3 => with!(3),
+                    4 => with!(4),
+                    5 => with!(5),
+                    6 => with!(6),
+                    _ => with!(7),
+                }
+            };
+            let mask = test(&node);
             for slot in 0..WIDTH {
                 let empty = node.planes[0][slot] == f32::INFINITY;
                 let hit = mask & (1 << slot) != 0;
