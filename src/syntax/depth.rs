@@ -13,6 +13,17 @@ pub(super) fn check(text: &str, limit: usize) -> Option<(usize, &'static str)> {
     let mut i = 0;
     while i < b.len() {
         let c = b[i];
+        // Runs of letters, digits, `.`, `,` and `_` change no count and end a run of prefix
+        // operators: skipped in a tight loop, because a mesh file is almost all of them (a 1M-
+        // triangle mesh2 spent 15% of its whole process here at one byte per round of the match).
+        if PLAIN[c as usize] {
+            prefix_run = 0;
+            i += 1;
+            while i < b.len() && PLAIN[b[i] as usize] {
+                i += 1;
+            }
+            continue;
+        }
         match c {
             b'/' if b.get(i + 1) == Some(&b'/') => {
                 while i < b.len() && b[i] != b'\n' {
@@ -52,6 +63,9 @@ pub(super) fn check(text: &str, limit: usize) -> Option<(usize, &'static str)> {
             }
             b' ' | b'\t' | b'\r' | b'\n' => {
                 i += 1;
+                while i < b.len() && matches!(b[i], b' ' | b'\t' | b'\r' | b'\n') {
+                    i += 1;
+                }
                 continue;
             }
             _ => {}
@@ -113,6 +127,18 @@ pub(super) fn check(text: &str, limit: usize) -> Option<(usize, &'static str)> {
     None
 }
 
+/// Bytes that never open or close anything the scan counts and are not prefix operators.
+const PLAIN: [bool; 256] = {
+    let mut t = [false; 256];
+    let mut c = 0;
+    while c < 256 {
+        let b = c as u8;
+        t[c] = b.is_ascii_alphanumeric() || b == b'.' || b == b',' || b == b'_';
+        c += 1;
+    }
+    t
+};
+
 #[cfg(test)]
 mod tests {
     use super::check;
@@ -123,6 +149,17 @@ mod tests {
             check("sphere { <0,1,2>, 1 } #if (a < b) #end // ((((", 8),
             None
         );
+    }
+
+    #[test]
+    fn plain_runs_keep_positions_and_prefix_runs() {
+        // A plain run between prefix operators ends the run: `-a-a-...` never nests.
+        assert_eq!(check(&"-a".repeat(40), 10), None);
+        // Positions are unchanged by the skipped runs: the 11th bracket is reported.
+        let text = "abc1.5, (".repeat(11);
+        assert_eq!(check(&text, 10).map(|r| r.0), Some(text.len() - 1));
+        // Whitespace does not end a prefix run, as before.
+        assert!(check(&"- ".repeat(20), 10).is_some());
     }
 
     #[test]
