@@ -73,6 +73,31 @@ pub enum LightPoints<'p> {
     /// [`AreaLight::grid_limit_offset`] so that the image converges to POV-Ray's for the same
     /// sizes and `jitter`. Used for every surface the ray tree meets; `adaptive` does not apply.
     Sobol { index: u32, seed: u32 },
+    /// [`LightPoints::Sobol`] with every light's sequence prepared once (per pixel rather than
+    /// per point): light `k` takes point `index` of `sequences[k]`, which is
+    /// `Sequence4::new(light_seed(seed, k))` for the pixel's `seed`, so the points are the same.
+    Sequences {
+        index: u32,
+        sequences: &'p [crate::render::sobol::Sequence4],
+    },
+}
+
+impl LightPoints<'_> {
+    /// Light `light`'s point in `[0,1)²` in the Sobol modes (`None` for the grid and explicit
+    /// points, and for a light without a prepared sequence).
+    #[inline]
+    pub fn sobol_point(&self, light: usize) -> Option<DVec2> {
+        match *self {
+            LightPoints::Sobol { index, seed } => {
+                Some(crate::render::sobol::light_point(index, seed, light))
+            }
+            LightPoints::Sequences { index, sequences } => {
+                let u = sequences.get(light)?.point(index);
+                Some(DVec2::new(f64::from(u[0]), f64::from(u[1])))
+            }
+            _ => None,
+        }
+    }
 }
 
 /// POV-Ray's threshold on `|Δr| + |Δg| + |Δb|` between neighbouring corners above which a region is
@@ -160,8 +185,28 @@ fn grid_limit_coordinate(n: u32, jitter: bool, s: f64) -> f64 {
     if n <= 1 {
         return 0.0;
     }
+    let s = s.clamp(0.0, 1.0);
+    if n.is_power_of_two() && s < 1.0 {
+        // For `n = 2^m` every span of the descent holds a power of two of positions, so the
+        // descent reads the first `m` binary digits of `s`: `k = ⌊s·n⌋` and the rest is
+        // `s·n − k`. Each halving step is exact (doubling, and subtracting 1 from a value in
+        // [1, 2)), and so are `s·n` and the subtraction here: the same bits, without the loop.
+        // (`as u32` is the floor here, and turns a -0 into the descent's +0.)
+        let scaled = s * f64::from(n);
+        let k = f64::from(scaled as u32);
+        let rest = scaled - k;
+        return if jitter {
+            k + rest.min(1.0 - f64::EPSILON) - 0.5
+        } else {
+            k
+        };
+    }
+    grid_limit_descent(n, jitter, s)
+}
+
+/// [`grid_limit_coordinate`] by descending the subdivision tree (any `n ≥ 2`, `s` in [0, 1]).
+fn grid_limit_descent(n: u32, jitter: bool, mut s: f64) -> f64 {
     let (mut a, mut b) = (0u32, n - 1);
-    let mut s = s.clamp(0.0, 1.0);
     let half = |s: &mut f64| -> bool {
         let low = *s < 0.5;
         *s = if low { *s * 2.0 } else { *s * 2.0 - 1.0 };
@@ -390,6 +435,25 @@ mod tests {
             }
         }
         assert_eq!(grid_limit_coordinate(1, true, 0.7), 0.0);
+        // The shortcut for powers of two gives the descent's bits, at f32 points and at f64 ones
+        // near every cell boundary.
+        for n in [2u32, 4, 8, 16, 64, 1024] {
+            let mut points: Vec<f64> = (0..4096).map(|i| f64::from(i as f32 / 4096.0)).collect();
+            for k in 0..=n {
+                let b = f64::from(k) / f64::from(n);
+                points.extend([b, b.next_down(), b.next_up(), 1.0 - f64::EPSILON / 2.0]);
+            }
+            points.push(-0.0);
+            for s in points.into_iter().filter(|s| (0.0..=1.0).contains(s)) {
+                for jitter in [false, true] {
+                    let (a, b) = (
+                        grid_limit_coordinate(n, jitter, s),
+                        grid_limit_descent(n, jitter, s),
+                    );
+                    assert_eq!(a.to_bits(), b.to_bits(), "n {n} s {s} jitter {jitter}");
+                }
+            }
+        }
     }
 
     /// A jittered power-of-two grid converges to a uniform light `n/(n−1)` times the written size.

@@ -28,6 +28,7 @@
 //! first 8 samples all agree and that stop there for good).
 
 use glam::DVec2;
+use sobol_burley::parts::Int4;
 
 use super::PixelSampler;
 use super::area_light::LightPoints;
@@ -72,8 +73,92 @@ pub(crate) fn light_seed(seed: u32, k: usize) -> u32 {
 /// 2-D light sample `i` for area light `k` of the pixel with `seed`, in [0, 1)².
 pub fn light_point(i: u32, seed: u32, k: usize) -> DVec2 {
     // One 4-D evaluation (SIMD) costs about what one dimension does; two dimensions are used.
-    let u = sobol_burley::sample_4d(i, 0, light_seed(seed, k));
+    let u = Sequence4::new(light_seed(seed, k)).point(i);
     DVec2::new(f64::from(u[0]), f64::from(u[1]))
+}
+
+/// The first four dimensions of one seeded Owen-scrambled Sobol sequence: the points of
+/// `sobol_burley::sample_4d(i, 0, seed)`, bit for bit, at less cost.
+///
+/// `sample_4d` hashes the seed into the index shuffle and the four lanes' scrambles at every call
+/// and multiplies the (shuffled, bit-reversed) index into the direction vectors bit by bit, about
+/// eight table rows a point. Here the hashes are made once per sequence and the direction
+/// vectors are combined by two byte tables (the index has 16 bits): the same integers reach the
+/// crate's own scramble, bit reversal and conversion, so the points are identical (a test
+/// compares them).
+#[derive(Debug, Clone, Copy)]
+pub struct Sequence4 {
+    index_scramble: u32,
+    lanes: Int4,
+}
+
+impl PartialEq for Sequence4 {
+    fn eq(&self, other: &Self) -> bool {
+        let lanes = |q: &Sequence4| -> [u32; 4] { q.lanes.into() };
+        self.index_scramble == other.index_scramble && lanes(self) == lanes(other)
+    }
+}
+
+/// `XOR` of the direction vectors selected by each byte of the top two bytes of a bit-reversed
+/// shuffled index: `TABLES[0][b]` for bits 31..24 (vectors 0..7), `TABLES[1][b]` for 23..16.
+type Tables = [[[u32; 4]; 256]; 2];
+
+fn tables() -> &'static Tables {
+    static TABLES: std::sync::OnceLock<Box<Tables>> = std::sync::OnceLock::new();
+    TABLES.get_or_init(|| {
+        // Vector `m` is the product of the index with only bit `31 - m` set.
+        let vector =
+            |m: u32| -> [u32; 4] { sobol_burley::parts::sobol_int4_rev(1 << (31 - m), 0).into() };
+        let mut t = Box::new([[[0u32; 4]; 256]; 2]);
+        for (half, table) in t.iter_mut().enumerate() {
+            for (b, row) in table.iter_mut().enumerate() {
+                for bit in 0..8u32 {
+                    if b & (0x80 >> bit) != 0 {
+                        let v = vector(8 * half as u32 + bit);
+                        for lane in 0..4 {
+                            row[lane] ^= v[lane];
+                        }
+                    }
+                }
+            }
+        }
+        t
+    })
+}
+
+impl Sequence4 {
+    /// The sequence `sample_4d(·, 0, seed)`.
+    pub fn new(seed: u32) -> Sequence4 {
+        use sobol_burley::parts::{hash, hash_int4};
+        // sample_4d's constants for dimension set 0.
+        let s = seed.wrapping_mul(0x9c8f2d3b);
+        let scramble = Int4::from([
+            s ^ 0x912f69ba,
+            s ^ 0x174f18ab,
+            s ^ 0x691e72ca,
+            s ^ 0xb40cc1b8,
+        ]);
+        Sequence4 {
+            index_scramble: hash(seed ^ 0x79c68e4a),
+            lanes: hash_int4(scramble),
+        }
+    }
+
+    /// Point `i` (below 2¹⁶), in [0, 1)⁴.
+    #[inline]
+    pub fn point(&self, i: u32) -> [f32; 4] {
+        use sobol_burley::parts::{owen_scramble_int4_rev, owen_scramble_rev};
+        let s = owen_scramble_rev(i.reverse_bits(), self.index_scramble);
+        let t = tables();
+        let (a, b) = (
+            &t[0][(s >> 24) as usize],
+            &t[1][((s >> 16) & 0xff) as usize],
+        );
+        let v = Int4::from([a[0] ^ b[0], a[1] ^ b[1], a[2] ^ b[2], a[3] ^ b[3]]);
+        owen_scramble_int4_rev(v, self.lanes)
+            .reverse_bits()
+            .to_f32_norm()
+    }
 }
 
 /// Uniform point on the unit disc from `u` ∈ [0, 1)² (Shirley–Chiu concentric map, which keeps
@@ -230,9 +315,20 @@ pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) 
     // Lens radius: POV-Ray's lens points fill a disc of radius 0.5 scaled by aperture / 2.
     let lens = camera.focal_blur.as_ref().map(|fb| fb.radius * 0.5);
     let area_lights = s.tracer.scene.features.area_lights;
+    // Each light's sequence, made once for the pixel's samples.
+    let sequences: smallvec::SmallVec<[Sequence4; 4]> = if area_lights {
+        (0..s.tracer.scene.lights.len())
+            .map(|k| Sequence4::new(light_seed(seed, k)))
+            .collect()
+    } else {
+        smallvec::SmallVec::new()
+    };
     let points = |index| {
         if area_lights {
-            LightPoints::Sobol { index, seed }
+            LightPoints::Sequences {
+                index,
+                sequences: &sequences,
+            }
         } else {
             LightPoints::Grid
         }
@@ -241,8 +337,9 @@ pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) 
     let mut stop = Stopping::new();
     let mut sum = Color::default();
     let mut n = 0u32;
+    let sequence = Sequence4::new(seed);
     while n < max {
-        let u = sobol_burley::sample_4d(n, 0, seed);
+        let u = sequence.point(n);
         let (x, y) = (
             f64::from(px) + f64::from(u[0]),
             f64::from(py) + f64::from(u[1]),
@@ -321,6 +418,27 @@ mod tests {
             };
             let want = DVec2::new(r * t.cos(), r * t.sin());
             assert!((concentric_disc(u) - want).length() < 1e-15, "{u}");
+        }
+    }
+
+    /// The fast sequence gives sobol_burley's points bit for bit, at every index and for seeds
+    /// from pixels, lights and the extremes.
+    #[test]
+    fn sequence4_is_sample_4d() {
+        let mut seeds: Vec<u32> = vec![0, 1, 7919, u32::MAX, 0x79c68e4a];
+        seeds.extend((0..40).map(|k| pixel_seed(k * 37, k * 11 + 3)));
+        seeds.extend((0..8).map(|k| light_seed(pixel_seed(5, 9), k)));
+        for &seed in &seeds {
+            let q = Sequence4::new(seed);
+            let step = if seed == 7919 { 1 } else { 61 };
+            for i in (0..MAX_SAMPLES).step_by(step) {
+                let (a, b) = (q.point(i), sobol_burley::sample_4d(i, 0, seed));
+                assert_eq!(
+                    a.map(f32::to_bits),
+                    b.map(f32::to_bits),
+                    "seed {seed} index {i}"
+                );
+            }
         }
     }
 

@@ -7,7 +7,6 @@ use glam::{DVec2, DVec3};
 use super::trace::{ShadowStart, Tracer};
 use crate::render::area_light::{self, LightPoints};
 use crate::render::light::LightSample;
-use crate::render::sobol;
 
 /// Seed salts, so that shadows and `area_illumination` jitter independently.
 const SHADOW_SALT: u64 = 0;
@@ -46,8 +45,11 @@ impl<'a> Tracer<'a> {
                 let sum: DVec3 = pts.iter().map(|&s| through(a.unit_offset(axes, s))).sum();
                 sum / pts.len() as f64
             }
-            LightPoints::Sobol { index, seed } => {
-                through(a.grid_limit_offset(axes, sobol::light_point(index, seed, light)))
+            LightPoints::Sobol { .. } | LightPoints::Sequences { .. } => {
+                match points.sobol_point(light) {
+                    Some(s) => through(a.grid_limit_offset(axes, s)),
+                    None => centre.color * self.shadow_filter(start, centre),
+                }
             }
             _ => {
                 let seed = a
@@ -121,11 +123,10 @@ impl<'a> Tracer<'a> {
                     one(a.unit_offset(axes, s), colour);
                 }
             }
-            LightPoints::Sobol { index: i, seed } => {
-                one(
-                    a.grid_limit_offset(axes, sobol::light_point(i, seed, index)),
-                    shadowed,
-                );
+            LightPoints::Sobol { .. } | LightPoints::Sequences { .. } => {
+                if let Some(s) = points.sobol_point(index) {
+                    one(a.grid_limit_offset(axes, s), shadowed);
+                }
             }
             _ => {
                 let colour = shadowed / f64::from(a.size1 * a.size2);

@@ -66,12 +66,9 @@ pub fn refine_within(t: f64, f: impl Fn(f64) -> (f64, f64), lo: f64, hi: f64) ->
 /// the distance of `ray.at(t)` from the plane. `magnitude` bounds the size of the numbers that define
 /// the plane (a point on it, or `|distance|`).
 pub fn planar(ray: &Ray, t: f64, normal: DVec3, distance: f64, magnitude: f64) -> (f64, f64) {
-    let len = normal.length();
-    if len.is_nan() || len <= 0.0 || len.is_infinite() {
+    let Some((n, d)) = unit_plane(normal, distance) else {
         return (t, at_error(ray, t) + gamma(4) * magnitude);
-    }
-    let n = normal / len;
-    let d = distance / len;
+    };
     let t = planar_refine(ray, t, n, d);
     let p = ray.at(t);
     let residual = (n.dot(p) - d).abs();
@@ -83,11 +80,30 @@ pub fn planar(ray: &Ray, t: f64, normal: DVec3, distance: f64, magnitude: f64) -
 /// The `t` of [`planar`] alone (for probes, which leave the error bound to the winning hit).
 #[inline]
 pub fn planar_t(ray: &Ray, t: f64, normal: DVec3, distance: f64) -> f64 {
-    let len = normal.length();
-    if len.is_nan() || len <= 0.0 || len.is_infinite() {
-        return t;
+    match unit_plane(normal, distance) {
+        Some((n, d)) => planar_refine(ray, t, n, d),
+        None => t,
     }
-    planar_refine(ray, t, normal / len, distance / len)
+}
+
+/// `normal / |normal|` and `distance / |normal|`, or `None` for a zero, infinite or NaN normal.
+///
+/// A normal whose squared length is exactly 1 (an axis, as in most planes: lowering normalises
+/// every plane normal) is returned as it is: its length is exactly 1 and dividing by 1 changes no
+/// bit, so the square root and the four divisions a plane probe paid per ray are skipped with the
+/// same result.
+#[inline(always)]
+fn unit_plane(normal: DVec3, distance: f64) -> Option<(DVec3, f64)> {
+    let l2 = normal.length_squared();
+    if l2 == 1.0 {
+        return Some((normal, distance));
+    }
+    // `normal.length()` is this square root.
+    let len = l2.sqrt();
+    if len.is_nan() || len <= 0.0 || len.is_infinite() {
+        return None;
+    }
+    Some((normal / len, distance / len))
 }
 
 /// The Newton step of [`planar`] onto the plane `n·p = d` (`n` a unit vector).
@@ -136,7 +152,12 @@ pub fn planar_in_error(
 
 /// How fast the ray approaches the plane with this normal, per unit of `t`.
 fn normal_speed(ray: &Ray, normal: DVec3) -> f64 {
-    let len = normal.length();
+    let l2 = normal.length_squared();
+    if l2 == 1.0 {
+        // As in `unit_plane`: the same bits as dividing by the length 1.
+        return normal.dot(ray.dir).abs();
+    }
+    let len = l2.sqrt();
     if len > 0.0 {
         (normal.dot(ray.dir) / len).abs()
     } else {
