@@ -223,7 +223,9 @@ fn whitted_ladder(big: bool) -> Vec<(u32, Option<f64>)> {
         (16, None),
         (64, None),
         (4096, Some(0.03)),
+        (4096, Some(0.025)),
         (4096, Some(0.02)),
+        (4096, Some(0.0175)),
         (4096, Some(0.015)),
     ];
     if big {

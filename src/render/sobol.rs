@@ -12,20 +12,29 @@
 //! consecutive blocks of equal power-of-two size (each block is itself a scrambled net), and the
 //! spread of the block means gives the standard error of the pixel's mean. That error is taken
 //! to display space (gamma 2.2, through the slope over ± one standard error) and the pixel stops
-//! once that error divided by its sample count is below a threshold derived from the target;
-//! checks come after 8, 16, 32, … samples. The threshold is calibrated so that the image's FLIP
-//! against a converged reference comes out near the target (see [`threshold_for`]).
+//! once that error divided by the [`STOP_POWER`]th power of its sample count is below a threshold
+//! derived from the target; checks come after 8, 16, 32, … samples. The threshold is calibrated
+//! so that the image's FLIP against a converged reference comes out near the target (see
+//! [`threshold_for`]).
 //!
-//! Why error over samples: the image error is a mean over pixels, and a pixel's error `e(n)`
-//! falls as a power of `n` (`σ/√n` for independent samples, faster for stratified ones), so one
-//! more sample there gains about `e/n`. Stopping every pixel at the same `e/n` spends the budget
-//! where a sample gains most (`n ∝ σ^(2/3)` for independent samples). Stopping every pixel at the
-//! same `e`, as before, gives `n ∝ σ²` and spends it on the noisiest pixels: on `bench-sampling`'s
-//! focal_blur scene a target of 0.015 then took 157 samples per pixel for FLIP 0.0130, where 64
-//! fixed samples give 0.0119 and the `e/n` rule 56 give 0.0134; at 15-28 samples per pixel the
-//! `e/n` rule gives FLIP 0-9 % below fixed counts on the three scenes, the old rule 5 % below
-//! to 11 % above; at 35-60 the `e/n` rule is 4-10 % above fixed counts (probably pixels whose
-//! first 8 samples all agree and that stop there for good).
+//! Why that power (session 7): the image error is a mean of per-pixel FLIP values, a pixel's
+//! error `e(n)` falls as a power of `n`, and FLIP grows more slowly than the error (it is a
+//! concave perceptual function of it), so the sample that gains most is not in the noisiest
+//! pixel. Stopping at the same `e/n^p` gives `n ∝ σ^(1/(p + ½))` for independent samples: `p = 0`
+//! (the same error everywhere, session 4) spends the budget on the noisiest pixels, `p = 1`
+//! (session 5) less so, and larger `p` flattens the allocation further; all of them still stop
+//! flat pixels at the first check. Measured on the three `bench-sampling` scenes at 160x120 (FLIP
+//! against the 4096-sample reference, the mean over seeds 0-2): on the focal-blur scene `p = 1`
+//! gave 0.0246, 0.0188, 0.0156 at 11.4, 19.7, 33.1 samples per pixel, `p = 4` 0.0208, 0.0176,
+//! 0.0150 at 14.7, 19.5, 32.1 (`p` = 3 and 5 were about as good, 1.5, 2 and 8 worse; fixed 16
+//! samples give 0.0212); on the combined scene `p = 4` gave 0.0188 at 20.5 where `p = 1` gave
+//! 0.0200 at 20.6, on the area light 0.0112 at 17.6 against 0.0124 at 15.6. That is 4-7 % lower
+//! FLIP at the same mean count, or about 12 % fewer samples for the same FLIP (17 instead of 19
+//! for FLIP 0.0191 on the focal-blur scene). Tried and dropped: a first check after 4 samples
+//! (FLIP 0.0188 instead of 0.0176 for 2.5 % fewer samples: four alike samples are too often a
+//! thin feature missed), and two or four area-light points per camera sample (FLIP 5-8 % lower
+//! for 23-70 % more cost per sample: the area scene's error is mostly in edges and texture, not
+//! in the penumbrae).
 
 use glam::DVec2;
 use sobol_burley::parts::Int4;
@@ -218,27 +227,30 @@ fn encode(v: f64) -> f64 {
     v.clamp(0.0, 1.0).powf(1.0 / 2.2)
 }
 
-/// The per-pixel threshold on the display-encoded standard error divided by the sample count
-/// that gives an image FLIP of about `target` against a converged reference.
+/// Power of the sample count in the stopping rule (module docs).
+pub const STOP_POWER: i32 = 4;
+
+/// The per-pixel threshold on the display-encoded standard error divided by the [`STOP_POWER`]th
+/// power of the sample count that gives an image FLIP of about `target` against a converged
+/// reference.
 ///
-/// Calibrated on the three `bench-sampling` scenes at 160x120 (area light, focal blur, both with
-/// anti-aliasing; first checks after 8 samples; FLIP the mean over seeds 0-5), on the worst of
-/// them (the combined scene), so that the image FLIP comes out at or below the target on each:
-/// thresholds of 0.002, 0.001, 0.0005, 0.00025 and 0.000125 gave FLIP 0.0142, 0.0125, 0.0116,
-/// 0.0107, 0.0101 (area light, 11-35 samples per pixel on average), 0.0217, 0.0190, 0.0169,
-/// 0.0150, 0.0134 (focal blur, 13-56) and 0.0229, 0.0201, 0.0181, 0.0162, 0.0145 (both, 14-60).
-/// Image FLIP grows only as about the 0.16th power of the threshold, because converged and
-/// smooth pixels add nothing to the mean, so the threshold falls steeply with the target (the
-/// 6.4th power) and low targets cost many samples. Above a FLIP of about 0.03 every pixel stops
-/// at its first check (8 samples).
+/// Calibrated on the worst of the three `bench-sampling` scenes at 160x120 (area light, focal
+/// blur, both with anti-aliasing), the combined scene, so that the image FLIP comes out at or
+/// below the target on each (FLIP the mean over seeds 0-2): thresholds of 2.74e-6, 4.36e-7,
+/// 6.93e-8, 1.39e-8 and 1.62e-9 gave FLIP 0.0236, 0.0220, 0.0188, 0.0158 and 0.0140 at 11.8,
+/// 15.2, 20.5, 33.3 and 41.9 samples per pixel on average; this is their least-squares power law
+/// in log–log. Image FLIP grows only as about the 0.08th power of the threshold (thresholds at
+/// successive checkpoints differ by 2⁴ and most pixels stop at the first or second), so the
+/// threshold falls steeply with the target and low targets cost many samples. Above a FLIP of
+/// about 0.025 almost every pixel stops at its first check (8 samples).
 pub fn threshold_for(target: f64) -> f64 {
     CALIBRATION_SCALE * target.max(0.0).powf(CALIBRATION_POWER)
 }
 
-/// `ln(0.001 / 0.000125) / ln(0.02012 / 0.01453)` (the combined scene's points).
-const CALIBRATION_POWER: f64 = 6.39;
-/// `0.001 / 0.02012^6.39`.
-const CALIBRATION_SCALE: f64 = 6.87e7;
+/// The fit's slope (the combined scene's five points above).
+const CALIBRATION_POWER: f64 = 13.08;
+/// The fit's scale.
+const CALIBRATION_SCALE: f64 = 3.31e15;
 
 /// The block statistics of one pixel: sums over [`BLOCKS`] consecutive blocks of `block` samples
 /// each (the last one partly filled while sampling).
@@ -275,7 +287,7 @@ impl Stopping {
         let b = f64::from(self.block);
         let k = BLOCKS as f64;
         let channel = |f: fn(&Color) -> f64, enc: bool| {
-            let means: Vec<f64> = self.sums.iter().map(|c| f(c) / b).collect();
+            let means: [f64; BLOCKS] = std::array::from_fn(|i| f(&self.sums[i]) / b);
             let m = means.iter().sum::<f64>() / k;
             let var = means.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (k - 1.0);
             let se = (var / k).sqrt();
@@ -359,7 +371,7 @@ pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) 
         if let Some(t) = threshold {
             stop.add(n, c);
             n += 1;
-            if stop.is_check(n) && stop.error_and_advance() < t * f64::from(n) {
+            if stop.is_check(n) && stop.error_and_advance() < t * f64::from(n).powi(STOP_POWER) {
                 break;
             }
         } else {
@@ -513,10 +525,15 @@ mod tests {
         assert!((mean / want - 1.0).abs() < 0.15, "{mean} vs {want}");
     }
 
+    /// The calibration passes between its measured points: target 0.02 lies between the
+    /// thresholds that gave FLIP 0.0188 and 0.0220 on the combined scene, 0.015 between those
+    /// that gave 0.0140 and 0.0158.
     #[test]
     fn threshold_calibration() {
-        assert!((threshold_for(0.02012) / 0.001 - 1.0).abs() < 0.02);
-        assert!((threshold_for(0.01453) / 0.000125 - 1.0).abs() < 0.02);
+        let t = threshold_for(0.02);
+        assert!(6.93e-8 < t && t < 4.36e-7, "{t}");
+        let t = threshold_for(0.015);
+        assert!(1.62e-9 < t && t < 1.39e-8, "{t}");
         assert!(threshold_for(0.005) < threshold_for(0.01));
         assert_eq!(threshold_for(-1.0), 0.0);
     }
