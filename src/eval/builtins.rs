@@ -364,6 +364,30 @@ impl<'a> Interp<'a> {
     }
 
     /// A built-in function call, or `None` if `name` is not a built-in function.
+    /// `rand(R)`: the next number of stream `R` (POV-Ray's generator).
+    fn rand_call(&mut self, args: &'a [Arg], span: Span) -> Result<Option<Value<'a>>, Diag> {
+        let args = self.args_nonempty(args);
+        if args.len() != 1 {
+            return Err(Diag::error(
+                span,
+                format!(
+                    "rand() takes 1 argument, but {} {} given",
+                    args.len(),
+                    if args.len() == 1 { "was" } else { "were" }
+                ),
+            ));
+        }
+        let i = c_int(self.arg_float(&args[0])?);
+        if i < 0.0 || i as usize >= self.rand_streams.len() {
+            return Err(Diag::error(args[0].span, "illegal random number generator")
+                .with_label("not a stream made by seed()")
+                .with_help("create a stream with `#declare R = seed(123);` and call rand(R)"));
+        }
+        let s = &mut self.rand_streams[i as usize];
+        *s = s.wrapping_mul(1_812_433_253).wrapping_add(12_345);
+        Ok(Some(Value::Float(*s as f64 / 4_294_967_295.0)))
+    }
+
     fn builtin_call(
         &mut self,
         name: &str,
@@ -388,6 +412,11 @@ impl<'a> Interp<'a> {
         };
         let fl = |v: f64| Ok(Some(Value::Float(v)));
         let vec3 = |v: DVec3| Ok(Some(Value::Vector(Vector::v3(v))));
+        // `rand` first: scenes call it in loops (40,000 times for spheres_10k's 10,000 spheres),
+        // and the table lookup and the string match below cost more than the generator.
+        if name == "rand" {
+            return self.rand_call(args, span);
+        }
         if let Some(arity) = float_function_arity(name) {
             match arity {
                 Some(n) => count(n)?,
@@ -479,20 +508,6 @@ impl<'a> Interp<'a> {
                 let s = c_int(self.arg_float(&args[0])?) as i32;
                 self.rand_streams.push(s as u32);
                 fl((self.rand_streams.len() - 1) as f64)
-            }
-            "rand" => {
-                count(1)?;
-                let i = c_int(self.arg_float(&args[0])?);
-                if i < 0.0 || i as usize >= self.rand_streams.len() {
-                    return Err(Diag::error(args[0].span, "illegal random number generator")
-                        .with_label("not a stream made by seed()")
-                        .with_help(
-                            "create a stream with `#declare R = seed(123);` and call rand(R)",
-                        ));
-                }
-                let s = &mut self.rand_streams[i as usize];
-                *s = s.wrapping_mul(1_812_433_253).wrapping_add(12_345);
-                fl(*s as f64 / 4_294_967_295.0)
             }
             "defined" => {
                 count(1)?;
