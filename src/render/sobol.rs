@@ -12,22 +12,32 @@
 //! consecutive blocks of equal power-of-two size (each block is itself a scrambled net), and the
 //! spread of the block means gives the standard error of the pixel's mean. That error is taken
 //! to display space (gamma 2.2, through the slope over ± one standard error) and the pixel stops
-//! once that error divided by its sample count is below a threshold derived from the target;
-//! checks come after 8, 16, 32, … samples. The threshold is calibrated so that the image's FLIP
-//! against a converged reference comes out near the target (see [`threshold_for`]).
+//! once that error divided by the [`STOP_POWER`]th power of its sample count is below a threshold
+//! derived from the target; checks come after 8, 16, 32, … samples. The threshold is calibrated
+//! so that the image's FLIP against a converged reference comes out near the target (see
+//! [`threshold_for`]).
 //!
-//! Why error over samples: the image error is a mean over pixels, and a pixel's error `e(n)`
-//! falls as a power of `n` (`σ/√n` for independent samples, faster for stratified ones), so one
-//! more sample there gains about `e/n`. Stopping every pixel at the same `e/n` spends the budget
-//! where a sample gains most (`n ∝ σ^(2/3)` for independent samples). Stopping every pixel at the
-//! same `e`, as before, gives `n ∝ σ²` and spends it on the noisiest pixels: on `bench-sampling`'s
-//! focal_blur scene a target of 0.015 then took 157 samples per pixel for FLIP 0.0130, where 64
-//! fixed samples give 0.0119 and the `e/n` rule 56 give 0.0134; at 15-28 samples per pixel the
-//! `e/n` rule gives FLIP 0-9 % below fixed counts on the three scenes, the old rule 5 % below
-//! to 11 % above; at 35-60 the `e/n` rule is 4-10 % above fixed counts (probably pixels whose
-//! first 8 samples all agree and that stop there for good).
+//! Why that power (session 7): the image error is a mean of per-pixel FLIP values, a pixel's
+//! error `e(n)` falls as a power of `n`, and FLIP grows more slowly than the error (it is a
+//! concave perceptual function of it), so the sample that gains most is not in the noisiest
+//! pixel. Stopping at the same `e/n^p` gives `n ∝ σ^(1/(p + ½))` for independent samples: `p = 0`
+//! (the same error everywhere, session 4) spends the budget on the noisiest pixels, `p = 1`
+//! (session 5) less so, and larger `p` flattens the allocation further; all of them still stop
+//! flat pixels at the first check. Measured on the three `bench-sampling` scenes at 160x120 (FLIP
+//! against the 4096-sample reference, the mean over seeds 0-2): on the focal-blur scene `p = 1`
+//! gave 0.0246, 0.0188, 0.0156 at 11.4, 19.7, 33.1 samples per pixel, `p = 4` 0.0208, 0.0176,
+//! 0.0150 at 14.7, 19.5, 32.1 (`p` = 3 and 5 were about as good, 1.5, 2 and 8 worse; fixed 16
+//! samples give 0.0212); on the combined scene `p = 4` gave 0.0188 at 20.5 where `p = 1` gave
+//! 0.0200 at 20.6, on the area light 0.0112 at 17.6 against 0.0124 at 15.6. That is 4-7 % lower
+//! FLIP at the same mean count, or about 12 % fewer samples for the same FLIP (17 instead of 19
+//! for FLIP 0.0191 on the focal-blur scene). Tried and dropped: a first check after 4 samples
+//! (FLIP 0.0188 instead of 0.0176 for 2.5 % fewer samples: four alike samples are too often a
+//! thin feature missed), and two or four area-light points per camera sample (FLIP 5-8 % lower
+//! for 23-70 % more cost per sample: the area scene's error is mostly in edges and texture, not
+//! in the penumbrae).
 
 use glam::DVec2;
+use sobol_burley::parts::Int4;
 
 use super::PixelSampler;
 use super::area_light::LightPoints;
@@ -72,8 +82,92 @@ pub(crate) fn light_seed(seed: u32, k: usize) -> u32 {
 /// 2-D light sample `i` for area light `k` of the pixel with `seed`, in [0, 1)².
 pub fn light_point(i: u32, seed: u32, k: usize) -> DVec2 {
     // One 4-D evaluation (SIMD) costs about what one dimension does; two dimensions are used.
-    let u = sobol_burley::sample_4d(i, 0, light_seed(seed, k));
+    let u = Sequence4::new(light_seed(seed, k)).point(i);
     DVec2::new(f64::from(u[0]), f64::from(u[1]))
+}
+
+/// The first four dimensions of one seeded Owen-scrambled Sobol sequence: the points of
+/// `sobol_burley::sample_4d(i, 0, seed)`, bit for bit, at less cost.
+///
+/// `sample_4d` hashes the seed into the index shuffle and the four lanes' scrambles at every call
+/// and multiplies the (shuffled, bit-reversed) index into the direction vectors bit by bit, about
+/// eight table rows a point. Here the hashes are made once per sequence and the direction
+/// vectors are combined by two byte tables (the index has 16 bits): the same integers reach the
+/// crate's own scramble, bit reversal and conversion, so the points are identical (a test
+/// compares them).
+#[derive(Debug, Clone, Copy)]
+pub struct Sequence4 {
+    index_scramble: u32,
+    lanes: Int4,
+}
+
+impl PartialEq for Sequence4 {
+    fn eq(&self, other: &Self) -> bool {
+        let lanes = |q: &Sequence4| -> [u32; 4] { q.lanes.into() };
+        self.index_scramble == other.index_scramble && lanes(self) == lanes(other)
+    }
+}
+
+/// `XOR` of the direction vectors selected by each byte of the top two bytes of a bit-reversed
+/// shuffled index: `TABLES[0][b]` for bits 31..24 (vectors 0..7), `TABLES[1][b]` for 23..16.
+type Tables = [[[u32; 4]; 256]; 2];
+
+fn tables() -> &'static Tables {
+    static TABLES: std::sync::OnceLock<Box<Tables>> = std::sync::OnceLock::new();
+    TABLES.get_or_init(|| {
+        // Vector `m` is the product of the index with only bit `31 - m` set.
+        let vector =
+            |m: u32| -> [u32; 4] { sobol_burley::parts::sobol_int4_rev(1 << (31 - m), 0).into() };
+        let mut t = Box::new([[[0u32; 4]; 256]; 2]);
+        for (half, table) in t.iter_mut().enumerate() {
+            for (b, row) in table.iter_mut().enumerate() {
+                for bit in 0..8u32 {
+                    if b & (0x80 >> bit) != 0 {
+                        let v = vector(8 * half as u32 + bit);
+                        for lane in 0..4 {
+                            row[lane] ^= v[lane];
+                        }
+                    }
+                }
+            }
+        }
+        t
+    })
+}
+
+impl Sequence4 {
+    /// The sequence `sample_4d(·, 0, seed)`.
+    pub fn new(seed: u32) -> Sequence4 {
+        use sobol_burley::parts::{hash, hash_int4};
+        // sample_4d's constants for dimension set 0.
+        let s = seed.wrapping_mul(0x9c8f2d3b);
+        let scramble = Int4::from([
+            s ^ 0x912f69ba,
+            s ^ 0x174f18ab,
+            s ^ 0x691e72ca,
+            s ^ 0xb40cc1b8,
+        ]);
+        Sequence4 {
+            index_scramble: hash(seed ^ 0x79c68e4a),
+            lanes: hash_int4(scramble),
+        }
+    }
+
+    /// Point `i` (below 2¹⁶), in [0, 1)⁴.
+    #[inline]
+    pub fn point(&self, i: u32) -> [f32; 4] {
+        use sobol_burley::parts::{owen_scramble_int4_rev, owen_scramble_rev};
+        let s = owen_scramble_rev(i.reverse_bits(), self.index_scramble);
+        let t = tables();
+        let (a, b) = (
+            &t[0][(s >> 24) as usize],
+            &t[1][((s >> 16) & 0xff) as usize],
+        );
+        let v = Int4::from([a[0] ^ b[0], a[1] ^ b[1], a[2] ^ b[2], a[3] ^ b[3]]);
+        owen_scramble_int4_rev(v, self.lanes)
+            .reverse_bits()
+            .to_f32_norm()
+    }
 }
 
 /// Uniform point on the unit disc from `u` ∈ [0, 1)² (Shirley–Chiu concentric map, which keeps
@@ -133,27 +227,30 @@ fn encode(v: f64) -> f64 {
     v.clamp(0.0, 1.0).powf(1.0 / 2.2)
 }
 
-/// The per-pixel threshold on the display-encoded standard error divided by the sample count
-/// that gives an image FLIP of about `target` against a converged reference.
+/// Power of the sample count in the stopping rule (module docs).
+pub const STOP_POWER: i32 = 4;
+
+/// The per-pixel threshold on the display-encoded standard error divided by the [`STOP_POWER`]th
+/// power of the sample count that gives an image FLIP of about `target` against a converged
+/// reference.
 ///
-/// Calibrated on the three `bench-sampling` scenes at 160x120 (area light, focal blur, both with
-/// anti-aliasing; first checks after 8 samples; FLIP the mean over seeds 0-5), on the worst of
-/// them (the combined scene), so that the image FLIP comes out at or below the target on each:
-/// thresholds of 0.002, 0.001, 0.0005, 0.00025 and 0.000125 gave FLIP 0.0142, 0.0125, 0.0116,
-/// 0.0107, 0.0101 (area light, 11-35 samples per pixel on average), 0.0217, 0.0190, 0.0169,
-/// 0.0150, 0.0134 (focal blur, 13-56) and 0.0229, 0.0201, 0.0181, 0.0162, 0.0145 (both, 14-60).
-/// Image FLIP grows only as about the 0.16th power of the threshold, because converged and
-/// smooth pixels add nothing to the mean, so the threshold falls steeply with the target (the
-/// 6.4th power) and low targets cost many samples. Above a FLIP of about 0.03 every pixel stops
-/// at its first check (8 samples).
+/// Calibrated on the worst of the three `bench-sampling` scenes at 160x120 (area light, focal
+/// blur, both with anti-aliasing), the combined scene, so that the image FLIP comes out at or
+/// below the target on each (FLIP the mean over seeds 0-2): thresholds of 2.74e-6, 4.36e-7,
+/// 6.93e-8, 1.39e-8 and 1.62e-9 gave FLIP 0.0236, 0.0220, 0.0188, 0.0158 and 0.0140 at 11.8,
+/// 15.2, 20.5, 33.3 and 41.9 samples per pixel on average; this is their least-squares power law
+/// in log–log. Image FLIP grows only as about the 0.08th power of the threshold (thresholds at
+/// successive checkpoints differ by 2⁴ and most pixels stop at the first or second), so the
+/// threshold falls steeply with the target and low targets cost many samples. Above a FLIP of
+/// about 0.025 almost every pixel stops at its first check (8 samples).
 pub fn threshold_for(target: f64) -> f64 {
     CALIBRATION_SCALE * target.max(0.0).powf(CALIBRATION_POWER)
 }
 
-/// `ln(0.001 / 0.000125) / ln(0.02012 / 0.01453)` (the combined scene's points).
-const CALIBRATION_POWER: f64 = 6.39;
-/// `0.001 / 0.02012^6.39`.
-const CALIBRATION_SCALE: f64 = 6.87e7;
+/// The fit's slope (the combined scene's five points above).
+const CALIBRATION_POWER: f64 = 13.08;
+/// The fit's scale.
+const CALIBRATION_SCALE: f64 = 3.31e15;
 
 /// The block statistics of one pixel: sums over [`BLOCKS`] consecutive blocks of `block` samples
 /// each (the last one partly filled while sampling).
@@ -190,7 +287,7 @@ impl Stopping {
         let b = f64::from(self.block);
         let k = BLOCKS as f64;
         let channel = |f: fn(&Color) -> f64, enc: bool| {
-            let means: Vec<f64> = self.sums.iter().map(|c| f(c) / b).collect();
+            let means: [f64; BLOCKS] = std::array::from_fn(|i| f(&self.sums[i]) / b);
             let m = means.iter().sum::<f64>() / k;
             let var = means.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (k - 1.0);
             let se = (var / k).sqrt();
@@ -230,9 +327,20 @@ pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) 
     // Lens radius: POV-Ray's lens points fill a disc of radius 0.5 scaled by aperture / 2.
     let lens = camera.focal_blur.as_ref().map(|fb| fb.radius * 0.5);
     let area_lights = s.tracer.scene.features.area_lights;
+    // Each light's sequence, made once for the pixel's samples.
+    let sequences: smallvec::SmallVec<[Sequence4; 4]> = if area_lights {
+        (0..s.tracer.scene.lights.len())
+            .map(|k| Sequence4::new(light_seed(seed, k)))
+            .collect()
+    } else {
+        smallvec::SmallVec::new()
+    };
     let points = |index| {
         if area_lights {
-            LightPoints::Sobol { index, seed }
+            LightPoints::Sequences {
+                index,
+                sequences: &sequences,
+            }
         } else {
             LightPoints::Grid
         }
@@ -241,8 +349,9 @@ pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) 
     let mut stop = Stopping::new();
     let mut sum = Color::default();
     let mut n = 0u32;
+    let sequence = Sequence4::new(seed);
     while n < max {
-        let u = sobol_burley::sample_4d(n, 0, seed);
+        let u = sequence.point(n);
         let (x, y) = (
             f64::from(px) + f64::from(u[0]),
             f64::from(py) + f64::from(u[1]),
@@ -262,7 +371,7 @@ pub(crate) fn sobol_pixel(s: &PixelSampler, o: &SobolOptions, px: u32, py: u32) 
         if let Some(t) = threshold {
             stop.add(n, c);
             n += 1;
-            if stop.is_check(n) && stop.error_and_advance() < t * f64::from(n) {
+            if stop.is_check(n) && stop.error_and_advance() < t * f64::from(n).powi(STOP_POWER) {
                 break;
             }
         } else {
@@ -321,6 +430,27 @@ mod tests {
             };
             let want = DVec2::new(r * t.cos(), r * t.sin());
             assert!((concentric_disc(u) - want).length() < 1e-15, "{u}");
+        }
+    }
+
+    /// The fast sequence gives sobol_burley's points bit for bit, at every index and for seeds
+    /// from pixels, lights and the extremes.
+    #[test]
+    fn sequence4_is_sample_4d() {
+        let mut seeds: Vec<u32> = vec![0, 1, 7919, u32::MAX, 0x79c68e4a];
+        seeds.extend((0..40).map(|k| pixel_seed(k * 37, k * 11 + 3)));
+        seeds.extend((0..8).map(|k| light_seed(pixel_seed(5, 9), k)));
+        for &seed in &seeds {
+            let q = Sequence4::new(seed);
+            let step = if seed == 7919 { 1 } else { 61 };
+            for i in (0..MAX_SAMPLES).step_by(step) {
+                let (a, b) = (q.point(i), sobol_burley::sample_4d(i, 0, seed));
+                assert_eq!(
+                    a.map(f32::to_bits),
+                    b.map(f32::to_bits),
+                    "seed {seed} index {i}"
+                );
+            }
         }
     }
 
@@ -395,10 +525,15 @@ mod tests {
         assert!((mean / want - 1.0).abs() < 0.15, "{mean} vs {want}");
     }
 
+    /// The calibration passes between its measured points: target 0.02 lies between the
+    /// thresholds that gave FLIP 0.0188 and 0.0220 on the combined scene, 0.015 between those
+    /// that gave 0.0140 and 0.0158.
     #[test]
     fn threshold_calibration() {
-        assert!((threshold_for(0.02012) / 0.001 - 1.0).abs() < 0.02);
-        assert!((threshold_for(0.01453) / 0.000125 - 1.0).abs() < 0.02);
+        let t = threshold_for(0.02);
+        assert!(6.93e-8 < t && t < 4.36e-7, "{t}");
+        let t = threshold_for(0.015);
+        assert!(1.62e-9 < t && t < 1.39e-8, "{t}");
         assert!(threshold_for(0.005) < threshold_for(0.01));
         assert_eq!(threshold_for(-1.0), 0.0);
     }
