@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 use crate::render::shapes::Shape;
 
 /// Shape kinds as the statistics name them, in the order they are printed.
-pub const SHAPE_KINDS: [&str; 13] = [
+pub const SHAPE_KINDS: [&str; 14] = [
     "Sphere",
     "Plane",
     "Box",
@@ -28,6 +28,7 @@ pub const SHAPE_KINDS: [&str; 13] = [
     "Polygon",
     "Quadric",
     "Poly",
+    "Text",
 ];
 
 /// The statistics index of a shape's kind (into [`SHAPE_KINDS`]).
@@ -47,6 +48,7 @@ pub fn shape_kind(s: &Shape) -> usize {
         Shape::Polygon(_) => 10,
         Shape::Quadric(_) => 11,
         Shape::Poly(_) => 12,
+        Shape::Glyph(_) => 13,
     }
 }
 

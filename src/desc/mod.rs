@@ -9,6 +9,7 @@
 
 pub mod image;
 pub mod pattern;
+pub mod text;
 pub mod transform;
 
 use std::sync::Arc;
@@ -17,6 +18,7 @@ use glam::{DVec2, DVec3};
 
 pub use self::image::*;
 pub use self::pattern::*;
+pub use self::text::{GlyphOutline, GlyphSegment};
 pub use self::transform::Transform;
 pub use crate::color::Color;
 use crate::diagnostics::Span;
@@ -238,6 +240,12 @@ pub enum Shape {
     /// `poly`, `cubic` (order 3) and `quartic` (order 4): `Σ c·xⁱyʲzᵏ = 0` over `i + j + k <=
     /// order`, inside where the sum is below POV-Ray's tolerance.
     Poly(Arc<Polynomial>),
+    /// One glyph of a `text` object (which is a union of them): the outline in the z = 0 plane
+    /// extruded from z = 0 to z = `depth`.
+    Glyph {
+        outline: Arc<GlyphOutline>,
+        depth: f64,
+    },
     /// union, merge, intersection, difference.
     Csg {
         op: CsgOp,

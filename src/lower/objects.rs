@@ -18,7 +18,7 @@ use crate::render::scene::{
     Condition, CsgGroup, Features, Geometry, GroupMember, PrimFlags, Primitive, Solid,
 };
 use crate::render::shapes::{
-    BoxShape, Cone, CornerTextures, Disc, MeshAccel, MeshFace, PlacedShape, Placement, Poly,
+    BoxShape, Cone, CornerTextures, Disc, Glyph, MeshAccel, MeshFace, PlacedShape, Placement, Poly,
     Polygon, Quadric, Shape, SmoothTriangle, Sphere, Torus, Triangle,
 };
 
@@ -222,7 +222,10 @@ fn bakes(shape: &desc::Shape, m: &DAffine3) -> bool {
         | desc::Shape::Polygon { .. }
         | desc::Shape::Quadric { .. }
         | desc::Shape::Unsupported(_) => true,
-        desc::Shape::Torus { .. } | desc::Shape::Mesh(_) | desc::Shape::Poly(_) => false,
+        desc::Shape::Torus { .. }
+        | desc::Shape::Mesh(_)
+        | desc::Shape::Poly(_)
+        | desc::Shape::Glyph { .. } => false,
         desc::Shape::Csg { .. } => true,
     }
 }
@@ -1009,6 +1012,13 @@ impl Lowerer<'_> {
                 bake(Shape::Quadric(Arc::new(q)))
             }
             desc::Shape::Poly(p) => Some(placed(Shape::Poly(Arc::new(Poly::new(p)?)), t)),
+            desc::Shape::Glyph { outline, depth } => Some(placed(
+                Shape::Glyph(Glyph {
+                    outline: outline.clone(),
+                    depth: *depth,
+                }),
+                t,
+            )),
             desc::Shape::Unsupported(u) => {
                 self.report.node(u);
                 None

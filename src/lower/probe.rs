@@ -515,6 +515,17 @@ fn shape_box(
             cap_radius,
             ..
         } => cone_box(*cap, *cap_radius, *base, *base_radius, m).ok_or_else(degenerate)?,
+        desc::Shape::Glyph { outline, depth } => {
+            // POV-Ray's glyph box: the header box in em units, z padded by its tolerance.
+            let (lo, hi) = (outline.min, outline.max);
+            let z0 = -1.0e-6;
+            let z1 = depth + 1.0e-6;
+            BBox::make(
+                DVec3::new(lo.x, lo.y, z0),
+                DVec3::new(hi.x - lo.x, hi.y - lo.y, z1 - z0),
+            )
+            .transformed(m)
+        }
         desc::Shape::Torus { major, minor } => {
             let (r1, r2) = (minor.abs(), major + minor.abs());
             BBox::make(

@@ -18,6 +18,7 @@ pub mod object;
 pub mod pattern;
 pub mod pigment;
 pub mod shapes;
+pub mod text;
 pub mod texture;
 pub mod transform;
 pub mod xform;
@@ -56,6 +57,8 @@ pub struct SceneState<'a> {
     pub images: std::collections::HashMap<String, Arc<desc::ImageData>>,
     /// Objects built so far, nested ones included (bounded by [`MAX_OBJECTS`]).
     pub objects_made: usize,
+    /// TrueType fonts read by `text` objects, by path (each file is read once).
+    pub fonts: text::FontCache,
     _marker: std::marker::PhantomData<&'a ()>,
 }
 
@@ -73,6 +76,7 @@ impl Default for SceneState<'_> {
             first_statement: None,
             images: std::collections::HashMap::new(),
             objects_made: 0,
+            fonts: text::FontCache::default(),
             _marker: std::marker::PhantomData,
         }
     }

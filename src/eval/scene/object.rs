@@ -32,6 +32,7 @@ pub const SHAPE_KEYWORDS: &[&str] = &[
     "poly",
     "cubic",
     "quartic",
+    "text",
 ];
 
 /// CSG keywords.
@@ -45,7 +46,6 @@ pub const UNSUPPORTED_SHAPES: &[&str] = &[
     "prism",
     "superellipsoid",
     "height_field",
-    "text",
     "isosurface",
     "julia_fractal",
     "sphere_sweep",
@@ -233,6 +233,8 @@ pub fn object_block<'a>(
             }),
             span,
         ));
+    } else if kw == "text" {
+        return super::text::text_block(ip, blk, span);
     } else if kw == "mesh" {
         return super::shapes::mesh_block(ip, blk, span);
     } else if kw == "mesh2" {

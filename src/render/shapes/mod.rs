@@ -10,6 +10,7 @@ mod polygon;
 mod polynomial;
 mod quadrics;
 mod sphere;
+mod text;
 mod torus;
 mod triangle;
 mod uv;
@@ -26,6 +27,7 @@ pub use self::polynomial::{Poly, Quadric};
 pub use self::quadrics::{Cone, Cylinder};
 
 pub use self::sphere::{PreparedSphere, Sphere, SphereRoots};
+pub use self::text::Glyph;
 pub use self::torus::Torus;
 pub use self::triangle::{SmoothTriangle, Triangle};
 use super::ray::{Aabb, Ray};
@@ -118,6 +120,8 @@ pub enum Shape {
     Quadric(Arc<Quadric>),
     /// `poly`, `cubic`, `quartic`.
     Poly(Arc<Poly>),
+    /// One glyph of a `text` object.
+    Glyph(Glyph),
 }
 
 /// A mesh triangle with one texture per corner (mesh2 `face_indices` with three texture indices,
@@ -193,6 +197,7 @@ impl Shape {
             Shape::Polygon(p) => p.intersect(ray, tmin, tmax),
             Shape::Quadric(q) => q.intersect(ray, tmin, tmax),
             Shape::Poly(p) => p.intersect(ray, tmin, tmax),
+            Shape::Glyph(g) => g.intersect(ray, tmin, tmax),
         }
     }
 
@@ -274,6 +279,7 @@ impl Shape {
             Shape::Mesh { mesh, .. } => mesh.inside(p),
             Shape::Quadric(q) => q.inside(p),
             Shape::Poly(q) => q.inside(p),
+            Shape::Glyph(g) => g.inside(p),
         }
     }
 
@@ -295,6 +301,7 @@ impl Shape {
             Shape::Polygon(p) => Some(p.bounds()),
             Shape::Quadric(q) => q.bounds(),
             Shape::Poly(_) => None,
+            Shape::Glyph(g) => Some(g.bounds()),
         }
     }
 

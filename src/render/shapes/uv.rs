@@ -31,7 +31,8 @@ impl PlacedShape {
             | Shape::SmoothTriangle(_)
             | Shape::Polygon(_)
             | Shape::Quadric(_)
-            | Shape::Poly(_) => DVec2::new(p.x, p.y),
+            | Shape::Poly(_)
+            | Shape::Glyph(_) => DVec2::new(p.x, p.y),
         }
     }
 }
