@@ -89,7 +89,11 @@ pub fn global_settings<'a>(
                             b.float(ip, "a number of waves")?.max(1.0) as u32
                     }
                     "charset" => {
-                        b.next(ip)?;
+                        let set = b.next(ip)?;
+                        ip.scene.fonts.unicode_charset = matches!(
+                            set.map(|i| &i.kind),
+                            Some(ItemKind::Keyword("utf8" | "sys"))
+                        );
                     }
                     "hf_gray_16" => {
                         b.opt_bool(ip)?;

@@ -31,6 +31,8 @@ const INTERNAL_FONTS: [&str; 4] = ["povlogo.ttf", "timrom.ttf", "cyrvetic.ttf", 
 #[derive(Debug, Default)]
 pub struct FontCache {
     fonts: HashMap<PathBuf, Arc<Font>>,
+    /// `global_settings { charset utf8 }` or `sys` (POV-Ray then prefers Unicode character maps).
+    pub unicode_charset: bool,
 }
 
 /// A parsed font: what layout needs, and the glyph outlines built so far.
@@ -74,7 +76,8 @@ pub fn text_block<'a>(
                 .with_label("not a TrueType font"),
         );
     };
-    let children = layout(&font, &face, &string, depth, offset, span);
+    let unicode = ip.scene.fonts.unicode_charset;
+    let children = layout(&font, &face, &string, depth, offset, unicode, span);
     let mut ov = ObjectValue::new(
         Shape::Csg {
             op: CsgOp::Union,
@@ -122,7 +125,13 @@ fn font_name<'a>(
 
 /// Finds, reads and indexes a font file (once per path).
 fn open_font(ip: &mut Interp<'_>, name: &str, span: Span) -> Result<Arc<Font>, Diag> {
-    let Some(path) = ip.find_file(name, false) else {
+    // POV-Ray tries the `.ttf` extension on a name without one.
+    let with_ext = std::path::Path::new(name)
+        .extension()
+        .is_none()
+        .then(|| ip.find_file(&format!("{name}.ttf"), false))
+        .flatten();
+    let Some(path) = with_ext.or_else(|| ip.find_file(name, false)) else {
         return Err(
             Diag::error(span, format!("cannot find font file \"{name}\""))
                 .with_label("not found in the scene's folder or the library paths")
@@ -248,6 +257,7 @@ fn layout(
     string: &str,
     depth: f64,
     offset: DVec3,
+    unicode: bool,
     span: Span,
 ) -> Vec<Object> {
     let funit = 1.0 / font.units_per_em;
@@ -255,7 +265,7 @@ fn layout(
     let mut total = DVec3::ZERO;
     let mut last = 0u16;
     for (i, c) in string.chars().enumerate() {
-        let gid = face.glyph_index(c).map_or(0, |g| g.0);
+        let gid = char_glyph(face, c, unicode);
         let outline = glyph(font, face, gid, c == ' ');
         let advance = f64::from(face.glyph_hor_advance(GlyphId(gid)).unwrap_or(0));
         let lsb = f64::from(face.glyph_hor_side_bearing(GlyphId(gid)).unwrap_or(0));
@@ -282,6 +292,46 @@ fn layout(
         children.push(child);
     }
     children
+}
+
+/// The glyph of character `c` as POV-Ray 3.7 finds it: in the first character map of the first
+/// platform, in its order of preference, that has one (Macintosh, Windows, Unicode for ASCII
+/// strings; Unicode, Windows, Macintosh for `charset utf8` or `sys`), whatever that map answers;
+/// a Windows map is also searched at U+F000 plus the code (symbol fonts). Glyph 0 when not found.
+fn char_glyph(face: &Face<'_>, c: char, unicode: bool) -> u16 {
+    use ttf_parser::PlatformId as P;
+    use ttf_parser::cmap::Format;
+    let Some(cmap) = face.tables().cmap else {
+        return 0;
+    };
+    let order: [P; 3] = if unicode {
+        [P::Unicode, P::Windows, P::Macintosh]
+    } else {
+        [P::Macintosh, P::Windows, P::Unicode]
+    };
+    let code = u32::from(c);
+    for platform in order {
+        for sub in cmap.subtables {
+            if sub.platform_id != platform {
+                continue;
+            }
+            return match sub.format {
+                Format::ByteEncodingTable(_) | Format::TrimmedTableMapping(_) => {
+                    sub.glyph_index(code).map_or(0, |g| g.0)
+                }
+                Format::SegmentMappingToDeltaValues(_) => sub
+                    .glyph_index(code)
+                    .or_else(|| {
+                        (code < 0x100)
+                            .then(|| sub.glyph_index(0xF000 + code))
+                            .flatten()
+                    })
+                    .map_or(0, |g| g.0),
+                _ => continue,
+            };
+        }
+    }
+    0
 }
 
 /// The outline of glyph `gid` (a space is always empty, as in POV-Ray), built once per font.
