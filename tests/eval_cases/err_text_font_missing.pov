@@ -1,0 +1,1 @@
+text { ttf "no_such_font.ttf" "abc" 1, 0 }
