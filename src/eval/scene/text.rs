@@ -64,7 +64,7 @@ pub fn text_block<'a>(
     span: Span,
 ) -> Result<ObjectValue, Diag> {
     let mut b = Body::of(blk, span);
-    let (name, name_span) = font_name(ip, &mut b, span)?;
+    let (name, name_span) = font_name(ip, &mut b)?;
     let se = b.expr(ip, "the text string")?;
     let string = ip.expect_string(se)?;
     let depth = b.float(ip, "the thickness of the text")?;
@@ -92,11 +92,7 @@ pub fn text_block<'a>(
 }
 
 /// `ttf "file"` or `internal N`: the font file's name and where it was written.
-fn font_name<'a>(
-    ip: &mut Interp<'a>,
-    b: &mut Body<'a>,
-    span: Span,
-) -> Result<(String, Span), Diag> {
+fn font_name<'a>(ip: &mut Interp<'a>, b: &mut Body<'a>) -> Result<(String, Span), Diag> {
     if b.eat_keyword(ip, "ttf")? {
         let e = b.expr(ip, "the font file name")?;
         let name = ip.expect_string(e)?;
@@ -118,7 +114,6 @@ fn font_name<'a>(
         Some(item) => item.span,
         None => b.end_span(),
     };
-    let _ = span;
     Err(Diag::error(at, "ttf or internal expected")
         .with_label("a text object starts with `ttf \"font.ttf\"` or `internal N`"))
 }
@@ -163,7 +158,6 @@ fn open_font(ip: &mut Interp<'_>, name: &str, span: Span) -> Result<Arc<Font>, D
         .table(Tag::from_bytes(b"kern"))
         .map(kern_subtables)
         .unwrap_or_default();
-    drop(face);
     let font = Arc::new(Font {
         data,
         units_per_em,
