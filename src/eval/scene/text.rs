@@ -77,7 +77,21 @@ pub fn text_block<'a>(
         );
     };
     let unicode = ip.scene.fonts.unicode_charset;
-    let children = layout(&font, &face, &string, depth, offset, unicode, span);
+    // Without `charset utf8` (or `sys`) POV-Ray reads a string's bytes as ASCII and puts a space
+    // for each byte of a non-ASCII character.
+    let chars: Vec<char> = if unicode || string.is_ascii() {
+        string.chars().collect()
+    } else {
+        ip.warn(
+            se.span,
+            "non-ASCII character replaced by a space (as POV-Ray does without `charset utf8`)",
+        );
+        string
+            .bytes()
+            .map(|b| if b.is_ascii() { char::from(b) } else { ' ' })
+            .collect()
+    };
+    let children = layout(&font, &face, &chars, depth, offset, unicode, span);
     let mut ov = ObjectValue::new(
         Shape::Csg {
             op: CsgOp::Union,
@@ -248,7 +262,7 @@ fn kerning(font: &Font, left: u16, right: u16) -> (i32, i32) {
 fn layout(
     font: &Font,
     face: &Face<'_>,
-    string: &str,
+    string: &[char],
     depth: f64,
     offset: DVec3,
     unicode: bool,
@@ -258,7 +272,7 @@ fn layout(
     let mut children = Vec::new();
     let mut total = DVec3::ZERO;
     let mut last = 0u16;
-    for (i, c) in string.chars().enumerate() {
+    for (i, &c) in string.iter().enumerate() {
         let gid = char_glyph(face, c, unicode);
         let outline = glyph(font, face, gid, c == ' ');
         let advance = f64::from(face.glyph_hor_advance(GlyphId(gid)).unwrap_or(0));
