@@ -66,7 +66,7 @@ pub fn refine_within(t: f64, f: impl Fn(f64) -> (f64, f64), lo: f64, hi: f64) ->
 /// the distance of `ray.at(t)` from the plane. `magnitude` bounds the size of the numbers that define
 /// the plane (a point on it, or `|distance|`).
 pub fn planar(ray: &Ray, t: f64, normal: DVec3, distance: f64, magnitude: f64) -> (f64, f64) {
-    let Some((n, d)) = unit_plane(normal, distance) else {
+    let Some((n, d)) = plane_unit(normal, distance) else {
         return (t, at_error(ray, t) + gamma(4) * magnitude);
     };
     let t = planar_refine(ray, t, n, d);
@@ -80,20 +80,21 @@ pub fn planar(ray: &Ray, t: f64, normal: DVec3, distance: f64, magnitude: f64) -
 /// The `t` of [`planar`] alone (for probes, which leave the error bound to the winning hit).
 #[inline]
 pub fn planar_t(ray: &Ray, t: f64, normal: DVec3, distance: f64) -> f64 {
-    match unit_plane(normal, distance) {
+    match plane_unit(normal, distance) {
         Some((n, d)) => planar_refine(ray, t, n, d),
         None => t,
     }
 }
 
-/// `normal / |normal|` and `distance / |normal|`, or `None` for a zero, infinite or NaN normal.
+/// `normal / |normal|` and `distance / |normal|`, or `None` for a zero, infinite or NaN normal: the
+/// unit normal and distance [`planar_t`] divides the plane by, also kept by planes probed often.
 ///
 /// A normal whose squared length is exactly 1 (an axis, as in most planes: lowering normalises
 /// every plane normal) is returned as it is: its length is exactly 1 and dividing by 1 changes no
 /// bit, so the square root and the four divisions a plane probe paid per ray are skipped with the
 /// same result.
 #[inline(always)]
-fn unit_plane(normal: DVec3, distance: f64) -> Option<(DVec3, f64)> {
+pub fn plane_unit(normal: DVec3, distance: f64) -> Option<(DVec3, f64)> {
     let l2 = normal.length_squared();
     if l2 == 1.0 {
         return Some((normal, distance));
@@ -154,7 +155,7 @@ pub fn planar_in_error(
 fn normal_speed(ray: &Ray, normal: DVec3) -> f64 {
     let l2 = normal.length_squared();
     if l2 == 1.0 {
-        // As in `unit_plane`: the same bits as dividing by the length 1.
+        // As in `plane_unit`: the same bits as dividing by the length 1.
         return normal.dot(ray.dir).abs();
     }
     let len = l2.sqrt();

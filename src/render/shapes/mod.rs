@@ -21,6 +21,7 @@ use glam::{DAffine3, DVec2, DVec3};
 
 pub use self::boxes::BoxShape;
 pub use self::disc::Disc;
+pub use self::error::plane_unit;
 pub use self::mesh::{MeshAccel, MeshFace};
 pub use self::polygon::Polygon;
 pub use self::polynomial::{Poly, Quadric};
@@ -159,16 +160,6 @@ pub fn plane_probe(ray: &Ray, tmin: f64, tmax: f64, normal: DVec3, distance: f64
     let t = plane_t(ray, tmin, tmax, normal, distance)?;
     let tr = error::planar_t(ray, t, normal, distance);
     Some(if tr > tmin && tr < tmax { tr } else { t })
-}
-
-/// The unit normal and distance [`error::planar_t`] divides the plane by (`None` when the normal's
-/// length is not a positive number, where it refines nothing), for planes probed often.
-pub fn plane_unit(normal: DVec3, distance: f64) -> Option<(DVec3, f64)> {
-    let len = normal.length();
-    if len.is_nan() || len <= 0.0 || len.is_infinite() {
-        return None;
-    }
-    Some((normal / len, distance / len))
 }
 
 /// [`plane_probe`] with the plane's [`plane_unit`] computed beforehand: the same bits, without a
