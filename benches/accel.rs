@@ -198,14 +198,7 @@ fn main() {
         ("100k", &*S100K, &*PRIMARY),
         ("1M", &*S1M, &*PRIMARY),
     ] {
-        let hits = rays
-            .iter()
-            .filter(|r| {
-                s.mesh
-                    .closest(&RayPre::new(r), 0.0, f64::INFINITY)
-                    .is_some()
-            })
-            .count();
+        let hits = count_hits(&s.mesh, rays);
         println!(
             "{name}: {} triangles, mesh {:.1} B/triangle, {hits} of {} primary rays hit ({:.0}%), {} miss",
             s.faces,
@@ -466,15 +459,7 @@ fn cpu_report(all: bool) {
             ("rows", &*SUITE_PRIMARY),
             ("32x32 tiles, the renderer's order", &*SUITE_TILED),
         ] {
-            let p = cpu_median(rays.len(), || {
-                rays.iter()
-                    .filter(|r| {
-                        s.mesh
-                            .closest(&RayPre::new(r), 0.0, f64::INFINITY)
-                            .is_some()
-                    })
-                    .count()
-            });
+            let p = cpu_median(rays.len(), || count_hits(&s.mesh, rays));
             println!(
                 "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core), rays in {order}",
                 1e3 / p
@@ -486,15 +471,7 @@ fn cpu_report(all: bool) {
     }
     for (name, s, shadow) in [("100k", &*S100K, &*SHADOW_100K), ("1M", &*S1M, &*SHADOW_1M)] {
         let rays = &*PRIMARY;
-        let p = cpu_median(rays.len(), || {
-            rays.iter()
-                .filter(|r| {
-                    s.mesh
-                        .closest(&RayPre::new(r), 0.0, f64::INFINITY)
-                        .is_some()
-                })
-                .count()
-        });
+        let p = cpu_median(rays.len(), || count_hits(&s.mesh, rays));
         let hits: Vec<Ray> = rays
             .iter()
             .filter(|r| {
@@ -504,15 +481,7 @@ fn cpu_report(all: bool) {
             })
             .copied()
             .collect();
-        let ph = cpu_median(hits.len(), || {
-            hits.iter()
-                .filter(|r| {
-                    s.mesh
-                        .closest(&RayPre::new(r), 0.0, f64::INFINITY)
-                        .is_some()
-                })
-                .count()
-        });
+        let ph = cpu_median(hits.len(), || count_hits(&s.mesh, &hits));
         let sh = cpu_median(shadow.len(), || {
             shadow
                 .iter()
@@ -546,11 +515,7 @@ fn variants_report() {
         |name: &str, ns: f64| println!("{name:<44} {ns:6.1} ns/ray  {:5.2} M rays/s", 1e3 / ns);
     for leaf in [1, 2, 3, 4, 6, 8] {
         let mesh = TriMesh::with_leaf(v.clone(), f.clone(), leaf).unwrap();
-        let ns = cpu_median(rays.len(), || {
-            rays.iter()
-                .filter(|r| mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY).is_some())
-                .count()
-        });
+        let ns = cpu_median(rays.len(), || count_hits(&mesh, rays));
         per_ray(
             &format!(
                 "leaf {leaf} ({:.1} B/tri)",
@@ -654,11 +619,7 @@ fn build_report() {
             .collect();
         wall.sort_by(f64::total_cmp);
         let mesh = make();
-        let ns = cpu_median(rays.len(), || {
-            rays.iter()
-                .filter(|r| mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY).is_some())
-                .count()
-        });
+        let ns = cpu_median(rays.len(), || count_hits(&mesh, rays));
         println!(
             "suite 1M build, {} bins{}: {:.3} s CPU on one thread, {:.3} s wall on {} threads; \
              SAH cost {:.2}, {} nodes, {:.1} B/triangle; primary {ns:.1} ns/ray ({:.2} M rays/s/core)",
@@ -688,6 +649,11 @@ fn cg_build(v: &[DVec3], f: &[[u32; 3]], options: BuildOptions) -> TriMesh {
 /// Traces the suite's primary rays on `mesh` (`--toggle-collect=*cg_primary*`).
 #[inline(never)]
 fn cg_primary(mesh: &TriMesh, rays: &[Ray]) -> usize {
+    count_hits(mesh, rays)
+}
+
+/// How many of `rays` hit `mesh` (one closest-hit query each).
+fn count_hits(mesh: &TriMesh, rays: &[Ray]) -> usize {
     rays.iter()
         .filter(|r| mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY).is_some())
         .count()
