@@ -200,12 +200,7 @@ fn sphere_leaf(
             }
         }
     }
-    let sphere = sphere.prepared();
-    Some(SphereLeaf {
-        sphere,
-        spheres,
-        others,
-    })
+    Some(SphereLeaf::new(sphere.prepared(), spheres, others))
 }
 
 /// Whether `lower` bakes the shape of a leaf with this transform into render space (no placement).

@@ -285,6 +285,28 @@ pub struct SphereLeaf {
 }
 
 impl SphereLeaf {
+    /// The leaf on `sphere` whose points must be inside (`true`) or outside each of `spheres`
+    /// and `others`, without the sphere conditions every point the walk can test meets.
+    ///
+    /// A glass shell (a sphere minus a smaller one inside it) asks its outer sphere's hits to be
+    /// outside the inner sphere and the inner one's to be inside the outer: true of every point
+    /// of the two surfaces, and of every computed point near them while the gap between the
+    /// surfaces is far wider than the points' rounding. Such a test can only answer `want`, so
+    /// leaving it out changes no hit. What we measured (callgrind, the Whitted scene at 240x180):
+    /// see the commit that added this.
+    pub fn new(
+        sphere: PreparedSphere,
+        mut spheres: Vec<(PreparedSphere, bool)>,
+        others: Vec<(InsideTest, bool)>,
+    ) -> SphereLeaf {
+        spheres.retain(|(s, want)| !always(&sphere, s, *want));
+        SphereLeaf {
+            sphere,
+            spheres,
+            others,
+        }
+    }
+
     /// The first hit in `(tmin, tmax)` that passes the conditions: what the generic walk finds
     /// (the same candidates, each refined as a probe from the last rejected hit refines it).
     #[inline]
@@ -390,6 +412,28 @@ impl SphereLeaf {
             t0 = t;
         }
         None
+    }
+}
+
+/// Whether every point near the surface of `leaf` is inside `test` (`want`) or outside it: the
+/// surfaces are apart by more than a margin (a millionth of the spheres' size and distance from
+/// the origin, where a point the walk tests is off its surface by rounding of the order of
+/// 1e-16 of that) plus the points' distance from the leaf's surface (the root, refined or not,
+/// of a ray that meets the sphere).
+fn always(leaf: &PreparedSphere, test: &PreparedSphere, want: bool) -> bool {
+    let (rl, rt) = (leaf.r2.sqrt(), test.r2.sqrt());
+    let d = (leaf.center - test.center).length();
+    let scale = rl + rt + d + leaf.center.abs().max_element() + test.center.abs().max_element();
+    let margin = 1e-6 * scale;
+    if !(margin.is_finite() && rl > 0.0 && rt > 0.0) {
+        return false;
+    }
+    if want {
+        // The leaf lies inside the test sphere.
+        d + rl + margin < rt
+    } else {
+        // The spheres are apart, or the test sphere lies inside the leaf.
+        d - rl - margin > rt || rl - d - margin > rt
     }
 }
 
