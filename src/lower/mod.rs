@@ -81,7 +81,8 @@ pub fn lower(desc: &SceneDesc, options: &LowerOptions) -> (Option<Scene>, Diagno
     let geometry = objects::lower_objects(desc, options, &mut report, &mut mats, &mut features);
     mats.record_features(&mut features);
     features.fog = !env.fogs.is_empty();
-    let shadow_casters = crate::render::shadow_casters::ShadowCasters::new(&geometry);
+    let mut shadow_casters = crate::render::shadow_casters::ShadowCasters::new(&geometry);
+    shadow_casters.set_filters(&geometry, &mats.textures);
     let scene = Scene {
         camera: env.camera,
         geometry,

@@ -15,6 +15,7 @@ use super::flat::pad;
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
 use super::shapes::{PreparedSphere, Shape, plane_probe_unit, plane_unit};
+use super::texture::{Layer, Pigment, Texture};
 use glam::DVec3;
 
 /// The shadow casters of a scene tested without the BVH (empty for other scenes).
@@ -37,6 +38,21 @@ pub struct ShadowCasters {
     pub leaves: Vec<CasterLeaf>,
 }
 
+/// The constant shadow filter of primitive `p` (see [`ShadowCasters::set_filters`]).
+fn constant_filter(p: &Primitive, textures: &[Texture]) -> Option<DVec3> {
+    if p.interior_texture.is_some() || matches!(p.shape.shape, Shape::Mesh { .. }) {
+        return None;
+    }
+    let [Layer::Plain(pl)] = textures.get(p.texture as usize)?.layers.as_slice() else {
+        return None;
+    };
+    let Pigment::Solid(c) = pl.pigment else {
+        return None;
+    };
+    let k = c.rgb_vec() * c.f + DVec3::splat(c.t);
+    k.is_finite().then_some(k)
+}
+
 /// One shadow-casting leaf.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CasterLeaf {
@@ -45,6 +61,11 @@ pub struct CasterLeaf {
     pub bounds: Option<Aabb>,
     /// The leaf as a plain sphere or plane, prepared (`None`: probed as its primitive).
     pub plain: Option<PlainLeaf>,
+    /// What a shadow ray's filter is multiplied by where it crosses the leaf, when that is the
+    /// same at every point and from both sides (see [`ShadowCasters::set_filters`]).
+    pub filter: Option<DVec3>,
+    /// Whether that filter is zero (the leaf blocks every shadow ray it has a hit on).
+    pub opaque: bool,
 }
 
 /// A plain primitive (no conditions, bound, cull box or placement) whose probe is prepared: the
@@ -130,6 +151,8 @@ impl ShadowCasters {
                     member: None,
                     bounds,
                     plain: PlainLeaf::new(&geo.prims[item as usize]),
+                    filter: None,
+                    opaque: false,
                 });
                 continue;
             }
@@ -151,6 +174,8 @@ impl ShadowCasters {
                     member: Some((g, k as u32)),
                     bounds,
                     plain: None,
+                    filter: None,
+                    opaque: false,
                 });
             }
             if let Some(bounds) = union {
@@ -158,6 +183,20 @@ impl ShadowCasters {
             }
         }
         out
+    }
+
+    /// Records each leaf's constant shadow filter: a primitive whose texture (`textures` indexed
+    /// by [`Primitive::texture`]) is one plain layer of one colour, with no interior texture and
+    /// no textures per mesh face, filters every shadow ray that crosses it by `rgb * filter +
+    /// transmit` of that colour, the product the filtered-shadow walk computes per crossing (the
+    /// same expression: the same bits). The walk then takes the product without looking at the
+    /// texture, and a leaf whose filter is zero blocks any segment it has a hit in.
+    pub fn set_filters(&mut self, geo: &Geometry, textures: &[Texture]) {
+        for leaf in &mut self.leaves {
+            let p = &geo.prims[leaf.prim as usize];
+            leaf.filter = constant_filter(p, textures);
+            leaf.opaque = leaf.filter == Some(DVec3::ZERO);
+        }
     }
 
     /// Whether this list stands for `geo`'s shadow casters.

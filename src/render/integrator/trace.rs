@@ -37,7 +37,7 @@ const SHADOW_END: f64 = 1e-9;
 /// POV-Ray's "infinite" distance.
 pub const BOUND_HUGE: f64 = 2e10;
 /// Guard against endless walks along shadow rays through many transparent surfaces.
-const MAX_SHADOW_SURFACES: usize = 256;
+pub(super) const MAX_SHADOW_SURFACES: usize = 256;
 
 /// Traces rays through one scene. Holds no mutable state, so one tracer serves all threads.
 #[derive(Debug, Clone, Copy)]
@@ -777,11 +777,25 @@ impl<'a> Tracer<'a> {
         let mut entered: SmallVec<[(u32, f64); 8]> = SmallVec::new();
         let mut layers = Layers::new();
         let mut hits = ShadowHits::new(geo, &self.scene.shadow_casters);
-        hits.start(&ray, t0, tmax);
+        if !hits.start(&ray, t0, tmax) {
+            // An opaque leaf blocks the segment (see `ShadowHits::start`).
+            return DVec3::ZERO;
+        }
+        // Leaves with a constant filter need no texture look-up where nothing else (interior
+        // fade, corner textures) depends on the side or the point: the product below, same bits.
+        let constant = !self.scene.features.interior_fade && !self.scene.features.corner_textures;
         for _ in 0..MAX_SHADOW_SURFACES {
             let Some(hit) = hits.next(&ray, t0, tmax) else {
                 break;
             };
+            if constant && let Some(k) = hits.last_filter {
+                filter *= k;
+                if filter == DVec3::ZERO || filter.abs().max_element() < 1e-12 {
+                    return DVec3::ZERO;
+                }
+                t0 = hit.shape.t + OFFSET_ERRORS * hit.shape.error;
+                continue;
+            }
             let q = ray.at(hit.shape.t);
             let back = hit.shape.shading.unwrap_or(hit.shape.normal).dot(s.dir) > 0.0;
             let (uv, tq) = self.surface_uv(&hit, q);

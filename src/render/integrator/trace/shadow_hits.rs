@@ -10,6 +10,7 @@
 //! What we measured (callgrind, the Whitted scene at 240x180): a shadow ray through the glass
 //! shell made five nearest-hit queries of four primitives each (1,019 instructions a query).
 
+use glam::DVec3;
 use smallvec::SmallVec;
 
 use crate::render::csg::meets;
@@ -64,6 +65,8 @@ pub(super) struct Candidate<'g> {
     next: Option<Probe>,
     /// The full hit of a shape without a separate finish (see [`Probe::FULL`]).
     full: ShapeHit,
+    /// The leaf's constant shadow filter, if it has one (see [`ShadowCasters::set_filters`]).
+    filter: Option<DVec3>,
 }
 
 /// The surfaces shadow-casting primitives have along one shadow segment. Filled in place by
@@ -75,6 +78,9 @@ pub(super) struct ShadowHits<'g> {
     /// Whether every primitive is a candidate (else a nearest-hit query through the BVH per step).
     direct: bool,
     candidates: SmallVec<[Candidate<'g>; 6]>,
+    /// The constant shadow filter of the surface [`ShadowHits::next`] returned last, if its leaf
+    /// has one.
+    pub(super) last_filter: Option<DVec3>,
 }
 
 impl<'g> ShadowHits<'g> {
@@ -103,6 +109,7 @@ impl<'g> ShadowHits<'g> {
             casters,
             direct,
             candidates: SmallVec::new(),
+            last_filter: None,
         }
     }
 
@@ -156,6 +163,7 @@ impl<'g> ShadowHits<'g> {
         prim: u32,
         member: Option<(u32, u32)>,
         plain: Option<&'g PlainLeaf>,
+        filter: Option<DVec3>,
         ray: &Ray,
         tmin: f64,
         tmax: f64,
@@ -171,6 +179,7 @@ impl<'g> ShadowHits<'g> {
                     member,
                     next: Some(Probe::at(t)),
                     full: ShapeHit::default(),
+                    filter,
                 });
             }
             return;
@@ -188,6 +197,7 @@ impl<'g> ShadowHits<'g> {
                     member,
                     next: Some(Probe::at(t)),
                     full: ShapeHit::default(),
+                    filter,
                 });
             }
             return;
@@ -202,14 +212,20 @@ impl<'g> ShadowHits<'g> {
                 member,
                 next,
                 full,
+                filter,
             });
         }
     }
 
-    /// Starts the walk along `ray` for hits in `(tmin, tmax)`.
-    pub(super) fn start(&mut self, ray: &Ray, tmin: f64, tmax: f64) {
+    /// Starts the walk along `ray` for hits in `(tmin, tmax)`; `false` when an opaque leaf (one
+    /// whose constant filter is zero) has a hit there, which makes the walk's filter zero.
+    ///
+    /// The leaves after the opaque one need no probe. The walk would meet the opaque hit and
+    /// return zero too, unless it stopped short of it (after [`super::MAX_SHADOW_SURFACES`] surfaces, or stepping over it within a
+    /// rounding error of a coincident surface).
+    pub(super) fn start(&mut self, ray: &Ray, tmin: f64, tmax: f64) -> bool {
         if !self.direct {
-            return;
+            return true;
         }
         let geo = self.geo;
         if let Some(casters) = self.casters {
@@ -220,9 +236,14 @@ impl<'g> ShadowHits<'g> {
                 if !meets(&leaf.bounds, ray, inv_dir, tmin, tmax) {
                     continue;
                 }
-                self.add(leaf.prim, leaf.member, leaf.plain.as_ref(), ray, tmin, tmax);
+                let before = self.candidates.len();
+                let (plain, filter) = (leaf.plain.as_ref(), leaf.filter);
+                self.add(leaf.prim, leaf.member, plain, filter, ray, tmin, tmax);
+                if leaf.opaque && self.candidates.len() > before {
+                    return false;
+                }
             }
-            return;
+            return true;
         }
         for &item in geo.unbounded.iter().chain(&geo.bounded) {
             let leaves = Self::leaves(geo, item);
@@ -231,9 +252,10 @@ impl<'g> ShadowHits<'g> {
                 if geo.prims[prim as usize].flags.no_shadow {
                     continue;
                 }
-                self.add(prim, member, None, ray, tmin, tmax);
+                self.add(prim, member, None, None, ray, tmin, tmax);
             }
         }
+        true
     }
 
     /// The nearest surface in `(t0, tmax)`; `t0` never decreases from call to call.
@@ -268,6 +290,7 @@ impl<'g> ShadowHits<'g> {
         let (k, _) = best?;
         let c = &self.candidates[k];
         let probe = c.next?;
+        self.last_filter = c.filter;
         Some(Hit {
             prim: c.prim,
             shape: geo.prim_finish(c.prim, ray, probe, &c.full),
