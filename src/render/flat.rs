@@ -43,9 +43,46 @@ pub enum FlatItem {
         prim: u32,
         hidden: u8,
     },
+    /// A CSG group of two unconditioned sphere leaves in render space, the second inside the
+    /// first (a glass shell, once [`SphereLeaf::new`] has dropped the conditions its points
+    /// always meet), tested in one piece: a ray whose line misses the first sphere misses the
+    /// second, and each leaf's probe is its sphere's plain probe.
+    Shell {
+        spheres: [PreparedSphere; 2],
+        prims: [u32; 2],
+        hidden: [u8; 2],
+        /// The group's entry, for the generic test (when statistics are counted).
+        item: u32,
+    },
     /// Any other entry of `unbounded` or `bounded` (a primitive or [`Geometry::GROUP`] group),
     /// tested as the generic path tests it, after its padded render-space box when it has one.
     Item { item: u32, bounds: Option<Aabb> },
+}
+
+/// The [`FlatItem::Shell`] of group entry `item`, if it is one. The group's box only culls rays
+/// the first sphere's own test rejects as cheaply (its hits lie inside the box), so the shell
+/// leaves it out, as [`Nearest::offer_group`](super::csg) leaves out a sphere leaf's box.
+fn shell(geo: &Geometry, item: u32) -> Option<FlatItem> {
+    let g = &geo.groups[(item & !Geometry::GROUP) as usize];
+    let [a, b] = g.members.as_slice() else {
+        return None;
+    };
+    let plain = |m: &super::scene::GroupMember| {
+        m.sphere
+            .as_ref()
+            .filter(|l| l.spheres.is_empty() && l.others.is_empty())
+            .map(|l| l.sphere)
+    };
+    let (sa, sb) = (plain(a)?, plain(b)?);
+    if g.placement.is_some() || !always(&sb, &sa, true) {
+        return None;
+    }
+    Some(FlatItem::Shell {
+        spheres: [sa, sb],
+        prims: [a.prim, b.prim],
+        hidden: [a.prim, b.prim].map(|p| hidden_mask(&geo.prims[p as usize])),
+        item,
+    })
 }
 
 /// The ray kinds that do not see primitive `p`, one bit each ([`kind_bit`]).
@@ -72,6 +109,9 @@ impl Flat {
     pub fn new(geo: &Geometry, boxes: &[Aabb]) -> Flat {
         let entry = |item: u32, bounds: Option<Aabb>| {
             if item & Geometry::GROUP != 0 {
+                if let Some(shell) = shell(geo, item) {
+                    return shell;
+                }
                 // A group tests its own, tighter box in its own space.
                 return FlatItem::Item { item, bounds: None };
             }
@@ -167,6 +207,36 @@ impl Geometry {
                         n.best = Some((*prim, Probe::at(t)));
                     }
                 }
+                FlatItem::Shell {
+                    spheres,
+                    prims,
+                    hidden,
+                    item,
+                } => {
+                    if crate::stats::enabled() {
+                        // The generic test counts the leaves' tests.
+                        n.offer_item(self, *item, ray, tmin, kind);
+                        continue;
+                    }
+                    // The leaves in order, each probed below the nearest hit so far (what the
+                    // group's walk does); the second's line misses where the first's does.
+                    let Some(roots) = spheres[0].roots(ray, a) else {
+                        continue;
+                    };
+                    if hidden[0] & bit == 0
+                        && let Some(t) = roots.first_in(tmin, n.limit)
+                    {
+                        let t = spheres[0].refined(ray, t, tmin, n.limit);
+                        n.limit = t;
+                        n.best = Some((prims[0], Probe::at(t)));
+                    }
+                    if hidden[1] & bit == 0
+                        && let Some(t) = spheres[1].probe(ray, a, tmin, n.limit)
+                    {
+                        n.limit = t;
+                        n.best = Some((prims[1], Probe::at(t)));
+                    }
+                }
                 FlatItem::Item { item, bounds } => {
                     if bounds.is_some() {
                         let inv = *inv_dir.get_or_insert_with(|| ray.dir.recip());
@@ -258,6 +328,7 @@ impl Geometry {
                 hidden,
                 ..
             } => hidden & 4 == 0 && plane_occludes(ray, tmin, tmax, *normal, *distance),
+            FlatItem::Shell { item, .. } => self.item_occludes(*item, ray, tmin, tmax),
             FlatItem::Item { item, bounds } => {
                 if bounds.is_some() {
                     let inv = *inv_dir.get_or_insert_with(|| ray.dir.recip());
