@@ -491,7 +491,7 @@ impl SphereLeaf {
 /// the origin, where a point the walk tests is off its surface by rounding of the order of
 /// 1e-16 of that) plus the points' distance from the leaf's surface (the root, refined or not,
 /// of a ray that meets the sphere).
-fn always(leaf: &PreparedSphere, test: &PreparedSphere, want: bool) -> bool {
+pub(crate) fn always(leaf: &PreparedSphere, test: &PreparedSphere, want: bool) -> bool {
     let (rl, rt) = (leaf.r2.sqrt(), test.r2.sqrt());
     let d = (leaf.center - test.center).length();
     let scale = rl + rt + d + leaf.center.abs().max_element() + test.center.abs().max_element();

@@ -38,6 +38,33 @@ pub struct ShadowCasters {
     pub leaves: Vec<CasterLeaf>,
 }
 
+/// How many leaves at the end of `leaves` belong to group `g`.
+fn group_leaves(leaves: &[CasterLeaf], g: u32) -> usize {
+    leaves
+        .iter()
+        .rev()
+        .take_while(|l| l.member.is_some_and(|(lg, _)| lg == g))
+        .count()
+}
+
+/// Whether `inner` and `outer` are sphere leaves of one group in render space, `inner`'s sphere
+/// inside `outer`'s by far more than rounding (see [`crate::render::flat::always`]): then its
+/// padded box lies inside the outer's, and a line that misses the outer sphere misses it.
+fn nested(geo: &Geometry, inner: &CasterLeaf, outer: &CasterLeaf) -> bool {
+    let sphere = |l: &CasterLeaf| {
+        let (g, m) = l.member?;
+        let group = &geo.groups[g as usize];
+        if group.placement.is_some() {
+            return None;
+        }
+        group.members[m as usize].sphere.as_ref().map(|s| s.sphere)
+    };
+    match (sphere(inner), sphere(outer)) {
+        (Some(i), Some(o)) => crate::render::flat::always(&i, &o, true),
+        _ => false,
+    }
+}
+
 /// The constant shadow filter of primitive `p` (see [`ShadowCasters::set_filters`]).
 fn constant_filter(p: &Primitive, textures: &[Texture]) -> Option<DVec3> {
     if p.interior_texture.is_some() || matches!(p.shape.shape, Shape::Mesh { .. }) {
@@ -66,6 +93,10 @@ pub struct CasterLeaf {
     pub filter: Option<DVec3>,
     /// Whether that filter is zero (the leaf blocks every shadow ray it has a hit on).
     pub opaque: bool,
+    /// An earlier leaf (index into [`ShadowCasters::leaves`]) that is a sphere leaf of the
+    /// same CSG group whose sphere holds this leaf's sphere (a glass shell's inner sphere):
+    /// a segment that misses the outer sphere's box or line misses this leaf.
+    pub within: Option<u8>,
 }
 
 /// A plain primitive (no conditions, bound, cull box or placement) whose probe is prepared: the
@@ -153,6 +184,7 @@ impl ShadowCasters {
                     plain: PlainLeaf::new(&geo.prims[item as usize]),
                     filter: None,
                     opaque: false,
+                    within: None,
                 });
                 continue;
             }
@@ -176,7 +208,15 @@ impl ShadowCasters {
                     plain: None,
                     filter: None,
                     opaque: false,
+                    within: None,
                 });
+            }
+            // Sphere leaves nested in earlier sphere leaves of the group.
+            let first = out.leaves.len() - group_leaves(&out.leaves, g);
+            for k in first..out.leaves.len() {
+                out.leaves[k].within = (first..k)
+                    .find(|&j| nested(geo, &out.leaves[k], &out.leaves[j]))
+                    .and_then(|j| u8::try_from(j).ok());
             }
             if let Some(bounds) = union {
                 out.items.push((item, bounds));

@@ -21,7 +21,7 @@ mod dispersion;
 mod one_layer;
 mod shadow_hits;
 use dispersion::Band;
-use shadow_hits::ShadowHits;
+use shadow_hits::{ShadowHits, Step};
 
 /// POV-Ray's `MIN_ISECT_DEPTH`: POV-Ray ignores hits closer than this along every ray. whitted does
 /// not use it: secondary rays start off the surface by the hit point's error bound (see
@@ -785,17 +785,27 @@ impl<'a> Tracer<'a> {
         // fade, corner textures) depends on the side or the point: the product below, same bits.
         let constant = !self.scene.features.interior_fade && !self.scene.features.corner_textures;
         for _ in 0..MAX_SHADOW_SURFACES {
-            let Some(hit) = hits.next(&ray, t0, tmax) else {
-                break;
+            let next = if constant {
+                hits.next_crossing(&ray, t0, tmax)
+            } else {
+                hits.next(&ray, t0, tmax).map(Step::Surface)
             };
-            if constant && let Some(k) = hits.last_filter {
-                filter *= k;
-                if filter == DVec3::ZERO || filter.abs().max_element() < 1e-12 {
-                    return DVec3::ZERO;
+            let hit = match next {
+                None => break,
+                Some(Step::Surface(hit)) => hit,
+                Some(Step::Constant {
+                    t,
+                    error,
+                    filter: k,
+                }) => {
+                    filter *= k;
+                    if filter == DVec3::ZERO || filter.abs().max_element() < 1e-12 {
+                        return DVec3::ZERO;
+                    }
+                    t0 = t + OFFSET_ERRORS * error;
+                    continue;
                 }
-                t0 = hit.shape.t + OFFSET_ERRORS * hit.shape.error;
-                continue;
-            }
+            };
             let q = ray.at(hit.shape.t);
             let back = hit.shape.shading.unwrap_or(hit.shape.normal).dot(s.dir) > 0.0;
             let (uv, tq) = self.surface_uv(&hit, q);

@@ -51,15 +51,21 @@ impl Sphere {
     /// The hit at a `t` found by [`Sphere::probe`]: normal and error bound.
     #[inline]
     pub fn finish(&self, ray: &Ray, t: f64) -> ShapeHit {
-        let oc = ray.origin - self.center;
         let p = ray.at(t);
+        ShapeHit::new(t, p - self.center).with_error(self.error(ray, t))
+    }
+
+    /// The error bound of [`Sphere::finish`]'s hit at `t`, without its normal (the shadow walk
+    /// steps past a crossing by it).
+    #[inline(always)]
+    pub fn error(&self, ray: &Ray, t: f64) -> f64 {
+        let oc = ray.origin - self.center;
         let rel = oc + ray.dir * t;
         let residual = (rel.length() - self.radius).abs();
-        let err = residual
+        residual
             + gamma(6) * (max_abs(rel) + self.radius.abs() + max_abs(ray.dir * t))
             + gamma(1) * (max_abs(ray.origin) + max_abs(self.center))
-            + at_error(ray, t);
-        ShapeHit::new(t, p - self.center).with_error(err)
+            + at_error(ray, t)
     }
 
     /// The nearer unrefined root in `(tmin, tmax)`: what [`Sphere::intersect`] accepts, without

@@ -19,7 +19,7 @@ use crate::render::flat::{LeafCandidates, SphereLeaf};
 use crate::render::ray::Ray;
 use crate::render::scene::{Geometry, GroupMember};
 use crate::render::shadow_casters::{PlainLeaf, ShadowCasters};
-use crate::render::shapes::{Probe, ShapeHit};
+use crate::render::shapes::{Probe, Shape, ShapeHit};
 
 /// The most primitives the walk keeps candidates for (beyond it, a query per step).
 const CANDIDATES_MAX: usize = 6;
@@ -78,9 +78,6 @@ pub(super) struct ShadowHits<'g> {
     /// Whether every primitive is a candidate (else a nearest-hit query through the BVH per step).
     direct: bool,
     candidates: SmallVec<[Candidate<'g>; 6]>,
-    /// The constant shadow filter of the surface [`ShadowHits::next`] returned last, if its leaf
-    /// has one.
-    pub(super) last_filter: Option<DVec3>,
 }
 
 impl<'g> ShadowHits<'g> {
@@ -109,7 +106,6 @@ impl<'g> ShadowHits<'g> {
             casters,
             direct,
             candidates: SmallVec::new(),
-            last_filter: None,
         }
     }
 
@@ -156,7 +152,7 @@ impl<'g> ShadowHits<'g> {
     }
 
     /// Adds leaf `prim` (of `member`; `plain` its prepared probe) as a candidate if it has a
-    /// hit in `(tmin, tmax)`.
+    /// hit in `(tmin, tmax)`; `false` when it is a sphere leaf whose line the ray misses.
     #[inline]
     fn add(
         &mut self,
@@ -167,7 +163,7 @@ impl<'g> ShadowHits<'g> {
         ray: &Ray,
         tmin: f64,
         tmax: f64,
-    ) {
+    ) -> bool {
         let geo = self.geo;
         // The prepared probe is the plain primitive's (which counting bypasses).
         if let Some(pl) = plain.filter(|_| !crate::stats::enabled()) {
@@ -182,12 +178,12 @@ impl<'g> ShadowHits<'g> {
                     filter,
                 });
             }
-            return;
+            return true;
         }
         if let Some(leaf) = Self::sphere_leaf(geo, member) {
             // What `group_member_probe` finds, from roots kept for the later probes.
             let Some(mut c) = leaf.candidates(ray) else {
-                return;
+                return false;
             };
             if let Some(t) = leaf.probe_candidates(&mut c, ray, tmin, tmax) {
                 self.candidates.push(Candidate {
@@ -200,7 +196,7 @@ impl<'g> ShadowHits<'g> {
                     filter,
                 });
             }
-            return;
+            return true;
         }
         let mut full = ShapeHit::default();
         let next = Self::probe(geo, prim, member, ray, tmin, tmax, &mut full);
@@ -215,6 +211,7 @@ impl<'g> ShadowHits<'g> {
                 filter,
             });
         }
+        true
     }
 
     /// Starts the walk along `ray` for hits in `(tmin, tmax)`; `false` when an opaque leaf (one
@@ -231,14 +228,24 @@ impl<'g> ShadowHits<'g> {
         if let Some(casters) = self.casters {
             // The same leaves in the same order, without those whose box the segment misses
             // (they have no hit in it).
+            // A leaf inside an earlier one (a glass shell's inner sphere) is skipped when the
+            // segment missed that one's box or line (`missed`, one bit per leaf).
             let inv_dir = ray.dir.recip();
-            for leaf in &casters.leaves {
+            let mut missed = 0u64;
+            for (k, leaf) in casters.leaves.iter().enumerate() {
+                if leaf.within.is_some_and(|j| missed & (1 << j) != 0) {
+                    missed |= 1 << (k & 63);
+                    continue;
+                }
                 if !meets(&leaf.bounds, ray, inv_dir, tmin, tmax) {
+                    missed |= 1 << (k & 63);
                     continue;
                 }
                 let before = self.candidates.len();
                 let (plain, filter) = (leaf.plain.as_ref(), leaf.filter);
-                self.add(leaf.prim, leaf.member, plain, filter, ray, tmin, tmax);
+                if !self.add(leaf.prim, leaf.member, plain, filter, ray, tmin, tmax) {
+                    missed |= 1 << (k & 63);
+                }
                 if leaf.opaque && self.candidates.len() > before {
                     return false;
                 }
@@ -264,6 +271,57 @@ impl<'g> ShadowHits<'g> {
         if !self.direct {
             return geo.closest(ray, t0, tmax, RayKind::Shadow);
         }
+        let k = self.nearest(ray, t0, tmax)?;
+        let c = &self.candidates[k];
+        let probe = c.next?;
+        Some(Hit {
+            prim: c.prim,
+            shape: geo.prim_finish(c.prim, ray, probe, &c.full),
+        })
+    }
+
+    /// [`ShadowHits::next`] for a walk that needs no more of a leaf with a constant filter
+    /// than where it crosses it: such a crossing comes as its `t`, its error bound and the
+    /// filter, without the rest of the hit (a plain sphere's normal).
+    pub(super) fn next_crossing(&mut self, ray: &Ray, t0: f64, tmax: f64) -> Option<Step> {
+        let geo = self.geo;
+        if !self.direct {
+            return geo
+                .closest(ray, t0, tmax, RayKind::Shadow)
+                .map(Step::Surface);
+        }
+        let k = self.nearest(ray, t0, tmax)?;
+        let c = &self.candidates[k];
+        let probe = c.next?;
+        let Some(filter) = c.filter else {
+            let shape = geo.prim_finish(c.prim, ray, probe, &c.full);
+            return Some(Step::Surface(Hit {
+                prim: c.prim,
+                shape,
+            }));
+        };
+        let shape = &geo.prims[c.prim as usize].shape;
+        // `prim_finish`'s error bound: a sphere's from `Sphere::finish`, others' from the hit.
+        let error = match (&shape.placement, &shape.shape) {
+            (None, Shape::Sphere(s)) if probe.part != Probe::FULL => s.error(ray, probe.t),
+            _ => {
+                return Some(crossing(
+                    geo.prim_finish(c.prim, ray, probe, &c.full),
+                    filter,
+                ));
+            }
+        };
+        Some(Step::Constant {
+            t: probe.t,
+            error,
+            filter,
+        })
+    }
+
+    /// The candidate with the nearest hit in `(t0, tmax)` (its `next` probed from `t0`).
+    #[inline(always)]
+    fn nearest(&mut self, ray: &Ray, t0: f64, tmax: f64) -> Option<usize> {
+        let geo = self.geo;
         let mut best: Option<(usize, f64)> = None;
         for (k, c) in self.candidates.iter_mut().enumerate() {
             let Some(p) = c.next else { continue };
@@ -287,14 +345,24 @@ impl<'g> ShadowHits<'g> {
                 best = Some((k, t));
             }
         }
-        let (k, _) = best?;
-        let c = &self.candidates[k];
-        let probe = c.next?;
-        self.last_filter = c.filter;
-        Some(Hit {
-            prim: c.prim,
-            shape: geo.prim_finish(c.prim, ray, probe, &c.full),
-        })
+        best.map(|(k, _)| k)
+    }
+}
+
+/// What the shadow walk meets next (see [`ShadowHits::next_crossing`]).
+pub(super) enum Step {
+    /// A surface whose texture gives the filter.
+    Surface(Hit),
+    /// A leaf with a constant filter, crossed at `t` (error bound `error`).
+    Constant { t: f64, error: f64, filter: DVec3 },
+}
+
+/// The crossing of a finished hit on a leaf with a constant filter.
+fn crossing(h: ShapeHit, filter: DVec3) -> Step {
+    Step::Constant {
+        t: h.t,
+        error: h.error,
+        filter,
     }
 }
 
@@ -339,6 +407,79 @@ mod tests {
                             pigment { rgbf <0.95, 1, 0.95, 0.95> } translate <1.1, 1, 0> }
              intersection { box { -0.6, 0.6 } sphere { 0, 0.8 }
                             pigment { rgbt 0.5 } rotate <20, 35, 10> translate <-1, 1, 0.5> }",
+        );
+    }
+
+    /// With constant filters (an opaque sphere, a glass shell, a transparent sphere) the walk's
+    /// crossings are the surfaces of a query per step, with their `t` and error bound, and a
+    /// segment `start` calls blocked meets an opaque surface.
+    #[test]
+    fn constant_crossings_are_the_surfaces_of_a_query_per_step() {
+        let scene = scene(
+            "camera { location <0, 1, -5> look_at 0 }
+             plane { y, 0 pigment { checker color rgb 1 color rgb 0 } }
+             sphere { <1.3, 1.35, 2.4>, 1.1 pigment { color rgb 0.15 } }
+             difference { sphere { 0, 0.9 } sphere { 0, 0.84 } translate <-0.7, 1, 0>
+                          pigment { rgbf <1, 1, 1, 0.96> } interior { ior 1.5 } }
+             sphere { <1.3, 0.5, -1>, 0.5 pigment { rgbt 0.5 } }",
+        );
+        let geo = &scene.geometry;
+        let casters = &scene.shadow_casters;
+        assert!(casters.leaves.iter().any(|l| l.opaque), "an opaque leaf");
+        assert!(
+            casters.leaves.iter().any(|l| l.within.is_some()),
+            "a nested leaf"
+        );
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let (mut blocked, mut crossings) = (0, 0);
+        for _ in 0..4000 {
+            let origin = DVec3::new(next() * 3.0, next() * 1.5 + 1.0, next() * 3.0);
+            let Some(dir) = DVec3::new(next(), next(), next()).try_normalize() else {
+                continue;
+            };
+            let ray = Ray::new(origin, dir);
+            let (tmin, tmax) = (1e-9, 20.0);
+            let mut hits = ShadowHits::new(geo, casters);
+            if !hits.start(&ray, tmin, tmax) {
+                // Some surface of a query per step is an opaque leaf's.
+                let mut t0 = tmin;
+                let mut opaque = false;
+                while let Some(h) = geo.closest(&ray, t0, tmax, RayKind::Shadow) {
+                    opaque |= casters.leaves.iter().any(|l| l.opaque && l.prim == h.prim);
+                    t0 = h.shape.t + 4.0 * h.shape.error;
+                }
+                assert!(opaque, "ray {ray:?}");
+                blocked += 1;
+                continue;
+            }
+            let mut t0 = tmin;
+            for _ in 0..64 {
+                let queried = geo.closest(&ray, t0, tmax, RayKind::Shadow);
+                let (t, error) = match (hits.next_crossing(&ray, t0, tmax), queried) {
+                    (None, None) => break,
+                    (Some(super::Step::Surface(h)), Some(q)) => {
+                        assert_eq!(h, q, "ray {ray:?}");
+                        (h.shape.t, h.shape.error)
+                    }
+                    (Some(super::Step::Constant { t, error, .. }), Some(q)) => {
+                        assert_eq!((t, error), (q.shape.t, q.shape.error), "ray {ray:?}");
+                        crossings += 1;
+                        (t, error)
+                    }
+                    (a, b) => panic!("ray {ray:?}: {} against {b:?}", a.is_some()),
+                };
+                t0 = t + 4.0 * error;
+            }
+        }
+        assert!(
+            blocked > 200 && crossings > 1000,
+            "{blocked} blocked, {crossings} crossings"
         );
     }
 
