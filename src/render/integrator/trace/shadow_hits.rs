@@ -154,6 +154,7 @@ impl<'g> ShadowHits<'g> {
     /// Adds leaf `prim` (of `member`; `plain` its prepared probe) as a candidate if it has a
     /// hit in `(tmin, tmax)`; `false` when it is a sphere leaf whose line the ray misses.
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     fn add(
         &mut self,
         prim: u32,
