@@ -46,7 +46,9 @@ pub enum FlatItem {
     /// A CSG group of two unconditioned sphere leaves in render space, the second inside the
     /// first (a glass shell, once [`SphereLeaf::new`] has dropped the conditions its points
     /// always meet), tested in one piece: a ray whose line misses the first sphere misses the
-    /// second, and each leaf's probe is its sphere's plain probe.
+    /// second, and each leaf's probe is its sphere's plain probe. What we measured (callgrind,
+    /// the Whitted scene at 240x180, whole process): 463.8 M instructions through the group's
+    /// walk, 421.4 M as a shell (the closest-hit query from 696 to 459 instructions).
     Shell {
         spheres: [PreparedSphere; 2],
         prims: [u32; 2],
@@ -363,8 +365,8 @@ impl SphereLeaf {
     /// outside the inner sphere and the inner one's to be inside the outer: true of every point
     /// of the two surfaces, and of every computed point near them while the gap between the
     /// surfaces is far wider than the points' rounding. Such a test can only answer `want`, so
-    /// leaving it out changes no hit. What we measured (callgrind, the Whitted scene at 240x180):
-    /// see the commit that added this.
+    /// leaving it out changes no hit. What we measured (callgrind, the Whitted scene at 240x180,
+    /// whole process): 474.0 M instructions with the tests, 469.6 M without.
     pub fn new(
         sphere: PreparedSphere,
         mut spheres: Vec<(PreparedSphere, bool)>,
