@@ -48,7 +48,7 @@ pub enum FlatItem {
     /// always meet), tested in one piece: a ray whose line misses the first sphere misses the
     /// second, and each leaf's probe is its sphere's plain probe. What we measured (callgrind,
     /// the Whitted scene at 240x180, whole process): 463.8 M instructions through the group's
-    /// walk, 421.4 M as a shell (the closest-hit query from 696 to 459 instructions).
+    /// walk, 421.4 M as a shell (the closest-hit query from 684 to 459 instructions).
     Shell {
         spheres: [PreparedSphere; 2],
         prims: [u32; 2],
