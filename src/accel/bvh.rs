@@ -1384,14 +1384,25 @@ fn closest_impl<T: SlabTest, F: ClosestLeaf>(
                     cur = next.0;
                     continue;
                 }
-                // Three or more children: sort them by entry distance (insertion sort, at most 8).
+                let third = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
                 let mut hits = [(0u32, 0.0f32); WIDTH];
                 hits[0] = (node.child[first], near[first]);
                 hits[1] = (node.child[second], near[second]);
-                if hits[1].1 < hits[0].1 {
-                    hits.swap(0, 1);
-                }
-                let mut k = 2;
+                hits[2] = (node.child[third], near[third]);
+                // Three or more children: the first three in order by a stable bubble sort of
+                // selects (no branch to mispredict; equal distances keep the slot order), the
+                // rest by insertion (at most 8).
+                let cswap = |hits: &mut [(u32, f32); WIDTH], i: usize| {
+                    let (a, b) = (hits[i], hits[i + 1]);
+                    let swap = b.1 < a.1;
+                    hits[i] = std::hint::select_unpredictable(swap, b, a);
+                    hits[i + 1] = std::hint::select_unpredictable(swap, a, b);
+                };
+                cswap(&mut hits, 0);
+                cswap(&mut hits, 1);
+                cswap(&mut hits, 0);
+                let mut k = 3;
                 while mask != 0 {
                     let c = mask.trailing_zeros() as usize;
                     mask &= mask - 1;

@@ -435,6 +435,19 @@ impl ClosestLeaf for &mut ClosestAvx2<'_> {
             let lanes = ((1 << (last - first)) - 1) << lane0;
             // SAFETY: a ClosestAvx2 exists only where the CPU has AVX2.
             let b = unsafe { block4_avx2(pre, &mesh.blocks[block as usize], lanes, t_min, t_max) };
+            if b.exact == 0 {
+                // The usual case: the lanes in `hit` are all below `t_max`, and the slot-order
+                // loop below would keep the first of those with the least `t`.
+                if b.hit != 0 {
+                    let lane = b.first_nearest();
+                    let h = b.get(lane as usize);
+                    t_max = h.t;
+                    self.best = Some((h, 4 * block + lane));
+                    found = true;
+                }
+                first = last;
+                continue;
+            }
             let mut lanes = b.hit | b.exact;
             while lanes != 0 {
                 let lane = lanes.trailing_zeros();

@@ -175,6 +175,30 @@ pub(crate) struct Batch4 {
 
 #[cfg(target_arch = "x86_64")]
 impl Batch4 {
+    /// The lane of [`Batch4::hit`] (which must not be empty) with the least `t`, the lowest of
+    /// equals: the one a slot-order pass with a strict `t < t_max` keeps.
+    #[inline(always)]
+    pub fn first_nearest(&self) -> u32 {
+        let hit = self.hit;
+        if hit & (hit - 1) == 0 {
+            return hit.trailing_zeros();
+        }
+        let mut t = [0.0f64; 4];
+        // SAFETY: t is 32 writable bytes; Batch4 exists only where the CPU has AVX2.
+        unsafe { std::arch::x86_64::_mm256_storeu_pd(t.as_mut_ptr(), self.t) };
+        let mut lanes = hit;
+        let mut best = lanes.trailing_zeros();
+        lanes &= lanes - 1;
+        while lanes != 0 {
+            let lane = lanes.trailing_zeros();
+            lanes &= lanes - 1;
+            if t[lane as usize] < t[best as usize] {
+                best = lane;
+            }
+        }
+        best
+    }
+
     /// The hit of lane `lane` (which must be in [`Batch4::hit`]).
     #[inline(always)]
     pub fn get(&self, lane: usize) -> TriHit {
