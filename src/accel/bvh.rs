@@ -46,6 +46,33 @@ fn leaf_ref(start: u32, count: u32) -> u32 {
     LEAF_BIT | ((count - 1) << 28) | start
 }
 
+/// 8-byte units in a [`Node8`]: an inner child reference is its node's index times this, the
+/// node's offset in the node array in 8-byte units, so that traversal finds a node's address in
+/// one scaled addressing mode rather than a multiply by 224 on the chain from one node to the
+/// next. References stay below [`LEAF_BIT`] for up to 76 million nodes (the leaf starts' 2²⁸
+/// limit is reached first).
+const NODE_UNITS: usize = size_of::<Node8>() / 8;
+const _: () = assert!(size_of::<Node8>() % 32 == 0);
+
+/// The child reference of the inner node at `index`.
+#[inline(always)]
+fn inner_ref(index: usize) -> u32 {
+    debug_assert!(index * NODE_UNITS < LEAF_BIT as usize);
+    (index * NODE_UNITS) as u32
+}
+
+/// The node an inner child reference `r` refers to.
+///
+/// # Safety
+/// `r` must be a reference the build made for a node of `nodes` ([`inner_ref`]).
+#[inline(always)]
+unsafe fn node_at(nodes: &[Node8], r: u32) -> &Node8 {
+    debug_assert!((r as usize) < nodes.len() * NODE_UNITS && r as usize % NODE_UNITS == 0);
+    // SAFETY: `r` is `index * NODE_UNITS` for an index in `nodes`, so the offset is that node's
+    // (224 = 7 · 32 bytes apart, so aligned as the array is).
+    unsafe { &*nodes.as_ptr().cast::<u64>().add(r as usize).cast::<Node8>() }
+}
+
 #[inline(always)]
 fn is_leaf(r: u32) -> bool {
     r & LEAF_BIT != 0
@@ -740,7 +767,7 @@ fn collapse(node: &BNode, nodes: &mut Vec<Node8>, frame: &Frame) -> u32 {
         let b = *kid.bounds();
         nodes[index].set(slot, &b, r, frame);
     }
-    index as u32
+    inner_ref(index)
 }
 
 /// The binary descendants that become the children of one wide node: starting from `kids`, the
@@ -801,7 +828,7 @@ fn collapse_into(
         let b = *kid.bounds();
         out[index].set(slot, &b, r, frame);
     }
-    base + index as u32
+    inner_ref(base as usize + index)
 }
 
 /// [`collapse`] of the whole tree with the root's children collapsed in parallel, each into
@@ -1357,11 +1384,10 @@ fn closest_impl<T: SlabTest, F: ClosestLeaf>(
                 t_max32 = box_t_max(t);
             }
         } else {
-            debug_assert!((cur as usize) < nodes.len());
-            // SAFETY: inner references are indices of nodes the build emitted into `nodes`
-            // (`collapse`, `collapse_parallel`), and the root is one; the bounds check per
-            // visit sat on the chain from a child reference to its node's loads.
-            let node = unsafe { nodes.get_unchecked(cur as usize) };
+            // SAFETY: inner references are those of nodes the build emitted into `nodes`
+            // (`collapse`, `collapse_parallel`, [`inner_ref`]), and the root is one; a bounds
+            // check per visit would sit on the chain from a child reference to its node's loads.
+            let node = unsafe { node_at(nodes, cur) };
             let (near, mut mask) = T::test(node, &ray, t_max32);
             if mask != 0 {
                 let first = mask.trailing_zeros() as usize;
@@ -1456,11 +1482,10 @@ fn any_impl<T: SlabTest, F: AnyLeaf>(
                 return true;
             }
         } else {
-            debug_assert!((cur as usize) < nodes.len());
-            // SAFETY: inner references are indices of nodes the build emitted into `nodes`
-            // (`collapse`, `collapse_parallel`), and the root is one; the bounds check per
-            // visit sat on the chain from a child reference to its node's loads.
-            let node = unsafe { nodes.get_unchecked(cur as usize) };
+            // SAFETY: inner references are those of nodes the build emitted into `nodes`
+            // (`collapse`, `collapse_parallel`, [`inner_ref`]), and the root is one; a bounds
+            // check per visit would sit on the chain from a child reference to its node's loads.
+            let node = unsafe { node_at(nodes, cur) };
             let (_, mut mask) = T::test(node, &ray, t_max32);
             if mask != 0 {
                 let first = mask.trailing_zeros() as usize;
