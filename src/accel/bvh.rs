@@ -202,35 +202,28 @@ impl BoxRay {
     /// test reads (the framed origin, the inverse and the plane choice), without the rounded f32
     /// origins of the other tests (about 90 instructions a ray on a mesh).
     #[inline(always)]
-    fn in_frame_fused(&self, frame: &Frame) -> Option<FrameRay> {
+    fn in_frame_fused(&self, frame: &Frame) -> Option<FusedFrame> {
         let org = [
             self.org[0] - frame.centre[0],
             self.org[1] - frame.centre[1],
             self.org[2] - frame.centre[2],
         ];
         let mut fused = true;
-        let mut near_plane = [0usize; 3];
-        let mut far_plane = [0usize; 3];
         for axis in 0..3 {
-            let (o, inv, neg) = (org[axis], self.inv[axis], self.neg[axis]);
+            let (o, inv) = (org[axis], self.inv[axis]);
             let a = inv.abs();
             // With a finite inverse, `in_frame`'s `fast` only asks for |o| ≤ 10³⁰ in addition.
             // `&` rather than `&&`: no branch per condition.
             fused &= (FAST_INV_MIN..=FAST_INV_MAX).contains(&a)
                 & (o.abs() <= FAST_ORIGIN_MAX)
                 & ((o * inv).abs() <= FAST_ORIGIN_MAX);
-            near_plane[axis] = 2 * axis + neg as usize;
-            far_plane[axis] = 2 * axis + 1 - neg as usize;
         }
-        fused.then_some(FrameRay {
+        let octant =
+            self.neg[0] as usize | (self.neg[1] as usize) << 1 | (self.neg[2] as usize) << 2;
+        fused.then_some(FusedFrame {
             org,
             inv: self.inv,
-            o_near: [0.0; 3],
-            o_far: [0.0; 3],
-            inv32: [0.0; 3],
-            near_plane,
-            far_plane,
-            fast: true,
+            octant,
         })
     }
 
@@ -274,6 +267,18 @@ impl BoxRay {
             fast,
         }
     }
+}
+
+/// A ray in a BVH's frame for the fused test: only what it reads (built by
+/// [`BoxRay::in_frame_fused`], a few stores rather than [`FrameRay`]'s nine arrays).
+#[derive(Clone, Copy, Debug)]
+struct FusedFrame {
+    /// f64 origin relative to the frame, and inverse direction.
+    org: [f64; 3],
+    inv: [f64; 3],
+    /// Bit `axis` set where the direction is negative (its near plane on that axis is the
+    /// upper one).
+    octant: usize,
 }
 
 /// A ray in a BVH's frame, ready for the slab tests.
@@ -882,8 +887,10 @@ fn drop_tree(node: BNode, depth: u32) {
 /// A slab test of one ray against the eight boxes of a node: entry distances (rounded down to
 /// f32) and a hit mask. `prepare` does the per-ray work once per traversal.
 trait SlabTest {
+    /// The framed ray the test starts from.
+    type Input;
     type Ray: Copy;
-    fn prepare(ray: &FrameRay, t_min: f64) -> Self::Ray;
+    fn prepare(ray: &Self::Input, t_min: f64) -> Self::Ray;
     fn test(node: &Node8, ray: &Self::Ray, t_max32: f32) -> ([f32; WIDTH], u32);
 }
 
@@ -892,6 +899,7 @@ trait SlabTest {
 struct Portable;
 
 impl SlabTest for Portable {
+    type Input = FrameRay;
     type Ray = (FrameRay, f32);
 
     #[inline(always)]
@@ -929,6 +937,7 @@ impl SlabTest for Portable {
 struct Exact;
 
 impl SlabTest for Exact {
+    type Input = FrameRay;
     type Ray = (FrameRay, f64);
 
     #[inline(always)]
@@ -974,6 +983,7 @@ struct Avx2Ray {
 
 #[cfg(target_arch = "x86_64")]
 impl SlabTest for Avx2 {
+    type Input = FrameRay;
     type Ray = Avx2Ray;
 
     #[inline(always)]
@@ -1071,8 +1081,8 @@ struct Fused<const OCT: usize>;
 /// plane on that axis is the upper one).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn octant(ray: &FrameRay) -> usize {
-    (ray.near_plane[0] & 1) | (ray.near_plane[1] & 1) << 1 | (ray.near_plane[2] & 1) << 2
+fn octant(ray: &FusedFrame) -> usize {
+    ray.octant
 }
 
 /// Calls `$f::<OCT, _>$args` for the octant `$oct` (0 to 7).
@@ -1142,10 +1152,11 @@ fn fused_constants(o: f64, i_n: f32, i_f: f32) -> (f32, f32) {
 
 #[cfg(target_arch = "x86_64")]
 impl<const OCT: usize> SlabTest for Fused<OCT> {
+    type Input = FusedFrame;
     type Ray = FusedRay;
 
     #[inline(always)]
-    fn prepare(ray: &FrameRay, t_min: f64) -> FusedRay {
+    fn prepare(ray: &FusedFrame, t_min: f64) -> FusedRay {
         use std::arch::x86_64::_mm256_set1_ps as splat;
         let mut inv = [0.0f32; 3];
         let mut inv_far = [0.0f32; 3];
@@ -1222,7 +1233,7 @@ unsafe fn slab_fused<const OCT: usize>(
 unsafe fn closest_fused<const OCT: usize, F: ClosestLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &FusedFrame,
     t_min: f64,
     t_max: f64,
     leaf: F,
@@ -1237,7 +1248,7 @@ unsafe fn closest_fused<const OCT: usize, F: ClosestLeaf>(
 unsafe fn closest_fused512<const OCT: usize, F: ClosestLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &FusedFrame,
     t_min: f64,
     t_max: f64,
     leaf: F,
@@ -1250,7 +1261,7 @@ unsafe fn closest_fused512<const OCT: usize, F: ClosestLeaf>(
 unsafe fn any_fused<const OCT: usize, F: AnyLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &FusedFrame,
     t_min: f64,
     t_max: f64,
     leaf: F,
@@ -1264,7 +1275,7 @@ unsafe fn any_fused<const OCT: usize, F: AnyLeaf>(
 unsafe fn any_fused512<const OCT: usize, F: AnyLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &FusedFrame,
     t_min: f64,
     t_max: f64,
     leaf: F,
@@ -1367,7 +1378,7 @@ impl<T: Copy> Stack<T> {
 fn closest_impl<T: SlabTest, F: ClosestLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &T::Input,
     t_min: f64,
     mut t_max: f64,
     mut leaf: F,
@@ -1466,7 +1477,7 @@ fn closest_impl<T: SlabTest, F: ClosestLeaf>(
 fn any_impl<T: SlabTest, F: AnyLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &T::Input,
     t_min: f64,
     t_max: f64,
     mut leaf: F,
