@@ -1540,6 +1540,41 @@ mod tests {
         }
     }
 
+    /// [`box_t_max`] is never below the f32 rounding upward of the widened `t_max` (what
+    /// [`f32_up`] gives, the bound the slab tests' proofs ask for), and at most a few f32 steps
+    /// above it, for `t_max` from 0 over the subnormal, normal and overflowing ranges.
+    #[test]
+    fn box_t_max_rounds_up_by_a_few_steps() {
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        let mut values = vec![
+            0.0,
+            f64::MIN_POSITIVE,
+            1e-300,
+            1.0,
+            3.4e38,
+            f64::MAX,
+            f64::INFINITY,
+        ];
+        for _ in 0..200_000 {
+            // Random bits of a positive f64, so every exponent and mantissa is covered.
+            values.push(f64::from_bits(rng.next() >> 1));
+        }
+        for t in values {
+            if t.is_nan() {
+                continue;
+            }
+            let exact = t * f64::from(ROBUST_FAR32) + f64::from(TINY32);
+            let up = f32_up(exact);
+            let b = box_t_max(t);
+            assert!(b >= up, "{t:e}: {b:e} below {up:e}");
+            if up.is_finite() && up < f32::MAX {
+                let steps = b.to_bits() - up.to_bits();
+                assert!(steps <= 8, "{t:e}: {steps} steps above");
+            }
+        }
+        assert!(box_t_max(f64::NAN).is_nan());
+    }
+
     /// The fused f32 slab test keeps every box that a ray touches at some `t` in
     /// `(t_min, t_max)`, also when it only grazes a face, an edge or a corner; and it drops
     /// boxes the ray clearly misses. Rays and boxes are dyadic, so the touching point

@@ -228,6 +228,48 @@
 //!   instructions, 1.2 leaf blocks of ~90, ~200 of setup (`RayPre`, framing, fused
 //!   constants) and the hit; what would still pay is fewer mispredicted branches (the
 //!   traversal's child-count cases) and a cheaper setup.
+//!
+//! ## Session 8: primary rays on the 1M mesh (issue 6)
+//!
+//! Load average 4-8 on the 2 cores all session and no hardware counters in the VM (`perf stat`
+//! reports cycles, instructions and branch misses as not supported), so the figures are
+//! callgrind's instructions and its branch-predictor model (`--branch-sim=yes`), and CPU times
+//! of A/B binaries run back to back (the minimum of 15 passes of a small stand-alone harness
+//! over this module, the suite 1M mesh and camera, rays in 32×32 tiles; the minimum is what
+//! the load inflates least). The `ACCEL_CHECK=1` digests (100k `a3d2c77dd9989751`, 1M
+//! `96fe341820c6011b`) and the `mesh_1m` and `mesh_100k` bench images are unchanged.
+//!
+//! * Start: 811 M instructions for the 786k suite primary rays (1031 a ray), 4.09 M
+//!   mispredicted branches in callgrind's model (5.2 a ray): 0.8 on whether the next child is
+//!   a leaf, 0.7 on one hit child or more, 0.7 on any hit child, 0.35 on `f32_up`'s rounding
+//!   test in [`Bvh`]'s `box_t_max` (a coin toss for the predictor at every hit), 0.6 on pops,
+//!   0.4 in the insertion sort and 0.6 in the leaves. Harness: 154-155 ns a ray.
+//! * `box_t_max` rounds up by a factor instead of a test (at most a few f32 steps above the
+//!   exact upward rounding, property-tested): 801 M, 3.69 M mispredicts, 144-147 ns. The
+//!   largest gain of the session, for 1% of the instructions: the random branches cost more
+//!   than the model's count suggests.
+//! * The first three children of a node with three or more ordered by selects (a stable
+//!   bubble sort), and a leaf block without exact lanes takes its nearest hit lane without the
+//!   per-lane loop: 800 M, 3.32 M mispredicts, about 142 ns.
+//! * Inner child references hold the node's offset in 8-byte units (index × 28): the node
+//!   address is one scaled load, no multiply by 224 on the chain from a child reference to
+//!   the next node's planes: 794 M, 1-3% faster.
+//! * The fused traversal starts from a lean `FusedFrame` (framed origin, inverse, octant)
+//!   instead of a `FrameRay` with plane indices and zeroed f32 fields: 780 M (991 a ray in
+//!   tiles, 995 in rows in the bench's `ACCEL_CALLGRIND=1m`); no time change measurable.
+//! * Tried and dropped: the two- and three-child cases merged into one select sort with an
+//!   infinitely far stand-in (838 M, more mispredicts: the selects on pairs and the stack
+//!   writes compiled worse); a leaf taken without its early-out branch and its hit by selects
+//!   (805-828 M, more mispredicts: LLVM turned the selects on the hit back into branches);
+//!   Morton order inside the 32×32 tiles (within the noise in the harness, so the renderer's
+//!   order stays).
+//! * What is left: the traversal is one chain of dependent loads and tests (load, FMA, two
+//!   max or min, compare, mask, bit scan, next load: about 30 cycles a node, ~6.9 nodes a
+//!   ray), plus about 4 mispredicted branches a ray that are the tree's shape (leaf or not,
+//!   how many children). Single-ray code has little left to give; hiding the chain needs
+//!   several rays in flight at once (packets, or two interleaved traversals, each ray's
+//!   result the single-ray one), which needs the renderer to hand its primary rays over in
+//!   batches.
 
 mod aabb;
 mod build;
