@@ -52,7 +52,7 @@ fn leaf_ref(start: u32, count: u32) -> u32 {
 /// next. References stay below [`LEAF_BIT`] for up to 76 million nodes (the leaf starts' 2²⁸
 /// limit is reached first).
 const NODE_UNITS: usize = size_of::<Node8>() / 8;
-const _: () = assert!(size_of::<Node8>() % 32 == 0);
+const _: () = assert!(size_of::<Node8>().is_multiple_of(32));
 
 /// The child reference of the inner node at `index`.
 #[inline(always)]
@@ -67,7 +67,9 @@ fn inner_ref(index: usize) -> u32 {
 /// `r` must be a reference the build made for a node of `nodes` ([`inner_ref`]).
 #[inline(always)]
 unsafe fn node_at(nodes: &[Node8], r: u32) -> &Node8 {
-    debug_assert!((r as usize) < nodes.len() * NODE_UNITS && r as usize % NODE_UNITS == 0);
+    debug_assert!(
+        (r as usize) < nodes.len() * NODE_UNITS && (r as usize).is_multiple_of(NODE_UNITS)
+    );
     // SAFETY: `r` is `index * NODE_UNITS` for an index in `nodes`, so the offset is that node's
     // (224 = 7 · 32 bytes apart, so aligned as the array is).
     unsafe { &*nodes.as_ptr().cast::<u64>().add(r as usize).cast::<Node8>() }
@@ -209,8 +211,7 @@ impl BoxRay {
             self.org[2] - frame.centre[2],
         ];
         let mut fused = true;
-        for axis in 0..3 {
-            let (o, inv) = (org[axis], self.inv[axis]);
+        for (&o, &inv) in org.iter().zip(&self.inv) {
             let a = inv.abs();
             // With a finite inverse, `in_frame`'s `fast` only asks for |o| ≤ 10³⁰ in addition.
             // `&` rather than `&&`: no branch per condition.
