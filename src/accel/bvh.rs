@@ -46,6 +46,35 @@ fn leaf_ref(start: u32, count: u32) -> u32 {
     LEAF_BIT | ((count - 1) << 28) | start
 }
 
+/// 8-byte units in a [`Node8`]: an inner child reference is its node's index times this, the
+/// node's offset in the node array in 8-byte units, so that traversal finds a node's address in
+/// one scaled addressing mode rather than a multiply by 224 on the chain from one node to the
+/// next. References stay below [`LEAF_BIT`] for up to 76 million nodes (the leaf starts' 2²⁸
+/// limit is reached first).
+const NODE_UNITS: usize = size_of::<Node8>() / 8;
+const _: () = assert!(size_of::<Node8>().is_multiple_of(32));
+
+/// The child reference of the inner node at `index`.
+#[inline(always)]
+fn inner_ref(index: usize) -> u32 {
+    debug_assert!(index * NODE_UNITS < LEAF_BIT as usize);
+    (index * NODE_UNITS) as u32
+}
+
+/// The node an inner child reference `r` refers to.
+///
+/// # Safety
+/// `r` must be a reference the build made for a node of `nodes` ([`inner_ref`]).
+#[inline(always)]
+unsafe fn node_at(nodes: &[Node8], r: u32) -> &Node8 {
+    debug_assert!(
+        (r as usize) < nodes.len() * NODE_UNITS && (r as usize).is_multiple_of(NODE_UNITS)
+    );
+    // SAFETY: `r` is `index * NODE_UNITS` for an index in `nodes`, so the offset is that node's
+    // (224 = 7 · 32 bytes apart, so aligned as the array is).
+    unsafe { &*nodes.as_ptr().cast::<u64>().add(r as usize).cast::<Node8>() }
+}
+
 #[inline(always)]
 fn is_leaf(r: u32) -> bool {
     r & LEAF_BIT != 0
@@ -175,35 +204,27 @@ impl BoxRay {
     /// test reads (the framed origin, the inverse and the plane choice), without the rounded f32
     /// origins of the other tests (about 90 instructions a ray on a mesh).
     #[inline(always)]
-    fn in_frame_fused(&self, frame: &Frame) -> Option<FrameRay> {
+    fn in_frame_fused(&self, frame: &Frame) -> Option<FusedFrame> {
         let org = [
             self.org[0] - frame.centre[0],
             self.org[1] - frame.centre[1],
             self.org[2] - frame.centre[2],
         ];
         let mut fused = true;
-        let mut near_plane = [0usize; 3];
-        let mut far_plane = [0usize; 3];
-        for axis in 0..3 {
-            let (o, inv, neg) = (org[axis], self.inv[axis], self.neg[axis]);
+        for (&o, &inv) in org.iter().zip(&self.inv) {
             let a = inv.abs();
             // With a finite inverse, `in_frame`'s `fast` only asks for |o| ≤ 10³⁰ in addition.
             // `&` rather than `&&`: no branch per condition.
             fused &= (FAST_INV_MIN..=FAST_INV_MAX).contains(&a)
                 & (o.abs() <= FAST_ORIGIN_MAX)
                 & ((o * inv).abs() <= FAST_ORIGIN_MAX);
-            near_plane[axis] = 2 * axis + neg as usize;
-            far_plane[axis] = 2 * axis + 1 - neg as usize;
         }
-        fused.then_some(FrameRay {
+        let octant =
+            self.neg[0] as usize | (self.neg[1] as usize) << 1 | (self.neg[2] as usize) << 2;
+        fused.then_some(FusedFrame {
             org,
             inv: self.inv,
-            o_near: [0.0; 3],
-            o_far: [0.0; 3],
-            inv32: [0.0; 3],
-            near_plane,
-            far_plane,
-            fast: true,
+            octant,
         })
     }
 
@@ -249,6 +270,18 @@ impl BoxRay {
     }
 }
 
+/// A ray in a BVH's frame for the fused test: only what it reads (built by
+/// [`BoxRay::in_frame_fused`], a few stores rather than [`FrameRay`]'s nine arrays).
+#[derive(Clone, Copy, Debug)]
+struct FusedFrame {
+    /// f64 origin relative to the frame, and inverse direction.
+    org: [f64; 3],
+    inv: [f64; 3],
+    /// Bit `axis` set where the direction is negative (its near plane on that axis is the
+    /// upper one).
+    octant: usize,
+}
+
 /// A ray in a BVH's frame, ready for the slab tests.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct FrameRay {
@@ -270,10 +303,22 @@ pub(crate) struct FrameRay {
 /// The f32 bound for box entry distances standing for the f64 `t_max`: rounded up, with room for
 /// the relative and absolute error of a computed entry distance, so that a box entered before
 /// `t_max` is never dropped.
+///
+/// Upward without a branch (the closest-hit traversal calls this at every hit, where
+/// [`f32_up`]'s test mispredicted about a third of the time): for `x = t_max·(1 + 2⁻¹⁹) + 10⁻³⁰`,
+/// which is positive and normal in f32 for any `t_max ≥ 0`, `y = x·(1 + 2⁻²²)` rounds once in
+/// f64 (relative 2⁻⁵³) and once to the nearest f32 (relative 2⁻²⁴, or to +∞ beyond the f32
+/// range), so the result is at least `x·(1 + 2⁻²² − 2⁻²⁴ − 2⁻⁵³) > x`: never below what
+/// [`f32_up`] gives, and at most a few f32 steps above it, which costs nothing in culling.
+/// A box culled with a larger bound is never one with a hit below `t_max`, so no result depends
+/// on the exact bound. (A NaN `t_max` stays NaN, as before.)
 #[inline(always)]
 fn box_t_max(t_max: f64) -> f32 {
-    f32_up(t_max * f64::from(ROBUST_FAR32) + f64::from(TINY32))
+    ((t_max * f64::from(ROBUST_FAR32) + f64::from(TINY32)) * BOX_T_MAX_UP) as f32
 }
+
+/// The upward factor of [`box_t_max`], 1 + 2⁻²².
+const BOX_T_MAX_UP: f64 = 1.0 + 1.0 / (1u64 << 22) as f64;
 
 impl Bvh {
     /// Builds a BVH over primitives with the given boxes (binned SAH, in parallel for large inputs).
@@ -728,7 +773,7 @@ fn collapse(node: &BNode, nodes: &mut Vec<Node8>, frame: &Frame) -> u32 {
         let b = *kid.bounds();
         nodes[index].set(slot, &b, r, frame);
     }
-    index as u32
+    inner_ref(index)
 }
 
 /// The binary descendants that become the children of one wide node: starting from `kids`, the
@@ -789,7 +834,7 @@ fn collapse_into(
         let b = *kid.bounds();
         out[index].set(slot, &b, r, frame);
     }
-    base + index as u32
+    inner_ref(base as usize + index)
 }
 
 /// [`collapse`] of the whole tree with the root's children collapsed in parallel, each into
@@ -843,8 +888,10 @@ fn drop_tree(node: BNode, depth: u32) {
 /// A slab test of one ray against the eight boxes of a node: entry distances (rounded down to
 /// f32) and a hit mask. `prepare` does the per-ray work once per traversal.
 trait SlabTest {
+    /// The framed ray the test starts from.
+    type Input;
     type Ray: Copy;
-    fn prepare(ray: &FrameRay, t_min: f64) -> Self::Ray;
+    fn prepare(ray: &Self::Input, t_min: f64) -> Self::Ray;
     fn test(node: &Node8, ray: &Self::Ray, t_max32: f32) -> ([f32; WIDTH], u32);
 }
 
@@ -853,6 +900,7 @@ trait SlabTest {
 struct Portable;
 
 impl SlabTest for Portable {
+    type Input = FrameRay;
     type Ray = (FrameRay, f32);
 
     #[inline(always)]
@@ -890,6 +938,7 @@ impl SlabTest for Portable {
 struct Exact;
 
 impl SlabTest for Exact {
+    type Input = FrameRay;
     type Ray = (FrameRay, f64);
 
     #[inline(always)]
@@ -935,6 +984,7 @@ struct Avx2Ray {
 
 #[cfg(target_arch = "x86_64")]
 impl SlabTest for Avx2 {
+    type Input = FrameRay;
     type Ray = Avx2Ray;
 
     #[inline(always)]
@@ -1032,8 +1082,8 @@ struct Fused<const OCT: usize>;
 /// plane on that axis is the upper one).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn octant(ray: &FrameRay) -> usize {
-    (ray.near_plane[0] & 1) | (ray.near_plane[1] & 1) << 1 | (ray.near_plane[2] & 1) << 2
+fn octant(ray: &FusedFrame) -> usize {
+    ray.octant
 }
 
 /// Calls `$f::<OCT, _>$args` for the octant `$oct` (0 to 7).
@@ -1103,10 +1153,11 @@ fn fused_constants(o: f64, i_n: f32, i_f: f32) -> (f32, f32) {
 
 #[cfg(target_arch = "x86_64")]
 impl<const OCT: usize> SlabTest for Fused<OCT> {
+    type Input = FusedFrame;
     type Ray = FusedRay;
 
     #[inline(always)]
-    fn prepare(ray: &FrameRay, t_min: f64) -> FusedRay {
+    fn prepare(ray: &FusedFrame, t_min: f64) -> FusedRay {
         use std::arch::x86_64::_mm256_set1_ps as splat;
         let mut inv = [0.0f32; 3];
         let mut inv_far = [0.0f32; 3];
@@ -1183,7 +1234,7 @@ unsafe fn slab_fused<const OCT: usize>(
 unsafe fn closest_fused<const OCT: usize, F: ClosestLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &FusedFrame,
     t_min: f64,
     t_max: f64,
     leaf: F,
@@ -1198,7 +1249,7 @@ unsafe fn closest_fused<const OCT: usize, F: ClosestLeaf>(
 unsafe fn closest_fused512<const OCT: usize, F: ClosestLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &FusedFrame,
     t_min: f64,
     t_max: f64,
     leaf: F,
@@ -1211,7 +1262,7 @@ unsafe fn closest_fused512<const OCT: usize, F: ClosestLeaf>(
 unsafe fn any_fused<const OCT: usize, F: AnyLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &FusedFrame,
     t_min: f64,
     t_max: f64,
     leaf: F,
@@ -1225,7 +1276,7 @@ unsafe fn any_fused<const OCT: usize, F: AnyLeaf>(
 unsafe fn any_fused512<const OCT: usize, F: AnyLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &FusedFrame,
     t_min: f64,
     t_max: f64,
     leaf: F,
@@ -1328,7 +1379,7 @@ impl<T: Copy> Stack<T> {
 fn closest_impl<T: SlabTest, F: ClosestLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &T::Input,
     t_min: f64,
     mut t_max: f64,
     mut leaf: F,
@@ -1345,11 +1396,10 @@ fn closest_impl<T: SlabTest, F: ClosestLeaf>(
                 t_max32 = box_t_max(t);
             }
         } else {
-            debug_assert!((cur as usize) < nodes.len());
-            // SAFETY: inner references are indices of nodes the build emitted into `nodes`
-            // (`collapse`, `collapse_parallel`), and the root is one; the bounds check per
-            // visit sat on the chain from a child reference to its node's loads.
-            let node = unsafe { nodes.get_unchecked(cur as usize) };
+            // SAFETY: inner references are those of nodes the build emitted into `nodes`
+            // (`collapse`, `collapse_parallel`, [`inner_ref`]), and the root is one; a bounds
+            // check per visit would sit on the chain from a child reference to its node's loads.
+            let node = unsafe { node_at(nodes, cur) };
             let (near, mut mask) = T::test(node, &ray, t_max32);
             if mask != 0 {
                 let first = mask.trailing_zeros() as usize;
@@ -1372,14 +1422,25 @@ fn closest_impl<T: SlabTest, F: ClosestLeaf>(
                     cur = next.0;
                     continue;
                 }
-                // Three or more children: sort them by entry distance (insertion sort, at most 8).
+                let third = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
                 let mut hits = [(0u32, 0.0f32); WIDTH];
                 hits[0] = (node.child[first], near[first]);
                 hits[1] = (node.child[second], near[second]);
-                if hits[1].1 < hits[0].1 {
-                    hits.swap(0, 1);
-                }
-                let mut k = 2;
+                hits[2] = (node.child[third], near[third]);
+                // Three or more children: the first three in order by a stable bubble sort of
+                // selects (no branch to mispredict; equal distances keep the slot order), the
+                // rest by insertion (at most 8).
+                let cswap = |hits: &mut [(u32, f32); WIDTH], i: usize| {
+                    let (a, b) = (hits[i], hits[i + 1]);
+                    let swap = b.1 < a.1;
+                    hits[i] = std::hint::select_unpredictable(swap, b, a);
+                    hits[i + 1] = std::hint::select_unpredictable(swap, a, b);
+                };
+                cswap(&mut hits, 0);
+                cswap(&mut hits, 1);
+                cswap(&mut hits, 0);
+                let mut k = 3;
                 while mask != 0 {
                     let c = mask.trailing_zeros() as usize;
                     mask &= mask - 1;
@@ -1417,7 +1478,7 @@ fn closest_impl<T: SlabTest, F: ClosestLeaf>(
 fn any_impl<T: SlabTest, F: AnyLeaf>(
     nodes: &[Node8],
     root: u32,
-    ray: &FrameRay,
+    ray: &T::Input,
     t_min: f64,
     t_max: f64,
     mut leaf: F,
@@ -1433,11 +1494,10 @@ fn any_impl<T: SlabTest, F: AnyLeaf>(
                 return true;
             }
         } else {
-            debug_assert!((cur as usize) < nodes.len());
-            // SAFETY: inner references are indices of nodes the build emitted into `nodes`
-            // (`collapse`, `collapse_parallel`), and the root is one; the bounds check per
-            // visit sat on the chain from a child reference to its node's loads.
-            let node = unsafe { nodes.get_unchecked(cur as usize) };
+            // SAFETY: inner references are those of nodes the build emitted into `nodes`
+            // (`collapse`, `collapse_parallel`, [`inner_ref`]), and the root is one; a bounds
+            // check per visit would sit on the chain from a child reference to its node's loads.
+            let node = unsafe { node_at(nodes, cur) };
             let (_, mut mask) = T::test(node, &ray, t_max32);
             if mask != 0 {
                 let first = mask.trailing_zeros() as usize;
@@ -1479,6 +1539,41 @@ mod tests {
             let k = (self.next() % 2047) as f64 - 1023.0;
             k / 256.0 * scale
         }
+    }
+
+    /// [`box_t_max`] is never below the f32 rounding upward of the widened `t_max` (what
+    /// [`f32_up`] gives, the bound the slab tests' proofs ask for), and at most a few f32 steps
+    /// above it, for `t_max` from 0 over the subnormal, normal and overflowing ranges.
+    #[test]
+    fn box_t_max_rounds_up_by_a_few_steps() {
+        let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+        let mut values = vec![
+            0.0,
+            f64::MIN_POSITIVE,
+            1e-300,
+            1.0,
+            3.4e38,
+            f64::MAX,
+            f64::INFINITY,
+        ];
+        for _ in 0..200_000 {
+            // Random bits of a positive f64, so every exponent and mantissa is covered.
+            values.push(f64::from_bits(rng.next() >> 1));
+        }
+        for t in values {
+            if t.is_nan() {
+                continue;
+            }
+            let exact = t * f64::from(ROBUST_FAR32) + f64::from(TINY32);
+            let up = f32_up(exact);
+            let b = box_t_max(t);
+            assert!(b >= up, "{t:e}: {b:e} below {up:e}");
+            if up.is_finite() && up < f32::MAX {
+                let steps = b.to_bits() - up.to_bits();
+                assert!(steps <= 8, "{t:e}: {steps} steps above");
+            }
+        }
+        assert!(box_t_max(f64::NAN).is_nan());
     }
 
     /// The fused f32 slab test keeps every box that a ray touches at some `t` in
