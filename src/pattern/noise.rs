@@ -69,8 +69,14 @@ fn lcg15(state: &mut i32) -> i32 {
 struct Tables {
     /// 4096-entry permutation of 0..4095, duplicated to 8192 entries so indices need no mask.
     hash: [u16; 8192],
-    /// `RTable`: value `v_i` at `2i`, `v_i / 2` at `2i + 1`.
-    rtable: [f64; 534],
+    /// [`noise`]'s four `RTable` terms for each masked hash `k` (its `m = 2k`): the constant
+    /// `r[m+1]` and the factors of x, y and z, `r[m+2]`, `r[m+4]`, `r[m+6]`, side by side (one
+    /// 32-byte row instead of four strided reads).
+    ntab: Box<[[f64; 4]; 256]>,
+    /// [`dnoise`]'s terms for each masked hash `k`, transposed: `dtab[k][term][c]` is term `term`
+    /// (constant, x, y, z as in `ntab`) of component `c`, which starts 8 entries after component
+    /// `c - 1`; lane 3 is zero. One corner's three components are then lanes of one vector.
+    dtab: Box<[[[f64; 4]; 4]; 256]>,
     /// Solid noise (generator 3) permutation, 2·(2048+1) entries.
     perm: Vec<i32>,
     /// Solid noise unit gradients, 2·(2048+1) entries.
@@ -100,10 +106,22 @@ fn build_tables() -> Tables {
         hash[4096 + i] = hash[i];
     }
 
+    // `RTable`: value `v_i` at `2i`, `v_i / 2` at `2i + 1`.
     let mut rtable = [0.0; 534];
     for (i, v) in RTABLE_VALUES.iter().enumerate() {
         rtable[2 * i] = *v;
         rtable[2 * i + 1] = *v * 0.5;
+    }
+    let mut ntab = Box::new([[0.0; 4]; 256]);
+    let mut dtab = Box::new([[[0.0; 4]; 4]; 256]);
+    for k in 0..256 {
+        let m = 2 * k;
+        for (term, offset) in [1, 2, 4, 6].into_iter().enumerate() {
+            ntab[k][term] = rtable[m + offset];
+            for c in 0..3 {
+                dtab[k][term][c] = rtable[m + 8 * c + offset];
+            }
+        }
     }
 
     // Solid noise: gradients uniformly on the unit sphere by rejection, then a permutation.
@@ -144,7 +162,8 @@ fn build_tables() -> Tables {
     }
     Tables {
         hash,
-        rtable,
+        ntab,
+        dtab,
         perm,
         grad,
     }
@@ -171,19 +190,47 @@ fn scurve(a: f64) -> f64 {
 }
 
 impl Tables {
-    #[inline]
+    #[inline(always)]
     fn hash2d(&self, a: usize, b: usize) -> usize {
-        self.hash[self.hash[a] as usize ^ b] as usize
+        // `a <= 4096` and `b <= 4096` (12-bit cells and their successors): the masks change no
+        // index and let the compiler drop the bounds checks.
+        self.hash[(self.hash[a & 0x1FFF] as usize ^ b) & 0x1FFF] as usize
     }
-    #[inline]
-    fn rindex(&self, a: usize, b: usize) -> usize {
-        ((self.hash[a ^ b] & 0xFF) as usize) * 2
+    /// The masked hash `k` of a corner: its `RTable` terms start at `m = 2k`.
+    #[inline(always)]
+    fn rkey(&self, a: usize, b: usize) -> usize {
+        (self.hash[(a ^ b) & 0x1FFF] & 0xFF) as usize
     }
-    #[inline]
-    fn incrsum(&self, m: usize, s: f64, x: f64, y: f64, z: f64) -> f64 {
-        let r = &self.rtable;
-        s * (r[m + 1] + r[m + 2] * x + r[m + 4] * y + r[m + 6] * z)
-    }
+}
+
+/// The lattice cell around a point as [`noise`] and [`dnoise`] see it: per corner, in POV-Ray's
+/// order of summation for `noise`, the masked hash, the weight and the offsets from the corner.
+#[inline(always)]
+fn cell(t: &Tables, p: DVec3) -> [(usize, f64, f64, f64, f64); 8] {
+    let (ix, x_ix) = lattice(p.x);
+    let (iy, y_iy) = lattice(p.y);
+    let (iz, z_iz) = lattice(p.z);
+    let (x_jx, y_jy, z_jz) = (x_ix - 1.0, y_iy - 1.0, z_iz - 1.0);
+    let (sx, sy, sz) = (scurve(x_ix), scurve(y_iy), scurve(z_iz));
+    let (tx, ty, tz) = (1.0 - sx, 1.0 - sy, 1.0 - sz);
+    let txty = tx * ty;
+    let sxty = sx * ty;
+    let txsy = tx * sy;
+    let sxsy = sx * sy;
+    let ixiy = t.hash2d(ix, iy);
+    let jxiy = t.hash2d(ix + 1, iy);
+    let ixjy = t.hash2d(ix, iy + 1);
+    let jxjy = t.hash2d(ix + 1, iy + 1);
+    [
+        (t.rkey(ixiy, iz), txty * tz, x_ix, y_iy, z_iz),
+        (t.rkey(jxiy, iz), sxty * tz, x_jx, y_iy, z_iz),
+        (t.rkey(ixjy, iz), txsy * tz, x_ix, y_jy, z_iz),
+        (t.rkey(jxjy, iz), sxsy * tz, x_jx, y_jy, z_iz),
+        (t.rkey(ixiy, iz + 1), txty * sz, x_ix, y_iy, z_jz),
+        (t.rkey(jxiy, iz + 1), sxty * sz, x_jx, y_iy, z_jz),
+        (t.rkey(ixjy, iz + 1), txsy * sz, x_ix, y_jy, z_jz),
+        (t.rkey(jxjy, iz + 1), sxsy * sz, x_jx, y_jy, z_jz),
+    ]
 }
 
 /// POV-Ray's `Noise(p, noise_generator)`: a value in [0, 1]. Generators: 1 original, 2 range-corrected
@@ -195,29 +242,10 @@ pub fn noise(p: DVec3, noise_generator: u32) -> f64 {
         return sum.clamp(0.0, 1.0);
     }
     let t = tables();
-    let (ix, x_ix) = lattice(p.x);
-    let (iy, y_iy) = lattice(p.y);
-    let (iz, z_iz) = lattice(p.z);
-    let (x_jx, y_jy, z_jz) = (x_ix - 1.0, y_iy - 1.0, z_iz - 1.0);
-    let (sx, sy, sz) = (scurve(x_ix), scurve(y_iy), scurve(z_iz));
-    let (tx, ty, tz) = (1.0 - sx, 1.0 - sy, 1.0 - sz);
-    let txty = tx * ty;
-    let sxty = sx * ty;
-    let txsy = tx * sy;
-    let sxsy = sx * sy;
-    let ixiy = t.hash2d(ix, iy);
-    let jxiy = t.hash2d(ix + 1, iy);
-    let ixjy = t.hash2d(ix, iy + 1);
-    let jxjy = t.hash2d(ix + 1, iy + 1);
-
-    let mut sum = t.incrsum(t.rindex(ixiy, iz), txty * tz, x_ix, y_iy, z_iz);
-    sum += t.incrsum(t.rindex(jxiy, iz), sxty * tz, x_jx, y_iy, z_iz);
-    sum += t.incrsum(t.rindex(ixjy, iz), txsy * tz, x_ix, y_jy, z_iz);
-    sum += t.incrsum(t.rindex(jxjy, iz), sxsy * tz, x_jx, y_jy, z_iz);
-    sum += t.incrsum(t.rindex(ixiy, iz + 1), txty * sz, x_ix, y_iy, z_jz);
-    sum += t.incrsum(t.rindex(jxiy, iz + 1), sxty * sz, x_jx, y_iy, z_jz);
-    sum += t.incrsum(t.rindex(ixjy, iz + 1), txsy * sz, x_ix, y_jy, z_jz);
-    sum += t.incrsum(t.rindex(jxjy, iz + 1), sxsy * sz, x_jx, y_jy, z_jz);
+    let corners = cell(t, p);
+    // (Four corners to a register in AVX2 lanes, their rows transposed, cost more: 6.5 M
+    // instructions in `textured` at 240x180 against 8.2 M, but 2% more for the whole process.)
+    let mut sum = corner_sum(t, &corners);
 
     if noise_generator == 2 {
         // POV-Ray maps the measured range [-1.05242, 0.988997] onto [0, 1].
@@ -229,49 +257,89 @@ pub fn noise(p: DVec3, noise_generator: u32) -> f64 {
     sum.clamp(0.0, 1.0)
 }
 
+/// [`noise`]'s sum over the corners: each adds `s·(r[m+1] + r[m+2]·x + r[m+4]·y + r[m+6]·z)`,
+/// in POV-Ray's order.
+#[inline(always)]
+fn corner_sum(t: &Tables, corners: &[(usize, f64, f64, f64, f64); 8]) -> f64 {
+    let term = |&(k, s, x, y, z): &(usize, f64, f64, f64, f64)| {
+        let e = &t.ntab[k];
+        s * (e[0] + e[1] * x + e[2] * y + e[3] * z)
+    };
+    let mut sum = term(&corners[0]);
+    for c in &corners[1..] {
+        sum += term(c);
+    }
+    sum
+}
+
 /// POV-Ray's `DNoise(p)`: vector-valued lattice noise (components roughly in [-1, 1]). The same for
 /// every noise generator (POV-Ray's vector noise has no generator choice).
+///
+/// The three components of a corner are computed side by side as lanes (the same operations in
+/// the same order per component, so the same bits). What we measured (callgrind, the `textured`
+/// bench scene at 1024x768, one thread): the scalar form with its per-component `RTable` reads
+/// took 545 instructions a call and 20% of the whole process.
 pub fn dnoise(p: DVec3) -> DVec3 {
-    let t = tables();
-    let (ix, x_ix) = lattice(p.x);
-    let (iy, y_iy) = lattice(p.y);
-    let (iz, z_iz) = lattice(p.z);
-    let (x_jx, y_jy, z_jz) = (x_ix - 1.0, y_iy - 1.0, z_iz - 1.0);
-    let (sx, sy, sz) = (scurve(x_ix), scurve(y_iy), scurve(z_iz));
-    let (tx, ty, tz) = (1.0 - sx, 1.0 - sy, 1.0 - sz);
-    let txty = tx * ty;
-    let sxty = sx * ty;
-    let txsy = tx * sy;
-    let sxsy = sx * sy;
-    let ixiy = t.hash2d(ix, iy);
-    let jxiy = t.hash2d(ix + 1, iy);
-    let ixjy = t.hash2d(ix, iy + 1);
-    let jxjy = t.hash2d(ix + 1, iy + 1);
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2.
+        return unsafe { dnoise_avx2(p) };
+    }
+    dnoise_lanes(p)
+}
 
-    // The eight corners in POV-Ray's order (the order of the additions matters for the last bit).
-    let corners = [
-        (ixiy, iz, txty * tz, x_ix, y_iy, z_iz),
-        (jxiy, iz, sxty * tz, x_jx, y_iy, z_iz),
-        (jxjy, iz, sxsy * tz, x_jx, y_jy, z_iz),
-        (ixjy, iz, txsy * tz, x_ix, y_jy, z_iz),
-        (ixjy, iz + 1, txsy * sz, x_ix, y_jy, z_jz),
-        (jxjy, iz + 1, sxsy * sz, x_jx, y_jy, z_jz),
-        (jxiy, iz + 1, sxty * sz, x_jx, y_iy, z_jz),
-        (ixiy, iz + 1, txty * sz, x_ix, y_iy, z_jz),
-    ];
-    let mut r = [0.0f64; 3];
-    for (k, &(h, z, s, x, y, zz)) in corners.iter().enumerate() {
-        let m = t.rindex(h, z);
-        for (c, rc) in r.iter_mut().enumerate() {
-            let v = t.incrsum(m + 8 * c, s, x, y, zz);
-            if k == 0 {
-                *rc = v;
-            } else {
-                *rc += v;
-            }
+/// [`dnoise_lanes`] with a corner's three components in the lanes of one AVX2 register (LLVM
+/// keeps the portable form's lanes scalar).
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn dnoise_avx2(p: DVec3) -> DVec3 {
+    use std::arch::x86_64::*;
+    let t = tables();
+    let c = cell(t, p);
+    let lanes = |(k, s, x, y, z): (usize, f64, f64, f64, f64)| {
+        let e = &t.dtab[k];
+        // SAFETY: AVX2 is enabled here; each row is four f64.
+        unsafe {
+            let row = |i: usize| _mm256_loadu_pd(e[i].as_ptr());
+            let v = _mm256_add_pd(row(0), _mm256_mul_pd(row(1), _mm256_set1_pd(x)));
+            let v = _mm256_add_pd(v, _mm256_mul_pd(row(2), _mm256_set1_pd(y)));
+            let v = _mm256_add_pd(v, _mm256_mul_pd(row(3), _mm256_set1_pd(z)));
+            _mm256_mul_pd(_mm256_set1_pd(s), v)
+        }
+    };
+    let mut r = lanes(c[0]);
+    for i in [1, 3, 2, 6, 7, 5, 4] {
+        r = _mm256_add_pd(r, lanes(c[i]));
+    }
+    let mut out = [0.0f64; 4];
+    // SAFETY: `out` holds four f64.
+    unsafe { _mm256_storeu_pd(out.as_mut_ptr(), r) };
+    DVec3::new(out[0], out[1], out[2])
+}
+
+#[inline(always)]
+fn dnoise_lanes(p: DVec3) -> DVec3 {
+    let t = tables();
+    let c = cell(t, p);
+    // POV-Ray's order of the corners for the vector noise (the order of the additions matters for
+    // the last bit): around the bottom face, then back around the top one.
+    let corners = [c[0], c[1], c[3], c[2], c[6], c[7], c[5], c[4]];
+    let lanes = |(k, s, x, y, z): (usize, f64, f64, f64, f64)| -> [f64; 4] {
+        let e = &t.dtab[k];
+        std::array::from_fn(|i| s * (e[0][i] + e[1][i] * x + e[2][i] * y + e[3][i] * z))
+    };
+    // The first corner's terms are the sums' start (not `0 + v`: that would turn -0 into +0).
+    let mut r = lanes(corners[0]);
+    for &corner in &corners[1..] {
+        let v = lanes(corner);
+        for (ri, vi) in r.iter_mut().zip(v) {
+            *ri += vi;
         }
     }
-    DVec3::from_array(r)
+    DVec3::new(r[0], r[1], r[2])
 }
 
 #[inline]
@@ -475,3 +543,6 @@ pub fn hash3d(a: i32, b: i32, c: i32) -> usize {
 pub fn hash_table_entry(v: i32) -> u16 {
     tables().hash[(v & 0xfff) as usize]
 }
+
+#[cfg(test)]
+mod tests;
