@@ -8,6 +8,9 @@ use super::aabb::{Aabb, Ray, f32_down, f32_up, gamma};
 use super::build::{BNode, Box32, BuildOptions, build_binary, root_bounds};
 use glam::DVec3;
 
+#[cfg(target_arch = "x86_64")]
+mod frame_avx2;
+
 /// Children per node.
 pub(crate) const WIDTH: usize = 8;
 /// Largest leaf; a leaf's size is stored in 3 bits of a child reference.
@@ -211,6 +214,18 @@ impl BoxRay {
     /// its f32 form when the f32 test is safe for it.
     #[inline(always)]
     fn in_frame(&self, frame: &Frame) -> FrameRay {
+        #[cfg(target_arch = "x86_64")]
+        if has_avx2() {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { frame_avx2::in_frame(self, frame) };
+        }
+        self.in_frame_scalar(frame)
+    }
+
+    /// [`BoxRay::in_frame`] axis by axis (CPUs without AVX2, and the reference for
+    /// [`frame_avx2`]).
+    #[inline(always)]
+    fn in_frame_scalar(&self, frame: &Frame) -> FrameRay {
         let org = [
             self.org[0] - frame.centre[0],
             self.org[1] - frame.centre[1],

@@ -225,11 +225,11 @@ impl SphereLeaves {
         let box_ray = BoxRay::new(&crate::accel::Ray::new(ray.origin, ray.dir));
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
-            let leaf = Any::<_, true>::new(self, geo, ray, tmin, tmax, other);
-            return geo.bvh.any_slots(&box_ray, tmin.max(0.0), tmax, leaf);
+            let mut leaf = Any::<_, true>::new(self, geo, ray, tmin, tmax, other);
+            return geo.bvh.any_slots(&box_ray, tmin.max(0.0), tmax, &mut leaf);
         }
-        let leaf = Any::<_, false>::new(self, geo, ray, tmin, tmax, other);
-        geo.bvh.any_slots(&box_ray, tmin.max(0.0), tmax, leaf)
+        let mut leaf = Any::<_, false>::new(self, geo, ray, tmin, tmax, other);
+        geo.bvh.any_slots(&box_ray, tmin.max(0.0), tmax, &mut leaf)
     }
 
     /// The blocks of the leaf at `start` with `count` items (`None`: not plain spheres).
@@ -575,7 +575,10 @@ impl<'a, F, const AVX2: bool> Any<'a, F, AVX2> {
     }
 }
 
-impl<F: FnMut(u32) -> bool, const AVX2: bool> AnyLeaf for Any<'_, F, AVX2> {
+/// By reference, as [`Closest`]: the traversal takes its visitor by value, and moving this one
+/// (about 150 bytes) cost a `memcpy` call per shadow ray (21.6 M instructions in `spheres_10k`
+/// at 1024x768).
+impl<F: FnMut(u32) -> bool, const AVX2: bool> AnyLeaf for &mut Any<'_, F, AVX2> {
     #[inline(always)]
     fn visit(&mut self, start: u32, count: u32) -> bool {
         let Some(blocks) = self.leaves.leaf(start, count) else {
