@@ -436,6 +436,28 @@ pub fn turbulence(p: DVec3, fbm: &Fbm, noise_generator: u32) -> f64 {
 
 /// POV-Ray's vector `DTurbulence(p, turb)` (fractal sum of [`dnoise`]).
 pub fn dturbulence(p: DVec3, fbm: &Fbm) -> DVec3 {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2.
+        return unsafe { dturbulence_avx2(p, fbm) };
+    }
+    dturbulence_with(p, fbm, dnoise_lanes)
+}
+
+/// [`dturbulence`] with [`dnoise_avx2`] inlined into its octave loop (one feature test a call
+/// instead of one an octave).
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn dturbulence_avx2(p: DVec3, fbm: &Fbm) -> DVec3 {
+    // SAFETY: AVX2 is enabled here.
+    dturbulence_with(p, fbm, |q| unsafe { dnoise_avx2(q) })
+}
+
+#[inline(always)]
+fn dturbulence_with(p: DVec3, fbm: &Fbm, dnoise: impl Fn(DVec3) -> DVec3) -> DVec3 {
     let mut result = dnoise(p);
     let mut l = fbm.lambda;
     let mut o = fbm.omega;
