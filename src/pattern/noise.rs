@@ -241,6 +241,27 @@ pub fn noise(p: DVec3, noise_generator: u32) -> f64 {
         let sum = 0.5 * (1.59 * solid_noise(p) + 0.985);
         return sum.clamp(0.0, 1.0);
     }
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2.
+        return unsafe { lattice_noise_avx2(p, noise_generator) };
+    }
+    lattice_noise(p, noise_generator)
+}
+
+/// [`lattice_noise`] compiled for AVX2 (three-operand instructions: fewer register copies).
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn lattice_noise_avx2(p: DVec3, noise_generator: u32) -> f64 {
+    lattice_noise(p, noise_generator)
+}
+
+/// [`noise`] for generators 1 and 2.
+#[inline(always)]
+fn lattice_noise(p: DVec3, noise_generator: u32) -> f64 {
     let t = tables();
     let corners = cell(t, p);
     // (Four corners to a register in AVX2 lanes, their rows transposed, cost more: 6.5 M
