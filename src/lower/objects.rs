@@ -12,6 +12,8 @@ use super::materials::Materials;
 use crate::accel;
 use crate::desc::{self, CsgOp, SceneDesc, Transform};
 use crate::render::csg::DIRECT_MAX;
+use crate::render::csg::IntervalPlan;
+use crate::render::csg::intervals::MemberLiterals;
 use crate::render::flat::{Flat, InsideTest, SphereLeaf};
 use crate::render::ray::Aabb;
 use crate::render::scene::{
@@ -429,6 +431,8 @@ impl Lowerer<'_> {
             object_from_render: t.inverse,
         });
         let mut members = Vec::new();
+        // Each member's conditions as one list of literals, for the group's interval plan.
+        let mut literals: Vec<(u32, bool, u8, Option<Vec<(PlacedShape, bool)>>)> = Vec::new();
         for i in first..self.geo.prims.len() {
             let p = &self.geo.prims[i];
             // Padded far beyond the rounding of a hit point (the BVH's f32 boxes, which culled
@@ -449,6 +453,12 @@ impl Lowerer<'_> {
                     .all(|&(s, want)| self.flatten(s, want, &mut out))
                     .then_some(out)
             });
+            literals.push((
+                i as u32,
+                !p.flags.inverted,
+                crate::render::flat::hidden_mask(p),
+                flat.clone(),
+            ));
             let flat = flat.map(|list| {
                 let mut tests: Vec<(InsideTest, bool)> = list
                     .iter()
@@ -484,10 +494,25 @@ impl Lowerer<'_> {
                 m.bounds = None;
             }
         }
+        let plan = {
+            let described: Vec<MemberLiterals> = members
+                .iter()
+                .zip(&literals)
+                .map(|(m, (prim, want, hidden, conditions))| MemberLiterals {
+                    prim: *prim,
+                    shape: &m.shape,
+                    want: *want,
+                    hidden: *hidden,
+                    conditions: conditions.as_deref(),
+                })
+                .collect();
+            IntervalPlan::new(&described)
+        };
         self.geo.groups.push(CsgGroup {
             placement,
             members,
             bounds,
+            plan,
         });
     }
 

@@ -6,6 +6,10 @@ use super::ray::{Aabb, Ray};
 use super::scene::{CsgGroup, Geometry, GroupMember, Primitive, Solid};
 use super::shapes::{PlacedShape, Probe, Shape, ShapeHit};
 
+pub mod intervals;
+
+pub use intervals::IntervalPlan;
+
 /// Which surfaces a ray can see.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RayKind {
@@ -133,6 +137,16 @@ impl Nearest {
         let inv_dir = ray.dir.recip();
         if !meets(&g.bounds, ray, inv_dir, tmin, self.limit) {
             return false;
+        }
+        if let Some(plan) = &g.plan
+            && !crate::stats::enabled()
+        {
+            let Some((prim, h)) = plan.closest(ray, inv_dir, tmin, self.limit, kind) else {
+                return false;
+            };
+            self.limit = h.t;
+            self.best = Some((prim, h));
+            return true;
         }
         let mut found = false;
         for m in &g.members {
@@ -436,6 +450,11 @@ impl Geometry {
         let inv_dir = ray.dir.recip();
         if !meets(&g.bounds, ray, inv_dir, tmin, tmax) {
             return false;
+        }
+        if let Some(plan) = &g.plan
+            && !crate::stats::enabled()
+        {
+            return plan.occludes(ray, inv_dir, tmin, tmax);
         }
         let mut full = ShapeHit::default();
         g.members.iter().any(|m| {

@@ -68,6 +68,9 @@ pub struct CsgGroup {
     /// The union of the members' bounds in group space (`None`: unbounded), tested first: in
     /// its own space a rotated object's box is much tighter than its render-space box.
     pub bounds: Option<super::ray::Aabb>,
+    /// The group as one conjunction of convex solids, decided from their intervals along the
+    /// ray, where it is one (see [`super::csg::intervals`]).
+    pub plan: Option<super::csg::IntervalPlan>,
 }
 
 /// A leaf of a [`CsgGroup`].

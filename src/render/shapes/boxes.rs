@@ -82,6 +82,106 @@ impl BoxShape {
         Some(BoxSpan { t0, f0, t1, f1 })
     }
 
+    /// [`BoxShape::span`] with the reciprocal of the ray's direction given (`inv_dir`, as
+    /// `ray.dir.recip()` computes it): the same bits, without a division per axis (`1 / d` is
+    /// what `span` multiplies by).
+    #[inline(always)]
+    pub fn span_inv(&self, ray: &Ray, inv_dir: DVec3) -> Option<BoxSpan> {
+        let (o, d) = (ray.origin, ray.dir);
+        if d.x == 0.0 || d.y == 0.0 || d.z == 0.0 {
+            return self.span_inv_axial(ray, inv_dir);
+        }
+        // Without zero components, `span`'s loop without its branches: each axis's near and
+        // far plane by the direction's sign, the first axis of the largest near (smallest far)
+        // `t` winning as the loop's strict comparisons let it.
+        let lo = (self.min - o) * inv_dir;
+        let hi = (self.max - o) * inv_dir;
+        let up = [d.x < 0.0, d.y < 0.0, d.z < 0.0];
+        let near = [
+            if up[0] { hi.x } else { lo.x },
+            if up[1] { hi.y } else { lo.y },
+            if up[2] { hi.z } else { lo.z },
+        ];
+        let far = [
+            if up[0] { lo.x } else { hi.x },
+            if up[1] { lo.y } else { hi.y },
+            if up[2] { lo.z } else { hi.z },
+        ];
+        let (mut t0, mut a0) = (near[0], 0);
+        if near[1] > t0 {
+            (t0, a0) = (near[1], 1);
+        }
+        if near[2] > t0 {
+            (t0, a0) = (near[2], 2);
+        }
+        let (mut t1, mut a1) = (far[0], 0);
+        if far[1] < t1 {
+            (t1, a1) = (far[1], 1);
+        }
+        if far[2] < t1 {
+            (t1, a1) = (far[2], 2);
+        }
+        // (`span` starts from ±∞: a NaN plane `t` never wins there.)
+        if t0.is_nan() || t1.is_nan() {
+            return self.span_inv_axial(ray, inv_dir);
+        }
+        if t0 > t1 {
+            return None;
+        }
+        Some(BoxSpan {
+            t0,
+            f0: 2 * a0 + u32::from(up[a0 as usize]),
+            t1,
+            f1: 2 * a1 + 1 - u32::from(up[a1 as usize]),
+        })
+    }
+
+    /// [`BoxShape::span_inv`] for directions with a zero component: `span`'s loop.
+    #[inline(never)]
+    fn span_inv_axial(&self, ray: &Ray, inv_dir: DVec3) -> Option<BoxSpan> {
+        let mut t0 = f64::NEG_INFINITY;
+        let mut t1 = f64::INFINITY;
+        let (mut f0, mut f1) = (0u32, 0u32);
+        for a in 0..3 {
+            let d = ray.dir[a];
+            let o = ray.origin[a];
+            if d == 0.0 {
+                if o < self.min[a] || o > self.max[a] {
+                    return None;
+                }
+                continue;
+            }
+            let inv = inv_dir[a];
+            let (near, far, up) = if d > 0.0 {
+                ((self.min[a] - o) * inv, (self.max[a] - o) * inv, 0)
+            } else {
+                ((self.max[a] - o) * inv, (self.min[a] - o) * inv, 1)
+            };
+            if near > t0 {
+                t0 = near;
+                f0 = 2 * a as u32 + up;
+            }
+            if far < t1 {
+                t1 = far;
+                f1 = 2 * a as u32 + 1 - up;
+            }
+        }
+        if t0 > t1 {
+            return None;
+        }
+        Some(BoxSpan { t0, f0, t1, f1 })
+    }
+
+    /// The refined `t` of a hit at unrefined `t` on `face` (what [`BoxShape::pick`] returns
+    /// for it): kept unrefined when refining takes it out of `(tmin, tmax)`.
+    #[inline]
+    pub fn refine_on_face(&self, ray: &Ray, t: f64, face: u32, tmin: f64, tmax: f64) -> f64 {
+        let (axis, f) = self.face(face);
+        let (o, d) = (ray.origin[axis], ray.dir[axis]);
+        let tr = refine(t, |t| (o + d * t - f, d));
+        if tr > tmin && tr < tmax { tr } else { t }
+    }
+
     /// [`BoxShape::probe`]'s hit in `(tmin, tmax)` from the ray's [`BoxShape::span`].
     #[inline]
     pub fn pick(&self, ray: &Ray, span: &BoxSpan, tmin: f64, tmax: f64) -> Option<(f64, u32)> {

@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use super::error::{at_error, gamma, max_abs, planar, planar_t, refine_within};
+use super::error::{at_error, gamma, max_abs, planar, planar_t, refine, refine_within};
 use super::{ShapeHit, poly};
 use crate::render::ray::{Aabb, Ray};
 
@@ -193,6 +193,150 @@ impl Cone {
                 }
             }
         }
+    }
+
+    /// Whether [`Cone::line_span`] applies: a capped cylinder of positive finite radius (a
+    /// convex solid, so the ray's line crosses it in one interval).
+    pub fn is_solid_cylinder(&self) -> bool {
+        !self.open
+            && self.cap_radius == self.base_radius
+            && self.base_radius > 0.0
+            && self.base_radius.is_finite()
+            && self.height.is_finite()
+    }
+
+    /// For a capped cylinder ([`Cone::is_solid_cylinder`]): where the ray's line enters and
+    /// leaves the solid, unrefined, with the parts it crosses there (0 side, 1 base cap, 2 top
+    /// cap); `None` when it misses. The side roots and cap `t`s are the values
+    /// [`Cone::probe`] starts from (the same expressions: with equal radii its slope terms are
+    /// zeros), so [`Cone::refine_part`] turns them into the `t`s the probe would return.
+    #[inline(always)]
+    pub fn line_span(&self, ray: &Ray) -> Option<(f64, u32, f64, u32)> {
+        let w0 = ray.origin - self.base;
+        let s0 = w0.dot(self.axis);
+        let sd = ray.dir.dot(self.axis);
+        // Between the caps' planes.
+        let (mut t0, mut p0, mut t1, mut p1) = if sd != 0.0 {
+            let ta = (0.0 - s0) / sd;
+            let tb = (self.height - s0) / sd;
+            if ta <= tb {
+                (ta, 1, tb, 2)
+            } else {
+                (tb, 2, ta, 1)
+            }
+        } else if s0 >= 0.0 && s0 <= self.height {
+            (f64::NEG_INFINITY, 1, f64::INFINITY, 2)
+        } else {
+            return None;
+        };
+        // Within the side's infinite cylinder.
+        let r0v = w0 - self.axis * s0;
+        let rdv = ray.dir - self.axis * sd;
+        let r = self.base_radius;
+        let a = rdv.length_squared();
+        let b = 2.0 * rdv.dot(r0v);
+        let c = r0v.length_squared() - r * r;
+        match poly::quadratic(a, b, c) {
+            Some((ra, rb)) => {
+                if ra > t0 {
+                    (t0, p0) = (ra, 0);
+                }
+                if rb < t1 {
+                    (t1, p1) = (rb, 0);
+                }
+            }
+            // Along the axis: inside the side everywhere or nowhere.
+            None if a == 0.0 && c <= 0.0 => {}
+            None => return None,
+        }
+        // (`!(t0 <= t1)` also drops NaNs.)
+        if !(t0 <= t1) {
+            return None;
+        }
+        Some((t0, p0, t1, p1))
+    }
+
+    /// The coordinate axis `k` when the cone's axis is exactly that unit vector (for
+    /// [`Cone::line_span_along`]).
+    pub fn coordinate_axis(&self) -> Option<usize> {
+        let a = self.axis.to_array();
+        (0..3).find(|&k| a[k] == 1.0 && (0..3).all(|j| j == k || a[j] == 0.0))
+    }
+
+    /// [`Cone::line_span`] for a cylinder along coordinate axis `K` ([`Cone::coordinate_axis`]):
+    /// the same bits (the dot products with a unit coordinate vector and the radial vectors'
+    /// zero component, which the general form computes, add only zeros for finite inputs;
+    /// other inputs give no span either way or an unrefined end the caller refines), with the
+    /// products by the axis' zero components left out.
+    #[inline(always)]
+    pub fn line_span_along<const K: usize>(&self, ray: &Ray) -> Option<(f64, u32, f64, u32)> {
+        let w0 = (ray.origin - self.base).to_array();
+        let d = ray.dir.to_array();
+        let s0 = w0[K];
+        let sd = d[K];
+        let (mut t0, mut p0, mut t1, mut p1) = if sd != 0.0 {
+            let ta = (0.0 - s0) / sd;
+            let tb = (self.height - s0) / sd;
+            if ta <= tb {
+                (ta, 1, tb, 2)
+            } else {
+                (tb, 2, ta, 1)
+            }
+        } else if s0 >= 0.0 && s0 <= self.height {
+            (f64::NEG_INFINITY, 1, f64::INFINITY, 2)
+        } else {
+            return None;
+        };
+        // The two other components, in the order the dot products add them.
+        let (u, v) = match K {
+            0 => (1, 2),
+            1 => (0, 2),
+            _ => (0, 1),
+        };
+        let r = self.base_radius;
+        let a = d[u] * d[u] + d[v] * d[v];
+        let b = 2.0 * (d[u] * w0[u] + d[v] * w0[v]);
+        let c = (w0[u] * w0[u] + w0[v] * w0[v]) - r * r;
+        match poly::quadratic(a, b, c) {
+            Some((ra, rb)) => {
+                if ra > t0 {
+                    (t0, p0) = (ra, 0);
+                }
+                if rb < t1 {
+                    (t1, p1) = (rb, 0);
+                }
+            }
+            None if a == 0.0 && c <= 0.0 => {}
+            None => return None,
+        }
+        if !(t0 <= t1) {
+            return None;
+        }
+        Some((t0, p0, t1, p1))
+    }
+
+    /// The `t` [`Cone::probe`] returns for a candidate of [`Cone::line_span`] at unrefined `t`
+    /// on `part`: a side root refined as the probe refines it, a cap `t` moved onto the cap's
+    /// plane; kept unrefined when refining takes it out of `(tmin, tmax)`.
+    #[inline(never)]
+    pub fn refine_part(&self, ray: &Ray, t: f64, part: u32, tmin: f64, tmax: f64) -> f64 {
+        let f = self.frame(ray);
+        let tr = if part == 0 {
+            let (k, sd, r0v, rdv, rad0) = (f.k, f.sd, f.r0v, f.rdv, f.rad0);
+            refine(t, |t: f64| {
+                let radial = r0v + rdv * t;
+                let rad = rad0 + k * sd * t;
+                (
+                    radial.length_squared() - rad * rad,
+                    2.0 * (rdv.dot(radial) - k * sd * rad),
+                )
+            })
+        } else {
+            let (s_cap, _, _) = self.cap(part);
+            let centre = self.base + self.axis * s_cap;
+            planar_t(ray, t, self.axis, self.axis.dot(centre))
+        };
+        if tr > tmin && tr < tmax { tr } else { t }
     }
 
     /// The hit at a `t` and part found by [`Cone::probe`]: normal and error bound, computed as

@@ -1,0 +1,337 @@
+//! CSG groups that are intersections of convex solids, decided from the solids' intervals along
+//! the ray instead of inside tests at each candidate hit.
+//!
+//! An intersection or difference of boxes, spheres and capped cylinders is the set of points
+//! inside some of those solids and outside the others: a conjunction of *literals* "inside
+//! (`want`) or outside solid `j`". Each member's hits must satisfy every literal but its own. The
+//! ray's line crosses each convex solid in one interval, computed once per ray; a candidate hit
+//! (an end of its own solid's interval) then passes a literal when it lies in that literal's
+//! closed interval or outside it, as wanted. That is the per-member walk's answer with the point
+//! tests replaced by comparisons of `t`s: the two differ only where rounding decides (a hit
+//! within a few ulps of another surface, POV-Ray's 1e-10 tolerance of cylinder inside tests),
+//! and the hit that wins is refined as the walk refines it.
+
+use glam::DVec3;
+
+use crate::render::ray::Ray;
+use crate::render::shapes::{BoxShape, Cone, PlacedShape, PreparedSphere, Probe, Shape};
+
+use super::RayKind;
+
+/// The most literals a plan holds (the per-ray intervals live on the stack).
+pub const MAX_LITERALS: usize = 8;
+
+/// A convex solid of a plan, in the group's space.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Convex {
+    Box(BoxShape),
+    Sphere(PreparedSphere),
+    /// A capped cylinder ([`Cone::is_solid_cylinder`]).
+    Cylinder(Cone),
+    /// A capped cylinder along coordinate axis `.1` ([`Cone::coordinate_axis`]).
+    AxisCylinder(Cone, u8),
+}
+
+impl Convex {
+    /// The solid of a group-space shape, where it is one of those a plan handles.
+    pub fn of(s: &PlacedShape) -> Option<Convex> {
+        if s.placement.is_some() {
+            return None;
+        }
+        match &s.shape {
+            Shape::Box(b) => Some(Convex::Box(*b)),
+            Shape::Sphere(sp) if sp.radius > 0.0 && sp.radius.is_finite() => {
+                Some(Convex::Sphere(sp.prepared()))
+            }
+            Shape::Cone(c) if c.is_solid_cylinder() => Some(match c.coordinate_axis() {
+                Some(k) => Convex::AxisCylinder(*c, k as u8),
+                None => Convex::Cylinder(*c),
+            }),
+            _ => None,
+        }
+    }
+
+    /// Where the ray's line is inside, unrefined ([`EMPTY`] when nowhere).
+    #[inline(always)]
+    fn span(&self, ray: &Ray, inv_dir: DVec3, a: f64) -> Span {
+        match self {
+            Convex::Box(b) => match b.span_inv(ray, inv_dir) {
+                Some(s) => Span {
+                    t0: s.t0,
+                    t1: s.t1,
+                    p0: s.f0,
+                    p1: s.f1,
+                },
+                None => EMPTY,
+            },
+            Convex::Sphere(s) => match s.roots(ray, a) {
+                // (`<=` also drops a NaN root.)
+                Some(r) if r.first <= r.second => Span {
+                    t0: r.first,
+                    t1: r.second,
+                    p0: 0,
+                    p1: 0,
+                },
+                _ => EMPTY,
+            },
+            Convex::Cylinder(c) => cylinder_span(c.line_span(ray)),
+            Convex::AxisCylinder(c, 0) => cylinder_span(c.line_span_along::<0>(ray)),
+            Convex::AxisCylinder(c, 1) => cylinder_span(c.line_span_along::<1>(ray)),
+            Convex::AxisCylinder(c, _) => cylinder_span(c.line_span_along::<2>(ray)),
+        }
+    }
+
+    /// The `t` the member's own probe returns for its candidate at unrefined `t` on `part`.
+    #[inline]
+    fn refine(&self, ray: &Ray, t: f64, part: u32, tmin: f64, tmax: f64) -> f64 {
+        match self {
+            Convex::Box(b) => b.refine_on_face(ray, t, part, tmin, tmax),
+            Convex::Sphere(s) => s.refined(ray, t, tmin, tmax),
+            Convex::Cylinder(c) | Convex::AxisCylinder(c, _) => {
+                c.refine_part(ray, t, part, tmin, tmax)
+            }
+        }
+    }
+}
+
+/// A cylinder's [`Span`] from [`Cone::line_span`]'s answer.
+#[inline(always)]
+fn cylinder_span(s: Option<(f64, u32, f64, u32)>) -> Span {
+    match s {
+        Some((t0, p0, t1, p1)) => Span { t0, t1, p0, p1 },
+        None => EMPTY,
+    }
+}
+
+/// One literal: the point must be inside (`want`) or outside `solid`, whose surface is the
+/// group's primitive `prim` ([`NO_PRIM`]: a solid that only constrains, such as a leaf left
+/// out of the group because it can never be hit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Literal {
+    pub solid: Convex,
+    pub want: bool,
+    pub prim: u32,
+    /// The ray kinds that do not see `prim` (bit 1 camera, 2 reflected, 4 shadow rays).
+    pub hidden: u8,
+}
+
+/// [`Literal::prim`] of a literal without a surface in the group.
+pub const NO_PRIM: u32 = u32::MAX;
+
+/// An unrefined interval along the ray and the parts of its two ends.
+#[derive(Clone, Copy)]
+struct Span {
+    t0: f64,
+    t1: f64,
+    p0: u32,
+    p1: u32,
+}
+
+/// The interval of a line that misses: no `t` lies in it.
+const EMPTY: Span = Span {
+    t0: f64::INFINITY,
+    t1: f64::NEG_INFINITY,
+    p0: 0,
+    p1: 0,
+};
+
+/// A group decided from its literals' intervals: the wanted-inside literals first.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IntervalPlan {
+    literals: Vec<Literal>,
+    /// How many of `literals` (the first ones) are wanted inside.
+    inside: usize,
+}
+
+/// What lowering knows of a group member: its primitive, its group-space shape, whether its own
+/// solid is wanted inside (not `inverse`), its hidden kinds and its conditions as one list of
+/// literals (`None`: not a conjunction).
+pub struct MemberLiterals<'a> {
+    pub prim: u32,
+    pub shape: &'a PlacedShape,
+    pub want: bool,
+    pub hidden: u8,
+    pub conditions: Option<&'a [(PlacedShape, bool)]>,
+}
+
+impl IntervalPlan {
+    /// The plan of a group whose members are described by `members`, when the group is one
+    /// conjunction of literals on convex solids: every member's conditions are all the
+    /// literals but its own. `None` otherwise, and for groups of spheres only (their members
+    /// have a prepared walk of their own, see [`crate::render::flat::SphereLeaf`]).
+    pub fn new(members: &[MemberLiterals]) -> Option<IntervalPlan> {
+        let first = members.first()?;
+        if members.len() < 2 {
+            return None;
+        }
+        // Every literal: the first member's conditions and its own.
+        let mut all: Vec<(PlacedShape, bool)> = first.conditions?.to_vec();
+        all.push((first.shape.clone(), first.want));
+        if all.len() > MAX_LITERALS {
+            return None;
+        }
+        // Shapes that appear twice would make the member of a literal ambiguous.
+        for (i, (s, _)) in all.iter().enumerate() {
+            if all[..i].iter().any(|(o, _)| o == s) {
+                return None;
+            }
+        }
+        let mut prims = vec![(NO_PRIM, 0u8); all.len()];
+        for m in members {
+            let own = all.iter().position(|(s, w)| s == m.shape && *w == m.want)?;
+            if prims[own].0 != NO_PRIM {
+                return None;
+            }
+            prims[own] = (m.prim, m.hidden);
+            // Its conditions: exactly the other literals.
+            let conditions = m.conditions?;
+            if conditions.len() + 1 != all.len()
+                || !conditions
+                    .iter()
+                    .all(|c| all.iter().enumerate().any(|(k, l)| k != own && l == c))
+            {
+                return None;
+            }
+        }
+        let mut literals = Vec::with_capacity(all.len());
+        for ((shape, want), (prim, hidden)) in all.iter().zip(prims) {
+            literals.push(Literal {
+                solid: Convex::of(shape)?,
+                want: *want,
+                prim,
+                hidden,
+            });
+        }
+        if literals
+            .iter()
+            .all(|l| matches!(l.solid, Convex::Sphere(_)))
+        {
+            return None;
+        }
+        // Wanted-inside first (their intervals' intersection rejects most rays), in scene order
+        // otherwise; ties between members at the same `t` go to the earlier literal.
+        literals.sort_by_key(|l| !l.want);
+        let inside = literals.iter().filter(|l| l.want).count();
+        Some(IntervalPlan { literals, inside })
+    }
+
+    /// The literals, wanted-inside ones first.
+    pub fn literals(&self) -> &[Literal] {
+        &self.literals
+    }
+
+    /// The intervals of the literals along `ray` (group space; `inv_dir` its direction's
+    /// reciprocal) and the window `[lo, hi]` every passing hit lies in (the wanted-inside
+    /// intervals' intersection), or `None` when no hit can pass in `(tmin, tmax)`. Intervals
+    /// that cannot matter there are left empty.
+    #[inline(always)]
+    fn spans(
+        &self,
+        spans: &mut [Span; MAX_LITERALS],
+        ray: &Ray,
+        inv_dir: DVec3,
+        tmin: f64,
+        tmax: f64,
+    ) -> Option<(f64, f64)> {
+        let a = ray.dir.length_squared();
+        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+        let (ins, outs) = self.literals.split_at(self.inside);
+        for (l, slot) in ins.iter().zip(spans.iter_mut()) {
+            let s = l.solid.span(ray, inv_dir, a);
+            lo = lo.max(s.t0);
+            hi = hi.min(s.t1);
+            // (`!(lo <= hi)` also stops at a NaN end.)
+            if !(lo <= hi) || hi <= tmin || lo >= tmax {
+                return None;
+            }
+            *slot = s;
+        }
+        for (l, slot) in outs.iter().zip(spans[self.inside..].iter_mut()) {
+            let s = l.solid.span(ray, inv_dir, a);
+            if s.t1 < lo || s.t0 > hi {
+                *slot = EMPTY;
+                continue;
+            }
+            // Covering the whole window: only its own ends could pass, and they lie outside.
+            if s.t0 < lo && s.t1 > hi {
+                return None;
+            }
+            *slot = s;
+        }
+        Some((lo, hi))
+    }
+
+    /// Whether a candidate at `t` of literal `j` passes the other literals: inside the window
+    /// (the wanted-inside literals, `j`'s own interval included, which holds its own ends) and
+    /// outside every other wanted-outside interval.
+    #[inline(always)]
+    fn passes(&self, spans: &[Span; MAX_LITERALS], j: usize, t: f64, lo: f64, hi: f64) -> bool {
+        t >= lo
+            && t <= hi
+            && (self.inside..self.literals.len())
+                .all(|k| k == j || !(spans[k].t0 <= t && t <= spans[k].t1))
+    }
+
+    /// The nearest hit in `(tmin, tmax)` that passes the conditions, on a surface `kind` sees:
+    /// its primitive and probe (refined as the member's own probe refines it).
+    #[inline(always)]
+    pub fn closest(
+        &self,
+        ray: &Ray,
+        inv_dir: DVec3,
+        tmin: f64,
+        tmax: f64,
+        kind: RayKind,
+    ) -> Option<(u32, Probe)> {
+        let mut spans = [EMPTY; MAX_LITERALS];
+        let (lo, hi) = self.spans(&mut spans, ray, inv_dir, tmin, tmax)?;
+        let bit = kind_bit(kind);
+        let mut best: Option<(usize, f64, u32)> = None;
+        let mut limit = tmax;
+        for (j, l) in self.literals.iter().enumerate() {
+            if l.prim == NO_PRIM || l.hidden & bit != 0 {
+                continue;
+            }
+            let s = spans[j];
+            // The entry first: when it passes, the exit is farther.
+            for (t, part) in [(s.t0, s.p0), (s.t1, s.p1)] {
+                if t > tmin && t < limit && self.passes(&spans, j, t, lo, hi) {
+                    best = Some((j, t, part));
+                    limit = t;
+                    break;
+                }
+            }
+        }
+        let (j, t, part) = best?;
+        let l = &self.literals[j];
+        let t = l.solid.refine(ray, t, part, tmin, tmax);
+        Some((l.prim, Probe { t, part }))
+    }
+
+    /// Whether a hit in `(tmin, tmax)` on a shadow-casting surface passes the conditions.
+    #[inline(always)]
+    pub fn occludes(&self, ray: &Ray, inv_dir: DVec3, tmin: f64, tmax: f64) -> bool {
+        let mut spans = [EMPTY; MAX_LITERALS];
+        let Some((lo, hi)) = self.spans(&mut spans, ray, inv_dir, tmin, tmax) else {
+            return false;
+        };
+        self.literals.iter().enumerate().any(|(j, l)| {
+            l.prim != NO_PRIM
+                && l.hidden & 4 == 0
+                && [spans[j].t0, spans[j].t1]
+                    .iter()
+                    .any(|&t| t > tmin && t < tmax && self.passes(&spans, j, t, lo, hi))
+        })
+    }
+}
+
+/// The bit of `kind` in [`Literal::hidden`] (none for rays that see everything).
+#[inline(always)]
+fn kind_bit(kind: RayKind) -> u8 {
+    match kind {
+        RayKind::Primary => 1,
+        RayKind::Reflection => 2,
+        RayKind::Any => 0,
+        RayKind::Shadow => 4,
+    }
+}
