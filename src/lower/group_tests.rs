@@ -119,3 +119,114 @@ fn groups_choose_their_space() {
     .unwrap();
     assert!(s.geometry.bounded.is_empty() && s.geometry.unbounded.is_empty());
 }
+
+/// The object `csg` (SDL, closing brace included) in a scene, lowered with its interval plan,
+/// and the same geometry with the plan taken away (the member-by-member walk).
+fn with_and_without_plan(csg: &str) -> (Scene, Scene) {
+    let text = format!(
+        "#version 3.7;\ncamera {{ location <0, 0, -10> look_at 0 }}\n{csg}\n\
+         plane {{ y, -3 pigment {{ rgb 1 }} }}\n"
+    );
+    let planned = scene_of(&text, 64, 48).expect("scene");
+    assert!(
+        planned.geometry.groups.iter().any(|g| g.plan.is_some()),
+        "no plan: {csg}"
+    );
+    let mut walked = scene_of(&text, 64, 48).expect("scene");
+    for g in &mut walked.geometry.groups {
+        g.plan = None;
+    }
+    (planned, walked)
+}
+
+#[test]
+fn interval_plans_find_the_hits_of_the_member_walk() {
+    let cases = [
+        // The csg bench object.
+        "difference { intersection { box { -0.8, 0.8 } sphere { 0, 1.05 } } \
+         cylinder { -x*2, x*2, 0.4 } cylinder { -y*2, y*2, 0.4 } cylinder { -z*2, z*2, 0.4 } \
+         rotate <30, 40, 0> translate <0.2, 0, 0.5> pigment { rgb 1 } }",
+        // A cylinder off the axes, a box hollowed by a sphere, members hidden from some rays.
+        "difference { box { -1, 1 } sphere { <0.3, 0.2, -0.4>, 0.9 no_reflection } \
+         cylinder { <-2, -1, 0.2>, <2, 1.5, -0.3>, 0.35 no_shadow } \
+         rotate <-20, 10, 35> pigment { rgb 1 } }",
+        // Intersection of cylinders (a Steinmetz solid) with a box face on one of their caps.
+        "intersection { cylinder { -x, x, 1 } cylinder { -y*1.5, y*1.5, 1 } box { <-1, -2, -2>, 2 } \
+         rotate y*25 scale 1.2 pigment { rgb 1 } }",
+        // Holes whose caps lie in the box's faces (where the walk keeps the faces, since a
+        // cylinder's inside test shrinks it at its caps), and caps inside a box. (Not a
+        // wanted-inside cylinder's cap in a box's face: there the walk rejects the face and
+        // takes the cap as the last bit of the point decides, and sees through where it does
+        // not; the plan always finds the face.)
+        "difference { box { -1, 1 } cylinder { -z, z, 0.5 } cylinder { <0.3, -1, 0.2>, \
+         <0.3, 1, 0.2>, 0.3 } rotate <15, 25, 5> pigment { rgb 1 } }",
+        "intersection { box { -1, 1 } cylinder { -z*0.8, z*0.8, 0.9 } rotate <-35, 5, 10> \
+         pigment { rgb 1 } }",
+    ];
+    let origins = [
+        DVec3::new(0.3, 0.7, -9.0),
+        DVec3::new(-6.0, 4.0, -5.0),
+        DVec3::new(5.0, -1.0, 6.0),
+        DVec3::new(0.1, 8.0, 0.2),
+        // Inside the solids or their holes.
+        DVec3::new(0.05, -0.02, 0.03),
+        DVec3::new(0.6, 0.55, -0.5),
+    ];
+    let kinds = [
+        RayKind::Primary,
+        RayKind::Reflection,
+        RayKind::Shadow,
+        RayKind::Any,
+    ];
+    for csg in cases {
+        let (a, b) = with_and_without_plan(csg);
+        let (mut bad, mut hits, mut total) = (0, 0, 0);
+        for o in origins {
+            for i in 0..41 {
+                for j in 0..41 {
+                    let target = DVec3::new(i as f64 * 0.07 - 1.4, j as f64 * 0.07 - 1.4, 0.13);
+                    let ray = Ray::new(o, (target - o).normalize());
+                    for kind in kinds {
+                        total += 1;
+                        let (ha, hb) = (
+                            a.geometry.closest(&ray, 1e-4, 1e9, kind),
+                            b.geometry.closest(&ray, 1e-4, 1e9, kind),
+                        );
+                        let same = match (ha, hb) {
+                            (None, None) => true,
+                            // The same point on the same plane: where a hole's cap lies in a
+                            // box's face, the walk takes the cap or the face as the last bit of
+                            // the point decides, the plan always the face (the point and the
+                            // plane are what the image sees).
+                            (Some(x), Some(y)) => {
+                                hits += 1;
+                                let (nx, ny) =
+                                    (x.shape.normal.normalize(), y.shape.normal.normalize());
+                                (x.shape.t - y.shape.t).abs() <= 1e-9 * (1.0 + y.shape.t)
+                                    && nx.dot(ny).abs() > 1.0 - 1e-9
+                            }
+                            _ => false,
+                        };
+                        if !same {
+                            bad += 1;
+                        }
+                    }
+                    for tmax in [0.5, 3.0, 9.5, 20.0] {
+                        total += 1;
+                        let shadow = |s: &Scene| s.geometry.any_shadow_hit(&ray, 1e-4, tmax);
+                        if shadow(&a) != shadow(&b) {
+                            bad += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(hits > 2000, "too few hits to compare ({hits}): {csg}");
+        // Only a ray within rounding of an edge, where the walk's point tests and the plan's
+        // comparisons of `t`s may disagree, may differ.
+        assert!(
+            bad * 2000 <= total,
+            "{bad} of {total} answers differ: {csg}"
+        );
+    }
+}

@@ -135,9 +135,7 @@ impl Nearest {
             }
         };
         let inv_dir = ray.dir.recip();
-        if !meets(&g.bounds, ray, inv_dir, tmin, self.limit) {
-            return false;
-        }
+        // A plan's own intervals reject what the group's box would (it bounds them).
         if let Some(plan) = &g.plan
             && !crate::stats::enabled()
         {
@@ -147,6 +145,9 @@ impl Nearest {
             self.limit = h.t;
             self.best = Some((prim, h));
             return true;
+        }
+        if !meets(&g.bounds, ray, inv_dir, tmin, self.limit) {
+            return false;
         }
         let mut found = false;
         for m in &g.members {
@@ -448,13 +449,13 @@ impl Geometry {
             }
         };
         let inv_dir = ray.dir.recip();
-        if !meets(&g.bounds, ray, inv_dir, tmin, tmax) {
-            return false;
-        }
         if let Some(plan) = &g.plan
             && !crate::stats::enabled()
         {
             return plan.occludes(ray, inv_dir, tmin, tmax);
+        }
+        if !meets(&g.bounds, ray, inv_dir, tmin, tmax) {
+            return false;
         }
         let mut full = ShapeHit::default();
         g.members.iter().any(|m| {

@@ -8,13 +8,22 @@
 //! (an end of its own solid's interval) then passes a literal when it lies in that literal's
 //! closed interval or outside it, as wanted. That is the per-member walk's answer with the point
 //! tests replaced by comparisons of `t`s: the two differ only where rounding decides (a hit
-//! within a few ulps of another surface, POV-Ray's 1e-10 tolerance of cylinder inside tests),
-//! and the hit that wins is refined as the walk refines it.
+//! within a few ulps of another surface, such as coincident faces of two boxes, where the
+//! walk's answer is itself a matter of the last bit), and the hit that wins is refined as the
+//! walk refines it. A wanted-outside cylinder's interval keeps its inside test's tolerance at
+//! the caps (1e-10 of the height), so that a hole drilled with caps in a box's faces leaves the
+//! faces as the walk does; a wanted-inside cylinder's is its surface's (so where such a cap lies
+//! in a box's face, the plan finds the face everywhere, where the walk takes the cap or sees
+//! through as the last bit of each point decides).
+
+use std::mem::MaybeUninit;
 
 use glam::DVec3;
 
 use crate::render::ray::Ray;
-use crate::render::shapes::{BoxShape, Cone, PlacedShape, PreparedSphere, Probe, Shape};
+use crate::render::shapes::{
+    BoxShape, Cone, CylinderSpan, PlacedShape, PreparedSphere, Probe, Shape,
+};
 
 use super::RayKind;
 
@@ -55,20 +64,24 @@ impl Convex {
     #[inline(always)]
     fn span(&self, ray: &Ray, inv_dir: DVec3, a: f64) -> Span {
         match self {
-            Convex::Box(b) => match b.span_inv(ray, inv_dir) {
-                Some(s) => Span {
+            Convex::Box(b) => {
+                let s = b.span_or_empty(ray, inv_dir);
+                Span {
                     t0: s.t0,
                     t1: s.t1,
+                    m0: s.t0,
+                    m1: s.t1,
                     p0: s.f0,
                     p1: s.f1,
-                },
-                None => EMPTY,
-            },
+                }
+            }
             Convex::Sphere(s) => match s.roots(ray, a) {
                 // (`<=` also drops a NaN root.)
                 Some(r) if r.first <= r.second => Span {
                     t0: r.first,
                     t1: r.second,
+                    m0: r.first,
+                    m1: r.second,
                     p0: 0,
                     p1: 0,
                 },
@@ -96,9 +109,16 @@ impl Convex {
 
 /// A cylinder's [`Span`] from [`Cone::line_span`]'s answer.
 #[inline(always)]
-fn cylinder_span(s: Option<(f64, u32, f64, u32)>) -> Span {
+fn cylinder_span(s: Option<CylinderSpan>) -> Span {
     match s {
-        Some((t0, p0, t1, p1)) => Span { t0, t1, p0, p1 },
+        Some(s) => Span {
+            t0: s.t0,
+            t1: s.t1,
+            m0: s.m0,
+            m1: s.m1,
+            p0: s.p0,
+            p1: s.p1,
+        },
         None => EMPTY,
     }
 }
@@ -118,11 +138,15 @@ pub struct Literal {
 /// [`Literal::prim`] of a literal without a surface in the group.
 pub const NO_PRIM: u32 = u32::MAX;
 
-/// An unrefined interval along the ray and the parts of its two ends.
+/// An unrefined interval `[t0, t1]` along the ray between the solid's surface crossings, the
+/// parts of its two ends, and the interval `[m0, m1]` where the solid's inside test holds (the
+/// same but for a cylinder, whose test has a tolerance at its caps).
 #[derive(Clone, Copy)]
 struct Span {
     t0: f64,
     t1: f64,
+    m0: f64,
+    m1: f64,
     p0: u32,
     p1: u32,
 }
@@ -131,6 +155,8 @@ struct Span {
 const EMPTY: Span = Span {
     t0: f64::INFINITY,
     t1: f64::NEG_INFINITY,
+    m0: f64::INFINITY,
+    m1: f64::NEG_INFINITY,
     p0: 0,
     p1: 0,
 };
@@ -141,6 +167,9 @@ pub struct IntervalPlan {
     literals: Vec<Literal>,
     /// How many of `literals` (the first ones) are wanted inside.
     inside: usize,
+    /// The ray kinds ([`Literal::hidden`] bits) for which some literal has no surface seen:
+    /// their queries try each literal's ends in turn.
+    blind: u8,
 }
 
 /// What lowering knows of a group member: its primitive, its group-space shape, whether its own
@@ -208,11 +237,20 @@ impl IntervalPlan {
         {
             return None;
         }
-        // Wanted-inside first (their intervals' intersection rejects most rays), in scene order
-        // otherwise; ties between members at the same `t` go to the earlier literal.
-        literals.sort_by_key(|l| !l.want);
+        // Wanted-inside first (their intervals' intersection rejects most rays), boxes first
+        // among them (the cheapest test, and usually the tightest), in scene order otherwise;
+        // ties between members at the same `t` go to the earlier literal.
+        literals.sort_by_key(|l| (!l.want, !matches!(l.solid, Convex::Box(_))));
         let inside = literals.iter().filter(|l| l.want).count();
-        Some(IntervalPlan { literals, inside })
+        let blind = literals
+            .iter()
+            .map(|l| if l.prim == NO_PRIM { 7 } else { l.hidden })
+            .fold(0, |a, b| a | b);
+        Some(IntervalPlan {
+            literals,
+            inside,
+            blind,
+        })
     }
 
     /// The literals, wanted-inside ones first.
@@ -221,55 +259,84 @@ impl IntervalPlan {
     }
 
     /// The intervals of the literals along `ray` (group space; `inv_dir` its direction's
-    /// reciprocal) and the window `[lo, hi]` every passing hit lies in (the wanted-inside
-    /// intervals' intersection), or `None` when no hit can pass in `(tmin, tmax)`. Intervals
-    /// that cannot matter there are left empty.
+    /// reciprocal) and the [`Window`] every passing hit lies in, or `None` when no hit can pass
+    /// in `(tmin, tmax)`. Wanted-outside intervals that cannot matter there are left empty.
+    /// When it returns `Some`, the first `literals.len()` slots of `spans` are written (the
+    /// array is not cleared first: that cost 16 stores a query).
     #[inline(always)]
     fn spans(
         &self,
-        spans: &mut [Span; MAX_LITERALS],
+        spans: &mut [MaybeUninit<Span>; MAX_LITERALS],
         ray: &Ray,
         inv_dir: DVec3,
         tmin: f64,
         tmax: f64,
-    ) -> Option<(f64, f64)> {
+    ) -> Option<Window> {
         let a = ray.dir.length_squared();
-        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+        let mut w = Window {
+            lo: f64::NEG_INFINITY,
+            hi: f64::INFINITY,
+            lo_at: usize::MAX,
+            hi_at: usize::MAX,
+        };
         let (ins, outs) = self.literals.split_at(self.inside);
-        for (l, slot) in ins.iter().zip(spans.iter_mut()) {
+        for (j, (l, slot)) in ins.iter().zip(spans.iter_mut()).enumerate() {
             let s = l.solid.span(ray, inv_dir, a);
-            lo = lo.max(s.t0);
-            hi = hi.min(s.t1);
-            // (`!(lo <= hi)` also stops at a NaN end.)
-            if !(lo <= hi) || hi <= tmin || lo >= tmax {
+            // The first literal of the largest entry (smallest exit) holds the window's end, as
+            // the earlier literal wins a tie in the member-by-member search. (A NaN end takes
+            // no part, as `f64::max` drops it.)
+            if s.t0 > w.lo {
+                (w.lo, w.lo_at) = (s.t0, j);
+            }
+            if s.t1 < w.hi {
+                (w.hi, w.hi_at) = (s.t1, j);
+            }
+            if w.lo > w.hi || w.hi <= tmin || w.lo >= tmax {
                 return None;
             }
-            *slot = s;
+            slot.write(s);
         }
         for (l, slot) in outs.iter().zip(spans[self.inside..].iter_mut()) {
             let s = l.solid.span(ray, inv_dir, a);
-            if s.t1 < lo || s.t0 > hi {
-                *slot = EMPTY;
+            if s.t1 < w.lo || s.t0 > w.hi {
+                slot.write(EMPTY);
                 continue;
             }
             // Covering the whole window: only its own ends could pass, and they lie outside.
-            if s.t0 < lo && s.t1 > hi {
+            if s.m0 < w.lo && s.m1 > w.hi {
                 return None;
             }
-            *slot = s;
+            slot.write(s);
         }
-        Some((lo, hi))
+        Some(w)
+    }
+
+    /// The literals' intervals that [`IntervalPlan::spans`] wrote into `slots` (call only after
+    /// it returned `Some`).
+    #[inline(always)]
+    fn written<'s>(&self, slots: &'s [MaybeUninit<Span>; MAX_LITERALS]) -> &'s [Span] {
+        let n = self.literals.len().min(MAX_LITERALS);
+        // SAFETY: `spans` returned `Some`, so it wrote slots `0..literals.len()` (the wanted-
+        // inside literals' slots in its first loop, every other one in its second), and
+        // `MaybeUninit<Span>` has `Span`'s layout.
+        unsafe { std::slice::from_raw_parts(slots.as_ptr().cast::<Span>(), n) }
+    }
+
+    /// Whether `t` lies outside every wanted-outside interval but literal `skip`'s.
+    #[inline(always)]
+    fn free(&self, spans: &[Span], t: f64, skip: usize) -> bool {
+        spans[self.inside..]
+            .iter()
+            .enumerate()
+            .all(|(k, s)| k + self.inside == skip || !(s.m0 <= t && t <= s.m1))
     }
 
     /// Whether a candidate at `t` of literal `j` passes the other literals: inside the window
     /// (the wanted-inside literals, `j`'s own interval included, which holds its own ends) and
     /// outside every other wanted-outside interval.
     #[inline(always)]
-    fn passes(&self, spans: &[Span; MAX_LITERALS], j: usize, t: f64, lo: f64, hi: f64) -> bool {
-        t >= lo
-            && t <= hi
-            && (self.inside..self.literals.len())
-                .all(|k| k == j || !(spans[k].t0 <= t && t <= spans[k].t1))
+    fn passes(&self, spans: &[Span], j: usize, t: f64, w: &Window) -> bool {
+        t >= w.lo && t <= w.hi && self.free(spans, t, j)
     }
 
     /// The nearest hit in `(tmin, tmax)` that passes the conditions, on a surface `kind` sees:
@@ -283,9 +350,65 @@ impl IntervalPlan {
         tmax: f64,
         kind: RayKind,
     ) -> Option<(u32, Probe)> {
-        let mut spans = [EMPTY; MAX_LITERALS];
-        let (lo, hi) = self.spans(&mut spans, ray, inv_dir, tmin, tmax)?;
+        let mut slots = [MaybeUninit::uninit(); MAX_LITERALS];
+        let w = self.spans(&mut slots, ray, inv_dir, tmin, tmax)?;
+        let spans = self.written(&slots);
         let bit = kind_bit(kind);
+        let (j, t, part) = if self.blind & bit == 0 {
+            self.nearest_candidate(spans, &w, tmin, tmax)?
+        } else {
+            self.nearest_visible(spans, &w, tmin, tmax, bit)?
+        };
+        let l = &self.literals[j];
+        let t = l.solid.refine(ray, t, part, tmin, tmax);
+        Some((l.prim, Probe { t, part }))
+    }
+
+    /// The nearest passing candidate when every literal's surface is seen: the window's entry
+    /// when it passes (no candidate can be nearer), else the nearest passing end of a
+    /// wanted-outside interval inside the window, or the window's exit. (A wanted-inside
+    /// literal's other ends lie outside the window or at its ends, where they are the ends'
+    /// own candidates.)
+    #[inline(always)]
+    fn nearest_candidate(
+        &self,
+        spans: &[Span],
+        w: &Window,
+        tmin: f64,
+        tmax: f64,
+    ) -> Option<(usize, f64, u32)> {
+        if w.lo > tmin && w.lo < tmax && self.free(spans, w.lo, usize::MAX) {
+            return Some((w.lo_at, w.lo, spans[w.lo_at].p0));
+        }
+        let mut best: Option<(usize, f64, u32)> = None;
+        let mut limit = tmax;
+        for k in self.inside..self.literals.len() {
+            let s = spans[k];
+            for (t, part) in [(s.t0, s.p0), (s.t1, s.p1)] {
+                if t > tmin && t < limit && self.passes(spans, k, t, w) {
+                    best = Some((k, t, part));
+                    limit = t;
+                    break;
+                }
+            }
+        }
+        if w.hi > tmin && w.hi < limit && self.free(spans, w.hi, usize::MAX) {
+            return Some((w.hi_at, w.hi, spans[w.hi_at].p1));
+        }
+        best
+    }
+
+    /// The nearest passing candidate on a surface of a literal that bit `bit` of
+    /// [`Literal::hidden`] does not hide: every literal's ends tried in turn.
+    #[inline(never)]
+    fn nearest_visible(
+        &self,
+        spans: &[Span],
+        w: &Window,
+        tmin: f64,
+        tmax: f64,
+        bit: u8,
+    ) -> Option<(usize, f64, u32)> {
         let mut best: Option<(usize, f64, u32)> = None;
         let mut limit = tmax;
         for (j, l) in self.literals.iter().enumerate() {
@@ -295,34 +418,46 @@ impl IntervalPlan {
             let s = spans[j];
             // The entry first: when it passes, the exit is farther.
             for (t, part) in [(s.t0, s.p0), (s.t1, s.p1)] {
-                if t > tmin && t < limit && self.passes(&spans, j, t, lo, hi) {
+                if t > tmin && t < limit && self.passes(spans, j, t, w) {
                     best = Some((j, t, part));
                     limit = t;
                     break;
                 }
             }
         }
-        let (j, t, part) = best?;
-        let l = &self.literals[j];
-        let t = l.solid.refine(ray, t, part, tmin, tmax);
-        Some((l.prim, Probe { t, part }))
+        best
     }
 
     /// Whether a hit in `(tmin, tmax)` on a shadow-casting surface passes the conditions.
     #[inline(always)]
     pub fn occludes(&self, ray: &Ray, inv_dir: DVec3, tmin: f64, tmax: f64) -> bool {
-        let mut spans = [EMPTY; MAX_LITERALS];
-        let Some((lo, hi)) = self.spans(&mut spans, ray, inv_dir, tmin, tmax) else {
+        let mut slots = [MaybeUninit::uninit(); MAX_LITERALS];
+        let Some(w) = self.spans(&mut slots, ray, inv_dir, tmin, tmax) else {
             return false;
         };
-        self.literals.iter().enumerate().any(|(j, l)| {
-            l.prim != NO_PRIM
-                && l.hidden & 4 == 0
-                && [spans[j].t0, spans[j].t1]
-                    .iter()
-                    .any(|&t| t > tmin && t < tmax && self.passes(&spans, j, t, lo, hi))
-        })
+        let spans = self.written(&slots);
+        if self.blind & 4 == 0 {
+            let inside = |t: f64| t > tmin && t < tmax;
+            return (inside(w.lo) && self.free(spans, w.lo, usize::MAX))
+                || (self.inside..self.literals.len()).any(|k| {
+                    [spans[k].t0, spans[k].t1]
+                        .iter()
+                        .any(|&t| inside(t) && self.passes(spans, k, t, &w))
+                })
+                || (inside(w.hi) && self.free(spans, w.hi, usize::MAX));
+        }
+        self.nearest_visible(spans, &w, tmin, tmax, 4).is_some()
     }
+}
+
+/// The part of the ray every passing hit lies in: the intersection `[lo, hi]` of the
+/// wanted-inside literals' intervals, and the literals whose ends those are (`usize::MAX`:
+/// none, the window is unbounded there).
+struct Window {
+    lo: f64,
+    hi: f64,
+    lo_at: usize,
+    hi_at: usize,
 }
 
 /// The bit of `kind` in [`Literal::hidden`] (none for rays that see everything).

@@ -84,12 +84,18 @@ impl BoxShape {
 
     /// [`BoxShape::span`] with the reciprocal of the ray's direction given (`inv_dir`, as
     /// `ray.dir.recip()` computes it): the same bits, without a division per axis (`1 / d` is
-    /// what `span` multiplies by).
+    /// what `span` multiplies by), and a miss as the empty span `t0 = ∞`, `t1 = −∞`.
     #[inline(always)]
-    pub fn span_inv(&self, ray: &Ray, inv_dir: DVec3) -> Option<BoxSpan> {
+    pub fn span_or_empty(&self, ray: &Ray, inv_dir: DVec3) -> BoxSpan {
+        const MISS: BoxSpan = BoxSpan {
+            t0: f64::INFINITY,
+            f0: 0,
+            t1: f64::NEG_INFINITY,
+            f1: 0,
+        };
         let (o, d) = (ray.origin, ray.dir);
         if d.x == 0.0 || d.y == 0.0 || d.z == 0.0 {
-            return self.span_inv_axial(ray, inv_dir);
+            return self.span_inv_axial(ray, inv_dir).unwrap_or(MISS);
         }
         // Without zero components, `span`'s loop without its branches: each axis's near and
         // far plane by the direction's sign, the first axis of the largest near (smallest far)
@@ -123,20 +129,21 @@ impl BoxShape {
         }
         // (`span` starts from ±∞: a NaN plane `t` never wins there.)
         if t0.is_nan() || t1.is_nan() {
-            return self.span_inv_axial(ray, inv_dir);
+            return self.span_inv_axial(ray, inv_dir).unwrap_or(MISS);
         }
         if t0 > t1 {
-            return None;
+            return MISS;
         }
-        Some(BoxSpan {
+        BoxSpan {
             t0,
             f0: 2 * a0 + u32::from(up[a0 as usize]),
             t1,
             f1: 2 * a1 + 1 - u32::from(up[a1 as usize]),
-        })
+        }
     }
 
-    /// [`BoxShape::span_inv`] for directions with a zero component: `span`'s loop.
+    /// [`BoxShape::span_or_empty`] for directions with a zero component or a NaN plane `t`:
+    /// `span`'s loop.
     #[inline(never)]
     fn span_inv_axial(&self, ray: &Ray, inv_dir: DVec3) -> Option<BoxSpan> {
         let mut t0 = f64::NEG_INFINITY;

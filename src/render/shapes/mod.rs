@@ -25,7 +25,7 @@ pub use self::error::plane_unit;
 pub use self::mesh::{MeshAccel, MeshFace};
 pub use self::polygon::Polygon;
 pub use self::polynomial::{Poly, Quadric};
-pub use self::quadrics::{Cone, Cylinder, PreparedCone};
+pub use self::quadrics::{Cone, Cylinder, CylinderSpan, PreparedCone};
 
 pub use self::sphere::{PreparedSphere, Sphere, SphereRoots};
 pub use self::text::Glyph;

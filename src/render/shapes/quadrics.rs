@@ -207,11 +207,11 @@ impl Cone {
 
     /// For a capped cylinder ([`Cone::is_solid_cylinder`]): where the ray's line enters and
     /// leaves the solid, unrefined, with the parts it crosses there (0 side, 1 base cap, 2 top
-    /// cap); `None` when it misses. The side roots and cap `t`s are the values
+    /// cap), and where [`Cone::inside`] holds along it; `None` when the line misses. The side roots and cap `t`s are the values
     /// [`Cone::probe`] starts from (the same expressions: with equal radii its slope terms are
     /// zeros), so [`Cone::refine_part`] turns them into the `t`s the probe would return.
     #[inline(always)]
-    pub fn line_span(&self, ray: &Ray) -> Option<(f64, u32, f64, u32)> {
+    pub fn line_span(&self, ray: &Ray) -> Option<CylinderSpan> {
         let w0 = ray.origin - self.base;
         let s0 = w0.dot(self.axis);
         let sd = ray.dir.dot(self.axis);
@@ -229,6 +229,15 @@ impl Cone {
         } else {
             return None;
         };
+        // `inside`'s axial tolerance: the solid shrinks by 1e-10 of its height at each cap,
+        // along the ray 1e-10 of the span between the caps' planes (`h / |sd|`; a ray parallel
+        // to the caps is left to its side roots).
+        let shrink = if sd != 0.0 {
+            INSIDE_SHRINK * (t1 - t0)
+        } else {
+            0.0
+        };
+        let (mut m0, mut m1) = (t0 + shrink, t1 - shrink);
         // Within the side's infinite cylinder.
         let r0v = w0 - self.axis * s0;
         let rdv = ray.dir - self.axis * sd;
@@ -244,6 +253,7 @@ impl Cone {
                 if rb < t1 {
                     (t1, p1) = (rb, 0);
                 }
+                (m0, m1) = (m0.max(ra), m1.min(rb));
             }
             // Along the axis: inside the side everywhere or nowhere.
             None if a == 0.0 && c <= 0.0 => {}
@@ -253,7 +263,14 @@ impl Cone {
         if !(t0 <= t1) {
             return None;
         }
-        Some((t0, p0, t1, p1))
+        Some(CylinderSpan {
+            t0,
+            p0,
+            t1,
+            p1,
+            m0,
+            m1,
+        })
     }
 
     /// The coordinate axis `k` when the cone's axis is exactly that unit vector (for
@@ -269,7 +286,7 @@ impl Cone {
     /// other inputs give no span either way or an unrefined end the caller refines), with the
     /// products by the axis' zero components left out.
     #[inline(always)]
-    pub fn line_span_along<const K: usize>(&self, ray: &Ray) -> Option<(f64, u32, f64, u32)> {
+    pub fn line_span_along<const K: usize>(&self, ray: &Ray) -> Option<CylinderSpan> {
         let w0 = (ray.origin - self.base).to_array();
         let d = ray.dir.to_array();
         let s0 = w0[K];
@@ -287,6 +304,15 @@ impl Cone {
         } else {
             return None;
         };
+        // `inside`'s axial tolerance: the solid shrinks by 1e-10 of its height at each cap,
+        // along the ray 1e-10 of the span between the caps' planes (`h / |sd|`; a ray parallel
+        // to the caps is left to its side roots).
+        let shrink = if sd != 0.0 {
+            INSIDE_SHRINK * (t1 - t0)
+        } else {
+            0.0
+        };
+        let (mut m0, mut m1) = (t0 + shrink, t1 - shrink);
         // The two other components, in the order the dot products add them.
         let (u, v) = match K {
             0 => (1, 2),
@@ -305,6 +331,7 @@ impl Cone {
                 if rb < t1 {
                     (t1, p1) = (rb, 0);
                 }
+                (m0, m1) = (m0.max(ra), m1.min(rb));
             }
             None if a == 0.0 && c <= 0.0 => {}
             None => return None,
@@ -312,7 +339,14 @@ impl Cone {
         if !(t0 <= t1) {
             return None;
         }
-        Some((t0, p0, t1, p1))
+        Some(CylinderSpan {
+            t0,
+            p0,
+            t1,
+            p1,
+            m0,
+            m1,
+        })
     }
 
     /// The `t` [`Cone::probe`] returns for a candidate of [`Cone::line_span`] at unrefined `t`
@@ -428,6 +462,25 @@ impl Cone {
         let e1 = disc_extent(self.cap_radius.abs());
         Aabb::new(self.base - e0, self.base + e0).union(Aabb::new(cap - e1, cap + e1))
     }
+}
+
+/// How much [`Cone::inside`] shrinks a capped cone along its axis at each cap (relative to the
+/// height).
+const INSIDE_SHRINK: f64 = 1e-10;
+
+/// Where a ray's line crosses a capped cylinder ([`Cone::line_span`]): the unrefined entry `t0`
+/// and exit `t1` on parts `p0` and `p1` (0 side, 1 base cap, 2 top cap), and the part
+/// `[m0, m1]` where [`Cone::inside`] holds, which its axial tolerance keeps about 1e-10 of the
+/// height inside the caps (the side's tolerance, 1e-10 of the radius squared, is left out:
+/// it only decides rays that graze the side). `m0 > m1` when the inside part is empty.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CylinderSpan {
+    pub t0: f64,
+    pub p0: u32,
+    pub t1: f64,
+    pub p1: u32,
+    pub m0: f64,
+    pub m1: f64,
 }
 
 /// A ray in a cone's frame: offsets along and across the axis.
