@@ -210,6 +210,10 @@ fn sphere_leaf(
     })
 }
 
+/// A group member's primitive, whether its own solid is wanted inside, its hidden ray kinds
+/// and its conditions as one list of literals (see [`MemberLiterals`]).
+type MemberConditions = (u32, bool, u8, Option<Vec<(PlacedShape, bool)>>);
+
 /// Whether `lower` bakes the shape of a leaf with this transform into render space (no placement).
 fn bakes(shape: &desc::Shape, m: &DAffine3) -> bool {
     match shape {
@@ -432,7 +436,7 @@ impl Lowerer<'_> {
         });
         let mut members = Vec::new();
         // Each member's conditions as one list of literals, for the group's interval plan.
-        let mut literals: Vec<(u32, bool, u8, Option<Vec<(PlacedShape, bool)>>)> = Vec::new();
+        let mut literals: Vec<MemberConditions> = Vec::new();
         for i in first..self.geo.prims.len() {
             let p = &self.geo.prims[i];
             // Padded far beyond the rounding of a hit point (the BVH's f32 boxes, which culled

@@ -259,8 +259,7 @@ impl Cone {
             None if a == 0.0 && c <= 0.0 => {}
             None => return None,
         }
-        // (`!(t0 <= t1)` also drops NaNs.)
-        if !(t0 <= t1) {
+        if t0.is_nan() || t1.is_nan() || t0 > t1 {
             return None;
         }
         Some(CylinderSpan {
@@ -336,7 +335,7 @@ impl Cone {
             None if a == 0.0 && c <= 0.0 => {}
             None => return None,
         }
-        if !(t0 <= t1) {
+        if t0.is_nan() || t1.is_nan() || t0 > t1 {
             return None;
         }
         Some(CylinderSpan {
