@@ -12,6 +12,8 @@ use super::materials::Materials;
 use crate::accel;
 use crate::desc::{self, CsgOp, SceneDesc, Transform};
 use crate::render::csg::DIRECT_MAX;
+use crate::render::csg::IntervalPlan;
+use crate::render::csg::intervals::MemberLiterals;
 use crate::render::flat::{Flat, InsideTest, SphereLeaf};
 use crate::render::ray::Aabb;
 use crate::render::scene::{
@@ -202,6 +204,10 @@ fn sphere_leaf(
     }
     Some(SphereLeaf::new(sphere.prepared(), spheres, others))
 }
+
+/// A group member's primitive, whether its own solid is wanted inside, its hidden ray kinds
+/// and its conditions as one list of literals (see [`MemberLiterals`]).
+type MemberConditions = (u32, bool, u8, Option<Vec<(PlacedShape, bool)>>);
 
 /// Whether `lower` bakes the shape of a leaf with this transform into render space (no placement).
 fn bakes(shape: &desc::Shape, m: &DAffine3) -> bool {
@@ -424,6 +430,8 @@ impl Lowerer<'_> {
             object_from_render: t.inverse,
         });
         let mut members = Vec::new();
+        // Each member's conditions as one list of literals, for the group's interval plan.
+        let mut literals: Vec<MemberConditions> = Vec::new();
         for i in first..self.geo.prims.len() {
             let p = &self.geo.prims[i];
             // Padded far beyond the rounding of a hit point (the BVH's f32 boxes, which culled
@@ -444,6 +452,12 @@ impl Lowerer<'_> {
                     .all(|&(s, want)| self.flatten(s, want, &mut out))
                     .then_some(out)
             });
+            literals.push((
+                i as u32,
+                !p.flags.inverted,
+                crate::render::flat::hidden_mask(p),
+                flat.clone(),
+            ));
             let flat = flat.map(|list| {
                 let mut tests: Vec<(InsideTest, bool)> = list
                     .iter()
@@ -479,10 +493,25 @@ impl Lowerer<'_> {
                 m.bounds = None;
             }
         }
+        let plan = {
+            let described: Vec<MemberLiterals> = members
+                .iter()
+                .zip(&literals)
+                .map(|(m, (prim, want, hidden, conditions))| MemberLiterals {
+                    prim: *prim,
+                    shape: &m.shape,
+                    want: *want,
+                    hidden: *hidden,
+                    conditions: conditions.as_deref(),
+                })
+                .collect();
+            IntervalPlan::new(&described)
+        };
         self.geo.groups.push(CsgGroup {
             placement,
             members,
             bounds,
+            plan,
         });
     }
 

@@ -6,6 +6,10 @@ use super::ray::{Aabb, Ray};
 use super::scene::{CsgGroup, Geometry, GroupMember, Primitive, Solid};
 use super::shapes::{PlacedShape, Probe, Shape, ShapeHit};
 
+pub mod intervals;
+
+pub use intervals::IntervalPlan;
+
 /// Which surfaces a ray can see.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RayKind {
@@ -131,6 +135,17 @@ impl Nearest {
             }
         };
         let inv_dir = ray.dir.recip();
+        // A plan's own intervals reject what the group's box would (it bounds them).
+        if let Some(plan) = &g.plan
+            && !crate::stats::enabled()
+        {
+            let Some((prim, h)) = plan.closest(ray, inv_dir, tmin, self.limit, kind) else {
+                return false;
+            };
+            self.limit = h.t;
+            self.best = Some((prim, h));
+            return true;
+        }
         if !meets(&g.bounds, ray, inv_dir, tmin, self.limit) {
             return false;
         }
@@ -434,6 +449,11 @@ impl Geometry {
             }
         };
         let inv_dir = ray.dir.recip();
+        if let Some(plan) = &g.plan
+            && !crate::stats::enabled()
+        {
+            return plan.occludes(ray, inv_dir, tmin, tmax);
+        }
         if !meets(&g.bounds, ray, inv_dir, tmin, tmax) {
             return false;
         }
