@@ -94,9 +94,10 @@ pub fn hidden_mask(p: &Primitive) -> u8 {
         | (u8::from(p.flags.no_shadow) << 2)
 }
 
-/// The bit of `kind` in a [`hidden_mask`] (none for rays that see everything).
+/// The bit of `kind` in a [`hidden_mask`] (none for rays that see everything); CSG interval
+/// plans use the same bits.
 #[inline(always)]
-fn kind_bit(kind: RayKind) -> u8 {
+pub(crate) fn kind_bit(kind: RayKind) -> u8 {
     match kind {
         RayKind::Primary => 1,
         RayKind::Reflection => 2,

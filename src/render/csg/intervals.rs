@@ -26,6 +26,7 @@ use crate::render::shapes::{
 };
 
 use super::RayKind;
+use crate::render::flat::kind_bit;
 
 /// The most literals a plan holds (the per-ray intervals live on the stack).
 pub const MAX_LITERALS: usize = 8;
@@ -458,15 +459,4 @@ struct Window {
     hi: f64,
     lo_at: usize,
     hi_at: usize,
-}
-
-/// The bit of `kind` in [`Literal::hidden`] (none for rays that see everything).
-#[inline(always)]
-fn kind_bit(kind: RayKind) -> u8 {
-    match kind {
-        RayKind::Primary => 1,
-        RayKind::Reflection => 2,
-        RayKind::Any => 0,
-        RayKind::Shadow => 4,
-    }
 }

@@ -95,7 +95,7 @@ impl BoxShape {
         };
         let (o, d) = (ray.origin, ray.dir);
         if d.x == 0.0 || d.y == 0.0 || d.z == 0.0 {
-            return self.span_inv_axial(ray, inv_dir).unwrap_or(MISS);
+            return self.span_inv_axial(ray).unwrap_or(MISS);
         }
         // Without zero components, `span`'s loop without its branches: each axis's near and
         // far plane by the direction's sign, the first axis of the largest near (smallest far)
@@ -129,7 +129,7 @@ impl BoxShape {
         }
         // (`span` starts from ±∞: a NaN plane `t` never wins there.)
         if t0.is_nan() || t1.is_nan() {
-            return self.span_inv_axial(ray, inv_dir).unwrap_or(MISS);
+            return self.span_inv_axial(ray).unwrap_or(MISS);
         }
         if t0 > t1 {
             return MISS;
@@ -143,40 +143,11 @@ impl BoxShape {
     }
 
     /// [`BoxShape::span_or_empty`] for directions with a zero component or a NaN plane `t`:
-    /// `span`'s loop.
+    /// `span` itself, kept out of line (its `1 / d` is the same bits as `inv_dir`'s component,
+    /// so nothing changes but a division per axis on this rare path).
     #[inline(never)]
-    fn span_inv_axial(&self, ray: &Ray, inv_dir: DVec3) -> Option<BoxSpan> {
-        let mut t0 = f64::NEG_INFINITY;
-        let mut t1 = f64::INFINITY;
-        let (mut f0, mut f1) = (0u32, 0u32);
-        for a in 0..3 {
-            let d = ray.dir[a];
-            let o = ray.origin[a];
-            if d == 0.0 {
-                if o < self.min[a] || o > self.max[a] {
-                    return None;
-                }
-                continue;
-            }
-            let inv = inv_dir[a];
-            let (near, far, up) = if d > 0.0 {
-                ((self.min[a] - o) * inv, (self.max[a] - o) * inv, 0)
-            } else {
-                ((self.max[a] - o) * inv, (self.min[a] - o) * inv, 1)
-            };
-            if near > t0 {
-                t0 = near;
-                f0 = 2 * a as u32 + up;
-            }
-            if far < t1 {
-                t1 = far;
-                f1 = 2 * a as u32 + 1 - up;
-            }
-        }
-        if t0 > t1 {
-            return None;
-        }
-        Some(BoxSpan { t0, f0, t1, f1 })
+    fn span_inv_axial(&self, ray: &Ray) -> Option<BoxSpan> {
+        self.span(ray)
     }
 
     /// The refined `t` of a hit at unrefined `t` on `face` (what [`BoxShape::pick`] returns

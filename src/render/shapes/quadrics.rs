@@ -215,8 +215,23 @@ impl Cone {
         let w0 = ray.origin - self.base;
         let s0 = w0.dot(self.axis);
         let sd = ray.dir.dot(self.axis);
-        // Between the caps' planes.
-        let (mut t0, mut p0, mut t1, mut p1) = if sd != 0.0 {
+        let caps = self.caps_span(s0, sd)?;
+        // Within the side's infinite cylinder.
+        let r0v = w0 - self.axis * s0;
+        let rdv = ray.dir - self.axis * sd;
+        let r = self.base_radius;
+        let a = rdv.length_squared();
+        let b = 2.0 * rdv.dot(r0v);
+        let c = r0v.length_squared() - r * r;
+        Self::with_side(caps, a, b, c)
+    }
+
+    /// Where the ray's line lies between the caps' planes (`s0`, `sd`: the origin's and the
+    /// direction's components along the axis from the base), with the parts (1 base cap, 2 top
+    /// cap) and the band where [`Cone::inside`]'s axial test holds; `None` when it never does.
+    #[inline(always)]
+    fn caps_span(&self, s0: f64, sd: f64) -> Option<CylinderSpan> {
+        let (t0, p0, t1, p1) = if sd != 0.0 {
             let ta = (0.0 - s0) / sd;
             let tb = (self.height - s0) / sd;
             if ta <= tb {
@@ -237,14 +252,29 @@ impl Cone {
         } else {
             0.0
         };
-        let (mut m0, mut m1) = (t0 + shrink, t1 - shrink);
-        // Within the side's infinite cylinder.
-        let r0v = w0 - self.axis * s0;
-        let rdv = ray.dir - self.axis * sd;
-        let r = self.base_radius;
-        let a = rdv.length_squared();
-        let b = 2.0 * rdv.dot(r0v);
-        let c = r0v.length_squared() - r * r;
+        Some(CylinderSpan {
+            t0,
+            p0,
+            t1,
+            p1,
+            m0: t0 + shrink,
+            m1: t1 - shrink,
+        })
+    }
+
+    /// The span between the caps' planes (`caps`) cut by the side's infinite cylinder, whose
+    /// line equation is `a t² + b t + c = 0`: shared by [`Cone::line_span`] and
+    /// [`Cone::line_span_along`].
+    #[inline(always)]
+    fn with_side(caps: CylinderSpan, a: f64, b: f64, c: f64) -> Option<CylinderSpan> {
+        let CylinderSpan {
+            mut t0,
+            mut p0,
+            mut t1,
+            mut p1,
+            mut m0,
+            mut m1,
+        } = caps;
         match poly::quadratic(a, b, c) {
             Some((ra, rb)) => {
                 if ra > t0 {
@@ -290,28 +320,7 @@ impl Cone {
         let d = ray.dir.to_array();
         let s0 = w0[K];
         let sd = d[K];
-        let (mut t0, mut p0, mut t1, mut p1) = if sd != 0.0 {
-            let ta = (0.0 - s0) / sd;
-            let tb = (self.height - s0) / sd;
-            if ta <= tb {
-                (ta, 1, tb, 2)
-            } else {
-                (tb, 2, ta, 1)
-            }
-        } else if s0 >= 0.0 && s0 <= self.height {
-            (f64::NEG_INFINITY, 1, f64::INFINITY, 2)
-        } else {
-            return None;
-        };
-        // `inside`'s axial tolerance: the solid shrinks by 1e-10 of its height at each cap,
-        // along the ray 1e-10 of the span between the caps' planes (`h / |sd|`; a ray parallel
-        // to the caps is left to its side roots).
-        let shrink = if sd != 0.0 {
-            INSIDE_SHRINK * (t1 - t0)
-        } else {
-            0.0
-        };
-        let (mut m0, mut m1) = (t0 + shrink, t1 - shrink);
+        let caps = self.caps_span(s0, sd)?;
         // The two other components, in the order the dot products add them.
         let (u, v) = match K {
             0 => (1, 2),
@@ -322,30 +331,7 @@ impl Cone {
         let a = d[u] * d[u] + d[v] * d[v];
         let b = 2.0 * (d[u] * w0[u] + d[v] * w0[v]);
         let c = (w0[u] * w0[u] + w0[v] * w0[v]) - r * r;
-        match poly::quadratic(a, b, c) {
-            Some((ra, rb)) => {
-                if ra > t0 {
-                    (t0, p0) = (ra, 0);
-                }
-                if rb < t1 {
-                    (t1, p1) = (rb, 0);
-                }
-                (m0, m1) = (m0.max(ra), m1.min(rb));
-            }
-            None if a == 0.0 && c <= 0.0 => {}
-            None => return None,
-        }
-        if t0.is_nan() || t1.is_nan() || t0 > t1 {
-            return None;
-        }
-        Some(CylinderSpan {
-            t0,
-            p0,
-            t1,
-            p1,
-            m0,
-            m1,
-        })
+        Self::with_side(caps, a, b, c)
     }
 
     /// The `t` [`Cone::probe`] returns for a candidate of [`Cone::line_span`] at unrefined `t`
