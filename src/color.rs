@@ -78,6 +78,14 @@ impl Color {
         glam::DVec3::new(self.r, self.g, self.b)
     }
 
+    /// What a shadow ray's light is multiplied by where it crosses a surface of this colour
+    /// (`rgb * filter + transmit`): one expression for the filtered-shadow walk and the
+    /// constant filters lowering records for it, so both give the same bits.
+    #[inline]
+    pub fn shadow_filter(self) -> glam::DVec3 {
+        self.rgb_vec() * self.f + glam::DVec3::splat(self.t)
+    }
+
     /// POV-Ray's own luminance (`0.297 r + 0.589 g + 0.114 b`), used wherever it reduces a colour to one number.
     pub fn gray(self) -> f64 {
         gray(self.rgb_vec())

@@ -76,7 +76,7 @@ fn constant_filter(p: &Primitive, textures: &[Texture]) -> Option<DVec3> {
     let Pigment::Solid(c) = pl.pigment else {
         return None;
     };
-    let k = c.rgb_vec() * c.f + DVec3::splat(c.t);
+    let k = c.shadow_filter();
     k.is_finite().then_some(k)
 }
 

@@ -821,13 +821,13 @@ impl<'a> Tracer<'a> {
                 if let [Layer::Plain(pl)] = self.scene.textures[tex as usize].layers.as_slice() {
                     // One plain layer (most textures) without the layer list.
                     let c = pl.pigment.eval_uv(tq, uv);
-                    filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+                    filter *= c.shadow_filter();
                 } else {
                     layers.clear();
                     self.collect_layers(tex, tq, &mut layers);
                     for (layer, tq) in &layers {
                         let c = layer.pigment.eval_uv(*tq, uv);
-                        filter *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+                        filter *= c.shadow_filter();
                     }
                 }
             }
@@ -874,7 +874,7 @@ impl<'a> Tracer<'a> {
             for pig in &layer.pigments {
                 let c = pig.eval(d);
                 col += c.rgb_vec() * (1.0 - c.f - c.t) * fil * layer.emission;
-                fil *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+                fil *= c.shadow_filter();
             }
         }
         let bg = sky.background;

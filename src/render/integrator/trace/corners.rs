@@ -125,7 +125,7 @@ impl<'a> Tracer<'a> {
             let mut f = DVec3::ONE;
             for (layer, tq) in layers.iter() {
                 let c = layer.pigment.eval_uv(*tq, uv);
-                f *= c.rgb_vec() * c.f + DVec3::splat(c.t);
+                f *= c.shadow_filter();
             }
             sum += f * w;
             total += w;
