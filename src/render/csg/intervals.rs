@@ -88,10 +88,10 @@ impl Convex {
                 },
                 _ => EMPTY,
             },
-            Convex::Cylinder(c) => cylinder_span(c.line_span(ray)),
-            Convex::AxisCylinder(c, 0) => cylinder_span(c.line_span_along::<0>(ray)),
-            Convex::AxisCylinder(c, 1) => cylinder_span(c.line_span_along::<1>(ray)),
-            Convex::AxisCylinder(c, _) => cylinder_span(c.line_span_along::<2>(ray)),
+            Convex::Cylinder(c) => c.line_span(ray).unwrap_or(EMPTY),
+            Convex::AxisCylinder(c, 0) => c.line_span_along::<0>(ray).unwrap_or(EMPTY),
+            Convex::AxisCylinder(c, 1) => c.line_span_along::<1>(ray).unwrap_or(EMPTY),
+            Convex::AxisCylinder(c, _) => c.line_span_along::<2>(ray).unwrap_or(EMPTY),
         }
     }
 
@@ -105,22 +105,6 @@ impl Convex {
                 c.refine_part(ray, t, part, tmin, tmax)
             }
         }
-    }
-}
-
-/// A cylinder's [`Span`] from [`Cone::line_span`]'s answer.
-#[inline(always)]
-fn cylinder_span(s: Option<CylinderSpan>) -> Span {
-    match s {
-        Some(s) => Span {
-            t0: s.t0,
-            t1: s.t1,
-            m0: s.m0,
-            m1: s.m1,
-            p0: s.p0,
-            p1: s.p1,
-        },
-        None => EMPTY,
     }
 }
 
@@ -141,16 +125,9 @@ pub const NO_PRIM: u32 = u32::MAX;
 
 /// An unrefined interval `[t0, t1]` along the ray between the solid's surface crossings, the
 /// parts of its two ends, and the interval `[m0, m1]` where the solid's inside test holds (the
-/// same but for a cylinder, whose test has a tolerance at its caps).
-#[derive(Clone, Copy)]
-struct Span {
-    t0: f64,
-    t1: f64,
-    m0: f64,
-    m1: f64,
-    p0: u32,
-    p1: u32,
-}
+/// same but for a cylinder, whose test has a tolerance at its caps): the cylinder's own
+/// [`CylinderSpan`], which boxes and spheres fill with `m` equal to `t`.
+type Span = CylinderSpan;
 
 /// The interval of a line that misses: no `t` lies in it.
 const EMPTY: Span = Span {
