@@ -14,7 +14,7 @@ use super::csg::{DIRECT_MAX, meets};
 use super::flat::pad;
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
-use super::shapes::{PreparedSphere, Shape, plane_probe_unit, plane_unit};
+use super::shapes::{PlacedShape, PreparedSphere, Shape, Sphere, plane_probe_unit, plane_unit};
 use super::texture::{Layer, Pigment, Texture};
 use glam::DVec3;
 
@@ -36,6 +36,142 @@ pub struct ShadowCasters {
     /// The same objects leaf by leaf for the filtered-shadow walk, in scene order: primitive,
     /// its group and place there (leaves of CSG groups), box around its hits.
     pub leaves: Vec<CasterLeaf>,
+    /// The same leaves as spheres and planes for the one-pass filtered-shadow walk, when every
+    /// leaf is one (see [`ConstantCasters`]).
+    pub constant: Option<ConstantCasters>,
+}
+
+/// The most leaves [`ConstantCasters`] takes (the walk's candidate limit, so that the walk it
+/// stands for keeps a candidate per leaf).
+pub const CONSTANT_MAX: usize = 6;
+
+/// A scene's shadow casters when every leaf is a sphere (plain, or a leaf of a CSG group in
+/// render space whose conditions its points always meet) or a plain plane: what the
+/// filtered-shadow walk needs of them, without candidate structs, shape dispatch or boxes.
+///
+/// A shadow segment is then decided in one pass (`integrator::trace::constant_shadow`): a
+/// leaf whose filter is zero and that has a hit on the segment blocks it; a leaf without a
+/// constant filter that has a hit sends the segment to the general walk; the others' crossings
+/// are walked as the general walk walks them (the same roots, refinements, error bounds and
+/// steps), so the filter has the same bits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConstantCasters {
+    /// Leaves whose filter is zero.
+    pub opaque: Vec<ConstantLeaf>,
+    /// Leaves without a constant filter (a textured sphere or plane), and planes.
+    pub other: Vec<ConstantLeaf>,
+    /// Spheres with a constant non-zero filter, in scene order (the walk's tie-break).
+    pub filtered: Vec<FilteredSphere>,
+}
+
+/// A sphere or plane leaf as its probe tests it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ConstantLeaf {
+    Sphere(PreparedSphere),
+    Plane {
+        normal: DVec3,
+        distance: f64,
+        unit: Option<(DVec3, f64)>,
+    },
+}
+
+impl ConstantLeaf {
+    /// Whether the leaf has a hit in `(tmin, tmax)` (`a`: `ray.dir.length_squared()`): its
+    /// probe's unrefined root is in the interval (the refinement never takes it out).
+    #[inline(always)]
+    pub fn has_hit(&self, ray: &Ray, a: f64, tmin: f64, tmax: f64) -> bool {
+        match self {
+            ConstantLeaf::Sphere(s) => s
+                .roots(ray, a)
+                .is_some_and(|r| r.first_in(tmin, tmax).is_some()),
+            ConstantLeaf::Plane {
+                normal,
+                distance,
+                unit,
+            } => plane_probe_unit(ray, tmin, tmax, *normal, *distance, *unit).is_some(),
+        }
+    }
+}
+
+/// A sphere leaf with a constant, non-zero shadow filter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FilteredSphere {
+    /// The sphere its probe solves (the leaf's, in render space).
+    pub probe: PreparedSphere,
+    /// The primitive's sphere, whose error bound the walk steps past a crossing by.
+    pub sphere: Sphere,
+    pub filter: DVec3,
+    /// An earlier entry of [`ConstantCasters::filtered`] whose sphere holds this one (see
+    /// [`CasterLeaf::within`]): a ray whose line misses that one misses this one.
+    pub within: Option<u8>,
+}
+
+impl ConstantCasters {
+    /// The list for `casters` (whose filters are set), if every leaf is a sphere or plane.
+    fn new(geo: &Geometry, casters: &ShadowCasters) -> Option<ConstantCasters> {
+        if !casters.direct || casters.all_leaves > CONSTANT_MAX {
+            return None;
+        }
+        let mut out = ConstantCasters {
+            opaque: Vec::new(),
+            other: Vec::new(),
+            filtered: Vec::new(),
+        };
+        // Index into `filtered` of each leaf that went there.
+        let mut place: Vec<Option<u8>> = Vec::with_capacity(casters.leaves.len());
+        for leaf in &casters.leaves {
+            let prim_sphere = match &geo.prims[leaf.prim as usize].shape {
+                PlacedShape {
+                    placement: None,
+                    shape: Shape::Sphere(s),
+                } => Some(*s),
+                _ => None,
+            };
+            let shape = match (&leaf.plain, leaf.member) {
+                (Some(PlainLeaf::Sphere(s)), _) => ConstantLeaf::Sphere(*s),
+                (
+                    Some(PlainLeaf::Plane {
+                        normal,
+                        distance,
+                        unit,
+                    }),
+                    _,
+                ) => ConstantLeaf::Plane {
+                    normal: *normal,
+                    distance: *distance,
+                    unit: *unit,
+                },
+                (None, Some((g, m))) => {
+                    let group = &geo.groups[g as usize];
+                    let sl = group.members[m as usize].sphere.as_ref()?;
+                    if group.placement.is_some() || !sl.spheres.is_empty() || !sl.others.is_empty()
+                    {
+                        return None;
+                    }
+                    ConstantLeaf::Sphere(sl.sphere)
+                }
+                (None, None) => return None,
+            };
+            let mut slot = None;
+            match (shape, leaf.filter) {
+                _ if leaf.opaque => out.opaque.push(shape),
+                (ConstantLeaf::Sphere(probe), Some(filter)) => {
+                    slot = u8::try_from(out.filtered.len()).ok();
+                    out.filtered.push(FilteredSphere {
+                        probe,
+                        sphere: prim_sphere?,
+                        filter,
+                        within: leaf
+                            .within
+                            .and_then(|j| place.get(j as usize).copied().flatten()),
+                    });
+                }
+                _ => out.other.push(shape),
+            }
+            place.push(slot);
+        }
+        Some(out)
+    }
 }
 
 /// How many leaves at the end of `leaves` belong to group `g`.
@@ -237,6 +373,13 @@ impl ShadowCasters {
             leaf.filter = constant_filter(p, textures);
             leaf.opaque = leaf.filter == Some(DVec3::ZERO);
         }
+        self.constant = ConstantCasters::new(geo, self);
+    }
+
+    /// The one-pass list, when it stands for `geo`'s shadow casters.
+    #[inline]
+    pub fn constant_for(&self, geo: &Geometry) -> Option<&ConstantCasters> {
+        self.constant.as_ref().filter(|_| self.applies_to(geo))
     }
 
     /// Whether this list stands for `geo`'s shadow casters.

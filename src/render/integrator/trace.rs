@@ -16,6 +16,7 @@ use crate::render::shapes::Shape;
 use crate::render::texture::{Layer, PlainLayer, entry_search};
 use crate::stats;
 
+mod constant_shadow;
 mod corners;
 mod dispersion;
 mod one_layer;
@@ -772,6 +773,20 @@ impl<'a> Tracer<'a> {
             };
             return if blocked { DVec3::ZERO } else { DVec3::ONE };
         }
+        // Leaves with a constant filter need no texture look-up where nothing else (interior
+        // fade, corner textures) depends on the side or the point: the product below, same bits.
+        let constant = !self.scene.features.interior_fade && !self.scene.features.corner_textures;
+        // Spheres and planes only: the same walk in one pass (trace/constant_shadow.rs).
+        if constant
+            && !stats::enabled()
+            && let Some(f) = self
+                .scene
+                .shadow_casters
+                .constant_for(geo)
+                .and_then(|c| c.segment_filter(&ray, tmin, tmax))
+        {
+            return f;
+        }
         let mut filter = DVec3::ONE;
         let mut t0 = tmin;
         let mut entered: SmallVec<[(u32, f64); 8]> = SmallVec::new();
@@ -781,9 +796,6 @@ impl<'a> Tracer<'a> {
             // An opaque leaf blocks the segment (see `ShadowHits::start`).
             return DVec3::ZERO;
         }
-        // Leaves with a constant filter need no texture look-up where nothing else (interior
-        // fade, corner textures) depends on the side or the point: the product below, same bits.
-        let constant = !self.scene.features.interior_fade && !self.scene.features.corner_textures;
         for _ in 0..MAX_SHADOW_SURFACES {
             let next = if constant {
                 hits.next_crossing(&ray, t0, tmax)
