@@ -467,6 +467,13 @@ impl Geometry {
 
     /// The nearest hit of any primitive visible to `kind` in `(tmin, tmax)`.
     pub fn closest(&self, ray: &Ray, tmin: f64, tmax: f64, kind: RayKind) -> Option<Hit> {
+        // Spheres, planes and shells only: a query without the generic state (flat.rs).
+        if let Some(flat) = &self.flat
+            && flat.prepared_only
+            && !crate::stats::enabled()
+        {
+            return self.closest_prepared(flat, ray, tmin, tmax, kind);
+        }
         let mut n = Nearest::new(tmax);
         if let Some(flat) = &self.flat
             && !crate::stats::enabled()

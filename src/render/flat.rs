@@ -10,9 +10,12 @@
 
 use glam::DVec3;
 
+use super::csg::Hit;
 use super::csg::{MAX_SKIPS, Nearest, RayKind, meets};
+use super::flat_quad::{QuadRoots, SphereQuad};
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
+use super::shapes::ShapeHit;
 use super::shapes::{
     BoxShape, PlacedShape, PreparedCone, PreparedSphere, Probe, Shape, SphereRoots, plane_occludes,
     plane_probe_unit, plane_unit,
@@ -22,6 +25,12 @@ use super::shapes::{
 #[derive(Debug, Clone, PartialEq)]
 pub struct Flat {
     pub items: Vec<FlatItem>,
+    /// The spheres of the [`FlatItem::Sphere`] and [`FlatItem::Shell`] entries, in list order
+    /// (a shell's two), when there are two to four: their roots come from one pass over the
+    /// lanes (see [`SphereQuad`]).
+    pub quad: Option<SphereQuad>,
+    /// Whether every entry is a sphere, plane or shell (see [`Geometry::closest_prepared`]).
+    pub prepared_only: bool,
 }
 
 /// One entry of [`Flat`].
@@ -153,7 +162,23 @@ impl Flat {
                 .zip(boxes)
                 .map(|(&i, b)| entry(i, Some(*b))),
         );
-        Flat { items }
+        let spheres: Vec<PreparedSphere> = items
+            .iter()
+            .flat_map(|item| match item {
+                FlatItem::Sphere { sphere, .. } => vec![*sphere],
+                FlatItem::Shell { spheres, .. } => spheres.to_vec(),
+                _ => Vec::new(),
+            })
+            .collect();
+        let quad = (spheres.len() >= 2)
+            .then(|| SphereQuad::new(&spheres))
+            .flatten();
+        let prepared_only = items.iter().all(|i| !matches!(i, FlatItem::Item { .. }));
+        Flat {
+            items,
+            quad,
+            prepared_only,
+        }
     }
 }
 
@@ -176,69 +201,16 @@ impl Geometry {
         tmin: f64,
         kind: RayKind,
     ) {
-        let a = ray.dir.length_squared();
-        let bit = kind_bit(kind);
+        let mut q = FlatQuery::new(flat, ray, tmin, kind);
         let mut inv_dir = None;
         for item in &flat.items {
+            if q.offer(item, &mut n.limit, &mut n.best) {
+                continue;
+            }
             match item {
-                FlatItem::Sphere {
-                    sphere,
-                    prim,
-                    hidden,
-                } => {
-                    if hidden & bit != 0 {
-                        continue;
-                    }
-                    if let Some(t) = sphere.probe(ray, a, tmin, n.limit) {
-                        n.limit = t;
-                        n.best = Some((*prim, Probe::at(t)));
-                    }
-                }
-                FlatItem::Plane {
-                    normal,
-                    distance,
-                    unit,
-                    prim,
-                    hidden,
-                } => {
-                    if hidden & bit != 0 {
-                        continue;
-                    }
-                    if let Some(t) = plane_probe_unit(ray, tmin, n.limit, *normal, *distance, *unit)
-                    {
-                        n.limit = t;
-                        n.best = Some((*prim, Probe::at(t)));
-                    }
-                }
-                FlatItem::Shell {
-                    spheres,
-                    prims,
-                    hidden,
-                    item,
-                } => {
-                    if crate::stats::enabled() {
-                        // The generic test counts the leaves' tests.
-                        n.offer_item(self, *item, ray, tmin, kind);
-                        continue;
-                    }
-                    // The leaves in order, each probed below the nearest hit so far (what the
-                    // group's walk does); the second's line misses where the first's does.
-                    let Some(roots) = spheres[0].roots(ray, a) else {
-                        continue;
-                    };
-                    if hidden[0] & bit == 0
-                        && let Some(t) = roots.first_in(tmin, n.limit)
-                    {
-                        let t = spheres[0].refined(ray, t, tmin, n.limit);
-                        n.limit = t;
-                        n.best = Some((prims[0], Probe::at(t)));
-                    }
-                    if hidden[1] & bit == 0
-                        && let Some(t) = spheres[1].probe(ray, a, tmin, n.limit)
-                    {
-                        n.limit = t;
-                        n.best = Some((prims[1], Probe::at(t)));
-                    }
+                FlatItem::Shell { item, .. } => {
+                    // The generic test counts the leaves' tests.
+                    n.offer_item(self, *item, ray, tmin, kind);
                 }
                 FlatItem::Item { item, bounds } => {
                     if bounds.is_some() {
@@ -249,7 +221,153 @@ impl Geometry {
                     }
                     n.offer_item(self, *item, ray, tmin, kind);
                 }
+                _ => {}
             }
+        }
+    }
+
+    /// [`Geometry::closest`] over a list of spheres, planes and shells only
+    /// ([`Flat::prepared_only`]): the same hit, without the generic query's state (the full hit
+    /// of entries that make one, the box test's inverse direction), which cost about 60
+    /// instructions a query to set up.
+    #[inline(never)]
+    pub(super) fn closest_prepared(
+        &self,
+        flat: &Flat,
+        ray: &Ray,
+        tmin: f64,
+        tmax: f64,
+        kind: RayKind,
+    ) -> Option<Hit> {
+        let mut q = FlatQuery::new(flat, ray, tmin, kind);
+        let (mut limit, mut best) = (tmax, None);
+        for item in &flat.items {
+            q.offer(item, &mut limit, &mut best);
+        }
+        let (prim, probe) = best?;
+        Some(Hit {
+            prim,
+            shape: self.prim_finish(prim, ray, probe, &ShapeHit::default()),
+        })
+    }
+}
+
+/// One closest-hit query's walk over a [`Flat`] list: what its prepared entries need of the ray.
+struct FlatQuery<'r> {
+    ray: &'r Ray,
+    a: f64,
+    bit: u8,
+    tmin: f64,
+    /// The spheres' roots for the whole list at once (they do not depend on the interval),
+    /// taken lane by lane in list order.
+    quad: Option<QuadRoots>,
+    lane: usize,
+}
+
+impl<'r> FlatQuery<'r> {
+    #[inline(always)]
+    fn new(flat: &Flat, ray: &'r Ray, tmin: f64, kind: RayKind) -> FlatQuery<'r> {
+        let a = ray.dir.length_squared();
+        FlatQuery {
+            ray,
+            a,
+            bit: kind_bit(kind),
+            tmin,
+            quad: flat.quad.as_ref().map(|q| q.roots(ray, a)),
+            lane: 0,
+        }
+    }
+
+    /// Tests a prepared entry (sphere, plane or shell) below `limit`, lowering it and setting
+    /// `best` on a hit; `false` for entries the generic test takes (and shells while
+    /// statistics are counted).
+    #[inline(always)]
+    fn offer(&mut self, item: &FlatItem, limit: &mut f64, best: &mut Option<(u32, Probe)>) -> bool {
+        let (ray, a, bit, tmin) = (self.ray, self.a, self.bit, self.tmin);
+        match item {
+            FlatItem::Sphere {
+                sphere,
+                prim,
+                hidden,
+            } => {
+                let k = self.lane;
+                self.lane += 1;
+                if hidden & bit != 0 {
+                    return true;
+                }
+                let t = match &self.quad {
+                    Some(q) => q
+                        .get(k)
+                        .and_then(|r| r.first_in(tmin, *limit))
+                        .map(|t| sphere.refined(ray, t, tmin, *limit)),
+                    None => sphere.probe(ray, a, tmin, *limit),
+                };
+                if let Some(t) = t {
+                    *limit = t;
+                    *best = Some((*prim, Probe::at(t)));
+                }
+                true
+            }
+            FlatItem::Plane {
+                normal,
+                distance,
+                unit,
+                prim,
+                hidden,
+            } => {
+                if hidden & bit != 0 {
+                    return true;
+                }
+                if let Some(t) = plane_probe_unit(ray, tmin, *limit, *normal, *distance, *unit) {
+                    *limit = t;
+                    *best = Some((*prim, Probe::at(t)));
+                }
+                true
+            }
+            FlatItem::Shell {
+                spheres,
+                prims,
+                hidden,
+                ..
+            } => {
+                let k = self.lane;
+                self.lane += 2;
+                if crate::stats::enabled() {
+                    return false;
+                }
+                // The leaves in order, each probed below the nearest hit so far (what the
+                // group's walk does); the second's line misses where the first's does.
+                let outer = match &self.quad {
+                    Some(q) => q.get(k),
+                    None => spheres[0].roots(ray, a),
+                };
+                let Some(roots) = outer else {
+                    return true;
+                };
+                if hidden[0] & bit == 0
+                    && let Some(t) = roots.first_in(tmin, *limit)
+                {
+                    let t = spheres[0].refined(ray, t, tmin, *limit);
+                    *limit = t;
+                    *best = Some((prims[0], Probe::at(t)));
+                }
+                if hidden[1] & bit != 0 {
+                    return true;
+                }
+                let t = match &self.quad {
+                    Some(q) => q
+                        .get(k + 1)
+                        .and_then(|r| r.first_in(tmin, *limit))
+                        .map(|t| spheres[1].refined(ray, t, tmin, *limit)),
+                    None => spheres[1].probe(ray, a, tmin, *limit),
+                };
+                if let Some(t) = t {
+                    *limit = t;
+                    *best = Some((prims[1], Probe::at(t)));
+                }
+                true
+            }
+            FlatItem::Item { .. } => false,
         }
     }
 }

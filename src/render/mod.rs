@@ -7,6 +7,7 @@ pub mod area_light;
 pub mod camera;
 pub mod csg;
 pub mod flat;
+pub mod flat_quad;
 pub mod focal;
 pub mod image;
 pub mod image_map;

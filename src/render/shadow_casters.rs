@@ -12,6 +12,7 @@
 
 use super::csg::{DIRECT_MAX, meets};
 use super::flat::pad;
+use super::flat_quad::SphereQuad;
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
 use super::shapes::{PlacedShape, PreparedSphere, Shape, Sphere, plane_probe_unit, plane_unit};
@@ -62,6 +63,9 @@ pub struct ConstantCasters {
     pub other: Vec<ConstantLeaf>,
     /// Spheres with a constant non-zero filter, in scene order (the walk's tie-break).
     pub filtered: Vec<FilteredSphere>,
+    /// The spheres of `opaque` then those of `filtered`, in that order, when there are two to
+    /// four: their roots come from one pass over the lanes.
+    pub quad: Option<SphereQuad>,
 }
 
 /// A sphere or plane leaf as its probe tests it.
@@ -116,6 +120,7 @@ impl ConstantCasters {
             opaque: Vec::new(),
             other: Vec::new(),
             filtered: Vec::new(),
+            quad: None,
         };
         // Index into `filtered` of each leaf that went there.
         let mut place: Vec<Option<u8>> = Vec::with_capacity(casters.leaves.len());
@@ -170,6 +175,18 @@ impl ConstantCasters {
             }
             place.push(slot);
         }
+        let spheres: Vec<PreparedSphere> = out
+            .opaque
+            .iter()
+            .filter_map(|l| match l {
+                ConstantLeaf::Sphere(s) => Some(*s),
+                ConstantLeaf::Plane { .. } => None,
+            })
+            .chain(out.filtered.iter().map(|f| f.probe))
+            .collect();
+        out.quad = (spheres.len() >= 2)
+            .then(|| SphereQuad::new(&spheres))
+            .flatten();
         Some(out)
     }
 }

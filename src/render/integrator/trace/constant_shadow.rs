@@ -17,7 +17,7 @@ use glam::DVec3;
 
 use super::{MAX_SHADOW_SURFACES, OFFSET_ERRORS};
 use crate::render::ray::Ray;
-use crate::render::shadow_casters::{CONSTANT_MAX, ConstantCasters, FilteredSphere};
+use crate::render::shadow_casters::{CONSTANT_MAX, ConstantCasters, ConstantLeaf, FilteredSphere};
 use crate::render::shapes::SphereRoots;
 
 /// The probe of a filtering sphere with roots `r` from `t0`: the first root in `(t0, tmax)`,
@@ -36,10 +36,23 @@ impl ConstantCasters {
     #[inline]
     pub(super) fn segment_filter(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<DVec3> {
         let a = ray.dir.length_squared();
+        // Every sphere's roots at once, when they fit in the lanes (the same bits).
+        let quad = self.quad.as_ref().map(|q| q.roots(ray, a));
         // The general walk's start: an opaque leaf with a hit makes the filter zero, whatever
         // else the segment crosses.
-        if self.opaque.iter().any(|l| l.has_hit(ray, a, tmin, tmax)) {
-            return Some(DVec3::ZERO);
+        let mut lane = 0;
+        for l in &self.opaque {
+            let hit = match (l, &quad) {
+                (ConstantLeaf::Sphere(_), Some(q)) => {
+                    lane += 1;
+                    q.get(lane - 1)
+                        .is_some_and(|r| r.first_in(tmin, tmax).is_some())
+                }
+                _ => l.has_hit(ray, a, tmin, tmax),
+            };
+            if hit {
+                return Some(DVec3::ZERO);
+            }
         }
         if self.other.iter().any(|l| l.has_hit(ray, a, tmin, tmax)) {
             return None;
@@ -57,7 +70,11 @@ impl ConstantCasters {
             if f.within.is_some_and(|j| met & (1 << j) == 0) {
                 continue;
             }
-            let Some(r) = f.probe.roots(ray, a) else {
+            let r = match &quad {
+                Some(q) => q.get(lane + k),
+                None => f.probe.roots(ray, a),
+            };
+            let Some(r) = r else {
                 continue;
             };
             met |= 1 << k;
@@ -106,5 +123,154 @@ impl ConstantCasters {
             t0 = t + OFFSET_ERRORS * f.sphere.error(ray, t);
         }
         Some(filter)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec3;
+
+    use super::super::shadow_hits::{ShadowHits, Step};
+    use super::super::{MAX_SHADOW_SURFACES, OFFSET_ERRORS};
+    use crate::lower::LowerOptions;
+    use crate::render::ray::Ray;
+    use crate::render::tests::Gen;
+    use crate::render::{RenderOptions, Scene, render};
+
+    /// Spheres and planes of every kind the one-pass walk takes: an opaque sphere, a glass
+    /// shell, a transparent sphere, a shell with another filter nested in it, a textured plane
+    /// and a textured transparent sphere (both sent to the general walk when crossed).
+    const SCENE: &str = "#version 3.7;
+        global_settings { assumed_gamma 1 max_trace_level 10 }
+        camera { location <0, 1.7, -6.5> look_at <0.3, 1, 0> }
+        light_source { <-8, 12, -10> color rgb 1 }
+        light_source { <1, 6, 3> color rgb 0.5 }
+        plane { y, 0 pigment { checker color rgb <1, 0.2, 0.1> color rgbf <1, 1, 0, 0.5> } }
+        sphere { <1.3, 1.35, 2.4>, 1.1 pigment { color rgb 0.15 } finish { reflection 0.5 } }
+        difference { sphere { 0, 0.9 } sphere { 0, 0.84 } translate <-0.7, 1, 0>
+                     pigment { color rgbf <1, 1, 1, 0.96> } interior { ior 1.5 } }
+        sphere { <0.6, 0.5, -1.2>, 0.45 pigment { color rgbt <0.2, 0.9, 0.3, 0.6> } }
+        sphere { <-2, 2.2, 1>, 0.5 pigment { checker color rgbf <1, 0, 0, 0.5> color rgb 1 } }";
+
+    fn scene() -> Scene {
+        crate::render::tests::from_text(SCENE, &LowerOptions::default())
+    }
+
+    /// The general walk's filter with constant crossings only (`None` where it meets a surface
+    /// whose texture gives the filter): the loop of `Tracer::shadow_filter_uncounted`.
+    fn general(scene: &Scene, ray: &Ray, tmin: f64, tmax: f64) -> Option<DVec3> {
+        let mut hits = ShadowHits::new(&scene.geometry, &scene.shadow_casters);
+        if !hits.start(ray, tmin, tmax) {
+            return Some(DVec3::ZERO);
+        }
+        let (mut filter, mut t0) = (DVec3::ONE, tmin);
+        for _ in 0..MAX_SHADOW_SURFACES {
+            match hits.next_crossing(ray, t0, tmax)? {
+                Step::Surface(_) => return None,
+                Step::Constant {
+                    t,
+                    error,
+                    filter: k,
+                } => {
+                    filter *= k;
+                    if filter == DVec3::ZERO || filter.abs().max_element() < 1e-12 {
+                        return Some(DVec3::ZERO);
+                    }
+                    t0 = t + OFFSET_ERRORS * error;
+                }
+            }
+        }
+        Some(filter)
+    }
+
+    /// On random segments (from inside and around the objects, many through the shell and
+    /// from points on its surfaces, as shadow rays start there) the one-pass filter has the
+    /// general walk's bits, and it hands over only segments that cross a textured leaf.
+    #[test]
+    fn one_pass_filter_is_the_general_walk() {
+        let scene = scene();
+        let casters = scene
+            .shadow_casters
+            .constant_for(&scene.geometry)
+            .expect("every caster is a sphere or plane");
+        assert_eq!(
+            (
+                casters.opaque.len(),
+                casters.filtered.len(),
+                casters.other.len()
+            ),
+            (1, 3, 2)
+        );
+        assert!(casters.quad.is_some(), "the spheres fit in the lanes");
+        let mut lanes_off = casters.clone();
+        lanes_off.quad = None;
+        let mut g = Gen(0x5AD0);
+        let (mut blocked, mut filtered, mut handed) = (0, 0, 0);
+        for i in 0..40_000 {
+            let centre = DVec3::new(-0.7, 1.0, 0.0);
+            let origin = match i % 3 {
+                // On the shell's surfaces, up to rounding.
+                0 => centre + g.unit() * if i % 2 == 0 { 0.9 } else { 0.84 },
+                1 => centre + g.point(1.2),
+                _ => g.point(4.0) + DVec3::Y * 2.0,
+            };
+            let target = match i % 4 {
+                0 => DVec3::new(-8.0, 12.0, -10.0),
+                1 => centre + g.point(0.9),
+                _ => g.point(6.0) + DVec3::Y * 3.0,
+            };
+            let Some(dir) = (target - origin).try_normalize() else {
+                continue;
+            };
+            let ray = Ray::new(origin, dir);
+            let tmin = [0.0, 1e-12, 1e-9, 1e-6][i % 4];
+            let tmax = (target - origin).length() * [1.0, 0.5, 1.0 - 1e-9][i % 3];
+            let got = casters.segment_filter(&ray, tmin, tmax);
+            let want = general(&scene, &ray, tmin, tmax);
+            let scalar = lanes_off.segment_filter(&ray, tmin, tmax);
+            assert_eq!(
+                scalar.map(|f| f.to_array().map(f64::to_bits)),
+                got.map(|f| f.to_array().map(f64::to_bits)),
+                "case {i}: the lanes and the scalar roots"
+            );
+            match got {
+                Some(f) => {
+                    assert_eq!(
+                        want.map(|w| w.to_array().map(f64::to_bits)),
+                        Some(f.to_array().map(f64::to_bits)),
+                        "case {i}: {ray:?} ({tmin}, {tmax})"
+                    );
+                    if f == DVec3::ZERO {
+                        blocked += 1;
+                    } else if f != DVec3::ONE {
+                        filtered += 1;
+                    }
+                }
+                None => {
+                    let textured = casters
+                        .other
+                        .iter()
+                        .any(|l| l.has_hit(&ray, ray.dir.length_squared(), tmin, tmax));
+                    assert!(textured, "case {i}: handed over without a textured hit");
+                    handed += 1;
+                }
+            }
+        }
+        assert!(
+            blocked > 2000 && filtered > 5000 && handed > 500,
+            "{blocked} blocked, {filtered} filtered, {handed} handed over"
+        );
+    }
+
+    /// A render with the one-pass walk is the render without it, bit for bit.
+    #[test]
+    fn renders_as_without_the_one_pass_walk() {
+        let fast = scene();
+        assert!(fast.shadow_casters.constant.is_some());
+        let mut plain = fast.clone();
+        plain.shadow_casters.constant = None;
+        let options = RenderOptions::new(64, 48);
+        let (a, b) = (render(&fast, &options), render(&plain, &options));
+        assert!(a.pixels == b.pixels, "the images differ");
     }
 }

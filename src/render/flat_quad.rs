@@ -1,0 +1,264 @@
+//! The roots of up to four spheres along one ray at once (AVX2 f64 lanes), for the flat lists of
+//! small scenes: the closest-hit query's spheres and the shadow segment's.
+//!
+//! Each lane computes what [`PreparedSphere::roots`] computes, in the same operations and order,
+//! so its roots are bit-identical to the scalar ones; what a query does with them (which root is
+//! in the interval, the refinement, the order of the primitives) stays scalar and unchanged. On
+//! CPUs without AVX2 the lanes are [`PreparedSphere::roots`] itself.
+//!
+//! What we measured (callgrind, the Whitted scene at 240x180): a sphere's roots cost about 45
+//! instructions scalar, and each closest-hit query solved three spheres, each shadow segment
+//! two to three.
+
+use super::ray::Ray;
+use super::shapes::{PreparedSphere, SphereRoots};
+
+/// Up to four prepared spheres, one per lane (unused lanes hold a sphere no line meets).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(32))]
+pub struct SphereQuad {
+    cx: [f64; 4],
+    cy: [f64; 4],
+    cz: [f64; 4],
+    r2: [f64; 4],
+    /// How many lanes hold spheres.
+    len: u8,
+}
+
+/// The roots of a [`SphereQuad`]'s lanes: lane `k`'s roots are `(lo[k], hi[k])` where bit `k`
+/// of `met` is set, and the line misses sphere `k` where it is clear.
+#[derive(Debug, Clone, Copy)]
+pub struct QuadRoots {
+    pub met: u32,
+    pub lo: [f64; 4],
+    pub hi: [f64; 4],
+}
+
+impl QuadRoots {
+    /// Lane `k`'s roots, if the line meets its sphere ([`PreparedSphere::roots`]).
+    #[inline(always)]
+    pub fn get(&self, k: usize) -> Option<SphereRoots> {
+        (self.met & (1 << k) != 0).then(|| SphereRoots {
+            first: self.lo[k],
+            second: self.hi[k],
+        })
+    }
+}
+
+impl SphereQuad {
+    /// The quad of `spheres` (at most four).
+    pub fn new(spheres: &[PreparedSphere]) -> Option<SphereQuad> {
+        if spheres.len() > 4 {
+            return None;
+        }
+        // A sphere of radius zero far away: `disc` is negative for every ray that is not NaN;
+        // the lane is masked out anyway.
+        let mut q = SphereQuad {
+            cx: [0.0; 4],
+            cy: [0.0; 4],
+            cz: [0.0; 4],
+            r2: [0.0; 4],
+            len: spheres.len() as u8,
+        };
+        for (k, s) in spheres.iter().enumerate() {
+            q.cx[k] = s.center.x;
+            q.cy[k] = s.center.y;
+            q.cz[k] = s.center.z;
+            q.r2[k] = s.r2;
+        }
+        Some(q)
+    }
+
+    /// How many lanes hold spheres.
+    pub fn len(&self) -> usize {
+        self.len as usize
+    }
+
+    /// Whether no lane holds a sphere.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Lane `k`'s sphere.
+    #[inline(always)]
+    pub fn sphere(&self, k: usize) -> PreparedSphere {
+        PreparedSphere {
+            center: glam::DVec3::new(self.cx[k], self.cy[k], self.cz[k]),
+            r2: self.r2[k],
+        }
+    }
+
+    /// The roots of every lane along `ray` (`a`: `ray.dir.length_squared()`).
+    #[inline]
+    pub fn roots(&self, ray: &Ray, a: f64) -> QuadRoots {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { roots_avx2(self, ray, a) };
+        }
+        self.roots_scalar(ray, a)
+    }
+
+    /// [`SphereQuad::roots`] lane by lane through [`PreparedSphere::roots`].
+    #[inline]
+    pub fn roots_scalar(&self, ray: &Ray, a: f64) -> QuadRoots {
+        let mut out = QuadRoots {
+            met: 0,
+            lo: [0.0; 4],
+            hi: [0.0; 4],
+        };
+        for k in 0..self.len() {
+            if let Some(r) = self.sphere(k).roots(ray, a) {
+                out.met |= 1 << k;
+                out.lo[k] = r.first;
+                out.hi[k] = r.second;
+            }
+        }
+        out
+    }
+}
+
+/// [`PreparedSphere::roots`] on the four lanes at once: the same operations in the same order
+/// per lane (glam's dot product sums `(x + y) + z`; negation and `copysign` are sign-bit
+/// operations; no fused multiply-add), so the roots are bit-identical.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn roots_avx2(q: &SphereQuad, ray: &Ray, a: f64) -> QuadRoots {
+    use std::arch::x86_64::*;
+    // SAFETY: the caller guarantees AVX2; the quad's rows are 32 aligned bytes each.
+    unsafe {
+        let zero = _mm256_setzero_pd();
+        let ocx = _mm256_sub_pd(_mm256_set1_pd(ray.origin.x), _mm256_load_pd(q.cx.as_ptr()));
+        let ocy = _mm256_sub_pd(_mm256_set1_pd(ray.origin.y), _mm256_load_pd(q.cy.as_ptr()));
+        let ocz = _mm256_sub_pd(_mm256_set1_pd(ray.origin.z), _mm256_load_pd(q.cz.as_ptr()));
+        let (dx, dy, dz) = (
+            _mm256_set1_pd(ray.dir.x),
+            _mm256_set1_pd(ray.dir.y),
+            _mm256_set1_pd(ray.dir.z),
+        );
+        let av = _mm256_set1_pd(a);
+        let b = _mm256_add_pd(
+            _mm256_add_pd(_mm256_mul_pd(ocx, dx), _mm256_mul_pd(ocy, dy)),
+            _mm256_mul_pd(ocz, dz),
+        );
+        let s = _mm256_div_pd(b, av);
+        let lx = _mm256_sub_pd(ocx, _mm256_mul_pd(dx, s));
+        let ly = _mm256_sub_pd(ocy, _mm256_mul_pd(dy, s));
+        let lz = _mm256_sub_pd(ocz, _mm256_mul_pd(dz, s));
+        let ll = _mm256_add_pd(
+            _mm256_add_pd(_mm256_mul_pd(lx, lx), _mm256_mul_pd(ly, ly)),
+            _mm256_mul_pd(lz, lz),
+        );
+        let r2 = _mm256_load_pd(q.r2.as_ptr());
+        let disc = _mm256_mul_pd(av, _mm256_sub_pd(r2, ll));
+        // Not NaN and not negative (an ordered comparison is false for NaN); an infinite `a`
+        // misses as in the scalar test.
+        let lanes = if a == f64::INFINITY {
+            0
+        } else {
+            (1u32 << q.len) - 1
+        };
+        let met = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_GE_OQ>(disc, zero)) as u32 & lanes;
+        if met == 0 {
+            return QuadRoots {
+                met: 0,
+                lo: [0.0; 4],
+                hi: [0.0; 4],
+            };
+        }
+        let sign = _mm256_set1_pd(-0.0);
+        let root = _mm256_sqrt_pd(disc);
+        let signed = _mm256_or_pd(_mm256_andnot_pd(sign, root), _mm256_and_pd(sign, b));
+        let qq = _mm256_xor_pd(_mm256_add_pd(b, signed), sign);
+        let c = _mm256_sub_pd(
+            _mm256_add_pd(
+                _mm256_add_pd(_mm256_mul_pd(ocx, ocx), _mm256_mul_pd(ocy, ocy)),
+                _mm256_mul_pd(ocz, ocz),
+            ),
+            r2,
+        );
+        let x = _mm256_div_pd(c, qq);
+        let y = _mm256_div_pd(qq, av);
+        // The nearer root first; with a NaN, `y` first (as `x <= y` is then false).
+        let le = _mm256_cmp_pd::<_CMP_LE_OQ>(x, y);
+        let mut lo = _mm256_blendv_pd(y, x, le);
+        let mut hi = _mm256_blendv_pd(x, y, le);
+        // `q = 0`: both roots are 0.
+        let qzero = _mm256_cmp_pd::<_CMP_EQ_OQ>(qq, zero);
+        lo = _mm256_blendv_pd(lo, zero, qzero);
+        hi = _mm256_blendv_pd(hi, zero, qzero);
+        let mut out = QuadRoots {
+            met,
+            lo: [0.0; 4],
+            hi: [0.0; 4],
+        };
+        _mm256_storeu_pd(out.lo.as_mut_ptr(), lo);
+        _mm256_storeu_pd(out.hi.as_mut_ptr(), hi);
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec3;
+
+    use super::SphereQuad;
+    use crate::render::ray::Ray;
+    use crate::render::shapes::{PreparedSphere, Sphere};
+    use crate::render::tests::Gen;
+
+    /// Every lane's roots are the scalar ones bit for bit, on random spheres of any scale and
+    /// rays from far away, near, on and inside them, grazing ones and degenerate numbers.
+    #[test]
+    fn lanes_are_the_scalar_roots() {
+        let mut g = Gen(0x9A4D);
+        let mut met = 0;
+        for i in 0..100_000 {
+            let n = 1 + (i % 4);
+            let scale = g.scale(-3.0, 3.0);
+            let spheres: Vec<PreparedSphere> = (0..n)
+                .map(|_| {
+                    Sphere {
+                        center: g.point(4.0) * scale,
+                        radius: g.scale(-2.0, 1.0) * scale,
+                    }
+                    .prepared()
+                })
+                .collect();
+            let quad = SphereQuad::new(&spheres).expect("at most four");
+            let target = spheres[i % n].center + g.unit() * spheres[i % n].r2.sqrt() * g.uniform();
+            let origin = match i % 4 {
+                0 => spheres[0].center + g.unit() * spheres[0].r2.sqrt(),
+                1 => g.point(50.0) * scale,
+                _ => g.point(4.0) * scale,
+            };
+            let mut dir = match i % 3 {
+                0 => target - origin,
+                _ => g.unit() * g.scale(-2.0, 2.0),
+            };
+            if i % 97 == 0 {
+                dir = DVec3::new(g.special(dir.x), g.special(dir.y), dir.z);
+            }
+            let ray = Ray::new(origin, dir);
+            let a = ray.dir.length_squared();
+            let got = quad.roots(&ray, a);
+            for (k, s) in spheres.iter().enumerate() {
+                let want = s.roots(&ray, a);
+                let bits = |r: Option<crate::render::shapes::SphereRoots>| {
+                    r.map(|r| (r.first.to_bits(), r.second.to_bits()))
+                };
+                assert_eq!(
+                    bits(got.get(k)),
+                    bits(want),
+                    "case {i} lane {k}: {ray:?} {s:?}"
+                );
+                met += usize::from(want.is_some());
+            }
+            assert_eq!(got.met >> n, 0, "case {i}: unused lanes");
+        }
+        assert!(met > 50_000, "the lines meet the spheres ({met})");
+    }
+}
