@@ -165,13 +165,14 @@ mod tests {
         }
         let (mut filter, mut t0) = (DVec3::ONE, tmin);
         for _ in 0..MAX_SHADOW_SURFACES {
-            match hits.next_crossing(ray, t0, tmax)? {
-                Step::Surface(_) => return None,
-                Step::Constant {
+            match hits.next_crossing(ray, t0, tmax) {
+                None => break,
+                Some(Step::Surface(_)) => return None,
+                Some(Step::Constant {
                     t,
                     error,
                     filter: k,
-                } => {
+                }) => {
                     filter *= k;
                     if filter == DVec3::ZERO || filter.abs().max_element() < 1e-12 {
                         return Some(DVec3::ZERO);
@@ -257,7 +258,7 @@ mod tests {
             }
         }
         assert!(
-            blocked > 2000 && filtered > 5000 && handed > 500,
+            blocked > 800 && filtered > 5000 && handed > 500,
             "{blocked} blocked, {filtered} filtered, {handed} handed over"
         );
     }
