@@ -83,6 +83,13 @@ pub fn lower(desc: &SceneDesc, options: &LowerOptions) -> (Option<Scene>, Diagno
     features.fog = !env.fogs.is_empty();
     let mut shadow_casters = crate::render::shadow_casters::ShadowCasters::new(&geometry);
     shadow_casters.set_filters(&geometry, &mats.textures);
+    let shade_plan = crate::render::shade_plan::ShadePlan::compile(
+        &mats.textures,
+        &mats.finishes,
+        &env.lights,
+        &env.settings,
+        &features,
+    );
     let scene = Scene {
         camera: env.camera,
         geometry,
@@ -96,6 +103,7 @@ pub fn lower(desc: &SceneDesc, options: &LowerOptions) -> (Option<Scene>, Diagno
         gamma: env.gamma,
         features,
         shadow_casters,
+        shade_plan,
     };
     let failed = report.diags.iter().any(|d| d.is_error());
     (if failed { None } else { Some(scene) }, report.diags)

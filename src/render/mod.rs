@@ -18,6 +18,7 @@ pub mod ray;
 pub mod sampling;
 pub mod scene;
 pub mod shade;
+pub mod shade_plan;
 pub mod shadow_casters;
 pub mod shapes;
 pub mod sobol;

@@ -311,4 +311,6 @@ pub struct Scene {
     pub features: Features,
     /// Boxes around the shadow casters, for shadow rays of scenes tested without the BVH.
     pub shadow_casters: super::shadow_casters::ShadowCasters,
+    /// Textures and lights the tracer shades through its solid-colour path.
+    pub shade_plan: super::shade_plan::ShadePlan,
 }

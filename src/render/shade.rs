@@ -88,7 +88,19 @@ pub fn diffuse_intensity(cos: f64, brilliance: f64) -> f64 {
 
 /// Phong highlight factor for incident direction `i`, normal `n`, light direction `l`.
 pub fn phong(i: DVec3, n: DVec3, l: DVec3, phong: f64, size: f64) -> f64 {
-    let rv = i - n * (2.0 * i.dot(n));
+    phong_mirrored(mirrored_view(i, n), l, phong, size)
+}
+
+/// The view direction `i` mirrored about the normal `n`, which [`phong`] compares with the light
+/// direction (the same for every light of a hit).
+#[inline]
+pub fn mirrored_view(i: DVec3, n: DVec3) -> DVec3 {
+    i - n * (2.0 * i.dot(n))
+}
+
+/// [`phong`] with the mirrored view direction `rv` ([`mirrored_view`]) computed once per hit.
+#[inline]
+pub fn phong_mirrored(rv: DVec3, l: DVec3, phong: f64, size: f64) -> f64 {
     let c = rv.dot(l);
     if c <= 0.0 || (size >= 60.0 && c <= 0.0008) {
         return 0.0;

@@ -20,6 +20,7 @@ mod corners;
 mod dispersion;
 mod one_layer;
 mod shadow_hits;
+mod solid;
 use dispersion::Band;
 use shadow_hits::{ShadowHits, Step};
 
@@ -312,6 +313,12 @@ impl<'a> Tracer<'a> {
             return c;
         }
         let tex = self.texture_of(hit, back);
+        // One plain colour lit by point lights: the plan compiled at lowering (own file).
+        if let Some(plan) = self.scene.shade_plan.solid(tex)
+            && self.solid_path_on()
+        {
+            return self.shade_solid(plan, &sf, st);
+        }
         // A texture made of one texture map blends the shaded results of its entries.
         self.shade_texture(tex, &sf, st)
     }
