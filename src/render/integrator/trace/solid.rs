@@ -10,11 +10,13 @@
 
 use glam::DVec3;
 
-use super::{RayState, Reflected, Surface, Tracer};
+use super::{RayState, Surface, Tracer, mirror};
 use crate::color::{Color, gray};
+use crate::render::csg::RayKind;
 use crate::render::light::LightSample;
 use crate::render::shade::{self, EPSILON};
 use crate::render::shade_plan::{PigmentTerms, SolidShade};
+use crate::stats;
 
 impl Tracer<'_> {
     /// Whether the settings let the solid path shade (the others it reads per hit).
@@ -37,7 +39,8 @@ impl Tracer<'_> {
         };
         let rgb = terms.rgb;
 
-        let mut reflection: Option<Reflected> = None;
+        // Reflectivity, reflected-ray weight and `1/exponent` (the layer's normal is `n`).
+        let mut reflection: Option<(DVec3, f64, f64)> = None;
         let mut r_l = DVec3::ZERO;
         if plan.reflects && settings.quality.reflections {
             let cos_view = -i.dot(n);
@@ -48,7 +51,7 @@ impl Tracer<'_> {
             };
             r_l = shade::reflectivity(&fin.reflection, cos_view, eta, rgb);
             if r_l != DVec3::ZERO {
-                reflection = Some((r_l, st.weight * 1.0, n, fin.reflection.inv_exponent));
+                reflection = Some((r_l, st.weight * 1.0, fin.reflection.inv_exponent));
             }
         }
 
@@ -114,7 +117,105 @@ impl Tracer<'_> {
             fil *= (DVec3::ONE - r_l).min(DVec3::ONE);
         }
         let trans = gray(fil).abs().min(1.0);
-        self.transmit_and_reflect(sf, st, n, fil, trans, result, reflection.as_slice())
+        self.transmit_and_reflect_solid(sf, st, prim.interior, fil, trans, result, reflection)
+    }
+
+    /// [`Tracer::transmit_and_reflect`] (with [`Tracer::refract`]) for the solid path: one layer
+    /// whose normal is the surface's, no interior fade (its factor is exactly one), no dispersion
+    /// and so no spectral band.
+    #[allow(clippy::too_many_arguments)]
+    fn transmit_and_reflect_solid(
+        &self,
+        sf: &Surface,
+        st: &RayState,
+        interior: u32,
+        fil: DVec3,
+        trans: f64,
+        mut result: DVec3,
+        reflection: Option<(DVec3, f64, f64)>,
+    ) -> Color {
+        let settings = &self.scene.settings;
+        let (i, n) = (sf.i, sf.n);
+        let mut out_t = 0.0;
+        let mut tir = false;
+        if self.scene.features.transparency
+            && settings.quality.refractions
+            && trans > settings.adc_bailout
+        {
+            let cr = self.crossing(st.interiors, interior);
+            // The general path's `gray(fade)` with the fade of one.
+            let gray_fade = gray(DVec3::ONE);
+            let kind = if st.kind == RayKind::Reflection {
+                RayKind::Reflection
+            } else {
+                RayKind::Primary
+            };
+            let tst = RayState {
+                weight: st.weight * fil.abs().max_element(),
+                kind,
+                interiors: &cr.interiors,
+                ..st.clone()
+            };
+            if (cr.eta - 1.0).abs() < EPSILON {
+                stats::bump(stats::ray::TRANSMITTED);
+                let (ray, tmin) = sf.spawn(i);
+                let tc = self.trace(&ray, tmin, &tst, true);
+                result += tc.rgb_vec() * fil;
+                out_t = gray_fade * tc.t * trans;
+            } else {
+                let eta = cr.eta;
+                let c = -i.dot(n);
+                let k = 1.0 + eta * eta * (c * c - 1.0);
+                if k < 0.0 {
+                    stats::bump(stats::ray::INTERNAL_REFLECTED);
+                    let dir = mirror(i, n, sf.nraw);
+                    let rst = RayState {
+                        interiors: st.interiors,
+                        kind: RayKind::Reflection,
+                        ..tst
+                    };
+                    let (ray, tmin) = sf.spawn(dir);
+                    tir = true;
+                    result += self.trace(&ray, tmin, &rst, false).rgb_vec();
+                } else {
+                    let dir = (i * eta + n * (eta * c - k.sqrt()))
+                        .try_normalize()
+                        .unwrap_or(i);
+                    stats::bump(stats::ray::REFRACTED);
+                    let (ray, tmin) = sf.spawn(dir);
+                    let tc = self.trace(&ray, tmin, &tst, false);
+                    result += tc.rgb_vec() * fil;
+                    out_t = gray_fade * tc.t * trans;
+                }
+            }
+        }
+
+        if let Some((r, w, inv_exp)) = reflection
+            && !tir
+        {
+            let dir = mirror(i, n, sf.nraw);
+            stats::bump(stats::ray::REFLECTED);
+            let rst = RayState {
+                weight: w * r.abs().max_element(),
+                kind: RayKind::Reflection,
+                ..st.clone()
+            };
+            let (ray, tmin) = sf.spawn(dir);
+            let rc = self.trace(&ray, tmin, &rst, false).rgb_vec();
+            let rc = if inv_exp == 1.0 {
+                rc
+            } else {
+                rc.max(DVec3::ZERO).powf(inv_exp)
+            };
+            result += r * rc;
+        }
+
+        let result = if result.is_finite() {
+            result
+        } else {
+            DVec3::ZERO
+        };
+        Color::rgbft(result.x, result.y, result.z, 0.0, out_t)
     }
 }
 
