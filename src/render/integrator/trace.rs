@@ -18,6 +18,7 @@ use crate::stats;
 
 mod corners;
 mod dispersion;
+mod exact;
 mod one_layer;
 mod shadow_hits;
 mod solid;
@@ -328,12 +329,12 @@ impl<'a> Tracer<'a> {
         let i = ray.dir;
         let p = ray.at(hit.shape.t);
         // Like POV-Ray, smooth shapes have only their interpolated normal: it decides the side too.
+        // glam's `try_normalize` then `is_finite`, in fewer instructions (own file).
         let n_out = hit
             .shape
             .shading
-            .and_then(|s| s.try_normalize())
-            .or_else(|| hit.shape.normal.try_normalize())
-            .filter(|n| n.is_finite())
+            .and_then(exact::try_normalize_finite)
+            .or_else(|| exact::try_normalize_finite(hit.shape.normal))
             .unwrap_or(-i);
         let back = n_out.dot(i) > 0.0;
         let nraw = if back { -n_out } else { n_out };

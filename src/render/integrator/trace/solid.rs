@@ -10,7 +10,7 @@
 
 use glam::DVec3;
 
-use super::{RayState, Surface, Tracer, mirror};
+use super::{RayState, Surface, Tracer, exact, mirror};
 use crate::color::{Color, gray};
 use crate::render::csg::RayKind;
 use crate::render::light::LightSample;
@@ -60,6 +60,7 @@ impl Tracer<'_> {
         let rv = shade::mirrored_view(i, n);
         let shadows = settings.quality.shadows;
         let double = prim.flags.double_illuminate;
+        let start = sf.shadow_start();
         for light in &scene.shade_plan.lights {
             let to_light = light.location - p;
             let d = to_light.length();
@@ -84,7 +85,7 @@ impl Tracer<'_> {
                     distance: d,
                     color: light.color,
                 };
-                light.color * self.shadow_filter(sf.shadow_start(), &sample)
+                light.color * self.shadow_filter(start, &sample)
             };
             if lc == DVec3::ZERO {
                 continue;
@@ -142,7 +143,19 @@ impl Tracer<'_> {
             && settings.quality.refractions
             && trans > settings.adc_bailout
         {
-            let cr = self.crossing(st.interiors, interior);
+            // Leaving the innermost interior, the container is a prefix of this one: no copy.
+            let owned;
+            let (eta, interiors) = match st.interiors.split_last() {
+                Some((&last, outer)) if last == interior && !outer.contains(&interior) => {
+                    let ior = |k: u32| self.scene.interiors[k as usize].ior;
+                    (ior(interior) / outer.last().map_or(1.0, |&k| ior(k)), outer)
+                }
+                _ => {
+                    let cr = self.crossing(st.interiors, interior);
+                    owned = cr.interiors;
+                    (cr.eta, &owned[..])
+                }
+            };
             // The general path's `gray(fade)` with the fade of one.
             let gray_fade = gray(DVec3::ONE);
             let kind = if st.kind == RayKind::Reflection {
@@ -153,17 +166,16 @@ impl Tracer<'_> {
             let tst = RayState {
                 weight: st.weight * fil.abs().max_element(),
                 kind,
-                interiors: &cr.interiors,
+                interiors,
                 ..st.clone()
             };
-            if (cr.eta - 1.0).abs() < EPSILON {
+            if (eta - 1.0).abs() < EPSILON {
                 stats::bump(stats::ray::TRANSMITTED);
                 let (ray, tmin) = sf.spawn(i);
                 let tc = self.trace(&ray, tmin, &tst, true);
                 result += tc.rgb_vec() * fil;
                 out_t = gray_fade * tc.t * trans;
             } else {
-                let eta = cr.eta;
                 let c = -i.dot(n);
                 let k = 1.0 + eta * eta * (c * c - 1.0);
                 if k < 0.0 {
@@ -178,9 +190,7 @@ impl Tracer<'_> {
                     tir = true;
                     result += self.trace(&ray, tmin, &rst, false).rgb_vec();
                 } else {
-                    let dir = (i * eta + n * (eta * c - k.sqrt()))
-                        .try_normalize()
-                        .unwrap_or(i);
+                    let dir = exact::try_normalize(i * eta + n * (eta * c - k.sqrt())).unwrap_or(i);
                     stats::bump(stats::ray::REFRACTED);
                     let (ray, tmin) = sf.spawn(dir);
                     let tc = self.trace(&ray, tmin, &tst, false);
@@ -210,7 +220,7 @@ impl Tracer<'_> {
             result += r * rc;
         }
 
-        let result = if result.is_finite() {
+        let result = if exact::all_finite(result) {
             result
         } else {
             DVec3::ZERO
