@@ -272,7 +272,12 @@ mod tests {
                 .closest(&ray, 1e-9, BOUND_HUGE, RayKind::Primary)
             {
                 let (_, back) = fast.surface(&ray, &hit);
-                solid += usize::from(scene.shade_plan.solid(fast.texture_of(&hit, back)).is_some());
+                solid += usize::from(
+                    scene
+                        .shade_plan
+                        .solid(fast.texture_of(&hit, back))
+                        .is_some(),
+                );
             }
         }
         solid
@@ -324,7 +329,12 @@ mod tests {
              sphere { 0, 1 pigment { color rgb 1 } finish { phong 1 } }",
         );
         let shades: Vec<_> = (plain.geometry.prims.iter())
-            .map(|p| plain.shade_plan.solid(p.texture).map(|s| s.constant.is_some()))
+            .map(|p| {
+                plain
+                    .shade_plan
+                    .solid(p.texture)
+                    .map(|s| s.constant.is_some())
+            })
             .collect();
         assert_eq!(shades, [None, None, None, Some(false), Some(true)]);
     }
