@@ -123,6 +123,8 @@ impl ShadePlan {
     }
 }
 
+// The finish tests are the general path's, negated as written there (NaN included).
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 fn solid_shade(
     t: &Texture,
     finishes: &[Finish],

@@ -9,6 +9,8 @@ use glam::DVec3;
 /// `v.is_finite()`: `x − x` is zero for a finite `x` and NaN for an infinite or NaN one, and a
 /// sum with a NaN term is NaN.
 #[inline(always)]
+// `v - v` is the test itself, not a slip.
+#[allow(clippy::eq_op)]
 pub(super) fn all_finite(v: DVec3) -> bool {
     let d = v - v;
     d.x + d.y + d.z == 0.0
