@@ -27,6 +27,7 @@ impl Tracer<'_> {
     }
 
     /// [`Tracer::shade_one_layer`] for a texture with the solid shade `plan`.
+    #[inline(never)]
     pub(super) fn shade_solid(&self, plan: &SolidShade, sf: &Surface, st: &RayState) -> Color {
         let scene = self.scene;
         let settings = &scene.settings;
