@@ -19,8 +19,10 @@ use crate::stats;
 mod constant_shadow;
 mod corners;
 mod dispersion;
+mod exact;
 mod one_layer;
 mod shadow_hits;
+mod solid;
 use dispersion::Band;
 use shadow_hits::{ShadowHits, Step};
 
@@ -313,6 +315,12 @@ impl<'a> Tracer<'a> {
             return c;
         }
         let tex = self.texture_of(hit, back);
+        // One plain colour lit by point lights: the plan compiled at lowering (own file).
+        if let Some(plan) = self.scene.shade_plan.solid(tex)
+            && self.solid_path_on()
+        {
+            return self.shade_solid(plan, &sf, st);
+        }
         // A texture made of one texture map blends the shaded results of its entries.
         self.shade_texture(tex, &sf, st)
     }
@@ -322,12 +330,12 @@ impl<'a> Tracer<'a> {
         let i = ray.dir;
         let p = ray.at(hit.shape.t);
         // Like POV-Ray, smooth shapes have only their interpolated normal: it decides the side too.
+        // glam's `try_normalize` then `is_finite`, in fewer instructions (own file).
         let n_out = hit
             .shape
             .shading
-            .and_then(|s| s.try_normalize())
-            .or_else(|| hit.shape.normal.try_normalize())
-            .filter(|n| n.is_finite())
+            .and_then(exact::try_normalize_finite)
+            .or_else(|| exact::try_normalize_finite(hit.shape.normal))
             .unwrap_or(-i);
         let back = n_out.dot(i) > 0.0;
         let nraw = if back { -n_out } else { n_out };
