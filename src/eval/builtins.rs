@@ -336,6 +336,21 @@ impl<'a> Interp<'a> {
 
     /// A float call argument.
     pub fn arg_float(&mut self, arg: &'a Arg) -> Result<f64, Diag> {
+        // A lone number or float variable (`rand(R)`, `sin(A)`) is read without building and
+        // dropping a value: spheres_10k's 40,000 `rand(R)` calls went through four calls each.
+        if let [item] = arg.items.as_slice()
+            && let ItemKind::Expr(e) = &item.kind
+        {
+            match &e.kind {
+                ExprKind::Number(n) => return Ok(*n),
+                ExprKind::Ident(name) => {
+                    if let Some(Value::Float(f)) = self.lookup(name) {
+                        return Ok(*f);
+                    }
+                }
+                _ => {}
+            }
+        }
         let v = self.arg_value(arg)?;
         Self::to_float(&v, arg.span)
     }

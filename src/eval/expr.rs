@@ -351,6 +351,8 @@ impl<'a> Interp<'a> {
     fn ident_value(&mut self, name: &str, span: Span) -> Result<Value<'a>, Diag> {
         if let Some(v) = self.lookup(name) {
             return Ok(match v {
+                // Floats first: loop counters and streams, read most often, skip the clone call.
+                Value::Float(f) => Value::Float(*f),
                 Value::Array(a) => Value::Array(Rc::clone(a)),
                 other => other.clone(),
             });
@@ -451,6 +453,17 @@ impl<'a> Interp<'a> {
 
     /// Evaluates a float expression.
     pub fn expect_float(&mut self, e: &'a Expr) -> Result<f64, Diag> {
+        // Numbers and float variables without a value to build and drop (what `eval_expr`
+        // would give for them).
+        match &e.kind {
+            ExprKind::Number(n) => return Ok(*n),
+            ExprKind::Ident(name) => {
+                if let Some(Value::Float(f)) = self.lookup(name) {
+                    return Ok(*f);
+                }
+            }
+            _ => {}
+        }
         let v = self.eval_expr(e)?;
         Self::to_float(&v, e.span)
     }
