@@ -200,6 +200,14 @@ impl<'a> Interp<'a> {
     ) -> Result<Value<'a>, Diag> {
         let lv = self.eval_expr(l)?;
         let rv = self.eval_expr(r)?;
+        // Two floats, as `binary_values` computes them, without moving both values into it.
+        if let (Value::Float(x), Value::Float(y)) = (&lv, &rv) {
+            let (v, div_zero) = float_op(op, *x, *y);
+            if div_zero {
+                self.warn(r.span, "divide by zero");
+            }
+            return Ok(Value::Float(v));
+        }
         self.binary_values(op, lv, l.span, rv, r.span, span)
     }
 
