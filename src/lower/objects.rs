@@ -307,20 +307,40 @@ impl Lowerer<'_> {
         self.leaf_bounds(&p.shape, p.constraint)
     }
 
-    /// Render-space bounds of group `k`: its leaves' bounds in group space, placed.
+    /// Render-space bounds of group `k`: its leaves' bounds in group space, placed, each cut by
+    /// the render-space bounds of the spheres its hits must lie in (a rotated box's placed
+    /// bounds are up to 1.7 times as wide as the box; a sphere's are exact under any placement).
     fn group_bounds(&self, k: usize) -> Option<Aabb> {
         let g = &self.geo.groups[k];
         let mut acc = Aabb::EMPTY;
         for m in &g.members {
             let b = self.leaf_bounds(&m.shape, m.constraint)?;
-            if !b.is_empty() {
-                acc = acc.union(b);
+            if b.is_empty() {
+                continue;
             }
+            let Some(pl) = &g.placement else {
+                acc = acc.union(b);
+                continue;
+            };
+            let mut placed = b.transformed(&pl.render_from_object);
+            let own = std::iter::once((&m.shape, true));
+            let wanted = m
+                .constraint
+                .map(|c| self.geo.constraints[c as usize].as_slice())
+                .unwrap_or(&[])
+                .iter()
+                .filter_map(|&(s, want)| match &self.geo.solids[s as usize] {
+                    Solid::Shape { shape, inverted } => Some((shape, want != *inverted)),
+                    _ => None,
+                });
+            for (shape, inside) in own.chain(wanted) {
+                if let (true, None, Shape::Sphere(s)) = (inside, &shape.placement, &shape.shape) {
+                    placed = placed.intersection(placed_sphere_bounds(s, &pl.render_from_object));
+                }
+            }
+            acc = acc.union(placed);
         }
-        Some(match &g.placement {
-            Some(pl) if !acc.is_empty() => acc.transformed(&pl.render_from_object),
-            _ => acc,
-        })
+        Some(acc)
     }
 
     /// Bounds of a shape, tightened by the solids (in the same space) its hits must lie inside.
@@ -1130,4 +1150,16 @@ fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
         faces,
         m.inside_vector,
     )
+}
+
+/// The bounds of sphere `s` placed by `m`: an ellipsoid centred at `m(centre)` whose extent along
+/// render axis `i` is the radius times the length of row `i` of `m`'s linear part (exact),
+/// widened by a relative 1e-9 for the rounding of the placed points.
+fn placed_sphere_bounds(s: &Sphere, m: &DAffine3) -> Aabb {
+    let rows = m.matrix3.transpose();
+    let half = DVec3::new(rows.x_axis.length(), rows.y_axis.length(), rows.z_axis.length())
+        * s.radius.abs();
+    let c = m.transform_point3(s.center);
+    let pad = half * 1e-9 + c.abs() * 1e-12;
+    Aabb::new(c - half - pad, c + half + pad)
 }
