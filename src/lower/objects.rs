@@ -1157,8 +1157,11 @@ fn mesh_accel(m: &desc::Mesh) -> MeshAccel {
 /// widened by a relative 1e-9 for the rounding of the placed points.
 fn placed_sphere_bounds(s: &Sphere, m: &DAffine3) -> Aabb {
     let rows = m.matrix3.transpose();
-    let half = DVec3::new(rows.x_axis.length(), rows.y_axis.length(), rows.z_axis.length())
-        * s.radius.abs();
+    let half = DVec3::new(
+        rows.x_axis.length(),
+        rows.y_axis.length(),
+        rows.z_axis.length(),
+    ) * s.radius.abs();
     let c = m.transform_point3(s.center);
     let pad = half * 1e-9 + c.abs() * 1e-12;
     Aabb::new(c - half - pad, c + half + pad)
