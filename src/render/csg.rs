@@ -6,6 +6,7 @@ use super::ray::{Aabb, Ray};
 use super::scene::{CsgGroup, Geometry, GroupMember, Primitive, Solid};
 use super::shapes::{PlacedShape, Probe, Shape, ShapeHit};
 
+pub mod cylinders;
 pub mod intervals;
 
 pub use intervals::IntervalPlan;

@@ -26,6 +26,7 @@ use crate::render::shapes::{
 };
 
 use super::RayKind;
+use super::cylinders::AxisLanes;
 use crate::render::flat::kind_bit;
 
 /// The most literals a plan holds (the per-ray intervals live on the stack).
@@ -148,6 +149,9 @@ pub struct IntervalPlan {
     /// The ray kinds ([`Literal::hidden`] bits) for which some literal has no surface seen:
     /// their queries try each literal's ends in turn.
     blind: u8,
+    /// The wanted-outside literals as AVX2 lanes, when they are one to four capped cylinders
+    /// along coordinate axes.
+    outside_lanes: Option<AxisLanes>,
 }
 
 /// What lowering knows of a group member: its primitive, its group-space shape, whether its own
@@ -224,10 +228,19 @@ impl IntervalPlan {
             .iter()
             .map(|l| if l.prim == NO_PRIM { 7 } else { l.hidden })
             .fold(0, |a, b| a | b);
+        let outs: Option<Vec<(Cone, u8)>> = literals[inside..]
+            .iter()
+            .map(|l| match l.solid {
+                Convex::AxisCylinder(c, k) => Some((c, k)),
+                _ => None,
+            })
+            .collect();
+        let outside_lanes = outs.and_then(|o| AxisLanes::new(&o));
         Some(IntervalPlan {
             literals,
             inside,
             blind,
+            outside_lanes,
         })
     }
 
@@ -274,17 +287,36 @@ impl IntervalPlan {
             }
             slot.write(s);
         }
-        for (l, slot) in outs.iter().zip(spans[self.inside..].iter_mut()) {
-            let s = l.solid.span(ray, inv_dir, a);
+        // Whether the query goes on with wanted-outside interval `s` in `slot`.
+        let outside = |s: Span, slot: &mut MaybeUninit<Span>| {
             if s.t1 < w.lo || s.t0 > w.hi {
                 slot.write(EMPTY);
-                continue;
+                return true;
             }
             // Covering the whole window: only its own ends could pass, and they lie outside.
             if s.m0 < w.lo && s.m1 > w.hi {
-                return None;
+                return false;
             }
             slot.write(s);
+            true
+        };
+        if let Some(lanes) = &self.outside_lanes {
+            let mut lane_spans = [EMPTY; 4];
+            lanes.spans(ray, &mut lane_spans);
+            for (s, slot) in lane_spans[..lanes.len()]
+                .iter()
+                .zip(spans[self.inside..].iter_mut())
+            {
+                if !outside(*s, slot) {
+                    return None;
+                }
+            }
+            return Some(w);
+        }
+        for (l, slot) in outs.iter().zip(spans[self.inside..].iter_mut()) {
+            if !outside(l.solid.span(ray, inv_dir, a), slot) {
+                return None;
+            }
         }
         Some(w)
     }
