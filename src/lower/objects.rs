@@ -156,10 +156,7 @@ pub(super) fn placed(shape: Shape, t: &Transform) -> PlacedShape {
     } else {
         PlacedShape {
             shape,
-            placement: Some(Box::new(Placement {
-                render_from_object: t.forward,
-                object_from_render: t.inverse,
-            })),
+            placement: Some(Box::new(Placement::new(t.forward, t.inverse))),
         }
     }
 }
@@ -168,10 +165,10 @@ pub(super) fn placed(shape: Shape, t: &Transform) -> PlacedShape {
 fn in_render(group: &Placement, s: &PlacedShape) -> PlacedShape {
     let placement = match &s.placement {
         None => *group,
-        Some(m) => Placement {
-            render_from_object: group.render_from_object * m.render_from_object,
-            object_from_render: m.object_from_render * group.object_from_render,
-        },
+        Some(m) => Placement::new(
+            group.render_from_object * m.render_from_object,
+            m.object_from_render * group.object_from_render,
+        ),
     };
     PlacedShape {
         shape: s.shape.clone(),
@@ -445,10 +442,7 @@ impl Lowerer<'_> {
         if first == self.geo.prims.len() {
             return;
         }
-        let placement = space.map(|t| Placement {
-            render_from_object: t.forward,
-            object_from_render: t.inverse,
-        });
+        let placement = space.map(|t| Placement::new(t.forward, t.inverse));
         let mut members = Vec::new();
         // Each member's conditions as one list of literals, for the group's interval plan.
         let mut literals: Vec<MemberConditions> = Vec::new();

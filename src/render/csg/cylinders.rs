@@ -103,32 +103,43 @@ impl AxisLanes {
         self.cones.is_empty()
     }
 
-    /// Each lane's span ([`scalar_span`]) into `out[..len]`.
+    /// Hands each lane's span ([`scalar_span`]) to `sink(lane, span)`, in lane order, while
+    /// it returns true; whether it always did.
     #[inline]
-    pub fn spans(&self, ray: &Ray, out: &mut [CylinderSpan; 4]) {
+    pub fn each(&self, ray: &Ray, sink: impl FnMut(usize, CylinderSpan) -> bool) -> bool {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2.
-            unsafe { self.spans_avx2(ray, out) };
-            return;
+            return unsafe { self.each_avx2(ray, sink) };
         }
-        self.spans_scalar(ray, out);
+        self.each_scalar(ray, sink)
     }
 
-    /// [`AxisLanes::spans`] one lane after the other.
-    pub fn spans_scalar(&self, ray: &Ray, out: &mut [CylinderSpan; 4]) {
-        for (o, (c, k)) in out.iter_mut().zip(&self.cones) {
-            *o = scalar_span(c, *k, ray);
-        }
+    /// [`AxisLanes::each`] one lane after the other.
+    pub fn each_scalar(
+        &self,
+        ray: &Ray,
+        mut sink: impl FnMut(usize, CylinderSpan) -> bool,
+    ) -> bool {
+        self.cones
+            .iter()
+            .enumerate()
+            .all(|(i, (c, k))| sink(i, scalar_span(c, *k, ray)))
     }
 
-    /// [`AxisLanes::spans`] in AVX2 lanes.
+    /// [`AxisLanes::each`] in AVX2 lanes (the spans written straight to the sink: an array of
+    /// them in between cost about 50 instructions a call).
     ///
     /// # Safety
     /// The CPU must have AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    pub unsafe fn spans_avx2(&self, ray: &Ray, out: &mut [CylinderSpan; 4]) {
+    #[inline]
+    pub unsafe fn each_avx2(
+        &self,
+        ray: &Ray,
+        mut sink: impl FnMut(usize, CylinderSpan) -> bool,
+    ) -> bool {
         use std::arch::x86_64::*;
         let n = self.cones.len();
         // SAFETY: the CPU has AVX2; every load reads four f64 or eight i32 of this struct.
@@ -225,7 +236,7 @@ impl AxisLanes {
         };
         for i in 0..n {
             let bit = 1 << i;
-            out[i] = if fallback & bit != 0 {
+            let span = if fallback & bit != 0 {
                 let (c, k) = &self.cones[i];
                 scalar_span(c, *k, ray)
             } else if empty & bit != 0 {
@@ -254,7 +265,11 @@ impl AxisLanes {
                     m1: m1[i],
                 }
             };
+            if !sink(i, span) {
+                return false;
+            }
         }
+        true
     }
 }
 
@@ -344,9 +359,15 @@ mod tests {
             // SAFETY: the CPU has AVX2 (tested above).
             #[cfg(target_arch = "x86_64")]
             unsafe {
-                lanes.spans_avx2(&ray, &mut simd)
+                lanes.each_avx2(&ray, |i, s| {
+                    simd[i] = s;
+                    true
+                })
             };
-            lanes.spans_scalar(&ray, &mut scalar);
+            lanes.each_scalar(&ray, |i, s| {
+                scalar[i] = s;
+                true
+            });
             for i in 0..n {
                 assert!(
                     same(&simd[i], &scalar[i]),

@@ -301,17 +301,10 @@ impl IntervalPlan {
             true
         };
         if let Some(lanes) = &self.outside_lanes {
-            let mut lane_spans = [EMPTY; 4];
-            lanes.spans(ray, &mut lane_spans);
-            for (s, slot) in lane_spans[..lanes.len()]
-                .iter()
-                .zip(spans[self.inside..].iter_mut())
-            {
-                if !outside(*s, slot) {
-                    return None;
-                }
-            }
-            return Some(w);
+            let slots = &mut spans[self.inside..];
+            return lanes
+                .each(ray, |i, s| outside(s, &mut slots[i]))
+                .then_some(w);
         }
         for (l, slot) in outs.iter().zip(spans[self.inside..].iter_mut()) {
             if !outside(l.solid.span(ray, inv_dir, a), slot) {

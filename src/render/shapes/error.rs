@@ -177,6 +177,40 @@ fn linear_norm(m: &DAffine3) -> f64 {
     rows[0].max(rows[1]).max(rows[2])
 }
 
+/// What [`to_render`] reads of its two maps: their linear parts' norms ([`linear_norm`]) and
+/// their translations' largest components.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MapSizes {
+    pub forward: f64,
+    pub inverse: f64,
+    pub forward_translation: f64,
+    pub inverse_translation: f64,
+}
+
+impl MapSizes {
+    /// The sizes of `render_from_object` and `object_from_render`.
+    pub fn of(render_from_object: &DAffine3, object_from_render: &DAffine3) -> MapSizes {
+        MapSizes {
+            forward: linear_norm(render_from_object),
+            inverse: linear_norm(object_from_render),
+            forward_translation: max_abs(render_from_object.translation),
+            inverse_translation: max_abs(object_from_render.translation),
+        }
+    }
+}
+
+/// [`to_render`] with the maps' sizes computed beforehand: the same expression, the same bits.
+#[inline]
+pub fn to_render_sized(object_error: f64, render_ray: &Ray, t: f64, m: &MapSizes) -> f64 {
+    let size = max_abs(render_ray.origin) + max_abs(render_ray.dir * t);
+    let inverse = m.inverse;
+    let object_ray_error = gamma(3) * (inverse * size + m.inverse_translation);
+    let forward = m.forward;
+    forward * (object_error + object_ray_error)
+        + gamma(3) * (forward * (inverse * size) + m.forward_translation)
+        + at_error(render_ray, t)
+}
+
 /// Carries an object-space error bound into render space: the object ray was computed from the
 /// render ray with rounding (mapped back through `render_from_object`), the object-space bound grows
 /// with the map's norm, and the render-space point `render_ray.at(t)` has its own rounding.

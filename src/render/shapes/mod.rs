@@ -340,9 +340,21 @@ impl Shape {
 pub struct Placement {
     pub render_from_object: DAffine3,
     pub object_from_render: DAffine3,
+    /// The error bounds' sizes of the two maps ([`error::MapSizes::of`]), computed once here
+    /// rather than at each hit.
+    pub sizes: error::MapSizes,
 }
 
 impl Placement {
+    /// The placement of the two maps (each the other's inverse).
+    pub fn new(render_from_object: DAffine3, object_from_render: DAffine3) -> Placement {
+        Placement {
+            render_from_object,
+            object_from_render,
+            sizes: error::MapSizes::of(&render_from_object, &object_from_render),
+        }
+    }
+
     /// The ray in object space (same `t` parameter).
     pub fn ray_to_object(&self, ray: &Ray) -> Ray {
         Ray::new(
@@ -360,13 +372,7 @@ impl Placement {
     /// bound, geometric and shading normals.
     #[inline]
     pub fn hit_to_render(&self, ray: &Ray, mut h: ShapeHit) -> ShapeHit {
-        h.error = error::to_render(
-            h.error,
-            ray,
-            h.t,
-            &self.render_from_object,
-            &self.object_from_render,
-        );
+        h.error = error::to_render_sized(h.error, ray, h.t, &self.sizes);
         h.normal = self.normal_to_render(h.normal);
         h.shading = h.shading.map(|n| self.normal_to_render(n));
         h
