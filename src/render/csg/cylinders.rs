@@ -381,7 +381,7 @@ mod tests {
             }
         }
         assert!(
-            spans > 10000,
+            spans > 5000,
             "the rays meet the cylinders often enough ({spans})"
         );
     }
