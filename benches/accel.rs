@@ -5,13 +5,15 @@
 //! from the suite's camera, 1024×768 primary rays on one thread. With `ACCEL_MEM=1` it instead
 //! builds the 1M-triangle mesh, prints its size and the process's peak RSS, and exits (for
 //! comparing with POV-Ray under `/usr/bin/time -v`). `ACCEL_CPU=1` (or `suite`: only the suite
-//! meshes' primary rays, in row order and in the renderer's 32×32 tiles) prints CPU time per ray; `ACCEL_CHECK=1` a digest of every suite hit, to
-//! check that a change to the BVH or the leaves finds the same hits bit for bit.
+//! meshes' primary rays, in row order and in the renderer's 32×32 tiles, and with full hits one
+//! ray at a time and batched by tile through `TriMesh::closest_batch`) prints CPU time per ray;
+//! `ACCEL_CHECK=1` a digest of every suite hit, to check that a change to the BVH or the leaves
+//! finds the same hits bit for bit, and whether the batched hits equal the single-ray ones.
 
 use divan::{Bencher, black_box, counter::ItemsCount};
 use glam::DVec3;
 use std::sync::LazyLock;
-use whitted::accel::{Aabb, BuildOptions, Bvh, Ray, RayPre, TriMesh, intersect_triangle};
+use whitted::accel::{Aabb, BuildOptions, Bvh, MeshHit, Ray, RayPre, TriMesh, intersect_triangle};
 use whitted::cli::bench_scenes;
 
 const W: usize = 1024;
@@ -420,13 +422,33 @@ fn check_report() {
                 u64::MAX.hash(&mut h);
             }
         }
+        let mut pres = Vec::new();
+        let mut out = Vec::new();
+        let mut same = true;
+        for (tile, singles) in SUITE_TILED.chunks(TILE * TILE).zip(tiled_singles(&s.mesh)) {
+            pres.clear();
+            pres.extend(tile.iter().map(RayPre::new));
+            out.resize(tile.len(), None);
+            s.mesh.closest_batch(&pres, 0.0, f64::INFINITY, &mut out);
+            same &= out == singles;
+        }
         println!(
-            "{name}: {hits} hits, digest {:016x}, {:.1} B/triangle, {} nodes",
+            "{name}: {hits} hits, digest {:016x}, {:.1} B/triangle, {} nodes; batched hits {}",
             h.finish(),
             s.mesh.memory_bytes() as f64 / s.faces as f64,
-            s.mesh.bvh().node_count()
+            s.mesh.bvh().node_count(),
+            if same { "identical" } else { "DIFFERENT" }
         );
     }
+}
+
+/// The single-ray hits of [`SUITE_TILED`] on `mesh`, tile by tile.
+fn tiled_singles(mesh: &TriMesh) -> impl Iterator<Item = Vec<Option<MeshHit>>> + '_ {
+    SUITE_TILED.chunks(TILE * TILE).map(|tile| {
+        tile.iter()
+            .map(|r| mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY))
+            .collect()
+    })
 }
 
 /// `ACCEL_VISITS=1`: what a suite primary ray visits on average (leaves, triangles in them, the
@@ -465,6 +487,24 @@ fn cpu_report(all: bool) {
                 1e3 / p
             );
         }
+        // What the renderer needs: every hit in full (`MeshHit`, whose triangle id and corners
+        // the hit count above lets the compiler skip), one ray at a time and batched by tile.
+        let rays = &*SUITE_TILED;
+        let mut out = Vec::new();
+        let p = cpu_median(rays.len(), || single_hits(&s.mesh, rays, &mut out));
+        println!(
+            "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core), 32x32 tiles, full hits, one ray at a time",
+            1e3 / p
+        );
+        let mut pres = Vec::new();
+        let p = cpu_median(rays.len(), || {
+            batch_hits(&s.mesh, rays, &mut pres, &mut out)
+        });
+        println!(
+            "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core), 32x32 tiles, full hits, \
+             batched by tile (TriMesh::closest_batch)",
+            1e3 / p
+        );
     }
     if !all {
         return;
@@ -652,6 +692,53 @@ fn cg_primary(mesh: &TriMesh, rays: &[Ray]) -> usize {
     count_hits(mesh, rays)
 }
 
+/// The full hits of `rays` (in 32×32 tiles) on `mesh`, one closest-hit query each, into `out`
+/// one tile at a time; returns how many hit.
+fn single_hits(mesh: &TriMesh, rays: &[Ray], out: &mut Vec<Option<MeshHit>>) -> usize {
+    let mut n = 0;
+    for tile in rays.chunks(TILE * TILE) {
+        out.resize(tile.len(), None);
+        for (r, o) in tile.iter().zip(out.iter_mut()) {
+            *o = mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY);
+        }
+        n += black_box(&*out).iter().filter(|h| h.is_some()).count();
+    }
+    n
+}
+
+/// [`single_hits`] through [`TriMesh::closest_batch`], one call per tile (as the renderer
+/// would hand over a tile's camera rays).
+fn batch_hits(
+    mesh: &TriMesh,
+    rays: &[Ray],
+    pres: &mut Vec<RayPre>,
+    out: &mut Vec<Option<MeshHit>>,
+) -> usize {
+    let mut n = 0;
+    for tile in rays.chunks(TILE * TILE) {
+        pres.clear();
+        pres.extend(tile.iter().map(RayPre::new));
+        out.resize(tile.len(), None);
+        mesh.closest_batch(pres, 0.0, f64::INFINITY, out);
+        n += black_box(&*out).iter().filter(|h| h.is_some()).count();
+    }
+    n
+}
+
+/// Traces the suite's primary rays (in tiles) through the batch API
+/// (`--toggle-collect=*cg_batch*`).
+#[inline(never)]
+fn cg_batch(mesh: &TriMesh, rays: &[Ray]) -> usize {
+    batch_hits(mesh, rays, &mut Vec::new(), &mut Vec::new())
+}
+
+/// Traces the suite's primary rays (in tiles) one at a time with full hits
+/// (`--toggle-collect=*cg_single_hits*`).
+#[inline(never)]
+fn cg_single_hits(mesh: &TriMesh, rays: &[Ray]) -> usize {
+    single_hits(mesh, rays, &mut Vec::new())
+}
+
 /// How many of `rays` hit `mesh` (one closest-hit query each).
 fn count_hits(mesh: &TriMesh, rays: &[Ray]) -> usize {
     rays.iter()
@@ -687,6 +774,9 @@ fn callgrind_run(which: &str) {
     let mesh = one.install(|| cg_build(&v, &f, options));
     let rays = &*SUITE_PRIMARY;
     let hits = cg_primary(&mesh, rays);
+    let tiled = &*SUITE_TILED;
+    assert_eq!(cg_single_hits(&mesh, tiled), hits);
+    assert_eq!(cg_batch(&mesh, tiled), hits);
     let light = DVec3::new(-5.0, 8.0, -6.0);
     let shadow: Vec<(Ray, f64)> = rays
         .iter()

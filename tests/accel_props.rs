@@ -321,3 +321,89 @@ fn small_objects_far_from_the_origin_keep_tight_boxes() {
     assert_eq!(hit, Some((5000, 1.0)));
     assert!(calls <= 16, "{calls} primitives tested");
 }
+
+/// A flat grid of `n`×`n` unit squares split into triangles (shared vertices and edges) in the
+/// plane z = 0, with dyadic corners: rays aimed at its vertices and edges hit several triangles
+/// at exactly the same distance, so these are the rays where the order of leaf visits decides
+/// which triangle a closest hit reports.
+fn grid(n: u32) -> (Vec<DVec3>, Vec<[u32; 3]>) {
+    let mut v = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            v.push(DVec3::new(
+                f64::from(i) - f64::from(n) / 2.0,
+                f64::from(j) - f64::from(n) / 2.0,
+                0.0,
+            ));
+        }
+    }
+    let mut f = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            let a = j * (n + 1) + i;
+            let (b, c, d) = (a + 1, a + n + 1, a + n + 2);
+            f.push([a, b, d]);
+            f.push([a, d, c]);
+        }
+    }
+    (v, f)
+}
+
+/// Rays for the batch test: a fan from one eye (coherent, as a tile of camera rays, in
+/// several octants), rays aimed at grid points on the plane z = 0 in steps of a quarter
+/// (vertices, edge midpoints, square centres: ties), and the extreme rays the fused slab
+/// test does not take.
+fn batch_rays(v: Vec<DVec3>) -> impl Strategy<Value = Vec<Ray>> {
+    let fan = (vec3(15.0), -1.0..1.0f64, -1.0..1.0f64, 1usize..40).prop_map(|(eye, u0, v0, k)| {
+        (0..k)
+            .map(|i| {
+                let s = i as f64 / 40.0;
+                Ray::new(eye, DVec3::new(u0 + s, v0 - s, 1.0) - eye * 0.05)
+            })
+            .collect::<Vec<_>>()
+    });
+    let aimed = (vec3(15.0), -40i32..40, -40i32..40).prop_map(|(eye, i, j)| {
+        let target = DVec3::new(f64::from(i) / 4.0, f64::from(j) / 4.0, 0.0);
+        vec![Ray::new(eye, target - eye)]
+    });
+    let extreme = extreme_ray(v).prop_map(|r| vec![r]);
+    prop::collection::vec(prop_oneof![2 => fan, 2 => aimed, 1 => extreme], 1..24)
+        .prop_map(|groups| groups.into_iter().flatten().collect())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// [`TriMesh::closest_batch`] gives every ray exactly the hit [`TriMesh::closest`] gives it
+    /// alone (distance, barycentrics, triangle, normal and corners bit for bit), whatever the
+    /// mix of octants and of rays the fused test does not take, for batches shorter and longer
+    /// than the internal chunks, on triangle soups and on a grid where rays tie between
+    /// triangles.
+    #[test]
+    fn batch_closest_equals_single_ray_closest(
+        ((v, f), rays) in prop_oneof![soup(), (2u32..24, any::<bool>()).prop_map(|(n, tilt)| {
+            let (mut v, f) = grid(n);
+            // The grid sits at z = 0 (where the aimed rays' targets are) or is tilted.
+            if tilt {
+                for p in &mut v {
+                    p.z = p.x * 0.5;
+                }
+            }
+            (v, f)
+        })]
+        .prop_flat_map(|(v, f)| (Just((v.clone(), f)), batch_rays(v))),
+        repeat in 1usize..16,
+        t_min in prop_oneof![Just(0.0), 0.0..5.0f64],
+        t_max in prop_oneof![Just(f64::INFINITY), 1.0..40.0f64],
+    ) {
+        let mesh = TriMesh::new(v, &f).unwrap();
+        // Repeated, the rays make batches of up to a few hundred.
+        let rays: Vec<Ray> = std::iter::repeat_n(rays, repeat).flatten().collect();
+        let pres: Vec<RayPre> = rays.iter().map(RayPre::new).collect();
+        let mut out = vec![None; pres.len()];
+        mesh.closest_batch(&pres, t_min, t_max, &mut out);
+        for (pre, (r, got)) in pres.iter().zip(rays.iter().zip(&out)) {
+            prop_assert_eq!(*got, mesh.closest(pre, t_min, t_max), "ray {:?}", r);
+        }
+    }
+}

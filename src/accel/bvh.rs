@@ -10,6 +10,9 @@ use glam::DVec3;
 
 #[cfg(target_arch = "x86_64")]
 mod frame_avx2;
+mod stream;
+
+pub(crate) use stream::BatchLeaf;
 
 /// Children per node.
 pub(crate) const WIDTH: usize = 8;
@@ -1365,7 +1368,7 @@ struct Stack<T: Copy> {
 
 impl<T: Copy> Stack<T> {
     #[inline(always)]
-    fn new() -> Self {
+    const fn new() -> Self {
         Stack {
             items: [const { MaybeUninit::uninit() }; STACK],
             len: 0,
@@ -1485,6 +1488,126 @@ fn closest_impl<T: SlabTest, F: ClosestLeaf>(
                 cur = r;
                 break;
             }
+        }
+    }
+}
+
+/// Where a closest-hit traversal stands: the node or leaf to visit next and the closest hit's
+/// distance so far, in f64 and as the f32 bound of the slab test ([`box_t_max`]).
+#[derive(Clone, Copy)]
+struct Walk {
+    cur: u32,
+    t_max: f64,
+    t_max32: f32,
+}
+
+impl Walk {
+    #[inline(always)]
+    fn new(root: u32, t_max: f64) -> Walk {
+        Walk {
+            cur: root,
+            t_max,
+            t_max32: box_t_max(t_max),
+        }
+    }
+}
+
+/// One step of [`closest_impl`]'s loop: visits `walk.cur` (a leaf, or a node whose hit children
+/// are pushed farthest first) and moves to the next node or leaf, nearest first. Returns false
+/// when the traversal is done. The batched traversal ([`stream`]) interleaves these steps of
+/// two rays. `closest_impl` keeps its own copy of the loop: written as these steps in a loop it
+/// compiled to 1.6% more instructions and 9% more mispredicted branches (callgrind), and the
+/// single-ray path serves every secondary ray; `tests/accel_props.rs` checks that the batched
+/// and the single-ray traversals give the same hits.
+#[inline(always)]
+fn closest_step<T: SlabTest, F: ClosestLeaf>(
+    nodes: &[Node8],
+    ray: &T::Ray,
+    walk: &mut Walk,
+    stack: &mut Stack<(u32, f32)>,
+    leaf: &mut F,
+) -> bool {
+    let cur = walk.cur;
+    if is_leaf(cur) {
+        let (start, count) = leaf_range(cur);
+        if let Some(t) = leaf.visit(start, count, walk.t_max) {
+            walk.t_max = t;
+            walk.t_max32 = box_t_max(t);
+        }
+    } else {
+        // SAFETY: inner references are those of nodes the build emitted into `nodes`
+        // (`collapse`, `collapse_parallel`, [`inner_ref`]), and the root is one; a bounds
+        // check per visit would sit on the chain from a child reference to its node's loads.
+        let node = unsafe { node_at(nodes, cur) };
+        let (near, mut mask) = T::test(node, ray, walk.t_max32);
+        if mask != 0 {
+            let first = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            if mask == 0 {
+                walk.cur = node.child[first];
+                return true;
+            }
+            let second = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            if mask == 0 {
+                // Two children (the commonest case after one): the nearer first, the first
+                // of equals first, as the sort below would.
+                let (a, b) = (
+                    (node.child[first], near[first]),
+                    (node.child[second], near[second]),
+                );
+                let (next, later) = if b.1 < a.1 { (b, a) } else { (a, b) };
+                stack.push(later);
+                walk.cur = next.0;
+                return true;
+            }
+            let third = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            let mut hits = [(0u32, 0.0f32); WIDTH];
+            hits[0] = (node.child[first], near[first]);
+            hits[1] = (node.child[second], near[second]);
+            hits[2] = (node.child[third], near[third]);
+            // Three or more children: the first three in order by a stable bubble sort of
+            // selects (no branch to mispredict; equal distances keep the slot order), the
+            // rest by insertion (at most 8).
+            let cswap = |hits: &mut [(u32, f32); WIDTH], i: usize| {
+                let (a, b) = (hits[i], hits[i + 1]);
+                let swap = b.1 < a.1;
+                hits[i] = std::hint::select_unpredictable(swap, b, a);
+                hits[i + 1] = std::hint::select_unpredictable(swap, a, b);
+            };
+            cswap(&mut hits, 0);
+            cswap(&mut hits, 1);
+            cswap(&mut hits, 0);
+            let mut k = 3;
+            while mask != 0 {
+                let c = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                let e = (node.child[c], near[c]);
+                let mut j = k;
+                while j > 0 && hits[j - 1].1 > e.1 {
+                    hits[j] = hits[j - 1];
+                    j -= 1;
+                }
+                hits[j] = e;
+                k += 1;
+            }
+            // Farthest first onto the stack; continue with the nearest.
+            for &h in hits[1..k].iter().rev() {
+                stack.push(h);
+            }
+            walk.cur = hits[0].0;
+            return true;
+        }
+    }
+    // Pop the next child still in front of the closest hit.
+    loop {
+        let Some((r, near)) = stack.pop() else {
+            return false;
+        };
+        if near <= walk.t_max32 {
+            walk.cur = r;
+            return true;
         }
     }
 }

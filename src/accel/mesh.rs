@@ -2,7 +2,7 @@
 
 use super::aabb::Aabb;
 use super::build::BuildOptions;
-use super::bvh::{AnyLeaf, Bvh, ClosestLeaf, Visit};
+use super::bvh::{AnyLeaf, BatchLeaf, Bvh, ClosestLeaf, Visit};
 #[cfg(target_arch = "x86_64")]
 use super::triangle::block4_avx2;
 use super::triangle::{RayPre, TriBlock, TriHit, intersect_triangle};
@@ -54,6 +54,10 @@ pub struct TriMesh {
     len: usize,
     bvh: Bvh,
 }
+
+/// Rays per call of [`TriMesh::closest_batch_avx2`] (their hits so far are kept on the stack).
+#[cfg(target_arch = "x86_64")]
+const BATCH: usize = 256;
 
 /// The id of a slot no triangle uses.
 const GAP: u32 = u32::MAX;
@@ -282,6 +286,58 @@ impl TriMesh {
         leaf.best.map(|(h, slot)| self.hit_of(h, slot))
     }
 
+    /// [`TriMesh::closest`] for each ray of `pres`: `out[i]` is the closest hit of `pres[i]`,
+    /// exactly the single-ray answer. Coherent rays (a tile of camera rays) are traced several
+    /// at a time, each ray's traversal interleaved with another's to hide node-load latency.
+    /// `out` must be as long as `pres`.
+    pub fn closest_batch(
+        &self,
+        pres: &[RayPre],
+        t_min: f64,
+        t_max: f64,
+        out: &mut [Option<MeshHit>],
+    ) {
+        assert_eq!(pres.len(), out.len(), "one answer per ray");
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            for (pres, out) in pres.chunks(BATCH).zip(out.chunks_mut(BATCH)) {
+                // SAFETY: the CPU has AVX2.
+                unsafe { self.closest_batch_avx2(pres, t_min, t_max, out) };
+            }
+            return;
+        }
+        for (pre, out) in pres.iter().zip(out) {
+            *out = self.closest_portable(pre, t_min, t_max);
+        }
+    }
+
+    /// [`TriMesh::closest_batch`] for at most [`BATCH`] rays.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    unsafe fn closest_batch_avx2(
+        &self,
+        pres: &[RayPre],
+        t_min: f64,
+        t_max: f64,
+        out: &mut [Option<MeshHit>],
+    ) {
+        let mut best = [None; BATCH];
+        let best = &mut best[..pres.len()];
+        let mut leaf = ClosestBatchAvx2 {
+            mesh: self,
+            pres,
+            t_min,
+            best,
+        };
+        self.bvh
+            .closest_slots_batch(pres.len(), |i| pres[i].boxes, t_min, t_max, &mut leaf);
+        for (o, b) in out.iter_mut().zip(leaf.best.iter()) {
+            *o = b.map(|(h, slot)| self.hit_of(h, slot));
+        }
+    }
+
     #[inline(always)]
     fn hit_of(&self, h: TriHit, slot: u32) -> MeshHit {
         let [a, b, c] = self.corners(slot);
@@ -424,52 +480,111 @@ struct ClosestAvx2<'a> {
 impl ClosestLeaf for &mut ClosestAvx2<'_> {
     #[inline(always)]
     fn visit(&mut self, start: u32, count: u32, t_max: f64) -> Option<f64> {
-        let (mesh, pre, t_min) = (self.mesh, self.pre, self.t_min);
-        let mut t_max = t_max;
-        let mut found = false;
-        let end = start + count;
-        let mut first = start;
-        while first < end {
-            let (block, lane0) = (first / 4, first % 4);
-            let last = end.min(4 * block + 4);
-            let lanes = ((1 << (last - first)) - 1) << lane0;
-            // SAFETY: a ClosestAvx2 exists only where the CPU has AVX2.
-            let b = unsafe { block4_avx2(pre, &mesh.blocks[block as usize], lanes, t_min, t_max) };
-            if b.exact == 0 {
-                // The usual case: the lanes in `hit` are all below `t_max`, and the slot-order
-                // loop below would keep the first of those with the least `t`.
-                if b.hit != 0 {
-                    let lane = b.first_nearest();
-                    let h = b.get(lane as usize);
-                    t_max = h.t;
-                    self.best = Some((h, 4 * block + lane));
-                    found = true;
-                }
-                first = last;
-                continue;
-            }
-            let mut lanes = b.hit | b.exact;
-            while lanes != 0 {
-                let lane = lanes.trailing_zeros();
-                lanes &= lanes - 1;
-                let slot = 4 * block + lane;
-                let h = if b.exact & (1 << lane) != 0 {
-                    let [a, b, c] = mesh.corners(slot);
-                    intersect_triangle(pre, a, b, c, t_min, t_max)
-                } else {
-                    Some(b.get(lane as usize))
-                };
-                if let Some(h) = h
-                    && h.t < t_max
-                {
-                    t_max = h.t;
-                    self.best = Some((h, slot));
-                    found = true;
-                }
+        // SAFETY: a ClosestAvx2 exists only where the CPU has AVX2.
+        unsafe {
+            closest_leaf_avx2(
+                self.mesh,
+                self.pre,
+                self.t_min,
+                start,
+                count,
+                t_max,
+                &mut self.best,
+            )
+        }
+    }
+}
+
+/// The AVX2 leaf test of [`TriMesh::closest`] for slots `start..start + count`: the new `t_max`
+/// when a triangle there is hit closer than `t_max`, with the hit and its slot in `best`.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn closest_leaf_avx2(
+    mesh: &TriMesh,
+    pre: &RayPre,
+    t_min: f64,
+    start: u32,
+    count: u32,
+    t_max: f64,
+    best: &mut Option<(TriHit, u32)>,
+) -> Option<f64> {
+    let mut t_max = t_max;
+    let mut found = false;
+    let end = start + count;
+    let mut first = start;
+    while first < end {
+        let (block, lane0) = (first / 4, first % 4);
+        let last = end.min(4 * block + 4);
+        let lanes = ((1 << (last - first)) - 1) << lane0;
+        // SAFETY: the caller's CPU has AVX2.
+        let b = unsafe { block4_avx2(pre, &mesh.blocks[block as usize], lanes, t_min, t_max) };
+        if b.exact == 0 {
+            // The usual case: the lanes in `hit` are all below `t_max`, and the slot-order
+            // loop below would keep the first of those with the least `t`.
+            if b.hit != 0 {
+                let lane = b.first_nearest();
+                let h = b.get(lane as usize);
+                t_max = h.t;
+                *best = Some((h, 4 * block + lane));
+                found = true;
             }
             first = last;
+            continue;
         }
-        found.then_some(t_max)
+        let mut lanes = b.hit | b.exact;
+        while lanes != 0 {
+            let lane = lanes.trailing_zeros();
+            lanes &= lanes - 1;
+            let slot = 4 * block + lane;
+            let h = if b.exact & (1 << lane) != 0 {
+                let [a, b, c] = mesh.corners(slot);
+                intersect_triangle(pre, a, b, c, t_min, t_max)
+            } else {
+                Some(b.get(lane as usize))
+            };
+            if let Some(h) = h
+                && h.t < t_max
+            {
+                t_max = h.t;
+                *best = Some((h, slot));
+                found = true;
+            }
+        }
+        first = last;
+    }
+    found.then_some(t_max)
+}
+
+/// The leaf test of [`TriMesh::closest_batch`]: [`closest_leaf_avx2`] for ray `i` of `pres`,
+/// its closest hit so far in `best[i]`. Only made where the CPU has AVX2.
+#[cfg(target_arch = "x86_64")]
+struct ClosestBatchAvx2<'a> {
+    mesh: &'a TriMesh,
+    pres: &'a [RayPre],
+    t_min: f64,
+    best: &'a mut [Option<(TriHit, u32)>],
+}
+
+#[cfg(target_arch = "x86_64")]
+impl BatchLeaf for ClosestBatchAvx2<'_> {
+    #[inline(always)]
+    fn visit(&mut self, ray: usize, start: u32, count: u32, t_max: f64) -> Option<f64> {
+        // SAFETY: a ClosestBatchAvx2 exists only where the CPU has AVX2; the traversal passes
+        // ray indices below the batch's length, which is `pres`'s and `best`'s.
+        unsafe {
+            closest_leaf_avx2(
+                self.mesh,
+                self.pres.get_unchecked(ray),
+                self.t_min,
+                start,
+                count,
+                t_max,
+                self.best.get_unchecked_mut(ray),
+            )
+        }
     }
 }
 
