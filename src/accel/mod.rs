@@ -270,6 +270,44 @@
 //!   several rays in flight at once (packets, or two interleaved traversals, each ray's
 //!   result the single-ray one), which needs the renderer to hand its primary rays over in
 //!   batches.
+//!
+//! ## Session 9: a batch API for primary rays (issue 6)
+//!
+//! Load average 5-9 on the 2 cores all session; CPU times are the minimum of 9 passes of a
+//! stand-alone harness over this module (suite meshes and camera, rays in 32×32 tiles, one
+//! thread) or the bench's `ACCEL_CPU=suite` medians; instruction counts and mispredicts are
+//! callgrind's (`--branch-sim=yes`, which models a predictor with global history).
+//!
+//! * [`TriMesh::closest_batch`] answers a slice of rays (the renderer's tile of camera rays):
+//!   rays the fused test takes are sorted into octants (128 at a time) and traversed two at a
+//!   time, one step of each in turn (`bvh::stream`), each ray's steps, leaf visits and hit
+//!   exactly those of [`TriMesh::closest`] (`tests/accel_props.rs` checks this on soups and
+//!   on grids where rays tie between triangles, with the other rays mixed in; `ACCEL_CHECK=1`
+//!   on all suite rays). The others take the single-ray path. A batch's hits are turned into
+//!   [`MeshHit`]s after its traversals, so their triangle-id loads overlap.
+//! * What it gains is small. Full hits in tiles (what the renderer needs), 1M suite mesh:
+//!   158-163 ns a ray one at a time, 154-161 batched; 100k 127 and 120 (harness, loaded).
+//!   The bench's long-standing figure counts hits only (`count_hits`), which lets the
+//!   compiler drop most of [`MeshHit`]'s construction (the triangle id is a load from a 4 MB
+//!   array): 137-145 ns on the same runs. So the issue's 8 M rays/s/core (125 ns) is not
+//!   reached by either measure.
+//! * Why interleaving gives little: the two rays' branches share the predictor's history,
+//!   so each predicts worse (callgrind: 2.4 → 4.1 M mispredicted branches on the 100k suite
+//!   rays, 803 against 759 M instructions), and a mispredicted branch of one ray also
+//!   discards the other's work issued after it. Tried: four lanes (state in arrays indexed by
+//!   lane: slower, the chain from a node's test to the next node's address went through a
+//!   store and a load; the two-lane version keeps each lane in locals); one lane through the
+//!   batch machinery (no gain: the interleaving is what gains); the one- and two-child cases
+//!   of a node without a branch on which (selects and an unconditional stack write:
+//!   +8% instructions and slower single rays, as in session 8); the single-ray loop written
+//!   as `closest_step` in a loop (+1.6% instructions, +9% mispredicts, so `closest_impl`
+//!   keeps its own loop).
+//! * Left: the renderer does not call the batch yet (its tile loop traces each camera ray
+//!   through `Tracer::trace_primary_with`, which finds the closest hit over all top-level
+//!   objects; a batched primary hit needs that query batched for the scene, with the same
+//!   order of objects and ties, in integrator/trace.rs); packets that share one node walk
+//!   (fewer branches per ray, but each ray must see its leaves in its own single-ray order,
+//!   or ties would resolve differently).
 
 mod aabb;
 mod build;
