@@ -2,7 +2,9 @@
 
 use super::aabb::Aabb;
 use super::build::BuildOptions;
-use super::bvh::{AnyLeaf, BatchLeaf, Bvh, ClosestLeaf, Visit};
+#[cfg(target_arch = "x86_64")]
+use super::bvh::BatchLeaf;
+use super::bvh::{AnyLeaf, Bvh, ClosestLeaf, Visit};
 #[cfg(target_arch = "x86_64")]
 use super::triangle::block4_avx2;
 use super::triangle::{RayPre, TriBlock, TriHit, intersect_triangle};

@@ -61,11 +61,11 @@ impl Bvh {
                 let len = CHUNK.min(n - base);
                 let mut ids = [[0u8; CHUNK]; 8];
                 let mut count = [0usize; 8];
-                for i in 0..len {
+                for (i, frame) in frames[..len].iter_mut().enumerate() {
                     let r = ray(base + i);
                     match r.in_frame_fused(&self.frame) {
                         Some(f) => {
-                            frames[i] = f;
+                            *frame = f;
                             ids[f.octant][count[f.octant]] = i as u8;
                             count[f.octant] += 1;
                         }
