@@ -1518,7 +1518,10 @@ impl Walk {
 /// two rays. `closest_impl` keeps its own copy of the loop: written as these steps in a loop it
 /// compiled to 1.6% more instructions and 9% more mispredicted branches (callgrind), and the
 /// single-ray path serves every secondary ray; `tests/accel_props.rs` checks that the batched
-/// and the single-ray traversals give the same hits.
+/// and the single-ray traversals give the same hits. The child ordering below is written out in
+/// both too: as one `#[inline(always)]` function returning the next node it cost 1.5% more
+/// instructions on the 100k mesh's primary rays (callgrind, `ACCEL_CALLGRIND=100k`, 732.3 M to
+/// 743.3 M, session 9).
 #[inline(always)]
 fn closest_step<T: SlabTest, F: ClosestLeaf>(
     nodes: &[Node8],
