@@ -340,16 +340,9 @@ impl<'a> Interp<'a> {
         // dropping a value: spheres_10k's 40,000 `rand(R)` calls went through four calls each.
         if let [item] = arg.items.as_slice()
             && let ItemKind::Expr(e) = &item.kind
+            && let Some(f) = self.direct_float(e)
         {
-            match &e.kind {
-                ExprKind::Number(n) => return Ok(*n),
-                ExprKind::Ident(name) => {
-                    if let Some(Value::Float(f)) = self.lookup(name) {
-                        return Ok(*f);
-                    }
-                }
-                _ => {}
-            }
+            return Ok(f);
         }
         let v = self.arg_value(arg)?;
         Self::to_float(&v, arg.span)

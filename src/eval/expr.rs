@@ -459,18 +459,24 @@ impl<'a> Interp<'a> {
     // ----------------------------------------------------------------------------------------
     // Typed helpers
 
+    /// A number or a float variable, read without building and dropping a value (what
+    /// `eval_expr` would give for it); `None` for any other expression.
+    #[inline]
+    pub(super) fn direct_float(&self, e: &Expr) -> Option<f64> {
+        match &e.kind {
+            ExprKind::Number(n) => Some(*n),
+            ExprKind::Ident(name) => match self.lookup(name) {
+                Some(Value::Float(f)) => Some(*f),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
     /// Evaluates a float expression.
     pub fn expect_float(&mut self, e: &'a Expr) -> Result<f64, Diag> {
-        // Numbers and float variables without a value to build and drop (what `eval_expr`
-        // would give for them).
-        match &e.kind {
-            ExprKind::Number(n) => return Ok(*n),
-            ExprKind::Ident(name) => {
-                if let Some(Value::Float(f)) = self.lookup(name) {
-                    return Ok(*f);
-                }
-            }
-            _ => {}
+        if let Some(f) = self.direct_float(e) {
+            return Ok(f);
         }
         let v = self.eval_expr(e)?;
         Self::to_float(&v, e.span)
