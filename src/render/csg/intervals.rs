@@ -26,7 +26,7 @@ use crate::render::shapes::{
 };
 
 use super::RayKind;
-use super::cylinders::AxisLanes;
+use super::cylinders::{AxisLanes, EMPTY};
 use crate::render::flat::kind_bit;
 
 /// The most literals a plan holds (the per-ray intervals live on the stack).
@@ -129,16 +129,6 @@ pub const NO_PRIM: u32 = u32::MAX;
 /// same but for a cylinder, whose test has a tolerance at its caps): the cylinder's own
 /// [`CylinderSpan`], which boxes and spheres fill with `m` equal to `t`.
 type Span = CylinderSpan;
-
-/// The interval of a line that misses: no `t` lies in it.
-const EMPTY: Span = Span {
-    t0: f64::INFINITY,
-    t1: f64::NEG_INFINITY,
-    m0: f64::INFINITY,
-    m1: f64::NEG_INFINITY,
-    p0: 0,
-    p1: 0,
-};
 
 /// A group decided from its literals' intervals: the wanted-inside literals first.
 #[derive(Debug, Clone, PartialEq)]

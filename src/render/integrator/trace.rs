@@ -42,6 +42,13 @@ pub const BOUND_HUGE: f64 = 2e10;
 /// Guard against endless walks along shadow rays through many transparent surfaces.
 pub(super) const MAX_SHADOW_SURFACES: usize = 256;
 
+/// Whether a shadow segment's filter product has fallen so low that no light passes: where the
+/// filtered-shadow walks stop.
+#[inline(always)]
+fn shadow_absorbed(filter: DVec3) -> bool {
+    filter == DVec3::ZERO || filter.abs().max_element() < 1e-12
+}
+
 /// Traces rays through one scene. Holds no mutable state, so one tracer serves all threads.
 #[derive(Debug, Clone, Copy)]
 pub struct Tracer<'a> {
@@ -819,7 +826,7 @@ impl<'a> Tracer<'a> {
                     filter: k,
                 }) => {
                     filter *= k;
-                    if filter == DVec3::ZERO || filter.abs().max_element() < 1e-12 {
+                    if shadow_absorbed(filter) {
                         return DVec3::ZERO;
                     }
                     t0 = t + OFFSET_ERRORS * error;

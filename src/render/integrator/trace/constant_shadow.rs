@@ -15,7 +15,7 @@
 
 use glam::DVec3;
 
-use super::{MAX_SHADOW_SURFACES, OFFSET_ERRORS};
+use super::{MAX_SHADOW_SURFACES, OFFSET_ERRORS, shadow_absorbed};
 use crate::render::ray::Ray;
 use crate::render::shadow_casters::{CONSTANT_MAX, ConstantCasters, ConstantLeaf, FilteredSphere};
 use crate::render::shapes::SphereRoots;
@@ -117,7 +117,7 @@ impl ConstantCasters {
             let Some((k, t)) = best else { break };
             let f = &spheres[k];
             filter *= f.filter;
-            if filter == DVec3::ZERO || filter.abs().max_element() < 1e-12 {
+            if shadow_absorbed(filter) {
                 return Some(DVec3::ZERO);
             }
             t0 = t + OFFSET_ERRORS * f.sphere.error(ray, t);
@@ -131,7 +131,7 @@ mod tests {
     use glam::DVec3;
 
     use super::super::shadow_hits::{ShadowHits, Step};
-    use super::super::{MAX_SHADOW_SURFACES, OFFSET_ERRORS};
+    use super::super::{MAX_SHADOW_SURFACES, OFFSET_ERRORS, shadow_absorbed};
     use crate::lower::LowerOptions;
     use crate::render::ray::Ray;
     use crate::render::tests::Gen;
@@ -174,7 +174,7 @@ mod tests {
                     filter: k,
                 }) => {
                     filter *= k;
-                    if filter == DVec3::ZERO || filter.abs().max_element() < 1e-12 {
+                    if shadow_absorbed(filter) {
                         return Some(DVec3::ZERO);
                     }
                     t0 = t + OFFSET_ERRORS * error;
