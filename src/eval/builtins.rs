@@ -232,7 +232,7 @@ impl<'a> Interp<'a> {
     /// `name(args)`: a built-in function, a macro, a user function or a spline.
     pub fn call(
         &mut self,
-        name: &str,
+        name: &crate::syntax::ast::Name,
         callee_span: Span,
         args: &'a [Arg],
         span: Span,

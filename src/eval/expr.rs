@@ -10,7 +10,7 @@ use super::interp::{Diag, EPSILON, Interp, MAX_STRING_LEN, array_index};
 use super::value::{Value, Vector};
 use crate::color::Color;
 use crate::diagnostics::{Span, did_you_mean};
-use crate::syntax::ast::{BinOp, ColorKind, Expr, ExprKind, UnOp};
+use crate::syntax::ast::{BinOp, ColorKind, Expr, ExprKind, Name, UnOp};
 
 /// A float, vector or colour seen as POV-Ray's expression vector: 1 to 5 terms.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -356,7 +356,7 @@ impl<'a> Interp<'a> {
         Ok(Value::Color(col))
     }
 
-    fn ident_value(&mut self, name: &str, span: Span) -> Result<Value<'a>, Diag> {
+    fn ident_value(&mut self, name: &Name, span: Span) -> Result<Value<'a>, Diag> {
         if let Some(v) = self.lookup(name) {
             return Ok(match v {
                 // Floats first: loop counters and streams, read most often, skip the clone call.

@@ -281,7 +281,7 @@ impl<'a> Interp<'a> {
     // Symbols
 
     /// The value of a user identifier, following by-reference parameters.
-    pub fn lookup(&self, name: &str) -> Option<&Value<'a>> {
+    pub fn lookup(&self, name: &Name) -> Option<&Value<'a>> {
         for scope in self.scopes.iter().rev() {
             match scope.table.get(name) {
                 Some(Entry::Value(v)) => return Some(v),
@@ -298,7 +298,7 @@ impl<'a> Interp<'a> {
     }
 
     /// Where `name` resolves: (scope index, name in that scope), following aliases.
-    fn resolve_slot(&self, name: &str) -> Option<(usize, Name)> {
+    fn resolve_slot(&self, name: &Name) -> Option<(usize, Name)> {
         for (i, scope) in self.scopes.iter().enumerate().rev() {
             if let Some((key, entry)) = scope.table.get_key_value(name) {
                 return Some(match entry {
@@ -311,7 +311,7 @@ impl<'a> Interp<'a> {
     }
 
     /// Mutable access to the value stored at a resolved slot.
-    fn slot_mut(&mut self, scope: usize, name: &str) -> Option<&mut Value<'a>> {
+    fn slot_mut(&mut self, scope: usize, name: &Name) -> Option<&mut Value<'a>> {
         match self.scopes.get_mut(scope)?.table.get_mut(name) {
             Some(Entry::Value(v)) => Some(v),
             _ => None,
@@ -324,7 +324,7 @@ impl<'a> Interp<'a> {
         // what the insert below would do, with one look-up instead of two and no key copy.
         if local
             && let Some(top) = self.scopes.last_mut()
-            && let Some(Entry::Value(v)) = top.table.get_mut(&**name)
+            && let Some(Entry::Value(v)) = top.table.get_mut(name)
         {
             *v = value;
             return;
@@ -342,7 +342,7 @@ impl<'a> Interp<'a> {
     }
 
     /// `#undef name`; returns whether it existed.
-    pub fn undef(&mut self, name: &str) -> bool {
+    pub fn undef(&mut self, name: &Name) -> bool {
         for scope in self.scopes.iter_mut().rev() {
             if scope.table.remove(name).is_some() {
                 return true;

@@ -13,8 +13,7 @@ use std::sync::Arc;
 
 pub use crate::diagnostics::{FileId, Span};
 
-/// An identifier or macro name as written (case-sensitive).
-pub type Name = Arc<str>;
+pub use super::name::Name;
 
 /// A parsed file: the items at its top level.
 #[derive(Debug, Clone, PartialEq)]

@@ -29,6 +29,7 @@ pub mod ast;
 mod depth;
 mod errors;
 pub mod keywords;
+pub mod name;
 pub mod numbers;
 mod parser;
 mod source;

@@ -205,7 +205,7 @@ impl<'t> Builder<'t> {
                 let kind = match op.as_rule() {
                     Rule::member => {
                         let name = op.as_str().trim_start_matches('.').trim();
-                        ExprKind::Member(Box::new(lhs), Arc::from(name))
+                        ExprKind::Member(Box::new(lhs), Name::from(name))
                     }
                     _ => {
                         let index = match op.into_inner().next() {
@@ -265,7 +265,7 @@ impl<'t> Builder<'t> {
                 let raw = p.into_inner().next().map(|q| q.as_str()).unwrap_or("");
                 ExprKind::String(Arc::from(unescape(raw)))
             }
-            Rule::ident | Rule::gamma_word => ExprKind::Ident(Arc::from(p.as_str())),
+            Rule::ident | Rule::gamma_word => ExprKind::Ident(Name::from(p.as_str())),
             Rule::expr_directive => match self.directive(p) {
                 Some(d) => ExprKind::Directive(Box::new(Item {
                     kind: ItemKind::Directive(d),
@@ -294,8 +294,8 @@ impl<'t> Builder<'t> {
             Rule::call | Rule::full_call => {
                 let mut inner = p.into_inner();
                 let (callee, callee_span) = match inner.next() {
-                    Some(q) => (Arc::from(q.as_str()), self.span(&q)),
-                    None => (Arc::from(""), span),
+                    Some(q) => (Name::from(q.as_str()), self.span(&q)),
+                    None => (Name::from(""), span),
                 };
                 let mut args: Vec<Arg> = inner
                     .filter(|q| matches!(q.as_rule(), Rule::arg | Rule::full_arg | Rule::empty_arg))
@@ -379,7 +379,7 @@ impl<'t> Builder<'t> {
                             block.params = q
                                 .into_inner()
                                 .filter(|r| r.as_rule() == Rule::fn_param)
-                                .map(|r| (Arc::from(r.as_str()), self.span(&r)))
+                                .map(|r| (Name::from(r.as_str()), self.span(&r)))
                                 .collect()
                         }
                         Rule::fn_expr => {
@@ -590,7 +590,7 @@ impl<'t> Builder<'t> {
                 let target = match inner.next() {
                     Some(l) => self.lvalue(l),
                     None => LValue {
-                        name: Arc::from(""),
+                        name: Name::from(""),
                         indices: vec![],
                         span,
                     },
@@ -608,7 +608,7 @@ impl<'t> Builder<'t> {
             Rule::undef => {
                 let _ = inner.next();
                 let id = inner.next()?;
-                Directive::Undef(Arc::from(id.as_str()), self.span(&id))
+                Directive::Undef(Name::from(id.as_str()), self.span(&id))
             }
             Rule::if_dir => {
                 let _ = inner.next();
@@ -656,7 +656,7 @@ impl<'t> Builder<'t> {
                     .map(|k| k.as_rule() == Rule::d_ifndef)
                     .unwrap_or(false);
                 let mut target = LValue {
-                    name: Arc::from(""),
+                    name: Name::from(""),
                     indices: vec![],
                     span,
                 };
@@ -724,12 +724,12 @@ impl<'t> Builder<'t> {
                 Directive::While { cond, body }
             }
             Rule::for_dir => {
-                let mut var = (Arc::from(""), span);
+                let mut var = (Name::from(""), span);
                 let mut exprs = Vec::new();
                 let mut body = Vec::new();
                 for q in inner {
                     match q.as_rule() {
-                        Rule::ident => var = (Arc::from(q.as_str()), self.span(&q)),
+                        Rule::ident => var = (Name::from(q.as_str()), self.span(&q)),
                         Rule::expr => exprs.push(self.expr(q)),
                         Rule::items => body = self.items_of(q),
                         _ => {}
@@ -858,7 +858,7 @@ impl<'t> Builder<'t> {
                     match q.as_rule() {
                         Rule::ident => args.push(Item {
                             kind: ItemKind::Expr(Expr {
-                                kind: ExprKind::Ident(Arc::from(q.as_str())),
+                                kind: ExprKind::Ident(Name::from(q.as_str())),
                                 span: qspan,
                             }),
                             span: qspan,
@@ -923,11 +923,11 @@ impl<'t> Builder<'t> {
 
     fn lvalue(&self, p: Pair<Rule>) -> LValue {
         let span = self.span(&p);
-        let mut name: Name = Arc::from("");
+        let mut name: Name = Name::from("");
         let mut indices = Vec::new();
         for q in p.into_inner() {
             match q.as_rule() {
-                Rule::ident => name = Arc::from(q.as_str()),
+                Rule::ident => name = Name::from(q.as_str()),
                 Rule::full_expr => indices.push(self.expr(q)),
                 _ => {}
             }
@@ -962,24 +962,24 @@ impl<'t> Builder<'t> {
     }
 
     fn macro_def(&self, pairs: Pairs<Rule>, span: Span) -> MacroDef {
-        let mut name: Name = Arc::from("");
+        let mut name: Name = Name::from("");
         let mut name_span = span;
         let mut params = Vec::new();
         let mut body = Vec::new();
         for q in pairs {
             match q.as_rule() {
                 Rule::ident => {
-                    name = Arc::from(q.as_str());
+                    name = Name::from(q.as_str());
                     name_span = self.span(&q);
                 }
                 Rule::param => {
                     let pspan = self.span(&q);
                     let mut optional = false;
-                    let mut pname: Name = Arc::from("");
+                    let mut pname: Name = Name::from("");
                     for r in q.into_inner() {
                         match r.as_rule() {
                             Rule::optional => optional = true,
-                            Rule::ident => pname = Arc::from(r.as_str()),
+                            Rule::ident => pname = Name::from(r.as_str()),
                             _ => {}
                         }
                     }
