@@ -484,6 +484,7 @@ impl<'a> Interp<'a> {
     }
 
     /// The end of a frame's items: loop again, go to the next `#switch` clause, or leave the frame.
+    #[inline(never)]
     fn end_frame(&mut self, cur: &mut Cursor<'a>) -> Result<(), Diag> {
         let Some(frame) = cur.frames.last_mut() else {
             return Ok(());
@@ -602,6 +603,11 @@ impl<'a> Interp<'a> {
     // ----------------------------------------------------------------------------------------
     // Directives
 
+    // Kept out of line (as are `end_frame` and `enter_macro`): inlined into `advance`, which runs
+    // for every item of every block, its locals made `advance`'s stack frame large enough that the
+    // prologue and epilogue cost more than the item dispatch itself (7.6 M instructions of the
+    // 10,000-sphere bench scene).
+    #[inline(never)]
     fn directive(
         &mut self,
         cur: &mut Cursor<'a>,
@@ -905,6 +911,7 @@ impl<'a> Interp<'a> {
     // Macros
 
     /// Binds a macro's parameters and pushes its body as a frame of `cur`.
+    #[inline(never)]
     fn enter_macro(
         &mut self,
         cur: &mut Cursor<'a>,
