@@ -547,6 +547,75 @@ impl Default for Finish {
     }
 }
 
+impl Finish {
+    /// Whether `other` holds the same bits in every field (so `-0` and `0`, or two NaNs, are told
+    /// apart as lowering's sharing keys tell them apart). Lets evaluation share one `Arc` between
+    /// the objects that write the same `finish { ... }`.
+    pub fn same_bits(&self, other: &Finish) -> bool {
+        // Exhaustive, so that a new field cannot be left out of the comparison.
+        let Finish {
+            ambient,
+            emission,
+            diffuse,
+            diffuse_back,
+            brilliance,
+            phong,
+            phong_size,
+            specular,
+            roughness,
+            metallic,
+            reflection,
+            conserve_energy,
+            crand,
+            irid,
+        } = self;
+        let Reflection {
+            min,
+            max,
+            fresnel,
+            falloff,
+            exponent,
+            metallic: reflection_metallic,
+        } = reflection;
+        let o = &other.reflection;
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        let same3 = |a: DVec3, b: DVec3| same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z);
+        let same_irid = match (irid, &other.irid) {
+            (None, None) => true,
+            (Some(a), Some(b)) => {
+                let Irid {
+                    amount,
+                    thickness,
+                    turbulence,
+                } = a;
+                same(*amount, b.amount)
+                    && same(*thickness, b.thickness)
+                    && same(*turbulence, b.turbulence)
+            }
+            _ => false,
+        };
+        same3(*ambient, other.ambient)
+            && same3(*emission, other.emission)
+            && same(*diffuse, other.diffuse)
+            && same(*diffuse_back, other.diffuse_back)
+            && same(*brilliance, other.brilliance)
+            && same(*phong, other.phong)
+            && same(*phong_size, other.phong_size)
+            && same(*specular, other.specular)
+            && same(*roughness, other.roughness)
+            && same(*metallic, other.metallic)
+            && same3(*min, o.min)
+            && same3(*max, o.max)
+            && *fresnel == o.fresnel
+            && same(*falloff, o.falloff)
+            && same(*exponent, o.exponent)
+            && same(*reflection_metallic, o.metallic)
+            && *conserve_energy == other.conserve_energy
+            && same(*crand, other.crand)
+            && same_irid
+    }
+}
+
 /// Reflection in all its forms (semantics reference §3.6).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Reflection {

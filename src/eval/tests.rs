@@ -190,3 +190,109 @@ fn perf_million_iterations() {
     assert!(out.diagnostics.is_empty(), "{:?}", out.diagnostics);
     eprintln!("{} in {:?}", out.debug_output.trim_end(), t.elapsed());
 }
+
+/// The finish of every object's only layer.
+fn finishes(out: &EvalOutput) -> Vec<std::sync::Arc<crate::desc::Finish>> {
+    let scene = out.scene.as_ref().expect("a scene");
+    scene
+        .objects
+        .iter()
+        .map(|o| match o.texture.as_ref().map(|t| &t.layers[..]) {
+            Some([crate::desc::TextureLayer::Plain(p)]) => std::sync::Arc::clone(&p.finish),
+            other => panic!("one plain layer expected, got {other:?}"),
+        })
+        .collect()
+}
+
+#[test]
+fn equal_finishes_share_one_arc_and_different_ones_do_not() {
+    let (out, _) = run(
+        "#for (I, 0, 2)\n sphere { 0, 1 finish { phong 0.4 } }\n#end\n\
+         sphere { 0, 1 finish { phong 0.5 } }\n\
+         sphere { 0, 1 finish { phong 0.4 } }\n\
+         sphere { 0, 1 finish { phong 0.4 ambient -0 } }\n\
+         sphere { 0, 1 finish { phong 0.4 ambient 0 } }\n",
+    );
+    let f = finishes(&out);
+    assert_eq!(f.len(), 7);
+    assert!(std::sync::Arc::ptr_eq(&f[0], &f[1]) && std::sync::Arc::ptr_eq(&f[1], &f[2]));
+    assert!(!std::sync::Arc::ptr_eq(&f[2], &f[3]));
+    assert_eq!(f[3].phong, 0.5);
+    assert!(!std::sync::Arc::ptr_eq(&f[3], &f[4]));
+    assert_eq!(*f[4], *f[0]);
+    // `-0` and `0` compare equal as floats but are kept apart, as lowering's keys keep them.
+    assert!(!std::sync::Arc::ptr_eq(&f[5], &f[6]));
+    assert!(f[5].ambient.x.is_sign_negative() && !f[6].ambient.x.is_sign_negative());
+}
+
+#[test]
+fn same_bits_tells_every_field_apart() {
+    use crate::desc::{Finish, Irid};
+    let base = Finish::default();
+    assert!(base.same_bits(&base.clone()));
+    let edits: Vec<fn(&mut Finish)> = vec![
+        |f| f.ambient.y = 0.3,
+        |f| f.emission.z = 1.0,
+        |f| f.diffuse = 0.7,
+        |f| f.diffuse_back = 0.1,
+        |f| f.brilliance = 2.0,
+        |f| f.phong = 1.0,
+        |f| f.phong_size = 10.0,
+        |f| f.specular = 0.2,
+        |f| f.roughness = 0.01,
+        |f| f.metallic = 1.0,
+        |f| f.reflection.min.x = 0.1,
+        |f| f.reflection.max.y = 0.1,
+        |f| f.reflection.fresnel = true,
+        |f| f.reflection.falloff = 2.0,
+        |f| f.reflection.exponent = 2.0,
+        |f| f.reflection.metallic = 1.0,
+        |f| f.conserve_energy = true,
+        |f| f.crand = 0.1,
+        |f| {
+            f.irid = Some(Irid {
+                amount: 0.1,
+                thickness: 0.2,
+                turbulence: 0.3,
+            })
+        },
+    ];
+    for (i, edit) in edits.iter().enumerate() {
+        let mut f = base.clone();
+        edit(&mut f);
+        assert!(!base.same_bits(&f) && !f.same_bits(&base), "field edit {i}");
+        assert!(f.same_bits(&f.clone()), "field edit {i}");
+    }
+}
+
+#[test]
+fn interned_names_keep_dynamic_scoping() {
+    // A macro's parameter hides the global of the same name, `#local` stays in the macro, `#declare`
+    // inside it reaches the global, `#undef` removes the innermost, and names from an included file
+    // are the same names.
+    let dir = std::env::temp_dir().join(format!("whitted-names-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let inc = dir.join("names_inc.inc");
+    std::fs::write(&inc, "#declare FromInc = A + 100;\n#local IncLocal = 1;\n").expect("write");
+    let src = format!(
+        "#declare A = 1;\n\
+         #macro M(A) #local B = A * 2; #declare C = B + A; #end\n\
+         M(5)\n\
+         #debug concat(str(A,0,0), \" \", str(C,0,0), \" \")\n\
+         #ifdef (B) #debug \"B leaked \" #end\n\
+         #include \"{}\"\n\
+         #debug concat(str(FromInc,0,0), \" \")\n\
+         #ifdef (IncLocal) #debug \"IncLocal leaked \" #end\n\
+         #declare D = 1; #undef D\n\
+         #ifndef (D) #debug \"D gone\" #end\n",
+        inc.display()
+    );
+    let (out, _) = run(&src);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        !out.diagnostics.iter().any(|d| d.is_error()),
+        "{:?}",
+        out.diagnostics
+    );
+    assert_eq!(out.debug_output, "1 15 101 D gone");
+}

@@ -18,6 +18,10 @@ pub(crate) struct Materials {
     texture_keys: FxHashMap<TextureKey, u32>,
     pub finishes: Vec<Finish>,
     finish_keys: FxHashMap<FinishKey, u32>,
+    /// The last finish lowered from a texture layer, with its index: evaluation shares one `Arc`
+    /// between objects that write the same finish, so this skips building and hashing the key for
+    /// them. The `Arc` is held so its address cannot be reused by another finish meanwhile.
+    last_finish: Option<(std::sync::Arc<desc::Finish>, u32)>,
     pub interiors: Vec<Interior>,
     /// Global `noise_generator` (patterns may override it).
     pub noise_generator: u32,
@@ -139,7 +143,7 @@ impl Materials {
                 desc::TextureLayer::Plain(p) => {
                     let normal = p.normal.as_ref().and_then(|n| self.normal(n, post, r));
                     let pigment = self.pigment(&p.pigment, post, r);
-                    let finish = self.finish(&p.finish, t.span, r);
+                    let finish = self.shared_finish(&p.finish, t.span, r);
                     layers.push(Layer::Plain(PlainLayer {
                         pigment,
                         normal,
@@ -389,6 +393,26 @@ impl Materials {
     }
 
     /// Lowers and shares a finish.
+    /// [`Materials::finish`] of a texture layer's finish, remembered by pointer for the next layer
+    /// that shares the same `Arc` (a finish with `irid` is lowered each time: each use reports it).
+    fn shared_finish(
+        &mut self,
+        f: &std::sync::Arc<desc::Finish>,
+        span: crate::diagnostics::Span,
+        r: &mut Report,
+    ) -> u32 {
+        if let Some((last, i)) = &self.last_finish
+            && std::sync::Arc::ptr_eq(last, f)
+        {
+            return *i;
+        }
+        let i = self.finish(f, span, r);
+        if f.irid.is_none() {
+            self.last_finish = Some((std::sync::Arc::clone(f), i));
+        }
+        i
+    }
+
     pub fn finish(
         &mut self,
         f: &desc::Finish,

@@ -59,6 +59,9 @@ pub struct SceneState<'a> {
     pub objects_made: usize,
     /// TrueType fonts read by `text` objects, by path (each file is read once).
     pub fonts: text::FontCache,
+    /// The last finish block's result, shared by the next one that comes out the same (see
+    /// [`SceneState::share_finish`]).
+    last_finish: Option<Arc<Finish>>,
     _marker: std::marker::PhantomData<&'a ()>,
 }
 
@@ -77,8 +80,27 @@ impl Default for SceneState<'_> {
             images: std::collections::HashMap::new(),
             objects_made: 0,
             fonts: text::FontCache::default(),
+            last_finish: None,
             _marker: std::marker::PhantomData,
         }
+    }
+}
+
+impl SceneState<'_> {
+    /// `f` in an `Arc`: the last finish block's own when `f` has the same bits, else a new one.
+    ///
+    /// A `finish { ... }` written in a loop body gives the same finish for every object; one shared
+    /// `Arc` saves each object an allocation here and a free when the scene is dropped, and lets
+    /// lowering recognise the finish by pointer (10,000 of each on the 10,000-sphere bench scene).
+    pub fn share_finish(&mut self, f: Finish) -> Arc<Finish> {
+        if let Some(last) = &self.last_finish
+            && last.same_bits(&f)
+        {
+            return Arc::clone(last);
+        }
+        let shared = Arc::new(f);
+        self.last_finish = Some(Arc::clone(&shared));
+        shared
     }
 }
 

@@ -338,7 +338,7 @@ pub fn edit_plain<'a>(
             if !e.is_empty() {
                 *extras = e;
             }
-            plain.finish = Arc::new(f);
+            plain.finish = ip.scene.share_finish(f);
         }
     }
     Ok(())
