@@ -206,6 +206,8 @@ impl<'a> Interp<'a> {
             if div_zero {
                 self.warn(r.span, "divide by zero");
             }
+            lv.discard();
+            rv.discard();
             return Ok(Value::Float(v));
         }
         self.binary_values(op, lv, l.span, rv, r.span, span)
@@ -302,6 +304,7 @@ impl<'a> Interp<'a> {
     ) -> Result<Value<'a>, Diag> {
         let inner = Spanned { span };
         let n = self.num(&v, inner.span, "a float or vector")?;
+        v.discard();
         let want = match kind {
             ColorKind::Rgb | ColorKind::Srgb => 3,
             ColorKind::Rgbf | ColorKind::Rgbt | ColorKind::Srgbf | ColorKind::Srgbt => 4,
@@ -479,7 +482,9 @@ impl<'a> Interp<'a> {
             return Ok(f);
         }
         let v = self.eval_expr(e)?;
-        Self::to_float(&v, e.span)
+        let f = Self::to_float(&v, e.span);
+        v.discard();
+        f
     }
 
     /// A float value, or the error POV-Ray gives.
@@ -503,7 +508,9 @@ impl<'a> Interp<'a> {
     /// Evaluates a 3-vector: a float is replicated, a 2-vector gets z = 0; 4/5-vectors and colours are errors.
     pub fn expect_vector3(&mut self, e: &'a Expr) -> Result<DVec3, Diag> {
         let v = self.eval_expr(e)?;
-        Self::to_vector3(&v, e.span)
+        let r = Self::to_vector3(&v, e.span);
+        v.discard();
+        r
     }
 
     /// A value as a 3-vector (see [`Interp::expect_vector3`]).
@@ -543,7 +550,9 @@ impl<'a> Interp<'a> {
     /// Evaluates a colour: a float goes to all five components, a vector is padded with zeros.
     pub fn expect_color(&mut self, e: &'a Expr) -> Result<Color, Diag> {
         let v = self.eval_expr(e)?;
-        Self::to_color(&v, e.span)
+        let c = Self::to_color(&v, e.span);
+        v.discard();
+        c
     }
 
     /// A value as a colour (see [`Interp::expect_color`]).

@@ -326,7 +326,7 @@ impl<'a> Interp<'a> {
             && let Some(top) = self.scopes.last_mut()
             && let Some(Entry::Value(v)) = top.table.get_mut(name)
         {
-            *v = value;
+            std::mem::replace(v, value).discard();
             return;
         }
         let (scope, key) = if local {

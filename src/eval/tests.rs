@@ -296,3 +296,21 @@ fn interned_names_keep_dynamic_scoping() {
     );
     assert_eq!(out.debug_output, "1 15 101 D gone");
 }
+
+#[test]
+fn discard_still_drops_values_that_own_memory() {
+    use super::value::{Array, Value};
+    use std::cell::RefCell;
+    use std::rc::Rc;
+    let arr = Rc::new(RefCell::new(Array {
+        dims: vec![1],
+        elems: vec![Some(Value::Float(1.0))],
+        span: crate::diagnostics::Span::detached(),
+    }));
+    Value::Array(Rc::clone(&arr)).discard();
+    assert_eq!(Rc::strong_count(&arr), 1);
+    let s: std::sync::Arc<str> = std::sync::Arc::from("text");
+    Value::String(std::sync::Arc::clone(&s)).discard();
+    assert_eq!(std::sync::Arc::strong_count(&s), 1);
+    Value::Float(2.0).discard();
+}

@@ -39,7 +39,7 @@ fn v3(a: f64, b: f64, c: f64) -> Item {
     e(ex(ExprKind::Vector(vec![num(a), num(b), num(c)])))
 }
 fn id(name: &str) -> Item {
-    e(ex(ExprKind::Ident(Arc::from(name))))
+    e(ex(ExprKind::Ident(ast::Name::from(name))))
 }
 fn rgb(a: f64, b: f64, c: f64) -> Item {
     e(ex(ExprKind::Color(
@@ -82,7 +82,7 @@ fn declare(name: &str, value: Item) -> Item {
         kind: ItemKind::Directive(ast::Directive::Declare {
             local: false,
             target: ast::LValue {
-                name: Arc::from(name),
+                name: ast::Name::from(name),
                 indices: vec![],
                 span: S,
             },
