@@ -41,8 +41,8 @@ impl Name {
                 text: Arc::clone(k),
             };
         }
-        // More than 4 billion distinct spellings cannot come from a scene (the loop and string limits
-        // stop it long before); saturating keeps this total anyway.
+        // 4 billion distinct spellings would take tens of gigabytes of names first; saturating only
+        // keeps this free of a panic path, it is not reachable.
         let id = u32::try_from(t.len()).unwrap_or(u32::MAX);
         let text: Arc<str> = Arc::from(text);
         t.insert(Arc::clone(&text), id);
