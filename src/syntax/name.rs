@@ -146,7 +146,7 @@ mod tests {
 
     #[test]
     fn ordering_is_by_text() {
-        let mut v = vec![
+        let mut v = [
             Name::new("zeta_ord"),
             Name::new("Beta_ord"),
             Name::new("alpha_ord"),
