@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
 
+use smallvec::{SmallVec, smallvec};
 use typed_arena::Arena;
 
 use super::EvalOptions;
@@ -100,7 +101,10 @@ struct CallSite {
 /// files) that are being executed inside it.
 #[derive(Debug)]
 pub struct Cursor<'a> {
-    frames: Vec<Frame<'a>>,
+    // Inline room for the body and one nested frame: every scene block reads its body through a
+    // cursor, and a heap-allocated stack cost a malloc and a free per block (30,000 of each, 4.5 M
+    // instructions, on the 10,000-sphere bench scene).
+    frames: SmallVec<[Frame<'a>; 2]>,
 }
 
 #[derive(Debug)]
@@ -138,7 +142,7 @@ impl<'a> Cursor<'a> {
     /// A cursor at the start of `items`.
     pub fn new(items: &'a [Item]) -> Cursor<'a> {
         Cursor {
-            frames: vec![Frame {
+            frames: smallvec![Frame {
                 items,
                 pos: 0,
                 kind: FrameKind::Plain,
@@ -277,7 +281,7 @@ impl<'a> Interp<'a> {
     // Symbols
 
     /// The value of a user identifier, following by-reference parameters.
-    pub fn lookup(&self, name: &str) -> Option<&Value<'a>> {
+    pub fn lookup(&self, name: &Name) -> Option<&Value<'a>> {
         for scope in self.scopes.iter().rev() {
             match scope.table.get(name) {
                 Some(Entry::Value(v)) => return Some(v),
@@ -294,7 +298,7 @@ impl<'a> Interp<'a> {
     }
 
     /// Where `name` resolves: (scope index, name in that scope), following aliases.
-    fn resolve_slot(&self, name: &str) -> Option<(usize, Name)> {
+    fn resolve_slot(&self, name: &Name) -> Option<(usize, Name)> {
         for (i, scope) in self.scopes.iter().enumerate().rev() {
             if let Some((key, entry)) = scope.table.get_key_value(name) {
                 return Some(match entry {
@@ -307,7 +311,7 @@ impl<'a> Interp<'a> {
     }
 
     /// Mutable access to the value stored at a resolved slot.
-    fn slot_mut(&mut self, scope: usize, name: &str) -> Option<&mut Value<'a>> {
+    fn slot_mut(&mut self, scope: usize, name: &Name) -> Option<&mut Value<'a>> {
         match self.scopes.get_mut(scope)?.table.get_mut(name) {
             Some(Entry::Value(v)) => Some(v),
             _ => None,
@@ -320,9 +324,9 @@ impl<'a> Interp<'a> {
         // what the insert below would do, with one look-up instead of two and no key copy.
         if local
             && let Some(top) = self.scopes.last_mut()
-            && let Some(Entry::Value(v)) = top.table.get_mut(&**name)
+            && let Some(Entry::Value(v)) = top.table.get_mut(name)
         {
-            *v = value;
+            std::mem::replace(v, value).discard();
             return;
         }
         let (scope, key) = if local {
@@ -338,7 +342,7 @@ impl<'a> Interp<'a> {
     }
 
     /// `#undef name`; returns whether it existed.
-    pub fn undef(&mut self, name: &str) -> bool {
+    pub fn undef(&mut self, name: &Name) -> bool {
         for scope in self.scopes.iter_mut().rev() {
             if scope.table.remove(name).is_some() {
                 return true;
@@ -480,6 +484,7 @@ impl<'a> Interp<'a> {
     }
 
     /// The end of a frame's items: loop again, go to the next `#switch` clause, or leave the frame.
+    #[inline(never)]
     fn end_frame(&mut self, cur: &mut Cursor<'a>) -> Result<(), Diag> {
         let Some(frame) = cur.frames.last_mut() else {
             return Ok(());
@@ -598,6 +603,11 @@ impl<'a> Interp<'a> {
     // ----------------------------------------------------------------------------------------
     // Directives
 
+    // Kept out of line (as are `end_frame` and `enter_macro`): inlined into `advance`, which runs
+    // for every item of every block, its locals made `advance`'s stack frame large enough that the
+    // prologue and epilogue cost more than the item dispatch itself (7.6 M instructions of the
+    // 10,000-sphere bench scene).
+    #[inline(never)]
     fn directive(
         &mut self,
         cur: &mut Cursor<'a>,
@@ -901,6 +911,7 @@ impl<'a> Interp<'a> {
     // Macros
 
     /// Binds a macro's parameters and pushes its body as a frame of `cur`.
+    #[inline(never)]
     fn enter_macro(
         &mut self,
         cur: &mut Cursor<'a>,
