@@ -126,6 +126,26 @@ fn suite_rays_tiled() -> Vec<Ray> {
 }
 
 static SUITE_TILED: LazyLock<Vec<Ray>> = LazyLock::new(suite_rays_tiled);
+
+/// [`SUITE_TILED`] with each 32×32 tile's pixels in 2×2 quads (quads in row order, each quad's
+/// pixels in row order): the order in which a tile's camera rays make the most coherent packets
+/// of four for [`TriMesh::closest_batch`].
+fn suite_rays_quads() -> Vec<Ray> {
+    let tiled = &*SUITE_TILED;
+    let mut rays = Vec::with_capacity(tiled.len());
+    for tile in tiled.chunks(TILE * TILE) {
+        for qy in (0..TILE).step_by(2) {
+            for qx in (0..TILE).step_by(2) {
+                for (dy, dx) in [(0, 0), (0, 1), (1, 0), (1, 1)] {
+                    rays.push(tile[(qy + dy) * TILE + qx + dx]);
+                }
+            }
+        }
+    }
+    rays
+}
+
+static SUITE_QUADS: LazyLock<Vec<Ray>> = LazyLock::new(suite_rays_quads);
 static S1M: LazyLock<Scene> = LazyLock::new(|| scene(500, 1000));
 
 /// Pinhole camera at (0, 0.3, -3) looking at the origin, 1024×768: the sphere fills most of the
@@ -425,12 +445,14 @@ fn check_report() {
         let mut pres = Vec::new();
         let mut out = Vec::new();
         let mut same = true;
-        for (tile, singles) in SUITE_TILED.chunks(TILE * TILE).zip(tiled_singles(&s.mesh)) {
-            pres.clear();
-            pres.extend(tile.iter().map(RayPre::new));
-            out.resize(tile.len(), None);
-            s.mesh.closest_batch(&pres, 0.0, f64::INFINITY, &mut out);
-            same &= out == singles;
+        for rays in [&*SUITE_TILED, &*SUITE_QUADS] {
+            for (tile, singles) in rays.chunks(TILE * TILE).zip(tiled_singles(&s.mesh, rays)) {
+                pres.clear();
+                pres.extend(tile.iter().map(RayPre::new));
+                out.resize(tile.len(), None);
+                s.mesh.closest_batch(&pres, 0.0, f64::INFINITY, &mut out);
+                same &= out == singles;
+            }
         }
         println!(
             "{name}: {hits} hits, digest {:016x}, {:.1} B/triangle, {} nodes; batched hits {}",
@@ -442,9 +464,12 @@ fn check_report() {
     }
 }
 
-/// The single-ray hits of [`SUITE_TILED`] on `mesh`, tile by tile.
-fn tiled_singles(mesh: &TriMesh) -> impl Iterator<Item = Vec<Option<MeshHit>>> + '_ {
-    SUITE_TILED.chunks(TILE * TILE).map(|tile| {
+/// The single-ray hits of `rays` (in tiles) on `mesh`, tile by tile.
+fn tiled_singles<'a>(
+    mesh: &'a TriMesh,
+    rays: &'a [Ray],
+) -> impl Iterator<Item = Vec<Option<MeshHit>>> + 'a {
+    rays.chunks(TILE * TILE).map(|tile| {
         tile.iter()
             .map(|r| mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY))
             .collect()
@@ -503,6 +528,14 @@ fn cpu_report(all: bool) {
         println!(
             "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core), 32x32 tiles, full hits, \
              batched by tile (TriMesh::closest_batch)",
+            1e3 / p
+        );
+        let p = cpu_median(rays.len(), || {
+            batch_hits(&s.mesh, &SUITE_QUADS, &mut pres, &mut out)
+        });
+        println!(
+            "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core), 32x32 tiles, full hits, \
+             batched by tile in 2x2 quads",
             1e3 / p
         );
     }
@@ -732,6 +765,12 @@ fn cg_batch(mesh: &TriMesh, rays: &[Ray]) -> usize {
     batch_hits(mesh, rays, &mut Vec::new(), &mut Vec::new())
 }
 
+/// [`cg_batch`] with each tile's rays in 2×2 quads (`--toggle-collect=*cg_batch_quads*`).
+#[inline(never)]
+fn cg_batch_quads(mesh: &TriMesh, rays: &[Ray]) -> usize {
+    batch_hits(mesh, rays, &mut Vec::new(), &mut Vec::new())
+}
+
 /// Traces the suite's primary rays (in tiles) one at a time with full hits
 /// (`--toggle-collect=*cg_single_hits*`).
 #[inline(never)]
@@ -777,6 +816,7 @@ fn callgrind_run(which: &str) {
     let tiled = &*SUITE_TILED;
     assert_eq!(cg_single_hits(&mesh, tiled), hits);
     assert_eq!(cg_batch(&mesh, tiled), hits);
+    assert_eq!(cg_batch_quads(&mesh, &SUITE_QUADS), hits);
     let light = DVec3::new(-5.0, 8.0, -6.0);
     let shadow: Vec<(Ray, f64)> = rays
         .iter()

@@ -289,9 +289,9 @@ impl TriMesh {
     }
 
     /// [`TriMesh::closest`] for each ray of `pres`: `out[i]` is the closest hit of `pres[i]`,
-    /// exactly the single-ray answer. Coherent rays (a tile of camera rays) are traced several
-    /// at a time, each ray's traversal interleaved with another's to hide node-load latency.
-    /// `out` must be as long as `pres`.
+    /// exactly the single-ray answer. Coherent rays (a tile of camera rays) are traced in
+    /// packets of four that share one walk of the tree (see `bvh::stream`): consecutive rays
+    /// of `pres` should be neighbours. `out` must be as long as `pres`.
     pub fn closest_batch(
         &self,
         pres: &[RayPre],
@@ -587,6 +587,11 @@ impl BatchLeaf for ClosestBatchAvx2<'_> {
                 self.best.get_unchecked_mut(ray),
             )
         }
+    }
+
+    #[inline(always)]
+    fn reset(&mut self, ray: usize) {
+        self.best[ray] = None;
     }
 }
 
