@@ -6,7 +6,8 @@
 //! builds the 1M-triangle mesh, prints its size and the process's peak RSS, and exits (for
 //! comparing with POV-Ray under `/usr/bin/time -v`). `ACCEL_CPU=1` (or `suite`: only the suite
 //! meshes' primary rays, in row order and in the renderer's 32×32 tiles, and with full hits one
-//! ray at a time and batched by tile through `TriMesh::closest_batch`) prints CPU time per ray;
+//! ray at a time, stored or made whole one by one, and batched through `TriMesh::closest_batch`
+//! by tile, in 1×4 strips or 2×2 quads) prints CPU time per ray;
 //! `ACCEL_CHECK=1` a digest of every suite hit, to check that a change to the BVH or the leaves
 //! finds the same hits bit for bit, and whether the batched hits equal the single-ray ones.
 
@@ -521,6 +522,19 @@ fn cpu_report(all: bool) {
             "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core), 32x32 tiles, full hits, one ray at a time",
             1e3 / p
         );
+        let p = cpu_median(rays.len(), || {
+            let mut n = 0usize;
+            for r in rays {
+                if let Some(h) = s.mesh.closest(&RayPre::new(r), 0.0, f64::INFINITY) {
+                    n += consume(&h);
+                }
+            }
+            n
+        });
+        println!(
+            "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core), 32x32 tiles, full hits consumed one by one",
+            1e3 / p
+        );
         let mut pres = Vec::new();
         let p = cpu_median(rays.len(), || {
             batch_hits(&s.mesh, rays, &mut pres, &mut out)
@@ -538,6 +552,24 @@ fn cpu_report(all: bool) {
              batched by tile in 2x2 quads",
             1e3 / p
         );
+        for batch in [64, 256] {
+            let p = cpu_median(rays.len(), || {
+                let mut n = 0usize;
+                for chunk in SUITE_QUADS.chunks(batch) {
+                    pres.clear();
+                    pres.extend(chunk.iter().map(RayPre::new));
+                    out.resize(chunk.len(), None);
+                    s.mesh.closest_batch(&pres, 0.0, f64::INFINITY, &mut out);
+                    n += out.iter().flatten().map(consume).sum::<usize>();
+                }
+                n
+            });
+            println!(
+                "{name}: primary {p:.1} ns/ray ({:.2} M rays/s/core), 32x32 tiles, full hits, \
+                 batches of {batch} rays in 2x2 quads, hits consumed one by one",
+                1e3 / p
+            );
+        }
     }
     if !all {
         return;
@@ -723,6 +755,13 @@ fn cg_build(v: &[DVec3], f: &[[u32; 3]], options: BuildOptions) -> TriMesh {
 #[inline(never)]
 fn cg_primary(mesh: &TriMesh, rays: &[Ray]) -> usize {
     count_hits(mesh, rays)
+}
+
+/// Makes the whole of hit `h` exist (as a caller that shades it would) without storing it.
+#[inline(always)]
+fn consume(h: &MeshHit) -> usize {
+    let h = black_box(*h);
+    (h.triangle as usize) ^ (h.t.to_bits() as usize)
 }
 
 /// The full hits of `rays` (in 32×32 tiles) on `mesh`, one closest-hit query each, into `out`

@@ -279,8 +279,8 @@
 //! callgrind's (`--branch-sim=yes`, which models a predictor with global history).
 //!
 //! * [`TriMesh::closest_batch`] answers a slice of rays (the renderer's tile of camera rays):
-//!   rays the fused test takes are sorted into octants (128 at a time) and traversed two at a
-//!   time, one step of each in turn (`bvh::stream`), each ray's steps, leaf visits and hit
+//!   rays the fused test takes were sorted into octants (128 at a time) and traversed two at a
+//!   time, one step of each in turn (replaced by packets in session 10), each ray's steps, leaf visits and hit
 //!   exactly those of [`TriMesh::closest`] (`tests/accel_props.rs` checks this on soups and
 //!   on grids where rays tie between triangles, with the other rays mixed in; `ACCEL_CHECK=1`
 //!   on all suite rays). The others take the single-ray path. A batch's hits are turned into
@@ -308,6 +308,41 @@
 //!   order of objects and ties, in integrator/trace.rs); packets that share one node walk
 //!   (fewer branches per ray, but each ray must see its leaves in its own single-ray order,
 //!   or ties would resolve differently).
+//!
+//! ## Session 10: packets of four for the batch API (issue 6)
+//!
+//! Load average 7-9 on the 2 cores all session (a library build took 6-7 minutes), so the
+//! figures are the bench's `ACCEL_CPU=suite` medians, as A/B runs of saved bench binaries back
+//! to back, and callgrind's instructions (`ACCEL_CALLGRIND=100k`).
+//!
+//! * [`TriMesh::closest_batch`] now traces packets of four rays of one octant that share one
+//!   walk of the tree (`bvh::stream`): one node test for the four (the planes loaded once,
+//!   each ray's own fused slab test and bound), one decision per node, a child visited
+//!   nearest first by the least entry distance when some ray enters it before its closest hit
+//!   so far; each ray keeps its own closest distance and its own leaf tests. A ray's closest
+//!   distance is the single-ray one whatever the order of leaves; which triangle is reported
+//!   when two share that distance depends on the order, so a leaf is tested with the bound just
+//!   above the ray's closest distance so far, and a ray that meets an equal distance is traced
+//!   again alone (`tests/accel_props.rs`' batch test fails when that second trace is left
+//!   out, so its grids do produce such ties; `ACCEL_CHECK=1` finds every suite hit equal).
+//! * Counted on the suite rays in tiles: 6.8 node visits per packet (1.7 a ray, against 6.9
+//!   for a ray alone) with 3.7 of the 4 rays active at a node, 1.8 leaf visits per packet with
+//!   2.6 rays each (1.18 leaf tests a ray, as alone), 4.9 pops per packet. So the rays of a
+//!   packet are coherent and the walk is shared well; but a packet's node costs about four
+//!   single-ray node tests' instructions, so the instruction count falls little (100k batched
+//!   primary rays with full hits 800.5 M → 743.8 M; one at a time 759.9 M) and the gain is in
+//!   the branches and the chain: suite 1M, full hits in 32×32 tiles, batched 162-188 →
+//!   139-153 ns a ray (6.5-7.2 M rays/s/core), one ray at a time 162-172.
+//! * 2×2 quads instead of 1×4 strips of a tile's row order: no difference measurable.
+//! * The "full hits" figure's ~20 ns a ray over the hit count is mostly the bench's storing
+//!   of 136-byte hits into a tile-sized array (139 KB, beyond L1): hits made whole one by one
+//!   (`black_box`, not stored) cost 145-148 ns one ray at a time, batched 141-143 ns (batches
+//!   of 64 or 256 rays); not the construction of the hit record itself.
+//! * Left: the renderer does not call the batch (see session 9); 125 ns a ray (8 M) is not
+//!   reached. Next: with AVX-512, two rays per 512-bit vector in the packet's node test (the
+//!   planes broadcast to both halves, the hit masks straight from a mask register) would
+//!   halve its instructions; the per-ray setup (`RayPre`, framing, the fused constants, ~200
+//!   instructions) is now a large part of what is left.
 
 mod aabb;
 mod build;
