@@ -285,6 +285,8 @@ impl Lowerer<'_> {
         }
         if self.geo.bounded.len() <= DIRECT_MAX {
             self.geo.flat = Some(Flat::new(&self.geo, &boxes));
+        } else {
+            self.geo.planes = crate::render::planes::PlainPlanes::new(&self.geo);
         }
         let boxes: Vec<accel::Aabb> = boxes
             .iter()

@@ -488,9 +488,7 @@ impl Geometry {
                 n.offer_item(self, i, ray, tmin, kind);
             }
         } else if !self.sphere_leaves.is_empty() && !crate::stats::enabled() {
-            for &i in &self.unbounded {
-                n.offer_item(self, i, ray, tmin, kind);
-            }
+            self.offer_unbounded(&mut n, ray, tmin, kind);
             // Leaves of plain spheres are tested four at a time there, the rest here.
             let limit = n.limit;
             let sphere = self
@@ -504,9 +502,7 @@ impl Geometry {
                 n.best = Some((prim, Probe { t, part: 0 }));
             }
         } else {
-            for &i in &self.unbounded {
-                n.offer_item(self, i, ray, tmin, kind);
-            }
+            self.offer_unbounded(&mut n, ray, tmin, kind);
             let accel_ray = crate::accel::Ray::new(ray.origin, ray.dir);
             self.bvh
                 .closest(&accel_ray, tmin.max(0.0), n.limit, |item, _| {
@@ -521,6 +517,21 @@ impl Geometry {
         })
     }
 
+    /// Offers every entry of [`Geometry::unbounded`] to `n`, in order (through
+    /// [`Geometry::planes`] where there are those: the same probes).
+    #[inline(always)]
+    fn offer_unbounded(&self, n: &mut Nearest, ray: &Ray, tmin: f64, kind: RayKind) {
+        if let Some(planes) = &self.planes
+            && !crate::stats::enabled()
+        {
+            let bit = crate::render::flat::kind_bit(kind);
+            return planes.closest(ray, tmin, bit, &mut n.limit, &mut n.best);
+        }
+        for &i in &self.unbounded {
+            n.offer_item(self, i, ray, tmin, kind);
+        }
+    }
+
     /// Whether any shadow-casting primitive is hit in `(tmin, tmax)`.
     pub fn any_shadow_hit(&self, ray: &Ray, tmin: f64, tmax: f64) -> bool {
         if let Some(flat) = &self.flat
@@ -528,10 +539,18 @@ impl Geometry {
         {
             return self.any_shadow_hit_flat(flat, ray, tmin, tmax);
         }
-        for &i in &self.unbounded {
-            if self.item_occludes(i, ray, tmin, tmax) {
+        if let Some(planes) = &self.planes
+            && !crate::stats::enabled()
+        {
+            if planes.occludes(ray, tmin, tmax) {
                 return true;
             }
+        } else if self
+            .unbounded
+            .iter()
+            .any(|&i| self.item_occludes(i, ray, tmin, tmax))
+        {
+            return true;
         }
         if self.bounded.len() <= DIRECT_MAX {
             return self

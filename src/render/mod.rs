@@ -15,6 +15,7 @@ pub mod integrator;
 pub mod light;
 pub mod output;
 pub mod pattern;
+pub mod planes;
 pub mod ray;
 pub mod sampling;
 pub mod scene;

@@ -122,6 +122,9 @@ pub struct Geometry {
     /// The entries of `unbounded` and `bounded` as one prepared list, when they are few enough to
     /// be tested without the BVH (see [`super::flat`]).
     pub flat: Option<super::flat::Flat>,
+    /// The entries of `unbounded` as prepared planes, where they are all plain planes and the
+    /// BVH tests the bounded entries (`flat` is `None`).
+    pub planes: Option<super::planes::PlainPlanes>,
 }
 
 impl Geometry {
