@@ -13,6 +13,7 @@ use crate::accel;
 use crate::desc::{self, CsgOp, SceneDesc, Transform};
 use crate::render::csg::DIRECT_MAX;
 use crate::render::csg::IntervalPlan;
+use crate::render::csg::ball::Ball;
 use crate::render::csg::intervals::MemberLiterals;
 use crate::render::flat::{Flat, InsideTest, SphereLeaf};
 use crate::render::ray::Aabb;
@@ -523,11 +524,16 @@ impl Lowerer<'_> {
                 .collect();
             IntervalPlan::new(&described)
         };
+        let ball = plan
+            .as_ref()
+            .and_then(|p| p.inside_sphere())
+            .and_then(|s| Ball::new(s.center, s.r2, placement.as_ref()));
         self.geo.groups.push(CsgGroup {
             placement,
             members,
             bounds,
             plan,
+            ball,
         });
     }
 

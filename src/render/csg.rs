@@ -6,6 +6,7 @@ use super::ray::{Aabb, Ray};
 use super::scene::{CsgGroup, Geometry, GroupMember, Primitive, Solid};
 use super::shapes::{PlacedShape, Probe, Shape, ShapeHit};
 
+pub mod ball;
 pub mod cylinders;
 pub mod intervals;
 
@@ -127,6 +128,13 @@ impl Nearest {
         tmin: f64,
         kind: RayKind,
     ) -> bool {
+        // (Only where the plan decides: the generic walk counts its tests.)
+        if let Some(ball) = &g.ball
+            && !crate::stats::enabled()
+            && ball.misses(ray)
+        {
+            return false;
+        }
         let group_ray;
         let ray = match &g.placement {
             None => ray,
@@ -441,6 +449,12 @@ impl Geometry {
 
     #[inline(never)]
     fn group_occludes(&self, g: &CsgGroup, ray: &Ray, tmin: f64, tmax: f64) -> bool {
+        if let Some(ball) = &g.ball
+            && !crate::stats::enabled()
+            && ball.misses(ray)
+        {
+            return false;
+        }
         let group_ray;
         let ray = match &g.placement {
             None => ray,

@@ -71,6 +71,8 @@ pub struct CsgGroup {
     /// The group as one conjunction of convex solids, decided from their intervals along the
     /// ray, where it is one (see [`super::csg::intervals`]).
     pub plan: Option<super::csg::IntervalPlan>,
+    /// A render-space ball around the plan's hits, tested first (see [`super::csg::ball`]).
+    pub ball: Option<super::csg::ball::Ball>,
 }
 
 /// A leaf of a [`CsgGroup`].

@@ -239,6 +239,17 @@ impl IntervalPlan {
         &self.literals
     }
 
+    /// The smallest sphere every hit lies in, of the wanted-inside literals (group space).
+    pub fn inside_sphere(&self) -> Option<PreparedSphere> {
+        self.literals[..self.inside]
+            .iter()
+            .filter_map(|l| match l.solid {
+                Convex::Sphere(s) => Some(s),
+                _ => None,
+            })
+            .min_by(|a, b| a.r2.total_cmp(&b.r2))
+    }
+
     /// The intervals of the literals along `ray` (group space; `inv_dir` its direction's
     /// reciprocal) and the [`Window`] every passing hit lies in, or `None` when no hit can pass
     /// in `(tmin, tmax)`. Wanted-outside intervals that cannot matter there are left empty.
