@@ -8,6 +8,8 @@
 //! axis or across it, a zero `q`, a NaN anywhere) are handed to [`Cone::line_span_along`]
 //! itself. CPUs without AVX2 take the scalar code for every lane.
 
+use std::mem::MaybeUninit;
+
 use crate::render::ray::Ray;
 use crate::render::shapes::{Cone, CylinderSpan};
 
@@ -51,6 +53,37 @@ pub fn scalar_span(c: &Cone, k: u8, ray: &Ray) -> CylinderSpan {
         _ => c.line_span_along::<2>(ray),
     }
     .unwrap_or(EMPTY)
+}
+
+/// What an [`IntervalPlan`](super::IntervalPlan) keeps of a wanted-outside interval `s` for a
+/// window `[lo, hi]` of passing hits: `None` when `s` covers the whole window (only its own
+/// ends could pass there, and they lie outside the window), [`EMPTY`] when it cannot matter
+/// there, else `s`.
+#[inline(always)]
+pub fn outside_slot(s: CylinderSpan, lo: f64, hi: f64) -> Option<CylinderSpan> {
+    if s.t1 < lo || s.t0 > hi {
+        return Some(EMPTY);
+    }
+    if s.m0 < lo && s.m1 > hi {
+        return None;
+    }
+    Some(s)
+}
+
+/// The lanes' spans and their parts as [`AxisLanes::lanes_avx2`] computes them.
+#[cfg(target_arch = "x86_64")]
+struct LaneSpans {
+    t0: std::arch::x86_64::__m256d,
+    t1: std::arch::x86_64::__m256d,
+    m0: std::arch::x86_64::__m256d,
+    m1: std::arch::x86_64::__m256d,
+    /// Lane bits: handed to the scalar code, without a span, and the part masks (the entry on
+    /// the side, the exit on the side, the entry at the base).
+    fallback: u32,
+    empty: u32,
+    side0: u32,
+    side1: u32,
+    base_first: u32,
 }
 
 impl AxisLanes {
@@ -127,23 +160,17 @@ impl AxisLanes {
             .all(|(i, (c, k))| sink(i, scalar_span(c, *k, ray)))
     }
 
-    /// [`AxisLanes::each`] in AVX2 lanes (the spans written straight to the sink: an array of
-    /// them in between cost about 50 instructions a call).
+    /// The lanes' spans in AVX2: what [`Cone::line_span_along`] computes, lane by lane.
     ///
     /// # Safety
     /// The CPU must have AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     #[inline]
-    pub unsafe fn each_avx2(
-        &self,
-        ray: &Ray,
-        mut sink: impl FnMut(usize, CylinderSpan) -> bool,
-    ) -> bool {
+    unsafe fn lanes_avx2(&self, ray: &Ray) -> LaneSpans {
         use std::arch::x86_64::*;
-        let n = self.cones.len();
         // SAFETY: the CPU has AVX2; every load reads four f64 or eight i32 of this struct.
-        let (fallback, empty, t0, t1, m0, m1, p0a, p0b, p1a, p1b) = unsafe {
+        unsafe {
             let o = _mm256_setr_pd(ray.origin.x, ray.origin.y, ray.origin.z, 0.0);
             let d = _mm256_setr_pd(ray.dir.x, ray.dir.y, ray.dir.z, 0.0);
             // (A macro, not a closure: a closure would not inherit the AVX2 feature.)
@@ -224,49 +251,213 @@ impl AxisLanes {
             let nan_roots = _mm256_andnot_pd(no_roots, _mm256_cmp_pd::<_CMP_UNORD_Q>(ra, rb));
             let fallback = _mm256_movemask_pd(_mm256_or_pd(special, nan_roots)) as u32;
             let empty = _mm256_movemask_pd(_mm256_or_pd(no_roots, reversed)) as u32;
-            let (p0a, p0b) = (_mm256_movemask_pd(gt) as u32, _mm256_movemask_pd(le) as u32);
-            let p1b = p0b;
-            let p1a = _mm256_movemask_pd(lt) as u32;
-            let mut v = [[0.0f64; 4]; 4];
-            _mm256_storeu_pd(v[0].as_mut_ptr(), t0);
-            _mm256_storeu_pd(v[1].as_mut_ptr(), t1);
-            _mm256_storeu_pd(v[2].as_mut_ptr(), m0);
-            _mm256_storeu_pd(v[3].as_mut_ptr(), m1);
-            (fallback, empty, v[0], v[1], v[2], v[3], p0a, p0b, p1a, p1b)
+            LaneSpans {
+                t0,
+                t1,
+                m0,
+                m1,
+                fallback,
+                empty,
+                side0: _mm256_movemask_pd(gt) as u32,
+                side1: _mm256_movemask_pd(lt) as u32,
+                base_first: _mm256_movemask_pd(le) as u32,
+            }
+        }
+    }
+
+    /// The entry and exit parts of lane bit `bit` with a span: the side (0) when its root won,
+    /// else the cap nearer the start (1 entering at the base when `ta <= tb`, 2 at the top);
+    /// the exit alike.
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    fn parts(l: &LaneSpans, bit: u32) -> (u32, u32) {
+        let base_first = l.base_first & bit != 0;
+        let p0 = if l.side0 & bit != 0 {
+            0
+        } else if base_first {
+            1
+        } else {
+            2
         };
-        for i in 0..n {
+        let p1 = if l.side1 & bit != 0 {
+            0
+        } else if base_first {
+            2
+        } else {
+            1
+        };
+        (p0, p1)
+    }
+
+    /// [`AxisLanes::each`] in AVX2 lanes (for the tests: the plans take
+    /// [`AxisLanes::outside`]).
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn each_avx2(
+        &self,
+        ray: &Ray,
+        mut sink: impl FnMut(usize, CylinderSpan) -> bool,
+    ) -> bool {
+        use std::arch::x86_64::*;
+        // SAFETY: the CPU has AVX2; the stores write four lanes into four-lane arrays.
+        let (l, v) = unsafe {
+            let l = self.lanes_avx2(ray);
+            let mut v = [[0.0f64; 4]; 4];
+            _mm256_storeu_pd(v[0].as_mut_ptr(), l.t0);
+            _mm256_storeu_pd(v[1].as_mut_ptr(), l.t1);
+            _mm256_storeu_pd(v[2].as_mut_ptr(), l.m0);
+            _mm256_storeu_pd(v[3].as_mut_ptr(), l.m1);
+            (l, v)
+        };
+        for i in 0..self.cones.len() {
             let bit = 1 << i;
-            let span = if fallback & bit != 0 {
+            let span = if l.fallback & bit != 0 {
                 let (c, k) = &self.cones[i];
                 scalar_span(c, *k, ray)
-            } else if empty & bit != 0 {
+            } else if l.empty & bit != 0 {
                 EMPTY
             } else {
+                let (p0, p1) = Self::parts(&l, bit);
                 CylinderSpan {
-                    t0: t0[i],
-                    // The entry: the side (0) when its root won, else the cap nearer the start
-                    // (1 entering at the base when `ta <= tb`, 2 at the top); the exit alike.
-                    p0: if p0a & bit != 0 {
-                        0
-                    } else if p0b & bit != 0 {
-                        1
-                    } else {
-                        2
-                    },
-                    t1: t1[i],
-                    p1: if p1a & bit != 0 {
-                        0
-                    } else if p1b & bit != 0 {
-                        2
-                    } else {
-                        1
-                    },
-                    m0: m0[i],
-                    m1: m1[i],
+                    t0: v[0][i],
+                    t1: v[1][i],
+                    m0: v[2][i],
+                    m1: v[3][i],
+                    p0,
+                    p1,
                 }
             };
             if !sink(i, span) {
                 return false;
+            }
+        }
+        true
+    }
+
+    /// Writes [`outside_slot`] of each lane's span for the window `[lo, hi]` into `slots`
+    /// (one per lane), or returns false when a lane's span covers the window: the same slots
+    /// and answer as [`AxisLanes::each`] with that sink. The window tests run on the lanes
+    /// and each span is stored from one vector (a span built lane by lane and handed to a
+    /// sink cost about 150 instructions a call for three cylinders).
+    #[inline]
+    pub fn outside(
+        &self,
+        ray: &Ray,
+        lo: f64,
+        hi: f64,
+        slots: &mut [MaybeUninit<CylinderSpan>],
+    ) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { self.outside_avx2(ray, lo, hi, slots) };
+        }
+        self.outside_scalar(ray, lo, hi, slots)
+    }
+
+    /// [`AxisLanes::outside`] one lane after the other (CPUs without AVX2, and the reference).
+    pub fn outside_scalar(
+        &self,
+        ray: &Ray,
+        lo: f64,
+        hi: f64,
+        slots: &mut [MaybeUninit<CylinderSpan>],
+    ) -> bool {
+        self.each_scalar(ray, |i, s| match outside_slot(s, lo, hi) {
+            Some(s) => {
+                slots[i].write(s);
+                true
+            }
+            None => false,
+        })
+    }
+
+    /// [`AxisLanes::outside`] in AVX2 lanes.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn outside_avx2(
+        &self,
+        ray: &Ray,
+        lo: f64,
+        hi: f64,
+        slots: &mut [MaybeUninit<CylinderSpan>],
+    ) -> bool {
+        use std::arch::x86_64::*;
+        let n = self.cones.len();
+        let all = (1u32 << n) - 1;
+        // SAFETY: the CPU has AVX2; each store writes the four `t`s of a slot of `slots`
+        // (`CylinderSpan` is `repr(C)` with them first), at most `n` of them.
+        unsafe {
+            let l = self.lanes_avx2(ray);
+            let (vlo, vhi) = (_mm256_set1_pd(lo), _mm256_set1_pd(hi));
+            // `outside_slot` on the lanes (ordered comparisons: a NaN takes no branch, as there).
+            let disjoint = _mm256_movemask_pd(_mm256_or_pd(
+                _mm256_cmp_pd::<_CMP_LT_OQ>(l.t1, vlo),
+                _mm256_cmp_pd::<_CMP_GT_OQ>(l.t0, vhi),
+            )) as u32;
+            let covers = _mm256_movemask_pd(_mm256_and_pd(
+                _mm256_cmp_pd::<_CMP_LT_OQ>(l.m0, vlo),
+                _mm256_cmp_pd::<_CMP_GT_OQ>(l.m1, vhi),
+            )) as u32;
+            // A lane without a span is `EMPTY`, which `outside_slot` keeps `EMPTY`.
+            let gone = l.empty | disjoint;
+            if covers & !gone & !l.fallback & all != 0 {
+                return false;
+            }
+            // The kept spans, `EMPTY` in the other lanes, one slot per lane.
+            let mask = _mm256_castsi256_pd(_mm256_setr_epi64x(
+                -i64::from(gone & 1 != 0),
+                -i64::from(gone & 2 != 0),
+                -i64::from(gone & 4 != 0),
+                -i64::from(gone & 8 != 0),
+            ));
+            let (inf, ninf) = (
+                _mm256_set1_pd(f64::INFINITY),
+                _mm256_set1_pd(f64::NEG_INFINITY),
+            );
+            let t0 = _mm256_blendv_pd(l.t0, inf, mask);
+            let t1 = _mm256_blendv_pd(l.t1, ninf, mask);
+            let m0 = _mm256_blendv_pd(l.m0, inf, mask);
+            let m1 = _mm256_blendv_pd(l.m1, ninf, mask);
+            // Transposed: lane i's [t0, t1, m0, m1].
+            let (a, b) = (_mm256_unpacklo_pd(t0, t1), _mm256_unpackhi_pd(t0, t1));
+            let (c, d) = (_mm256_unpacklo_pd(m0, m1), _mm256_unpackhi_pd(m0, m1));
+            let rows = [
+                _mm256_permute2f128_pd::<0x20>(a, c),
+                _mm256_permute2f128_pd::<0x20>(b, d),
+                _mm256_permute2f128_pd::<0x31>(a, c),
+                _mm256_permute2f128_pd::<0x31>(b, d),
+            ];
+            for (i, (slot, row)) in slots[..n].iter_mut().zip(rows).enumerate() {
+                let bit = 1 << i;
+                let span = slot.as_mut_ptr();
+                _mm256_storeu_pd(span.cast::<f64>(), row);
+                let (p0, p1) = if gone & bit != 0 {
+                    (0, 0)
+                } else {
+                    Self::parts(&l, bit)
+                };
+                std::ptr::addr_of_mut!((*span).p0).write(p0);
+                std::ptr::addr_of_mut!((*span).p1).write(p1);
+            }
+            // The lanes the scalar code decides.
+            let mut rest = l.fallback & all;
+            while rest != 0 {
+                let i = rest.trailing_zeros() as usize;
+                rest &= rest - 1;
+                let (c, k) = &self.cones[i];
+                match outside_slot(scalar_span(c, *k, ray), lo, hi) {
+                    Some(s) => {
+                        slots[i].write(s);
+                    }
+                    None => return false,
+                }
             }
         }
         true
@@ -291,7 +482,8 @@ mod tests {
     }
 
     /// Bit for bit the scalar spans, over random rays and cylinders and rays with zero, tiny,
-    /// huge, infinite and NaN components.
+    /// huge, infinite and NaN components; and the plans' slots and answers for windows
+    /// around those spans.
     #[test]
     fn lanes_match_the_scalar_spans_bit_for_bit() {
         #[cfg(target_arch = "x86_64")]
@@ -317,6 +509,7 @@ mod tests {
             1.0,
         ];
         let mut spans = 0;
+        let mut outcomes = [0; 2];
         for case in 0..40000 {
             let n = 1 + case % 4;
             let mut cones = Vec::new();
@@ -379,10 +572,53 @@ mod tests {
                     spans += 1;
                 }
             }
+            // The plans' form: the same answer and slots for windows around the spans' ends
+            // (disjoint from a span, covered by it, overlapping it, unbounded).
+            let ends: Vec<f64> = scalar[..n]
+                .iter()
+                .flat_map(|s| [s.t0, s.t1, s.m0, s.m1])
+                .filter(|t| t.is_finite())
+                .collect();
+            for w in 0..4 {
+                let mut pick = || match ends.len() {
+                    0 => next() * 4.0,
+                    k => {
+                        ends[(next().abs() * k as f64) as usize % k]
+                            + next() * [0.0, 1e-9, 0.5][w % 3]
+                    }
+                };
+                let (a, b) = (pick(), pick());
+                let (lo, hi) = match w {
+                    3 => (f64::NEG_INFINITY, a.max(b)),
+                    _ => (a.min(b), a.max(b)),
+                };
+                let mut simd = [MaybeUninit::new(EMPTY); 4];
+                let mut scalar = [MaybeUninit::new(EMPTY); 4];
+                // SAFETY: the CPU has AVX2 (tested above).
+                #[cfg(target_arch = "x86_64")]
+                let kept = unsafe { lanes.outside_avx2(&ray, lo, hi, &mut simd) };
+                let want = lanes.outside_scalar(&ray, lo, hi, &mut scalar);
+                assert_eq!(kept, want, "case {case} window {lo} {hi}: ({o} {d})");
+                outcomes[usize::from(want)] += 1;
+                if want {
+                    for i in 0..n {
+                        // SAFETY: both wrote every lane's slot (and they start initialised).
+                        let (a, b) = unsafe { (simd[i].assume_init(), scalar[i].assume_init()) };
+                        assert!(
+                            same(&a, &b),
+                            "case {case} lane {i} window {lo} {hi}: {a:?} against {b:?}"
+                        );
+                    }
+                }
+            }
         }
         assert!(
             spans > 5000,
             "the rays meet the cylinders often enough ({spans})"
+        );
+        assert!(
+            outcomes[0] > 2000 && outcomes[1] > 20000,
+            "windows covered and kept: {outcomes:?}"
         );
     }
 }

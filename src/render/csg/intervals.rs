@@ -26,7 +26,7 @@ use crate::render::shapes::{
 };
 
 use super::RayKind;
-use super::cylinders::{AxisLanes, EMPTY};
+use super::cylinders::{AxisLanes, EMPTY, outside_slot};
 use crate::render::flat::kind_bit;
 
 /// The most literals a plan holds (the per-ray intervals live on the stack).
@@ -288,29 +288,14 @@ impl IntervalPlan {
             }
             slot.write(s);
         }
-        // Whether the query goes on with wanted-outside interval `s` in `slot`.
-        let outside = |s: Span, slot: &mut MaybeUninit<Span>| {
-            if s.t1 < w.lo || s.t0 > w.hi {
-                slot.write(EMPTY);
-                return true;
-            }
-            // Covering the whole window: only its own ends could pass, and they lie outside.
-            if s.m0 < w.lo && s.m1 > w.hi {
-                return false;
-            }
-            slot.write(s);
-            true
-        };
+        // The wanted-outside intervals, as `outside_slot` keeps them for the window.
         if let Some(lanes) = &self.outside_lanes {
-            let slots = &mut spans[self.inside..];
             return lanes
-                .each(ray, |i, s| outside(s, &mut slots[i]))
+                .outside(ray, w.lo, w.hi, &mut spans[self.inside..])
                 .then_some(w);
         }
         for (l, slot) in outs.iter().zip(spans[self.inside..].iter_mut()) {
-            if !outside(l.solid.span(ray, inv_dir, a), slot) {
-                return None;
-            }
+            slot.write(outside_slot(l.solid.span(ray, inv_dir, a), w.lo, w.hi)?);
         }
         Some(w)
     }

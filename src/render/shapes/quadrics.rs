@@ -458,14 +458,17 @@ const INSIDE_SHRINK: f64 = 1e-10;
 /// `[m0, m1]` where [`Cone::inside`] holds, which its axial tolerance keeps about 1e-10 of the
 /// height inside the caps (the side's tolerance, 1e-10 of the radius squared, is left out:
 /// it only decides rays that graze the side). `m0 > m1` when the inside part is empty.
+///
+/// (In C layout, the four `t`s first: CSG interval plans store a span from one vector.)
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C)]
 pub struct CylinderSpan {
     pub t0: f64,
-    pub p0: u32,
     pub t1: f64,
-    pub p1: u32,
     pub m0: f64,
     pub m1: f64,
+    pub p0: u32,
+    pub p1: u32,
 }
 
 /// A ray in a cone's frame: offsets along and across the axis.
