@@ -642,15 +642,21 @@ impl Bvh {
                 )
             };
         }
-        // Rays the fused test suits took it above.
-        let ray = &ray.in_frame(&self.frame);
-        if !ray.fast || path == Path::Exact {
-            return closest_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
-        }
+        // Rays the fused test suits took it above. One feature test for the frame and the
+        // traversal (each costs about 6 instructions a query).
         #[cfg(target_arch = "x86_64")]
         if path == Path::Dispatch && has_avx2() {
             // SAFETY: the CPU has AVX2.
+            let ray = &unsafe { frame_avx2::in_frame(ray, &self.frame) };
+            if !ray.fast {
+                return closest_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
+            }
+            // SAFETY: the CPU has AVX2.
             return unsafe { closest_avx2(nodes, root, ray, t_min, t_max, leaf) };
+        }
+        let ray = &ray.in_frame(&self.frame);
+        if !ray.fast || path == Path::Exact {
+            return closest_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
         }
         closest_impl::<Portable, F>(nodes, root, ray, t_min, t_max, leaf)
     }
@@ -684,14 +690,20 @@ impl Bvh {
                 )
             };
         }
-        let ray = &ray.in_frame(&self.frame);
-        if !ray.fast {
-            return any_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
-        }
+        // One feature test for the frame and the traversal.
         #[cfg(target_arch = "x86_64")]
         if has_avx2() {
             // SAFETY: the CPU has AVX2.
+            let ray = &unsafe { frame_avx2::in_frame(ray, &self.frame) };
+            if !ray.fast {
+                return any_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
+            }
+            // SAFETY: the CPU has AVX2.
             return unsafe { any_avx2(nodes, root, ray, t_min, t_max, leaf) };
+        }
+        let ray = &ray.in_frame(&self.frame);
+        if !ray.fast {
+            return any_impl::<Exact, F>(nodes, root, ray, t_min, t_max, leaf);
         }
         any_impl::<Portable, F>(nodes, root, ray, t_min, t_max, leaf)
     }
