@@ -179,7 +179,7 @@ mod tests {
                 )
             })
         };
-        let mut g = Gen(0xBA11_5);
+        let mut g = Gen(0xBA115);
         let (mut hits, mut shadowed, mut rejected) = (0, 0, 0);
         for i in 0..20_000 {
             let origin = g.unit() * g.scale(-1.0, 1.0) * 6.0;

@@ -312,10 +312,9 @@ impl AxisLanes {
             _mm256_storeu_pd(v[3].as_mut_ptr(), l.m1);
             (l, v)
         };
-        for i in 0..self.cones.len() {
+        for (i, (c, k)) in self.cones.iter().enumerate() {
             let bit = 1 << i;
             let span = if l.fallback & bit != 0 {
-                let (c, k) = &self.cones[i];
                 scalar_span(c, *k, ray)
             } else if l.empty & bit != 0 {
                 EMPTY
