@@ -71,6 +71,8 @@ pub struct CsgGroup {
     /// The group as one conjunction of convex solids, decided from their intervals along the
     /// ray, where it is one (see [`super::csg::intervals`]).
     pub plan: Option<super::csg::IntervalPlan>,
+    /// A render-space ball around the plan's hits, tested first (see [`super::csg::ball`]).
+    pub ball: Option<super::csg::ball::Ball>,
 }
 
 /// A leaf of a [`CsgGroup`].
@@ -122,6 +124,9 @@ pub struct Geometry {
     /// The entries of `unbounded` and `bounded` as one prepared list, when they are few enough to
     /// be tested without the BVH (see [`super::flat`]).
     pub flat: Option<super::flat::Flat>,
+    /// The entries of `unbounded` as prepared planes, where they are all plain planes and the
+    /// BVH tests the bounded entries (`flat` is `None`).
+    pub planes: Option<super::planes::PlainPlanes>,
 }
 
 impl Geometry {
