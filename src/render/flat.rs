@@ -31,6 +31,12 @@ pub struct Flat {
     pub quad: Option<SphereQuad>,
     /// Whether every entry is a sphere, plane or shell (see [`Geometry::closest_prepared`]).
     pub prepared_only: bool,
+    /// Bit `k` of entry `b`: the primitive of `quad`'s lane `k` is hidden from the ray kinds
+    /// of [`kind_bit`] `b` ([`hidden_mask`] per lane).
+    pub hidden_lanes: [u8; 8],
+    /// The lanes of shells' inner spheres (tested only where the outer sphere's line meets the
+    /// ray, as the shell's test does).
+    pub inner_lanes: u8,
 }
 
 /// One entry of [`Flat`].
@@ -174,10 +180,33 @@ impl Flat {
             .then(|| SphereQuad::new(&spheres))
             .flatten();
         let prepared_only = items.iter().all(|i| !matches!(i, FlatItem::Item { .. }));
+        // Each lane's hidden mask, and which lanes are inner spheres.
+        let lanes: Vec<(u8, bool)> = items
+            .iter()
+            .flat_map(|item| match item {
+                FlatItem::Sphere { hidden, .. } => vec![(*hidden, false)],
+                FlatItem::Shell { hidden, .. } => vec![(hidden[0], false), (hidden[1], true)],
+                _ => Vec::new(),
+            })
+            .collect();
+        let mut hidden_lanes = [0u8; 8];
+        let mut inner_lanes = 0u8;
+        if quad.is_some() {
+            for (k, (hidden, inner)) in lanes.iter().enumerate() {
+                for (b, mask) in hidden_lanes.iter_mut().enumerate() {
+                    if hidden & (b as u8) != 0 {
+                        *mask |= 1 << k;
+                    }
+                }
+                inner_lanes |= u8::from(*inner) << k;
+            }
+        }
         Flat {
             items,
             quad,
             prepared_only,
+            hidden_lanes,
+            inner_lanes,
         }
     }
 }
@@ -201,7 +230,7 @@ impl Geometry {
         tmin: f64,
         kind: RayKind,
     ) {
-        let mut q = FlatQuery::new(flat, ray, tmin, kind);
+        let mut q = FlatQuery::new(flat, ray, tmin, n.limit, kind);
         let mut inv_dir = None;
         for item in &flat.items {
             if q.offer(item, &mut n.limit, &mut n.best) {
@@ -239,17 +268,98 @@ impl Geometry {
         tmax: f64,
         kind: RayKind,
     ) -> Option<Hit> {
-        let mut q = FlatQuery::new(flat, ray, tmin, kind);
-        let (mut limit, mut best) = (tmax, None);
-        for item in &flat.items {
-            q.offer(item, &mut limit, &mut best);
-        }
-        let (prim, probe) = best?;
+        let Some(quad) = &flat.quad else {
+            let mut q = FlatQuery::new(flat, ray, tmin, tmax, kind);
+            let (mut limit, mut best) = (tmax, None);
+            for item in &flat.items {
+                q.offer(item, &mut limit, &mut best);
+            }
+            let (prim, probe) = best?;
+            return Some(Hit {
+                prim,
+                shape: self.prim_finish(prim, ray, probe, &ShapeHit::default()),
+            });
+        };
+        let (prim, t) = closest_lanes(flat, quad, ray, tmin, tmax, kind)?;
         Some(Hit {
             prim,
-            shape: self.prim_finish(prim, ray, probe, &ShapeHit::default()),
+            shape: self.prim_finish(prim, ray, Probe::at(t), &ShapeHit::default()),
         })
     }
+}
+
+/// [`Geometry::closest_prepared`]'s nearest entry and `t` when the spheres are in lanes: the
+/// walk of [`FlatQuery::offer`] over the entries in list order, with each sphere's candidate
+/// (its first root in `(tmin, tmax)`) and that root's Newton step taken from the lanes. The walk
+/// is the same: a sphere whose candidate lies below the nearest hit so far wins with its step
+/// if the step stays in `(tmin, nearest)`, else with the root (what
+/// [`PreparedSphere::refined`] keeps). Its first root in `(tmin, nearest)` is that candidate, as
+/// the roots are ordered and `nearest <= tmax`; a shell's inner sphere is tested only where the
+/// outer's line meets the ray, as [`FlatQuery::offer`] tests it. What we measured (callgrind,
+/// the Whitted scene at 240x180, whole process): 313.1 M instructions with a scalar Newton step
+/// per accepted candidate, 304.7 M with the lanes' (the query from 524 to 472 instructions).
+#[inline(always)]
+fn closest_lanes(
+    flat: &Flat,
+    quad: &SphereQuad,
+    ray: &Ray,
+    tmin: f64,
+    tmax: f64,
+    kind: RayKind,
+) -> Option<(u32, f64)> {
+    let r = quad.roots(ray, ray.dir.length_squared(), tmin, tmax);
+    let bit = kind_bit(kind);
+    let inner_missed = u32::from(flat.inner_lanes) & !(r.met << 1);
+    let lanes = r.inside & !u32::from(flat.hidden_lanes[bit as usize]) & !inner_missed;
+    let steps = if lanes != 0 {
+        quad.newton(ray, &r.first)
+    } else {
+        r.first
+    };
+    let (mut limit, mut best) = (tmax, None);
+    let offer = |k: usize, prim: u32, limit: &mut f64, best: &mut Option<(u32, f64)>| {
+        if lanes & (1 << k) != 0 && r.first[k] < *limit {
+            let tr = steps[k];
+            let t = if tr > tmin && tr < *limit {
+                tr
+            } else {
+                r.first[k]
+            };
+            *limit = t;
+            *best = Some((prim, t));
+        }
+    };
+    let mut lane = 0;
+    for item in &flat.items {
+        match item {
+            FlatItem::Plane {
+                normal,
+                distance,
+                unit,
+                prim,
+                hidden,
+            } => {
+                if hidden & bit == 0
+                    && let Some(t) = plane_probe_unit(ray, tmin, limit, *normal, *distance, *unit)
+                {
+                    limit = t;
+                    best = Some((*prim, t));
+                }
+            }
+            FlatItem::Sphere { prim, .. } => {
+                offer(lane, *prim, &mut limit, &mut best);
+                lane += 1;
+            }
+            FlatItem::Shell { prims, .. } => {
+                offer(lane, prims[0], &mut limit, &mut best);
+                offer(lane + 1, prims[1], &mut limit, &mut best);
+                lane += 2;
+            }
+            // Not in a list of prepared entries.
+            FlatItem::Item { .. } => {}
+        }
+    }
+    best
 }
 
 /// One closest-hit query's walk over a [`Flat`] list: what its prepared entries need of the ray.
@@ -258,22 +368,23 @@ struct FlatQuery<'r> {
     a: f64,
     bit: u8,
     tmin: f64,
-    /// The spheres' roots for the whole list at once (they do not depend on the interval),
-    /// taken lane by lane in list order.
+    /// The spheres' roots for the whole list at once (they do not depend on the interval;
+    /// which lanes have one in the query's is kept with them), taken lane by lane in list
+    /// order.
     quad: Option<QuadRoots>,
     lane: usize,
 }
 
 impl<'r> FlatQuery<'r> {
     #[inline(always)]
-    fn new(flat: &Flat, ray: &'r Ray, tmin: f64, kind: RayKind) -> FlatQuery<'r> {
+    fn new(flat: &Flat, ray: &'r Ray, tmin: f64, tmax: f64, kind: RayKind) -> FlatQuery<'r> {
         let a = ray.dir.length_squared();
         FlatQuery {
             ray,
             a,
             bit: kind_bit(kind),
             tmin,
-            quad: flat.quad.as_ref().map(|q| q.roots(ray, a)),
+            quad: flat.quad.as_ref().map(|q| q.roots(ray, a, tmin, tmax)),
             lane: 0,
         }
     }
@@ -297,8 +408,7 @@ impl<'r> FlatQuery<'r> {
                 }
                 let t = match &self.quad {
                     Some(q) => q
-                        .get(k)
-                        .and_then(|r| r.first_in(tmin, *limit))
+                        .first_in(k, tmin, *limit)
                         .map(|t| sphere.refined(ray, t, tmin, *limit)),
                     None => sphere.probe(ray, a, tmin, *limit),
                 };
@@ -356,8 +466,7 @@ impl<'r> FlatQuery<'r> {
                 }
                 let t = match &self.quad {
                     Some(q) => q
-                        .get(k + 1)
-                        .and_then(|r| r.first_in(tmin, *limit))
+                        .first_in(k + 1, tmin, *limit)
                         .map(|t| spheres[1].refined(ray, t, tmin, *limit)),
                     None => spheres[1].probe(ray, a, tmin, *limit),
                 };

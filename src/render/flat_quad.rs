@@ -4,7 +4,10 @@
 //! Each lane computes what [`PreparedSphere::roots`] computes, in the same operations and order,
 //! so its roots are bit-identical to the scalar ones; what a query does with them (which root is
 //! in the interval, the refinement, the order of the primitives) stays scalar and unchanged. On
-//! CPUs without AVX2 the lanes are [`PreparedSphere::roots`] itself.
+//! CPUs without AVX2 the lanes are [`PreparedSphere::roots`] itself. The lanes also give each
+//! sphere's first root in the query's interval and that root's Newton step
+//! ([`PreparedSphere::newton`], the same bits), so that a query refines its candidates in one
+//! pass instead of one scalar step per candidate.
 //!
 //! What we measured (callgrind, the Whitted scene at 240x180): a sphere's roots cost about 45
 //! instructions scalar, and each closest-hit query solved three spheres, each shadow segment
@@ -26,13 +29,26 @@ pub struct SphereQuad {
 }
 
 /// The roots of a [`SphereQuad`]'s lanes: lane `k`'s roots are `(lo[k], hi[k])` where bit `k`
-/// of `met` is set, and the line misses sphere `k` where it is clear.
+/// of `met` is set, and the line misses sphere `k` where it is clear. Bit `k` of `inside` is set
+/// where one of them lies in the interval the roots were asked for
+/// ([`SphereRoots::first_in`] finds one there), and `first[k]` is that root.
 #[derive(Debug, Clone, Copy)]
 pub struct QuadRoots {
     pub met: u32,
+    pub inside: u32,
     pub lo: [f64; 4],
     pub hi: [f64; 4],
+    pub first: [f64; 4],
 }
+
+/// [`QuadRoots`] with nothing met.
+const MISSED: QuadRoots = QuadRoots {
+    met: 0,
+    inside: 0,
+    lo: [0.0; 4],
+    hi: [0.0; 4],
+    first: [0.0; 4],
+};
 
 impl QuadRoots {
     /// Lane `k`'s roots, if the line meets its sphere ([`PreparedSphere::roots`]).
@@ -42,6 +58,21 @@ impl QuadRoots {
             first: self.lo[k],
             second: self.hi[k],
         })
+    }
+
+    /// Lane `k`'s first root in `(tmin, tmax)`, for an interval inside the one the roots were
+    /// asked for ([`SphereRoots::first_in`]; lanes without a root in the wider interval have
+    /// none in it).
+    #[inline(always)]
+    pub fn first_in(&self, k: usize, tmin: f64, tmax: f64) -> Option<f64> {
+        if self.inside & (1 << k) == 0 {
+            return None;
+        }
+        SphereRoots {
+            first: self.lo[k],
+            second: self.hi[k],
+        }
+        .first_in(tmin, tmax)
     }
 }
 
@@ -88,31 +119,53 @@ impl SphereQuad {
         }
     }
 
-    /// The roots of every lane along `ray` (`a`: `ray.dir.length_squared()`).
+    /// The roots of every lane along `ray` (`a`: `ray.dir.length_squared()`), and which lanes
+    /// have one in `(tmin, tmax)`.
     #[inline]
-    pub fn roots(&self, ray: &Ray, a: f64) -> QuadRoots {
+    pub fn roots(&self, ray: &Ray, a: f64, tmin: f64, tmax: f64) -> QuadRoots {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2.
-            return unsafe { roots_avx2(self, ray, a) };
+            return unsafe { roots_avx2(self, ray, a, tmin, tmax) };
         }
-        self.roots_scalar(ray, a)
+        self.roots_scalar(ray, a, tmin, tmax)
     }
 
     /// [`SphereQuad::roots`] lane by lane through [`PreparedSphere::roots`].
     #[inline]
-    pub fn roots_scalar(&self, ray: &Ray, a: f64) -> QuadRoots {
-        let mut out = QuadRoots {
-            met: 0,
-            lo: [0.0; 4],
-            hi: [0.0; 4],
-        };
+    pub fn roots_scalar(&self, ray: &Ray, a: f64, tmin: f64, tmax: f64) -> QuadRoots {
+        let mut out = MISSED;
         for k in 0..self.len() {
             if let Some(r) = self.sphere(k).roots(ray, a) {
                 out.met |= 1 << k;
                 out.lo[k] = r.first;
                 out.hi[k] = r.second;
+                if let Some(t) = r.first_in(tmin, tmax) {
+                    out.inside |= 1 << k;
+                    out.first[k] = t;
+                }
             }
+        }
+        out
+    }
+
+    /// The Newton step ([`PreparedSphere::newton`]) of every lane from `t[k]` along `ray`.
+    #[inline]
+    pub fn newton(&self, ray: &Ray, t: &[f64; 4]) -> [f64; 4] {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { newton_avx2(self, ray, t) };
+        }
+        self.newton_scalar(ray, t)
+    }
+
+    /// [`SphereQuad::newton`] lane by lane through [`PreparedSphere::newton`].
+    #[inline]
+    pub fn newton_scalar(&self, ray: &Ray, t: &[f64; 4]) -> [f64; 4] {
+        let mut out = *t;
+        for (k, o) in out.iter_mut().enumerate().take(self.len()) {
+            *o = self.sphere(k).newton(ray, t[k]);
         }
         out
     }
@@ -120,13 +173,15 @@ impl SphereQuad {
 
 /// [`PreparedSphere::roots`] on the four lanes at once: the same operations in the same order
 /// per lane (glam's dot product sums `(x + y) + z`; negation and `copysign` are sign-bit
-/// operations; no fused multiply-add), so the roots are bit-identical.
+/// operations; no fused multiply-add), so the roots are bit-identical; and
+/// [`SphereRoots::first_in`]'s interval test on them (ordered comparisons, false for NaN as
+/// the scalar ones are).
 ///
 /// # Safety
 /// The CPU must have AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn roots_avx2(q: &SphereQuad, ray: &Ray, a: f64) -> QuadRoots {
+unsafe fn roots_avx2(q: &SphereQuad, ray: &Ray, a: f64, tmin: f64, tmax: f64) -> QuadRoots {
     use std::arch::x86_64::*;
     // SAFETY: the caller guarantees AVX2; the quad's rows are 32 aligned bytes each.
     unsafe {
@@ -163,11 +218,7 @@ unsafe fn roots_avx2(q: &SphereQuad, ray: &Ray, a: f64) -> QuadRoots {
         };
         let met = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_GE_OQ>(disc, zero)) as u32 & lanes;
         if met == 0 {
-            return QuadRoots {
-                met: 0,
-                lo: [0.0; 4],
-                hi: [0.0; 4],
-            };
+            return MISSED;
         }
         let sign = _mm256_set1_pd(-0.0);
         let root = _mm256_sqrt_pd(disc);
@@ -190,13 +241,88 @@ unsafe fn roots_avx2(q: &SphereQuad, ray: &Ray, a: f64) -> QuadRoots {
         let qzero = _mm256_cmp_pd::<_CMP_EQ_OQ>(qq, zero);
         lo = _mm256_blendv_pd(lo, zero, qzero);
         hi = _mm256_blendv_pd(hi, zero, qzero);
+        let (t0, t1) = (_mm256_set1_pd(tmin), _mm256_set1_pd(tmax));
+        let within = |r| {
+            _mm256_and_pd(
+                _mm256_cmp_pd::<_CMP_GT_OQ>(r, t0),
+                _mm256_cmp_pd::<_CMP_LT_OQ>(r, t1),
+            )
+        };
+        let lo_in = within(lo);
+        let inside = _mm256_movemask_pd(_mm256_or_pd(lo_in, within(hi))) as u32 & met;
         let mut out = QuadRoots {
             met,
-            lo: [0.0; 4],
-            hi: [0.0; 4],
+            inside,
+            ..MISSED
         };
         _mm256_storeu_pd(out.lo.as_mut_ptr(), lo);
         _mm256_storeu_pd(out.hi.as_mut_ptr(), hi);
+        _mm256_storeu_pd(out.first.as_mut_ptr(), _mm256_blendv_pd(hi, lo, lo_in));
+        out
+    }
+}
+
+/// [`PreparedSphere::newton`] on the four lanes at once, in its operations and order (the
+/// safeguarded step of [`crate::render::shapes::error::refine`]: no step from a zero or
+/// non-finite value or slope, and the step kept only where it lowers `|f|`), so each lane has
+/// the scalar step's bits.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn newton_avx2(q: &SphereQuad, ray: &Ray, t: &[f64; 4]) -> [f64; 4] {
+    use std::arch::x86_64::*;
+    // SAFETY: the caller guarantees AVX2; the quad's rows are 32 aligned bytes each.
+    unsafe {
+        let ocx = _mm256_sub_pd(_mm256_set1_pd(ray.origin.x), _mm256_load_pd(q.cx.as_ptr()));
+        let ocy = _mm256_sub_pd(_mm256_set1_pd(ray.origin.y), _mm256_load_pd(q.cy.as_ptr()));
+        let ocz = _mm256_sub_pd(_mm256_set1_pd(ray.origin.z), _mm256_load_pd(q.cz.as_ptr()));
+        let (dx, dy, dz) = (
+            _mm256_set1_pd(ray.dir.x),
+            _mm256_set1_pd(ray.dir.y),
+            _mm256_set1_pd(ray.dir.z),
+        );
+        let r2 = _mm256_load_pd(q.r2.as_ptr());
+        let sign = _mm256_set1_pd(-0.0);
+        let inf = _mm256_set1_pd(f64::INFINITY);
+        let zero = _mm256_setzero_pd();
+        let abs = |x| _mm256_andnot_pd(sign, x);
+        let finite = |x| _mm256_cmp_pd::<_CMP_LT_OQ>(abs(x), inf);
+        // `f(t) = |oc + dir·t|² − r²` at the lanes' `t`.
+        let f = |t| {
+            let px = _mm256_add_pd(ocx, _mm256_mul_pd(dx, t));
+            let py = _mm256_add_pd(ocy, _mm256_mul_pd(dy, t));
+            let pz = _mm256_add_pd(ocz, _mm256_mul_pd(dz, t));
+            let len2 = _mm256_add_pd(
+                _mm256_add_pd(_mm256_mul_pd(px, px), _mm256_mul_pd(py, py)),
+                _mm256_mul_pd(pz, pz),
+            );
+            (px, py, pz, _mm256_sub_pd(len2, r2))
+        };
+        let t0 = _mm256_loadu_pd(t.as_ptr());
+        let (px, py, pz, v) = f(t0);
+        let dot = _mm256_add_pd(
+            _mm256_add_pd(_mm256_mul_pd(px, dx), _mm256_mul_pd(py, dy)),
+            _mm256_mul_pd(pz, dz),
+        );
+        let dv = _mm256_mul_pd(_mm256_set1_pd(2.0), dot);
+        // Where a step is taken at all.
+        let step = _mm256_and_pd(
+            _mm256_and_pd(
+                _mm256_cmp_pd::<_CMP_NEQ_UQ>(v, zero),
+                _mm256_cmp_pd::<_CMP_NEQ_UQ>(dv, zero),
+            ),
+            _mm256_and_pd(finite(v), finite(dv)),
+        );
+        let t1 = _mm256_sub_pd(t0, _mm256_div_pd(v, dv));
+        let (_, _, _, v1) = f(t1);
+        let better = _mm256_and_pd(finite(t1), _mm256_cmp_pd::<_CMP_LT_OQ>(abs(v1), abs(v)));
+        let mut out = [0.0; 4];
+        _mm256_storeu_pd(
+            out.as_mut_ptr(),
+            _mm256_blendv_pd(t0, t1, _mm256_and_pd(step, better)),
+        );
         out
     }
 }
@@ -244,9 +370,26 @@ mod tests {
             }
             let ray = Ray::new(origin, dir);
             let a = ray.dir.length_squared();
-            let got = quad.roots(&ray, a);
+            let (tmin, tmax) = match i % 5 {
+                0 => (0.0, f64::INFINITY),
+                1 => (-f64::INFINITY, f64::INFINITY),
+                _ => {
+                    let t = g.point(2.0).x * scale;
+                    (t, t + g.uniform() * 4.0 * scale)
+                }
+            };
+            let got = quad.roots(&ray, a, tmin, tmax);
             for (k, s) in spheres.iter().enumerate() {
                 let want = s.roots(&ray, a);
+                let first = want.and_then(|r| r.first_in(tmin, tmax));
+                assert_eq!(
+                    got.inside & (1 << k) != 0,
+                    first.is_some(),
+                    "case {i} lane {k}: inside ({tmin}, {tmax})"
+                );
+                if let Some(t) = first {
+                    assert_eq!(got.first[k].to_bits(), t.to_bits(), "case {i} lane {k}");
+                }
                 let bits = |r: Option<crate::render::shapes::SphereRoots>| {
                     r.map(|r| (r.first.to_bits(), r.second.to_bits()))
                 };
@@ -258,6 +401,33 @@ mod tests {
                 met += usize::from(want.is_some());
             }
             assert_eq!(got.met >> n, 0, "case {i}: unused lanes");
+            assert_eq!(got.inside & !got.met, 0, "case {i}: inside lanes are met");
+            // The Newton steps from the lanes' roots (refined where the line meets the sphere,
+            // near-tangent and all) and from anywhere.
+            let mut from = [0.0; 4];
+            for (k, t) in from.iter_mut().enumerate().take(n) {
+                *t = match (got.get(k), g.below(4)) {
+                    (Some(r), 0) => r.first,
+                    (Some(r), 1) => r.second,
+                    (Some(r), 2) => r.first * (1.0 + (g.uniform() - 0.5) * 1e-9),
+                    _ => {
+                        let t = g.point(3.0).x * scale;
+                        g.special(t)
+                    }
+                };
+            }
+            let steps = quad.newton(&ray, &from);
+            let scalar = quad.newton_scalar(&ray, &from);
+            for (k, s) in spheres.iter().enumerate() {
+                let want = s.newton(&ray, from[k]);
+                assert_eq!(
+                    steps[k].to_bits(),
+                    want.to_bits(),
+                    "case {i} lane {k}: Newton step from {}",
+                    from[k]
+                );
+                assert_eq!(scalar[k].to_bits(), want.to_bits(), "case {i} lane {k}");
+            }
         }
         assert!(met > 50_000, "the lines meet the spheres ({met})");
     }

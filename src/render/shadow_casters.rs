@@ -66,6 +66,8 @@ pub struct ConstantCasters {
     /// The spheres of `opaque` then those of `filtered`, in that order, when there are two to
     /// four: their roots come from one pass over the lanes.
     pub quad: Option<SphereQuad>,
+    /// How many spheres `opaque` holds (the first lanes of `quad`).
+    pub opaque_spheres: u8,
 }
 
 /// A sphere or plane leaf as its probe tests it.
@@ -121,6 +123,7 @@ impl ConstantCasters {
             other: Vec::new(),
             filtered: Vec::new(),
             quad: None,
+            opaque_spheres: 0,
         };
         // Index into `filtered` of each leaf that went there.
         let mut place: Vec<Option<u8>> = Vec::with_capacity(casters.leaves.len());
@@ -187,6 +190,7 @@ impl ConstantCasters {
         out.quad = (spheres.len() >= 2)
             .then(|| SphereQuad::new(&spheres))
             .flatten();
+        out.opaque_spheres = (spheres.len() - out.filtered.len()) as u8;
         Some(out)
     }
 }

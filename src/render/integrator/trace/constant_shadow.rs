@@ -36,18 +36,22 @@ impl ConstantCasters {
     #[inline]
     pub(super) fn segment_filter(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<DVec3> {
         let a = ray.dir.length_squared();
-        // Every sphere's roots at once, when they fit in the lanes (the same bits).
-        let quad = self.quad.as_ref().map(|q| q.roots(ray, a));
+        // Every sphere's roots at once, when they fit in the lanes (the same bits), with which
+        // lanes have a root on the segment.
+        let quad = self.quad.as_ref().map(|q| q.roots(ray, a, tmin, tmax));
         // The general walk's start: an opaque leaf with a hit makes the filter zero, whatever
         // else the segment crosses.
         let mut lane = 0;
+        if let Some(q) = &quad {
+            // The opaque spheres are the first lanes.
+            lane = usize::from(self.opaque_spheres);
+            if q.inside & ((1 << lane) - 1) != 0 {
+                return Some(DVec3::ZERO);
+            }
+        }
         for l in &self.opaque {
             let hit = match (l, &quad) {
-                (ConstantLeaf::Sphere(_), Some(q)) => {
-                    lane += 1;
-                    q.get(lane - 1)
-                        .is_some_and(|r| r.first_in(tmin, tmax).is_some())
-                }
+                (ConstantLeaf::Sphere(_), Some(_)) => false,
                 _ => l.has_hit(ray, a, tmin, tmax),
             };
             if hit {
@@ -58,6 +62,14 @@ impl ConstantCasters {
             return None;
         }
         let spheres = &self.filtered[..self.filtered.len().min(CONSTANT_MAX)];
+        // No filtering sphere has a root on the segment: the walk below would find no crossing
+        // (its first probes are `first_in` on the segment). About half the Whitted scene's
+        // shadow segments end here.
+        if let Some(q) = &quad
+            && q.inside >> lane == 0
+        {
+            return Some(DVec3::ONE);
+        }
         let none = SphereRoots {
             first: f64::NAN,
             second: f64::NAN,
