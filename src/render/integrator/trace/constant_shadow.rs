@@ -30,112 +30,160 @@ fn probe(f: &FilteredSphere, r: &SphereRoots, ray: &Ray, t0: f64, tmax: f64) -> 
     Some(if tr > t0 && tr < tmax { tr } else { t })
 }
 
+/// No roots: the entries of spheres whose line misses the ray.
+const NO_ROOTS: SphereRoots = SphereRoots {
+    first: f64::NAN,
+    second: f64::NAN,
+};
+
+/// The walk's state after its first probes: each filtering sphere's roots, the hit it has ahead
+/// (`next`, where bit `k` of `live` is set).
+struct Walk {
+    roots: [SphereRoots; CONSTANT_MAX],
+    next: [f64; CONSTANT_MAX],
+    live: u32,
+}
+
 impl ConstantCasters {
     /// The filter of the shadow segment `(tmin, tmax)` along `ray`, or `None` when a leaf
     /// without a constant filter has a hit there (the general walk decides it then).
     #[inline]
     pub(super) fn segment_filter(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<DVec3> {
         let a = ray.dir.length_squared();
-        // Every sphere's roots at once, when they fit in the lanes (the same bits), with which
-        // lanes have a root on the segment.
-        let quad = self.quad.as_ref().map(|q| q.roots(ray, a, tmin, tmax));
+        let Some(quad) = &self.quad else {
+            return self.segment_filter_scalar(ray, a, tmin, tmax);
+        };
+        // Every sphere's roots at once (the same bits), with which lanes have a root on the
+        // segment, each one's first there and, below, their Newton steps.
+        let q = quad.roots(ray, a, tmin, tmax);
         // The general walk's start: an opaque leaf with a hit makes the filter zero, whatever
-        // else the segment crosses.
-        let mut lane = 0;
-        if let Some(q) = &quad {
-            // The opaque spheres are the first lanes.
-            lane = usize::from(self.opaque_spheres);
-            if q.inside & ((1 << lane) - 1) != 0 {
-                return Some(DVec3::ZERO);
+        // else the segment crosses. The opaque spheres are the first lanes.
+        let lane = usize::from(self.opaque_spheres);
+        if q.inside & ((1 << lane) - 1) != 0 {
+            return Some(DVec3::ZERO);
+        }
+        if self
+            .opaque
+            .iter()
+            .any(|l| matches!(l, ConstantLeaf::Plane { .. }) && l.has_hit(ray, a, tmin, tmax))
+        {
+            return Some(DVec3::ZERO);
+        }
+        if self.other.iter().any(|l| l.has_hit(ray, a, tmin, tmax)) {
+            return None;
+        }
+        // No filtering sphere has a root on the segment: the walk would find no crossing (its
+        // first probes are `first_in` on the segment).
+        if q.inside >> lane == 0 {
+            return Some(DVec3::ONE);
+        }
+        // The first probes: each sphere's first root on the segment, refined if the lanes'
+        // Newton step stays there (what `probe` finds).
+        let steps = quad.newton(ray, &q.first);
+        let spheres = &self.filtered[..self.filtered.len().min(CONSTANT_MAX)];
+        let mut w = Walk {
+            roots: [NO_ROOTS; CONSTANT_MAX],
+            next: [0.0; CONSTANT_MAX],
+            live: 0,
+        };
+        // Bit k: sphere k's line meets the ray.
+        let mut met = 0u32;
+        for (k, f) in spheres.iter().enumerate() {
+            let j = lane + k;
+            if f.within.is_some_and(|i| met & (1 << i) == 0) || q.met & (1 << j) == 0 {
+                continue;
+            }
+            met |= 1 << k;
+            w.roots[k] = SphereRoots {
+                first: q.lo[j],
+                second: q.hi[j],
+            };
+            if q.inside & (1 << j) != 0 {
+                let (t, tr) = (q.first[j], steps[j]);
+                w.next[k] = if tr > tmin && tr < tmax { tr } else { t };
+                w.live |= 1 << k;
             }
         }
-        for l in &self.opaque {
-            let hit = match (l, &quad) {
-                (ConstantLeaf::Sphere(_), Some(_)) => false,
-                _ => l.has_hit(ray, a, tmin, tmax),
-            };
-            if hit {
-                return Some(DVec3::ZERO);
-            }
+        Some(walk(spheres, w, ray, tmin, tmax))
+    }
+
+    /// [`ConstantCasters::segment_filter`] without lanes (`a`: `ray.dir.length_squared()`).
+    fn segment_filter_scalar(&self, ray: &Ray, a: f64, tmin: f64, tmax: f64) -> Option<DVec3> {
+        if self.opaque.iter().any(|l| l.has_hit(ray, a, tmin, tmax)) {
+            return Some(DVec3::ZERO);
         }
         if self.other.iter().any(|l| l.has_hit(ray, a, tmin, tmax)) {
             return None;
         }
         let spheres = &self.filtered[..self.filtered.len().min(CONSTANT_MAX)];
-        // No filtering sphere has a root on the segment: the walk below would find no crossing
-        // (its first probes are `first_in` on the segment). About half the Whitted scene's
-        // shadow segments end here.
-        if let Some(q) = &quad
-            && q.inside >> lane == 0
-        {
-            return Some(DVec3::ONE);
-        }
-        let none = SphereRoots {
-            first: f64::NAN,
-            second: f64::NAN,
+        let mut w = Walk {
+            roots: [NO_ROOTS; CONSTANT_MAX],
+            next: [0.0; CONSTANT_MAX],
+            live: 0,
         };
-        let mut roots = [none; CONSTANT_MAX];
-        let mut next = [0.0f64; CONSTANT_MAX];
-        // Bit k: sphere k's line meets the ray; `live`: it still has a hit ahead.
-        let (mut met, mut live) = (0u32, 0u32);
+        let mut met = 0u32;
         for (k, f) in spheres.iter().enumerate() {
             if f.within.is_some_and(|j| met & (1 << j) == 0) {
                 continue;
             }
-            let r = match &quad {
-                Some(q) => q.get(lane + k),
-                None => f.probe.roots(ray, a),
-            };
-            let Some(r) = r else {
+            let Some(r) = f.probe.roots(ray, a) else {
                 continue;
             };
             met |= 1 << k;
-            roots[k] = r;
+            w.roots[k] = r;
             if let Some(t) = probe(f, &r, ray, tmin, tmax) {
-                next[k] = t;
-                live |= 1 << k;
+                w.next[k] = t;
+                w.live |= 1 << k;
             }
         }
-        let mut filter = DVec3::ONE;
-        let mut t0 = tmin;
-        for _ in 0..MAX_SHADOW_SURFACES {
-            if live == 0 {
-                break;
-            }
-            let mut best: Option<(usize, f64)> = None;
-            for (k, f) in spheres.iter().enumerate() {
-                if live & (1 << k) == 0 {
-                    continue;
-                }
-                let t = if next[k] > t0 {
-                    next[k]
-                } else {
-                    // Stepped past: probed again from the walk's position.
-                    match probe(f, &roots[k], ray, t0, tmax) {
-                        Some(t) => {
-                            next[k] = t;
-                            t
-                        }
-                        None => {
-                            live &= !(1 << k);
-                            continue;
-                        }
-                    }
-                };
-                if best.is_none_or(|(_, bt)| t < bt) {
-                    best = Some((k, t));
-                }
-            }
-            let Some((k, t)) = best else { break };
-            let f = &spheres[k];
-            filter *= f.filter;
-            if shadow_absorbed(filter) {
-                return Some(DVec3::ZERO);
-            }
-            t0 = t + OFFSET_ERRORS * f.sphere.error(ray, t);
-        }
-        Some(filter)
+        Some(walk(spheres, w, ray, tmin, tmax))
     }
+}
+
+/// The walk over the filtering spheres' crossings from their first probes `w`: the nearest
+/// next hit wins (ties to the first sphere), the filter multiplies by its sphere's, and the walk
+/// steps past it by the sphere's error bound; a sphere stepped past is probed again from there.
+#[inline(always)]
+fn walk(spheres: &[FilteredSphere], mut w: Walk, ray: &Ray, tmin: f64, tmax: f64) -> DVec3 {
+    let mut filter = DVec3::ONE;
+    let mut t0 = tmin;
+    for _ in 0..MAX_SHADOW_SURFACES {
+        if w.live == 0 {
+            break;
+        }
+        let mut best: Option<(usize, f64)> = None;
+        for (k, f) in spheres.iter().enumerate() {
+            if w.live & (1 << k) == 0 {
+                continue;
+            }
+            let t = if w.next[k] > t0 {
+                w.next[k]
+            } else {
+                // Stepped past: probed again from the walk's position.
+                match probe(f, &w.roots[k], ray, t0, tmax) {
+                    Some(t) => {
+                        w.next[k] = t;
+                        t
+                    }
+                    None => {
+                        w.live &= !(1 << k);
+                        continue;
+                    }
+                }
+            };
+            if best.is_none_or(|(_, bt)| t < bt) {
+                best = Some((k, t));
+            }
+        }
+        let Some((k, t)) = best else { break };
+        let f = &spheres[k];
+        filter *= f.filter;
+        if shadow_absorbed(filter) {
+            return DVec3::ZERO;
+        }
+        t0 = t + OFFSET_ERRORS * f.sphere.error(ray, t);
+    }
+    filter
 }
 
 #[cfg(test)]
