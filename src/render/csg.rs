@@ -395,12 +395,7 @@ impl Geometry {
     #[inline]
     pub fn prim_finish(&self, i: u32, ray: &Ray, probe: Probe, full: &ShapeHit) -> ShapeHit {
         let p = &self.prims[i as usize];
-        let mut h = p.shape.finish(ray, probe, full);
-        if p.flags.inverted {
-            h.normal = -h.normal;
-            h.shading = h.shading.map(|n| -n);
-        }
-        h
+        oriented(p, p.shape.finish(ray, probe, full))
     }
 
     /// Whether primitive `i` has a hit in `(tmin, tmax)` that passes its conditions: the same
@@ -598,4 +593,14 @@ impl Geometry {
         }
         v
     }
+}
+
+/// The hit `h` of primitive `p`'s shape with its normals flipped for `inverse`.
+#[inline(always)]
+pub(crate) fn oriented(p: &Primitive, mut h: ShapeHit) -> ShapeHit {
+    if p.flags.inverted {
+        h.normal = -h.normal;
+        h.shading = h.shading.map(|n| -n);
+    }
+    h
 }

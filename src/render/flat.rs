@@ -11,14 +11,14 @@
 use glam::DVec3;
 
 use super::csg::Hit;
-use super::csg::{MAX_SKIPS, Nearest, RayKind, meets};
+use super::csg::{MAX_SKIPS, Nearest, RayKind, meets, oriented};
 use super::flat_quad::{QuadRoots, SphereQuad};
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
 use super::shapes::ShapeHit;
 use super::shapes::{
-    BoxShape, PlacedShape, PreparedCone, PreparedSphere, Probe, Shape, SphereRoots, plane_occludes,
-    plane_probe_unit, plane_unit,
+    BoxShape, PlacedShape, PreparedCone, PreparedSphere, Probe, Shape, SphereRoots, plane_finish,
+    plane_occludes, plane_probe_parts, plane_probe_unit, plane_unit,
 };
 
 /// The prepared entries of [`Geometry::unbounded`] then [`Geometry::bounded`], in that order.
@@ -280,11 +280,34 @@ impl Geometry {
                 shape: self.prim_finish(prim, ray, probe, &ShapeHit::default()),
             });
         };
-        let (prim, t) = closest_lanes(flat, quad, ray, tmin, tmax, kind)?;
-        Some(Hit {
-            prim,
-            shape: self.prim_finish(prim, ray, Probe::at(t), &ShapeHit::default()),
-        })
+        let (prim, t, plane) = closest_lanes(flat, quad, ray, tmin, tmax, kind)?;
+        // The hit without `prim_finish`'s dispatch on the probe's kind, the placement and the
+        // shape, and a plane's without its `t` and refinement found again (the same hit: that
+        // dispatch ends in `Sphere::finish`, or the plane's bound of these parts).
+        let p = &self.prims[prim as usize];
+        let shape = match (&p.shape, plane) {
+            (
+                _,
+                Some((
+                    FlatItem::Plane {
+                        normal,
+                        distance,
+                        unit,
+                        ..
+                    },
+                    parts,
+                )),
+            ) => oriented(p, plane_finish(ray, parts, *normal, *distance, *unit)),
+            (
+                PlacedShape {
+                    placement: None,
+                    shape: Shape::Sphere(s),
+                },
+                _,
+            ) => oriented(p, s.finish(ray, t)),
+            _ => self.prim_finish(prim, ray, Probe::at(t), &ShapeHit::default()),
+        };
+        Some(Hit { prim, shape })
     }
 }
 
@@ -298,15 +321,16 @@ impl Geometry {
 /// outer's line meets the ray, as [`FlatQuery::offer`] tests it. What we measured (callgrind,
 /// the Whitted scene at 240x180, whole process): 313.1 M instructions with a scalar Newton step
 /// per accepted candidate, 304.7 M with the lanes' (the query from 524 to 472 instructions).
+/// When a plane wins, its entry and [`plane_probe_parts`] come with the hit.
 #[inline(always)]
-fn closest_lanes(
-    flat: &Flat,
+fn closest_lanes<'f>(
+    flat: &'f Flat,
     quad: &SphereQuad,
     ray: &Ray,
     tmin: f64,
     tmax: f64,
     kind: RayKind,
-) -> Option<(u32, f64)> {
+) -> Option<PreparedHit<'f>> {
     let r = quad.roots(ray, ray.dir.length_squared(), tmin, tmax);
     let bit = kind_bit(kind);
     let inner_missed = u32::from(flat.inner_lanes) & !(r.met << 1);
@@ -317,7 +341,7 @@ fn closest_lanes(
         r.first
     };
     let (mut limit, mut best) = (tmax, None);
-    let offer = |k: usize, prim: u32, limit: &mut f64, best: &mut Option<(u32, f64)>| {
+    let offer = |k: usize, prim: u32, limit: &mut f64, best: &mut Option<PreparedHit<'f>>| {
         if lanes & (1 << k) != 0 && r.first[k] < *limit {
             let tr = steps[k];
             let t = if tr > tmin && tr < *limit {
@@ -326,7 +350,7 @@ fn closest_lanes(
                 r.first[k]
             };
             *limit = t;
-            *best = Some((prim, t));
+            *best = Some((prim, t, None));
         }
     };
     let mut lane = 0;
@@ -340,10 +364,11 @@ fn closest_lanes(
                 hidden,
             } => {
                 if hidden & bit == 0
-                    && let Some(t) = plane_probe_unit(ray, tmin, limit, *normal, *distance, *unit)
+                    && let Some(parts) =
+                        plane_probe_parts(ray, tmin, limit, *normal, *distance, *unit)
                 {
-                    limit = t;
-                    best = Some((*prim, t));
+                    limit = parts.2;
+                    best = Some((*prim, parts.2, Some((item, parts))));
                 }
             }
             FlatItem::Sphere { prim, .. } => {
@@ -361,6 +386,9 @@ fn closest_lanes(
     }
     best
 }
+
+/// The nearest entry's primitive and `t`, with the entry and [`plane_probe_parts`] of a plane.
+type PreparedHit<'f> = (u32, f64, Option<(&'f FlatItem, (f64, f64, f64))>);
 
 /// One closest-hit query's walk over a [`Flat`] list: what its prepared entries need of the ray.
 struct FlatQuery<'r> {

@@ -70,11 +70,39 @@ pub fn planar(ray: &Ray, t: f64, normal: DVec3, distance: f64, magnitude: f64) -
         return (t, at_error(ray, t) + gamma(4) * magnitude);
     };
     let t = planar_refine(ray, t, n, d);
+    (t, planar_bound(ray, t, n, d, magnitude))
+}
+
+/// [`planar`]'s bound at its refined `t`, for the unit plane `n·p = d` ([`plane_unit`]).
+#[inline(always)]
+fn planar_bound(ray: &Ray, t: f64, n: DVec3, d: f64, magnitude: f64) -> f64 {
     let p = ray.at(t);
     let residual = (n.dot(p) - d).abs();
     // The residual is itself computed with rounding of the size of |p| and |d|.
     let eval = gamma(5) * (max_abs(p) * 3.0 + d.abs() + magnitude);
-    (t, residual + eval + at_error(ray, t))
+    residual + eval + at_error(ray, t)
+}
+
+/// [`planar_in_error`] for a probe that kept its unrefined `t` and refined `tr`
+/// ([`planar_t`], whose unit plane is `unit`) and returned `t_final`: the same bound, without
+/// refining again.
+#[inline]
+pub fn planar_in_error_refined(
+    ray: &Ray,
+    (t, tr, t_final): (f64, f64, f64),
+    normal: DVec3,
+    unit: Option<(DVec3, f64)>,
+    magnitude: f64,
+) -> f64 {
+    let err = match unit {
+        Some((n, d)) => planar_bound(ray, tr, n, d, magnitude),
+        None => at_error(ray, t) + gamma(4) * magnitude,
+    };
+    if t_final == tr {
+        err
+    } else {
+        err + (tr - t).abs() * normal_speed(ray, normal)
+    }
 }
 
 /// The `t` of [`planar`] alone (for probes, which leave the error bound to the winning hit).

@@ -173,12 +173,40 @@ pub fn plane_probe_unit(
     distance: f64,
     unit: Option<(DVec3, f64)>,
 ) -> Option<f64> {
+    plane_probe_parts(ray, tmin, tmax, normal, distance, unit).map(|(_, _, t)| t)
+}
+
+/// [`plane_probe_unit`]'s unrefined `t`, its refinement, and the `t` it returns (for
+/// [`plane_finish`]).
+#[inline(always)]
+pub fn plane_probe_parts(
+    ray: &Ray,
+    tmin: f64,
+    tmax: f64,
+    normal: DVec3,
+    distance: f64,
+    unit: Option<(DVec3, f64)>,
+) -> Option<(f64, f64, f64)> {
     let t = plane_t(ray, tmin, tmax, normal, distance)?;
     let tr = match unit {
         Some((n, d)) => error::planar_refine(ray, t, n, d),
         None => t,
     };
-    Some(if tr > tmin && tr < tmax { tr } else { t })
+    Some((t, tr, if tr > tmin && tr < tmax { tr } else { t }))
+}
+
+/// A plane's [`Shape::finish`] from its probe's [`plane_probe_parts`] (`unit`: the plane's
+/// [`plane_unit`]): the same hit, without computing `t` and its refinement again.
+#[inline(always)]
+pub fn plane_finish(
+    ray: &Ray,
+    parts: (f64, f64, f64),
+    normal: DVec3,
+    distance: f64,
+    unit: Option<(DVec3, f64)>,
+) -> ShapeHit {
+    let err = error::planar_in_error_refined(ray, parts, normal, unit, distance.abs());
+    ShapeHit::new(parts.2, normal).with_error(err)
 }
 
 /// A plane's [`Shape::occludes`]: the unrefined hit in `(tmin, tmax)`, for a ray not parallel
