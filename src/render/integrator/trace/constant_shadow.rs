@@ -152,10 +152,12 @@ fn walk(spheres: &[FilteredSphere], mut w: Walk, ray: &Ray, tmin: f64, tmax: f64
             break;
         }
         let mut best: Option<(usize, f64)> = None;
-        for (k, f) in spheres.iter().enumerate() {
-            if w.live & (1 << k) == 0 {
-                continue;
-            }
+        // The live spheres in order (lowest bit first), without visiting the others.
+        let mut todo = w.live;
+        while todo != 0 {
+            let k = todo.trailing_zeros() as usize;
+            todo &= todo - 1;
+            let Some(f) = spheres.get(k) else { break };
             let t = if w.next[k] > t0 {
                 w.next[k]
             } else {
