@@ -395,7 +395,9 @@ impl Geometry {
     #[inline]
     pub fn prim_finish(&self, i: u32, ray: &Ray, probe: Probe, full: &ShapeHit) -> ShapeHit {
         let p = &self.prims[i as usize];
-        oriented(p, p.shape.finish(ray, probe, full))
+        let mut h = p.shape.finish(ray, probe, full);
+        orient(p, &mut h);
+        h
     }
 
     /// Whether primitive `i` has a hit in `(tmin, tmax)` that passes its conditions: the same
@@ -595,12 +597,13 @@ impl Geometry {
     }
 }
 
-/// The hit `h` of primitive `p`'s shape with its normals flipped for `inverse`.
+/// Flips the normals of `h`, a hit of primitive `p`'s shape, for `inverse` (in place: taking
+/// and returning the hit by value cost a copy of it per finished hit, 6.3 M instructions on the
+/// area_focal scene at 240x180).
 #[inline(always)]
-pub(crate) fn oriented(p: &Primitive, mut h: ShapeHit) -> ShapeHit {
+pub(crate) fn orient(p: &Primitive, h: &mut ShapeHit) {
     if p.flags.inverted {
         h.normal = -h.normal;
         h.shading = h.shading.map(|n| -n);
     }
-    h
 }

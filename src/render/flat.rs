@@ -11,7 +11,7 @@
 use glam::DVec3;
 
 use super::csg::Hit;
-use super::csg::{MAX_SKIPS, Nearest, RayKind, meets, oriented};
+use super::csg::{MAX_SKIPS, Nearest, RayKind, meets, orient};
 use super::flat_quad::{QuadRoots, SphereQuad};
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
@@ -285,7 +285,7 @@ impl Geometry {
         // shape, and a plane's without its `t` and refinement found again (the same hit: that
         // dispatch ends in `Sphere::finish`, or the plane's bound of these parts).
         let p = &self.prims[prim as usize];
-        let shape = match (&p.shape, plane) {
+        let mut shape = match (&p.shape, plane) {
             (
                 _,
                 Some((
@@ -297,16 +297,20 @@ impl Geometry {
                     },
                     parts,
                 )),
-            ) => oriented(p, plane_finish(ray, parts, *normal, *distance, *unit)),
+            ) => plane_finish(ray, parts, *normal, *distance, *unit),
             (
                 PlacedShape {
                     placement: None,
                     shape: Shape::Sphere(s),
                 },
                 _,
-            ) => oriented(p, s.finish(ray, t)),
-            _ => self.prim_finish(prim, ray, Probe::at(t), &ShapeHit::default()),
+            ) => s.finish(ray, t),
+            _ => {
+                let shape = self.prim_finish(prim, ray, Probe::at(t), &ShapeHit::default());
+                return Some(Hit { prim, shape });
+            }
         };
+        orient(p, &mut shape);
         Some(Hit { prim, shape })
     }
 }
