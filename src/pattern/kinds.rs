@@ -94,8 +94,30 @@ pub(crate) fn cells(p: DVec3) -> f64 {
 }
 
 pub(crate) fn checker(p: DVec3) -> f64 {
-    let v = ((p.x + EPSILON).floor() + (p.y + EPSILON).floor() + (p.z + EPSILON).floor()) as i32;
-    if v & 1 != 0 { 1.0 } else { 0.0 }
+    if checker_odd(p) { 1.0 } else { 0.0 }
+}
+
+/// Whether the checker cell of `p` is an odd one (where [`checker`] is 1).
+#[inline]
+pub(crate) fn checker_odd(p: DVec3) -> bool {
+    let v = (floor(p.x + EPSILON) + floor(p.y + EPSILON) + floor(p.z + EPSILON)) as i32;
+    v & 1 != 0
+}
+
+/// `x.floor()`, bit for bit, in a few inline instructions: the baseline x86-64 target has no
+/// rounding instruction (SSE4.1's `roundsd`), so `f64::floor` is a libm call (about 20
+/// instructions a call, three a checker value; callgrind on the Whitted scene).
+#[inline(always)]
+pub(crate) fn floor(x: f64) -> f64 {
+    // From 2^52 up every f64 is an integer; NaN and the infinities are their own floor too.
+    if !(x.abs() < 4_503_599_627_370_496.0) {
+        return x;
+    }
+    // The conversions truncate towards zero exactly in this range; one step down for negative
+    // fractions. The sign of `x` keeps `floor(-0.0) = -0.0`.
+    let t = x as i64 as f64;
+    let f = if t > x { t - 1.0 } else { t };
+    f.copysign(x)
 }
 
 /// Crackle's parameters as POV-Ray stores them.
@@ -592,4 +614,53 @@ pub(crate) fn wrinkles(p: DVec3, noise_generator: u32) -> f64 {
         omega *= 0.5;
     }
     value / 2.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::floor;
+
+    #[test]
+    fn floor_is_f64_floor_bit_for_bit() {
+        let mut vals = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            1.0 - f64::EPSILON / 2.0,
+            -(1.0 - f64::EPSILON / 2.0),
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+            4_503_599_627_370_495.5,
+            -4_503_599_627_370_495.5,
+            4_503_599_627_370_496.0,
+            -4_503_599_627_370_497.0,
+            9.3e18,
+            -9.3e18,
+            1e300,
+            -1e300,
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        // Around every power of two, and across the range in steps of odd bit patterns.
+        for e in -60..70 {
+            let x = 2f64.powi(e);
+            for v in [x, x.next_up(), x.next_down()] {
+                vals.extend([v, -v, v + 0.5, -v - 0.5]);
+            }
+        }
+        let mut bits = 0u64;
+        while bits < 0x7FF0_0000_0000_0000 {
+            vals.extend([f64::from_bits(bits), -f64::from_bits(bits)]);
+            bits += 0x0000_3F1B_0A7C_3E51;
+        }
+        for x in vals {
+            assert_eq!(floor(x).to_bits(), x.floor().to_bits(), "{x:e}");
+        }
+        assert!(floor(f64::NAN).is_nan());
+    }
 }

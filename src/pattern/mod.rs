@@ -23,7 +23,7 @@ pub mod warp;
 
 use std::sync::Arc;
 
-use glam::DVec3;
+use glam::{DAffine3, DVec3};
 
 pub use self::kinds::Crackle;
 pub use self::noise::{Fbm, WaveSources};
@@ -462,6 +462,41 @@ pub fn lower_with_parts(
         noise_generator,
         wave_sources,
     })
+}
+
+/// A checker pattern moved only by transforms, for shading plans: its raw value is 0 or 1, so
+/// what a pigment makes of the value can be fixed once per value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AffineChecker {
+    /// The pattern's warp chain, every link an affine map.
+    maps: Box<[DAffine3]>,
+}
+
+impl AffineChecker {
+    /// The compiled form of `pattern`, when it is a checker whose warps are all transforms.
+    pub fn new(pattern: &Pattern) -> Option<AffineChecker> {
+        if !matches!(pattern.kind, Kind::Checker) {
+            return None;
+        }
+        let maps = (pattern.warps.iter())
+            .map(|w| match w {
+                WarpOp::Affine { map, .. } => Some(*map),
+                _ => None,
+            })
+            .collect::<Option<_>>()?;
+        Some(AffineChecker { maps })
+    }
+
+    /// The pattern's raw value at `p` (0 or 1) as an index: [`Pattern::raw_value`] at
+    /// [`Pattern::warp_point`], in the same operations.
+    #[inline]
+    pub fn raw_index(&self, p: DVec3) -> usize {
+        let mut tp = p;
+        for m in &self.maps {
+            tp = m.transform_point3(tp);
+        }
+        usize::from(kinds::checker_odd(warp::clamp_point(tp)))
+    }
 }
 
 impl Pattern {

@@ -254,6 +254,13 @@ pub fn apply_chain(chain: &[WarpOp], p: DVec3) -> DVec3 {
     for w in chain {
         tp = w.apply(tp);
     }
+    clamp_point(tp)
+}
+
+/// The clamp at the end of a warp chain ([`apply_chain`]), for code that runs a chain's links
+/// itself.
+#[inline]
+pub fn clamp_point(tp: DVec3) -> DVec3 {
     tp.clamp(
         DVec3::splat(-COORDINATE_LIMIT),
         DVec3::splat(COORDINATE_LIMIT),

@@ -2,7 +2,7 @@
 //! lean solid-colour path (`integrator::trace::solid`), with their constant terms ready.
 //!
 //! A texture qualifies when it is one plain layer (its pigment's terms precomputed when it is a
-//! single colour) with no normal perturbation and a finish without `crand` or metallic highlights; the scene qualifies when every
+//! single colour, or a colour map over a transformed checker) with no normal perturbation and a finish without `crand` or metallic highlights; the scene qualifies when every
 //! light is a point light without fade, spot, cylinder, parallel or area (lights that can bring no
 //! light are dropped), and no interior fades or disperses. Everything the plan precomputes is the
 //! same expression, in the same order, as the general path computes per hit, so both give the
@@ -15,6 +15,7 @@ use super::scene::{Features, Settings};
 use super::shade::{self, Finish};
 use super::texture::{Layer, Pigment, Texture};
 use crate::color::Color;
+use crate::pattern::{AffineChecker, color_map_lookup};
 
 /// A point light as the solid path reads it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,20 +25,35 @@ pub struct PointLight {
     pub shadowless: bool,
 }
 
-/// A one-layer texture without normal perturbation: its pigment, finish and, for a single
-/// colour, the terms that colour fixes.
+/// A one-layer texture without normal perturbation: its pigment, finish and, where the pigment
+/// has few colours, the terms each colour fixes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SolidShade {
-    /// The layer's pigment (evaluated per hit unless `constant` is set).
+    /// The layer's pigment (evaluated per hit when `terms` is [`SolidTerms::PerHit`]).
     pub pigment: Pigment,
-    /// The terms of a single-colour pigment.
-    pub constant: Option<PigmentTerms>,
+    /// The pigment's terms, as far as lowering can fix them.
+    pub terms: SolidTerms,
     /// The finish (index into the scene's finishes).
     pub finish: u32,
     /// The finish reflects (its reflection is active and the scene has reflection).
     pub reflects: bool,
     /// The finish has a phong or specular highlight.
     pub highlights: bool,
+}
+
+/// What lowering fixes of a pigment's [`PigmentTerms`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum SolidTerms {
+    /// A single colour.
+    Constant(PigmentTerms),
+    /// A colour map over a checker moved only by transforms: the checker's raw value (0 or 1)
+    /// picks the terms of the colour the map gives that value.
+    Checker {
+        pattern: AffineChecker,
+        terms: [PigmentTerms; 2],
+    },
+    /// Anything else: the pigment is evaluated per hit.
+    PerHit,
 }
 
 /// What a pigment colour fixes in a layer's shading.
@@ -142,13 +158,24 @@ fn solid_shade(
     if fin.crand > 0.0 || !(fin.metallic <= 0.0) {
         return None;
     }
-    let constant = match pl.pigment {
-        Pigment::Solid(c) => Some(PigmentTerms::new(c, fin, settings)),
-        _ => None,
+    let terms = match &pl.pigment {
+        Pigment::Solid(c) => SolidTerms::Constant(PigmentTerms::new(*c, fin, settings)),
+        // `Pigment::eval_uv`'s colour for each raw value: the map's colour at the modified value.
+        Pigment::ColorMapped { pattern, map } => match AffineChecker::new(pattern) {
+            Some(checker) => SolidTerms::Checker {
+                pattern: checker,
+                terms: [0.0, 1.0].map(|raw| {
+                    let c = color_map_lookup(map, pattern.modify(raw));
+                    PigmentTerms::new(c, fin, settings)
+                }),
+            },
+            None => SolidTerms::PerHit,
+        },
+        _ => SolidTerms::PerHit,
     };
     Some(SolidShade {
         pigment: pl.pigment.clone(),
-        constant,
+        terms,
         finish: pl.finish,
         reflects: features.reflection && fin.reflection.is_active(),
         highlights: fin.phong > 0.0 || fin.specular > 0.0,

@@ -15,7 +15,7 @@ use crate::color::{Color, gray};
 use crate::render::csg::RayKind;
 use crate::render::light::LightSample;
 use crate::render::shade::{self, EPSILON};
-use crate::render::shade_plan::{PigmentTerms, SolidShade};
+use crate::render::shade_plan::{PigmentTerms, SolidShade, SolidTerms};
 use crate::stats;
 
 impl Tracer<'_> {
@@ -34,9 +34,12 @@ impl Tracer<'_> {
         let prim = &scene.geometry.prims[sf.hit.prim as usize];
         let (p, i, n) = (sf.p, sf.i, sf.n);
         let fin = &scene.finishes[plan.finish as usize];
-        let terms = match plan.constant {
-            Some(k) => k,
-            None => PigmentTerms::new(plan.pigment.eval_uv(sf.tp, sf.uv), fin, settings),
+        let terms = match &plan.terms {
+            SolidTerms::Constant(k) => *k,
+            SolidTerms::Checker { pattern, terms } => terms[pattern.raw_index(sf.tp)],
+            SolidTerms::PerHit => {
+                PigmentTerms::new(plan.pigment.eval_uv(sf.tp, sf.uv), fin, settings)
+            }
         };
         let rgb = terms.rgb;
 
@@ -238,7 +241,7 @@ mod tests {
     use crate::lower::LowerOptions;
     use crate::render::csg::RayKind;
     use crate::render::ray::Ray;
-    use crate::render::shade_plan::ShadePlan;
+    use crate::render::shade_plan::{ShadePlan, SolidTerms};
 
     /// Whole ray trees traced with the scene's plan give the colours they give without it (every
     /// hit through the general path), bit for bit, on rays all over `src`; returns how many camera
@@ -294,6 +297,10 @@ mod tests {
              light_source { <0, 9, 2> color rgb 0 }
              plane { y, 0 pigment { checker color rgb 0.8 color rgb 0.3 }
                      finish { reflection 0.2 } }
+             plane { x, -2.5 pigment { checker color rgbf <0.9, 0.2, 0.1, 0.3> color rgb 0.3
+                                       scale 0.7 rotate <10, 30, 5> translate 0.2 }
+                     finish { ambient 0.1 diffuse 0.7 phong 0.4 } }
+             plane { x, 3.5 pigment { checker scale 0.5 } }
              plane { z, 6 pigment { color rgb <0.4, 0.5, 0.6> } finish { ambient 0.3 emission 0.05 } }
              sphere { <-1.3, 0.8, -0.6>, 0.8 pigment { color rgb <0.9, 0.25, 0.15> }
                       finish { specular 0.4 roughness 0.02 phong 0.3 phong_size 30 brilliance 1.7 } }
@@ -327,16 +334,32 @@ mod tests {
              sphere { 0, 1 pigment { color rgb 1 } normal { bumps 0.3 } }
              sphere { 0, 1 pigment { color rgb 1 } finish { crand 0.1 } }
              sphere { 0, 1 pigment { bozo } }
-             sphere { 0, 1 pigment { color rgb 1 } finish { phong 1 } }",
+             sphere { 0, 1 pigment { color rgb 1 } finish { phong 1 } }
+             sphere { 0, 1 pigment { checker color rgb 1 color rgb 0 scale 2 rotate y*20 } }
+             sphere { 0, 1 pigment { checker color rgb 1 color rgb 0 warp { repeat x*2 } } }
+             sphere { 0, 1 pigment { checker color rgb 1 color rgb 0 turbulence 0.3 } }",
         );
         let shades: Vec<_> = (plain.geometry.prims.iter())
             .map(|p| {
-                plain
-                    .shade_plan
-                    .solid(p.texture)
-                    .map(|s| s.constant.is_some())
+                plain.shade_plan.solid(p.texture).map(|s| match s.terms {
+                    SolidTerms::Constant(_) => "constant",
+                    SolidTerms::Checker { .. } => "checker",
+                    SolidTerms::PerHit => "per hit",
+                })
             })
             .collect();
-        assert_eq!(shades, [None, None, None, Some(false), Some(true)]);
+        assert_eq!(
+            shades,
+            [
+                None,
+                None,
+                None,
+                Some("per hit"),
+                Some("constant"),
+                Some("checker"),
+                Some("per hit"),
+                Some("per hit")
+            ]
+        );
     }
 }
