@@ -138,6 +138,7 @@ pub fn metallic_tint(pigment: DVec3, metallic: f64, cos: f64) -> DVec3 {
 
 /// Fresnel reflectance for relative ior `eta` (destination over source) and `cos = −I·N`.
 /// `None` for total internal reflection.
+#[inline]
 pub fn fresnel(eta: f64, cos: f64) -> Option<f64> {
     let c = cos;
     let g2 = eta * eta + c * c - 1.0;
@@ -152,6 +153,7 @@ pub fn fresnel(eta: f64, cos: f64) -> Option<f64> {
 
 /// Reflectivity of a surface (§3.6): `cos = −I·N`, `eta` relative ior for fresnel, `pigment` for
 /// reflection metallic.
+#[inline(always)]
 pub fn reflectivity(r: &Reflection, cos: f64, eta: f64, pigment: DVec3) -> DVec3 {
     let mut out = if r.fresnel {
         match fresnel(eta, cos) {

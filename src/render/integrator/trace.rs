@@ -452,6 +452,7 @@ impl<'a> Tracer<'a> {
     /// POV-Ray divides the innermost interior's ior by the hit one's, which is 1 when the hit
     /// interior is the innermost (a glass sphere seen from a camera inside a plane's half-space:
     /// its inner surface reflects only `reflection`'s minimum).
+    #[inline(always)]
     fn fresnel_ior(&self, interiors: &[u32], interior: u32) -> f64 {
         let ior = |k: u32| self.scene.interiors[k as usize].ior;
         let atmosphere = 1.0;

@@ -152,7 +152,12 @@ impl Tracer<'_> {
             let (eta, interiors) = match st.interiors.split_last() {
                 Some((&last, outer)) if last == interior && !outer.contains(&interior) => {
                     let ior = |k: u32| self.scene.interiors[k as usize].ior;
-                    (ior(interior) / outer.last().map_or(1.0, |&k| ior(k)), outer)
+                    // A `match`: `map_or` stayed a call here (callgrind).
+                    let next = match outer.last() {
+                        Some(&k) => ior(k),
+                        None => 1.0,
+                    };
+                    (ior(interior) / next, outer)
                 }
                 _ => {
                     let cr = self.crossing(st.interiors, interior);
