@@ -890,7 +890,30 @@ impl<'a> Tracer<'a> {
     }
 
     /// What a ray that hits nothing sees (§3.10).
+    // Inlined, with the sky spheres out of line: most scenes have none, and the call cost more
+    // than the background's arithmetic (about 60 instructions a miss, callgrind).
+    #[inline]
     pub fn sky(&self, dir: DVec3) -> Color {
+        let sky = &self.scene.sky;
+        let (mut col, fil) = if sky.spheres.is_empty() {
+            (DVec3::ZERO, DVec3::ONE)
+        } else {
+            self.sky_spheres(dir)
+        };
+        let bg = sky.background;
+        col += bg.rgb_vec() * (1.0 - bg.f - bg.t) * fil;
+        Color::rgbft(
+            col.x,
+            col.y,
+            col.z,
+            0.0,
+            gray(fil).clamp(0.0, 1.0) * (bg.f + bg.t),
+        )
+    }
+
+    /// The colour the sky spheres add along `dir` and the filter they leave for the background.
+    #[inline(never)]
+    fn sky_spheres(&self, dir: DVec3) -> (DVec3, DVec3) {
         let sky = &self.scene.sky;
         let mut col = DVec3::ZERO;
         let mut fil = DVec3::ONE;
@@ -905,15 +928,7 @@ impl<'a> Tracer<'a> {
                 fil *= c.shadow_filter();
             }
         }
-        let bg = sky.background;
-        col += bg.rgb_vec() * (1.0 - bg.f - bg.t) * fil;
-        Color::rgbft(
-            col.x,
-            col.y,
-            col.z,
-            0.0,
-            gray(fil).clamp(0.0, 1.0) * (bg.f + bg.t),
-        )
+        (col, fil)
     }
 
     /// The rainbows seen along a ray whose segment has length `dist` (POV-Ray's `ComputeRainbow`):
