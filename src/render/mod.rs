@@ -297,14 +297,14 @@ pub fn render_with_stats(scene: &Scene, options: &RenderOptions) -> (Image, crat
         None => work(),
     };
     let mut counts = crate::stats::Counts::default();
+    // Row by row (this runs on one thread after the render: pixel by pixel it took 11 M
+    // instructions at 1024x768, callgrind).
     for (&(tx, ty), (tile, tile_counts)) in tiles.iter().zip(results) {
         counts.merge(&tile_counts);
-        let mut k = 0;
-        for y in ty..(ty + TILE).min(rh) {
-            for x in tx..(tx + TILE).min(rw) {
-                image.pixels[(y * rw + x) as usize] = tile[k];
-                k += 1;
-            }
+        let tw = TILE.min(rw - tx) as usize;
+        for (row, y) in tile.chunks_exact(tw).zip(ty..) {
+            let start = (y * rw + tx) as usize;
+            image.pixels[start..start + tw].copy_from_slice(row);
         }
     }
     (image, counts)
