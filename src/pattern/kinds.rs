@@ -107,6 +107,8 @@ pub(crate) fn checker_odd(p: DVec3) -> bool {
 /// `x.floor()`, bit for bit, in a few inline instructions: the baseline x86-64 target has no
 /// rounding instruction (SSE4.1's `roundsd`), so `f64::floor` is a libm call (about 20
 /// instructions a call, three a checker value; callgrind on the Whitted scene).
+// The negated test is true for NaN too, which is its own floor.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 #[inline(always)]
 pub(crate) fn floor(x: f64) -> f64 {
     // From 2^52 up every f64 is an integer; NaN and the infinities are their own floor too.
