@@ -401,13 +401,22 @@ fn variant_100k_leaf4_scalar_slab(bencher: Bencher) {
     bench_generic(bencher, 1, true);
 }
 
-/// Nanoseconds this thread has run on a CPU (Linux schedstat): unlike wall time, not inflated
-/// when other processes share the cores.
+/// Nanoseconds this thread has run on a CPU: unlike wall time, not inflated when other processes
+/// share the cores. `CLOCK_THREAD_CPUTIME_ID`, not `/proc/thread-self/schedstat`: the kernel brings
+/// schedstat's figure up to date only at scheduler ticks and switches, so read from the running
+/// thread itself it lagged by up to a tick (4 ms here, 3-5% of a 1024x768 pass, and every mode's
+/// figure came out on the same 4 ms steps).
 fn thread_cpu_ns() -> u64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next()?.parse().ok())
-        .unwrap_or(0)
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, writable timespec; the call only writes it.
+    let ok = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0;
+    if !ok {
+        return 0;
+    }
+    u64::try_from(ts.tv_sec).unwrap_or(0) * 1_000_000_000 + u64::try_from(ts.tv_nsec).unwrap_or(0)
 }
 
 /// The median over 5 runs of CPU time per item of `f` (which handles `items` items).
