@@ -100,9 +100,9 @@ mod tests {
     use glam::DVec3;
 
     use crate::lower::LowerOptions;
-    use crate::render::csg::{Hit, RayKind};
+    use crate::render::csg::RayKind;
     use crate::render::ray::Ray;
-    use crate::render::tests::Gen;
+    use crate::render::tests::{Gen, assert_same_answers};
 
     /// Planes hidden from each ray kind, tilted and unit, among enough objects for the BVH
     /// (CSG groups and spheres): every query answers bit for bit as the generic path does.
@@ -139,16 +139,6 @@ mod tests {
             RayKind::Any,
             RayKind::Shadow,
         ];
-        let key = |h: Option<Hit>| {
-            h.map(|h| {
-                (
-                    h.prim,
-                    h.shape.t.to_bits(),
-                    h.shape.normal.to_array().map(f64::to_bits),
-                    h.shape.error.to_bits(),
-                )
-            })
-        };
         let mut g = Gen(0x91A_4E5);
         let (mut planes, mut shadowed) = (0, 0);
         for i in 0..20_000 {
@@ -164,18 +154,7 @@ mod tests {
             let kind = kinds[g.below(4) as usize];
             let tmin = [1e-9, 0.0, 1e-4][g.below(3) as usize];
             let tmax = [f64::INFINITY, 5.0, 1e12][g.below(3) as usize];
-            let want = plain.closest(&ray, tmin, tmax, kind);
-            assert_eq!(
-                key(geo.closest(&ray, tmin, tmax, kind)),
-                key(want),
-                "closest, ray {i}: {ray:?} {kind:?} ({tmin}, {tmax})"
-            );
-            let want_any = plain.any_shadow_hit(&ray, tmin, tmax);
-            assert_eq!(
-                geo.any_shadow_hit(&ray, tmin, tmax),
-                want_any,
-                "any, ray {i}: {ray:?} ({tmin}, {tmax})"
-            );
+            let (want, want_any) = assert_same_answers(geo, &plain, &ray, (tmin, tmax), kind, i);
             planes += want.is_some_and(|h| h.prim < 4) as usize;
             shadowed += want_any as usize;
         }

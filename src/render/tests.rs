@@ -1772,3 +1772,40 @@ fn object_flags_and_many_glass_spheres_match_povray() {
         bad * 100.0
     );
 }
+
+/// Asserts that `geo` answers the closest-hit query and the any-hit (shadow) query along `ray`
+/// exactly as `plain` (the same scene without some fast path) does: the same primitive, and the
+/// distance, normal and error bound bit for bit. Returns `plain`'s closest hit and whether the
+/// segment is shadowed, for the callers' coverage counts; `i` names the ray in a failure.
+pub(crate) fn assert_same_answers(
+    geo: &crate::render::scene::Geometry,
+    plain: &crate::render::scene::Geometry,
+    ray: &Ray,
+    (tmin, tmax): (f64, f64),
+    kind: RayKind,
+    i: usize,
+) -> (Option<crate::render::csg::Hit>, bool) {
+    let key = |h: Option<crate::render::csg::Hit>| {
+        h.map(|h| {
+            (
+                h.prim,
+                h.shape.t.to_bits(),
+                h.shape.normal.to_array().map(f64::to_bits),
+                h.shape.error.to_bits(),
+            )
+        })
+    };
+    let want = plain.closest(ray, tmin, tmax, kind);
+    assert_eq!(
+        key(geo.closest(ray, tmin, tmax, kind)),
+        key(want),
+        "closest, ray {i}: {ray:?} {kind:?} ({tmin}, {tmax})"
+    );
+    let want_any = plain.any_shadow_hit(ray, tmin, tmax);
+    assert_eq!(
+        geo.any_shadow_hit(ray, tmin, tmax),
+        want_any,
+        "any, ray {i}: {ray:?} ({tmin}, {tmax})"
+    );
+    (want, want_any)
+}

@@ -81,8 +81,8 @@ mod tests {
     use glam::DAffine3;
 
     use super::*;
-    use crate::render::csg::{Hit, RayKind};
-    use crate::render::tests::Gen;
+    use crate::render::csg::RayKind;
+    use crate::render::tests::{Gen, assert_same_answers};
 
     /// Rays whose line passes the unit sphere within 1e-7 of its surface (inside, outside and
     /// grazing it), from near and far, under rotations, stretches and translations: a ray the
@@ -169,16 +169,6 @@ mod tests {
             g.ball = None;
         }
         let kinds = [RayKind::Primary, RayKind::Reflection, RayKind::Shadow];
-        let key = |h: Option<Hit>| {
-            h.map(|h| {
-                (
-                    h.prim,
-                    h.shape.t.to_bits(),
-                    h.shape.normal.to_array().map(f64::to_bits),
-                    h.shape.error.to_bits(),
-                )
-            })
-        };
         let mut g = Gen(0xBA115);
         let (mut hits, mut shadowed, mut rejected) = (0, 0, 0);
         for i in 0..20_000 {
@@ -201,18 +191,7 @@ mod tests {
             let kind = kinds[g.below(3) as usize];
             let tmin = [1e-9, 1e-4][g.below(2) as usize];
             let tmax = [f64::INFINITY, 5.0][g.below(2) as usize];
-            let want = plain.closest(&ray, tmin, tmax, kind);
-            assert_eq!(
-                key(geo.closest(&ray, tmin, tmax, kind)),
-                key(want),
-                "closest, ray {i}: {ray:?} {kind:?} ({tmin}, {tmax})"
-            );
-            let want_any = plain.any_shadow_hit(&ray, tmin, tmax);
-            assert_eq!(
-                geo.any_shadow_hit(&ray, tmin, tmax),
-                want_any,
-                "any, ray {i}: {ray:?} ({tmin}, {tmax})"
-            );
+            let (want, want_any) = assert_same_answers(geo, &plain, &ray, (tmin, tmax), kind, i);
             hits += want.is_some() as usize;
             shadowed += want_any as usize;
         }

@@ -6,7 +6,7 @@ use glam::DVec3;
 use super::*;
 use crate::lower::LowerOptions;
 
-use crate::render::tests::Gen;
+use crate::render::tests::{Gen, assert_same_answers};
 
 /// A ray with its interval: unit or scaled directions, now and then a degenerate one.
 fn ray_case(g: &mut Gen) -> (Ray, f64, f64) {
@@ -261,29 +261,7 @@ fn scene_queries_match_the_item_by_item_path() {
         let kind = kinds[g.below(4) as usize];
         let tmin = [1e-9, 0.0, 1e-4][g.below(3) as usize];
         let tmax = [f64::INFINITY, 5.0, 1e12][g.below(3) as usize];
-        let want = plain.closest(&ray, tmin, tmax, kind);
-        let got = geo.closest(&ray, tmin, tmax, kind);
-        let key = |h: Option<super::super::csg::Hit>| {
-            h.map(|h| {
-                (
-                    h.prim,
-                    h.shape.t.to_bits(),
-                    h.shape.normal.to_array().map(f64::to_bits),
-                    h.shape.error.to_bits(),
-                )
-            })
-        };
-        assert_eq!(
-            key(got),
-            key(want),
-            "closest, ray {i}: {ray:?} {kind:?} ({tmin}, {tmax})"
-        );
-        let want_any = plain.any_shadow_hit(&ray, tmin, tmax);
-        assert_eq!(
-            geo.any_shadow_hit(&ray, tmin, tmax),
-            want_any,
-            "any, ray {i}: {ray:?} ({tmin}, {tmax})"
-        );
+        let (want, want_any) = assert_same_answers(geo, &plain, &ray, (tmin, tmax), kind, i);
         hits += want.is_some() as usize;
         shadowed += want_any as usize;
     }
