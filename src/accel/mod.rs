@@ -343,6 +343,11 @@
 //!   planes broadcast to both halves, the hit masks straight from a mask register) would
 //!   halve its instructions; the per-ray setup (`RayPre`, framing, the fused constants, ~200
 //!   instructions) is now a large part of what is left.
+//! * Found at the end of the session: the bench's CPU clock read `/proc/thread-self/schedstat`,
+//!   which the kernel brings up to date only at ticks and switches, so every `ACCEL_CPU` figure
+//!   above and in earlier sessions sits on 4 ms steps (3-5% of a pass). It now reads
+//!   `CLOCK_THREAD_CPUTIME_ID`; on the quiet machine at the end, 1M full hits in tiles: 162-163 ns
+//!   one ray at a time (6.1 M), 133-141 batched (7.1-7.5 M); 100k 130-131 and 105-106 ns.
 
 mod aabb;
 mod build;
