@@ -262,7 +262,10 @@ fn render_frame(s: &Settings, frame: &Frame) -> ExitCode {
     let show = s
         .show_progress
         .unwrap_or_else(|| std::io::stderr().is_terminal());
-    stats::set_enabled(s.stats || show);
+    // Counting switches off the tracer's fast paths (the Whitted scene at 240x180: 282 M
+    // instructions without, 512 M with), so the progress bar does not ask for it: it shows pixels
+    // per second, and rays per second only when `--stats` counts them anyway.
+    stats::set_enabled(s.stats);
     let t_render = Instant::now();
     let (image, counts) = super::progress::render_with_progress(&scene, &options, show);
     report.set(Phase::Render, t_render.elapsed());

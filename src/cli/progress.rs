@@ -13,8 +13,9 @@ use crate::stats::Counts;
 /// Rows per band: enough tiles per band to keep every core busy.
 const BAND: u32 = 64;
 
-/// Renders `options`' region (or the whole frame), showing a bar with ETA and rays per second if
-/// `show`; returns the image and the render's ray and intersection counts.
+/// Renders `options`' region (or the whole frame), showing a bar with ETA and pixels per second
+/// (and rays per second when counting is on, see [`crate::stats::enabled`]) if `show`; returns the
+/// image and the render's ray and intersection counts.
 pub fn render_with_progress(scene: &Scene, options: &RenderOptions, show: bool) -> (Image, Counts) {
     if !show {
         return render_with_stats(scene, options);
@@ -53,11 +54,15 @@ pub fn render_with_progress(scene: &Scene, options: &RenderOptions, show: bool) 
         counts.merge(&band_counts);
         bar.inc(band.pixels.len() as u64);
         let secs = start.elapsed().as_secs_f64().max(1e-6);
-        bar.set_message(format!(
-            "{:.2} Mrays/s, {:.2} Mpx/s",
-            counts.total_rays() as f64 / secs / 1e6,
-            bar.position() as f64 / secs / 1e6
-        ));
+        let mpx = bar.position() as f64 / secs / 1e6;
+        bar.set_message(if crate::stats::enabled() {
+            format!(
+                "{:.2} Mrays/s, {mpx:.2} Mpx/s",
+                counts.total_rays() as f64 / secs / 1e6
+            )
+        } else {
+            format!("{mpx:.2} Mpx/s")
+        });
         y = band_end;
     }
     bar.finish_and_clear();
