@@ -478,6 +478,12 @@ impl Geometry {
     }
 
     /// The nearest hit of any primitive visible to `kind` in `(tmin, tmax)`.
+    ///
+    /// Inlined into its callers so that a list of spheres, planes and shells goes straight to
+    /// its query: through the general query's body, whose stack frame is 5.6 KB, each query
+    /// paid about 40 instructions of prologue and stack probe before the dispatch (callgrind,
+    /// the Whitted scene at 240x180: 6.2 M instructions of 148,489 queries).
+    #[inline(always)]
     pub fn closest(&self, ray: &Ray, tmin: f64, tmax: f64, kind: RayKind) -> Option<Hit> {
         // Spheres, planes and shells only: a query without the generic state (flat.rs).
         if let Some(flat) = &self.flat
@@ -486,6 +492,13 @@ impl Geometry {
         {
             return self.closest_prepared(flat, ray, tmin, tmax, kind);
         }
+        self.closest_general(ray, tmin, tmax, kind)
+    }
+
+    /// [`Geometry::closest`] of every other scene (and of every scene while statistics are
+    /// counted).
+    #[inline(never)]
+    fn closest_general(&self, ray: &Ray, tmin: f64, tmax: f64, kind: RayKind) -> Option<Hit> {
         let mut n = Nearest::new(tmax);
         if let Some(flat) = &self.flat
             && !crate::stats::enabled()
