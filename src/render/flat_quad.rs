@@ -7,14 +7,16 @@
 //! CPUs without AVX2 the lanes are [`PreparedSphere::roots`] itself. The lanes also give each
 //! sphere's first root in the query's interval and that root's Newton step
 //! ([`PreparedSphere::newton`], the same bits), so that a query refines its candidates in one
-//! pass instead of one scalar step per candidate.
+//! pass instead of one scalar step per candidate; [`ErrorQuad`] gives the error bounds of hits on
+//! four spheres at once ([`Sphere::error`], the same bits) for the filtered-shadow walk.
 //!
 //! What we measured (callgrind, the Whitted scene at 240x180): a sphere's roots cost about 45
 //! instructions scalar, and each closest-hit query solved three spheres, each shadow segment
 //! two to three.
 
 use super::ray::Ray;
-use super::shapes::{PreparedSphere, SphereRoots};
+use super::shapes::error::{gamma, max_abs};
+use super::shapes::{PreparedSphere, Sphere, SphereRoots};
 
 /// Up to four prepared spheres, one per lane (unused lanes hold a sphere no line meets).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -167,6 +169,131 @@ impl SphereQuad {
         for (k, o) in out.iter_mut().enumerate().take(self.len()) {
             *o = self.sphere(k).newton(ray, t[k]);
         }
+        out
+    }
+}
+
+/// Up to four spheres, one per lane, for the error bounds of hits on them at four `t` at once
+/// ([`Sphere::error`], the same bits): the filtered-shadow walk steps past each crossing by
+/// that bound (unused lanes hold a sphere of radius zero at the origin).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(32))]
+pub struct ErrorQuad {
+    cx: [f64; 4],
+    cy: [f64; 4],
+    cz: [f64; 4],
+    radius: [f64; 4],
+    /// `max_abs(center)` of each lane, as [`Sphere::error`] computes it.
+    max_center: [f64; 4],
+    /// How many lanes hold spheres.
+    len: u8,
+}
+
+impl ErrorQuad {
+    /// The quad of `spheres` (at most four).
+    pub fn new(spheres: &[Sphere]) -> Option<ErrorQuad> {
+        if spheres.len() > 4 {
+            return None;
+        }
+        let mut q = ErrorQuad {
+            cx: [0.0; 4],
+            cy: [0.0; 4],
+            cz: [0.0; 4],
+            radius: [0.0; 4],
+            max_center: [0.0; 4],
+            len: spheres.len() as u8,
+        };
+        for (k, s) in spheres.iter().enumerate() {
+            q.cx[k] = s.center.x;
+            q.cy[k] = s.center.y;
+            q.cz[k] = s.center.z;
+            q.radius[k] = s.radius;
+            q.max_center[k] = max_abs(s.center);
+        }
+        Some(q)
+    }
+
+    /// Lane `k`'s sphere.
+    #[inline(always)]
+    pub fn sphere(&self, k: usize) -> Sphere {
+        Sphere {
+            center: glam::DVec3::new(self.cx[k], self.cy[k], self.cz[k]),
+            radius: self.radius[k],
+        }
+    }
+
+    /// [`Sphere::error`] of every lane at `t[k]` along `ray`.
+    #[inline]
+    pub fn errors(&self, ray: &Ray, t: &[f64; 4]) -> [f64; 4] {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { errors_avx2(self, ray, t) };
+        }
+        self.errors_scalar(ray, t)
+    }
+
+    /// [`ErrorQuad::errors`] lane by lane through [`Sphere::error`] (unused lanes are zero).
+    #[inline]
+    pub fn errors_scalar(&self, ray: &Ray, t: &[f64; 4]) -> [f64; 4] {
+        let mut out = [0.0; 4];
+        for (k, o) in out.iter_mut().enumerate().take(usize::from(self.len)) {
+            *o = self.sphere(k).error(ray, t[k]);
+        }
+        out
+    }
+}
+
+/// [`Sphere::error`] on the four lanes at once, in its operations and order (glam's dot product
+/// and `max_element` fold `x, y` first, then `z`; `max_element`'s `if a > b { a } else { b }` is
+/// what `maxpd` returns, NaN operands included; no fused multiply-add), so each lane has the
+/// scalar bound's bits.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn errors_avx2(q: &ErrorQuad, ray: &Ray, t: &[f64; 4]) -> [f64; 4] {
+    use std::arch::x86_64::*;
+    // SAFETY: the caller guarantees AVX2; the quad's rows are 32 aligned bytes each.
+    unsafe {
+        let sign = _mm256_set1_pd(-0.0);
+        let abs = |x| _mm256_andnot_pd(sign, x);
+        let max3 = |x, y, z| _mm256_max_pd(_mm256_max_pd(abs(x), abs(y)), abs(z));
+        let tv = _mm256_loadu_pd(t.as_ptr());
+        let ocx = _mm256_sub_pd(_mm256_set1_pd(ray.origin.x), _mm256_load_pd(q.cx.as_ptr()));
+        let ocy = _mm256_sub_pd(_mm256_set1_pd(ray.origin.y), _mm256_load_pd(q.cy.as_ptr()));
+        let ocz = _mm256_sub_pd(_mm256_set1_pd(ray.origin.z), _mm256_load_pd(q.cz.as_ptr()));
+        // `ray.dir * t` and `rel = oc + ray.dir * t`.
+        let dtx = _mm256_mul_pd(_mm256_set1_pd(ray.dir.x), tv);
+        let dty = _mm256_mul_pd(_mm256_set1_pd(ray.dir.y), tv);
+        let dtz = _mm256_mul_pd(_mm256_set1_pd(ray.dir.z), tv);
+        let (rx, ry, rz) = (
+            _mm256_add_pd(ocx, dtx),
+            _mm256_add_pd(ocy, dty),
+            _mm256_add_pd(ocz, dtz),
+        );
+        let len = _mm256_sqrt_pd(_mm256_add_pd(
+            _mm256_add_pd(_mm256_mul_pd(rx, rx), _mm256_mul_pd(ry, ry)),
+            _mm256_mul_pd(rz, rz),
+        ));
+        let radius = _mm256_load_pd(q.radius.as_ptr());
+        let residual = abs(_mm256_sub_pd(len, radius));
+        let max_dt = max3(dtx, dty, dtz);
+        let shape = _mm256_mul_pd(
+            _mm256_set1_pd(gamma(6)),
+            _mm256_add_pd(_mm256_add_pd(max3(rx, ry, rz), abs(radius)), max_dt),
+        );
+        let max_origin = _mm256_set1_pd(max_abs(ray.origin));
+        let centre = _mm256_mul_pd(
+            _mm256_set1_pd(gamma(1)),
+            _mm256_add_pd(max_origin, _mm256_load_pd(q.max_center.as_ptr())),
+        );
+        // `at_error(ray, t)`.
+        let at = _mm256_mul_pd(_mm256_set1_pd(gamma(2)), _mm256_add_pd(max_origin, max_dt));
+        let sum = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(residual, shape), centre), at);
+        let mut out = [0.0; 4];
+        _mm256_storeu_pd(out.as_mut_ptr(), sum);
         out
     }
 }
@@ -331,7 +458,7 @@ unsafe fn newton_avx2(q: &SphereQuad, ray: &Ray, t: &[f64; 4]) -> [f64; 4] {
 mod tests {
     use glam::DVec3;
 
-    use super::SphereQuad;
+    use super::{ErrorQuad, SphereQuad};
     use crate::render::ray::Ray;
     use crate::render::shapes::{PreparedSphere, Sphere};
     use crate::render::tests::Gen;
@@ -430,5 +557,65 @@ mod tests {
             }
         }
         assert!(met > 50_000, "the lines meet the spheres ({met})");
+    }
+
+    /// Every lane's error bound is [`Sphere::error`]'s bit for bit (NaN where it is NaN), at
+    /// the refined roots of random spheres of any scale and sign of radius, at far and
+    /// degenerate `t`, for rays of any length from anywhere.
+    #[test]
+    fn error_lanes_are_the_scalar_bounds() {
+        let mut g = Gen(0xE770);
+        let mut finite = 0;
+        for i in 0..100_000 {
+            let n = 1 + (i % 4);
+            let scale = g.scale(-3.0, 3.0);
+            let spheres: Vec<Sphere> = (0..n)
+                .map(|_| Sphere {
+                    center: g.point(4.0) * scale,
+                    radius: g.scale(-2.0, 1.0) * scale * if i % 11 == 0 { -1.0 } else { 1.0 },
+                })
+                .collect();
+            let quad = ErrorQuad::new(&spheres).expect("at most four");
+            let prepared: Vec<PreparedSphere> = spheres.iter().map(|s| s.prepared()).collect();
+            let roots = SphereQuad::new(&prepared).expect("at most four");
+            let origin = match i % 3 {
+                0 => spheres[0].center + g.unit() * spheres[0].radius,
+                _ => g.point(20.0) * scale,
+            };
+            let mut dir = (spheres[i % n].center + g.point(1.0) * scale - origin)
+                * if i % 5 == 0 { g.scale(-3.0, 3.0) } else { 1.0 };
+            if i % 97 == 0 {
+                dir = DVec3::new(g.special(dir.x), dir.y, g.special(dir.z));
+            }
+            let ray = Ray::new(origin, dir);
+            let r = roots.roots(
+                &ray,
+                ray.dir.length_squared(),
+                f64::NEG_INFINITY,
+                f64::INFINITY,
+            );
+            let mut at = [0.0; 4];
+            for (k, t) in at.iter_mut().enumerate().take(n) {
+                *t = match (r.get(k), g.below(4)) {
+                    (Some(r), 0) => r.first,
+                    (Some(r), 1) => r.second,
+                    _ => {
+                        let t = g.point(3.0).x * scale * g.scale(-3.0, 3.0);
+                        g.special(t)
+                    }
+                };
+            }
+            let at = roots.newton(&ray, &at);
+            let got = quad.errors(&ray, &at);
+            let scalar = quad.errors_scalar(&ray, &at);
+            for (k, s) in spheres.iter().enumerate() {
+                let want = s.error(&ray, at[k]);
+                let bits = |x: f64| if x.is_nan() { None } else { Some(x.to_bits()) };
+                assert_eq!(bits(got[k]), bits(want), "case {i} lane {k}: at {}", at[k]);
+                assert_eq!(scalar[k].to_bits(), want.to_bits(), "case {i} lane {k}");
+                finite += usize::from(want.is_finite() && want > 0.0);
+            }
+        }
+        assert!(finite > 200_000, "the bounds are numbers ({finite})");
     }
 }

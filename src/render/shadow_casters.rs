@@ -12,7 +12,7 @@
 
 use super::csg::{DIRECT_MAX, meets};
 use super::flat::pad;
-use super::flat_quad::SphereQuad;
+use super::flat_quad::{ErrorQuad, SphereQuad};
 use super::ray::{Aabb, Ray};
 use super::scene::{Geometry, Primitive};
 use super::shapes::{PlacedShape, PreparedSphere, Shape, Sphere, plane_probe_unit, plane_unit};
@@ -68,6 +68,19 @@ pub struct ConstantCasters {
     pub quad: Option<SphereQuad>,
     /// How many spheres `opaque` holds (the first lanes of `quad`).
     pub opaque_spheres: u8,
+    /// The spheres of `filtered` two by two, each twice ([`SpherePair`]).
+    pub pairs: Vec<SpherePair>,
+}
+
+/// Two entries of [`ConstantCasters::filtered`] (or the last one alone), each in two lanes:
+/// lanes `0, 1` hold entry `2j`, lanes `2, 3` entry `2j + 1`, so that one pass refines both
+/// roots of both spheres and bounds the errors there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpherePair {
+    /// The probes' spheres ([`FilteredSphere::probe`]), for the Newton steps.
+    pub probes: SphereQuad,
+    /// The primitives' spheres ([`FilteredSphere::sphere`]), for the error bounds.
+    pub spheres: ErrorQuad,
 }
 
 /// A sphere or plane leaf as its probe tests it.
@@ -124,6 +137,7 @@ impl ConstantCasters {
             filtered: Vec::new(),
             quad: None,
             opaque_spheres: 0,
+            pairs: Vec::new(),
         };
         // Index into `filtered` of each leaf that went there.
         let mut place: Vec<Option<u8>> = Vec::with_capacity(casters.leaves.len());
@@ -191,6 +205,18 @@ impl ConstantCasters {
             .then(|| SphereQuad::new(&spheres))
             .flatten();
         out.opaque_spheres = (spheres.len() - out.filtered.len()) as u8;
+        out.pairs = out
+            .filtered
+            .chunks(2)
+            .map(|c| {
+                let probes: Vec<_> = c.iter().flat_map(|f| [f.probe, f.probe]).collect();
+                let spheres: Vec<_> = c.iter().flat_map(|f| [f.sphere, f.sphere]).collect();
+                Some(SpherePair {
+                    probes: SphereQuad::new(&probes)?,
+                    spheres: ErrorQuad::new(&spheres)?,
+                })
+            })
+            .collect::<Option<_>>()?;
         Some(out)
     }
 }

@@ -20,28 +20,65 @@ use crate::render::ray::Ray;
 use crate::render::shadow_casters::{CONSTANT_MAX, ConstantCasters, ConstantLeaf, FilteredSphere};
 use crate::render::shapes::SphereRoots;
 
-/// The probe of a filtering sphere with roots `r` from `t0`: the first root in `(t0, tmax)`,
-/// refined if the Newton step stays there (what [`crate::render::flat::SphereLeaf`]'s and the
-/// plain sphere's probes find for a leaf whose conditions always hold).
-#[inline(always)]
-fn probe(f: &FilteredSphere, r: &SphereRoots, ray: &Ray, t0: f64, tmax: f64) -> Option<f64> {
-    let t = r.first_in(t0, tmax)?;
-    let tr = f.probe.newton(ray, t);
-    Some(if tr > t0 && tr < tmax { tr } else { t })
-}
-
 /// No roots: the entries of spheres whose line misses the ray.
 const NO_ROOTS: SphereRoots = SphereRoots {
     first: f64::NAN,
     second: f64::NAN,
 };
 
-/// The walk's state after its first probes: each filtering sphere's roots, the hit it has ahead
-/// (`next`, where bit `k` of `live` is set).
+/// The walk's state: each filtering sphere's roots, their Newton steps and the error bounds
+/// there, and the hit each sphere has ahead (`next`, where bit `k` of `live` is set) with the
+/// error bound there (NaN: not known).
+///
+/// A probe is the first root in `(t0, tmax)`, refined if the Newton step stays there (what
+/// [`crate::render::flat::SphereLeaf`]'s and the plain sphere's probes find for a leaf whose
+/// conditions always hold): the step from a root does not depend on `t0`, so every root's step
+/// and the error bound at it are computed once, in lanes ([`ConstantCasters::pairs`]), before
+/// the walk. What we measured (callgrind, the Whitted scene at 240x180, whole process): 274.9
+/// M instructions with a scalar step per probe after the first and a scalar bound per
+/// crossing, 273.6 M with the lanes' (the one-pass filter, inclusive, from 48.4 to 47.2 M over
+/// 94,152 segments, 46,559 of them walked).
 struct Walk {
     roots: [SphereRoots; CONSTANT_MAX],
+    steps: [[f64; 2]; CONSTANT_MAX],
+    errors: [[f64; 2]; CONSTANT_MAX],
     next: [f64; CONSTANT_MAX],
+    next_error: [f64; CONSTANT_MAX],
     live: u32,
+}
+
+impl Walk {
+    /// The walk with no sphere met.
+    fn new() -> Walk {
+        Walk {
+            roots: [NO_ROOTS; CONSTANT_MAX],
+            steps: [[f64::NAN; 2]; CONSTANT_MAX],
+            errors: [[f64::NAN; 2]; CONSTANT_MAX],
+            next: [0.0; CONSTANT_MAX],
+            next_error: [f64::NAN; CONSTANT_MAX],
+            live: 0,
+        }
+    }
+
+    /// The probe of sphere `k` from `t0`, with the error bound there when it is known.
+    #[inline(always)]
+    fn probe(&self, k: usize, t0: f64, tmax: f64) -> Option<(f64, f64)> {
+        let r = &self.roots[k];
+        // `SphereRoots::first_in`, knowing which root it took.
+        let (t, j) = if r.first > t0 && r.first < tmax {
+            (r.first, 0)
+        } else if r.second > t0 && r.second < tmax {
+            (r.second, 1)
+        } else {
+            return None;
+        };
+        let tr = self.steps[k][j];
+        Some(if tr > t0 && tr < tmax {
+            (tr, self.errors[k][j])
+        } else {
+            (t, f64::NAN)
+        })
+    }
 }
 
 impl ConstantCasters {
@@ -54,7 +91,7 @@ impl ConstantCasters {
             return self.segment_filter_scalar(ray, a, tmin, tmax);
         };
         // Every sphere's roots at once (the same bits), with which lanes have a root on the
-        // segment, each one's first there and, below, their Newton steps.
+        // segment.
         let q = quad.roots(ray, a, tmin, tmax);
         // The general walk's start: an opaque leaf with a hit makes the filter zero, whatever
         // else the segment crosses. The opaque spheres are the first lanes.
@@ -77,15 +114,8 @@ impl ConstantCasters {
         if q.inside >> lane == 0 {
             return Some(DVec3::ONE);
         }
-        // The first probes: each sphere's first root on the segment, refined if the lanes'
-        // Newton step stays there (what `probe` finds).
-        let steps = quad.newton(ray, &q.first);
         let spheres = &self.filtered[..self.filtered.len().min(CONSTANT_MAX)];
-        let mut w = Walk {
-            roots: [NO_ROOTS; CONSTANT_MAX],
-            next: [0.0; CONSTANT_MAX],
-            live: 0,
-        };
+        let mut w = Walk::new();
         // Bit k: sphere k's line meets the ray.
         let mut met = 0u32;
         for (k, f) in spheres.iter().enumerate() {
@@ -98,13 +128,8 @@ impl ConstantCasters {
                 first: q.lo[j],
                 second: q.hi[j],
             };
-            if q.inside & (1 << j) != 0 {
-                let (t, tr) = (q.first[j], steps[j]);
-                w.next[k] = if tr > tmin && tr < tmax { tr } else { t };
-                w.live |= 1 << k;
-            }
         }
-        Some(walk(spheres, w, ray, tmin, tmax))
+        Some(self.walk(spheres, w, met, ray, tmin, tmax))
     }
 
     /// [`ConstantCasters::segment_filter`] without lanes (`a`: `ray.dir.length_squared()`).
@@ -116,11 +141,7 @@ impl ConstantCasters {
             return None;
         }
         let spheres = &self.filtered[..self.filtered.len().min(CONSTANT_MAX)];
-        let mut w = Walk {
-            roots: [NO_ROOTS; CONSTANT_MAX],
-            next: [0.0; CONSTANT_MAX],
-            live: 0,
-        };
+        let mut w = Walk::new();
         let mut met = 0u32;
         for (k, f) in spheres.iter().enumerate() {
             if f.within.is_some_and(|j| met & (1 << j) == 0) {
@@ -131,61 +152,104 @@ impl ConstantCasters {
             };
             met |= 1 << k;
             w.roots[k] = r;
-            if let Some(t) = probe(f, &r, ray, tmin, tmax) {
-                w.next[k] = t;
-                w.live |= 1 << k;
-            }
         }
-        Some(walk(spheres, w, ray, tmin, tmax))
+        if met == 0 {
+            return Some(DVec3::ONE);
+        }
+        Some(self.walk(spheres, w, met, ray, tmin, tmax))
     }
-}
 
-/// The walk over the filtering spheres' crossings from their first probes `w`: the nearest
-/// next hit wins (ties to the first sphere), the filter multiplies by its sphere's, and the walk
-/// steps past it by the sphere's error bound; a sphere stepped past is probed again from there.
-#[inline(always)]
-fn walk(spheres: &[FilteredSphere], mut w: Walk, ray: &Ray, tmin: f64, tmax: f64) -> DVec3 {
-    let mut filter = DVec3::ONE;
-    let mut t0 = tmin;
-    for _ in 0..MAX_SHADOW_SURFACES {
-        if w.live == 0 {
-            break;
+    /// The walk over the crossings of the filtering spheres whose lines meet the ray (bit `k`
+    /// of `met`; their roots are in `w`): each sphere's next hit is its probe from the walk's
+    /// position, kept until the walk steps past it (as the general walk keeps it); the nearest
+    /// wins (ties to the first sphere), the filter multiplies by its sphere's, and the walk
+    /// steps past it by the sphere's error bound there.
+    #[inline(always)]
+    fn walk(
+        &self,
+        spheres: &[FilteredSphere],
+        mut w: Walk,
+        met: u32,
+        ray: &Ray,
+        tmin: f64,
+        tmax: f64,
+    ) -> DVec3 {
+        // Both roots' Newton steps and the error bounds at them, two spheres a pass.
+        for (j, pair) in self.pairs.iter().enumerate().take(CONSTANT_MAX / 2) {
+            let k = 2 * j;
+            if met & (3 << k) == 0 {
+                continue;
+            }
+            let (a, b) = (w.roots[k], w.roots[k + 1]);
+            let steps = pair
+                .probes
+                .newton(ray, &[a.first, a.second, b.first, b.second]);
+            let errors = pair.spheres.errors(ray, &steps);
+            w.steps[k] = [steps[0], steps[1]];
+            w.steps[k + 1] = [steps[2], steps[3]];
+            w.errors[k] = [errors[0], errors[1]];
+            w.errors[k + 1] = [errors[2], errors[3]];
         }
-        let mut best: Option<(usize, f64)> = None;
-        // The live spheres in order (lowest bit first), without visiting the others.
-        let mut todo = w.live;
+        // The first probes, from the segment's start.
+        let mut todo = met;
         while todo != 0 {
             let k = todo.trailing_zeros() as usize;
             todo &= todo - 1;
-            let Some(f) = spheres.get(k) else { break };
-            let t = if w.next[k] > t0 {
-                w.next[k]
-            } else {
-                // Stepped past: probed again from the walk's position.
-                match probe(f, &w.roots[k], ray, t0, tmax) {
-                    Some(t) => {
-                        w.next[k] = t;
-                        t
-                    }
-                    None => {
-                        w.live &= !(1 << k);
-                        continue;
-                    }
-                }
-            };
-            if best.is_none_or(|(_, bt)| t < bt) {
-                best = Some((k, t));
+            if let Some((t, e)) = w.probe(k, tmin, tmax) {
+                w.next[k] = t;
+                w.next_error[k] = e;
+                w.live |= 1 << k;
             }
         }
-        let Some((k, t)) = best else { break };
-        let f = &spheres[k];
-        filter *= f.filter;
-        if shadow_absorbed(filter) {
-            return DVec3::ZERO;
+        let mut filter = DVec3::ONE;
+        let mut t0 = tmin;
+        for _ in 0..MAX_SHADOW_SURFACES {
+            if w.live == 0 {
+                break;
+            }
+            let mut best: Option<(usize, f64)> = None;
+            // The live spheres in order (lowest bit first), without visiting the others.
+            let mut todo = w.live;
+            while todo != 0 {
+                let k = todo.trailing_zeros() as usize;
+                todo &= todo - 1;
+                let t = if w.next[k] > t0 {
+                    w.next[k]
+                } else {
+                    // Stepped past: probed again from the walk's position.
+                    match w.probe(k, t0, tmax) {
+                        Some((t, e)) => {
+                            w.next[k] = t;
+                            w.next_error[k] = e;
+                            t
+                        }
+                        None => {
+                            w.live &= !(1 << k);
+                            continue;
+                        }
+                    }
+                };
+                if best.is_none_or(|(_, bt)| t < bt) {
+                    best = Some((k, t));
+                }
+            }
+            let Some((k, t)) = best else { break };
+            let Some(f) = spheres.get(k) else { break };
+            filter *= f.filter;
+            if shadow_absorbed(filter) {
+                return DVec3::ZERO;
+            }
+            // An unrefined probe's bound (rare) is computed here; a NaN bound is NaN again.
+            let e = w.next_error[k];
+            let e = if e.is_nan() {
+                f.sphere.error(ray, t)
+            } else {
+                e
+            };
+            t0 = t + OFFSET_ERRORS * e;
         }
-        t0 = t + OFFSET_ERRORS * f.sphere.error(ray, t);
+        filter
     }
-    filter
 }
 
 #[cfg(test)]
