@@ -70,6 +70,15 @@ pub fn outside_slot(s: CylinderSpan, lo: f64, hi: f64) -> Option<CylinderSpan> {
     Some(s)
 }
 
+/// [`AxisLanes::clearly_outside`]'s margin, relative to the size of the quadratic's terms: a
+/// million times the few ulps of rounding in the roots and in the point's radial distance.
+const CLEAR_MARGIN: f64 = 1e-9;
+/// Bounds on the terms of [`AxisLanes::clearly_outside`]: no product of the span's computation
+/// overflows below them, and no absolute rounding of an underflow matters above the lower one.
+const CLEAR_SIZE_MAX: f64 = 1e200;
+const CLEAR_SIZE_MIN: f64 = 1e-280;
+const CLEAR_TERM_MAX: f64 = 1e100;
+
 /// The lanes' spans and their parts as [`AxisLanes::lanes_avx2`] computes them.
 #[cfg(target_arch = "x86_64")]
 struct LaneSpans {
@@ -357,6 +366,129 @@ impl AxisLanes {
         self.outside_scalar(ray, lo, hi, slots)
     }
 
+    /// Whether the point at `t` on `ray` lies outside every lane's cylinder side by far more
+    /// than the rounding of the lanes' spans: then `t` lies outside each lane's interval
+    /// `[m0, m1]` as [`AxisLanes::outside`] and [`scalar_span`] compute it, and those spans
+    /// need not be computed to know that. `false` says nothing.
+    ///
+    /// Why that holds: a lane's side interval is the pair of computed roots of the line's
+    /// quadratic `a t² + b t + c` (`m0`, `m1` lie inside it). Each computed root `r` is an exact
+    /// root of a quadratic whose discriminant and coefficients are off by a few ulps, so the
+    /// quadratic is within a few ulps of `b²/a + |c| + a t² + |b t|` of zero at `r`, and, being
+    /// convex, at most that small on the whole computed interval. A point whose squared radial
+    /// distance exceeds `r²` by a billionth of those terms (the point's own rounding is a few
+    /// ulps of them) lies outside. Lanes whose terms are not all finite and moderate (a
+    /// direction along the axis, huge or tiny coordinates) never pass.
+    ///
+    /// What we measured: see [`IntervalPlan`](super::IntervalPlan)'s shortcut that uses it.
+    #[inline]
+    pub fn clearly_outside(&self, ray: &Ray, t: f64) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2.
+            return unsafe { self.clearly_outside_avx2(ray, t) };
+        }
+        self.clearly_outside_scalar(ray, t)
+    }
+
+    /// [`AxisLanes::clearly_outside`] one lane after the other (CPUs without AVX2).
+    pub fn clearly_outside_scalar(&self, ray: &Ray, t: f64) -> bool {
+        self.cones.iter().all(|(c, k)| {
+            let k = *k as usize;
+            let (u, v) = match k {
+                0 => (1, 2),
+                1 => (0, 2),
+                _ => (0, 1),
+            };
+            let (o, d, base) = (ray.origin.to_array(), ray.dir.to_array(), c.base.to_array());
+            let (wu, wv) = (o[u] - base[u], o[v] - base[v]);
+            let rr = c.base_radius * c.base_radius;
+            let (pu, pv) = (wu + t * d[u], wv + t * d[v]);
+            let a = d[u] * d[u] + d[v] * d[v];
+            let half_b = d[u] * wu + d[v] * wv;
+            let c0 = wu * wu + wv * wv;
+            let size = a * t * t + 2.0 * (half_b * t).abs() + 4.0 * (half_b * half_b / a) + c0 + rr;
+            pu * pu + pv * pv - rr > CLEAR_MARGIN * size
+                && size < CLEAR_SIZE_MAX
+                && size > CLEAR_SIZE_MIN
+                && a < CLEAR_TERM_MAX
+                && c0 + rr < CLEAR_TERM_MAX
+        })
+    }
+
+    /// [`AxisLanes::clearly_outside`] in AVX2 lanes.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    pub unsafe fn clearly_outside_avx2(&self, ray: &Ray, t: f64) -> bool {
+        use std::arch::x86_64::*;
+        let all = (1i32 << self.cones.len()) - 1;
+        // SAFETY: the CPU has AVX2; every load reads four f64 or eight i32 of this struct.
+        unsafe {
+            let o = _mm256_setr_pd(ray.origin.x, ray.origin.y, ray.origin.z, 0.0);
+            let d = _mm256_setr_pd(ray.dir.x, ray.dir.y, ray.dir.z, 0.0);
+            macro_rules! pick {
+                ($v:expr, $idx:expr) => {
+                    _mm256_castps_pd(_mm256_permutevar8x32_ps(
+                        _mm256_castpd_ps($v),
+                        _mm256_loadu_si256($idx.as_ptr().cast()),
+                    ))
+                };
+            }
+            let wu = _mm256_sub_pd(pick!(o, &self.pick_u), _mm256_load_pd(self.base_u.as_ptr()));
+            let wv = _mm256_sub_pd(pick!(o, &self.pick_v), _mm256_load_pd(self.base_v.as_ptr()));
+            let du = pick!(d, &self.pick_u);
+            let dv = pick!(d, &self.pick_v);
+            let rr = _mm256_load_pd(self.rr.as_ptr());
+            let tt = _mm256_set1_pd(t);
+            let pu = _mm256_add_pd(wu, _mm256_mul_pd(tt, du));
+            let pv = _mm256_add_pd(wv, _mm256_mul_pd(tt, dv));
+            let f = _mm256_sub_pd(
+                _mm256_add_pd(_mm256_mul_pd(pu, pu), _mm256_mul_pd(pv, pv)),
+                rr,
+            );
+            let a = _mm256_add_pd(_mm256_mul_pd(du, du), _mm256_mul_pd(dv, dv));
+            let half_b = _mm256_add_pd(_mm256_mul_pd(du, wu), _mm256_mul_pd(dv, wv));
+            let c0 = _mm256_add_pd(_mm256_mul_pd(wu, wu), _mm256_mul_pd(wv, wv));
+            let abs = _mm256_castsi256_pd(_mm256_set1_epi64x(i64::MAX));
+            let bt = _mm256_and_pd(_mm256_mul_pd(half_b, tt), abs);
+            let size = _mm256_add_pd(
+                _mm256_add_pd(
+                    _mm256_add_pd(
+                        _mm256_mul_pd(_mm256_mul_pd(a, tt), tt),
+                        _mm256_mul_pd(_mm256_set1_pd(2.0), bt),
+                    ),
+                    _mm256_mul_pd(
+                        _mm256_set1_pd(4.0),
+                        _mm256_div_pd(_mm256_mul_pd(half_b, half_b), a),
+                    ),
+                ),
+                _mm256_add_pd(c0, rr),
+            );
+            let term_max = _mm256_set1_pd(CLEAR_TERM_MAX);
+            // Ordered comparisons: a NaN anywhere fails the lane.
+            let ok = _mm256_and_pd(
+                _mm256_and_pd(
+                    _mm256_cmp_pd::<_CMP_GT_OQ>(
+                        f,
+                        _mm256_mul_pd(_mm256_set1_pd(CLEAR_MARGIN), size),
+                    ),
+                    _mm256_and_pd(
+                        _mm256_cmp_pd::<_CMP_LT_OQ>(size, _mm256_set1_pd(CLEAR_SIZE_MAX)),
+                        _mm256_cmp_pd::<_CMP_GT_OQ>(size, _mm256_set1_pd(CLEAR_SIZE_MIN)),
+                    ),
+                ),
+                _mm256_and_pd(
+                    _mm256_cmp_pd::<_CMP_LT_OQ>(a, term_max),
+                    _mm256_cmp_pd::<_CMP_LT_OQ>(_mm256_add_pd(c0, rr), term_max),
+                ),
+            );
+            _mm256_movemask_pd(ok) & all == all
+        }
+    }
+
     /// [`AxisLanes::outside`] one lane after the other (CPUs without AVX2, and the reference).
     pub fn outside_scalar(
         &self,
@@ -478,6 +610,102 @@ mod tests {
             && m(a.m1, b.m1)
             && a.p0 == b.p0
             && a.p1 == b.p1
+    }
+
+    /// A point [`AxisLanes::clearly_outside`] passes lies outside every lane's interval
+    /// `[m0, m1]`, in AVX2 and lane by lane: over random cylinders and rays, lines grazing a
+    /// cylinder within 1e-12 to 1e-3 of its radius, nearly along its axis, tiny and huge
+    /// coordinates, and points at and around the spans' ends.
+    #[test]
+    fn clearly_outside_points_lie_outside_the_spans() {
+        use crate::render::tests::Gen;
+        let mut g = Gen(0xC1EA2);
+        let (mut clear, mut outside) = (0, 0);
+        for case in 0..40000 {
+            let n = 1 + case % 4;
+            let scale = [1.0, 1.0, 1e-6, 1e6, 1e-150, 1e120][g.below(6) as usize];
+            let mut cones = Vec::new();
+            for i in 0..n {
+                let k = ((case / 4 + i) % 3) as u8;
+                let mut axis = DVec3::ZERO;
+                axis[k as usize] = 1.0;
+                let r = (g.uniform() * 1.5 + 0.01) * scale;
+                let c = Cone {
+                    base: g.point(3.0) * scale,
+                    axis,
+                    height: (g.uniform() * 4.0 + 0.01) * scale,
+                    base_radius: r,
+                    cap_radius: r,
+                    open: false,
+                };
+                cones.push((c, k));
+            }
+            let lanes = AxisLanes::new(&cones).unwrap();
+            // A line through a point at radius r(1 + e) of the first cylinder's axis (or
+            // anywhere), in a random direction or nearly along the axis.
+            let (c0, k0) = cones[0];
+            let k0 = k0 as usize;
+            let mut across = g.unit();
+            across[k0] = 0.0;
+            let e = [0.0, 1e-12, -1e-12, 1e-9, 1e-6, -1e-6, 1e-3, 0.5][g.below(8) as usize];
+            let through = match g.below(3) {
+                0 => g.point(4.0) * scale,
+                _ => {
+                    c0.base
+                        + across.normalize() * c0.base_radius * (1.0 + e)
+                        + c0.axis * g.uniform() * c0.height
+                }
+            };
+            let mut d = match g.below(4) {
+                0 => c0.axis + g.unit() * [1e-9, 1e-4][g.below(2) as usize],
+                _ => g.unit(),
+            };
+            if g.below(3) == 0 {
+                // Tangent to the cylinder at `through`.
+                d = d.reject_from(across).normalize_or_zero();
+            }
+            d *= g.scale(-3.0, 3.0);
+            let along = g.uniform() * 6.0 - 3.0;
+            let ray = Ray::new(through - d * along, d);
+            let spans: Vec<CylinderSpan> = cones
+                .iter()
+                .map(|(c, k)| scalar_span(c, *k, &ray))
+                .collect();
+            let mut ts = vec![along, along * (1.0 + 1e-9), g.uniform() * 8.0 - 4.0];
+            for s in &spans {
+                for x in [s.t0, s.t1, s.m0, s.m1] {
+                    if x.is_finite() {
+                        let rel = [0.0, 1e-15, -1e-15, 1e-9, -1e-9, 1e-4][g.below(6) as usize];
+                        ts.push(x + rel * x.abs().max(1e-300));
+                    }
+                }
+            }
+            for t in ts {
+                let inside = spans.iter().any(|s| s.m0 <= t && t <= s.m1);
+                if !inside {
+                    outside += 1;
+                }
+                let mut answers = vec![lanes.clearly_outside_scalar(&ray, t)];
+                // SAFETY: the CPU has AVX2 (tested).
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    answers.push(unsafe { lanes.clearly_outside_avx2(&ray, t) });
+                }
+                for a in answers {
+                    if a {
+                        clear += 1;
+                        assert!(
+                            !inside,
+                            "case {case}: t = {t} passed but lies in a span: {spans:?} ({ray:?})"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(
+            clear > 40000 && clear * 2 > outside,
+            "{clear} clear of {outside} outside"
+        );
     }
 
     /// Bit for bit the scalar spans, over random rays and cylinders and rays with zero, tiny,

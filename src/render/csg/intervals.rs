@@ -250,13 +250,12 @@ impl IntervalPlan {
             .min_by(|a, b| a.r2.total_cmp(&b.r2))
     }
 
-    /// The intervals of the literals along `ray` (group space; `inv_dir` its direction's
-    /// reciprocal) and the [`Window`] every passing hit lies in, or `None` when no hit can pass
-    /// in `(tmin, tmax)`. Wanted-outside intervals that cannot matter there are left empty.
-    /// When it returns `Some`, the first `literals.len()` slots of `spans` are written (the
-    /// array is not cleared first: that cost 16 stores a query).
+    /// The wanted-inside literals' intervals along `ray` (group space; `inv_dir` its
+    /// direction's reciprocal) and the [`Window`] every passing hit lies in, or `None` when no
+    /// hit can pass in `(tmin, tmax)`. When it returns `Some`, the first `inside` slots of
+    /// `spans` are written (the array is not cleared first: that cost 16 stores a query).
     #[inline(always)]
-    fn spans(
+    fn window(
         &self,
         spans: &mut [MaybeUninit<Span>; MAX_LITERALS],
         ray: &Ray,
@@ -270,15 +269,19 @@ impl IntervalPlan {
             hi: f64::INFINITY,
             lo_at: usize::MAX,
             hi_at: usize::MAX,
+            lo_part: 0,
         };
-        let (ins, outs) = self.literals.split_at(self.inside);
-        for (j, (l, slot)) in ins.iter().zip(spans.iter_mut()).enumerate() {
+        for (j, (l, slot)) in self.literals[..self.inside]
+            .iter()
+            .zip(spans.iter_mut())
+            .enumerate()
+        {
             let s = l.solid.span(ray, inv_dir, a);
             // The first literal of the largest entry (smallest exit) holds the window's end, as
             // the earlier literal wins a tie in the member-by-member search. (A NaN end takes
             // no part, as `f64::max` drops it.)
             if s.t0 > w.lo {
-                (w.lo, w.lo_at) = (s.t0, j);
+                (w.lo, w.lo_at, w.lo_part) = (s.t0, j, s.p0);
             }
             if s.t1 < w.hi {
                 (w.hi, w.hi_at) = (s.t1, j);
@@ -288,25 +291,61 @@ impl IntervalPlan {
             }
             slot.write(s);
         }
-        // The wanted-outside intervals, as `outside_slot` keeps them for the window.
-        if let Some(lanes) = &self.outside_lanes {
-            return lanes
-                .outside(ray, w.lo, w.hi, &mut spans[self.inside..])
-                .then_some(w);
-        }
-        for (l, slot) in outs.iter().zip(spans[self.inside..].iter_mut()) {
-            slot.write(outside_slot(l.solid.span(ray, inv_dir, a), w.lo, w.hi)?);
-        }
         Some(w)
     }
 
-    /// The literals' intervals that [`IntervalPlan::spans`] wrote into `slots` (call only after
-    /// it returned `Some`).
+    /// Writes the wanted-outside literals' intervals along `ray` into the slots after the
+    /// first `inside` ones, those that cannot matter in window `w` left empty; `false` (and
+    /// some slots unwritten) when one of them covers the window, so that no hit can pass.
+    #[inline(always)]
+    fn outside_spans(
+        &self,
+        spans: &mut [MaybeUninit<Span>; MAX_LITERALS],
+        ray: &Ray,
+        inv_dir: DVec3,
+        w: &Window,
+    ) -> bool {
+        // The wanted-outside intervals, as `outside_slot` keeps them for the window.
+        if let Some(lanes) = &self.outside_lanes {
+            return lanes.outside(ray, w.lo, w.hi, &mut spans[self.inside..]);
+        }
+        let a = ray.dir.length_squared();
+        for (l, slot) in self.literals[self.inside..]
+            .iter()
+            .zip(spans[self.inside..].iter_mut())
+        {
+            match outside_slot(l.solid.span(ray, inv_dir, a), w.lo, w.hi) {
+                Some(s) => slot.write(s),
+                None => return false,
+            };
+        }
+        true
+    }
+
+    /// Whether the point at `t` on `ray` lies outside every wanted-outside solid for sure,
+    /// without their intervals: then `t` passes [`IntervalPlan::free`] for any `skip` (see
+    /// [`AxisLanes::clearly_outside`]). `false` says nothing.
+    ///
+    /// What we measured (callgrind, the csg bench scene at 240x180, one thread): most hits
+    /// and shadowed rays meet a drilled group at the window's entry, away from the holes; the
+    /// three cylinders' spans in AVX2 and the candidate search cost about 250 instructions
+    /// there, the point test about 40. The whole process went from 279.7 to 272.8 M
+    /// instructions, the same image.
+    #[inline(always)]
+    fn clear_at(&self, ray: &Ray, t: f64) -> bool {
+        match &self.outside_lanes {
+            Some(lanes) => lanes.clearly_outside(ray, t),
+            None => self.inside == self.literals.len(),
+        }
+    }
+
+    /// The literals' intervals that [`IntervalPlan::window`] and [`IntervalPlan::outside_spans`]
+    /// wrote into `slots` (call only after they returned `Some` and `true`).
     #[inline(always)]
     fn written<'s>(&self, slots: &'s [MaybeUninit<Span>; MAX_LITERALS]) -> &'s [Span] {
         let n = self.literals.len().min(MAX_LITERALS);
-        // SAFETY: `spans` returned `Some`, so it wrote slots `0..literals.len()` (the wanted-
-        // inside literals' slots in its first loop, every other one in its second), and
+        // SAFETY: `window` returned `Some` and `outside_spans` true, so they wrote slots
+        // `0..literals.len()` (the wanted-inside literals' slots, then every other one), and
         // `MaybeUninit<Span>` has `Span`'s layout.
         unsafe { std::slice::from_raw_parts(slots.as_ptr().cast::<Span>(), n) }
     }
@@ -339,18 +378,63 @@ impl IntervalPlan {
         tmax: f64,
         kind: RayKind,
     ) -> Option<(u32, Probe)> {
+        self.closest_with::<true>(ray, inv_dir, tmin, tmax, kind)
+    }
+
+    /// [`IntervalPlan::closest`], with the shortcut of [`IntervalPlan::clear_at`] where
+    /// `CLEAR` (the tests compare both forms).
+    #[inline(always)]
+    fn closest_with<const CLEAR: bool>(
+        &self,
+        ray: &Ray,
+        inv_dir: DVec3,
+        tmin: f64,
+        tmax: f64,
+        kind: RayKind,
+    ) -> Option<(u32, Probe)> {
         let mut slots = [MaybeUninit::uninit(); MAX_LITERALS];
-        let w = self.spans(&mut slots, ray, inv_dir, tmin, tmax)?;
-        let spans = self.written(&slots);
+        let w = self.window(&mut slots, ray, inv_dir, tmin, tmax)?;
         let bit = kind_bit(kind);
-        let (j, t, part) = if self.blind & bit == 0 {
-            self.nearest_candidate(spans, &w, tmin, tmax)?
+        // The window's entry when it passes: `nearest_candidate`'s first answer, decided
+        // without the wanted-outside intervals where the entry lies clear of their solids.
+        let (j, t, part) = if CLEAR
+            && self.blind & bit == 0
+            && w.lo > tmin
+            && w.lo < tmax
+            && self.clear_at(ray, w.lo)
+        {
+            (w.lo_at, w.lo, w.lo_part)
         } else {
-            self.nearest_visible(spans, &w, tmin, tmax, bit)?
+            self.closest_in(&mut slots, ray, inv_dir, &w, tmin, tmax, bit)?
         };
         let l = &self.literals[j];
         let t = l.solid.refine(ray, t, part, tmin, tmax);
         Some((l.prim, Probe { t, part }))
+    }
+
+    /// [`IntervalPlan::closest`]'s candidate from every literal's interval, in window `w`
+    /// (`slots` holding the wanted-inside literals' intervals).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn closest_in(
+        &self,
+        slots: &mut [MaybeUninit<Span>; MAX_LITERALS],
+        ray: &Ray,
+        inv_dir: DVec3,
+        w: &Window,
+        tmin: f64,
+        tmax: f64,
+        bit: u8,
+    ) -> Option<(usize, f64, u32)> {
+        if !self.outside_spans(slots, ray, inv_dir, w) {
+            return None;
+        }
+        let spans = self.written(slots);
+        if self.blind & bit == 0 {
+            self.nearest_candidate(spans, w, tmin, tmax)
+        } else {
+            self.nearest_visible(spans, w, tmin, tmax, bit)
+        }
     }
 
     /// The nearest passing candidate when every literal's surface is seen: the window's entry
@@ -420,13 +504,37 @@ impl IntervalPlan {
     /// Whether a hit in `(tmin, tmax)` on a shadow-casting surface passes the conditions.
     #[inline(always)]
     pub fn occludes(&self, ray: &Ray, inv_dir: DVec3, tmin: f64, tmax: f64) -> bool {
+        self.occludes_with::<true>(ray, inv_dir, tmin, tmax)
+    }
+
+    /// [`IntervalPlan::occludes`], with the shortcut of [`IntervalPlan::clear_at`] where
+    /// `CLEAR`.
+    #[inline(always)]
+    fn occludes_with<const CLEAR: bool>(
+        &self,
+        ray: &Ray,
+        inv_dir: DVec3,
+        tmin: f64,
+        tmax: f64,
+    ) -> bool {
         let mut slots = [MaybeUninit::uninit(); MAX_LITERALS];
-        let Some(w) = self.spans(&mut slots, ray, inv_dir, tmin, tmax) else {
+        let Some(w) = self.window(&mut slots, ray, inv_dir, tmin, tmax) else {
             return false;
         };
+        let inside = |t: f64| t > tmin && t < tmax;
+        // The window's ends that pass for sure, without the wanted-outside intervals.
+        if CLEAR
+            && self.blind & 4 == 0
+            && ((inside(w.lo) && self.clear_at(ray, w.lo))
+                || (inside(w.hi) && self.clear_at(ray, w.hi)))
+        {
+            return true;
+        }
+        if !self.outside_spans(&mut slots, ray, inv_dir, &w) {
+            return false;
+        }
         let spans = self.written(&slots);
         if self.blind & 4 == 0 {
-            let inside = |t: f64| t > tmin && t < tmax;
             return (inside(w.lo) && self.free(spans, w.lo, usize::MAX))
                 || (self.inside..self.literals.len()).any(|k| {
                     [spans[k].t0, spans[k].t1]
@@ -447,4 +555,96 @@ struct Window {
     hi: f64,
     lo_at: usize,
     hi_at: usize,
+    /// The part of literal `lo_at`'s surface at `lo`.
+    lo_part: u32,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::tests::{Gen, from_text};
+
+    /// Bit for bit the same nearest hits and shadow answers with and without the shortcut of
+    /// [`IntervalPlan::clear_at`], for the csg bench object and variants (holes off centre,
+    /// caps inside the box, members hidden from some rays; the objects overlap, each plan is
+    /// asked on its own), from outside, from inside and along the holes, with
+    /// bounded and unbounded segments; and the shortcut is taken often.
+    #[test]
+    fn the_clear_entry_shortcut_changes_no_answer() {
+        let src = r#"
+            difference {
+              intersection { box { -0.8, 0.8 } sphere { 0, 1.05 } }
+              cylinder { -x*2, x*2, 0.4 } cylinder { -y*2, y*2, 0.4 } cylinder { -z*2, z*2, 0.4 }
+              rotate <20, 30, 0> pigment { rgb 1 }
+            }
+            difference {
+              box { -1, 1 } cylinder { -x*0.5, x*2, 0.3 } cylinder { <0.2, -2, 0.1>, <0.2, 2, 0.1>, 0.5 }
+              pigment { rgb 1 }
+            }
+            difference {
+              box { -1, 1 } cylinder { -z*2, z*2, 0.5 no_shadow } cylinder { -y*2, y*2, 0.25 }
+              rotate y*10 pigment { rgb 1 }
+            }
+            intersection { box { -1, 1 } sphere { 0, 1.2 } pigment { rgb 1 } }
+        "#;
+        let scene = from_text(src, &crate::lower::LowerOptions::default());
+        let plans: Vec<&IntervalPlan> = scene
+            .geometry
+            .groups
+            .iter()
+            .filter_map(|g| g.plan.as_ref())
+            .collect();
+        assert_eq!(plans.len(), 4, "every object has a plan");
+        assert!(plans[..3].iter().all(|p| p.outside_lanes.is_some()));
+        let kinds = [RayKind::Primary, RayKind::Reflection, RayKind::Shadow];
+        let mut g = Gen(0xC1EA2E);
+        let (mut hits, mut shadowed, mut shortcuts) = (0, 0, 0);
+        for i in 0..200_000 {
+            let plan = plans[i % plans.len()];
+            let origin = match g.below(4) {
+                0 => g.point(0.9),
+                // Along a hole.
+                1 => {
+                    let mut o = g.point(0.35);
+                    o[g.below(3) as usize] = 3.0;
+                    o
+                }
+                _ => g.unit() * g.scale(0.0, 1.0) * 2.0,
+            };
+            let target = match g.below(3) {
+                0 => g.point(0.4),
+                _ => g.point(1.1),
+            };
+            let ray = Ray::new(origin, (target - origin) * g.scale(-1.0, 1.0));
+            let inv_dir = ray.dir.recip();
+            let tmin = [1e-9, 1e-4, 0.3][g.below(3) as usize];
+            let tmax = [f64::INFINITY, 0.6, 2.0][g.below(3) as usize];
+            let kind = kinds[g.below(3) as usize];
+            let want = plan.closest_with::<false>(&ray, inv_dir, tmin, tmax, kind);
+            let got = plan.closest_with::<true>(&ray, inv_dir, tmin, tmax, kind);
+            let bits = |h: Option<(u32, Probe)>| h.map(|(p, h)| (p, h.t.to_bits(), h.part));
+            assert_eq!(
+                bits(got),
+                bits(want),
+                "ray {i}: {ray:?} in ({tmin}, {tmax})"
+            );
+            let want_any = plan.occludes_with::<false>(&ray, inv_dir, tmin, tmax);
+            let got_any = plan.occludes_with::<true>(&ray, inv_dir, tmin, tmax);
+            assert_eq!(got_any, want_any, "ray {i}: {ray:?} in ({tmin}, {tmax})");
+            hits += usize::from(want.is_some());
+            shadowed += usize::from(want_any);
+            let mut slots = [MaybeUninit::uninit(); MAX_LITERALS];
+            if let Some(w) = plan.window(&mut slots, &ray, inv_dir, tmin, tmax)
+                && w.lo > tmin
+                && w.lo < tmax
+                && plan.clear_at(&ray, w.lo)
+            {
+                shortcuts += 1;
+            }
+        }
+        assert!(
+            hits > 30_000 && shadowed > 30_000 && shortcuts > 20_000,
+            "{hits} hits, {shadowed} shadowed, {shortcuts} shortcuts"
+        );
+    }
 }
