@@ -72,7 +72,7 @@ pub fn outside_slot(s: CylinderSpan, lo: f64, hi: f64) -> Option<CylinderSpan> {
 
 /// [`AxisLanes::clearly_outside`]'s margin, relative to the size of the quadratic's terms: a
 /// million times the few ulps of rounding in the roots and in the point's radial distance.
-const CLEAR_MARGIN: f64 = 1e-9;
+const CLEAR_MARGIN: f64 = 1e-8;
 /// Bounds on the terms of [`AxisLanes::clearly_outside`]: no product of the span's computation
 /// overflows below them, and no absolute rounding of an underflow matters above the lower one.
 const CLEAR_SIZE_MAX: f64 = 1e200;
@@ -374,11 +374,15 @@ impl AxisLanes {
     /// Why that holds: a lane's side interval is the pair of computed roots of the line's
     /// quadratic `a t² + b t + c` (`m0`, `m1` lie inside it). Each computed root `r` is an exact
     /// root of a quadratic whose discriminant and coefficients are off by a few ulps, so the
-    /// quadratic is within a few ulps of `b²/a + |c| + a t² + |b t|` of zero at `r`, and, being
-    /// convex, at most that small on the whole computed interval. A point whose squared radial
-    /// distance exceeds `r²` by a billionth of those terms (the point's own rounding is a few
-    /// ulps of them) lies outside. Lanes whose terms are not all finite and moderate (a
-    /// direction along the axis, huge or tiny coordinates) never pass.
+    /// quadratic is within a few ulps of `b²/a + |c| + a r² + |b r|` of zero at `r`, and, being
+    /// convex, at most that small on the whole computed interval; and at `t` it is within a few
+    /// ulps of `a t² + |b t| + |c|` of the point's squared radial distance minus `r²`, as
+    /// computed. With `w` the origin's offset across the axis, `b²/a <= 4 w²` (Cauchy-Schwarz),
+    /// `|b t| <= a t² + w²` and `|b r|`, `a r²` are at most a few times `b²/a + |c|`, so all
+    /// those terms are a few times `a t² + w² + r²`: a point whose squared radial distance
+    /// exceeds `r²` by a hundred-millionth of that (a million times the rounding) lies
+    /// outside. Lanes whose terms are not moderate (huge or tiny coordinates, where a product
+    /// of the span's computation could overflow or underflow) never pass.
     ///
     /// What we measured: see [`IntervalPlan`](super::IntervalPlan)'s shortcut that uses it.
     #[inline]
@@ -405,9 +409,8 @@ impl AxisLanes {
             let rr = c.base_radius * c.base_radius;
             let (pu, pv) = (wu + t * d[u], wv + t * d[v]);
             let a = d[u] * d[u] + d[v] * d[v];
-            let half_b = d[u] * wu + d[v] * wv;
             let c0 = wu * wu + wv * wv;
-            let size = a * t * t + 2.0 * (half_b * t).abs() + 4.0 * (half_b * half_b / a) + c0 + rr;
+            let size = a * t * t + (c0 + rr);
             pu * pu + pv * pv - rr > CLEAR_MARGIN * size
                 && size < CLEAR_SIZE_MAX
                 && size > CLEAR_SIZE_MIN
@@ -450,23 +453,9 @@ impl AxisLanes {
                 rr,
             );
             let a = _mm256_add_pd(_mm256_mul_pd(du, du), _mm256_mul_pd(dv, dv));
-            let half_b = _mm256_add_pd(_mm256_mul_pd(du, wu), _mm256_mul_pd(dv, wv));
             let c0 = _mm256_add_pd(_mm256_mul_pd(wu, wu), _mm256_mul_pd(wv, wv));
-            let abs = _mm256_castsi256_pd(_mm256_set1_epi64x(i64::MAX));
-            let bt = _mm256_and_pd(_mm256_mul_pd(half_b, tt), abs);
-            let size = _mm256_add_pd(
-                _mm256_add_pd(
-                    _mm256_add_pd(
-                        _mm256_mul_pd(_mm256_mul_pd(a, tt), tt),
-                        _mm256_mul_pd(_mm256_set1_pd(2.0), bt),
-                    ),
-                    _mm256_mul_pd(
-                        _mm256_set1_pd(4.0),
-                        _mm256_div_pd(_mm256_mul_pd(half_b, half_b), a),
-                    ),
-                ),
-                _mm256_add_pd(c0, rr),
-            );
+            let c0_rr = _mm256_add_pd(c0, rr);
+            let size = _mm256_add_pd(_mm256_mul_pd(_mm256_mul_pd(a, tt), tt), c0_rr);
             let term_max = _mm256_set1_pd(CLEAR_TERM_MAX);
             // Ordered comparisons: a NaN anywhere fails the lane.
             let ok = _mm256_and_pd(
@@ -482,7 +471,7 @@ impl AxisLanes {
                 ),
                 _mm256_and_pd(
                     _mm256_cmp_pd::<_CMP_LT_OQ>(a, term_max),
-                    _mm256_cmp_pd::<_CMP_LT_OQ>(_mm256_add_pd(c0, rr), term_max),
+                    _mm256_cmp_pd::<_CMP_LT_OQ>(c0_rr, term_max),
                 ),
             );
             _mm256_movemask_pd(ok) & all == all

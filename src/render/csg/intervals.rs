@@ -66,29 +66,8 @@ impl Convex {
     #[inline(always)]
     fn span(&self, ray: &Ray, inv_dir: DVec3, a: f64) -> Span {
         match self {
-            Convex::Box(b) => {
-                let s = b.span_or_empty(ray, inv_dir);
-                Span {
-                    t0: s.t0,
-                    t1: s.t1,
-                    m0: s.t0,
-                    m1: s.t1,
-                    p0: s.f0,
-                    p1: s.f1,
-                }
-            }
-            Convex::Sphere(s) => match s.roots(ray, a) {
-                // (`<=` also drops a NaN root.)
-                Some(r) if r.first <= r.second => Span {
-                    t0: r.first,
-                    t1: r.second,
-                    m0: r.first,
-                    m1: r.second,
-                    p0: 0,
-                    p1: 0,
-                },
-                _ => EMPTY,
-            },
+            Convex::Box(b) => box_span(b, ray, inv_dir),
+            Convex::Sphere(s) => sphere_span(s, ray, a),
             Convex::Cylinder(c) => c.line_span(ray).unwrap_or(EMPTY),
             Convex::AxisCylinder(c, 0) => c.line_span_along::<0>(ray).unwrap_or(EMPTY),
             Convex::AxisCylinder(c, 1) => c.line_span_along::<1>(ray).unwrap_or(EMPTY),
@@ -106,6 +85,37 @@ impl Convex {
                 c.refine_part(ray, t, part, tmin, tmax)
             }
         }
+    }
+}
+
+/// [`Convex::span`] of a box.
+#[inline(always)]
+fn box_span(b: &BoxShape, ray: &Ray, inv_dir: DVec3) -> Span {
+    let s = b.span_or_empty(ray, inv_dir);
+    Span {
+        t0: s.t0,
+        t1: s.t1,
+        m0: s.t0,
+        m1: s.t1,
+        p0: s.f0,
+        p1: s.f1,
+    }
+}
+
+/// [`Convex::span`] of a sphere (`a`: the squared length of the ray's direction).
+#[inline(always)]
+fn sphere_span(s: &PreparedSphere, ray: &Ray, a: f64) -> Span {
+    match s.roots(ray, a) {
+        // (`<=` also drops a NaN root.)
+        Some(r) if r.first <= r.second => Span {
+            t0: r.first,
+            t1: r.second,
+            m0: r.first,
+            m1: r.second,
+            p0: 0,
+            p1: 0,
+        },
+        _ => EMPTY,
     }
 }
 
@@ -142,6 +152,9 @@ pub struct IntervalPlan {
     /// The wanted-outside literals as AVX2 lanes, when they are one to four capped cylinders
     /// along coordinate axes.
     outside_lanes: Option<AxisLanes>,
+    /// Copies of the wanted-inside literals' solids when they are a box and then a sphere (a
+    /// rounded box), for a window without the loop over literals and its match per solid.
+    box_sphere: Option<(BoxShape, PreparedSphere)>,
 }
 
 /// What lowering knows of a group member: its primitive, its group-space shape, whether its own
@@ -226,11 +239,25 @@ impl IntervalPlan {
             })
             .collect();
         let outside_lanes = outs.and_then(|o| AxisLanes::new(&o));
+        let box_sphere = match &literals[..inside] {
+            [
+                Literal {
+                    solid: Convex::Box(b),
+                    ..
+                },
+                Literal {
+                    solid: Convex::Sphere(s),
+                    ..
+                },
+            ] => Some((*b, *s)),
+            _ => None,
+        };
         Some(IntervalPlan {
             literals,
             inside,
             blind,
             outside_lanes,
+            box_sphere,
         })
     }
 
@@ -263,7 +290,6 @@ impl IntervalPlan {
         tmin: f64,
         tmax: f64,
     ) -> Option<Window> {
-        let a = ray.dir.length_squared();
         let mut w = Window {
             lo: f64::NEG_INFINITY,
             hi: f64::INFINITY,
@@ -271,22 +297,30 @@ impl IntervalPlan {
             hi_at: usize::MAX,
             lo_part: 0,
         };
+        // The same steps as the loop below, unrolled. What we measured (callgrind, the csg
+        // bench scene at 240x180, one thread): about 40 instructions less a group visit, the
+        // whole process 272.8 -> 267.8 M instructions, the same image.
+        if let Some((b, sphere)) = &self.box_sphere {
+            let s = box_span(b, ray, inv_dir);
+            if !w.take(0, &s, tmin, tmax) {
+                return None;
+            }
+            spans[0].write(s);
+            let s = sphere_span(sphere, ray, ray.dir.length_squared());
+            if !w.take(1, &s, tmin, tmax) {
+                return None;
+            }
+            spans[1].write(s);
+            return Some(w);
+        }
+        let a = ray.dir.length_squared();
         for (j, (l, slot)) in self.literals[..self.inside]
             .iter()
             .zip(spans.iter_mut())
             .enumerate()
         {
             let s = l.solid.span(ray, inv_dir, a);
-            // The first literal of the largest entry (smallest exit) holds the window's end, as
-            // the earlier literal wins a tie in the member-by-member search. (A NaN end takes
-            // no part, as `f64::max` drops it.)
-            if s.t0 > w.lo {
-                (w.lo, w.lo_at, w.lo_part) = (s.t0, j, s.p0);
-            }
-            if s.t1 < w.hi {
-                (w.hi, w.hi_at) = (s.t1, j);
-            }
-            if w.lo > w.hi || w.hi <= tmin || w.lo >= tmax {
+            if !w.take(j, &s, tmin, tmax) {
                 return None;
             }
             slot.write(s);
@@ -559,18 +593,37 @@ struct Window {
     lo_part: u32,
 }
 
+impl Window {
+    /// Narrows the window to wanted-inside literal `j`'s interval `s`; whether a hit can still
+    /// pass in `(tmin, tmax)`.
+    #[inline(always)]
+    fn take(&mut self, j: usize, s: &Span, tmin: f64, tmax: f64) -> bool {
+        // The first literal of the largest entry (smallest exit) holds the window's end, as
+        // the earlier literal wins a tie in the member-by-member search. (A NaN end takes no
+        // part, as `f64::max` drops it.)
+        if s.t0 > self.lo {
+            (self.lo, self.lo_at, self.lo_part) = (s.t0, j, s.p0);
+        }
+        if s.t1 < self.hi {
+            (self.hi, self.hi_at) = (s.t1, j);
+        }
+        !(self.lo > self.hi || self.hi <= tmin || self.lo >= tmax)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::render::tests::{Gen, from_text};
 
     /// Bit for bit the same nearest hits and shadow answers with and without the shortcut of
-    /// [`IntervalPlan::clear_at`], for the csg bench object and variants (holes off centre,
+    /// [`IntervalPlan::clear_at`] and the unrolled window of a box and a sphere, for the csg
+    /// bench object and variants (holes off centre,
     /// caps inside the box, members hidden from some rays; the objects overlap, each plan is
     /// asked on its own), from outside, from inside and along the holes, with
     /// bounded and unbounded segments; and the shortcut is taken often.
     #[test]
-    fn the_clear_entry_shortcut_changes_no_answer() {
+    fn the_shortcuts_change_no_answer() {
         let src = r#"
             difference {
               intersection { box { -0.8, 0.8 } sphere { 0, 1.05 } }
@@ -596,11 +649,21 @@ mod tests {
             .collect();
         assert_eq!(plans.len(), 4, "every object has a plan");
         assert!(plans[..3].iter().all(|p| p.outside_lanes.is_some()));
+        assert!(plans[0].box_sphere.is_some() && plans[3].box_sphere.is_some());
+        assert!(plans[1].box_sphere.is_none());
+        // The reference: the loop over literals, without the shortcut.
+        let looped: Vec<IntervalPlan> = plans
+            .iter()
+            .map(|&p| IntervalPlan {
+                box_sphere: None,
+                ..p.clone()
+            })
+            .collect();
         let kinds = [RayKind::Primary, RayKind::Reflection, RayKind::Shadow];
         let mut g = Gen(0xC1EA2E);
         let (mut hits, mut shadowed, mut shortcuts) = (0, 0, 0);
         for i in 0..200_000 {
-            let plan = plans[i % plans.len()];
+            let (plan, reference) = (plans[i % plans.len()], &looped[i % plans.len()]);
             let origin = match g.below(4) {
                 0 => g.point(0.9),
                 // Along a hole.
@@ -620,7 +683,7 @@ mod tests {
             let tmin = [1e-9, 1e-4, 0.3][g.below(3) as usize];
             let tmax = [f64::INFINITY, 0.6, 2.0][g.below(3) as usize];
             let kind = kinds[g.below(3) as usize];
-            let want = plan.closest_with::<false>(&ray, inv_dir, tmin, tmax, kind);
+            let want = reference.closest_with::<false>(&ray, inv_dir, tmin, tmax, kind);
             let got = plan.closest_with::<true>(&ray, inv_dir, tmin, tmax, kind);
             let bits = |h: Option<(u32, Probe)>| h.map(|(p, h)| (p, h.t.to_bits(), h.part));
             assert_eq!(
@@ -628,7 +691,7 @@ mod tests {
                 bits(want),
                 "ray {i}: {ray:?} in ({tmin}, {tmax})"
             );
-            let want_any = plan.occludes_with::<false>(&ray, inv_dir, tmin, tmax);
+            let want_any = reference.occludes_with::<false>(&ray, inv_dir, tmin, tmax);
             let got_any = plan.occludes_with::<true>(&ray, inv_dir, tmin, tmax);
             assert_eq!(got_any, want_any, "ray {i}: {ray:?} in ({tmin}, {tmax})");
             hits += usize::from(want.is_some());
