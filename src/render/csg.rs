@@ -65,6 +65,10 @@ pub(super) struct Nearest {
     pub(super) best: Option<(u32, Probe)>,
     best_full: ShapeHit,
     scratch: ShapeHit,
+    /// The last primitive a placed group's plan made the nearest, with the ray in that
+    /// group's space, for its finish (see [`Geometry::finish_in_group`]). It may be stale,
+    /// which does not matter: the group-space ray is the same for any hit of that primitive.
+    group_ray: Option<(u32, Ray)>,
 }
 
 impl Nearest {
@@ -75,6 +79,7 @@ impl Nearest {
             best: None,
             best_full: ShapeHit::default(),
             scratch: ShapeHit::default(),
+            group_ray: None,
         }
     }
 
@@ -119,7 +124,12 @@ impl Nearest {
 
     /// Probes the leaves of group `g` below the current limit, the ray mapped into the group's
     /// space once for all of them; whether one is the new nearest.
-    #[inline(never)]
+    ///
+    /// The ball test runs inline in the caller, so that the 28% of the visits it rejects make
+    /// no call. What we measured (callgrind, the csg bench scene at 240x180, one thread): with
+    /// [`Geometry::finish_in_group`], the whole process went from 267.1 to 264.8 M
+    /// instructions, the same image.
+    #[inline(always)]
     fn offer_group(
         &mut self,
         geo: &Geometry,
@@ -135,6 +145,19 @@ impl Nearest {
         {
             return false;
         }
+        self.offer_group_mapped(geo, g, ray, tmin, kind)
+    }
+
+    /// [`Nearest::offer_group`] past the ball.
+    #[inline(never)]
+    fn offer_group_mapped(
+        &mut self,
+        geo: &Geometry,
+        g: &CsgGroup,
+        ray: &Ray,
+        tmin: f64,
+        kind: RayKind,
+    ) -> bool {
         let group_ray;
         let ray = match &g.placement {
             None => ray,
@@ -153,6 +176,9 @@ impl Nearest {
             };
             self.limit = h.t;
             self.best = Some((prim, h));
+            if g.placement.is_some() {
+                self.group_ray = Some((prim, *ray));
+            }
             return true;
         }
         if !meets(&g.bounds, ray, inv_dir, tmin, self.limit) {
@@ -408,6 +434,28 @@ impl Geometry {
         h
     }
 
+    /// [`Geometry::prim_finish`] for a leaf of a placed group, `group_ray` the ray in the
+    /// group's space: what the leaf's render-space shape maps `ray` to, since its placement is
+    /// the group's (a plan's leaves have no placement of their own), so the same hit without
+    /// mapping the ray again (as [`PlacedShape::finish`] would).
+    #[inline]
+    pub(crate) fn finish_in_group(
+        &self,
+        i: u32,
+        ray: &Ray,
+        group_ray: &Ray,
+        probe: Probe,
+        full: &ShapeHit,
+    ) -> ShapeHit {
+        let p = &self.prims[i as usize];
+        let mut h = match &p.shape.placement {
+            Some(pl) => pl.hit_to_render(ray, p.shape.shape.finish(group_ray, probe, full)),
+            None => p.shape.finish(ray, probe, full),
+        };
+        orient(p, &mut h);
+        h
+    }
+
     /// Whether primitive `i` has a hit in `(tmin, tmax)` that passes its conditions: the same
     /// answer as `prim_hit(..).is_some()`, cheaper for a plain primitive (no CSG condition, bound
     /// or cull box), whose shape need not compute the hit itself.
@@ -430,7 +478,7 @@ impl Geometry {
 
     /// [`Geometry::prim_occludes`] for an entry of [`Geometry::bounded`] or
     /// [`Geometry::unbounded`]: a shadow-casting primitive, or any shadow-casting leaf of a group.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn item_occludes(&self, item: u32, ray: &Ray, tmin: f64, tmax: f64) -> bool {
         if item & Geometry::GROUP == 0 {
             return !self.prims[item as usize].flags.no_shadow
@@ -444,7 +492,9 @@ impl Geometry {
         )
     }
 
-    #[inline(never)]
+    /// Whether a shadow-casting leaf of group `g` is hit in `(tmin, tmax)` (the ball test
+    /// inline in the caller, as in [`Nearest::offer_group`]).
+    #[inline(always)]
     fn group_occludes(&self, g: &CsgGroup, ray: &Ray, tmin: f64, tmax: f64) -> bool {
         if let Some(ball) = &g.ball
             && !crate::stats::enabled()
@@ -452,6 +502,12 @@ impl Geometry {
         {
             return false;
         }
+        self.group_occludes_mapped(g, ray, tmin, tmax)
+    }
+
+    /// [`Geometry::group_occludes`] past the ball.
+    #[inline(never)]
+    fn group_occludes_mapped(&self, g: &CsgGroup, ray: &Ray, tmin: f64, tmax: f64) -> bool {
         let group_ray;
         let ray = match &g.placement {
             None => ray,
@@ -522,10 +578,13 @@ impl Geometry {
                 });
         }
         let (prim, probe) = n.best?;
-        Some(Hit {
-            prim,
-            shape: self.prim_finish(prim, ray, probe, &n.best_full),
-        })
+        let shape = match &n.group_ray {
+            Some((p, group_ray)) if *p == prim => {
+                self.finish_in_group(prim, ray, group_ray, probe, &n.best_full)
+            }
+            _ => self.prim_finish(prim, ray, probe, &n.best_full),
+        };
+        Some(Hit { prim, shape })
     }
 
     /// Offers every entry of [`Geometry::unbounded`] to `n`, in order (through

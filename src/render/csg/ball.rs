@@ -82,6 +82,7 @@ mod tests {
 
     use super::*;
     use crate::render::csg::RayKind;
+    use crate::render::shapes::ShapeHit;
     use crate::render::tests::{Gen, assert_same_answers};
 
     /// Rays whose line passes the unit sphere within 1e-7 of its surface (inside, outside and
@@ -198,6 +199,67 @@ mod tests {
         assert!(
             hits > 3_000 && shadowed > 3_000 && rejected > 100_000,
             "{hits} hits, {shadowed} shadowed, {rejected} rejected"
+        );
+    }
+
+    /// The finish of a placed group's plan hit from the group-space ray the query kept is
+    /// the finish from the render-space ray, bit for bit, on every kind of surface (box
+    /// faces, the sphere, the holes' walls), and the query returns it.
+    #[test]
+    fn group_space_finishes_match_the_render_space_ones() {
+        let src = r#"
+            #for (I, -2, 2)
+              difference {
+                intersection { box { -0.8, 0.8 } sphere { 0, 1.05 } }
+                cylinder { -x*2, x*2, 0.4 } cylinder { -y*2, y*2, 0.4 } cylinder { -z*2, z*2, 0.4 }
+                rotate <I*10, I*20, 5> translate <I*2.1, 0, 0>
+                #if (I = 1) inverse #end
+                pigment { rgb 1 }
+              }
+            #end
+        "#;
+        let scene = crate::render::tests::from_text(src, &crate::lower::LowerOptions::default());
+        let geo = &scene.geometry;
+        let planned: Vec<_> = geo
+            .groups
+            .iter()
+            .filter_map(|g| Some((g.placement.as_ref()?, g.plan.as_ref()?)))
+            .collect();
+        assert!(planned.len() >= 4, "placed groups with plans");
+        let mut g = Gen(0xF1215);
+        let (mut hits, mut parts) = (0, [0usize; 3]);
+        for i in 0..20_000 {
+            let (pl, plan) = planned[g.below(planned.len() as u64) as usize];
+            let centre = pl.render_from_object.transform_point3(DVec3::ZERO);
+            let origin = centre + g.unit() * g.scale(0.0, 1.0) * 3.0;
+            let target = centre + g.point(0.9);
+            let ray = Ray::new(origin, (target - origin) * g.scale(-1.0, 1.0));
+            let group_ray = pl.ray_to_object(&ray);
+            let Some((prim, probe)) = plan.closest(
+                &group_ray,
+                group_ray.dir.recip(),
+                1e-9,
+                f64::INFINITY,
+                RayKind::Primary,
+            ) else {
+                continue;
+            };
+            hits += 1;
+            parts[(probe.part as usize).min(2)] += 1;
+            let full = ShapeHit::default();
+            let want = geo.prim_finish(prim, &ray, probe, &full);
+            let got = geo.finish_in_group(prim, &ray, &group_ray, probe, &full);
+            assert_eq!(format!("{got:?}"), format!("{want:?}"), "ray {i}: {ray:?}");
+            let hit = geo
+                .closest(&ray, 1e-9, f64::INFINITY, RayKind::Primary)
+                .expect("the query finds a hit where the plan does");
+            if hit.prim == prim {
+                assert_eq!(format!("{:?}", hit.shape), format!("{want:?}"), "ray {i}");
+            }
+        }
+        assert!(
+            hits > 5_000 && parts.iter().all(|&n| n > 300),
+            "{hits} hits, parts {parts:?}"
         );
     }
 
