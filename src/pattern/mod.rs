@@ -470,6 +470,9 @@ pub fn lower_with_parts(
 pub struct AffineChecker {
     /// The pattern's warp chain, every link an affine map.
     maps: Box<[DAffine3]>,
+    /// When the chain is one map that only scales and translates (`scale`, `translate`): its
+    /// finite diagonal and translation.
+    axis_aligned: Option<(DVec3, DVec3)>,
 }
 
 impl AffineChecker {
@@ -483,14 +486,40 @@ impl AffineChecker {
                 WarpOp::Affine { map, .. } => Some(*map),
                 _ => None,
             })
-            .collect::<Option<_>>()?;
-        Some(AffineChecker { maps })
+            .collect::<Option<Box<[DAffine3]>>>()?;
+        let axis_aligned = match &maps[..] {
+            [m] => {
+                let d = DVec3::new(m.matrix3.x_axis.x, m.matrix3.y_axis.y, m.matrix3.z_axis.z);
+                let off_diagonal = [
+                    m.matrix3.x_axis.y,
+                    m.matrix3.x_axis.z,
+                    m.matrix3.y_axis.x,
+                    m.matrix3.y_axis.z,
+                    m.matrix3.z_axis.x,
+                    m.matrix3.z_axis.y,
+                ];
+                (off_diagonal.iter().all(|&v| v == 0.0)
+                    && d.is_finite()
+                    && m.translation.is_finite())
+                .then_some((d, m.translation))
+            }
+            _ => None,
+        };
+        Some(AffineChecker { maps, axis_aligned })
     }
 
     /// The pattern's raw value at `p` (0 or 1) as an index: [`Pattern::raw_value`] at
     /// [`Pattern::warp_point`], in the same operations.
     #[inline]
     pub fn raw_index(&self, p: DVec3) -> usize {
+        // One scale-and-translate map at a finite point: `transform_point3` adds the zero
+        // off-diagonal products too, which can change only the sign of a zero coordinate, and
+        // `checker_odd` adds `EPSILON` to each coordinate first: the same cell (a test compares).
+        if let Some((scale, offset)) = self.axis_aligned
+            && p.is_finite()
+        {
+            return usize::from(kinds::checker_odd(warp::clamp_point(p * scale + offset)));
+        }
         let mut tp = p;
         for m in &self.maps {
             tp = m.transform_point3(tp);
@@ -790,4 +819,71 @@ pub fn map_search(values: &[f64], v: f64) -> (usize, usize, f64) {
     }
     let pv = f32r(values[prev]);
     (prev, cur, (v - pv) / (cv - pv))
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::{DAffine3, DVec3};
+    use proptest::prelude::*;
+
+    use super::{AffineChecker, Kind, Pattern, warp::WarpOp};
+
+    fn checker(maps: &[DAffine3]) -> Pattern {
+        let mut p = Pattern::new(Kind::Checker);
+        p.warps = maps.iter().map(|&m| WarpOp::affine(m)).collect();
+        p
+    }
+
+    /// A coordinate: anywhere, near a cell boundary of the scaled checker, or a signed zero.
+    fn coordinate() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            -1e3..1e3f64,
+            (-40i32..40, -1e-9..1e-9f64).prop_map(|(k, e)| f64::from(k) * 0.8 + e),
+            Just(0.0),
+            Just(-0.0),
+            any::<f64>(),
+        ]
+    }
+
+    proptest! {
+        /// The scale-and-translate shortcut picks the cell the whole warp chain picks.
+        #[test]
+        fn axis_aligned_checker_is_the_chain(
+            x in coordinate(), y in coordinate(), z in coordinate(),
+            s in (0.01..10.0f64, 0.01..10.0f64, 0.01..10.0f64),
+            t in prop_oneof![Just(DVec3::ZERO), (-5.0..5.0f64).prop_map(DVec3::splat)],
+        ) {
+            let map = DAffine3::from_scale_rotation_translation(
+                DVec3::new(s.0, -s.1, s.2),
+                glam::DQuat::IDENTITY,
+                t,
+            );
+            let pattern = checker(&[map]);
+            let fast = AffineChecker::new(&pattern).unwrap();
+            prop_assert!(fast.axis_aligned.is_some());
+            let p = DVec3::new(x, y, z);
+            let chain = pattern.raw_value(pattern.warp_point(p));
+            prop_assert_eq!(fast.raw_index(p) as f64, chain, "at {:?}", p);
+        }
+    }
+
+    #[test]
+    fn rotated_and_chained_checkers_take_the_chain() {
+        let rotated = DAffine3::from_rotation_y(0.3);
+        let scaled = DAffine3::from_scale(DVec3::splat(0.8));
+        assert!(
+            AffineChecker::new(&checker(&[rotated]))
+                .unwrap()
+                .axis_aligned
+                .is_none()
+        );
+        let two = AffineChecker::new(&checker(&[scaled, scaled])).unwrap();
+        assert!(two.axis_aligned.is_none());
+        assert!(
+            AffineChecker::new(&checker(&[scaled]))
+                .unwrap()
+                .axis_aligned
+                .is_some()
+        );
+    }
 }
