@@ -119,6 +119,8 @@ impl Surface<'_> {
     /// spawned rays): the origin is pushed off the surface along the geometric normal, to the side the
     /// ray leaves to, by a multiple of the hit point's error bound, so the surface it starts on lies
     /// behind it at any scale; hits closer than that push are ignored as well.
+    // Always inlined: with the solid path's early refusals it became a call (callgrind).
+    #[inline(always)]
     fn spawn(&self, dir: DVec3) -> (Ray, f64) {
         self.shadow_start().spawn(dir)
     }
@@ -158,6 +160,7 @@ impl ShadowStart {
     }
 
     /// A ray from this point along the unit `dir`, and its `tmin`.
+    #[inline(always)]
     pub(crate) fn spawn(&self, dir: DVec3) -> (Ray, f64) {
         let side = if self.nraw.dot(dir) < 0.0 { -1.0 } else { 1.0 };
         (
@@ -206,7 +209,7 @@ impl<'a> Tracer<'a> {
         light_points: LightPoints,
     ) -> Color {
         let st = RayState {
-            level: 0,
+            level: 1,
             weight: 1.0,
             kind: RayKind::Primary,
             interiors,
@@ -223,20 +226,29 @@ impl<'a> Tracer<'a> {
         self.scene.geometry.containing_interiors(p)
     }
 
-    /// `TraceRay`: `st.level` is the parent's level; `continued` rays (ior-matched transmission)
-    /// keep it.
-    fn trace(&self, ray: &Ray, tmin: f64, st: &RayState, continued: bool) -> Color {
+    /// Whether [`Tracer::trace`] refuses a ray of weight `weight` spawned at a hit of a ray at
+    /// level `parent_level` (black, and nothing counted): callers that can test this early skip
+    /// spawning it.
+    #[inline(always)]
+    fn refuses(&self, parent_level: u32, weight: f64) -> bool {
         let s = &self.scene.settings;
+        parent_level >= s.max_trace_level || weight < s.adc_bailout
+    }
+
+    /// `TraceRay`: `st` is the state of the ray, `st.level` its own level: one more than its
+    /// parent's, or the parent's for a `continued` ray (ior-matched transmission). Taking the
+    /// level from the caller saves a copy of the state per ray.
+    fn trace(&self, ray: &Ray, tmin: f64, st: &RayState, continued: bool) -> Color {
         // POV-Ray checks the level before counting this ray, so a continued ray at the last level is refused too.
-        if st.level >= s.max_trace_level || st.weight < s.adc_bailout {
+        let parent_level = if continued {
+            st.level
+        } else {
+            st.level.saturating_sub(1)
+        };
+        if self.refuses(parent_level, st.weight) {
             return Color::BLACK;
         }
-        let level = if continued { st.level } else { st.level + 1 };
-        stats::level(level);
-        let st = RayState {
-            level,
-            ..st.clone()
-        };
+        stats::level(st.level);
         let hit = self.scene.geometry.closest(ray, tmin, BOUND_HUGE, st.kind);
         let (col, dist) = match hit {
             Some(h) => (self.shade(ray, &h, &st), h.shape.t),
@@ -702,6 +714,7 @@ impl<'a> Tracer<'a> {
             let dir = mirror(i, nl, sf.nraw);
             stats::bump(stats::ray::REFLECTED);
             let rst = RayState {
+                level: st.level + 1,
                 weight: w * r.abs().max_element(),
                 kind: RayKind::Reflection,
                 ..st.clone()
@@ -743,6 +756,7 @@ impl<'a> Tracer<'a> {
             stats::bump(stats::ray::INTERNAL_REFLECTED);
             let dir = mirror(i, n, sf.nraw);
             let rst = RayState {
+                level: tst.level + 1,
                 interiors: outer,
                 kind: RayKind::Reflection,
                 ..tst.clone()
@@ -755,6 +769,7 @@ impl<'a> Tracer<'a> {
                 .unwrap_or(i);
             stats::bump(stats::ray::REFRACTED);
             let rst = RayState {
+                level: tst.level + 1,
                 band,
                 ..tst.clone()
             };

@@ -127,7 +127,8 @@ impl Tracer<'_> {
 
     /// [`Tracer::transmit_and_reflect`] (with [`Tracer::refract`]) for the solid path: one layer
     /// whose normal is the surface's, no interior fade (its factor is exactly one), no dispersion
-    /// and so no spectral band.
+    /// and so no spectral band. Child rays that [`Tracer::trace`] would refuse are not spawned:
+    /// their black enters the same sums.
     #[allow(clippy::too_many_arguments)]
     fn transmit_and_reflect_solid(
         &self,
@@ -172,37 +173,63 @@ impl Tracer<'_> {
             } else {
                 RayKind::Primary
             };
-            let tst = RayState {
-                weight: st.weight * fil.abs().max_element(),
-                kind,
-                interiors,
-                ..st.clone()
-            };
+            // Rays `trace` would refuse bring its black without being spawned (the totally
+            // reflected ray has the transmitted weight too).
+            let weight = st.weight * fil.abs().max_element();
             if (eta - 1.0).abs() < EPSILON {
                 stats::bump(stats::ray::TRANSMITTED);
-                let (ray, tmin) = sf.spawn(i);
-                let tc = self.trace(&ray, tmin, &tst, true);
+                let tc = if self.refuses(st.level, weight) {
+                    Color::BLACK
+                } else {
+                    let tst = RayState {
+                        weight,
+                        kind,
+                        interiors,
+                        ..st.clone()
+                    };
+                    let (ray, tmin) = sf.spawn(i);
+                    self.trace(&ray, tmin, &tst, true)
+                };
                 result += tc.rgb_vec() * fil;
                 out_t = gray_fade * tc.t * trans;
             } else {
+                let refused = self.refuses(st.level, weight);
                 let c = -i.dot(n);
                 let k = 1.0 + eta * eta * (c * c - 1.0);
                 if k < 0.0 {
                     stats::bump(stats::ray::INTERNAL_REFLECTED);
-                    let dir = mirror(i, n, sf.nraw);
-                    let rst = RayState {
-                        interiors: st.interiors,
-                        kind: RayKind::Reflection,
-                        ..tst
-                    };
-                    let (ray, tmin) = sf.spawn(dir);
                     tir = true;
-                    result += self.trace(&ray, tmin, &rst, false).rgb_vec();
+                    let tc = if refused {
+                        Color::BLACK
+                    } else {
+                        let dir = mirror(i, n, sf.nraw);
+                        let rst = RayState {
+                            level: st.level + 1,
+                            weight,
+                            kind: RayKind::Reflection,
+                            ..st.clone()
+                        };
+                        let (ray, tmin) = sf.spawn(dir);
+                        self.trace(&ray, tmin, &rst, false)
+                    };
+                    result += tc.rgb_vec();
                 } else {
-                    let dir = exact::try_normalize(i * eta + n * (eta * c - k.sqrt())).unwrap_or(i);
                     stats::bump(stats::ray::REFRACTED);
-                    let (ray, tmin) = sf.spawn(dir);
-                    let tc = self.trace(&ray, tmin, &tst, false);
+                    let tc = if refused {
+                        Color::BLACK
+                    } else {
+                        let dir =
+                            exact::try_normalize(i * eta + n * (eta * c - k.sqrt())).unwrap_or(i);
+                        let tst = RayState {
+                            level: st.level + 1,
+                            weight,
+                            kind,
+                            interiors,
+                            ..st.clone()
+                        };
+                        let (ray, tmin) = sf.spawn(dir);
+                        self.trace(&ray, tmin, &tst, false)
+                    };
                     result += tc.rgb_vec() * fil;
                     out_t = gray_fade * tc.t * trans;
                 }
@@ -212,15 +239,21 @@ impl Tracer<'_> {
         if let Some((r, w, inv_exp)) = reflection
             && !tir
         {
-            let dir = mirror(i, n, sf.nraw);
             stats::bump(stats::ray::REFLECTED);
-            let rst = RayState {
-                weight: w * r.abs().max_element(),
-                kind: RayKind::Reflection,
-                ..st.clone()
+            let weight = w * r.abs().max_element();
+            let rc = if self.refuses(st.level, weight) {
+                Color::BLACK.rgb_vec()
+            } else {
+                let dir = mirror(i, n, sf.nraw);
+                let rst = RayState {
+                    level: st.level + 1,
+                    weight,
+                    kind: RayKind::Reflection,
+                    ..st.clone()
+                };
+                let (ray, tmin) = sf.spawn(dir);
+                self.trace(&ray, tmin, &rst, false).rgb_vec()
             };
-            let (ray, tmin) = sf.spawn(dir);
-            let rc = self.trace(&ray, tmin, &rst, false).rgb_vec();
             let rc = if inv_exp == 1.0 {
                 rc
             } else {
