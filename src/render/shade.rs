@@ -108,6 +108,71 @@ pub fn phong_mirrored(rv: DVec3, l: DVec3, phong: f64, size: f64) -> f64 {
     phong * c.powf(size)
 }
 
+/// Cosine limits under which a phong highlight cannot change the colour it is added to, for one
+/// finish's `phong` and `phong_size`: skipping the `powf` there gives the same bits.
+///
+/// `local + lc·(phong·c^size)` rounds back to `local` when every product is below a quarter of an
+/// ulp of its component of `local` (a quarter: below a power of two the spacing halves). With `e`
+/// the exponent fields, `|lc_j| < 2^(e(lc_j)−1022)`, `phong < 2^(e(phong)−1022)` and a quarter ulp
+/// of `local_j` is `2^(e(local_j)−1077)`, so that holds when `c^size·(1+2^-50) < 2^-(k+1)` for
+/// `k = e(max |lc|) + e(phong) − e(min |local|) − 968` (the `2^-50` covers the rounding of `powf`
+/// and of the two products; the ranges below keep every value far from the subnormals, where
+/// rounding errors are absolute). `limits[k]` is `2^(-(k+2)/size)`: a cosine under it has
+/// `c^size < 2^-(k+2)`, a factor two inside the bound, which also covers the limit's own rounding.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PhongCutoff {
+    /// `e(phong) − 968`: the constant part of `k`.
+    offset: i32,
+    /// Per `k`, the cosine under which the highlight is negligible.
+    limits: Box<[f64]>,
+}
+
+/// Exponent field of an `f64` (0 for zero and subnormals, 2047 for the infinities and NaN).
+#[inline(always)]
+fn exponent_field(v: f64) -> i32 {
+    ((v.to_bits() >> 52) & 0x7ff) as i32
+}
+
+impl PhongCutoff {
+    /// How many `k` the table covers: beyond, `local` is so much smaller than the light that the
+    /// highlight is computed.
+    const LEN: usize = 128;
+
+    /// The limits for a finish's phong terms; none for sizes where the table's margins are not
+    /// worth checking (below 1, above 10⁶) or a `phong` that is tiny (below 10⁻²⁰⁰) or not
+    /// finite.
+    pub fn new(phong: f64, size: f64) -> Option<PhongCutoff> {
+        if !(phong >= 1e-200 && phong.is_finite() && (1.0..=1e6).contains(&size)) {
+            return None;
+        }
+        let limits = (0..Self::LEN)
+            .map(|k| (-((k + 2) as f64) / size).exp2())
+            .collect();
+        Some(PhongCutoff {
+            offset: exponent_field(phong) - 968,
+            limits,
+        })
+    }
+
+    /// Whether `local + lc * phong_mirrored(…)` is `local`, bit for bit, when the mirrored view
+    /// and the light direction have cosine `c`: every component of `local` a normal number far
+    /// from the subnormals, `lc` finite and `c` below the limit for `k` (see [`PhongCutoff`]).
+    #[inline(always)]
+    pub fn negligible(&self, c: f64, lc: DVec3, local: DVec3) -> bool {
+        let (ex, ey, ez) = (
+            exponent_field(local.x),
+            exponent_field(local.y),
+            exponent_field(local.z),
+        );
+        let (low, high) = (ex.min(ey).min(ez), ex.max(ey).max(ez));
+        let light = exponent_field(lc.x)
+            .max(exponent_field(lc.y))
+            .max(exponent_field(lc.z));
+        let k = (light + self.offset - low).max(0) as usize;
+        low >= 200 && high < 2047 && light < 2047 && k < Self::LEN && c < self.limits[k]
+    }
+}
+
 /// Blinn specular highlight factor.
 pub fn specular(i: DVec3, n: DVec3, l: DVec3, specular: f64, exponent: f64) -> f64 {
     let h = (l - i) * 0.5;
@@ -228,6 +293,58 @@ pub fn smooth_step(lo: f64, hi: f64, p: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    /// A colour component over many magnitudes and both signs.
+    fn component() -> impl Strategy<Value = f64> {
+        (any::<bool>(), -40.0..2.0f64)
+            .prop_map(|(neg, e)| if neg { -(10f64.powf(e)) } else { 10f64.powf(e) })
+    }
+
+    fn vector() -> impl Strategy<Value = DVec3> {
+        (component(), component(), component()).prop_map(|(x, y, z)| DVec3::new(x, y, z))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+        /// Where the cutoff says a highlight is negligible, adding it changes no bit.
+        #[test]
+        fn negligible_highlights_change_nothing(
+            local in vector(),
+            lc in vector(),
+            phong in 1e-3..3.0f64,
+            size in prop_oneof![1.0..300.0f64, 300.0..1e6f64],
+            c in prop_oneof![0.0..1.0f64, 0.9..1.0f64, 0.999..1.0f64],
+        ) {
+            let cut = PhongCutoff::new(phong, size).unwrap();
+            if cut.negligible(c, lc, local) {
+                // `phong_mirrored` with a mirrored view whose cosine with the light is `c`.
+                let h = phong_mirrored(DVec3::new(c, 0.0, 0.0), DVec3::X, phong, size);
+                let sum = local + lc * h;
+                prop_assert_eq!(sum.to_array().map(f64::to_bits), local.to_array().map(f64::to_bits));
+            }
+        }
+    }
+
+    #[test]
+    fn cutoff_skips_faint_highlights_only() {
+        let cut = PhongCutoff::new(0.9, 120.0).unwrap();
+        let local = DVec3::new(0.03, 0.02, 0.05);
+        // At 45° from the mirror direction, 0.707^120 ≈ 1e-18: far below an ulp of `local`.
+        assert!(cut.negligible(0.5, DVec3::ONE, local));
+        // Near the mirror direction the highlight counts.
+        assert!(!cut.negligible(0.95, DVec3::ONE, local));
+        // A black or subnormal component of `local` changes with any addition.
+        assert!(!cut.negligible(0.1, DVec3::ONE, DVec3::new(0.0, 0.02, 0.05)));
+        assert!(!cut.negligible(0.1, DVec3::ONE, DVec3::new(1e-310, 0.02, 0.05)));
+        // Nor are infinite lights or colours, NaN cosines, or finishes out of the table's range.
+        assert!(!cut.negligible(0.1, DVec3::new(f64::INFINITY, 1.0, 1.0), local));
+        assert!(!cut.negligible(0.1, DVec3::ONE, DVec3::new(f64::INFINITY, 0.02, 0.05)));
+        assert!(!cut.negligible(f64::NAN, DVec3::ONE, local));
+        assert!(PhongCutoff::new(0.9, 0.5).is_none());
+        assert!(PhongCutoff::new(0.0, 120.0).is_none());
+        assert!(PhongCutoff::new(f64::INFINITY, 120.0).is_none());
+    }
 
     fn close(a: f64, b: f64, eps: f64) -> bool {
         (a - b).abs() < eps

@@ -12,7 +12,7 @@ use glam::DVec3;
 
 use super::light::{Light, LightKind};
 use super::scene::{Features, Settings};
-use super::shade::{self, Finish};
+use super::shade::{self, Finish, PhongCutoff};
 use super::texture::{Layer, Pigment, Texture};
 use crate::color::Color;
 use crate::pattern::{AffineChecker, color_map_lookup};
@@ -39,6 +39,9 @@ pub struct SolidShade {
     pub reflects: bool,
     /// The finish has a phong or specular highlight.
     pub highlights: bool,
+    /// Where the finish's phong highlight is too faint to matter, for finishes with phong and
+    /// no specular (with both, the two terms are summed before they are added).
+    pub phong_cutoff: Option<PhongCutoff>,
 }
 
 /// What lowering fixes of a pigment's [`PigmentTerms`].
@@ -179,5 +182,8 @@ fn solid_shade(
         finish: pl.finish,
         reflects: features.reflection && fin.reflection.is_active(),
         highlights: fin.phong > 0.0 || fin.specular > 0.0,
+        phong_cutoff: (fin.phong > 0.0 && !(fin.specular > 0.0))
+            .then(|| PhongCutoff::new(fin.phong, fin.phong_size))
+            .flatten(),
     })
 }

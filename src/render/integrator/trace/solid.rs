@@ -104,6 +104,13 @@ impl Tracer<'_> {
                 local += lc * rgb * intensity;
             }
             if !backside && !light.shadowless && cos > 0.0 && plan.highlights {
+                // A phong highlight too faint to change `local` is not computed: the same bits
+                // without the `powf` (the plan has a cutoff only for finishes without specular).
+                if let Some(cut) = &plan.phong_cutoff
+                    && cut.negligible(rv.dot(dir), lc, local)
+                {
+                    continue;
+                }
                 // No metallic tint: the plan has none (its factor is exactly one).
                 let mut h = 0.0;
                 if fin.phong > 0.0 {
