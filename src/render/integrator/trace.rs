@@ -250,8 +250,9 @@ impl<'a> Tracer<'a> {
         }
         stats::level(st.level);
         let hit = self.scene.geometry.closest(ray, tmin, BOUND_HUGE, st.kind);
-        let (col, dist) = match hit {
-            Some(h) => (self.shade(ray, &h, st), h.shape.t),
+        // By reference: moving the hit out of the option copied its 104 bytes (callgrind).
+        let (col, dist) = match &hit {
+            Some(h) => (self.shade(ray, h, st), h.shape.t),
             None => (self.sky(ray.dir), BOUND_HUGE),
         };
         let atmosphere = !self.scene.sky.rainbows.is_empty() || self.scene.features.fog;
