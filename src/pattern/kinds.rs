@@ -100,8 +100,37 @@ pub(crate) fn checker(p: DVec3) -> f64 {
 /// Whether the checker cell of `p` is an odd one (where [`checker`] is 1).
 #[inline]
 pub(crate) fn checker_odd(p: DVec3) -> bool {
-    let v = (floor(p.x + EPSILON) + floor(p.y + EPSILON) + floor(p.z + EPSILON)) as i32;
+    let (x, y, z) = (p.x + EPSILON, p.y + EPSILON, p.z + EPSILON);
+    // Most points lie within 2^29 of the origin: there the floors, their sum and its parity come
+    // from adding and subtracting 1.5·2^52 (`checker_odd_near`), without the conversions and
+    // range tests of `floor` and `as i32` (about 45 instructions a checker value, callgrind).
+    // The negated tests are true for NaN, which takes the general formula.
+    if x.abs() < NEAR && y.abs() < NEAR && z.abs() < NEAR {
+        return checker_odd_near(x, y, z);
+    }
+    let v = (floor(x) + floor(y) + floor(z)) as i32;
     v & 1 != 0
+}
+
+/// Where [`checker_odd_near`] applies: the sum of three floors stays within `i32`, so the
+/// general formula's saturating `as i32` keeps it.
+const NEAR: f64 = 536_870_912.0;
+/// 1.5·2^52: from 2^52 to 2^53 the doubles are the integers, so adding this to a number of
+/// magnitude below 2^51 rounds it to the nearest integer, and the sum's lowest mantissa bit is the
+/// parity of that integer (the constant is even).
+const ROUND: f64 = 6_755_399_441_055_744.0;
+
+/// The general formula's parity of `floor(x) + floor(y) + floor(z)`, for `|x|, |y|, |z| < 2^29`:
+/// each floor is exact (the nearest integer, one less where that lies above), so is their sum,
+/// and the sum's parity is read off its bits.
+#[inline(always)]
+fn checker_odd_near(x: f64, y: f64, z: f64) -> bool {
+    let floor_near = |v: f64| {
+        let r = (v + ROUND) - ROUND;
+        if r > v { r - 1.0 } else { r }
+    };
+    let sum = floor_near(x) + floor_near(y) + floor_near(z);
+    (sum + ROUND).to_bits() & 1 != 0
 }
 
 /// `x.floor()`, bit for bit, in a few inline instructions: the baseline x86-64 target has no
@@ -621,6 +650,34 @@ pub(crate) fn wrinkles(p: DVec3, noise_generator: u32) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::floor;
+    use proptest::prelude::*;
+
+    /// A coordinate near cell boundaries, anywhere in the near range, around its edge, or not a
+    /// number at all.
+    fn checker_coordinate() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            (-1000i64..1000, -1e-9..1e-9f64).prop_map(|(k, e)| k as f64 + e),
+            -6e8..6e8f64,
+            (-1e3..1e3f64).prop_map(|e| 536_870_912.0 + e),
+            (-1e3..1e3f64).prop_map(|e| -536_870_912.0 + e),
+            Just(-0.5),
+            Just(0.0),
+            any::<f64>(),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+        /// The near-origin parity is the general formula's.
+        #[test]
+        fn checker_parity_is_the_floor_formula(
+            x in checker_coordinate(), y in checker_coordinate(), z in checker_coordinate(),
+        ) {
+            let e = super::EPSILON;
+            let general = (floor(x + e) + floor(y + e) + floor(z + e)) as i32 & 1 != 0;
+            prop_assert_eq!(super::checker_odd(glam::DVec3::new(x, y, z)), general);
+        }
+    }
 
     #[test]
     fn floor_is_f64_floor_bit_for_bit() {
