@@ -1,5 +1,7 @@
 //! POV-Ray 3.7's finish model as pure functions (semantics reference §3.3–3.7, 3.9).
 
+use std::sync::Arc;
+
 use glam::DVec3;
 
 /// `EPSILON` of POV-Ray's shading code.
@@ -123,8 +125,10 @@ pub fn phong_mirrored(rv: DVec3, l: DVec3, phong: f64, size: f64) -> f64 {
 pub struct PhongCutoff {
     /// `e(phong) − 968`: the constant part of `k`.
     offset: i32,
-    /// Per `k`, the cosine under which the highlight is negligible.
-    limits: Box<[f64]>,
+    /// Per `k`, the cosine under which the highlight is negligible (shared by the finishes with
+    /// the same `phong_size`: a scene of 10,000 spheres each with its own finish built 10,000
+    /// tables, 70 M instructions).
+    limits: Arc<[f64]>,
 }
 
 /// Exponent field of an `f64` (0 for zero and subnormals, 2047 for the infinities and NaN).
@@ -138,17 +142,20 @@ impl PhongCutoff {
     /// highlight is computed.
     const LEN: usize = 128;
 
-    /// The limits for a finish's phong terms; none for sizes where the table's margins are not
-    /// worth checking (below 1, above 10⁶) or a `phong` that is tiny (below 10⁻²⁰⁰) or not
-    /// finite.
-    pub fn new(phong: f64, size: f64) -> Option<PhongCutoff> {
-        if !(phong >= 1e-200 && phong.is_finite() && (1.0..=1e6).contains(&size)) {
-            return None;
-        }
-        let limits = (0..Self::LEN)
-            .map(|k| (-((k + 2) as f64) / size).exp2())
-            .collect();
-        Some(PhongCutoff {
+    /// The table of limits for `phong_size` `size`; none for sizes where its margins are not
+    /// worth checking (below 1, above 10⁶).
+    pub fn limits(size: f64) -> Option<Arc<[f64]>> {
+        (1.0..=1e6).contains(&size).then(|| {
+            (0..Self::LEN)
+                .map(|k| (-((k + 2) as f64) / size).exp2())
+                .collect()
+        })
+    }
+
+    /// The cutoff for a finish's `phong` with the [`PhongCutoff::limits`] of its `phong_size`;
+    /// none for a `phong` that is tiny (below 10⁻²⁰⁰) or not finite.
+    pub fn new(phong: f64, limits: Arc<[f64]>) -> Option<PhongCutoff> {
+        (phong >= 1e-200 && phong.is_finite()).then(|| PhongCutoff {
             offset: exponent_field(phong) - 968,
             limits,
         })
@@ -316,7 +323,7 @@ mod tests {
             size in prop_oneof![1.0..300.0f64, 300.0..1e6f64],
             c in prop_oneof![0.0..1.0f64, 0.9..1.0f64, 0.999..1.0f64],
         ) {
-            let cut = PhongCutoff::new(phong, size).unwrap();
+            let cut = cutoff(phong, size).unwrap();
             if cut.negligible(c, lc, local) {
                 // `phong_mirrored` with a mirrored view whose cosine with the light is `c`.
                 let h = phong_mirrored(DVec3::new(c, 0.0, 0.0), DVec3::X, phong, size);
@@ -326,9 +333,13 @@ mod tests {
         }
     }
 
+    fn cutoff(phong: f64, size: f64) -> Option<PhongCutoff> {
+        PhongCutoff::new(phong, PhongCutoff::limits(size)?)
+    }
+
     #[test]
     fn cutoff_skips_faint_highlights_only() {
-        let cut = PhongCutoff::new(0.9, 120.0).unwrap();
+        let cut = cutoff(0.9, 120.0).unwrap();
         let local = DVec3::new(0.03, 0.02, 0.05);
         // At 45° from the mirror direction, 0.707^120 ≈ 1e-18: far below an ulp of `local`.
         assert!(cut.negligible(0.5, DVec3::ONE, local));
@@ -341,9 +352,9 @@ mod tests {
         assert!(!cut.negligible(0.1, DVec3::new(f64::INFINITY, 1.0, 1.0), local));
         assert!(!cut.negligible(0.1, DVec3::ONE, DVec3::new(f64::INFINITY, 0.02, 0.05)));
         assert!(!cut.negligible(f64::NAN, DVec3::ONE, local));
-        assert!(PhongCutoff::new(0.9, 0.5).is_none());
-        assert!(PhongCutoff::new(0.0, 120.0).is_none());
-        assert!(PhongCutoff::new(f64::INFINITY, 120.0).is_none());
+        assert!(cutoff(0.9, 0.5).is_none());
+        assert!(cutoff(0.0, 120.0).is_none());
+        assert!(cutoff(f64::INFINITY, 120.0).is_none());
     }
 
     fn close(a: f64, b: f64, eps: f64) -> bool {

@@ -8,6 +8,9 @@
 //! same expression, in the same order, as the general path computes per hit, so both give the
 //! same bits (a test compares them).
 
+use std::collections::HashMap;
+use std::sync::Arc;
+
 use glam::DVec3;
 
 use super::light::{Light, LightKind};
@@ -128,9 +131,11 @@ impl ShadePlan {
                 shadowless: l.shadowless,
             })
             .collect();
+        // One table of phong limits per `phong_size` (by its bits).
+        let mut limits: HashMap<u64, Option<Arc<[f64]>>> = HashMap::new();
         let textures = textures
             .iter()
-            .map(|t| solid_shade(t, finishes, settings, features))
+            .map(|t| solid_shade(t, finishes, settings, features, &mut limits))
             .collect();
         ShadePlan { textures, lights }
     }
@@ -149,6 +154,7 @@ fn solid_shade(
     finishes: &[Finish],
     settings: &Settings,
     features: &Features,
+    limits: &mut HashMap<u64, Option<Arc<[f64]>>>,
 ) -> Option<SolidShade> {
     let [Layer::Plain(pl)] = t.layers.as_slice() else {
         return None;
@@ -183,7 +189,12 @@ fn solid_shade(
         reflects: features.reflection && fin.reflection.is_active(),
         highlights: fin.phong > 0.0 || fin.specular > 0.0,
         phong_cutoff: (fin.phong > 0.0 && !(fin.specular > 0.0))
-            .then(|| PhongCutoff::new(fin.phong, fin.phong_size))
+            .then(|| {
+                let table = limits
+                    .entry(fin.phong_size.to_bits())
+                    .or_insert_with(|| PhongCutoff::limits(fin.phong_size));
+                PhongCutoff::new(fin.phong, table.clone()?)
+            })
             .flatten(),
     })
 }
