@@ -8,11 +8,14 @@
 //! same expression, in the same order, as the general path computes per hit, so both give the
 //! same bits (a test compares them).
 
+use std::collections::HashMap;
+use std::sync::Arc;
+
 use glam::DVec3;
 
 use super::light::{Light, LightKind};
 use super::scene::{Features, Settings};
-use super::shade::{self, Finish};
+use super::shade::{self, Finish, PhongCutoff};
 use super::texture::{Layer, Pigment, Texture};
 use crate::color::Color;
 use crate::pattern::{AffineChecker, color_map_lookup};
@@ -39,6 +42,9 @@ pub struct SolidShade {
     pub reflects: bool,
     /// The finish has a phong or specular highlight.
     pub highlights: bool,
+    /// Where the finish's phong highlight is too faint to matter, for finishes with phong and
+    /// no specular (with both, the two terms are summed before they are added).
+    pub phong_cutoff: Option<PhongCutoff>,
 }
 
 /// What lowering fixes of a pigment's [`PigmentTerms`].
@@ -125,9 +131,11 @@ impl ShadePlan {
                 shadowless: l.shadowless,
             })
             .collect();
+        // One table of phong limits per `phong_size` (by its bits).
+        let mut limits: HashMap<u64, Option<Arc<[f64]>>> = HashMap::new();
         let textures = textures
             .iter()
-            .map(|t| solid_shade(t, finishes, settings, features))
+            .map(|t| solid_shade(t, finishes, settings, features, &mut limits))
             .collect();
         ShadePlan { textures, lights }
     }
@@ -146,6 +154,7 @@ fn solid_shade(
     finishes: &[Finish],
     settings: &Settings,
     features: &Features,
+    limits: &mut HashMap<u64, Option<Arc<[f64]>>>,
 ) -> Option<SolidShade> {
     let [Layer::Plain(pl)] = t.layers.as_slice() else {
         return None;
@@ -179,5 +188,13 @@ fn solid_shade(
         finish: pl.finish,
         reflects: features.reflection && fin.reflection.is_active(),
         highlights: fin.phong > 0.0 || fin.specular > 0.0,
+        phong_cutoff: (fin.phong > 0.0 && !(fin.specular > 0.0))
+            .then(|| {
+                let table = limits
+                    .entry(fin.phong_size.to_bits())
+                    .or_insert_with(|| PhongCutoff::limits(fin.phong_size));
+                PhongCutoff::new(fin.phong, table.clone()?)
+            })
+            .flatten(),
     })
 }
