@@ -10,6 +10,8 @@
 //! by tile, in 1×4 strips or 2×2 quads) prints CPU time per ray;
 //! `ACCEL_CHECK=1` a digest of every suite hit, to check that a change to the BVH or the leaves
 //! finds the same hits bit for bit, and whether the batched hits equal the single-ray ones.
+//! `ACCEL_RENDER=1m` (or `100k`) renders the suite's mesh scene at 1024×768 on one thread and
+//! prints CPU time per pixel, through `render` (camera rays in packets) and one ray at a time.
 
 use divan::{Bencher, black_box, counter::ItemsCount};
 use glam::DVec3;
@@ -205,6 +207,10 @@ fn main() {
     }
     if std::env::var_os("ACCEL_CHECK").is_some() {
         check_report();
+        return;
+    }
+    if let Some(which) = std::env::var_os("ACCEL_RENDER") {
+        render_report(&which.to_string_lossy());
         return;
     }
     if std::env::var_os("ACCEL_VISITS").is_some() {
@@ -417,6 +423,89 @@ fn thread_cpu_ns() -> u64 {
         return 0;
     }
     u64::try_from(ts.tv_sec).unwrap_or(0) * 1_000_000_000 + u64::try_from(ts.tv_nsec).unwrap_or(0)
+}
+
+/// Nanoseconds the whole process has run on a CPU (for a render on a one-thread pool, whose
+/// worker is not the calling thread; the caller waits meanwhile).
+fn process_cpu_ns() -> u64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, writable timespec; the call only writes it.
+    let ok = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) } == 0;
+    if !ok {
+        return 0;
+    }
+    u64::try_from(ts.tv_sec).unwrap_or(0) * 1_000_000_000 + u64::try_from(ts.tv_nsec).unwrap_or(0)
+}
+
+/// `ACCEL_RENDER=1m` (or `100k`): the `mesh_1m` (`mesh_100k`) suite scene rendered at
+/// 1024×768 on one thread, CPU time per pixel (medians of 5, interleaved): `whitted::render`
+/// (camera rays in packets where the scene is meshes), and `PixelSampler::pixel` pixel by pixel
+/// in the renderer's tile order (one camera ray at a time), whose pixels must be the same.
+fn render_report(which: &str) {
+    use whitted::render::{PixelSampler, RenderOptions};
+    let name = if which == "100k" {
+        "mesh_100k"
+    } else {
+        "mesh_1m"
+    };
+    let text = bench_scenes::suite()
+        .into_iter()
+        .find(|b| b.name == name)
+        .expect("a suite scene")
+        .text;
+    let mut sources = whitted::diagnostics::SourceMap::new();
+    let main = sources.add("bench.pov", text);
+    let eval_options = whitted::eval::EvalOptions {
+        image_width: W as _,
+        image_height: H as _,
+        debug_to_stderr: false,
+        ..Default::default()
+    };
+    let desc = whitted::eval::evaluate(&mut sources, main, &eval_options)
+        .scene
+        .expect("the suite scene evaluates");
+    let scene = whitted::lower::lower(&desc, &Default::default())
+        .0
+        .expect("the suite scene lowers");
+    let (w, h) = (W as u32, H as u32);
+    let mut options = RenderOptions::new(w, h);
+    options.threads = Some(1);
+    let pixels = (w * h) as usize;
+    let (mut batched, mut single) = (Vec::new(), Vec::new());
+    let mut same = true;
+    for _ in 0..5 {
+        let t = process_cpu_ns();
+        let image = black_box(whitted::render::render(&scene, &options));
+        batched.push((process_cpu_ns() - t) as f64 / pixels as f64);
+        let t = thread_cpu_ns();
+        let sampler = PixelSampler::new(&scene, w, h);
+        let mut out = vec![[0.0f32; 4]; pixels];
+        for ty in (0..h).step_by(TILE) {
+            for tx in (0..w).step_by(TILE) {
+                for y in ty..(ty + TILE as u32).min(h) {
+                    for x in tx..(tx + TILE as u32).min(w) {
+                        out[(y * w + x) as usize] = sampler.pixel(x, y);
+                    }
+                }
+            }
+        }
+        single.push((thread_cpu_ns() - t) as f64 / pixels as f64);
+        same &= image.pixels == out;
+    }
+    for v in [&mut batched, &mut single] {
+        v.sort_by(f64::total_cmp);
+    }
+    println!(
+        "{name} 1024x768, one thread: render {:.1} ns/pixel ({:.2} M pixels/s), \
+         one camera ray at a time {:.1} ns/pixel ({:.2} M pixels/s); same pixels: {same}",
+        batched[2],
+        1e3 / batched[2],
+        single[2],
+        1e3 / single[2]
+    );
 }
 
 /// The median over 5 runs of CPU time per item of `f` (which handles `items` items).

@@ -406,4 +406,39 @@ proptest! {
             prop_assert_eq!(*got, mesh.closest(pre, t_min, t_max), "ray {:?}", r);
         }
     }
+
+    /// [`TriMesh::closest_batch_within`] with a bound of its own per ray (the renderer's nearest
+    /// hit so far, from the objects before the mesh) gives every ray the single-ray hit below
+    /// that bound: bounds that are infinite, the same, below the ray's own closest hit, or
+    /// exactly at it (which must exclude that hit, the test being strict).
+    #[test]
+    fn batch_closest_within_per_ray_bounds_equals_single_ray_closest(
+        ((v, f), rays) in prop_oneof![soup(), (2u32..24).prop_map(grid)]
+            .prop_flat_map(|(v, f)| (Just((v.clone(), f)), batch_rays(v))),
+        repeat in 1usize..8,
+        t_min in prop_oneof![Just(0.0), 0.0..5.0f64],
+        scale in 0.2..1.5f64,
+    ) {
+        let mesh = TriMesh::new(v, &f).unwrap();
+        let rays: Vec<Ray> = std::iter::repeat_n(rays, repeat).flatten().collect();
+        let pres: Vec<RayPre> = rays.iter().map(RayPre::new).collect();
+        let t_max: Vec<f64> = pres
+            .iter()
+            .enumerate()
+            .map(|(i, pre)| {
+                let own = mesh.closest(pre, t_min, f64::INFINITY).map_or(30.0, |h| h.t);
+                match i % 4 {
+                    0 => f64::INFINITY,
+                    1 => own,
+                    2 => own * scale,
+                    _ => 20.0 * scale,
+                }
+            })
+            .collect();
+        let mut out = vec![None; pres.len()];
+        mesh.closest_batch_within(&pres, t_min, &t_max, &mut out);
+        for (i, (pre, got)) in pres.iter().zip(&out).enumerate() {
+            prop_assert_eq!(*got, mesh.closest(pre, t_min, t_max[i]), "ray {:?}", rays[i]);
+        }
+    }
 }

@@ -299,21 +299,48 @@ impl TriMesh {
         t_max: f64,
         out: &mut [Option<MeshHit>],
     ) {
+        self.closest_batch_by(pres, t_min, |_| t_max, out);
+    }
+
+    /// [`TriMesh::closest_batch`] with a bound per ray: `out[i]` is
+    /// `self.closest(&pres[i], t_min, t_max[i])` (a scene's nearest hit so far, from the
+    /// objects tested before the mesh). `t_max` and `out` must be as long as `pres`.
+    pub fn closest_batch_within(
+        &self,
+        pres: &[RayPre],
+        t_min: f64,
+        t_max: &[f64],
+        out: &mut [Option<MeshHit>],
+    ) {
+        assert_eq!(pres.len(), t_max.len(), "one bound per ray");
+        self.closest_batch_by(pres, t_min, |i| t_max[i], out);
+    }
+
+    /// [`TriMesh::closest_batch_within`] with ray `i`'s bound `t_max(i)`.
+    #[inline(always)]
+    fn closest_batch_by(
+        &self,
+        pres: &[RayPre],
+        t_min: f64,
+        t_max: impl Fn(usize) -> f64 + Copy,
+        out: &mut [Option<MeshHit>],
+    ) {
         assert_eq!(pres.len(), out.len(), "one answer per ray");
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
-            for (pres, out) in pres.chunks(BATCH).zip(out.chunks_mut(BATCH)) {
+            for (k, (pres, out)) in pres.chunks(BATCH).zip(out.chunks_mut(BATCH)).enumerate() {
+                let base = k * BATCH;
                 // SAFETY: the CPU has AVX2.
-                unsafe { self.closest_batch_avx2(pres, t_min, t_max, out) };
+                unsafe { self.closest_batch_avx2(pres, t_min, |i| t_max(base + i), out) };
             }
             return;
         }
-        for (pre, out) in pres.iter().zip(out) {
-            *out = self.closest_portable(pre, t_min, t_max);
+        for (i, (pre, out)) in pres.iter().zip(out).enumerate() {
+            *out = self.closest_portable(pre, t_min, t_max(i));
         }
     }
 
-    /// [`TriMesh::closest_batch`] for at most [`BATCH`] rays.
+    /// [`TriMesh::closest_batch_by`] for at most [`BATCH`] rays.
     ///
     /// # Safety
     /// The CPU must have AVX2.
@@ -322,7 +349,7 @@ impl TriMesh {
         &self,
         pres: &[RayPre],
         t_min: f64,
-        t_max: f64,
+        t_max: impl Fn(usize) -> f64,
         out: &mut [Option<MeshHit>],
     ) {
         let mut best = [None; BATCH];

@@ -16,6 +16,7 @@ pub mod light;
 pub mod output;
 pub mod pattern;
 pub mod planes;
+mod primary_batch;
 pub mod ray;
 pub mod sampling;
 pub mod scene;
@@ -237,6 +238,8 @@ pub fn render_with_stats(scene: &Scene, options: &RenderOptions) -> (Image, crat
     let mut image = Image::new(rw, rh, scene.gamma);
     image.offset = (x0, y0);
     let sampler = PixelSampler::new(scene, w, h);
+    // Camera rays through meshes in packets, where the scene allows it (own module).
+    let batch = primary_batch::PrimaryBatch::new(&sampler);
     let tiles: Vec<(u32, u32)> = (0..rh.div_ceil(TILE))
         .flat_map(|ty| (0..rw.div_ceil(TILE)).map(move |tx| (tx * TILE, ty * TILE)))
         .collect();
@@ -260,6 +263,9 @@ pub fn render_with_stats(scene: &Scene, options: &RenderOptions) -> (Image, crat
             return out;
         }
         let Some((method, params)) = &aa else {
+            if let Some(batch) = &batch {
+                return batch.tile(&sampler, x0 + tx, y0 + ty, tw, th);
+            }
             let mut out = Vec::with_capacity((tw * th) as usize);
             for y in ty..ty + th {
                 for x in tx..tx + tw {

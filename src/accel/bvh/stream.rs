@@ -41,7 +41,7 @@ const LANES: usize = 4;
 
 impl Bvh {
     /// The closest-hit traversal of [`Bvh::closest_slots`] for each of `n` rays, `ray(i)`
-    /// being the `i`-th, all in `(t_min, t_max)`; `leaf.visit(i, ..)` is ray `i`'s leaf test.
+    /// being the `i`-th, in `(t_min, t_max(i))`; `leaf.visit(i, ..)` is ray `i`'s leaf test.
     /// Rays the fused test takes are traversed in packets of up to four (consecutive rays of
     /// the same octant, in batch order: neighbouring camera rays should be neighbours in the
     /// batch); the others one at a time.
@@ -50,7 +50,7 @@ impl Bvh {
         n: usize,
         ray: impl Fn(usize) -> BoxRay,
         t_min: f64,
-        t_max: f64,
+        t_max: impl Fn(usize) -> f64,
         leaf: &mut F,
     ) {
         if self.nodes.is_empty() {
@@ -81,22 +81,27 @@ impl Bvh {
                             ids[f.octant][count[f.octant]] = i as u8;
                             count[f.octant] += 1;
                         }
-                        None => self.closest_slots(&r, t_min, t_max, Nth(&mut *leaf, base + i)),
+                        None => {
+                            let who = base + i;
+                            self.closest_slots(&r, t_min, t_max(who), Nth(&mut *leaf, who));
+                        }
                     }
                 }
                 for (oct, (ids, &k)) in ids.iter().zip(&count).enumerate() {
                     for group in ids[..k].chunks(LANES) {
+                        let last = group.len() - 1;
                         let packet = Packet {
                             frames: &frames[..len],
                             ids: group,
                             base,
+                            t_max: [0, 1, 2, 3].map(|j| t_max(base + group[j.min(last)] as usize)),
                         };
                         // SAFETY: the CPU has AVX2 and FMA, and AVX-512F and VL where `wide`.
                         let tied = unsafe {
                             by_octant!(
                                 oct,
                                 if wide { packet_fused512 } else { packet_fused },
-                                (nodes, root, &packet, t_min, t_max, &mut *leaf)
+                                (nodes, root, &packet, t_min, &mut *leaf)
                             )
                         };
                         // Rays whose closest distance two triangles share: the single-ray
@@ -105,6 +110,7 @@ impl Bvh {
                             if tied & (1 << j) != 0 {
                                 let who = base + i as usize;
                                 leaf.reset(who);
+                                let t_max = t_max(who);
                                 self.closest_slots(&ray(who), t_min, t_max, Nth(&mut *leaf, who));
                             }
                         }
@@ -114,17 +120,19 @@ impl Bvh {
             return;
         }
         for i in 0..n {
-            self.closest_slots(&ray(i), t_min, t_max, Nth(&mut *leaf, i));
+            self.closest_slots(&ray(i), t_min, t_max(i), Nth(&mut *leaf, i));
         }
     }
 }
 
-/// Up to [`LANES`] rays of one octant: `frames[ids[j]]` is ray `base + ids[j]` of the batch.
+/// Up to [`LANES`] rays of one octant: `frames[ids[j]]` is ray `base + ids[j]` of the batch,
+/// searched below `t_max[j]` (missing rays repeat the last one's).
 #[cfg(target_arch = "x86_64")]
 struct Packet<'a> {
     frames: &'a [FusedFrame],
     ids: &'a [u8],
     base: usize,
+    t_max: [f64; LANES],
 }
 
 /// A child a packet has still to visit: which rays hit its box and where each entered it
@@ -144,10 +152,9 @@ unsafe fn packet_fused<const OCT: usize, F: BatchLeaf>(
     root: u32,
     packet: &Packet,
     t_min: f64,
-    t_max: f64,
     leaf: &mut F,
 ) -> u32 {
-    packet_impl::<OCT, F>(nodes, root, packet, t_min, t_max, leaf)
+    packet_impl::<OCT, F>(nodes, root, packet, t_min, leaf)
 }
 
 /// [`packet_fused`] with AVX-512F and VL: 32 vector registers for the same 256-bit code.
@@ -158,10 +165,9 @@ unsafe fn packet_fused512<const OCT: usize, F: BatchLeaf>(
     root: u32,
     packet: &Packet,
     t_min: f64,
-    t_max: f64,
     leaf: &mut F,
 ) -> u32 {
-    packet_impl::<OCT, F>(nodes, root, packet, t_min, t_max, leaf)
+    packet_impl::<OCT, F>(nodes, root, packet, t_min, leaf)
 }
 
 /// The fused slab test ([`Fused`]) of every ray of a packet against one node, the planes
@@ -257,7 +263,6 @@ fn packet_impl<const OCT: usize, F: BatchLeaf>(
     root: u32,
     packet: &Packet,
     t_min: f64,
-    t_max: f64,
     leaf: &mut F,
 ) -> u32 {
     use std::arch::x86_64::*;
@@ -274,8 +279,8 @@ fn packet_impl<const OCT: usize, F: BatchLeaf>(
     ];
     let who = [0, 1, 2, 3].map(|j| packet.base + ray(j));
     let mut live = (1u32 << n) - 1;
-    let mut closest = [t_max; LANES];
-    let mut bound32 = [box_t_max(t_max); LANES];
+    let mut closest = packet.t_max;
+    let mut bound32 = packet.t_max.map(box_t_max);
     let mut found = 0u32;
     let mut tied = 0u32;
     let mut near = [[0.0f32; WIDTH]; LANES];

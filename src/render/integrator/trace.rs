@@ -109,9 +109,24 @@ fn sample_color(s: &LightState) -> DVec3 {
     }
 }
 
-/// The rounding bound of a ray origin given as a point (camera rays).
-fn shade_error_origin(o: DVec3) -> f64 {
-    crate::render::shapes::error::gamma(3) * o.abs().max_element()
+/// The `tmin` of a camera ray from `origin`, the rounding bound of the origin given as a point:
+/// only the rounding of the camera position limits how close a visible surface may be.
+pub(crate) fn primary_tmin(origin: DVec3) -> f64 {
+    crate::render::shapes::error::gamma(3) * origin.abs().max_element()
+}
+
+impl<'s> RayState<'s> {
+    /// The state of a camera ray (its level is counted when it is traced).
+    fn primary(interiors: &'s [u32], light_points: LightPoints<'s>) -> RayState<'s> {
+        RayState {
+            level: 0,
+            weight: 1.0,
+            kind: RayKind::Primary,
+            interiors,
+            light_points,
+            band: None,
+        }
+    }
 }
 
 impl Surface<'_> {
@@ -205,17 +220,22 @@ impl<'a> Tracer<'a> {
         interiors: &[u32],
         light_points: LightPoints,
     ) -> Color {
-        let st = RayState {
-            level: 0,
-            weight: 1.0,
-            kind: RayKind::Primary,
-            interiors,
-            light_points,
-            band: None,
-        };
-        // Only the rounding of the camera position limits how close a visible surface may be.
-        let tmin = shade_error_origin(ray.origin);
-        self.trace(ray, tmin, &st, false)
+        let st = RayState::primary(interiors, light_points);
+        self.trace(ray, primary_tmin(ray.origin), &st, false)
+    }
+
+    /// [`Tracer::trace_primary_with`] for a ray whose nearest hit `hit` has been found already:
+    /// what `Geometry::closest` returns for the ray in `(primary_tmin(origin), BOUND_HUGE)`
+    /// (camera rays traced in packets, see `render::primary_batch`).
+    pub(crate) fn trace_primary_hit(
+        &self,
+        ray: &Ray,
+        interiors: &[u32],
+        light_points: LightPoints,
+        hit: Option<Hit>,
+    ) -> Color {
+        let st = RayState::primary(interiors, light_points);
+        self.trace_found(ray, &st, false, |_| hit)
     }
 
     /// The interiors a camera ray starting at `p` is inside.
@@ -226,6 +246,20 @@ impl<'a> Tracer<'a> {
     /// `TraceRay`: `st.level` is the parent's level; `continued` rays (ior-matched transmission)
     /// keep it.
     fn trace(&self, ray: &Ray, tmin: f64, st: &RayState, continued: bool) -> Color {
+        self.trace_found(ray, st, continued, |kind| {
+            self.scene.geometry.closest(ray, tmin, BOUND_HUGE, kind)
+        })
+    }
+
+    /// [`Tracer::trace`] with the nearest hit from `closest` (given the ray's kind).
+    #[inline(always)]
+    fn trace_found(
+        &self,
+        ray: &Ray,
+        st: &RayState,
+        continued: bool,
+        closest: impl FnOnce(RayKind) -> Option<Hit>,
+    ) -> Color {
         let s = &self.scene.settings;
         // POV-Ray checks the level before counting this ray, so a continued ray at the last level is refused too.
         if st.level >= s.max_trace_level || st.weight < s.adc_bailout {
@@ -237,7 +271,7 @@ impl<'a> Tracer<'a> {
             level,
             ..st.clone()
         };
-        let hit = self.scene.geometry.closest(ray, tmin, BOUND_HUGE, st.kind);
+        let hit = closest(st.kind);
         let (col, dist) = match hit {
             Some(h) => (self.shade(ray, &h, &st), h.shape.t),
             None => (self.sky(ray.dir), BOUND_HUGE),

@@ -231,6 +231,33 @@ impl MeshAccel {
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<ShapeHit> {
         let pre = RayPre::new(&accel_ray(ray));
         let h = self.tris.closest(&pre, tmin.max(0.0), tmax)?;
+        Some(self.shape_hit(ray, &h, (tmin, tmax)))
+    }
+
+    /// [`MeshAccel::intersect`] for each ray of `rays`, ray `i` in `(tmin, tmax[i])`, traced in
+    /// packets (see [`TriMesh::closest_batch_within`]): `out[i]` is exactly
+    /// `self.intersect(&rays[i], tmin, tmax[i])`. Neighbouring rays should be neighbours in
+    /// `rays`; `tmax` and `out` must be as long as `rays`.
+    pub fn intersect_batch(
+        &self,
+        rays: &[Ray],
+        tmin: f64,
+        tmax: &[f64],
+        out: &mut [Option<ShapeHit>],
+    ) {
+        let pres: Vec<RayPre> = rays.iter().map(|r| RayPre::new(&accel_ray(r))).collect();
+        let mut hits = vec![None; rays.len()];
+        self.tris
+            .closest_batch_within(&pres, tmin.max(0.0), tmax, &mut hits);
+        for (((o, h), ray), &tmax) in out.iter_mut().zip(&hits).zip(rays).zip(tmax) {
+            *o = h.as_ref().map(|h| self.shape_hit(ray, h, (tmin, tmax)));
+        }
+    }
+
+    /// The shading hit of the triangle hit `h` of `ray` in `interval`: its `t` refined onto the
+    /// triangle's plane, its normals, uv and face texture.
+    #[inline(always)]
+    fn shape_hit(&self, ray: &Ray, h: &accel::MeshHit, (tmin, tmax): (f64, f64)) -> ShapeHit {
         let face = h.triangle as usize;
         let b = [1.0 - h.u - h.v, h.u, h.v];
         let p = h.corners;
@@ -264,7 +291,7 @@ impl MeshAccel {
             // POV-Ray gives mesh triangles without uv_vectors the uv <0, 0> at every corner.
             None => DVec2::ZERO,
         };
-        Some(ShapeHit {
+        ShapeHit {
             t,
             normal,
             shading,
@@ -276,7 +303,7 @@ impl MeshAccel {
                 .copied()
                 .filter(|&t| t != NONE),
             error,
-        })
+        }
     }
 
     /// Whether [`MeshAccel::intersect`] finds a hit in `(tmin, tmax)`: any-hit traversal, which
