@@ -53,6 +53,21 @@ impl Bvh {
         t_max: impl Fn(usize) -> f64,
         leaf: &mut F,
     ) {
+        self.closest_slots_batch_at(true, n, ray, t_min, t_max, leaf);
+    }
+
+    /// [`Bvh::closest_slots_batch`], with the AVX-512 build of the packet walk only where
+    /// `wide_ok` (the tests walk both on a CPU that has AVX-512).
+    #[inline(always)]
+    fn closest_slots_batch_at<F: BatchLeaf>(
+        &self,
+        wide_ok: bool,
+        n: usize,
+        ray: impl Fn(usize) -> BoxRay,
+        t_min: f64,
+        t_max: impl Fn(usize) -> f64,
+        leaf: &mut F,
+    ) {
         if self.nodes.is_empty() {
             return;
         }
@@ -61,7 +76,7 @@ impl Bvh {
             && let level = fused_level()
             && level != FUSED_NONE
         {
-            let wide = level == FUSED_AVX512;
+            let wide = wide_ok && level == FUSED_AVX512;
             let (nodes, root) = (&self.nodes[..], self.root);
             let blank = FusedFrame {
                 org: [0.0; 3],
@@ -382,5 +397,83 @@ fn packet_impl<const OCT: usize, F: BatchLeaf>(
                 break;
             }
         }
+    }
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::super::{FUSED_AVX512, fused_level};
+    use super::*;
+    use crate::accel::{Aabb, Ray};
+    use glam::DVec3;
+
+    /// A leaf visitor that records every call, and reports a hit a tenth below the bound at
+    /// every third leaf of a ray, so the rays' bounds shrink as the walk goes.
+    #[derive(Default)]
+    struct Log(Vec<(usize, u32, u32, u64)>);
+
+    impl BatchLeaf for Log {
+        fn visit(&mut self, ray: usize, start: u32, count: u32, t_max: f64) -> Option<f64> {
+            self.0.push((ray, start, count, t_max.to_bits()));
+            ((start as usize + ray) % 3 == 0).then_some(0.9 * t_max)
+        }
+
+        fn reset(&mut self, ray: usize) {
+            self.0.push((ray, u32::MAX, 0, 0));
+        }
+    }
+
+    /// Where the CPU has AVX-512, the packet walk built for it ([`packet_fused512`]) walks
+    /// exactly as the AVX2 build does: the same leaves, in the same order, with the same bounds,
+    /// for fans of camera-like rays of several octants over a cloud of small boxes.
+    #[test]
+    fn avx512_packets_walk_as_avx2_packets() {
+        if fused_level() != FUSED_AVX512 {
+            return;
+        }
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let boxes: Vec<Aabb> = (0..3000)
+            .map(|_| {
+                let c = DVec3::new(next(), next(), next()) * 4.0 - 2.0;
+                let h = DVec3::new(next(), next(), next()) * 0.08 + 0.01;
+                Aabb::new(c - h, c + h)
+            })
+            .collect();
+        let mut bvh = Bvh::build(&boxes);
+        bvh.allow_fused();
+        let mut rays = Vec::new();
+        for eye in [
+            DVec3::new(0.3, 0.5, -6.0),
+            DVec3::new(-5.0, -4.0, 3.0),
+            DVec3::new(4.0, 6.0, 5.0),
+        ] {
+            for i in 0..24 {
+                for j in 0..24 {
+                    let target = DVec3::new(i as f64 / 6.0 - 2.0, j as f64 / 6.0 - 2.0, 0.0);
+                    rays.push(BoxRay::new(&Ray::new(eye, target - eye)));
+                }
+            }
+        }
+        let walk = |wide_ok: bool| {
+            let mut log = Log::default();
+            bvh.closest_slots_batch_at(
+                wide_ok,
+                rays.len(),
+                |i| rays[i],
+                0.0,
+                |i| 20.0 + (i % 7) as f64,
+                &mut log,
+            );
+            log.0
+        };
+        let (wide, narrow) = (walk(true), walk(false));
+        assert!(narrow.len() > rays.len(), "{} leaf visits", narrow.len());
+        assert!(wide == narrow, "the AVX-512 walk differs from the AVX2 one");
     }
 }

@@ -235,7 +235,7 @@ impl<'a> Tracer<'a> {
         hit: Option<Hit>,
     ) -> Color {
         let st = RayState::primary(interiors, light_points);
-        self.trace_found(ray, &st, false, |_| hit)
+        self.trace_nearest(ray, primary_tmin(ray.origin), &st, false, Some(&hit))
     }
 
     /// The interiors a camera ray starting at `p` is inside.
@@ -245,20 +245,21 @@ impl<'a> Tracer<'a> {
 
     /// `TraceRay`: `st.level` is the parent's level; `continued` rays (ior-matched transmission)
     /// keep it.
+    #[inline(always)]
     fn trace(&self, ray: &Ray, tmin: f64, st: &RayState, continued: bool) -> Color {
-        self.trace_found(ray, st, continued, |kind| {
-            self.scene.geometry.closest(ray, tmin, BOUND_HUGE, kind)
-        })
+        self.trace_nearest(ray, tmin, st, continued, None)
     }
 
-    /// [`Tracer::trace`] with the nearest hit from `closest` (given the ray's kind).
-    #[inline(always)]
-    fn trace_found(
+    /// [`Tracer::trace`], with the ray's nearest hit in `(tmin, BOUND_HUGE)` given as `known`
+    /// where it was found already (one body for both: two copies made the compiler stop
+    /// inlining `shade`, +0.35 M instructions on the Whitted scene at 240x180, callgrind).
+    fn trace_nearest(
         &self,
         ray: &Ray,
+        tmin: f64,
         st: &RayState,
         continued: bool,
-        closest: impl FnOnce(RayKind) -> Option<Hit>,
+        known: Option<&Option<Hit>>,
     ) -> Color {
         let s = &self.scene.settings;
         // POV-Ray checks the level before counting this ray, so a continued ray at the last level is refused too.
@@ -271,7 +272,10 @@ impl<'a> Tracer<'a> {
             level,
             ..st.clone()
         };
-        let hit = closest(st.kind);
+        let hit = match known {
+            Some(hit) => *hit,
+            None => self.scene.geometry.closest(ray, tmin, BOUND_HUGE, st.kind),
+        };
         let (col, dist) = match hit {
             Some(h) => (self.shade(ray, &h, &st), h.shape.t),
             None => (self.sky(ray.dir), BOUND_HUGE),
