@@ -415,7 +415,9 @@ mod tests {
     impl BatchLeaf for Log {
         fn visit(&mut self, ray: usize, start: u32, count: u32, t_max: f64) -> Option<f64> {
             self.0.push((ray, start, count, t_max.to_bits()));
-            ((start as usize + ray) % 3 == 0).then_some(0.9 * t_max)
+            (start as usize + ray)
+                .is_multiple_of(3)
+                .then_some(0.9 * t_max)
         }
 
         fn reset(&mut self, ray: usize) {
