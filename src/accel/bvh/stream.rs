@@ -41,7 +41,7 @@ const LANES: usize = 4;
 
 impl Bvh {
     /// The closest-hit traversal of [`Bvh::closest_slots`] for each of `n` rays, `ray(i)`
-    /// being the `i`-th, all in `(t_min, t_max)`; `leaf.visit(i, ..)` is ray `i`'s leaf test.
+    /// being the `i`-th, in `(t_min, t_max(i))`; `leaf.visit(i, ..)` is ray `i`'s leaf test.
     /// Rays the fused test takes are traversed in packets of up to four (consecutive rays of
     /// the same octant, in batch order: neighbouring camera rays should be neighbours in the
     /// batch); the others one at a time.
@@ -50,7 +50,22 @@ impl Bvh {
         n: usize,
         ray: impl Fn(usize) -> BoxRay,
         t_min: f64,
-        t_max: f64,
+        t_max: impl Fn(usize) -> f64,
+        leaf: &mut F,
+    ) {
+        self.closest_slots_batch_at(true, n, ray, t_min, t_max, leaf);
+    }
+
+    /// [`Bvh::closest_slots_batch`], with the AVX-512 build of the packet walk only where
+    /// `wide_ok` (the tests walk both on a CPU that has AVX-512).
+    #[inline(always)]
+    fn closest_slots_batch_at<F: BatchLeaf>(
+        &self,
+        wide_ok: bool,
+        n: usize,
+        ray: impl Fn(usize) -> BoxRay,
+        t_min: f64,
+        t_max: impl Fn(usize) -> f64,
         leaf: &mut F,
     ) {
         if self.nodes.is_empty() {
@@ -61,7 +76,7 @@ impl Bvh {
             && let level = fused_level()
             && level != FUSED_NONE
         {
-            let wide = level == FUSED_AVX512;
+            let wide = wide_ok && level == FUSED_AVX512;
             let (nodes, root) = (&self.nodes[..], self.root);
             let blank = FusedFrame {
                 org: [0.0; 3],
@@ -81,22 +96,27 @@ impl Bvh {
                             ids[f.octant][count[f.octant]] = i as u8;
                             count[f.octant] += 1;
                         }
-                        None => self.closest_slots(&r, t_min, t_max, Nth(&mut *leaf, base + i)),
+                        None => {
+                            let who = base + i;
+                            self.closest_slots(&r, t_min, t_max(who), Nth(&mut *leaf, who));
+                        }
                     }
                 }
                 for (oct, (ids, &k)) in ids.iter().zip(&count).enumerate() {
                     for group in ids[..k].chunks(LANES) {
+                        let last = group.len() - 1;
                         let packet = Packet {
                             frames: &frames[..len],
                             ids: group,
                             base,
+                            t_max: [0, 1, 2, 3].map(|j| t_max(base + group[j.min(last)] as usize)),
                         };
                         // SAFETY: the CPU has AVX2 and FMA, and AVX-512F and VL where `wide`.
                         let tied = unsafe {
                             by_octant!(
                                 oct,
                                 if wide { packet_fused512 } else { packet_fused },
-                                (nodes, root, &packet, t_min, t_max, &mut *leaf)
+                                (nodes, root, &packet, t_min, &mut *leaf)
                             )
                         };
                         // Rays whose closest distance two triangles share: the single-ray
@@ -105,6 +125,7 @@ impl Bvh {
                             if tied & (1 << j) != 0 {
                                 let who = base + i as usize;
                                 leaf.reset(who);
+                                let t_max = t_max(who);
                                 self.closest_slots(&ray(who), t_min, t_max, Nth(&mut *leaf, who));
                             }
                         }
@@ -114,17 +135,19 @@ impl Bvh {
             return;
         }
         for i in 0..n {
-            self.closest_slots(&ray(i), t_min, t_max, Nth(&mut *leaf, i));
+            self.closest_slots(&ray(i), t_min, t_max(i), Nth(&mut *leaf, i));
         }
     }
 }
 
-/// Up to [`LANES`] rays of one octant: `frames[ids[j]]` is ray `base + ids[j]` of the batch.
+/// Up to [`LANES`] rays of one octant: `frames[ids[j]]` is ray `base + ids[j]` of the batch,
+/// searched below `t_max[j]` (missing rays repeat the last one's).
 #[cfg(target_arch = "x86_64")]
 struct Packet<'a> {
     frames: &'a [FusedFrame],
     ids: &'a [u8],
     base: usize,
+    t_max: [f64; LANES],
 }
 
 /// A child a packet has still to visit: which rays hit its box and where each entered it
@@ -144,10 +167,9 @@ unsafe fn packet_fused<const OCT: usize, F: BatchLeaf>(
     root: u32,
     packet: &Packet,
     t_min: f64,
-    t_max: f64,
     leaf: &mut F,
 ) -> u32 {
-    packet_impl::<OCT, F>(nodes, root, packet, t_min, t_max, leaf)
+    packet_impl::<OCT, F>(nodes, root, packet, t_min, leaf)
 }
 
 /// [`packet_fused`] with AVX-512F and VL: 32 vector registers for the same 256-bit code.
@@ -158,10 +180,9 @@ unsafe fn packet_fused512<const OCT: usize, F: BatchLeaf>(
     root: u32,
     packet: &Packet,
     t_min: f64,
-    t_max: f64,
     leaf: &mut F,
 ) -> u32 {
-    packet_impl::<OCT, F>(nodes, root, packet, t_min, t_max, leaf)
+    packet_impl::<OCT, F>(nodes, root, packet, t_min, leaf)
 }
 
 /// The fused slab test ([`Fused`]) of every ray of a packet against one node, the planes
@@ -257,7 +278,6 @@ fn packet_impl<const OCT: usize, F: BatchLeaf>(
     root: u32,
     packet: &Packet,
     t_min: f64,
-    t_max: f64,
     leaf: &mut F,
 ) -> u32 {
     use std::arch::x86_64::*;
@@ -274,8 +294,8 @@ fn packet_impl<const OCT: usize, F: BatchLeaf>(
     ];
     let who = [0, 1, 2, 3].map(|j| packet.base + ray(j));
     let mut live = (1u32 << n) - 1;
-    let mut closest = [t_max; LANES];
-    let mut bound32 = [box_t_max(t_max); LANES];
+    let mut closest = packet.t_max;
+    let mut bound32 = packet.t_max.map(box_t_max);
     let mut found = 0u32;
     let mut tied = 0u32;
     let mut near = [[0.0f32; WIDTH]; LANES];
@@ -377,5 +397,85 @@ fn packet_impl<const OCT: usize, F: BatchLeaf>(
                 break;
             }
         }
+    }
+}
+
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests {
+    use super::super::{FUSED_AVX512, fused_level};
+    use super::*;
+    use crate::accel::{Aabb, Ray};
+    use glam::DVec3;
+
+    /// A leaf visitor that records every call, and reports a hit a tenth below the bound at
+    /// every third leaf of a ray, so the rays' bounds shrink as the walk goes.
+    #[derive(Default)]
+    struct Log(Vec<(usize, u32, u32, u64)>);
+
+    impl BatchLeaf for Log {
+        fn visit(&mut self, ray: usize, start: u32, count: u32, t_max: f64) -> Option<f64> {
+            self.0.push((ray, start, count, t_max.to_bits()));
+            (start as usize + ray)
+                .is_multiple_of(3)
+                .then_some(0.9 * t_max)
+        }
+
+        fn reset(&mut self, ray: usize) {
+            self.0.push((ray, u32::MAX, 0, 0));
+        }
+    }
+
+    /// Where the CPU has AVX-512, the packet walk built for it ([`packet_fused512`]) walks
+    /// exactly as the AVX2 build does: the same leaves, in the same order, with the same bounds,
+    /// for fans of camera-like rays of several octants over a cloud of small boxes.
+    #[test]
+    fn avx512_packets_walk_as_avx2_packets() {
+        if fused_level() != FUSED_AVX512 {
+            return;
+        }
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let boxes: Vec<Aabb> = (0..3000)
+            .map(|_| {
+                let c = DVec3::new(next(), next(), next()) * 4.0 - 2.0;
+                let h = DVec3::new(next(), next(), next()) * 0.08 + 0.01;
+                Aabb::new(c - h, c + h)
+            })
+            .collect();
+        let mut bvh = Bvh::build(&boxes);
+        bvh.allow_fused();
+        let mut rays = Vec::new();
+        for eye in [
+            DVec3::new(0.3, 0.5, -6.0),
+            DVec3::new(-5.0, -4.0, 3.0),
+            DVec3::new(4.0, 6.0, 5.0),
+        ] {
+            for i in 0..24 {
+                for j in 0..24 {
+                    let target = DVec3::new(i as f64 / 6.0 - 2.0, j as f64 / 6.0 - 2.0, 0.0);
+                    rays.push(BoxRay::new(&Ray::new(eye, target - eye)));
+                }
+            }
+        }
+        let walk = |wide_ok: bool| {
+            let mut log = Log::default();
+            bvh.closest_slots_batch_at(
+                wide_ok,
+                rays.len(),
+                |i| rays[i],
+                0.0,
+                |i| 20.0 + (i % 7) as f64,
+                &mut log,
+            );
+            log.0
+        };
+        let (wide, narrow) = (walk(true), walk(false));
+        assert!(narrow.len() > rays.len(), "{} leaf visits", narrow.len());
+        assert!(wide == narrow, "the AVX-512 walk differs from the AVX2 one");
     }
 }

@@ -109,9 +109,24 @@ fn sample_color(s: &LightState) -> DVec3 {
     }
 }
 
-/// The rounding bound of a ray origin given as a point (camera rays).
-fn shade_error_origin(o: DVec3) -> f64 {
-    crate::render::shapes::error::gamma(3) * o.abs().max_element()
+/// The `tmin` of a camera ray from `origin`, the rounding bound of the origin given as a point:
+/// only the rounding of the camera position limits how close a visible surface may be.
+pub(crate) fn primary_tmin(origin: DVec3) -> f64 {
+    crate::render::shapes::error::gamma(3) * origin.abs().max_element()
+}
+
+impl<'s> RayState<'s> {
+    /// The state of a camera ray (level 1: the caller sets a ray's own level).
+    fn primary(interiors: &'s [u32], light_points: LightPoints<'s>) -> RayState<'s> {
+        RayState {
+            level: 1,
+            weight: 1.0,
+            kind: RayKind::Primary,
+            interiors,
+            light_points,
+            band: None,
+        }
+    }
 }
 
 impl Surface<'_> {
@@ -208,17 +223,22 @@ impl<'a> Tracer<'a> {
         interiors: &[u32],
         light_points: LightPoints,
     ) -> Color {
-        let st = RayState {
-            level: 1,
-            weight: 1.0,
-            kind: RayKind::Primary,
-            interiors,
-            light_points,
-            band: None,
-        };
-        // Only the rounding of the camera position limits how close a visible surface may be.
-        let tmin = shade_error_origin(ray.origin);
-        self.trace(ray, tmin, &st, false)
+        let st = RayState::primary(interiors, light_points);
+        self.trace(ray, primary_tmin(ray.origin), &st, false)
+    }
+
+    /// [`Tracer::trace_primary_with`] for a ray whose nearest hit `hit` has been found already:
+    /// what `Geometry::closest` returns for the ray in `(primary_tmin(origin), BOUND_HUGE)`
+    /// (camera rays traced in packets, see `render::primary_batch`).
+    pub(crate) fn trace_primary_hit(
+        &self,
+        ray: &Ray,
+        interiors: &[u32],
+        light_points: LightPoints,
+        hit: Option<Hit>,
+    ) -> Color {
+        let st = RayState::primary(interiors, light_points);
+        self.trace_nearest(ray, primary_tmin(ray.origin), &st, false, Some(&hit))
     }
 
     /// The interiors a camera ray starting at `p` is inside.
@@ -238,7 +258,22 @@ impl<'a> Tracer<'a> {
     /// `TraceRay`: `st` is the state of the ray, `st.level` its own level: one more than its
     /// parent's, or the parent's for a `continued` ray (ior-matched transmission). Taking the
     /// level from the caller saves a copy of the state per ray.
+    #[inline(always)]
     fn trace(&self, ray: &Ray, tmin: f64, st: &RayState, continued: bool) -> Color {
+        self.trace_nearest(ray, tmin, st, continued, None)
+    }
+
+    /// [`Tracer::trace`], with the ray's nearest hit in `(tmin, BOUND_HUGE)` given as `known`
+    /// where it was found already (one body for both: two copies made the compiler stop
+    /// inlining `shade`, +0.35 M instructions on the Whitted scene at 240x180, callgrind).
+    fn trace_nearest(
+        &self,
+        ray: &Ray,
+        tmin: f64,
+        st: &RayState,
+        continued: bool,
+        known: Option<&Option<Hit>>,
+    ) -> Color {
         // POV-Ray checks the level before counting this ray, so a continued ray at the last level is refused too.
         let parent_level = if continued {
             st.level
@@ -249,9 +284,16 @@ impl<'a> Tracer<'a> {
             return Color::BLACK;
         }
         stats::level(st.level);
-        let hit = self.scene.geometry.closest(ray, tmin, BOUND_HUGE, st.kind);
+        let found;
+        let hit = match known {
+            Some(hit) => hit,
+            None => {
+                found = self.scene.geometry.closest(ray, tmin, BOUND_HUGE, st.kind);
+                &found
+            }
+        };
         // By reference: moving the hit out of the option copied its 104 bytes (callgrind).
-        let (col, dist) = match &hit {
+        let (col, dist) = match hit {
             Some(h) => (self.shade(ray, h, st), h.shape.t),
             None => (self.sky(ray.dir), BOUND_HUGE),
         };
