@@ -19,7 +19,7 @@ use glam::{DVec2, DVec3};
 pub use self::image::*;
 pub use self::pattern::*;
 pub use self::text::{GlyphOutline, GlyphSegment};
-pub use self::transform::Transform;
+pub use self::transform::{Placement, Transform};
 pub use crate::color::Color;
 use crate::diagnostics::Span;
 
@@ -409,7 +409,8 @@ pub enum TextureLayer {
     Mapped {
         pattern: Pattern,
         map: Vec<(f64, Texture)>,
-        transform: Transform,
+        /// Out of line like a pigment's: inline it was the largest part of every layer.
+        transform: Placement,
     },
     Unsupported(Unsupported),
 }
@@ -418,7 +419,9 @@ pub enum TextureLayer {
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlainTexture {
     pub pigment: Pigment,
-    pub normal: Option<Normal>,
+    /// Boxed: most layers have none, and an inline normal (416 bytes) doubled the size of every
+    /// layer the interpreter moves and clones.
+    pub normal: Option<Box<Normal>>,
     pub finish: Arc<Finish>,
 }
 
@@ -427,7 +430,7 @@ pub struct PlainTexture {
 pub struct Pigment {
     pub kind: PigmentKind,
     /// Pattern space to world space (transforms inside the pigment and on the object after it).
-    pub transform: Transform,
+    pub transform: Placement,
     pub span: Span,
 }
 
@@ -436,7 +439,7 @@ impl Pigment {
     pub fn solid(color: Color) -> Pigment {
         Pigment {
             kind: PigmentKind::Solid(color),
-            transform: Transform::IDENTITY,
+            transform: Placement::IDENTITY,
             span: Span::detached(),
         }
     }

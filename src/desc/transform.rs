@@ -131,6 +131,65 @@ impl Transform {
     }
 }
 
+/// A transform that is most often the identity, kept out of line: pigments are moved and cloned
+/// several times while the interpreter builds each object, and an inline [`Transform`] was 192 of
+/// a pigment's 408 bytes (24 M instructions of `memcpy` on the 10,000-sphere scene).
+///
+/// The identity is stored without its matrices; any other transform is boxed. Only a transform whose
+/// bits are the identity's is stored as the identity, so reading one back gives exactly what was
+/// stored (a `-0.0` entry stays `-0.0`).
+#[derive(Debug, Clone, Default)]
+pub struct Placement(Option<Box<Transform>>);
+
+impl Placement {
+    /// The identity.
+    pub const IDENTITY: Placement = Placement(None);
+
+    /// Keeps `t` (without an allocation if it is bit for bit the identity).
+    pub fn new(t: Transform) -> Placement {
+        if t.is_bitwise_identity() {
+            Placement::IDENTITY
+        } else {
+            Placement(Some(Box::new(t)))
+        }
+    }
+
+    /// The transform.
+    pub fn get(&self) -> &Transform {
+        self.0.as_deref().unwrap_or(&Transform::IDENTITY)
+    }
+
+    /// First `self`, then `next` (computed as [`Transform::then`] computes it).
+    pub fn then(&self, next: &Transform) -> Placement {
+        Placement::new(self.get().then(next))
+    }
+}
+
+impl PartialEq for Placement {
+    fn eq(&self, other: &Placement) -> bool {
+        self.get() == other.get()
+    }
+}
+
+impl From<Transform> for Placement {
+    fn from(t: Transform) -> Placement {
+        Placement::new(t)
+    }
+}
+
+impl Transform {
+    /// Whether every number of both maps has the identity's bits (`is_identity` also takes `-0.0`).
+    fn is_bitwise_identity(&self) -> bool {
+        let same = |a: &DAffine3| {
+            a.to_cols_array()
+                .iter()
+                .zip(DAffine3::IDENTITY.to_cols_array())
+                .all(|(x, y)| x.to_bits() == y.to_bits())
+        };
+        same(&self.forward) && same(&self.inverse)
+    }
+}
+
 fn rotate_x(a: f64) -> DMat3 {
     let (s, c) = a.sin_cos();
     // y' = y c − z s, z' = y s + z c
@@ -201,6 +260,35 @@ mod tests {
             t.inverse.transform_point3(DVec3::new(2.0, 0.0, 0.0)),
             DVec3::ZERO
         ));
+    }
+
+    #[test]
+    fn placement_keeps_the_exact_transform() {
+        assert_eq!(Placement::new(Transform::IDENTITY).0, None);
+        assert_eq!(Placement::IDENTITY.get(), &Transform::IDENTITY);
+        let t = Transform::translate(DVec3::new(1.0, 2.0, 3.0));
+        let p = Placement::new(t);
+        assert!(p.0.is_some());
+        assert_eq!(p.get(), &t);
+        // A negative zero is not the identity's bits: it is kept, not replaced by +0.
+        let z = Transform::translate(DVec3::new(0.0, -0.0, 0.0));
+        let pz = Placement::new(z);
+        assert_eq!(
+            pz.get().forward.translation.y.to_bits(),
+            (-0.0f64).to_bits()
+        );
+        // `then` gives the bits `Transform::then` gives.
+        let r = Transform::rotate(DVec3::new(10.0, 20.0, 30.0));
+        let a = Placement::IDENTITY.then(&r).then(&t);
+        let b = Transform::IDENTITY.then(&r).then(&t);
+        assert_eq!(
+            a.get().forward.to_cols_array().map(f64::to_bits),
+            b.forward.to_cols_array().map(f64::to_bits)
+        );
+        assert_eq!(
+            a.get().inverse.to_cols_array().map(f64::to_bits),
+            b.inverse.to_cols_array().map(f64::to_bits)
+        );
     }
 
     #[test]

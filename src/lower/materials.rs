@@ -155,7 +155,7 @@ impl Materials {
                     map,
                     transform,
                 } => {
-                    let tr = placed(transform, post);
+                    let tr = placed(transform.get(), post);
                     let Some(pattern) = self.pattern(pattern, &tr, t.span, r) else {
                         continue;
                     };
@@ -210,7 +210,7 @@ impl Materials {
         post: Option<&Transform>,
         r: &mut Report,
     ) -> Pigment {
-        let tr = placed(&p.transform, post);
+        let tr = || placed(p.transform.get(), post);
         match &p.kind {
             desc::PigmentKind::Solid(c) => Pigment::Solid(*c),
             desc::PigmentKind::ColorMapped { pattern, map } => {
@@ -219,7 +219,7 @@ impl Materials {
                 } else {
                     map.clone()
                 };
-                match self.pattern(pattern, &tr, p.span, r) {
+                match self.pattern(pattern, &tr(), p.span, r) {
                     Some(pattern) => Pigment::ColorMapped { pattern, map },
                     None => Pigment::Solid(Color::BLACK),
                 }
@@ -228,7 +228,7 @@ impl Materials {
                 if map.is_empty() {
                     return Pigment::Solid(Color::BLACK);
                 }
-                let Some(pattern) = self.pattern(pattern, &tr, p.span, r) else {
+                let Some(pattern) = self.pattern(pattern, &tr(), p.span, r) else {
                     return Pigment::Solid(Color::BLACK);
                 };
                 let map = map
@@ -241,7 +241,7 @@ impl Materials {
                 let desc::PatternKind::Image(image) = &pattern.kind else {
                     return Pigment::Solid(Color::BLACK);
                 };
-                match self.pattern(pattern, &tr, p.span, r) {
+                match self.pattern(pattern, &tr(), p.span, r) {
                     Some(pat) => Pigment::Image {
                         pattern: pat,
                         image: image.clone(),
@@ -255,7 +255,7 @@ impl Materials {
                     Pigment::Solid(*color)
                 } else {
                     let mut full = (**full).clone();
-                    full.transform = full.transform.then(&p.transform);
+                    full.transform = full.transform.then(p.transform.get());
                     self.pigment(&full, post, r)
                 }
             }

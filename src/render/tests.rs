@@ -454,7 +454,7 @@ pub(crate) fn demo_scene() -> SceneDesc {
                 ],
             },
         },
-        transform: Transform::IDENTITY,
+        transform: desc::Placement::IDENTITY,
         span: Span::detached(),
     };
     let plane_tex = desc::Texture {
@@ -699,7 +699,7 @@ fn shapes_scene() -> SceneDesc {
                 ],
             },
         },
-        transform: Transform::IDENTITY,
+        transform: desc::Placement::IDENTITY,
         span: Span::detached(),
     };
     let plane_tex = desc::Texture {
@@ -852,7 +852,7 @@ fn glass_scene() -> SceneDesc {
                 ],
             },
         },
-        transform: Transform::IDENTITY,
+        transform: desc::Placement::IDENTITY,
         span: Span::detached(),
     };
     let plane_tex = desc::Texture {
@@ -1102,7 +1102,7 @@ fn legacy_fog_scene() -> SceneDesc {
                 entries: vec![(0.0, Color::WHITE), (1.0, Color::rgb(0.3, 0.1, 0.1))],
             },
         },
-        transform: Transform::IDENTITY,
+        transform: desc::Placement::IDENTITY,
         span: Span::detached(),
     };
     let plane_fin = finish(|f| {
@@ -1204,7 +1204,7 @@ fn mesh_sky_scene() -> SceneDesc {
                 ],
             },
         },
-        transform: Transform::IDENTITY,
+        transform: desc::Placement::IDENTITY,
         span: Span::detached(),
     };
     d.sky_spheres.push(desc::SkySphere {
@@ -1648,7 +1648,7 @@ fn misc_scene() -> SceneDesc {
                 ],
             },
         },
-        transform: Transform::scale(DVec3::splat(0.7)),
+        transform: Transform::scale(DVec3::splat(0.7)).into(),
         span: Span::detached(),
     };
     let plane_tex = desc::Texture {

@@ -279,7 +279,7 @@ pub fn block_value<'a>(
         "texture" => Value::Texture(texture::texture_block(interp, block, span)?.0),
         "pigment" => Value::Pigment(Box::new(texture::declared_pigment(interp, block, span)?)),
         "normal" => {
-            let start = interp.scene.default_texture.normal.clone();
+            let start = interp.scene.default_texture.normal.as_deref().cloned();
             let n = texture::normal_block(interp, block, span, start)?;
             Value::Normal(Box::new(n.unwrap_or_else(|| texture::flat_normal(span))))
         }
@@ -322,7 +322,7 @@ pub fn block_value<'a>(
                     what: "density".into(),
                     span,
                 }),
-                transform: desc::Transform::IDENTITY,
+                transform: desc::Placement::IDENTITY,
                 span,
             }))
         }

@@ -396,7 +396,7 @@ pub fn object_pattern<'a>(
             while let Some(item) = b.next(ip)? {
                 match &item.kind {
                     ItemKind::Block(inner) if inner.keyword == "normal" && v.len() < 2 => {
-                        let start = ip.scene.default_texture.normal.clone();
+                        let start = ip.scene.default_texture.normal.as_deref().cloned();
                         let n = super::texture::normal_block(ip, inner, item.span, start)?;
                         v.push(n.unwrap_or_else(|| super::texture::flat_normal(item.span)));
                     }

@@ -91,7 +91,7 @@ pub fn pigment_body<'a>(
                 let inner = pigment_body(ip, b, span, default_pigment(ip))?;
                 return Ok(Pigment {
                     kind: PigmentKind::UvMapped(Box::new(inner)),
-                    transform: crate::desc::Transform::IDENTITY,
+                    transform: crate::desc::Placement::IDENTITY,
                     span,
                 });
             }
@@ -158,7 +158,7 @@ pub fn pigment_body<'a>(
                 color,
                 full: Box::new(full),
             },
-            transform: crate::desc::Transform::IDENTITY,
+            transform: crate::desc::Placement::IDENTITY,
             span,
         },
         None => full,
@@ -233,7 +233,7 @@ impl PigmentState {
     fn from(p: Pigment, span: Span) -> PigmentState {
         let mut st = PigmentState {
             solid: Color::BLACK,
-            pattern: PatternBuild::from_pattern(None, p.transform, span),
+            pattern: PatternBuild::from_pattern(None, *p.transform.get(), span),
             color_map: None,
             pigment_map: None,
             list: Vec::new(),
@@ -244,7 +244,7 @@ impl PigmentState {
         };
         if let PigmentKind::Quick { color, full } = p.kind {
             let mut full = *full;
-            full.transform = full.transform.then(&p.transform);
+            full.transform = full.transform.then(p.transform.get());
             let mut st = PigmentState::from(full, span);
             st.quick = Some(color);
             return st;
@@ -258,15 +258,15 @@ impl PigmentState {
         match p.kind {
             PigmentKind::Solid(c) => st.solid = c,
             PigmentKind::ColorMapped { pattern, map } => {
-                st.pattern = PatternBuild::from_pattern(Some(&pattern), p.transform, span);
+                st.pattern = PatternBuild::from_pattern(Some(&pattern), *p.transform.get(), span);
                 st.color_map = Some(map);
             }
             PigmentKind::PigmentMapped { pattern, map } => {
-                st.pattern = PatternBuild::from_pattern(Some(&pattern), p.transform, span);
+                st.pattern = PatternBuild::from_pattern(Some(&pattern), *p.transform.get(), span);
                 st.pigment_map = Some(map);
             }
             PigmentKind::Image(pattern) => {
-                st.pattern = PatternBuild::from_pattern(Some(&pattern), p.transform, span);
+                st.pattern = PatternBuild::from_pattern(Some(&pattern), *p.transform.get(), span);
                 st.image = true;
             }
             // Handled above.
@@ -321,7 +321,7 @@ impl PigmentState {
         if let Some(u) = self.unsupported {
             return Pigment {
                 kind: PigmentKind::Unsupported(u),
-                transform,
+                transform: transform.into(),
                 span,
             };
         }
@@ -374,7 +374,7 @@ impl PigmentState {
         };
         Pigment {
             kind,
-            transform,
+            transform: transform.into(),
             span,
         }
     }

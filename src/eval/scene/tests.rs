@@ -288,8 +288,8 @@ fn texture_layers_are_bottom_first_and_transforms_move_earlier_textures() {
         PigmentKind::Solid(Color::rgbft(0.0, 0.0, 1.0, 0.0, 0.5))
     );
     // The translate moved the first texture, not the second.
-    assert_eq!(bottom.pigment.transform.point(DVec3::ZERO), DVec3::X);
-    assert_eq!(top.pigment.transform.point(DVec3::ZERO), DVec3::ZERO);
+    assert_eq!(bottom.pigment.transform.get().point(DVec3::ZERO), DVec3::X);
+    assert_eq!(top.pigment.transform.get().point(DVec3::ZERO), DVec3::ZERO);
     assert_eq!(o.transform.point(DVec3::ZERO), DVec3::X);
 }
 
@@ -523,7 +523,10 @@ fn checker_blend_list_and_color_map_entries() {
     assert_eq!(pattern.kind, PatternKind::Gradient(DVec3::Y));
     assert_eq!(pattern.turbulence.unwrap().amount, DVec3::splat(0.5));
     assert_eq!(map.entries.len(), 2);
-    assert_eq!(p.pigment.transform.point(DVec3::ONE), DVec3::splat(2.0));
+    assert_eq!(
+        p.pigment.transform.get().point(DVec3::ONE),
+        DVec3::splat(2.0)
+    );
 }
 
 #[test]
@@ -799,7 +802,7 @@ fn patterned_texture_and_maps_from_text() {
     };
     assert_eq!(pattern.kind, PatternKind::Checker);
     assert_eq!(map.len(), 2);
-    assert_eq!(transform.point(DVec3::ONE), DVec3::splat(2.0));
+    assert_eq!(transform.get().point(DVec3::ONE), DVec3::splat(2.0));
     let t = scene.objects[1].texture.as_ref().unwrap();
     let TextureLayer::Mapped { map, .. } = &t.layers[0] else {
         panic!()

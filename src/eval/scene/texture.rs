@@ -30,14 +30,14 @@ fn uv_mapped(mut tex: Texture, span: Span) -> Texture {
                 p.pigment = Pigment {
                     span: inner.span,
                     kind: PigmentKind::UvMapped(Box::new(inner)),
-                    transform: Transform::IDENTITY,
+                    transform: crate::desc::Placement::IDENTITY,
                 };
                 if let Some(n) = p.normal.take() {
-                    p.normal = Some(Normal {
+                    p.normal = Some(Box::new(Normal {
                         span: n.span,
-                        kind: NormalKind::UvMapped(Box::new(n)),
+                        kind: NormalKind::UvMapped(n),
                         transform: Transform::IDENTITY,
-                    });
+                    }));
                 }
             }
             TextureLayer::Mapped { .. } => {
@@ -155,7 +155,7 @@ pub fn texture_body<'a>(
                 };
                 match part {
                     Value::Pigment(p) => plain.pigment = *p,
-                    Value::Normal(n) => plain.normal = Some(*n),
+                    Value::Normal(n) => plain.normal = Some(n),
                     Value::Finish(f) => plain.finish = f,
                     _ => {}
                 }
@@ -265,7 +265,7 @@ pub fn texture_body<'a>(
             layers: vec![TextureLayer::Mapped {
                 pattern,
                 map,
-                transform,
+                transform: transform.into(),
             }],
             span,
         };
@@ -312,7 +312,7 @@ fn material_map<'a>(
     Ok(Ok(TextureLayer::Mapped {
         pattern: crate::desc::Pattern::new(PatternKind::Image(Arc::new(im))),
         map,
-        transform: Transform::IDENTITY,
+        transform: crate::desc::Placement::IDENTITY,
     }))
 }
 
@@ -332,7 +332,10 @@ pub fn edit_plain<'a>(
             let start = std::mem::replace(&mut plain.pigment, Pigment::solid(Default::default()));
             plain.pigment = pigment_block(ip, blk, span, start)?
         }
-        "normal" => plain.normal = normal_block(ip, blk, span, plain.normal.take())?,
+        "normal" => {
+            let start = plain.normal.take().map(|n| *n);
+            plain.normal = normal_block(ip, blk, span, start)?.map(Box::new)
+        }
         _ => {
             let (f, e) = finish_block(ip, blk, span, (*plain.finish).clone())?;
             if !e.is_empty() {
@@ -521,7 +524,7 @@ pub fn normal_body<'a>(
                     {
                         list = n;
                         while list.len() < 2 {
-                            let d = ip.scene.default_texture.normal.clone();
+                            let d = ip.scene.default_texture.normal.as_deref().cloned();
                             list.push(d.unwrap_or_else(|| flat_normal(item.span)));
                         }
                     }
@@ -603,7 +606,7 @@ pub fn normal_body<'a>(
 
 /// One entry of a normal_map after its value: `normal {...}`, an identifier or a bare normal body.
 pub fn normal_entry<'a>(ip: &mut Interp<'a>, mut eb: Body<'a>, span: Span) -> Result<Normal, Diag> {
-    let start = ip.scene.default_texture.normal.clone();
+    let start = ip.scene.default_texture.normal.as_deref().cloned();
     let n = match eb.peek(ip)? {
         Some(Item {
             kind: ItemKind::Block(blk),

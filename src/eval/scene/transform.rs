@@ -171,7 +171,7 @@ mod tests {
         let TextureLayer::Plain(p) = &layers[0] else {
             panic!()
         };
-        assert_eq!(p.pigment.transform.point(DVec3::ZERO), DVec3::X);
+        assert_eq!(p.pigment.transform.get().point(DVec3::ZERO), DVec3::X);
         assert_eq!(o.transform.point(DVec3::ZERO), DVec3::X);
     }
 
