@@ -237,6 +237,12 @@ impl<'a> Interp<'a> {
         args: &'a [Arg],
         span: Span,
     ) -> Result<Value<'a>, Diag> {
+        // `rand` by its interned number, before the general built-in dispatch: scenes call it in
+        // loops (40,000 times for spheres_10k), and entering `builtin_call` cost more than the
+        // generator.
+        if name.id() == crate::syntax::ast::Name::RAND {
+            return Ok(Value::Float(self.rand_call(args, span)?));
+        }
         // Built-in function names are reserved words in POV-Ray, so they win over user symbols.
         if let Some(v) = self.builtin_call(name, args, span)? {
             return Ok(v);
@@ -373,7 +379,7 @@ impl<'a> Interp<'a> {
 
     /// A built-in function call, or `None` if `name` is not a built-in function.
     /// `rand(R)`: the next number of stream `R` (POV-Ray's generator).
-    fn rand_call(&mut self, args: &'a [Arg], span: Span) -> Result<Option<Value<'a>>, Diag> {
+    pub(super) fn rand_call(&mut self, args: &'a [Arg], span: Span) -> Result<f64, Diag> {
         let args = self.args_nonempty(args);
         if args.len() != 1 {
             return Err(Diag::error(
@@ -393,7 +399,7 @@ impl<'a> Interp<'a> {
         }
         let s = &mut self.rand_streams[i as usize];
         *s = s.wrapping_mul(1_812_433_253).wrapping_add(12_345);
-        Ok(Some(Value::Float(*s as f64 / 4_294_967_295.0)))
+        Ok(*s as f64 / 4_294_967_295.0)
     }
 
     fn builtin_call(
@@ -420,10 +426,9 @@ impl<'a> Interp<'a> {
         };
         let fl = |v: f64| Ok(Some(Value::Float(v)));
         let vec3 = |v: DVec3| Ok(Some(Value::Vector(Vector::v3(v))));
-        // `rand` first: scenes call it in loops (40,000 times for spheres_10k's 10,000 spheres),
-        // and the table lookup and the string match below cost more than the generator.
+        // `call` takes `rand` before this; kept for callers that name a built-in by its text.
         if name == "rand" {
-            return self.rand_call(args, span);
+            return Ok(Some(Value::Float(self.rand_call(args, span)?)));
         }
         if let Some(arity) = float_function_arity(name) {
             match arity {

@@ -481,6 +481,12 @@ impl<'a> Interp<'a> {
         if let Some(f) = self.direct_float(e) {
             return Ok(f);
         }
+        // `rand(R)` without a value built and read back (the same call `call` makes).
+        if let ExprKind::Call { callee, args, .. } = &e.kind
+            && callee.id() == Name::RAND
+        {
+            return self.rand_call(args, e.span);
+        }
         let v = self.eval_expr(e)?;
         let f = Self::to_float(&v, e.span);
         v.discard();

@@ -23,13 +23,26 @@ pub struct Name {
     text: Arc<str>,
 }
 
+/// Spellings numbered when the table is made, so that the interpreter can recognise them by number;
+/// the constants on [`Name`] are their positions here.
+const PRESET: &[&str] = &["rand"];
+
 /// The interner: every spelling seen so far, with its number.
 fn table() -> &'static Mutex<FxHashMap<Arc<str>, u32>> {
     static TABLE: OnceLock<Mutex<FxHashMap<Arc<str>, u32>>> = OnceLock::new();
-    TABLE.get_or_init(Default::default)
+    TABLE.get_or_init(|| {
+        let mut t = FxHashMap::default();
+        for (id, text) in (0u32..).zip(PRESET) {
+            t.insert(Arc::from(*text), id);
+        }
+        Mutex::new(t)
+    })
 }
 
 impl Name {
+    /// The number of `rand` (the built-in function, called in scene loops).
+    pub const RAND: u32 = 0;
+
     /// The name spelled `text` (the same number for the same spelling, process-wide).
     pub fn new(text: &str) -> Name {
         // A poisoned lock only means another thread panicked while inserting; the table is still a
@@ -132,6 +145,13 @@ mod tests {
         assert_eq!(&*a, "Alpha_name_test");
         assert_eq!(format!("{a}"), "Alpha_name_test");
         assert_eq!(format!("{a:?}"), "\"Alpha_name_test\"");
+    }
+
+    #[test]
+    fn preset_names_have_their_numbers() {
+        assert_eq!(PRESET[Name::RAND as usize], "rand");
+        assert_eq!(Name::new("rand").id(), Name::RAND);
+        assert_ne!(Name::new("Rand").id(), Name::RAND);
     }
 
     #[test]
