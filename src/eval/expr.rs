@@ -476,16 +476,47 @@ impl<'a> Interp<'a> {
         }
     }
 
+    /// A float operand read without building a value: a number, a float variable, or `rand(R)`
+    /// (which `call` would take the same way). `None`, with nothing evaluated, for anything else.
+    fn float_operand(&mut self, e: &'a Expr) -> Option<Result<f64, Diag>> {
+        if let Some(f) = self.direct_float(e) {
+            return Some(Ok(f));
+        }
+        match &e.kind {
+            ExprKind::Call { callee, args, .. } if callee.id() == Name::RAND => {
+                Some(self.rand_call(args, e.span))
+            }
+            _ => None,
+        }
+    }
+
     /// Evaluates a float expression.
     pub fn expect_float(&mut self, e: &'a Expr) -> Result<f64, Diag> {
-        if let Some(f) = self.direct_float(e) {
-            return Ok(f);
+        if let Some(f) = self.float_operand(e) {
+            return f;
         }
-        // `rand(R)` without a value built and read back (the same call `call` makes).
-        if let ExprKind::Call { callee, args, .. } = &e.kind
-            && callee.id() == Name::RAND
+        // `I - 49.5`, `rand(R) * 2`: operands read as `binary` reads them (left first, then right),
+        // without the values in between. The left operand is never a colour, so `rgb`'s whole-
+        // expression rule (see `eval_expr`) cannot apply.
+        if let ExprKind::Binary(op, l, r) = &e.kind
+            && let Some(x) = self.float_operand(l)
         {
-            return self.rand_call(args, e.span);
+            let x = x?;
+            let y = match self.float_operand(r) {
+                Some(y) => y?,
+                None => {
+                    let rv = self.eval_expr(r)?;
+                    let v = self.binary_values(*op, Value::Float(x), l.span, rv, r.span, e.span)?;
+                    let f = Self::to_float(&v, e.span);
+                    v.discard();
+                    return f;
+                }
+            };
+            let (v, div_zero) = float_op(*op, x, y);
+            if div_zero {
+                self.warn(r.span, "divide by zero");
+            }
+            return Ok(v);
         }
         let v = self.eval_expr(e)?;
         let f = Self::to_float(&v, e.span);

@@ -314,3 +314,92 @@ fn discard_still_drops_values_that_own_memory() {
     assert_eq!(std::sync::Arc::strong_count(&s), 1);
     Value::Float(2.0).discard();
 }
+
+#[test]
+fn float_fast_paths_agree_with_the_general_evaluation() {
+    // `expect_float` reads numbers, float variables, `rand(R)` and binary operations on them without
+    // building values; it must give what `eval_expr` + `to_float` give: the same bits, the same
+    // errors at the same spans, the same warnings and the same random stream afterwards.
+    let exprs = [
+        "-0.0 * A",
+        "A - 49.5",
+        "rand(R) * 2",
+        "2 * rand(R)",
+        "rand(R) - rand(R)",
+        "A / Z",
+        "rand(R) / Z",
+        "A * V",
+        "rand(R) + V.x",
+        "V.y - A",
+        "(A < 4)",
+        "(rand(R) >= 0.5)",
+        "(A & Z)",
+        "A - <1, 1, 1>",
+        "rand(R) * <1, 2>",
+        "rand(Q)",
+        "rand(R, 2)",
+        "rand(R) * rand(Q)",
+        "S - 1",
+        "Z * -1",
+        "(A - 1) * rand(R)",
+        "rand(R) + rand(R) * 3",
+    ];
+    let decls = "#declare R = seed(7); #declare A = 3; #declare Z = 0; #declare V = <1, 2, 3>; \
+                 #declare Q = 5; #declare S = \"s\";\n";
+    let mut src = String::from(decls);
+    for e in &exprs {
+        src.push_str(e);
+        src.push('\n');
+    }
+    src.push_str("rand(R)\n");
+    let outcome = |fast: bool| {
+        let mut sources = SourceMap::new();
+        let id = sources.add("fast.pov", src.as_str());
+        let (file, diags) = crate::syntax::parse(&sources, id);
+        assert!(diags.is_empty(), "{diags:?}");
+        let arena = Arena::new();
+        let file = arena.alloc(file);
+        let options = EvalOptions {
+            debug_to_stderr: false,
+            ..EvalOptions::default()
+        };
+        let mut interp = Interp::new(&mut sources, &arena, &options, id);
+        let (decl_items, expr_items) = file.items.split_at(6);
+        interp.run_top_level(decl_items).expect("declarations");
+        let mut results = Vec::new();
+        for item in expr_items {
+            let crate::syntax::ast::ItemKind::Expr(e) = &item.kind else {
+                panic!("not an expression: {item:?}");
+            };
+            let r = if fast {
+                interp.expect_float(e)
+            } else {
+                interp
+                    .eval_expr(e)
+                    .and_then(|v| Interp::to_float(&v, e.span))
+            };
+            results.push(match r {
+                Ok(f) => format!("{:#x}", f.to_bits()),
+                Err(d) => format!("{:?}", d.diagnostic()),
+            });
+        }
+        (results, format!("{:?}", interp.diagnostics))
+    };
+    let (fast, fast_diags) = outcome(true);
+    let (general, general_diags) = outcome(false);
+    assert_eq!(fast.len(), exprs.len() + 1);
+    for ((e, a), b) in exprs
+        .iter()
+        .chain(["rand(R) after"].iter())
+        .zip(&fast)
+        .zip(&general)
+    {
+        assert_eq!(a, b, "{e}");
+    }
+    assert_eq!(fast_diags, general_diags);
+    assert!(fast_diags.contains("divide by zero"), "{fast_diags}");
+    assert!(
+        fast.iter().any(|r| r.contains("float expected")),
+        "{fast:?}"
+    );
+}
