@@ -26,6 +26,21 @@ impl Tracer<'_> {
         !(s.adc_bailout >= 1.0 || s.quality.ambient_only)
     }
 
+    /// The colour of the mirror ray at `sf` for incoming `i` and shading normal `n`, one level
+    /// below `st`, of weight `weight` (total internal and plain reflection spawn it alike).
+    #[inline(always)]
+    fn trace_mirror(&self, i: DVec3, n: DVec3, sf: &Surface, st: &RayState, weight: f64) -> Color {
+        let dir = mirror(i, n, sf.nraw);
+        let rst = RayState {
+            level: st.level + 1,
+            weight,
+            kind: RayKind::Reflection,
+            ..st.clone()
+        };
+        let (ray, tmin) = sf.spawn(dir);
+        self.trace(&ray, tmin, &rst, false)
+    }
+
     /// [`Tracer::shade_one_layer`] for a texture with the solid shade `plan`.
     #[inline(never)]
     pub(super) fn shade_solid(&self, plan: &SolidShade, sf: &Surface, st: &RayState) -> Color {
@@ -209,15 +224,7 @@ impl Tracer<'_> {
                     let tc = if refused {
                         Color::BLACK
                     } else {
-                        let dir = mirror(i, n, sf.nraw);
-                        let rst = RayState {
-                            level: st.level + 1,
-                            weight,
-                            kind: RayKind::Reflection,
-                            ..st.clone()
-                        };
-                        let (ray, tmin) = sf.spawn(dir);
-                        self.trace(&ray, tmin, &rst, false)
+                        self.trace_mirror(i, n, sf, st, weight)
                     };
                     result += tc.rgb_vec();
                 } else {
@@ -251,15 +258,7 @@ impl Tracer<'_> {
             let rc = if self.refuses(st.level, weight) {
                 Color::BLACK.rgb_vec()
             } else {
-                let dir = mirror(i, n, sf.nraw);
-                let rst = RayState {
-                    level: st.level + 1,
-                    weight,
-                    kind: RayKind::Reflection,
-                    ..st.clone()
-                };
-                let (ray, tmin) = sf.spawn(dir);
-                self.trace(&ray, tmin, &rst, false).rgb_vec()
+                self.trace_mirror(i, n, sf, st, weight).rgb_vec()
             };
             let rc = if inv_exp == 1.0 {
                 rc
