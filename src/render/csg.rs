@@ -72,8 +72,9 @@ pub(super) struct Nearest {
 }
 
 impl Nearest {
+    /// No probe yet, hits wanted below `limit`.
     #[inline(always)]
-    fn new(limit: f64) -> Nearest {
+    pub(super) fn new(limit: f64) -> Nearest {
         Nearest {
             limit,
             best: None,
@@ -83,9 +84,25 @@ impl Nearest {
         }
     }
 
+    /// Starts a new query below `limit`, keeping the hit records' memory (they are written
+    /// before they are read).
+    #[inline(always)]
+    pub(super) fn reset(&mut self, limit: f64) {
+        self.limit = limit;
+        self.best = None;
+        self.group_ray = None;
+    }
+
     /// Probes primitive `i` below the current limit; whether it is the new nearest.
     #[inline(always)]
-    fn offer(&mut self, geo: &Geometry, i: u32, ray: &Ray, tmin: f64, kind: RayKind) -> bool {
+    pub(super) fn offer(
+        &mut self,
+        geo: &Geometry,
+        i: u32,
+        ray: &Ray,
+        tmin: f64,
+        kind: RayKind,
+    ) -> bool {
         if !Geometry::visible(&geo.prims[i as usize], kind) {
             return false;
         }
@@ -98,6 +115,36 @@ impl Nearest {
             std::mem::swap(&mut self.best_full, &mut self.scratch);
         }
         true
+    }
+
+    /// Takes `h`, the full hit of primitive `prim` that a query of its own found below the
+    /// limit (a mesh's packet of camera rays), as [`Nearest::offer`] takes a probe that wrote
+    /// its full hit.
+    #[inline(always)]
+    pub(super) fn take_full(&mut self, prim: u32, h: ShapeHit) {
+        self.limit = h.t;
+        self.best = Some((
+            prim,
+            Probe {
+                t: h.t,
+                part: Probe::FULL,
+            },
+        ));
+        self.best_full = h;
+    }
+
+    /// The query's answer for `ray`: the nearest probe finished into its hit (from the
+    /// group-space ray kept for it where a placed group's plan found it).
+    #[inline(always)]
+    pub(super) fn finish(&self, geo: &Geometry, ray: &Ray) -> Option<Hit> {
+        let (prim, probe) = self.best?;
+        let shape = match &self.group_ray {
+            Some((p, group_ray)) if *p == prim => {
+                geo.finish_in_group(prim, ray, group_ray, probe, &self.best_full)
+            }
+            _ => geo.prim_finish(prim, ray, probe, &self.best_full),
+        };
+        Some(Hit { prim, shape })
     }
 
     /// [`Nearest::offer`] for an entry of [`Geometry::bounded`] or [`Geometry::unbounded`].
@@ -590,14 +637,7 @@ impl Geometry {
                         .then_some(n.limit)
                 });
         }
-        let (prim, probe) = n.best?;
-        let shape = match &n.group_ray {
-            Some((p, group_ray)) if *p == prim => {
-                self.finish_in_group(prim, ray, group_ray, probe, &n.best_full)
-            }
-            _ => self.prim_finish(prim, ray, probe, &n.best_full),
-        };
-        Some(Hit { prim, shape })
+        n.finish(self, ray)
     }
 
     /// Offers every entry of [`Geometry::unbounded`] to `n`, in order (through

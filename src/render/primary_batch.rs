@@ -11,11 +11,11 @@ use crate::color::Color;
 use crate::render::PixelSampler;
 use crate::render::area_light::LightPoints;
 use crate::render::camera::Projection;
-use crate::render::csg::{DIRECT_MAX, Hit, RayKind};
+use crate::render::csg::{DIRECT_MAX, Hit, Nearest, RayKind};
 use crate::render::integrator::trace::{BOUND_HUGE, primary_tmin};
 use crate::render::ray::Ray;
 use crate::render::scene::{Geometry, Primitive};
-use crate::render::shapes::{MeshAccel, Placement, Probe, Shape, ShapeHit};
+use crate::render::shapes::{MeshAccel, Placement, Shape};
 
 /// Rows of a tile whose hits are found together: 256 rays of a 32-pixel-wide tile, one call of
 /// the mesh's packet traversal, their hits few enough to stay in cache until they are shaded.
@@ -83,31 +83,26 @@ impl<'s> PrimaryBatch<'s> {
     }
 
     /// `geo.closest(ray, tmin, BOUND_HUGE, RayKind::Primary)` for each of `rays` into `out`
-    /// (cleared first): the entries offered in list order as `Nearest` offers them, each ray's
-    /// nearest hit so far the bound of its next test.
-    fn closest(&self, geo: &Geometry, rays: &[Ray], tmin: f64, out: &mut Vec<Option<Hit>>) {
-        let n = rays.len();
-        let mut limit = vec![BOUND_HUGE; n];
-        let mut best: Vec<Option<(u32, Probe)>> = vec![None; n];
-        // The full hit of each ray's nearest probe when the probe wrote one.
-        let mut full = vec![ShapeHit::default(); n];
-        let mut found = vec![None; n];
-        let mut object_rays = Vec::new();
+    /// (cleared first): each ray's [`Nearest`] offered the entries in list order, a mesh's
+    /// hits found for all the rays at once below their limits.
+    fn closest(
+        &self,
+        geo: &Geometry,
+        rays: &[Ray],
+        tmin: f64,
+        nearest: &mut Vec<Nearest>,
+        out: &mut Vec<Option<Hit>>,
+    ) {
+        // The queries' records kept from strip to strip (two hit records each).
+        nearest.iter_mut().for_each(|n| n.reset(BOUND_HUGE));
+        nearest.resize_with(rays.len(), || Nearest::new(BOUND_HUGE));
+        let (mut limits, mut found, mut object_rays) =
+            (Vec::new(), vec![None; rays.len()], Vec::new());
         for entry in &self.entries {
             match *entry {
                 Entry::Prim(i) => {
-                    if !Geometry::visible(&geo.prims[i as usize], RayKind::Primary) {
-                        continue;
-                    }
-                    let mut scratch = ShapeHit::default();
-                    for (r, ray) in rays.iter().enumerate() {
-                        if let Some(h) = geo.prim_probe(i, ray, tmin, limit[r], &mut scratch) {
-                            limit[r] = h.t;
-                            best[r] = Some((i, h));
-                            if h.part == Probe::FULL {
-                                std::mem::swap(&mut full[r], &mut scratch);
-                            }
-                        }
+                    for (n, ray) in nearest.iter_mut().zip(rays) {
+                        n.offer(geo, i, ray, tmin, RayKind::Primary);
                     }
                 }
                 Entry::Mesh {
@@ -124,30 +119,19 @@ impl<'s> PrimaryBatch<'s> {
                             &object_rays[..]
                         }
                     };
-                    mesh.intersect_batch(shape_rays, tmin, &limit, &mut found);
-                    for (r, h) in found.iter().enumerate() {
+                    limits.clear();
+                    limits.extend(nearest.iter().map(|n| n.limit));
+                    mesh.intersect_batch(shape_rays, tmin, &limits, &mut found);
+                    for (n, h) in nearest.iter_mut().zip(&found) {
                         if let Some(h) = h {
-                            limit[r] = h.t;
-                            best[r] = Some((
-                                prim,
-                                Probe {
-                                    t: h.t,
-                                    part: Probe::FULL,
-                                },
-                            ));
-                            full[r] = *h;
+                            n.take_full(prim, *h);
                         }
                     }
                 }
             }
         }
         out.clear();
-        out.extend(best.iter().zip(rays).zip(&full).map(|((b, ray), full)| {
-            b.map(|(prim, probe)| Hit {
-                prim,
-                shape: geo.prim_finish(prim, ray, probe, full),
-            })
-        }));
+        out.extend(nearest.iter().zip(rays).map(|(n, ray)| n.finish(geo, ray)));
     }
 
     /// The pixels of the tile at `(x0, y0)` (frame pixels), `w × h`, in row order, without
@@ -166,8 +150,8 @@ impl<'s> PrimaryBatch<'s> {
         let (width, height) = sampler.frame();
         let tmin = primary_tmin(camera.location);
         let mut out = Vec::with_capacity((w * h) as usize);
-        let (mut rays, mut pixel_of, mut ray_of, mut hits) =
-            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let (mut rays, mut pixel_of, mut ray_of, mut hits, mut nearest) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for top in (0..h).step_by(ROWS as usize) {
             let rows = ROWS.min(h - top);
             rays.clear();
@@ -184,7 +168,7 @@ impl<'s> PrimaryBatch<'s> {
                     }
                 }
             }
-            self.closest(&scene.geometry, &rays, tmin, &mut hits);
+            self.closest(&scene.geometry, &rays, tmin, &mut nearest, &mut hits);
             ray_of.clear();
             ray_of.resize(rays.len(), 0);
             for (k, &p) in pixel_of.iter().enumerate() {

@@ -115,8 +115,8 @@ fn batched_tiles_equal_single_rays() {
             .map(|i| camera.ray((i % w) as f64 + 0.5, (i / w) as f64 + 0.5, w, h))
             .collect();
         let tmin = primary_tmin(camera.location);
-        let mut hits = Vec::new();
-        batch.closest(&scene.geometry, &rays, tmin, &mut hits);
+        let (mut nearest, mut hits) = (Vec::new(), Vec::new());
+        batch.closest(&scene.geometry, &rays, tmin, &mut nearest, &mut hits);
         let mut seen = 0;
         for (i, (ray, got)) in rays.iter().zip(&hits).enumerate() {
             let want = scene
