@@ -426,10 +426,7 @@ impl<'a> Interp<'a> {
         };
         let fl = |v: f64| Ok(Some(Value::Float(v)));
         let vec3 = |v: DVec3| Ok(Some(Value::Vector(Vector::v3(v))));
-        // `call` takes `rand` before this; kept for callers that name a built-in by its text.
-        if name == "rand" {
-            return Ok(Some(Value::Float(self.rand_call(args, span)?)));
-        }
+        // (`rand` never comes here: `call` takes it first, by its interned number.)
         if let Some(arity) = float_function_arity(name) {
             match arity {
                 Some(n) => count(n)?,

@@ -392,7 +392,6 @@ impl Materials {
         Some(pat)
     }
 
-    /// Lowers and shares a finish.
     /// [`Materials::finish`] of a texture layer's finish, remembered by pointer for the next layer
     /// that shares the same `Arc` (a finish with `irid` is lowered each time: each use reports it).
     fn shared_finish(
@@ -413,6 +412,7 @@ impl Materials {
         i
     }
 
+    /// Lowers and shares a finish.
     pub fn finish(
         &mut self,
         f: &desc::Finish,

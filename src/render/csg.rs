@@ -185,11 +185,7 @@ impl Nearest {
         tmin: f64,
         kind: RayKind,
     ) -> bool {
-        // (Only where the plan decides: the generic walk counts its tests.)
-        if let Some(ball) = &g.ball
-            && !crate::stats::enabled()
-            && ball.misses(ray)
-        {
+        if g.ball_misses(ray) {
             return false;
         }
         self.offer_group_mapped(geo, g, ray, tmin, kind)
@@ -543,10 +539,7 @@ impl Geometry {
     /// inline in the caller, as in [`Nearest::offer_group`]).
     #[inline(always)]
     fn group_occludes(&self, g: &CsgGroup, ray: &Ray, tmin: f64, tmax: f64) -> bool {
-        if let Some(ball) = &g.ball
-            && !crate::stats::enabled()
-            && ball.misses(ray)
-        {
+        if g.ball_misses(ray) {
             return false;
         }
         self.group_occludes_mapped(g, ray, tmin, tmax)
@@ -739,6 +732,17 @@ impl Geometry {
             }
         }
         v
+    }
+}
+
+impl CsgGroup {
+    /// Whether the group's ball rejects `ray` (no hit of the group lies on its line). Only
+    /// where the plan decides: the generic walk counts its tests.
+    #[inline(always)]
+    fn ball_misses(&self, ray: &Ray) -> bool {
+        self.ball
+            .as_ref()
+            .is_some_and(|ball| !crate::stats::enabled() && ball.misses(ray))
     }
 }
 
