@@ -1773,6 +1773,19 @@ fn object_flags_and_many_glass_spheres_match_povray() {
     );
 }
 
+/// What the scene-query comparisons compare of a hit: the primitive, and the distance, normal
+/// and error bound bit for bit.
+pub(crate) fn hit_key(h: &Option<crate::render::csg::Hit>) -> Option<(u32, u64, [u64; 3], u64)> {
+    h.map(|h| {
+        (
+            h.prim,
+            h.shape.t.to_bits(),
+            h.shape.normal.to_array().map(f64::to_bits),
+            h.shape.error.to_bits(),
+        )
+    })
+}
+
 /// Asserts that `geo` answers the closest-hit query and the any-hit (shadow) query along `ray`
 /// exactly as `plain` (the same scene without some fast path) does: the same primitive, and the
 /// distance, normal and error bound bit for bit. Returns `plain`'s closest hit and whether the
@@ -1785,20 +1798,10 @@ pub(crate) fn assert_same_answers(
     kind: RayKind,
     i: usize,
 ) -> (Option<crate::render::csg::Hit>, bool) {
-    let key = |h: Option<crate::render::csg::Hit>| {
-        h.map(|h| {
-            (
-                h.prim,
-                h.shape.t.to_bits(),
-                h.shape.normal.to_array().map(f64::to_bits),
-                h.shape.error.to_bits(),
-            )
-        })
-    };
     let want = plain.closest(ray, tmin, tmax, kind);
     assert_eq!(
-        key(geo.closest(ray, tmin, tmax, kind)),
-        key(want),
+        hit_key(&geo.closest(ray, tmin, tmax, kind)),
+        hit_key(&want),
         "closest, ray {i}: {ray:?} {kind:?} ({tmin}, {tmax})"
     );
     let want_any = plain.any_shadow_hit(ray, tmin, tmax);

@@ -3,9 +3,9 @@
 use super::PrimaryBatch;
 use crate::lower::LowerOptions;
 use crate::render::PixelSampler;
-use crate::render::csg::{Hit, RayKind};
+use crate::render::csg::RayKind;
 use crate::render::integrator::trace::{BOUND_HUGE, primary_tmin};
-use crate::render::tests::from_text;
+use crate::render::tests::{from_text, hit_key};
 
 /// A `mesh2` declared as `name`: a bumpy latitude/longitude sphere of radius about `r` with
 /// `2·rings·segs` triangles (`flat`: a `rings × segs` grid of unit squares in the plane z = 0,
@@ -89,17 +89,6 @@ fn scenes() -> Vec<String> {
     ]
 }
 
-fn key(h: &Option<Hit>) -> Option<(u32, u64, [u64; 3], u64)> {
-    h.map(|h| {
-        (
-            h.prim,
-            h.shape.t.to_bits(),
-            h.shape.normal.to_array().map(f64::to_bits),
-            h.shape.error.to_bits(),
-        )
-    })
-}
-
 /// Every camera ray's batched hit is `Geometry::closest`'s (primitive, `t`, normal and error
 /// bound bit for bit), and every pixel of a batched tile is `PixelSampler::pixel`'s, for tiles
 /// of several sizes (partial quads and rows of [`super::ROWS`]).
@@ -122,7 +111,7 @@ fn batched_tiles_equal_single_rays() {
             let want = scene
                 .geometry
                 .closest(ray, tmin, BOUND_HUGE, RayKind::Primary);
-            assert_eq!(key(got), key(&want), "ray {i}: {ray:?}\n{src}");
+            assert_eq!(hit_key(got), hit_key(&want), "ray {i}: {ray:?}\n{src}");
             seen += usize::from(want.is_some());
         }
         assert!(seen > rays.len() / 4, "too few hits: {seen}");
