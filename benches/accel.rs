@@ -413,27 +413,23 @@ fn variant_100k_leaf4_scalar_slab(bencher: Bencher) {
 /// thread itself it lagged by up to a tick (4 ms here, 3-5% of a 1024x768 pass, and every mode's
 /// figure came out on the same 4 ms steps).
 fn thread_cpu_ns() -> u64 {
-    let mut ts = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: `ts` is a valid, writable timespec; the call only writes it.
-    let ok = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0;
-    if !ok {
-        return 0;
-    }
-    u64::try_from(ts.tv_sec).unwrap_or(0) * 1_000_000_000 + u64::try_from(ts.tv_nsec).unwrap_or(0)
+    cpu_ns(libc::CLOCK_THREAD_CPUTIME_ID)
 }
 
 /// Nanoseconds the whole process has run on a CPU (for a render on a one-thread pool, whose
 /// worker is not the calling thread; the caller waits meanwhile).
 fn process_cpu_ns() -> u64 {
+    cpu_ns(libc::CLOCK_PROCESS_CPUTIME_ID)
+}
+
+/// `clock`'s reading in nanoseconds (0 if it cannot be read).
+fn cpu_ns(clock: libc::clockid_t) -> u64 {
     let mut ts = libc::timespec {
         tv_sec: 0,
         tv_nsec: 0,
     };
     // SAFETY: `ts` is a valid, writable timespec; the call only writes it.
-    let ok = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) } == 0;
+    let ok = unsafe { libc::clock_gettime(clock, &mut ts) } == 0;
     if !ok {
         return 0;
     }
